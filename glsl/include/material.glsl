@@ -1,0 +1,44 @@
+// Per-material data (set 1): the technique's parameter block and its texture maps.
+// Layout mirrors `MaterialUniforms` in src/render/uniforms.rs. Unused maps are bound to 1x1 neutral
+// textures, so every permutation shares one descriptor set layout.
+
+const uint FLAG_OFFSET_LIMITING = 1u;
+const uint FLAG_EDGE_DISCARD = 2u;
+const uint FLAG_SHOW_SHADOW_ONLY = 4u;
+const uint FLAG_USE_COLOUR_MAP = 8u;
+const uint FLAG_USE_SPECULAR_MAP = 16u;
+const uint FLAG_USE_AO_MAP = 32u;
+
+layout(std140, set = 1, binding = 0) uniform MaterialBlock {
+    float height_scale;        // depth of the field in texture-coordinate units
+    float height_bias;         // the thesis' height sample bias (parallax only)
+    float effect_clamp;        // the thesis' effect clamp: max parallax offset in uv units, 0 = off
+    float shininess;
+    float min_layers;
+    float max_layers;
+    float binary_steps;
+    float shadow_strength;
+    float tess_factor;
+    float tess_dist_min;
+    float tess_dist_max;
+    float displacement_offset; // the thesis' position modifier, in uv units along -N
+    float ao_strength;
+    float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
+    float _pad0;
+    float _pad1;
+    vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
+    vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
+    uvec4 flags;               // x: FLAG_* bits
+} material;
+
+layout(set = 1, binding = 1) uniform sampler2D colour_map;
+layout(set = 1, binding = 2) uniform sampler2D normal_map;
+// One mip level only, bilinear, repeat: `texture` and `textureLod(.., 0)` read the same field, the one
+// the CPU oracle intersects exactly (DESIGN section 5).
+layout(set = 1, binding = 3) uniform sampler2D height_map;
+layout(set = 1, binding = 4) uniform sampler2D specular_map;
+layout(set = 1, binding = 5) uniform sampler2D ao_map;
+
+bool material_flag(uint bit) {
+    return (material.flags.x & bit) != 0u;
+}

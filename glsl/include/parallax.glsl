@@ -1,0 +1,121 @@
+// The parallax family, as the thesis wrote them (after LearnOpenGL's "Parallax Mapping"), on the one
+// surface of DESIGN section 5: depth(uv) = height_scale * (1 - h(uv)) below the polygon, and a view ray
+// that travels uv(d) = uv0 - d * V.xy / V.z. Depths here are in layer units, depth / height_scale in
+// [0, 1]. Requires material.glsl.
+//
+// The searches sample with implicit LOD exactly as the thesis did; the height map has a single mip
+// level, so this is the same bilinear field the oracle intersects and is well-defined in loops.
+
+// Tangent-space V.z below this is treated as this: a grazing (or back-facing interpolated) view would
+// otherwise divide by zero. The offset stays finite; the picture at such angles is wrong either way.
+const float MIN_VIEW_Z = 1e-3;
+
+float depth_at(vec2 uv) {
+    return 1.0 - texture(height_map, uv).r;
+}
+
+// Parallax mapping: one height sample. Offset limiting drops the division by V.z (Welsh 2004).
+vec2 parallax_uv(vec2 uv, vec3 v) {
+    float depth = depth_at(uv) * material.height_scale + material.height_bias;
+    vec2 offset = material_flag(FLAG_OFFSET_LIMITING)
+        ? v.xy * depth
+        : v.xy / max(v.z, MIN_VIEW_Z) * depth;
+    float len = length(offset);
+    if (material.effect_clamp > 0.0 && len > material.effect_clamp) {
+        offset *= material.effect_clamp / len;
+    }
+    return uv - offset;
+}
+
+// Result of a layered search: the first layer below the surface and the one before it.
+struct LayerHit {
+    vec2 uv;          // texture coordinate at the first layer at or below the surface
+    float layer;      // that layer's depth (layer units)
+    float surface;    // the surface's depth there
+    vec2 step_uv;     // uv step per layer
+    float step_depth; // depth step per layer
+};
+
+// The thesis' layer count: more layers at grazing angles.
+float layer_count(vec3 v) {
+    return max(mix(material.max_layers, material.min_layers, abs(v.z)), 1.0);
+}
+
+// Steep parallax: march layer by layer until the ray is below the surface.
+LayerHit steep_search(vec2 uv0, vec3 v) {
+    float n = layer_count(v);
+    LayerHit hit;
+    hit.step_depth = 1.0 / n;
+    hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale / n;
+    hit.uv = uv0;
+    hit.layer = 0.0;
+    hit.surface = depth_at(uv0);
+    // The ray reaches depth 1 (the field's bottom) after n layers; the cap only guards rounding.
+    int max_steps = int(ceil(n)) + 1;
+    for (int i = 0; i < max_steps && hit.layer < hit.surface; i++) {
+        hit.uv -= hit.step_uv;
+        hit.surface = depth_at(hit.uv);
+        hit.layer += hit.step_depth;
+    }
+    return hit;
+}
+
+// Relief mapping: binary search between the last two layers.
+LayerHit relief_refine(LayerHit hit) {
+    vec2 step_uv = hit.step_uv;
+    float step_depth = hit.step_depth;
+    int steps = int(material.binary_steps);
+    for (int i = 0; i < steps; i++) {
+        step_uv *= 0.5;
+        step_depth *= 0.5;
+        hit.surface = depth_at(hit.uv);
+        if (hit.layer > hit.surface) {
+            hit.uv += step_uv;      // below the surface: back toward the eye
+            hit.layer -= step_depth;
+        } else {
+            hit.uv -= step_uv;
+            hit.layer += step_depth;
+        }
+    }
+    return hit;
+}
+
+// Parallax occlusion mapping: intersect the segment between the last two layers with the surface,
+// taken as linear between its two samples.
+LayerHit pom_refine(LayerHit hit) {
+    vec2 prev_uv = hit.uv + hit.step_uv;
+    float after = hit.surface - hit.layer;                                  // <= 0
+    float before = depth_at(prev_uv) - (hit.layer - hit.step_depth);        // >= 0
+    float denom = after - before;
+    // Both samples on the surface (a flat field hit at the first layer): keep the current layer.
+    float weight = abs(denom) > 1e-7 ? after / denom : 0.0;
+    hit.uv = mix(hit.uv, prev_uv, weight);
+    hit.layer = mix(hit.layer, hit.layer - hit.step_depth, weight);
+    return hit;
+}
+
+// Self-shadow: march from the hit toward the light; 1 = lit, 0 = fully shadowed. The soft variant
+// weighs each occluding sample by how deep the ray is under the surface and how close to the hit
+// it is (Dykhta's "parallax soft shadow multiplier"); it never exceeds 1, so it never brightens.
+float self_shadow(vec2 uv, float depth, vec3 l) {
+    if (l.z <= 0.0 || depth <= 0.0) {
+        return 1.0;
+    }
+    float n = max(mix(material.max_layers, material.min_layers, abs(l.z)), 1.0);
+    float step_depth = depth / n;
+    vec2 step_uv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale * step_depth;
+    float occlusion = 0.0;
+    float layer = depth - step_depth;
+    vec2 p = uv + step_uv;
+    int max_steps = int(ceil(n));
+    for (int i = 1; i <= max_steps && layer > 0.0; i++) {
+        float surface = depth_at(p);
+        if (surface < layer) {
+            occlusion = max(occlusion, (layer - surface) * (1.0 - float(i) / n));
+        }
+        layer -= step_depth;
+        p += step_uv;
+    }
+    float lit = 1.0 - clamp(occlusion, 0.0, 1.0);
+    return mix(1.0, lit, clamp(material.shadow_strength, 0.0, 1.0));
+}

@@ -1,0 +1,9 @@
+#version 450
+// One triangle that covers the screen; uv (0,0) at the top-left of the output image.
+layout(location = 0) out vec2 v_uv;
+
+void main() {
+    vec2 p = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
+    v_uv = p;
+    gl_Position = vec4(p * 2.0 - 1.0, 0.0, 1.0);
+}

@@ -1,0 +1,112 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
+// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP and MEASURE are options (src/permutation.rs).
+#include "frame.glsl"
+#include "material.glsl"
+#include "tangent_space.glsl"
+#include "lighting.glsl"
+#if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
+#define PARALLAX_FAMILY 1
+#include "parallax.glsl"
+#endif
+#if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
+#define LAYERED_SEARCH 1
+#endif
+
+layout(location = 0) in vec3 v_world_pos;
+layout(location = 1) in vec3 v_normal;
+layout(location = 2) in vec4 v_tangent;
+layout(location = 3) in vec2 v_uv;
+layout(location = 4) in float v_uv_length;
+
+layout(location = 0) out vec4 out_colour;
+#ifdef MEASURE
+// The final texture coordinate, compared with the exact oracle by the benchmark.
+layout(location = 1) out vec2 out_uv;
+#endif
+
+void main() {
+    mat3 tbn = tangent_frame(v_normal, v_tangent);
+    vec3 view_ts = normalize_or(transpose(tbn) * (frame.eye.xyz - v_world_pos), vec3(0.0, 0.0, 1.0));
+    vec2 uv = v_uv;
+    float hit_depth = 0.0;  // layer units, for the self-shadow march
+
+#if defined(TECH_PARALLAX)
+    uv = parallax_uv(v_uv, view_ts);
+#elif defined(LAYERED_SEARCH)
+    LayerHit hit = steep_search(v_uv, view_ts);
+#if defined(TECH_RELIEF)
+    hit = relief_refine(hit);
+#elif defined(TECH_POM)
+    hit = pom_refine(hit);
+#endif
+    uv = hit.uv;
+    hit_depth = hit.layer;
+#endif
+
+#ifdef PARALLAX_FAMILY
+    vec4 bounds = material.uv_bounds;
+    if (material_flag(FLAG_EDGE_DISCARD)
+        && (uv.x < bounds.x || uv.y < bounds.y || uv.x > bounds.z || uv.y > bounds.w)) {
+        discard;
+    }
+#endif
+
+    SurfacePoint s;
+    s.albedo = material.base_colour.rgb;
+    if (material_flag(FLAG_USE_COLOUR_MAP)) {
+        s.albedo *= texture(colour_map, uv).rgb;
+    }
+#ifdef TECH_TEXTURE
+    s.normal_ts = vec3(0.0, 0.0, 1.0);
+#else
+    vec3 n = texture(normal_map, uv).xyz * 2.0 - 1.0;
+    n.y *= material.normal_y_sign;
+    s.normal_ts = normalize_or(n, vec3(0.0, 0.0, 1.0));
+#endif
+    s.view_ts = view_ts;
+    s.world_pos = v_world_pos;
+    s.tbn = tbn;
+    s.specular_mask = 1.0;
+#ifdef SPECULAR_MAP
+    if (material_flag(FLAG_USE_SPECULAR_MAP)) {
+        s.specular_mask = texture(specular_map, uv).r;
+    }
+#endif
+    s.ambient_occlusion = 1.0;
+#ifdef AO_MAP
+    if (material_flag(FLAG_USE_AO_MAP)) {
+        s.ambient_occlusion = mix(1.0, texture(ao_map, uv).r, material.ao_strength);
+    }
+#endif
+
+    vec3 colour = vec3(0.0);
+    float shadow_sum = 0.0;
+    int light_count = min(int(frame.term_switches.w), MAX_LIGHTS);
+    for (int i = 0; i < light_count; i++) {
+        Light light = frame.lights[i];
+        if (light.colour_enabled.a == 0.0) {
+            continue;
+        }
+        vec3 to_light;
+        float falloff;
+        light_incidence(light, v_world_pos, to_light, falloff);
+        vec3 to_light_ts = transpose(tbn) * to_light;
+        float shadow = 1.0;
+#ifdef SELF_SHADOW
+        shadow = self_shadow(uv, hit_depth, to_light_ts);
+#endif
+        shadow_sum += shadow;
+        colour += phong_light(light, s, to_light_ts, falloff, shadow);
+    }
+#ifdef SELF_SHADOW
+    if (material_flag(FLAG_SHOW_SHADOW_ONLY)) {
+        colour = vec3(light_count > 0 ? shadow_sum / float(light_count) : 1.0);
+    }
+#endif
+    out_colour = vec4(colour, 1.0);
+#ifdef MEASURE
+    out_uv = uv;
+#endif
+}

@@ -1,0 +1,39 @@
+#version 450
+#extension GL_GOOGLE_include_directive : require
+// Tessellation evaluation: interpolate the patch and displace along -N by the height field, the same
+// surface as the parallax family builds (DESIGN section 5).
+#include "frame.glsl"
+#include "material.glsl"
+#include "tangent_space.glsl"
+
+layout(triangles, equal_spacing, ccw) in;
+
+layout(location = 0) in vec3 c_world_pos[];
+layout(location = 1) in vec3 c_normal[];
+layout(location = 2) in vec4 c_tangent[];
+layout(location = 3) in vec2 c_uv[];
+layout(location = 4) in float c_uv_length[];
+
+layout(location = 0) out vec3 v_world_pos;
+layout(location = 1) out vec3 v_normal;
+layout(location = 2) out vec4 v_tangent;
+layout(location = 3) out vec2 v_uv;
+layout(location = 4) out float v_uv_length;
+
+void main() {
+    vec3 w = gl_TessCoord;
+    vec3 pos = w.x * c_world_pos[0] + w.y * c_world_pos[1] + w.z * c_world_pos[2];
+    vec3 n = normalize_or(w.x * c_normal[0] + w.y * c_normal[1] + w.z * c_normal[2], c_normal[0]);
+    vec3 t = w.x * c_tangent[0].xyz + w.y * c_tangent[1].xyz + w.z * c_tangent[2].xyz;
+    vec2 uv = w.x * c_uv[0] + w.y * c_uv[1] + w.z * c_uv[2];
+    float uv_length = w.x * c_uv_length[0] + w.y * c_uv_length[1] + w.z * c_uv_length[2];
+    // No derivatives in this stage: explicit LOD 0, the height map's only level.
+    float h = textureLod(height_map, uv, 0.0).r;
+    pos -= n * (material.height_scale * (1.0 - h) + material.displacement_offset) * uv_length;
+    v_world_pos = pos;
+    v_normal = n;
+    v_tangent = vec4(normalize_or(t, perpendicular(n)), c_tangent[0].w);
+    v_uv = uv;
+    v_uv_length = uv_length;
+    gl_Position = frame.view_proj * vec4(pos, 1.0);
+}

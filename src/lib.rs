@@ -1,0 +1,10 @@
+//! tmtechs: surface-detail techniques on raw Vulkan, timed with GPU timestamps and measured against
+//! an exact ground truth. The library holds everything; `main.rs` is the thin command line.
+
+pub mod bench;
+pub mod gpu;
+pub mod permutation;
+pub mod render;
+pub mod scene;
+pub mod shaders;
+pub mod vk;

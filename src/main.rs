@@ -1,0 +1,217 @@
+//! The command line (DESIGN section 8). Thin: parses, calls the library, prints one line per
+//! failure and exits non-zero.
+
+use anyhow::{anyhow, bail, Context, Result};
+use clap::{Args, Parser, Subcommand};
+use std::path::PathBuf;
+use std::time::Instant;
+use tmtechs::permutation::Technique;
+use tmtechs::render::headless::Headless;
+use tmtechs::scene::{overrides, presets, Scene};
+use tmtechs::vk::{device, Instance, InstanceDesc};
+
+#[derive(Parser)]
+#[command(
+    name = "tmtechs",
+    version,
+    about = "Surface-detail techniques on Vulkan: see them, time them, measure their error"
+)]
+struct Cli {
+    #[command(flatten)]
+    global: Global,
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Args)]
+struct Global {
+    /// Use the first Vulkan device whose name contains SUBSTRING (see `tmtechs devices`).
+    #[arg(long, global = true, value_name = "SUBSTRING")]
+    device: Option<String>,
+    /// Turn on the Khronos validation layer (TMTECHS_VALIDATE=1 does too); any validation error
+    /// makes the command fail.
+    #[arg(long, global = true)]
+    validate: bool,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Render one frame to a PNG file.
+    Render(RenderArgs),
+    /// List techniques or presets.
+    List {
+        #[arg(value_enum)]
+        what: ListWhat,
+    },
+    /// List the Vulkan devices with driver and API version.
+    Devices,
+}
+
+#[derive(Clone, Copy, clap::ValueEnum)]
+enum ListWhat {
+    Techniques,
+    Presets,
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    /// A built-in preset (`tmtechs list presets`).
+    #[arg(long, default_value = "default")]
+    preset: String,
+    /// Draw every material with this technique (`tmtechs list techniques`).
+    #[arg(long)]
+    technique: Option<String>,
+    /// Override a scene attribute, e.g. `material.height_scale=0.08` or `camera.eye=0,1,2`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Output size in pixels.
+    #[arg(long, default_value = "640x480", value_parser = parse_size)]
+    size: (u32, u32),
+    /// The PNG file to write.
+    #[arg(long, default_value = "render.png")]
+    out: PathBuf,
+}
+
+fn parse_size(s: &str) -> Result<(u32, u32), String> {
+    let (w, h) = s
+        .split_once(['x', 'X'])
+        .ok_or_else(|| format!("`{s}` is not WIDTHxHEIGHT"))?;
+    let parse = |v: &str| {
+        v.parse::<u32>()
+            .ok()
+            .filter(|v| (1..=16384).contains(v))
+            .ok_or_else(|| format!("`{s}`: each side must be a whole number in [1, 16384]"))
+    };
+    Ok((parse(w)?, parse(h)?))
+}
+
+fn main() {
+    let cli = Cli::parse();
+    if let Err(e) = run(cli) {
+        eprintln!("tmtechs: {}", one_line(&e));
+        std::process::exit(1);
+    }
+}
+
+/// The error and its causes on one line.
+fn one_line(e: &anyhow::Error) -> String {
+    e.chain()
+        .map(|c| c.to_string())
+        .collect::<Vec<_>>()
+        .join(": ")
+}
+
+fn run(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::List { what } => {
+            list(what);
+            Ok(())
+        }
+        Command::Devices => devices(),
+        Command::Render(args) => render(&cli.global, args),
+    }
+}
+
+fn list(what: ListWhat) {
+    match what {
+        ListWhat::Techniques => {
+            for t in Technique::ALL {
+                println!("{:<16} {}", t.name(), t.description());
+            }
+        }
+        ListWhat::Presets => {
+            for p in presets::list() {
+                println!("{:<16} {}", p.name, p.description);
+            }
+        }
+    }
+}
+
+fn devices() -> Result<()> {
+    let instance = Instance::new(&InstanceDesc::headless(false))?;
+    let list = device::enumerate(&instance)?;
+    if list.is_empty() {
+        bail!("no Vulkan devices (on a machine without a GPU: apt install mesa-vulkan-drivers)");
+    }
+    for d in &list {
+        println!(
+            "{}  [{}]  driver {} ({})  Vulkan {}{}",
+            d.name,
+            d.type_name(),
+            d.driver_name,
+            d.driver_info,
+            d.api_version_string(),
+            d.unusable_reason()
+                .map(|r| format!("  unusable: {r}"))
+                .unwrap_or_default()
+        );
+    }
+    Ok(())
+}
+
+/// The scene a command works on: the preset, then `--technique`, then each `--set` in order.
+fn load_scene(preset: &str, technique: Option<&str>, sets: &[String]) -> Result<Scene> {
+    let mut scene = presets::by_name(preset).ok_or_else(|| {
+        anyhow!(
+            "unknown preset `{preset}`; presets: {}",
+            presets::list()
+                .iter()
+                .map(|p| p.name)
+                .collect::<Vec<_>>()
+                .join(", ")
+        )
+    })?;
+    if let Some(name) = technique {
+        let t = Technique::from_name(name).ok_or_else(|| {
+            anyhow!(
+                "unknown technique `{name}`; techniques: {}",
+                Technique::ALL.map(|t| t.name()).join(", ")
+            )
+        })?;
+        scene.set_technique(t);
+    }
+    for s in sets {
+        overrides::apply(&mut scene, s).map_err(|e| anyhow!(e))?;
+    }
+    scene.check().map_err(|e| anyhow!(e))?;
+    Ok(scene)
+}
+
+fn render(global: &Global, args: RenderArgs) -> Result<()> {
+    let start = Instant::now();
+    let scene = load_scene(&args.preset, args.technique.as_deref(), &args.sets)?;
+    let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
+    let counts = device.instance.validation_counts();
+    let (w, h) = args.size;
+    let mut headless = Headless::new(&device, &scene, w, h, false)?;
+    let timings = headless.render(&scene)?;
+    let pixels = headless.read_output()?;
+    image::save_buffer(&args.out, &pixels, w, h, image::ColorType::Rgba8)
+        .with_context(|| format!("cannot write {}", args.out.display()))?;
+    let gpu = timings
+        .map(|t| {
+            format!(
+                ", GPU scene {:.3} ms + post {:.3} ms",
+                t.scene_ms, t.post_ms
+            )
+        })
+        .unwrap_or_default();
+    drop(headless);
+    drop(device);
+    println!(
+        "wrote {} ({w}x{h}, {}{gpu}, {:.2} s)",
+        args.out.display(),
+        scene.source,
+        start.elapsed().as_secs_f64()
+    );
+    if let Some(c) = counts {
+        if c.errors() > 0 || c.warnings() > 0 {
+            bail!(
+                "validation reported {} errors and {} warnings",
+                c.errors(),
+                c.warnings()
+            );
+        }
+    }
+    Ok(())
+}

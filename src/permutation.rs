@@ -1,0 +1,248 @@
+//! Shader permutation keys: which compile-time variants of the surface uber-shader exist.
+//!
+//! This file is shared, via `#[path]`, by `build.rs` (which compiles every valid key to SPIR-V) and by the
+//! crate (which looks keys up in the generated table), so the list of valid combinations lives in exactly
+//! one place. It must therefore stay dependency-free plain Rust.
+//!
+//! Axes (DESIGN section 3): technique, self-shadow, optional maps present (specular, AO) and the
+//! measurement output. Light types are not an axis: the light loop branches on a per-light uniform,
+//! which is coherent across a draw, and an axis per combination of light types would multiply the
+//! fragment variants by eight. Continuous numbers (height scale, layer counts, ...) are uniforms.
+
+/// A surface-detail technique; the names follow the thesis.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Technique {
+    /// Colour map only, lit with the interpolated vertex normal.
+    Texture,
+    /// Normal map, lighting in tangent space.
+    Normal,
+    /// One height sample, offset `V.xy / V.z * (depth + bias)`, optional offset limiting.
+    Parallax,
+    /// Linear search through depth layers.
+    SteepParallax,
+    /// Steep search, then binary search between the last two layers.
+    Relief,
+    /// Steep search, then line intersection between the last two layers.
+    Pom,
+    /// Vertex displacement of a dense grid or mesh.
+    Displacement,
+    /// Distance-adaptive tessellation, displaced in the evaluation shader.
+    Tessellation,
+}
+
+impl Technique {
+    pub const ALL: [Technique; 8] = [
+        Technique::Texture,
+        Technique::Normal,
+        Technique::Parallax,
+        Technique::SteepParallax,
+        Technique::Relief,
+        Technique::Pom,
+        Technique::Displacement,
+        Technique::Tessellation,
+    ];
+
+    /// The command-line name.
+    pub fn name(self) -> &'static str {
+        match self {
+            Technique::Texture => "texture",
+            Technique::Normal => "normal",
+            Technique::Parallax => "parallax",
+            Technique::SteepParallax => "steep-parallax",
+            Technique::Relief => "relief",
+            Technique::Pom => "pom",
+            Technique::Displacement => "displacement",
+            Technique::Tessellation => "tessellation",
+        }
+    }
+
+    /// One line on what it does, for `tmtechs list techniques`.
+    pub fn description(self) -> &'static str {
+        match self {
+            Technique::Texture => "colour map only, lit with the vertex normal",
+            Technique::Normal => "normal map, Phong lighting in tangent space",
+            Technique::Parallax => {
+                "one height sample shifts the uv along the view (offset limiting optional)"
+            }
+            Technique::SteepParallax => "linear search through depth layers",
+            Technique::Relief => "steep search, then binary search between the last two layers",
+            Technique::Pom => "steep search, then line intersection between the last two layers",
+            Technique::Displacement => "moves the vertices of a dense grid along the normal",
+            Technique::Tessellation => {
+                "distance-adaptive tessellation, displaced per generated vertex"
+            }
+        }
+    }
+
+    pub fn from_name(name: &str) -> Option<Technique> {
+        Technique::ALL.into_iter().find(|t| t.name() == name)
+    }
+
+    /// The `#define` that selects this technique in `glsl/surface.*`.
+    pub fn define(self) -> &'static str {
+        match self {
+            Technique::Texture => "TECH_TEXTURE",
+            Technique::Normal => "TECH_NORMAL",
+            Technique::Parallax => "TECH_PARALLAX",
+            Technique::SteepParallax => "TECH_STEEP",
+            Technique::Relief => "TECH_RELIEF",
+            Technique::Pom => "TECH_POM",
+            Technique::Displacement => "TECH_DISPLACEMENT",
+            Technique::Tessellation => "TECH_TESSELLATION",
+        }
+    }
+
+    /// Techniques whose search can march toward the light afterwards.
+    pub fn supports_self_shadow(self) -> bool {
+        matches!(
+            self,
+            Technique::SteepParallax | Technique::Relief | Technique::Pom
+        )
+    }
+
+    /// Whether the technique reads the height map (and so the plan must load one).
+    pub fn reads_height(self) -> bool {
+        !matches!(self, Technique::Texture | Technique::Normal)
+    }
+
+    /// Whether the technique reads the normal map.
+    pub fn reads_normal_map(self) -> bool {
+        self != Technique::Texture
+    }
+
+    /// Which vertex-stage variant the technique needs.
+    pub fn vertex_variant(self) -> VertexVariant {
+        match self {
+            Technique::Displacement => VertexVariant::Displaced,
+            Technique::Tessellation => VertexVariant::Tessellated,
+            _ => VertexVariant::Standard,
+        }
+    }
+}
+
+/// The vertex-stage variants; everything else is decided in the fragment stage.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum VertexVariant {
+    /// Transform only.
+    Standard,
+    /// Moves each vertex along `-N` by the height field.
+    Displaced,
+    /// Passes control points to the tessellation stages, which displace.
+    Tessellated,
+}
+
+impl VertexVariant {
+    pub const ALL: [VertexVariant; 3] = [
+        VertexVariant::Standard,
+        VertexVariant::Displaced,
+        VertexVariant::Tessellated,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            VertexVariant::Standard => "standard",
+            VertexVariant::Displaced => "displaced",
+            VertexVariant::Tessellated => "tessellated",
+        }
+    }
+
+    pub fn define(self) -> &'static str {
+        match self {
+            VertexVariant::Standard => "VERT_STANDARD",
+            VertexVariant::Displaced => "VERT_DISPLACED",
+            VertexVariant::Tessellated => "VERT_TESSELLATED",
+        }
+    }
+}
+
+/// One compiled variant of the surface pass.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PermutationKey {
+    pub technique: Technique,
+    /// March toward each light after the search (steep, relief, POM only).
+    pub self_shadow: bool,
+    /// A specular map modulates the specular term.
+    pub specular_map: bool,
+    /// An ambient-occlusion map modulates the ambient term.
+    pub ao_map: bool,
+    /// Write the final texture coordinate to a second colour attachment (benchmark and tests only).
+    pub measure: bool,
+}
+
+impl PermutationKey {
+    /// A key with every option off.
+    pub const fn plain(technique: Technique) -> PermutationKey {
+        PermutationKey {
+            technique,
+            self_shadow: false,
+            specular_map: false,
+            ao_map: false,
+            measure: false,
+        }
+    }
+
+    /// Invalid combinations are never compiled: self-shadow needs a layered search.
+    pub fn is_valid(&self) -> bool {
+        !self.self_shadow || self.technique.supports_self_shadow()
+    }
+
+    /// Every valid key, in a stable order (the order of the generated table).
+    pub fn all_valid() -> Vec<PermutationKey> {
+        let mut keys = Vec::new();
+        for technique in Technique::ALL {
+            for self_shadow in [false, true] {
+                for specular_map in [false, true] {
+                    for ao_map in [false, true] {
+                        for measure in [false, true] {
+                            let key = PermutationKey {
+                                technique,
+                                self_shadow,
+                                specular_map,
+                                ao_map,
+                                measure,
+                            };
+                            if key.is_valid() {
+                                keys.push(key);
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        keys
+    }
+
+    /// The fragment-stage `#define`s of this key.
+    pub fn fragment_defines(&self) -> Vec<&'static str> {
+        let mut defines = vec![self.technique.define()];
+        if self.self_shadow {
+            defines.push("SELF_SHADOW");
+        }
+        if self.specular_map {
+            defines.push("SPECULAR_MAP");
+        }
+        if self.ao_map {
+            defines.push("AO_MAP");
+        }
+        if self.measure {
+            defines.push("MEASURE");
+        }
+        defines
+    }
+
+    /// A file-name-safe name, e.g. `pom+shadow+ao+measure`.
+    pub fn label(&self) -> String {
+        let mut label = self.technique.name().to_string();
+        for (on, part) in [
+            (self.self_shadow, "+shadow"),
+            (self.specular_map, "+spec"),
+            (self.ao_map, "+ao"),
+            (self.measure, "+measure"),
+        ] {
+            if on {
+                label.push_str(part);
+            }
+        }
+        label
+    }
+}

@@ -1,0 +1,103 @@
+//! A mesh in device memory: vertex and index buffers filled through a staging copy.
+
+use crate::scene::mesh::{Mesh, Vertex};
+use crate::vk::pipeline::VertexLayout;
+use crate::vk::{Buffer, BufferDesc, Commands, Device, VkResult};
+use ash::vk;
+use std::sync::Arc;
+
+/// Owns a mesh's buffers.
+pub struct GpuMesh {
+    pub vertices: Buffer,
+    pub indices: Buffer,
+    pub index_count: u32,
+}
+
+impl GpuMesh {
+    pub fn upload(
+        device: &Arc<Device>,
+        commands: &mut Commands,
+        mesh: &Mesh,
+        name: &str,
+    ) -> VkResult<Self> {
+        let vertices = upload_buffer(
+            device,
+            commands,
+            &mesh.vertices,
+            vk::BufferUsageFlags::VERTEX_BUFFER,
+            &format!("{name} vertices"),
+        )?;
+        let indices = upload_buffer(
+            device,
+            commands,
+            &mesh.indices,
+            vk::BufferUsageFlags::INDEX_BUFFER,
+            &format!("{name} indices"),
+        )?;
+        Ok(GpuMesh {
+            vertices,
+            indices,
+            index_count: mesh.indices.len() as u32,
+        })
+    }
+}
+
+fn upload_buffer<T: Copy>(
+    device: &Arc<Device>,
+    commands: &mut Commands,
+    data: &[T],
+    usage: vk::BufferUsageFlags,
+    name: &str,
+) -> VkResult<Buffer> {
+    let size = std::mem::size_of_val(data) as u64;
+    let staging = Buffer::with_data(device, &BufferDesc::staging(size, name), data)?;
+    let buffer = Buffer::new(device, &BufferDesc::device_local(size, usage, name))?;
+    commands.run_once(|cmd| unsafe {
+        device.raw.cmd_copy_buffer(
+            cmd,
+            staging.raw,
+            buffer.raw,
+            &[vk::BufferCopy {
+                src_offset: 0,
+                dst_offset: 0,
+                size: size.max(1),
+            }],
+        )
+    })?;
+    Ok(buffer)
+}
+
+/// The vertex input of `Vertex`, matching `glsl/surface.vert`'s locations.
+pub fn vertex_layout() -> VertexLayout {
+    let offset = |f: usize| f as u32;
+    VertexLayout {
+        stride: std::mem::size_of::<Vertex>() as u32,
+        attributes: vec![
+            (
+                0,
+                vk::Format::R32G32B32_SFLOAT,
+                offset(std::mem::offset_of!(Vertex, position)),
+            ),
+            (
+                1,
+                vk::Format::R32G32B32_SFLOAT,
+                offset(std::mem::offset_of!(Vertex, normal)),
+            ),
+            (
+                2,
+                vk::Format::R32G32_SFLOAT,
+                offset(std::mem::offset_of!(Vertex, uv)),
+            ),
+            (
+                3,
+                vk::Format::R32G32B32A32_SFLOAT,
+                offset(std::mem::offset_of!(Vertex, tangent)),
+            ),
+            (
+                4,
+                vk::Format::R32_SFLOAT,
+                offset(std::mem::offset_of!(Vertex, uv_length)),
+            ),
+        ],
+    }
+}

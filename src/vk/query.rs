@@ -1,0 +1,77 @@
+//! GPU timestamp queries: 64-bit, converted with the device's `timestampPeriod`, reset before each use.
+
+use super::device::Device;
+use super::{VkError, VkResult, VkResultExt};
+use ash::vk;
+use std::sync::Arc;
+
+/// Owns a timestamp query pool of `count` queries.
+pub struct TimestampQueries {
+    device: Arc<Device>,
+    pool: vk::QueryPool,
+    count: u32,
+    /// Nanoseconds per tick.
+    period_ns: f64,
+}
+
+impl TimestampQueries {
+    pub fn new(device: &Arc<Device>, count: u32) -> VkResult<Self> {
+        let limits = &device.physical.limits;
+        if limits.timestamp_compute_and_graphics == vk::FALSE || limits.timestamp_period == 0.0 {
+            return Err(VkError::Unsupported(format!(
+                "device `{}` has no timestamp queries on graphics queues",
+                device.physical.name
+            )));
+        }
+        let info = vk::QueryPoolCreateInfo::default()
+            .query_type(vk::QueryType::TIMESTAMP)
+            .query_count(count);
+        let pool =
+            unsafe { device.raw.create_query_pool(&info, None) }.call("vkCreateQueryPool")?;
+        Ok(TimestampQueries {
+            device: device.clone(),
+            pool,
+            count,
+            period_ns: limits.timestamp_period as f64,
+        })
+    }
+
+    /// Resets all queries; record before the first `write` of a frame.
+    pub fn reset(&self, cmd: vk::CommandBuffer) {
+        unsafe {
+            self.device
+                .raw
+                .cmd_reset_query_pool(cmd, self.pool, 0, self.count)
+        };
+    }
+
+    /// Writes timestamp `index` when all earlier work has passed `stage`.
+    pub fn write(&self, cmd: vk::CommandBuffer, stage: vk::PipelineStageFlags2, index: u32) {
+        unsafe {
+            self.device
+                .raw
+                .cmd_write_timestamp2(cmd, stage, self.pool, index)
+        };
+    }
+
+    /// Reads all timestamps in nanoseconds (waits for them). Call after the frame's fence.
+    pub fn read_ns(&self) -> VkResult<Vec<f64>> {
+        let mut ticks = vec![0u64; self.count as usize];
+        unsafe {
+            self.device.raw.get_query_pool_results(
+                self.pool,
+                0,
+                &mut ticks,
+                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+            )
+        }
+        .call("vkGetQueryPoolResults")?;
+        Ok(ticks.iter().map(|t| *t as f64 * self.period_ns).collect())
+    }
+}
+
+impl Drop for TimestampQueries {
+    fn drop(&mut self) {
+        unsafe { self.device.raw.destroy_query_pool(self.pool, None) };
+    }
+}

@@ -1,0 +1,81 @@
+//! Samplers.
+
+use super::device::Device;
+use super::{VkResult, VkResultExt};
+use ash::vk;
+use std::sync::Arc;
+
+/// How to create a sampler.
+#[derive(Clone, Copy, Debug)]
+pub struct SamplerDesc {
+    pub filter: vk::Filter,
+    pub mipmaps: bool,
+    pub address: vk::SamplerAddressMode,
+    /// Anisotropic filtering, used only when the device supports it.
+    pub anisotropy: Option<f32>,
+}
+
+impl SamplerDesc {
+    /// Colour, normal, specular and AO maps: trilinear, repeat, anisotropic where available.
+    pub const MATERIAL: SamplerDesc = SamplerDesc {
+        filter: vk::Filter::LINEAR,
+        mipmaps: true,
+        address: vk::SamplerAddressMode::REPEAT,
+        anisotropy: Some(8.0),
+    };
+    /// The height field of DESIGN section 5: bilinear at mip 0, repeat wrap, nothing else.
+    pub const HEIGHT: SamplerDesc = SamplerDesc {
+        filter: vk::Filter::LINEAR,
+        mipmaps: false,
+        address: vk::SamplerAddressMode::REPEAT,
+        anisotropy: None,
+    };
+    /// Full-screen passes reading a same-sized image.
+    pub const POST: SamplerDesc = SamplerDesc {
+        filter: vk::Filter::LINEAR,
+        mipmaps: false,
+        address: vk::SamplerAddressMode::CLAMP_TO_EDGE,
+        anisotropy: None,
+    };
+}
+
+/// Owns a `VkSampler`.
+pub struct Sampler {
+    device: Arc<Device>,
+    pub raw: vk::Sampler,
+}
+
+impl Sampler {
+    pub fn new(device: &Arc<Device>, desc: &SamplerDesc) -> VkResult<Self> {
+        let anisotropy = desc.anisotropy.filter(|_| device.features.anisotropy);
+        let max_anisotropy = anisotropy
+            .unwrap_or(1.0)
+            .min(device.physical.limits.max_sampler_anisotropy);
+        let info = vk::SamplerCreateInfo::default()
+            .mag_filter(desc.filter)
+            .min_filter(desc.filter)
+            .mipmap_mode(vk::SamplerMipmapMode::LINEAR)
+            .address_mode_u(desc.address)
+            .address_mode_v(desc.address)
+            .address_mode_w(desc.address)
+            .anisotropy_enable(anisotropy.is_some())
+            .max_anisotropy(max_anisotropy)
+            .min_lod(0.0)
+            .max_lod(if desc.mipmaps {
+                vk::LOD_CLAMP_NONE
+            } else {
+                0.0
+            });
+        let raw = unsafe { device.raw.create_sampler(&info, None) }.call("vkCreateSampler")?;
+        Ok(Sampler {
+            device: device.clone(),
+            raw,
+        })
+    }
+}
+
+impl Drop for Sampler {
+    fn drop(&mut self) {
+        unsafe { self.device.raw.destroy_sampler(self.raw, None) };
+    }
+}
