@@ -6,7 +6,9 @@
 #include "material.glsl"
 #include "tangent_space.glsl"
 
-layout(triangles, equal_spacing, ccw) in;
+// `cw` here is counter-clockwise on screen: Vulkan's tessellation domain origin is the upper left,
+// which mirrors the domain relative to OpenGL's.
+layout(triangles, equal_spacing, cw) in;
 
 layout(location = 0) in vec3 c_world_pos[];
 layout(location = 1) in vec3 c_normal[];

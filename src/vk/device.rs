@@ -209,7 +209,9 @@ impl Device {
             .sampler_anisotropy(features.anisotropy);
         let mut v13 = vk::PhysicalDeviceVulkan13Features::default()
             .dynamic_rendering(true)
-            .synchronization2(true);
+            .synchronization2(true)
+            // SPIR-V 1.6 (our shaders' target) compiles `discard` to OpDemoteToHelperInvocation.
+            .shader_demote_to_helper_invocation(true);
         let mut features2 = vk::PhysicalDeviceFeatures2::default()
             .features(core)
             .push_next(&mut v13);
