@@ -13,9 +13,8 @@ pub mod targets;
 pub mod uniforms;
 
 use crate::permutation::PermutationKey;
-use crate::scene::material::TextureSource;
 use crate::scene::texture::TextureError;
-use crate::scene::{shapes, texgen, Scene};
+use crate::scene::{shapes, texture_set, Scene};
 use crate::shaders;
 use crate::vk::barrier::{state, transition, ImageTransition};
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
@@ -114,20 +113,8 @@ impl Renderer {
         // CPU side first: texture sets, then the plan from what they offer.
         let mut sets = Vec::new();
         for m in &scene.materials {
-            let TextureSource::Generated { name, size } = &m.textures;
-            if *size > max_size {
-                return Err(RenderError::Scene(format!(
-                    "material `{}`: texture_size {size} is above this device's limit {max_size}",
-                    m.name
-                )));
-            }
-            let set = texgen::by_name(name, *size).ok_or_else(|| {
-                RenderError::Scene(format!(
-                    "material `{}`: unknown generated texture set `{name}` (have: {})",
-                    m.name,
-                    texgen::NAMES.join(", ")
-                ))
-            })?;
+            let set = texture_set::load(&m.textures, max_size)
+                .map_err(|e| RenderError::Scene(format!("material `{}`: {e}", m.name)))?;
             sets.push(set);
         }
         let plan = Plan::new(scene, desc.measure, |i| {

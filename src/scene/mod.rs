@@ -12,6 +12,7 @@ pub mod shapes;
 pub mod tangents;
 pub mod texgen;
 pub mod texture;
+pub mod texture_set;
 
 use crate::permutation::Technique;
 use camera::Camera;
