@@ -1,6 +1,7 @@
 //! The camera of DESIGN section 5: right-handed world, +Y up, look-at, vertical field of view, and the
 //! exact ray of each pixel (which the projection below reproduces on the GPU).
 
+use super::fields::FieldError;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3};
 
 /// A look-at camera.
@@ -29,6 +30,32 @@ impl Default for Camera {
 }
 
 impl Camera {
+    /// Rejects values that make no sense, naming the field.
+    pub fn check(&self) -> Result<(), FieldError> {
+        if !(1.0..=179.0).contains(&self.fov_y_deg) {
+            return Err(FieldError::new(
+                "fov_y",
+                format!("fov_y = {} is outside [1, 179]", self.fov_y_deg),
+            ));
+        }
+        if !(self.near > 0.0 && self.far > self.near) {
+            return Err(FieldError::new(
+                "near",
+                format!(
+                    "near = {} and far = {} need 0 < near < far",
+                    self.near, self.far
+                ),
+            ));
+        }
+        if self.eye == self.target {
+            return Err(FieldError::new("eye", "eye equals target"));
+        }
+        if self.up == Vec3::ZERO {
+            return Err(FieldError::new("up", "up is the zero vector"));
+        }
+        Ok(())
+    }
+
     /// The up vector actually used: a view straight along `up` is degenerate, so it uses -Z then
     /// (the limit of tilting the view toward +Z), never a NaN matrix.
     pub fn effective_up(&self) -> Vec3 {

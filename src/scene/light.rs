@@ -1,6 +1,7 @@
 //! Lights of the Phong model: directional, point (constant/linear/quadratic attenuation) and spot
 //! (inner/outer cut-off), each with colour and ambient/diffuse/specular factors.
 
+use super::fields::FieldError;
 use glam::Vec3;
 
 /// The most lights a scene may have (the size of the frame uniform's light array).
@@ -52,6 +53,43 @@ pub struct Light {
 }
 
 impl Light {
+    /// Rejects values that make no sense, naming the field.
+    pub fn check(&self) -> Result<(), FieldError> {
+        for (name, v) in [
+            ("constant", self.constant),
+            ("linear", self.linear),
+            ("quadratic", self.quadratic),
+            ("ambient", self.ambient),
+            ("diffuse", self.diffuse),
+            ("specular", self.specular),
+        ] {
+            if !v.is_finite() || v < 0.0 {
+                return Err(FieldError::new(name, format!("{name} = {v} must be >= 0")));
+            }
+        }
+        if self.colour.min_element() < 0.0 {
+            return Err(FieldError::new(
+                "colour",
+                format!("colour = {} has a negative component", self.colour),
+            ));
+        }
+        for (name, v) in [("inner", self.inner_deg), ("outer", self.outer_deg)] {
+            if !(0.0..=90.0).contains(&v) {
+                return Err(FieldError::new(
+                    name,
+                    format!("{name} = {v} is outside [0, 90] degrees"),
+                ));
+            }
+        }
+        if self.kind != LightKind::Point && self.direction == Vec3::ZERO {
+            return Err(FieldError::new(
+                "direction",
+                format!("a {} light needs a non-zero direction", self.kind.name()),
+            ));
+        }
+        Ok(())
+    }
+
     /// A white directional light shining along `direction`.
     pub fn directional(direction: Vec3) -> Light {
         Light {

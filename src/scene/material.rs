@@ -1,13 +1,113 @@
 //! Materials: a technique with its parameter block (numbers that are uniforms, never permutations),
 //! the texture set it reads and the set's conventions.
+//!
+//! A file's conventions (green up or down, height or depth) are part of the material, not of the
+//! file: real sets differ (see `../shared/textures/README.md`), and the files are used as they are.
 
+use super::fields::FieldError;
 use crate::permutation::Technique;
+use std::path::{Path, PathBuf};
+
+/// Side of a generated set when the scene does not say (`texture_size`).
+pub const GENERATED_SIZE: u32 = 256;
 
 /// Where a material's maps come from.
 #[derive(Clone, Debug, PartialEq)]
 pub enum TextureSource {
     /// One of the project's own generated sets (`scene::texgen::NAMES`), at `size` texels square.
     Generated { name: String, size: u32 },
+    /// Image files on disk, each map optional.
+    Files(TextureFiles),
+}
+
+/// How a set's height field is stored.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum HeightKind {
+    /// A grey map, white = high (at the polygon), black = deepest.
+    #[default]
+    Height,
+    /// A grey map, white = deepest: read as `1 - value`.
+    Depth,
+    /// No height file: the normal map's alpha channel holds the height (white = high).
+    NormalAlpha,
+}
+
+impl HeightKind {
+    /// The name in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            HeightKind::Height => "height",
+            HeightKind::Depth => "depth",
+            HeightKind::NormalAlpha => "normal-alpha",
+        }
+    }
+}
+
+/// A texture set from image files. Every map is optional; a missing one is neutral (white colour,
+/// flat normal, height 1 = the polygon itself, no specular or AO map), so a set with only a colour
+/// map draws like texture mapping with every technique.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct TextureFiles {
+    /// Colour (albedo), sRGB.
+    pub colour: Option<PathBuf>,
+    /// Tangent-space normal map, linear; its green convention is the material's `normal_y`.
+    pub normal: Option<PathBuf>,
+    /// Grey height or depth map, linear (see `height_kind`); unused with `NormalAlpha`.
+    pub height: Option<PathBuf>,
+    /// What the height data is and where it is.
+    pub height_kind: HeightKind,
+    /// Specular intensity, linear grey.
+    pub specular: Option<PathBuf>,
+    /// Ambient occlusion, linear grey.
+    pub ao: Option<PathBuf>,
+}
+
+impl TextureFiles {
+    /// Every map with its field name, in a fixed order.
+    pub fn maps(&self) -> [(&'static str, Option<&Path>); 5] {
+        [
+            ("colour", self.colour.as_deref()),
+            ("normal", self.normal.as_deref()),
+            ("height", self.height.as_deref()),
+            ("specular", self.specular.as_deref()),
+            ("ao", self.ao.as_deref()),
+        ]
+    }
+
+    /// Makes every relative path relative to `base` instead of the current folder (a scene file's
+    /// paths are relative to the scene file).
+    pub fn resolve_relative_to(&mut self, base: &Path) {
+        for slot in [
+            &mut self.colour,
+            &mut self.normal,
+            &mut self.height,
+            &mut self.specular,
+            &mut self.ao,
+        ] {
+            if let Some(path) = slot.as_mut().filter(|p| p.is_relative()) {
+                *path = base.join(&*path);
+            }
+        }
+    }
+
+    /// Rejects combinations that cannot be loaded.
+    pub fn check(&self) -> Result<(), FieldError> {
+        if self.height_kind == HeightKind::NormalAlpha {
+            if self.normal.is_none() {
+                return Err(FieldError::new(
+                    "height_kind",
+                    "height_kind = normal-alpha needs a normal map (its alpha holds the height)",
+                ));
+            }
+            if self.height.is_some() {
+                return Err(FieldError::new(
+                    "height",
+                    "a height file and height_kind = normal-alpha contradict each other",
+                ));
+            }
+        }
+        Ok(())
+    }
 }
 
 /// Which way the normal map's green channel points (DESIGN section 5).
@@ -17,6 +117,16 @@ pub enum NormalY {
     Dx,
     /// Green = -B (toward the top of the image).
     Gl,
+}
+
+impl NormalY {
+    /// The name in scene files.
+    pub fn name(self) -> &'static str {
+        match self {
+            NormalY::Dx => "dx",
+            NormalY::Gl => "gl",
+        }
+    }
 }
 
 /// The technique's numbers, named as in the thesis. Defaults in `Default`; ranges in
@@ -87,7 +197,7 @@ impl Default for MaterialParams {
 
 impl MaterialParams {
     /// Rejects values that make no sense, naming the field.
-    pub fn check(&self) -> Result<(), String> {
+    pub fn check(&self) -> Result<(), FieldError> {
         let ranges: [(&str, f32, f32, f32); 11] = [
             ("height_scale", self.height_scale, 0.0, 1.0),
             ("height_bias", self.height_bias, -1.0, 1.0),
@@ -103,31 +213,43 @@ impl MaterialParams {
         ];
         for (name, value, lo, hi) in ranges {
             if !value.is_finite() || value < lo || value > hi {
-                return Err(format!("{name} = {value} is outside [{lo}, {hi}]"));
+                return Err(FieldError::new(
+                    name,
+                    format!("{name} = {value} is outside [{lo}, {hi}]"),
+                ));
             }
         }
         if !self.displacement_offset.is_finite() || self.displacement_offset.abs() > 1.0 {
-            return Err(format!(
-                "displacement_offset = {} is outside [-1, 1]",
-                self.displacement_offset
+            return Err(FieldError::new(
+                "displacement_offset",
+                format!(
+                    "displacement_offset = {} is outside [-1, 1]",
+                    self.displacement_offset
+                ),
             ));
         }
         if self.binary_steps > 32 {
-            return Err(format!(
-                "binary_steps = {} is outside [0, 32]",
-                self.binary_steps
+            return Err(FieldError::new(
+                "binary_steps",
+                format!("binary_steps = {} is outside [0, 32]", self.binary_steps),
             ));
         }
         if self.min_layers > self.max_layers {
-            return Err(format!(
-                "min_layers = {} is larger than max_layers = {}",
-                self.min_layers, self.max_layers
+            return Err(FieldError::new(
+                "min_layers",
+                format!(
+                    "min_layers = {} is larger than max_layers = {}",
+                    self.min_layers, self.max_layers
+                ),
             ));
         }
         if self.tess_dist_min > self.tess_dist_max {
-            return Err(format!(
-                "tess_dist_min = {} is larger than tess_dist_max = {}",
-                self.tess_dist_min, self.tess_dist_max
+            return Err(FieldError::new(
+                "tess_dist_min",
+                format!(
+                    "tess_dist_min = {} is larger than tess_dist_max = {}",
+                    self.tess_dist_min, self.tess_dist_max
+                ),
             ));
         }
         Ok(())
@@ -147,6 +269,7 @@ pub struct Material {
 }
 
 impl Material {
+    /// A material on generated set `set` (DX normals, as every generated set is built).
     pub fn generated(name: &str, technique: Technique, set: &str) -> Material {
         Material {
             name: name.into(),
@@ -154,10 +277,35 @@ impl Material {
             params: MaterialParams::default(),
             textures: TextureSource::Generated {
                 name: set.into(),
-                size: 256,
+                size: GENERATED_SIZE,
             },
             normal_y: NormalY::Dx,
             base_colour: [1.0, 1.0, 1.0],
+        }
+    }
+
+    /// Rejects values and combinations that make no sense, naming the field (the material's name is
+    /// the caller's to add).
+    pub fn check(&self) -> Result<(), FieldError> {
+        self.params.check()?;
+        if self.params.self_shadow && !self.technique.supports_self_shadow() {
+            return Err(FieldError::new(
+                "self_shadow",
+                format!(
+                    "self_shadow needs steep-parallax, relief or pom, not {}",
+                    self.technique.name()
+                ),
+            ));
+        }
+        match &self.textures {
+            TextureSource::Generated { size, .. } if !(1..=8192).contains(size) => {
+                Err(FieldError::new(
+                    "texture_size",
+                    format!("texture_size = {size} is outside [1, 8192]"),
+                ))
+            }
+            TextureSource::Generated { .. } => Ok(()),
+            TextureSource::Files(files) => files.check(),
         }
     }
 }

@@ -3,6 +3,7 @@
 //! renderer's plan decides from it what to build.
 
 pub mod camera;
+pub mod fields;
 pub mod light;
 pub mod material;
 pub mod mesh;
@@ -16,6 +17,7 @@ pub mod texture_set;
 
 use crate::permutation::Technique;
 use camera::Camera;
+use fields::FieldError;
 use glam::{Mat4, Quat, Vec3};
 use light::Light;
 use material::Material;
@@ -35,6 +37,28 @@ pub struct Settings {
     pub exposure: f32,
     /// `true`: ACES fit; `false`: clamp (the thesis' LDR look).
     pub aces: bool,
+}
+
+impl Settings {
+    /// Rejects values that make no sense, naming the field.
+    pub fn check(&self) -> Result<(), FieldError> {
+        if self.background.iter().any(|c| *c < 0.0) {
+            return Err(FieldError::new(
+                "background",
+                format!(
+                    "background = {:?} has a negative component",
+                    self.background
+                ),
+            ));
+        }
+        if !(0.0..=1000.0).contains(&self.exposure) {
+            return Err(FieldError::new(
+                "exposure",
+                format!("exposure = {} is outside [0, 1000]", self.exposure),
+            ));
+        }
+        Ok(())
+    }
 }
 
 impl Default for Settings {
@@ -64,6 +88,39 @@ pub struct Model {
 }
 
 impl Model {
+    /// The model's shape at the origin: no rotation, unit scale, material 0.
+    pub fn new(shape: ShapeDesc) -> Model {
+        Model {
+            shape,
+            material: 0,
+            position: Vec3::ZERO,
+            rotation_deg: Vec3::ZERO,
+            scale: Vec3::ONE,
+        }
+    }
+
+    /// Rejects values that make no sense, naming the field (the material index is the scene's to
+    /// check).
+    pub fn check(&self) -> Result<(), FieldError> {
+        let tiling = self.shape.tiling;
+        if !(tiling > 0.0 && tiling <= 1000.0) {
+            return Err(FieldError::new(
+                "tiling",
+                format!("tiling = {tiling} is outside (0, 1000]"),
+            ));
+        }
+        // A negative scale mirrors the model and turns its triangles inside out for back-face
+        // culling; a zero one flattens it and breaks its normals.
+        if self.scale.min_element() <= 0.0 {
+            return Err(FieldError::new(
+                "scale",
+                format!("scale = {} must be > 0 on every axis", self.scale),
+            ));
+        }
+        Ok(())
+    }
+
+    /// World from object space: scale, then rotate (X, then Y, then Z, in degrees), then translate.
     pub fn transform(&self) -> Mat4 {
         let r = self.rotation_deg;
         let rotation = Quat::from_euler(
@@ -101,75 +158,38 @@ impl Scene {
 
     /// Rejects a scene that makes no sense, naming the part and field.
     pub fn check(&self) -> Result<(), String> {
+        let source = &self.source;
+        self.settings
+            .check()
+            .map_err(|e| format!("{source}: settings.{e}"))?;
+        self.camera
+            .check()
+            .map_err(|e| format!("{source}: camera.{e}"))?;
         if self.lights.len() > light::MAX_LIGHTS {
             return Err(format!(
-                "{}: {} lights, at most {} are supported",
-                self.source,
+                "{source}: {} lights, at most {} are supported",
                 self.lights.len(),
                 light::MAX_LIGHTS
             ));
         }
         for (i, l) in self.lights.iter().enumerate() {
-            for (name, v) in [
-                ("constant", l.constant),
-                ("linear", l.linear),
-                ("quadratic", l.quadratic),
-                ("ambient", l.ambient),
-                ("diffuse", l.diffuse),
-                ("specular", l.specular),
-            ] {
-                if !v.is_finite() || v < 0.0 {
-                    return Err(format!(
-                        "{}: light{i}.{name} = {v} must be >= 0",
-                        self.source
-                    ));
-                }
-            }
-            if !(0.0..=90.0).contains(&l.inner_deg) || !(0.0..=90.0).contains(&l.outer_deg) {
-                return Err(format!(
-                    "{}: light{i} cut-offs must be within [0, 90] degrees",
-                    self.source
-                ));
-            }
+            l.check().map_err(|e| format!("{source}: light{i}.{e}"))?;
         }
         for m in &self.materials {
-            m.params
-                .check()
-                .map_err(|e| format!("{}: material `{}`: {e}", self.source, m.name))?;
-            if m.params.self_shadow && !m.technique.supports_self_shadow() {
-                return Err(format!(
-                    "{}: material `{}`: self_shadow needs steep-parallax, relief or pom, not {}",
-                    self.source,
-                    m.name,
-                    m.technique.name()
-                ));
-            }
+            m.check()
+                .map_err(|e| format!("{source}: material `{}`: {e}", m.name))?;
         }
         for (i, model) in self.models.iter().enumerate() {
+            model
+                .check()
+                .map_err(|e| format!("{source}: model{i}.{e}"))?;
             if model.material >= self.materials.len() {
                 return Err(format!(
-                    "{}: model{i} names material {} but there are {}",
-                    self.source,
+                    "{source}: model{i} names material {} but there are {}",
                     model.material,
                     self.materials.len()
                 ));
             }
-        }
-        let c = &self.camera;
-        if !(1.0..=179.0).contains(&c.fov_y_deg) {
-            return Err(format!(
-                "{}: camera.fov_y = {} is outside [1, 179]",
-                self.source, c.fov_y_deg
-            ));
-        }
-        if !(c.near > 0.0 && c.far > c.near) {
-            return Err(format!(
-                "{}: camera.near and camera.far need 0 < near < far",
-                self.source
-            ));
-        }
-        if c.eye == c.target {
-            return Err(format!("{}: camera.eye equals camera.target", self.source));
         }
         Ok(())
     }

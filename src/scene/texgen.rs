@@ -26,15 +26,16 @@ pub const NAMES: [&str; 4] = ["bricks", "tiles", "sine", "flat"];
 /// Colour of the [`flat`] set (sRGB), for known-answer tests.
 pub const FLAT_COLOUR: [u8; 4] = [230, 230, 230, 255];
 
-/// One material's maps. All maps of a set have the same size.
+/// One material's maps. A generated set's maps all have one size; a set loaded from files
+/// (`scene::texture_set`) may mix sizes, and has 1x1 neutral maps where it has no file.
 #[derive(Clone, Debug, PartialEq)]
 pub struct TextureSet {
-    /// One of [`NAMES`].
+    /// One of [`NAMES`], or for files the folder of the first map.
     pub name: String,
     /// `Rgba8Srgb`.
     pub colour: TextureData,
-    /// `Rgba8Unorm`, DX convention (green = +v, toward the bottom of the image), built for
-    /// [`HEIGHT_SCALE_REF`].
+    /// `Rgba8Unorm`. Generated: DX convention (green = +v, toward the bottom of the image), built for
+    /// [`HEIGHT_SCALE_REF`]; from files: as the file is, its convention in the material's `normal_y`.
     pub normal: TextureData,
     /// `R16Unorm`, white = high.
     pub height: TextureData,

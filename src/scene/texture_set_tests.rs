@@ -1,0 +1,212 @@
+//! Tests of `texture_set`: file sets with neutral fallbacks and errors that name the file, and the
+//! real sets in `../shared/textures` loaded with the conventions their README gives, checked against
+//! each other: the height field's slope must agree in sign with the normal map.
+
+use super::*;
+use crate::scene::material::NormalY;
+use crate::scene::texture::TexelFormat;
+
+const MAX: u32 = 16384;
+
+fn files(dir: &Path, colour: &str, normal: &str, height: &str, kind: HeightKind) -> TextureFiles {
+    let path = |name: &str| (!name.is_empty()).then(|| dir.join(name));
+    TextureFiles {
+        colour: path(colour),
+        normal: path(normal),
+        height: path(height),
+        height_kind: kind,
+        specular: None,
+        ao: None,
+    }
+}
+
+/// Each set of the README, with its conventions: (folder, colour, normal, height, kind, normal_y).
+const SHARED_SETS: &[(&str, &str, &str, &str, HeightKind, NormalY)] = &[
+    (
+        "ambientcg-bricks102",
+        "Bricks102_1K-JPG_Color.jpg",
+        "Bricks102_1K-JPG_NormalGL.jpg",
+        "Bricks102_1K-JPG_Displacement.jpg",
+        HeightKind::Height,
+        NormalY::Gl,
+    ),
+    (
+        "ambientcg-bricks102",
+        "Bricks102_1K-JPG_Color.jpg",
+        "Bricks102_1K-JPG_NormalDX.jpg",
+        "Bricks102_1K-JPG_Displacement.jpg",
+        HeightKind::Height,
+        NormalY::Dx,
+    ),
+    (
+        "ambientcg-ground054",
+        "Ground054_1K-JPG_Color.jpg",
+        "Ground054_1K-JPG_NormalGL.jpg",
+        "Ground054_1K-JPG_Displacement.jpg",
+        HeightKind::Height,
+        NormalY::Gl,
+    ),
+    (
+        "ambientcg-ground054",
+        "Ground054_1K-JPG_Color.jpg",
+        "Ground054_1K-JPG_NormalDX.jpg",
+        "Ground054_1K-JPG_Displacement.jpg",
+        HeightKind::Height,
+        NormalY::Dx,
+    ),
+    (
+        "bevy-parallax-cube",
+        "cube_color.png",
+        "cube_normal.png",
+        "cube_depth.png",
+        HeightKind::Depth,
+        NormalY::Gl,
+    ),
+    (
+        "godot-bricks",
+        "texture_bricks.jpg",
+        "texture_bricks_normal.jpg",
+        "texture_bricks_depth.jpg",
+        HeightKind::Depth,
+        NormalY::Gl,
+    ),
+    (
+        "godot-cheese",
+        "texture_cheese_albedo.png",
+        "texture_cheese_normal.png",
+        "texture_cheese_depth.png",
+        HeightKind::Depth,
+        NormalY::Gl,
+    ),
+    (
+        "ogre-rockwall",
+        "rockwall.tga",
+        "rockwall_NH.tga",
+        "",
+        HeightKind::NormalAlpha,
+        NormalY::Gl,
+    ),
+    (
+        "monsterfrog",
+        "",
+        "monsterfrog_normal_height.png",
+        "",
+        HeightKind::NormalAlpha,
+        NormalY::Gl,
+    ),
+];
+
+/// Pearson correlation of two equally long series.
+fn correlation(a: &[f64], b: &[f64]) -> f64 {
+    let n = a.len() as f64;
+    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
+    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
+    for (x, y) in a.iter().zip(b) {
+        ab += (x - ma) * (y - mb);
+        aa += (x - ma) * (x - ma);
+        bb += (y - mb) * (y - mb);
+    }
+    ab / (aa * bb).sqrt().max(1e-30)
+}
+
+/// Correlations of the normal map's x with `-dh/du` and of its y (times the convention's sign,
+/// so +v) with `-dh/dv`, over every normal texel. The height is read as the GPU reads it (the
+/// `R16Unorm` values, a depth map already inverted), by the nearest texel where the sizes differ.
+fn slope_agreement(set: &TextureSet, normal_y: NormalY) -> (f64, f64) {
+    let heights = set.height.heights().expect("R16 heights");
+    let (hw, hh) = (set.height.width as usize, set.height.height as usize);
+    let h = |i: usize, j: usize| f64::from(heights[(j % hh) * hw + (i % hw)]);
+    let sign = match normal_y {
+        NormalY::Dx => 1.0,
+        NormalY::Gl => -1.0,
+    };
+    let (nw, nh) = (set.normal.width as usize, set.normal.height as usize);
+    let (mut nx, mut ny, mut du, mut dv) = (vec![], vec![], vec![], vec![]);
+    for j in 0..nh {
+        for i in 0..nw {
+            let t = &set.normal.data[(j * nw + i) * 4..][..4];
+            nx.push(f64::from(t[0]) / 127.5 - 1.0);
+            ny.push(sign * (f64::from(t[1]) / 127.5 - 1.0));
+            // The height texel under this normal texel, and central differences around it.
+            let (x, y) = (i * hw / nw + hw, j * hh / nh + hh);
+            du.push(-(h(x + 1, y) - h(x - 1, y)));
+            dv.push(-(h(x, y + 1) - h(x, y - 1)));
+        }
+    }
+    (correlation(&nx, &du), correlation(&ny, &dv))
+}
+
+#[test]
+fn shared_sets_follow_their_readme_conventions() {
+    let root = shared_textures_dir().unwrap_or_else(|e| panic!("{e}"));
+    for &(folder, colour, normal, height, kind, normal_y) in SHARED_SETS {
+        let source = TextureSource::Files(files(&root.join(folder), colour, normal, height, kind));
+        let set = load(&source, MAX).unwrap_or_else(|e| panic!("{folder}: {e}"));
+        assert_eq!(set.name, folder);
+        assert_eq!(set.height.format, TexelFormat::R16Unorm);
+        assert_eq!(set.colour.format, TexelFormat::Rgba8Srgb);
+        let (x, y) = slope_agreement(&set, normal_y);
+        eprintln!("{folder} {normal} ({normal_y:?}, {kind:?}): corr x {x:.3}, y {y:.3}");
+        assert!(
+            x > 0.3 && y > 0.3,
+            "{folder}/{normal}: the normal map disagrees with the {} map under the README's \
+             conventions ({normal_y:?}): correlation x {x:.3}, y {y:.3}",
+            kind.name()
+        );
+    }
+}
+
+#[test]
+fn the_wrong_convention_is_detected() {
+    // The check above can fail: declaring a GL map DX flips the y correlation, and reading a
+    // depth map as a height flips both.
+    let root = shared_textures_dir().unwrap_or_else(|e| panic!("{e}"));
+    let dir = root.join("godot-bricks");
+    let (normal, depth) = ("texture_bricks_normal.jpg", "texture_bricks_depth.jpg");
+    let as_depth = load(
+        &TextureSource::Files(files(&dir, "", normal, depth, HeightKind::Depth)),
+        MAX,
+    )
+    .unwrap();
+    let (_, y) = slope_agreement(&as_depth, NormalY::Dx);
+    assert!(y < -0.1, "y {y}");
+    let as_height = load(
+        &TextureSource::Files(files(&dir, "", normal, depth, HeightKind::Height)),
+        MAX,
+    )
+    .unwrap();
+    let (x, y) = slope_agreement(&as_height, NormalY::Gl);
+    assert!(x < -0.1 && y < -0.1, "x {x}, y {y}");
+}
+
+#[test]
+fn missing_maps_are_neutral() {
+    let set = load(&TextureSource::Files(TextureFiles::default()), MAX).unwrap();
+    assert_eq!(set.colour, neutral_colour());
+    assert_eq!(set.normal, neutral_normal());
+    assert_eq!(set.height.heights(), Some(vec![1.0]));
+    assert!(set.ao.is_none() && set.specular.is_none());
+    assert_eq!(set.name, "files");
+}
+
+#[test]
+fn errors_name_the_map_and_the_file() {
+    let dir = std::env::temp_dir().join("tmtechs-no-such-set");
+    let source = TextureSource::Files(files(&dir, "", "n.png", "", HeightKind::Height));
+    let e = load(&source, MAX).expect_err("missing file");
+    assert!(e.contains("normal map") && e.contains("n.png"), "{e}");
+    let source = TextureSource::Files(files(&dir, "", "", "", HeightKind::NormalAlpha));
+    let e = load(&source, MAX).expect_err("normal-alpha without normal");
+    assert!(e.contains("normal-alpha"), "{e}");
+}
+
+#[test]
+fn generated_size_limits() {
+    let source = TextureSource::Generated {
+        name: "bricks".into(),
+        size: 64,
+    };
+    let e = load(&source, 32).expect_err("above the device limit");
+    assert!(e.contains("texture_size 64"), "{e}");
+    assert!(load(&source, 64).is_ok());
+}
