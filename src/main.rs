@@ -3,11 +3,11 @@
 
 use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{overrides, presets, Scene};
+use tmtechs::scene::{overrides, presets, xml, Scene};
 use tmtechs::vk::{device, Instance, InstanceDesc};
 
 #[derive(Parser)]
@@ -55,9 +55,12 @@ enum ListWhat {
 
 #[derive(Args)]
 struct RenderArgs {
-    /// A built-in preset (`tmtechs list presets`).
-    #[arg(long, default_value = "default")]
-    preset: String,
+    /// A scene file (docs/scene-format.md).
+    #[arg(long, value_name = "FILE", conflicts_with = "preset")]
+    scene: Option<PathBuf>,
+    /// A built-in preset (`tmtechs list presets`); `default` when no --scene is given.
+    #[arg(long, value_name = "NAME")]
+    preset: Option<String>,
     /// Draw every material with this technique (`tmtechs list techniques`).
     #[arg(long)]
     technique: Option<String>,
@@ -149,9 +152,14 @@ fn devices() -> Result<()> {
     Ok(())
 }
 
-/// The scene a command works on: the preset, then `--technique`, then each `--set` in order.
-fn load_scene(preset: &str, technique: Option<&str>, sets: &[String]) -> Result<Scene> {
-    let mut scene = presets::by_name(preset).ok_or_else(|| {
+/// Where a command's scene comes from: `--scene FILE` or `--preset NAME` (clap makes them
+/// exclusive), `default` when neither is given.
+fn base_scene(file: Option<&Path>, preset: Option<&str>) -> Result<Scene> {
+    if let Some(path) = file {
+        return Ok(xml::load_scene(path)?);
+    }
+    let preset = preset.unwrap_or("default");
+    presets::by_name(preset).ok_or_else(|| {
         anyhow!(
             "unknown preset `{preset}`; presets: {}",
             presets::list()
@@ -160,7 +168,12 @@ fn load_scene(preset: &str, technique: Option<&str>, sets: &[String]) -> Result<
                 .collect::<Vec<_>>()
                 .join(", ")
         )
-    })?;
+    })
+}
+
+/// The scene a command works on: the file or preset, then `--technique`, then each `--set` in
+/// order.
+fn load_scene(mut scene: Scene, technique: Option<&str>, sets: &[String]) -> Result<Scene> {
     if let Some(name) = technique {
         let t = Technique::from_name(name).ok_or_else(|| {
             anyhow!(
@@ -179,7 +192,8 @@ fn load_scene(preset: &str, technique: Option<&str>, sets: &[String]) -> Result<
 
 fn render(global: &Global, args: RenderArgs) -> Result<()> {
     let start = Instant::now();
-    let scene = load_scene(&args.preset, args.technique.as_deref(), &args.sets)?;
+    let base = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
+    let scene = load_scene(base, args.technique.as_deref(), &args.sets)?;
     let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let (w, h) = args.size;

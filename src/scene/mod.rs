@@ -14,6 +14,7 @@ pub mod tangents;
 pub mod texgen;
 pub mod texture;
 pub mod texture_set;
+pub mod xml;
 
 use crate::permutation::Technique;
 use camera::Camera;

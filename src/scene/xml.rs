@@ -1,0 +1,394 @@
+//! Scene files: XML (roxmltree) into a [`Scene`]. The format is documented in
+//! `docs/scene-format.md`; this module owns reading it and pointing at what is wrong.
+//!
+//! Every attribute goes through the same field tables as `--set` (`fields.rs`), so names and value
+//! syntax are one thing. What this module adds is what only a file has: elements, positions, and
+//! names for materials. Each object is checked as soon as it is read (its `check()`), so an
+//! out-of-range value is reported at its attribute's line and column; `Scene::check` runs at the end
+//! for what spans objects. Unknown elements and attributes are errors with the nearest valid name:
+//! a typo must not silently leave a default in place.
+//!
+//! Paths in the file are relative to the file's folder, and texture files must exist when the scene
+//! is read, so a missing file is reported where it is named rather than when the renderer loads it.
+
+use super::camera::Camera;
+use super::fields::{self, Field, FieldError};
+use super::light::{self, Light, LightKind};
+use super::material::{Material, TextureSource};
+use super::shapes::ShapeDesc;
+use super::{Model, Scene, Settings};
+use crate::permutation::Technique;
+use glam::Vec3;
+use roxmltree::{Attribute, Document, Node};
+use std::path::{Path, PathBuf};
+
+/// Why a scene file could not be read. Every message names the file; the `At` kind also the line
+/// and column and the element or attribute.
+#[derive(Debug, thiserror::Error)]
+pub enum SceneError {
+    /// The file is missing or unreadable.
+    #[error("cannot read scene file {}: {source}", .path.display())]
+    Io {
+        path: PathBuf,
+        #[source]
+        source: std::io::Error,
+    },
+    /// Something at a place in the file: broken XML, an unknown name, a bad or out-of-range value.
+    #[error("{file}:{line}:{column}: {message}")]
+    At {
+        file: String,
+        line: u32,
+        column: u32,
+        message: String,
+    },
+    /// The scene as a whole makes no sense (`Scene::check`; the message starts with the file).
+    #[error("{0}")]
+    Invalid(String),
+}
+
+/// The child elements of `<scene>`.
+const ELEMENTS: [&str; 5] = ["settings", "camera", "light", "material", "model"];
+
+/// The `<material>` attributes that make its textures a file set.
+const FILE_ATTRIBUTES: [&str; 7] = [
+    "colour",
+    "color",
+    "normal",
+    "height",
+    "height_kind",
+    "specular",
+    "ao",
+];
+
+/// Reads and parses the scene file at `path`; its relative paths are relative to its folder.
+pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
+    let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
+        path: path.into(),
+        source,
+    })?;
+    let base_dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    parse_scene(&text, &path.display().to_string(), base_dir)
+}
+
+/// Parses scene XML. `source_name` names it in messages and becomes `Scene::source`; relative paths
+/// are taken relative to `base_dir`.
+pub fn parse_scene(text: &str, source_name: &str, base_dir: &Path) -> Result<Scene, SceneError> {
+    let doc = Document::parse(text).map_err(|e| {
+        let pos = e.pos();
+        SceneError::At {
+            file: source_name.into(),
+            line: pos.row,
+            column: pos.col,
+            message: format!("not well-formed XML: {e}"),
+        }
+    })?;
+    Reader {
+        doc: &doc,
+        file: source_name,
+        base_dir,
+    }
+    .scene()
+}
+
+/// The `description` attribute of the root element, if the text is XML and has one (for listing
+/// presets without building them).
+pub fn description(text: &str) -> Option<String> {
+    let doc = Document::parse(text).ok()?;
+    doc.root_element()
+        .attribute("description")
+        .map(str::to_string)
+}
+
+struct Reader<'a, 'input> {
+    doc: &'a Document<'input>,
+    file: &'a str,
+    base_dir: &'a Path,
+}
+
+impl Reader<'_, '_> {
+    fn at(&self, pos: usize, message: String) -> SceneError {
+        let p = self.doc.text_pos_at(pos);
+        SceneError::At {
+            file: self.file.into(),
+            line: p.row,
+            column: p.col,
+            message,
+        }
+    }
+
+    fn at_node(&self, node: Node, message: String) -> SceneError {
+        self.at(node.range().start, message)
+    }
+
+    fn scene(&self) -> Result<Scene, SceneError> {
+        let root = self.doc.root_element();
+        if root.tag_name().name() != "scene" {
+            let name = root.tag_name().name();
+            return Err(self.at_node(
+                root,
+                format!("the root element is <{name}>, expected <scene>"),
+            ));
+        }
+        let mut scene = Scene {
+            source: self.file.into(),
+            settings: Settings::default(),
+            camera: Camera::default(),
+            lights: Vec::new(),
+            materials: Vec::new(),
+            models: Vec::new(),
+        };
+        self.fill::<()>(root, &[], &mut (), &["description"])?;
+        let (mut settings_seen, mut camera_seen) = (false, false);
+        let mut models = Vec::new();
+        for node in self.children(root)? {
+            match node.tag_name().name() {
+                "settings" => {
+                    self.once(node, &mut settings_seen)?;
+                    self.fill(node, fields::SETTINGS, &mut scene.settings, &[])?;
+                    self.checked(node, scene.settings.check())?;
+                }
+                "camera" => {
+                    self.once(node, &mut camera_seen)?;
+                    self.fill(node, fields::CAMERA, &mut scene.camera, &[])?;
+                    self.checked(node, scene.camera.check())?;
+                }
+                "light" => {
+                    if scene.lights.len() == light::MAX_LIGHTS {
+                        let message = format!(
+                            "<light>: at most {} lights are supported",
+                            light::MAX_LIGHTS
+                        );
+                        return Err(self.at_node(node, message));
+                    }
+                    scene.lights.push(self.light(node)?);
+                }
+                "material" => {
+                    let material = self.material(node)?;
+                    if scene.materials.iter().any(|m| m.name == material.name) {
+                        let message = format!("material name `{}` is used twice", material.name);
+                        return Err(self.at_attribute(node, "name", message));
+                    }
+                    scene.materials.push(material);
+                }
+                // After every material is known, so that a model may come first.
+                "model" => models.push(node),
+                other => {
+                    let message = fields::unknown("element", other, ELEMENTS.into_iter());
+                    return Err(self.at_node(node, message));
+                }
+            }
+            if let Some(child) = self.children(node)?.next() {
+                let (parent, name) = (node.tag_name().name(), child.tag_name().name());
+                let message = format!("unknown element `{name}`: <{parent}> has no child elements");
+                return Err(self.at_node(child, message));
+            }
+        }
+        for node in models {
+            scene.models.push(self.model(node, &scene.materials)?);
+        }
+        scene.check().map_err(SceneError::Invalid)?;
+        Ok(scene)
+    }
+
+    /// The element children of `node`; text other than white space is an error.
+    fn children<'a>(
+        &self,
+        node: Node<'a, 'a>,
+    ) -> Result<impl Iterator<Item = Node<'a, 'a>>, SceneError> {
+        for child in node.children().filter(|c| c.is_text()) {
+            let text = child.text().unwrap_or("");
+            // At the first character that is not white space, not where the white space starts.
+            if let Some(offset) = text.find(|c: char| !c.is_whitespace()) {
+                let name = node.tag_name().name();
+                let message = format!("unexpected text inside <{name}>");
+                return Err(self.at(child.range().start + offset, message));
+            }
+        }
+        Ok(node.children().filter(|c| c.is_element()))
+    }
+
+    fn once(&self, node: Node, seen: &mut bool) -> Result<(), SceneError> {
+        if std::mem::replace(seen, true) {
+            let name = node.tag_name().name();
+            return Err(self.at_node(node, format!("<{name}> may appear only once")));
+        }
+        Ok(())
+    }
+
+    /// Writes every attribute of `node` through `table`, except those in `handled` (which the caller
+    /// reads itself). An attribute in neither is an error suggesting the nearest valid name.
+    fn fill<T>(
+        &self,
+        node: Node,
+        table: &[Field<T>],
+        object: &mut T,
+        handled: &[&str],
+    ) -> Result<(), SceneError> {
+        for a in node.attributes() {
+            if !handled.contains(&a.name()) {
+                self.set_attribute(node, a, table, object, handled)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Writes attribute `a` of `node` through `table`; `handled` are the other names valid there.
+    fn set_attribute<T>(
+        &self,
+        node: Node,
+        a: Attribute,
+        table: &[Field<T>],
+        object: &mut T,
+        handled: &[&str],
+    ) -> Result<(), SceneError> {
+        let element = self.element_label(node);
+        let Some(field) = table.iter().find(|f| f.name == a.name()) else {
+            let valid = table.iter().map(|f| f.name).chain(handled.iter().copied());
+            let message = format!(
+                "{element}: {}",
+                fields::unknown("attribute", a.name(), valid)
+            );
+            return Err(self.at(a.range().start, message));
+        };
+        (field.set)(object, a.value()).map_err(|e| {
+            let message = format!("{element} {}=\"{}\": {e}", a.name(), a.value());
+            self.at(a.range().start, message)
+        })
+    }
+
+    /// Places an object's check failure at the attribute it names (or the element, if the value
+    /// was a default).
+    fn checked(&self, node: Node, result: Result<(), FieldError>) -> Result<(), SceneError> {
+        result.map_err(|e| {
+            let element = self.element_label(node);
+            self.at_attribute(node, e.field, format!("{element}: {e}"))
+        })
+    }
+
+    /// An error at attribute `field` of `node` (spelt either way, colour or color), or at `node`.
+    fn at_attribute(&self, node: Node, field: &str, message: String) -> SceneError {
+        let attribute = node
+            .attributes()
+            .find(|a| a.name() == field || a.name().replace("color", "colour") == field);
+        match attribute {
+            Some(a) => self.at(a.range().start, message),
+            None => self.at_node(node, message),
+        }
+    }
+
+    /// `<material name="bricks">`, `<light>`: the element as a message names it.
+    fn element_label(&self, node: Node) -> String {
+        let name = node.tag_name().name();
+        match node.attribute("name") {
+            Some(n) => format!("<{name} name=\"{n}\">"),
+            None => format!("<{name}>"),
+        }
+    }
+
+    fn light(&self, node: Node) -> Result<Light, SceneError> {
+        // The kind first, because it decides the defaults (a point light attenuates).
+        let mut light = Light::directional(Vec3::NEG_Y);
+        if let Some(kind) = node.attribute_node("kind") {
+            self.set_attribute(node, kind, fields::LIGHT, &mut light, &[])?;
+        }
+        let above = Vec3::new(0.0, 2.0, 0.0);
+        light = match light.kind {
+            LightKind::Directional => light,
+            LightKind::Point => Light::point(above),
+            LightKind::Spot => Light::spot(above, Vec3::NEG_Y),
+        };
+        self.fill(node, fields::LIGHT, &mut light, &["kind"])?;
+        self.checked(node, light.check())?;
+        Ok(light)
+    }
+
+    fn material(&self, node: Node) -> Result<Material, SceneError> {
+        // Checked before the attributes are applied: applied in order, the last would win.
+        let file_map = node
+            .attributes()
+            .find(|a| FILE_ATTRIBUTES.contains(&a.name()));
+        if let (Some(set), Some(file)) = (node.attribute_node("textures"), file_map) {
+            let message = format!(
+                "{}: textures=\"{}\" (a generated set) and {}=\"...\" (a map file) exclude each other",
+                self.element_label(node),
+                set.value(),
+                file.name()
+            );
+            return Err(self.at(set.range().start, message));
+        }
+        let mut material = Material::generated("", Technique::Normal, "bricks");
+        self.fill(node, fields::MATERIAL, &mut material, &[])?;
+        if material.name.is_empty() {
+            let message = "a <material> needs a name=\"...\" (models refer to it)".to_string();
+            return Err(self.at_node(node, message));
+        }
+        if let TextureSource::Files(files) = &mut material.textures {
+            let element = self.element_label(node);
+            files.resolve_relative_to(self.base_dir);
+            for (field, path) in files.maps() {
+                if let Some(path) = path.filter(|p| !p.is_file()) {
+                    let message = format!("{element} {field}: no such file {}", path.display());
+                    return Err(self.at_attribute(node, field, message));
+                }
+            }
+            // A file's conventions differ from set to set and a wrong one is a subtle error (the
+            // relief inverts), so a scene must state them (see the textures README).
+            let has_height = files.height.is_some();
+            let requirements = [
+                (
+                    files.normal.is_some(),
+                    "normal_y",
+                    "normal_y=\"gl\" or \"dx\"",
+                ),
+                (
+                    has_height,
+                    "height_kind",
+                    "height_kind=\"height\" or \"depth\"",
+                ),
+            ];
+            for (needed, attribute, what) in requirements {
+                if needed && node.attribute(attribute).is_none() {
+                    let message = format!("{element}: a map file needs its convention: say {what}");
+                    return Err(self.at_node(node, message));
+                }
+            }
+        }
+        self.checked(node, material.check())?;
+        Ok(material)
+    }
+
+    fn model(&self, node: Node, materials: &[Material]) -> Result<Model, SceneError> {
+        if let Some(a) = node.attribute_node("obj") {
+            let message =
+                "<model> obj=\"...\": OBJ models are not supported yet; use shape=\"...\"";
+            return Err(self.at(a.range().start, message.into()));
+        }
+        let mut model = Model::new(ShapeDesc::default());
+        self.fill(node, fields::MODEL, &mut model, &["material", "obj"])?;
+        model.material = match node.attribute_node("material") {
+            Some(a) => fields::material_index(materials, a.value()).map_err(|e| {
+                self.at(
+                    a.range().start,
+                    format!("<model> material=\"{}\": {e}", a.value()),
+                )
+            })?,
+            None if materials.len() == 1 => 0,
+            None => {
+                let message = format!(
+                    "<model> needs material=\"NAME\": the scene has {} materials",
+                    materials.len()
+                );
+                return Err(self.at_node(node, message));
+            }
+        };
+        self.checked(node, model.check())?;
+        Ok(model)
+    }
+}
+
+#[cfg(test)]
+#[path = "xml_tests.rs"]
+mod tests;

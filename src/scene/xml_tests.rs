@@ -1,0 +1,198 @@
+//! Tests of the scene format: a good scene read completely, the corpus of bad files in
+//! `tests/scenes/bad/` (each states the line and words its error must contain), and the
+//! documentation naming every field the tables accept.
+
+use super::*;
+use crate::scene::material::{HeightKind, NormalY, TextureFiles};
+use crate::scene::shapes::Shape;
+
+fn crate_path(relative: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join(relative)
+}
+
+fn parse(text: &str) -> Result<Scene, SceneError> {
+    parse_scene(text, "test.xml", Path::new("/nowhere"))
+}
+
+#[test]
+fn a_good_scene_reads_completely() {
+    let text = r#"<?xml version="1.0"?>
+        <scene description="everything once">
+          <!-- Models may come before the materials they name. -->
+          <model shape="torus" material="tiles" position="1,0,0" rotation="0,90,0"
+                 scale="2,2,2" tiling="3" subdivisions="32"/>
+          <settings wireframe="true" ambient="off" exposure="1.5" tone_map="aces"
+                    background="0.1,0.2,0.3"/>
+          <camera eye="0,1,2" target="0,0,0" up="0,1,0" fov_y="45" near="0.1" far="50"/>
+          <light kind="point" position="0,2,0"/>
+          <light kind="spot" direction="0,-1,0" inner="10" outer="20" colour="1,0.5,0.5"/>
+          <light/>
+          <material name="bricks" technique="relief" textures="bricks" texture_size="128"
+                    height_scale="0.08" self_shadow="true" binary_steps="7" normal_y="gl"
+                    base_color="0.5,0.5,0.5" use_color_map="false"/>
+          <material name="tiles" technique="tessellation" textures="tiles" tess_factor="8"/>
+          <model shape="plane" material="bricks"/>
+        </scene>"#;
+    let scene = parse(text).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.source, "test.xml");
+    assert!(scene.settings.wireframe && !scene.settings.ambient && scene.settings.aces);
+    assert_eq!(scene.settings.background, [0.1, 0.2, 0.3]);
+    assert_eq!(scene.camera.fov_y_deg, 45.0);
+    assert_eq!(scene.camera.far, 50.0);
+    assert_eq!(scene.lights.len(), 3);
+    // The kind picks the defaults: a point light attenuates, a directional one does not.
+    assert_eq!(scene.lights[0], Light::point(Vec3::new(0.0, 2.0, 0.0)));
+    assert_eq!(scene.lights[1].kind, LightKind::Spot);
+    assert_eq!(scene.lights[1].linear, Light::point(Vec3::ZERO).linear);
+    assert_eq!(scene.lights[1].colour, Vec3::new(1.0, 0.5, 0.5));
+    assert_eq!(scene.lights[2], Light::directional(Vec3::NEG_Y));
+    let bricks = &scene.materials[0];
+    assert_eq!(bricks.technique, Technique::Relief);
+    assert_eq!(
+        bricks.textures,
+        TextureSource::Generated {
+            name: "bricks".into(),
+            size: 128
+        }
+    );
+    assert_eq!(bricks.params.height_scale, 0.08);
+    assert_eq!(bricks.params.binary_steps, 7);
+    assert!(bricks.params.self_shadow && !bricks.params.use_colour_map);
+    assert_eq!(bricks.normal_y, NormalY::Gl);
+    assert_eq!(bricks.base_colour, [0.5; 3]);
+    assert_eq!(scene.models.len(), 2);
+    let torus = &scene.models[0];
+    assert_eq!((torus.shape.shape, torus.material), (Shape::Torus, 1));
+    assert_eq!((torus.shape.tiling, torus.shape.subdivisions), (3.0, 32));
+    assert_eq!(torus.rotation_deg, Vec3::new(0.0, 90.0, 0.0));
+    assert_eq!(torus.scale, Vec3::splat(2.0));
+    assert_eq!(scene.models[1].material, 0);
+}
+
+#[test]
+fn defaults_fill_a_minimal_scene() {
+    let scene = parse("<scene><material name='m'/><model/></scene>").unwrap();
+    assert_eq!(scene.settings, Settings::default());
+    assert_eq!(scene.camera, Camera::default());
+    assert!(scene.lights.is_empty());
+    let m = &scene.materials[0];
+    assert_eq!(*m, Material::generated("m", Technique::Normal, "bricks"));
+    assert_eq!(scene.models[0], Model::new(ShapeDesc::default()));
+}
+
+#[test]
+fn file_maps_are_relative_to_the_scene_file() {
+    let path = crate_path("tests/scenes/good/files.xml");
+    let scene = load_scene(&path).unwrap_or_else(|e| panic!("{e}"));
+    let dir = path.parent().unwrap();
+    let expected = TextureFiles {
+        colour: Some(dir.join("grey-colour.png")),
+        normal: Some(dir.join("flat-normal.png")),
+        height: Some(dir.join("ramp-height.png")),
+        height_kind: HeightKind::Depth,
+        specular: None,
+        ao: None,
+    };
+    assert_eq!(scene.materials[0].textures, TextureSource::Files(expected));
+    assert_eq!(scene.materials[0].normal_y, NormalY::Gl);
+    // And the set loads, the depth map inverted into heights.
+    let set = crate::scene::texture_set::load(&scene.materials[0].textures, 4096).unwrap();
+    let first_row: Vec<u16> = set.height.heights_u16().unwrap()[..4].to_vec();
+    assert_eq!(first_row, [65535, 65535 - 85 * 257, 65535 - 170 * 257, 0]);
+}
+
+#[test]
+fn missing_scene_file_names_it() {
+    let e = load_scene(Path::new("/no/such/scene.xml")).unwrap_err();
+    assert!(e.to_string().contains("/no/such/scene.xml"), "{e}");
+}
+
+/// `<!-- expect: line N; needle; needle -->` at the top of a bad file.
+fn expectation(text: &str) -> (u32, Vec<String>) {
+    let start = text.find("expect:").expect("an `expect:` comment") + "expect:".len();
+    let end = start + text[start..].find("-->").expect("the comment's end");
+    let mut parts = text[start..end].split(';').map(str::trim);
+    let line = parts
+        .next()
+        .and_then(|l| l.strip_prefix("line "))
+        .and_then(|n| n.parse().ok())
+        .expect("`line N` first");
+    (line, parts.map(str::to_string).collect())
+}
+
+#[test]
+fn every_bad_file_fails_at_its_line_naming_the_field() {
+    let dir = crate_path("tests/scenes/bad");
+    let mut count = 0;
+    for entry in std::fs::read_dir(&dir).unwrap() {
+        let path = entry.unwrap().path();
+        if path.extension().is_none_or(|e| e != "xml") {
+            continue;
+        }
+        count += 1;
+        let (line, needles) = expectation(&std::fs::read_to_string(&path).unwrap());
+        let message = match load_scene(&path) {
+            Ok(_) => panic!("{} loaded", path.display()),
+            Err(e) => e.to_string(),
+        };
+        let file = path.display().to_string();
+        assert!(message.starts_with(&format!("{file}:{line}:")), "{message}");
+        for needle in &needles {
+            assert!(
+                message.contains(needle.as_str()),
+                "`{message}` lacks `{needle}`"
+            );
+        }
+        assert_eq!(message.lines().count(), 1, "{message}");
+    }
+    assert!(count >= 7, "only {count} bad files in {}", dir.display());
+}
+
+#[test]
+fn the_documentation_names_every_field() {
+    let doc = std::fs::read_to_string(crate_path("docs/scene-format.md")).unwrap();
+    let tables: [(&str, Vec<&str>); 5] = [
+        (
+            "settings",
+            fields::SETTINGS.iter().map(|f| f.name).collect(),
+        ),
+        ("camera", fields::CAMERA.iter().map(|f| f.name).collect()),
+        ("light", fields::LIGHT.iter().map(|f| f.name).collect()),
+        (
+            "material",
+            fields::MATERIAL.iter().map(|f| f.name).collect(),
+        ),
+        ("model", fields::MODEL.iter().map(|f| f.name).collect()),
+    ];
+    for (element, names) in tables {
+        // Each element's section runs from its heading to the next one.
+        let heading = format!("### `<{element}>`");
+        let start = doc.find(&heading).unwrap_or_else(|| panic!("no {heading}"));
+        let section = &doc[start..];
+        let section = &section[..section[4..].find("### ").map_or(section.len(), |e| e + 4)];
+        for name in names {
+            assert!(
+                section.contains(&format!("`{name}`")),
+                "docs/scene-format.md: <{element}> does not document `{name}`"
+            );
+        }
+    }
+}
+
+#[test]
+fn set_and_attributes_share_names() {
+    // The same assignment through --set and through an attribute gives the same scene.
+    let from_xml = parse(
+        "<scene><material name='m' technique='pom' max_layers='40' shininess='8'/><model/></scene>",
+    )
+    .unwrap();
+    let mut from_set = parse("<scene><material name='m'/><model/></scene>").unwrap();
+    for a in [
+        "material.technique=pom",
+        "material.max_layers=40",
+        "material.shininess=8",
+    ] {
+        crate::scene::overrides::apply(&mut from_set, a).unwrap();
+    }
+    assert_eq!(from_xml.materials, from_set.materials);
+}

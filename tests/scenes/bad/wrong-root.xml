@@ -1,0 +1,3 @@
+<!-- expect: line 2; <world>; expected <scene> -->
+<world>
+</world>
