@@ -7,6 +7,7 @@
 pub mod gpu_material;
 pub mod gpu_mesh;
 pub mod headless;
+pub mod pipelines;
 pub mod plan;
 pub mod post;
 pub mod targets;
@@ -15,16 +16,16 @@ pub mod uniforms;
 use crate::permutation::PermutationKey;
 use crate::scene::texture::TextureError;
 use crate::scene::{shapes, texture_set, Scene};
-use crate::shaders;
 use crate::vk::barrier::{state, transition, ImageTransition};
-use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
-use crate::vk::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout};
+use crate::vk::descriptors::{write_set, Binding, DescriptorPool};
+use crate::vk::pipeline::Pipeline;
 use crate::vk::query::TimestampQueries;
 use crate::vk::sampler::{Sampler, SamplerDesc};
 use crate::vk::{Buffer, BufferDesc, Commands, Device, VkError};
 use ash::vk;
-use gpu_material::{Fallbacks, GpuMaterial, MaterialMaps, MaterialSamplers, MATERIAL_BINDINGS};
+use gpu_material::{Fallbacks, GpuMaterial, MaterialMaps, MaterialSamplers};
 use gpu_mesh::GpuMesh;
+use pipelines::{surface_pipeline, SurfaceLayouts};
 use plan::Plan;
 use post::PostPass;
 use std::collections::BTreeMap;
@@ -89,10 +90,8 @@ pub struct Renderer {
     post: PostPass,
     pub targets: SceneTargets,
     timestamps: Option<TimestampQueries>,
-    surface_layout: PipelineLayout,
     _pool: DescriptorPool,
-    _frame_layout: DescriptorSetLayout,
-    _material_layout: DescriptorSetLayout,
+    layouts: SurfaceLayouts,
     _fallbacks: Fallbacks,
     _samplers: [Sampler; 3],
     extent: vk::Extent2D,
@@ -133,16 +132,7 @@ impl Renderer {
             Sampler::new(device, &SamplerDesc::POST)?,
         ];
         let fallbacks = Fallbacks::new(device, commands)?;
-        let frame_layout = DescriptorSetLayout::new(
-            device,
-            &[vk::DescriptorType::UNIFORM_BUFFER],
-            vk::ShaderStageFlags::ALL_GRAPHICS,
-        )?;
-        let material_layout = DescriptorSetLayout::new(
-            device,
-            &MATERIAL_BINDINGS,
-            vk::ShaderStageFlags::ALL_GRAPHICS,
-        )?;
+        let layouts = SurfaceLayouts::new(device)?;
         let n = scene.materials.len() as u32;
         let pool = DescriptorPool::new(
             device,
@@ -152,13 +142,6 @@ impl Renderer {
                 (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 5 * n),
             ],
         )?;
-        let surface_layout = PipelineLayout::new(
-            device,
-            &[frame_layout.raw, material_layout.raw],
-            std::mem::size_of::<DrawPush>() as u32,
-            vk::ShaderStageFlags::ALL_GRAPHICS,
-        )?;
-
         // Meshes, and the uv range each material's model covers (for edge discard).
         let mut draws = Vec::new();
         let mut uv_bounds = vec![[f32::MAX, f32::MAX, f32::MIN, f32::MIN]; scene.materials.len()];
@@ -208,7 +191,7 @@ impl Renderer {
                 *needs,
                 &MaterialUniforms::new(m, bounds),
                 &pool,
-                &material_layout,
+                &layouts.material,
                 &fallbacks,
                 &material_samplers,
             )?);
@@ -216,32 +199,16 @@ impl Renderer {
 
         let mut pipelines = BTreeMap::new();
         for key in &plan.permutations {
-            let modules = shaders::surface(key).ok_or_else(|| {
-                RenderError::Scene(format!("permutation {} was not compiled", key.label()))
-            })?;
-            let tessellation = modules.tess_control.zip(modules.tess_eval);
-            let pipeline = Pipeline::graphics(
-                device,
-                &GraphicsPipelineDesc {
-                    name: &key.label(),
-                    vertex: modules.vertex,
-                    tessellation,
-                    fragment: modules.fragment,
-                    vertex_layout: gpu_mesh::vertex_layout(),
-                    wireframe: plan.wireframe,
-                    cull_mode: vk::CullModeFlags::BACK,
-                    colour_formats: SceneTargets::colour_formats(desc.measure),
-                    depth_format: Some(targets::DEPTH_FORMAT),
-                    layout: surface_layout.raw,
-                },
-            )?;
-            pipelines.insert(*key, pipeline);
+            pipelines.insert(
+                *key,
+                surface_pipeline(device, &layouts, key, plan.wireframe)?,
+            );
         }
 
         let frame_size = std::mem::size_of::<FrameUniforms>() as u64;
         let frame_uniforms =
             Buffer::new(device, &BufferDesc::uniform(frame_size, "frame uniforms"))?;
-        let frame_set = pool.allocate(&frame_layout)?;
+        let frame_set = pool.allocate(&layouts.frame)?;
         write_set(
             device,
             frame_set,
@@ -267,10 +234,8 @@ impl Renderer {
             post,
             targets,
             timestamps,
-            surface_layout,
             _pool: pool,
-            _frame_layout: frame_layout,
-            _material_layout: material_layout,
+            layouts,
             _fallbacks: fallbacks,
             _samplers: samplers,
             extent: desc.extent,
@@ -361,14 +326,14 @@ impl Renderer {
                 device.cmd_bind_descriptor_sets(
                     cmd,
                     vk::PipelineBindPoint::GRAPHICS,
-                    self.surface_layout.raw,
+                    self.layouts.pipeline.raw,
                     0,
                     &[self.frame_set, material.set],
                     &[],
                 );
                 device.cmd_push_constants(
                     cmd,
-                    self.surface_layout.raw,
+                    self.layouts.pipeline.raw,
                     vk::ShaderStageFlags::ALL_GRAPHICS,
                     0,
                     crate::vk::buffer::as_bytes(std::slice::from_ref(&draw.push)),

@@ -1,0 +1,120 @@
+//! The command line as a user meets it: exit codes, one-line errors that name the field, outputs.
+
+use std::process::Command;
+
+fn tmtechs(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+        .args(args)
+        .output()
+        .expect("run tmtechs")
+}
+
+fn stderr(o: &std::process::Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn render_writes_the_png_with_validation_clean() {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let out = dir.join("cli-render.png");
+    let _ = std::fs::remove_file(&out);
+    let o = tmtechs(&[
+        "render",
+        "--validate",
+        "--size",
+        "64x48",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("[vulkan"), "{}", stderr(&o));
+    let img = image::open(&out).expect("a PNG");
+    assert_eq!((img.width(), img.height()), (64, 48));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("wrote"));
+}
+
+#[test]
+fn bad_input_is_one_line_and_non_zero() {
+    let cases: &[(&[&str], &str)] = &[
+        (
+            &["render", "--technique", "bumpy"],
+            "unknown technique `bumpy`",
+        ),
+        (&["render", "--preset", "nope"], "unknown preset `nope`"),
+        (
+            &["render", "--set", "material.height_scale=abc"],
+            "material.height_scale",
+        ),
+        (
+            &["render", "--set", "material.height_scale=5"],
+            "height_scale = 5",
+        ),
+        (&["render", "--set", "material.min_layers=64"], "min_layers"),
+        (&["render", "--set", "camera.eye=1,2"], "camera.eye"),
+        (&["render", "--set", "light3.kind=spot"], "light3"),
+        (&["render", "--set", "material.bogus=1"], "bogus"),
+        (&["render", "--set", "noequals"], "KEY=VALUE"),
+        (
+            &["render", "--set", "light0.kind=laser"],
+            "directional, point or spot",
+        ),
+        (
+            &[
+                "render",
+                "--set",
+                "material.self_shadow=true",
+                "--technique",
+                "normal",
+            ],
+            "self_shadow",
+        ),
+        (&["render", "--device", "no-such-gpu"], "no-such-gpu"),
+        (
+            &["render", "--out", "/no/such/dir/x.png", "--size", "8x8"],
+            "/no/such/dir/x.png",
+        ),
+    ];
+    for (args, needle) in cases {
+        let o = tmtechs(args);
+        let err = stderr(&o);
+        assert!(!o.status.success(), "{args:?} succeeded");
+        assert!(err.contains(needle), "{args:?}: `{err}` lacks `{needle}`");
+        let lines: Vec<_> = err.lines().filter(|l| l.starts_with("tmtechs:")).collect();
+        assert_eq!(lines.len(), 1, "{args:?}: {err}");
+        assert!(!err.contains("panicked"), "{args:?}: {err}");
+    }
+    // clap's own errors for malformed option values.
+    let o = tmtechs(&["render", "--size", "0x10"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--size"), "{}", stderr(&o));
+}
+
+#[test]
+fn list_and_devices() {
+    let o = tmtechs(&["list", "techniques"]);
+    assert!(o.status.success());
+    let text = String::from_utf8_lossy(&o.stdout);
+    let names: Vec<_> = text
+        .lines()
+        .filter_map(|l| l.split_whitespace().next())
+        .collect();
+    assert_eq!(
+        names,
+        [
+            "texture",
+            "normal",
+            "parallax",
+            "steep-parallax",
+            "relief",
+            "pom",
+            "displacement",
+            "tessellation"
+        ]
+    );
+    let o = tmtechs(&["list", "presets"]);
+    assert!(o.status.success());
+    assert!(String::from_utf8_lossy(&o.stdout).contains("default"));
+    let o = tmtechs(&["devices"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(String::from_utf8_lossy(&o.stdout).contains("Vulkan 1."));
+}

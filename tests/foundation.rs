@@ -1,0 +1,118 @@
+//! The foundation's end-to-end checks: a validated headless render that is lit, a clean teardown,
+//! and a leak that the validation layer is shown to catch (so the clean checks can fail).
+
+mod common;
+
+use common::{render, Gpu};
+use glam::Vec3;
+use tmtechs::permutation::Technique;
+use tmtechs::scene::light::Light;
+use tmtechs::scene::presets;
+
+#[test]
+fn default_preset_renders_lit_and_validation_clean() {
+    let gpu = Gpu::open();
+    let mut scene = presets::by_name("default").unwrap();
+    // Look straight down at the plane with a point light above its centre: the centre faces the
+    // light most closely and is nearest, so it must be brighter than the corners.
+    scene.camera.eye = Vec3::new(0.0, 2.2, 0.0);
+    scene.camera.target = Vec3::ZERO;
+    scene.lights = vec![Light::point(Vec3::new(0.0, 0.6, 0.0))];
+    let frame = render(&gpu, &scene, 96, 96);
+    frame.save("foundation-default");
+    assert!(frame.all_finite());
+    let centre = frame.mean_luminance(40, 40, 56, 56);
+    let corner = frame.mean_luminance(20, 20, 30, 30);
+    assert!(
+        centre > corner * 1.3,
+        "centre {centre} should be brighter than the plane's corner {corner}"
+    );
+    // Not uniform: the bricks' colour and relief vary.
+    let lum: Vec<f32> = (20..76).map(|x| frame.luminance(x, 48)).collect();
+    let mean = lum.iter().sum::<f32>() / lum.len() as f32;
+    let var = lum.iter().map(|l| (l - mean).powi(2)).sum::<f32>() / lum.len() as f32;
+    assert!(
+        var.sqrt() > 0.01,
+        "the row is nearly uniform (std {})",
+        var.sqrt()
+    );
+    // Outside the plane: the background colour.
+    let bg = scene.settings.background;
+    let i = 0;
+    assert!((frame.hdr[i] - bg[0]).abs() < 1e-3 && (frame.hdr[i + 2] - bg[2]).abs() < 1e-3);
+    gpu.finish();
+}
+
+#[test]
+fn default_preset_output_matches_tone_mapped_hdr() {
+    // The post pass clamps and the sRGB target encodes: check one lit pixel end to end.
+    let gpu = Gpu::open();
+    let scene = presets::by_name("default").unwrap();
+    let frame = render(&gpu, &scene, 64, 48);
+    let (x, y) = (32u32, 40u32);
+    let i = ((y * 64 + x) * 4) as usize;
+    for c in 0..3 {
+        let linear = frame.hdr[i + c].clamp(0.0, 1.0);
+        let srgb = if linear <= 0.0031308 {
+            linear * 12.92
+        } else {
+            1.055 * linear.powf(1.0 / 2.4) - 0.055
+        };
+        let got = frame.output[i + c] as f32 / 255.0;
+        assert!(
+            (got - srgb).abs() < 2.5 / 255.0,
+            "channel {c}: {got} vs {srgb}"
+        );
+    }
+    gpu.finish();
+}
+
+#[test]
+fn every_technique_renders_the_default_plane() {
+    let gpu = Gpu::open();
+    let mut previous: Vec<(Technique, common::Frame)> = Vec::new();
+    for t in Technique::ALL {
+        let mut scene = presets::by_name("default").unwrap();
+        scene.set_technique(t);
+        let frame = render(&gpu, &scene, 80, 60);
+        frame.save(&format!("foundation-{}", t.name()));
+        assert!(
+            frame.all_finite(),
+            "{}: NaN or Inf in the HDR target",
+            t.name()
+        );
+        for (other, f) in &previous {
+            assert!(
+                frame.max_diff(f) > 1e-3,
+                "{} and {} drew identical pictures",
+                t.name(),
+                other.name()
+            );
+        }
+        previous.push((t, frame));
+    }
+    gpu.finish();
+}
+
+#[test]
+fn validation_catches_a_leaked_object() {
+    // Proves that `Gpu::finish`'s zero-message assertion can fail: leak one sampler on purpose.
+    let gpu = Gpu::open();
+    let counts = gpu.device.instance.validation_counts().unwrap();
+    let sampler =
+        tmtechs::vk::sampler::Sampler::new(&gpu.device, &tmtechs::vk::sampler::SamplerDesc::HEIGHT)
+            .unwrap();
+    // The sampler's Arc<Device> keeps the device alive; leaking both leaks the VkDevice, so destroy
+    // it by hand without destroying the sampler first.
+    let raw = sampler.raw;
+    std::mem::forget(sampler);
+    let device = gpu.device.clone();
+    drop(gpu);
+    // SAFETY: the test owns the only other reference; no work is pending.
+    unsafe { device.raw.destroy_device(None) };
+    assert!(
+        counts.errors() > 0,
+        "destroying a device with a live sampler {raw:?} must be reported"
+    );
+    std::mem::forget(device);
+}

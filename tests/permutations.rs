@@ -1,0 +1,55 @@
+//! The generated shader table: exactly the valid keys, and every module valid SPIR-V that builds a
+//! pipeline on the device with validation on.
+
+mod common;
+
+use common::Gpu;
+use std::collections::BTreeSet;
+use tmtechs::permutation::{PermutationKey, Technique};
+use tmtechs::render::pipelines::{surface_pipeline, SurfaceLayouts};
+use tmtechs::shaders::SURFACE_PERMUTATIONS;
+
+#[test]
+fn table_holds_exactly_the_valid_keys() {
+    let table: BTreeSet<PermutationKey> = SURFACE_PERMUTATIONS.iter().map(|(k, _)| *k).collect();
+    assert_eq!(table.len(), SURFACE_PERMUTATIONS.len(), "duplicate keys");
+    // Counted independently of `all_valid`: 8 techniques x spec x AO x measure, and a self-shadow
+    // variant only for the three layered searches.
+    assert_eq!(table.len(), 8 * 8 + 3 * 8);
+    for key in &table {
+        assert!(
+            !key.self_shadow
+                || matches!(
+                    key.technique,
+                    Technique::SteepParallax | Technique::Relief | Technique::Pom
+                ),
+            "invalid key {key:?} compiled"
+        );
+    }
+    assert_eq!(table, PermutationKey::all_valid().into_iter().collect());
+    for (key, modules) in SURFACE_PERMUTATIONS {
+        let tessellated = key.technique == Technique::Tessellation;
+        assert_eq!(modules.tess_control.is_some(), tessellated, "{key:?}");
+        assert_eq!(modules.tess_eval.is_some(), tessellated, "{key:?}");
+        // SPIR-V magic number, little-endian.
+        for spv in [modules.vertex, modules.fragment] {
+            assert_eq!(&spv[..4], &[0x03, 0x02, 0x23, 0x07]);
+        }
+    }
+}
+
+#[test]
+fn every_permutation_builds_a_pipeline() {
+    let gpu = Gpu::open();
+    let layouts = SurfaceLayouts::new(&gpu.device).unwrap();
+    for (key, _) in SURFACE_PERMUTATIONS {
+        let pipeline = surface_pipeline(&gpu.device, &layouts, key, false)
+            .unwrap_or_else(|e| panic!("{}: {e}", key.label()));
+        drop(pipeline);
+    }
+    // Wireframe is a pipeline state, not a permutation: one check is enough.
+    let key = PermutationKey::plain(Technique::Pom);
+    drop(surface_pipeline(&gpu.device, &layouts, &key, true).unwrap());
+    drop(layouts);
+    gpu.finish();
+}
