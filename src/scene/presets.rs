@@ -42,10 +42,12 @@ pub fn by_name(name: &str) -> Option<Scene> {
 fn plane(technique: Technique, name: &str) -> Scene {
     let mut material = Material::generated("bricks", technique, "bricks");
     material.params.height_scale = 0.05;
-    let shape = if technique == Technique::Displacement {
-        Shape::Grid
-    } else {
-        Shape::Plane
+    // Displacement moves vertices, so it needs many; tessellation multiplies a coarse grid's
+    // triangles (16 x 16 quads at factor 16 gives a vertex every 1/128 of the plane).
+    let (shape, subdivisions) = match technique {
+        Technique::Displacement => (Shape::Grid, 0),
+        Technique::Tessellation => (Shape::Grid, 16),
+        _ => (Shape::Plane, 0),
     };
     Scene {
         source: format!("preset `{name}`"),
@@ -62,7 +64,7 @@ fn plane(technique: Technique, name: &str) -> Scene {
             shape: ShapeDesc {
                 shape,
                 tiling: 2.0,
-                subdivisions: 0,
+                subdivisions,
             },
             material: 0,
             position: Vec3::ZERO,
