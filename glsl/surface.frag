@@ -6,7 +6,8 @@
 #include "material.glsl"
 #include "tangent_space.glsl"
 #include "lighting.glsl"
-#if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
+#if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
+    || defined(TECH_REFERENCE)
 #define PARALLAX_FAMILY 1
 #include "parallax.glsl"
 #endif
@@ -34,10 +35,13 @@ void main() {
 
 #if defined(TECH_PARALLAX)
     uv = parallax_uv(v_uv, view_ts);
+#elif defined(TECH_REFERENCE)
+    LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
+    uv = hit.uv;
 #elif defined(LAYERED_SEARCH)
-    LayerHit hit = steep_search(v_uv, view_ts);
+    LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
 #if defined(TECH_RELIEF)
-    hit = relief_refine(hit);
+    hit = relief_refine(hit, int(material.binary_steps));
 #elif defined(TECH_POM)
     hit = pom_refine(hit);
 #endif

@@ -115,7 +115,7 @@ fn run(cli: Cli) -> Result<()> {
 fn list(what: ListWhat) {
     match what {
         ListWhat::Techniques => {
-            for t in Technique::ALL {
+            for t in Technique::COMPILED {
                 println!("{:<16} {}", t.name(), t.description());
             }
         }
@@ -165,7 +165,7 @@ fn load_scene(preset: &str, technique: Option<&str>, sets: &[String]) -> Result<
         let t = Technique::from_name(name).ok_or_else(|| {
             anyhow!(
                 "unknown technique `{name}`; techniques: {}",
-                Technique::ALL.map(|t| t.name()).join(", ")
+                Technique::COMPILED.map(|t| t.name()).join(", ")
             )
         })?;
         scene.set_technique(t);

@@ -28,6 +28,9 @@ pub enum Technique {
     Displacement,
     /// Distance-adaptive tessellation, displaced in the evaluation shader.
     Tessellation,
+    /// The benchmark's GPU reference: a very fine linear search and a long binary refinement. Not
+    /// one of the thesis' techniques, so not in `ALL`.
+    Reference,
 }
 
 impl Technique {
@@ -42,6 +45,19 @@ impl Technique {
         Technique::Tessellation,
     ];
 
+    /// Every technique that has shaders: the thesis' eight and the benchmark's reference.
+    pub const COMPILED: [Technique; 9] = [
+        Technique::Texture,
+        Technique::Normal,
+        Technique::Parallax,
+        Technique::SteepParallax,
+        Technique::Relief,
+        Technique::Pom,
+        Technique::Displacement,
+        Technique::Tessellation,
+        Technique::Reference,
+    ];
+
     /// The command-line name.
     pub fn name(self) -> &'static str {
         match self {
@@ -53,6 +69,7 @@ impl Technique {
             Technique::Pom => "pom",
             Technique::Displacement => "displacement",
             Technique::Tessellation => "tessellation",
+            Technique::Reference => "reference",
         }
     }
 
@@ -71,11 +88,12 @@ impl Technique {
             Technique::Tessellation => {
                 "distance-adaptive tessellation, displaced per generated vertex"
             }
+            Technique::Reference => "benchmark reference: 2048-layer search, 24 binary steps",
         }
     }
 
     pub fn from_name(name: &str) -> Option<Technique> {
-        Technique::ALL.into_iter().find(|t| t.name() == name)
+        Technique::COMPILED.into_iter().find(|t| t.name() == name)
     }
 
     /// The `#define` that selects this technique in `glsl/surface.*`.
@@ -89,6 +107,7 @@ impl Technique {
             Technique::Pom => "TECH_POM",
             Technique::Displacement => "TECH_DISPLACEMENT",
             Technique::Tessellation => "TECH_TESSELLATION",
+            Technique::Reference => "TECH_REFERENCE",
         }
     }
 
@@ -189,7 +208,7 @@ impl PermutationKey {
     /// Every valid key, in a stable order (the order of the generated table).
     pub fn all_valid() -> Vec<PermutationKey> {
         let mut keys = Vec::new();
-        for technique in Technique::ALL {
+        for technique in Technique::COMPILED {
             for self_shadow in [false, true] {
                 for specular_map in [false, true] {
                     for ao_map in [false, true] {

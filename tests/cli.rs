@@ -108,7 +108,8 @@ fn list_and_devices() {
             "relief",
             "pom",
             "displacement",
-            "tessellation"
+            "tessellation",
+            "reference"
         ]
     );
     let o = tmtechs(&["list", "presets"]);

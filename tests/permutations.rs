@@ -13,9 +13,9 @@ use tmtechs::shaders::SURFACE_PERMUTATIONS;
 fn table_holds_exactly_the_valid_keys() {
     let table: BTreeSet<PermutationKey> = SURFACE_PERMUTATIONS.iter().map(|(k, _)| *k).collect();
     assert_eq!(table.len(), SURFACE_PERMUTATIONS.len(), "duplicate keys");
-    // Counted independently of `all_valid`: 8 techniques x spec x AO x measure, and a self-shadow
-    // variant only for the three layered searches.
-    assert_eq!(table.len(), 8 * 8 + 3 * 8);
+    // Counted independently of `all_valid`: 9 techniques (the thesis' 8 and the reference) x spec
+    // x AO x measure, and a self-shadow variant only for the three layered searches.
+    assert_eq!(table.len(), 9 * 8 + 3 * 8);
     for key in &table {
         assert!(
             !key.self_shadow

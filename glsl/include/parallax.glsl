@@ -42,8 +42,7 @@ float layer_count(vec3 v) {
 }
 
 // Steep parallax: march layer by layer until the ray is below the surface.
-LayerHit steep_search(vec2 uv0, vec3 v) {
-    float n = layer_count(v);
+LayerHit steep_search(vec2 uv0, vec3 v, float n) {
     LayerHit hit;
     hit.step_depth = 1.0 / n;
     hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale / n;
@@ -61,10 +60,9 @@ LayerHit steep_search(vec2 uv0, vec3 v) {
 }
 
 // Relief mapping: binary search between the last two layers.
-LayerHit relief_refine(LayerHit hit) {
+LayerHit relief_refine(LayerHit hit, int steps) {
     vec2 step_uv = hit.step_uv;
     float step_depth = hit.step_depth;
-    int steps = int(material.binary_steps);
     for (int i = 0; i < steps; i++) {
         step_uv *= 0.5;
         step_depth *= 0.5;
@@ -119,3 +117,8 @@ float self_shadow(vec2 uv, float depth, vec3 l) {
     float lit = 1.0 - clamp(occlusion, 0.0, 1.0);
     return mix(1.0, lit, clamp(material.shadow_strength, 0.0, 1.0));
 }
+
+// The benchmark's reference: a search fine enough that the layer spacing is far below a texel at
+// the benchmark's views, refined until the float precision of the uv is the limit.
+const float REFERENCE_LAYERS = 2048.0;
+const int REFERENCE_BINARY_STEPS = 24;

@@ -163,7 +163,7 @@ fn set_material(m: &mut super::material::Material, field: &str, value: &str) -> 
             m.technique = Technique::from_name(value).ok_or_else(|| {
                 format!(
                     "unknown technique; `tmtechs list techniques` lists: {}",
-                    Technique::ALL.map(|t| t.name()).join(", ")
+                    Technique::COMPILED.map(|t| t.name()).join(", ")
                 )
             })?
         }
