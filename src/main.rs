@@ -5,9 +5,13 @@ use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use std::path::PathBuf;
 use std::time::Instant;
+use tmtechs::bench::ground_truth::MeasuredPlane;
+use tmtechs::bench::run::BenchConfig;
+use tmtechs::bench::{metrics, outputs};
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
 use tmtechs::scene::{overrides, presets, Scene};
+use tmtechs::vk::debug::MessageCounts;
 use tmtechs::vk::{device, Instance, InstanceDesc};
 
 #[derive(Parser)]
@@ -36,8 +40,10 @@ struct Global {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Render one frame to a PNG file.
+    /// Render one frame to a PNG file (and, on request, its texture coordinates and error map).
     Render(RenderArgs),
+    /// Time every technique on the GPU and measure its error against the exact oracle.
+    Bench(BenchArgs),
     /// List techniques or presets.
     List {
         #[arg(value_enum)]
@@ -69,6 +75,43 @@ struct RenderArgs {
     size: (u32, u32),
     /// The PNG file to write.
     #[arg(long, default_value = "render.png")]
+    out: PathBuf,
+    /// Also write the final texture coordinate of every pixel (RG32F, NaN where no surface).
+    #[arg(long, value_name = "FILE.exr")]
+    uv_out: Option<PathBuf>,
+    /// Also write a heat map of the texel error against the exact oracle (plane scenes).
+    #[arg(long, value_name = "FILE.png")]
+    error_out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct BenchArgs {
+    /// A built-in preset instead of the built-in benchmark scene (one plane model).
+    #[arg(long)]
+    preset: Option<String>,
+    /// Comma-separated techniques (default: all and the reference).
+    #[arg(long, value_delimiter = ',')]
+    techniques: Vec<String>,
+    /// Change one scene attribute, as for `render`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Sweep layer counts (4 to 256), binary steps (0 to 8) and tessellation factors (1 to 64).
+    #[arg(long, conflicts_with = "quick")]
+    sweep: bool,
+    /// A smoke run that finishes in seconds (two views, small image, few frames).
+    #[arg(long)]
+    quick: bool,
+    /// Image size (default 320x240; 128x96 with --quick).
+    #[arg(long, value_parser = parse_size)]
+    size: Option<(u32, u32)>,
+    /// Measured frames per technique and view (default 60; 5 with --quick).
+    #[arg(long)]
+    frames: Option<u32>,
+    /// Discarded warm-up frames before them (default 10; 2 with --quick).
+    #[arg(long)]
+    warmup: Option<u32>,
+    /// Output folder.
+    #[arg(long, default_value = "target/tmtechs-bench")]
     out: PathBuf,
 }
 
@@ -109,6 +152,7 @@ fn run(cli: Cli) -> Result<()> {
         }
         Command::Devices => devices(),
         Command::Render(args) => render(&cli.global, args),
+        Command::Bench(args) => bench(&cli.global, args),
     }
 }
 
@@ -183,11 +227,41 @@ fn render(global: &Global, args: RenderArgs) -> Result<()> {
     let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let (w, h) = args.size;
-    let mut headless = Headless::new(&device, &scene, w, h, false)?;
+    let measure = args.uv_out.is_some() || args.error_out.is_some();
+    let mut headless = Headless::new(&device, &scene, w, h, measure)?;
     let timings = headless.render(&scene)?;
     let pixels = headless.read_output()?;
     image::save_buffer(&args.out, &pixels, w, h, image::ColorType::Rgba8)
         .with_context(|| format!("cannot write {}", args.out.display()))?;
+    if measure {
+        let uv = headless
+            .read_uv()?
+            .expect("measuring renderer has a uv target");
+        if let Some(path) = &args.uv_out {
+            outputs::write_uv_exr(path, &uv, w, h).map_err(|e| anyhow!(e))?;
+        }
+        if let Some(path) = &args.error_out {
+            let max_size = device.physical.limits.max_image_dimension2_d;
+            let plane = MeasuredPlane::of_scene(&scene, max_size)
+                .map_err(|e| anyhow!("--error-out: {e}"))?;
+            let exact = plane.exact(&scene.camera, w, h);
+            let (per_pixel, errors) = metrics::uv_errors(&uv, &exact, plane.texture_size);
+            let mismatch: Vec<bool> = uv
+                .iter()
+                .zip(&exact)
+                .map(|(m, e)| m[0].is_finite() != e.is_some())
+                .collect();
+            outputs::write_error_map(path, &per_pixel, &mismatch, w, h).map_err(|e| anyhow!(e))?;
+            println!(
+                "texel error mean {:.3}, p95 {:.3}, max {:.3}; {:.2}% over one texel; coverage mismatch {:.2}%",
+                errors.texels.mean,
+                errors.texels.p95,
+                errors.texels.max,
+                100.0 * errors.over_1_texel,
+                100.0 * errors.coverage_mismatch
+            );
+        }
+    }
     let gpu = timings
         .map(|t| {
             format!(
@@ -204,6 +278,11 @@ fn render(global: &Global, args: RenderArgs) -> Result<()> {
         scene.source,
         start.elapsed().as_secs_f64()
     );
+    check_validation(counts)
+}
+
+/// With validation on, any error or warning fails the command (after its outputs are written).
+fn check_validation(counts: Option<std::sync::Arc<MessageCounts>>) -> Result<()> {
     if let Some(c) = counts {
         if c.errors() > 0 || c.warnings() > 0 {
             bail!(
@@ -214,4 +293,58 @@ fn render(global: &Global, args: RenderArgs) -> Result<()> {
         }
     }
     Ok(())
+}
+
+fn bench(global: &Global, args: BenchArgs) -> Result<()> {
+    let out = args.out.clone();
+    let mut config = if args.quick {
+        BenchConfig::quick(out)
+    } else {
+        BenchConfig::full(out)
+    };
+    config.sweep = args.sweep;
+    if let Some(preset) = &args.preset {
+        config.scene = load_scene(preset, None, &[])?;
+    }
+    for s in &args.sets {
+        overrides::apply(&mut config.scene, s).map_err(|e| anyhow!(e))?;
+    }
+    config.scene.check().map_err(|e| anyhow!(e))?;
+    if !args.techniques.is_empty() {
+        config.techniques = args
+            .techniques
+            .iter()
+            .map(|name| {
+                Technique::from_name(name).ok_or_else(|| {
+                    anyhow!(
+                        "--techniques: unknown technique `{name}`; techniques: {}",
+                        Technique::COMPILED.map(|t| t.name()).join(", ")
+                    )
+                })
+            })
+            .collect::<Result<_>>()?;
+    }
+    if let Some((w, h)) = args.size {
+        (config.width, config.height) = (w, h);
+    }
+    if let Some(f) = args.frames {
+        if f == 0 {
+            bail!("--frames must be at least 1");
+        }
+        config.frames = f;
+    }
+    if let Some(w) = args.warmup {
+        config.warmup = w;
+    }
+    let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
+    let counts = device.instance.validation_counts();
+    let report = tmtechs::bench::run::run(&device, &config)?;
+    drop(device);
+    print!("{}", report.table());
+    println!(
+        "wrote {} (results.json, results.csv, report.md, error_vs_time.png/.svg, images/) in {:.1} s",
+        config.out_dir.display(),
+        report.wall_seconds
+    );
+    check_validation(counts)
 }

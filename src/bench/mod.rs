@@ -1,4 +1,11 @@
-//! The measurement: the exact CPU oracle (and, to come, the timing protocol, error metrics and
-//! reports of DESIGN section 9).
+//! The measurement (DESIGN section 9): the exact CPU oracle, the per-pixel ground truth, error
+//! metrics, timing statistics, and the benchmark that runs them and writes its reports.
 
+pub mod chart;
+pub mod ground_truth;
+pub mod metrics;
 pub mod oracle;
+pub mod outputs;
+pub mod report;
+pub mod run;
+pub mod stats;

@@ -19,7 +19,7 @@ use crate::scene::{shapes, texture_set, Scene};
 use crate::vk::barrier::{state, transition, ImageTransition};
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool};
 use crate::vk::pipeline::Pipeline;
-use crate::vk::query::TimestampQueries;
+use crate::vk::query::{FragmentInvocations, TimestampQueries};
 use crate::vk::sampler::{Sampler, SamplerDesc};
 use crate::vk::{Buffer, BufferDesc, Commands, Device, VkError};
 use ash::vk;
@@ -55,11 +55,13 @@ pub struct RenderTarget {
     pub after: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
 }
 
-/// GPU time of one frame's passes, in milliseconds.
+/// GPU time of one frame's passes, in milliseconds, and the scene pass's fragment count.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct PassTimings {
     pub scene_ms: f64,
     pub post_ms: f64,
+    /// Fragment shader invocations of the scene pass, where the device counts them.
+    pub fragments: Option<u64>,
 }
 
 /// What to build besides the scene's needs.
@@ -90,6 +92,7 @@ pub struct Renderer {
     post: PostPass,
     pub targets: SceneTargets,
     timestamps: Option<TimestampQueries>,
+    fragments: Option<FragmentInvocations>,
     _pool: DescriptorPool,
     layouts: SurfaceLayouts,
     _fallbacks: Fallbacks,
@@ -223,6 +226,7 @@ impl Renderer {
             samplers[2].raw,
         )?;
         let timestamps = TimestampQueries::new(device, 3).ok();
+        let fragments = FragmentInvocations::new(device)?;
 
         Ok(Renderer {
             plan,
@@ -234,6 +238,7 @@ impl Renderer {
             post,
             targets,
             timestamps,
+            fragments,
             _pool: pool,
             layouts,
             _fallbacks: fallbacks,
@@ -257,9 +262,15 @@ impl Renderer {
         let frame = FrameUniforms::new(scene, aspect, max_tess);
         self.frame_uniforms.write(0, std::slice::from_ref(&frame));
 
+        if let Some(q) = &self.fragments {
+            q.reset(cmd);
+        }
         if let Some(q) = &self.timestamps {
             q.reset(cmd);
             q.write(cmd, vk::PipelineStageFlags2::TOP_OF_PIPE, 0);
+        }
+        if let Some(q) = &self.fragments {
+            q.begin(cmd);
         }
 
         let t = &self.targets;
@@ -344,6 +355,9 @@ impl Renderer {
             }
             device.cmd_end_rendering(cmd);
         }
+        if let Some(q) = &self.fragments {
+            q.end(cmd);
+        }
         if let Some(q) = &self.timestamps {
             q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
         }
@@ -414,9 +428,11 @@ impl Renderer {
             return Ok(None);
         };
         let ns = q.read_ns()?;
+        let fragments = self.fragments.as_ref().map(|f| f.read()).transpose()?;
         Ok(Some(PassTimings {
             scene_ms: (ns[1] - ns[0]) * 1e-6,
             post_ms: (ns[2] - ns[1]) * 1e-6,
+            fragments,
         }))
     }
 

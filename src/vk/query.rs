@@ -75,3 +75,66 @@ impl Drop for TimestampQueries {
         unsafe { self.device.raw.destroy_query_pool(self.pool, None) };
     }
 }
+
+/// Owns a one-query pipeline-statistics pool counting fragment shader invocations.
+pub struct FragmentInvocations {
+    device: Arc<Device>,
+    pool: vk::QueryPool,
+}
+
+impl FragmentInvocations {
+    /// `None` when the device lacks `pipelineStatisticsQuery`.
+    pub fn new(device: &Arc<Device>) -> VkResult<Option<Self>> {
+        if !device.features.pipeline_statistics {
+            return Ok(None);
+        }
+        let info = vk::QueryPoolCreateInfo::default()
+            .query_type(vk::QueryType::PIPELINE_STATISTICS)
+            .query_count(1)
+            .pipeline_statistics(vk::QueryPipelineStatisticFlags::FRAGMENT_SHADER_INVOCATIONS);
+        let pool =
+            unsafe { device.raw.create_query_pool(&info, None) }.call("vkCreateQueryPool")?;
+        Ok(Some(FragmentInvocations {
+            device: device.clone(),
+            pool,
+        }))
+    }
+
+    /// Resets the query; record outside a render pass instance, before `begin`.
+    pub fn reset(&self, cmd: vk::CommandBuffer) {
+        unsafe { self.device.raw.cmd_reset_query_pool(cmd, self.pool, 0, 1) };
+    }
+
+    pub fn begin(&self, cmd: vk::CommandBuffer) {
+        unsafe {
+            self.device
+                .raw
+                .cmd_begin_query(cmd, self.pool, 0, vk::QueryControlFlags::empty())
+        };
+    }
+
+    pub fn end(&self, cmd: vk::CommandBuffer) {
+        unsafe { self.device.raw.cmd_end_query(cmd, self.pool, 0) };
+    }
+
+    /// The count of the last frame (waits for it). Call after the frame's fence.
+    pub fn read(&self) -> VkResult<u64> {
+        let mut value = [0u64];
+        unsafe {
+            self.device.raw.get_query_pool_results(
+                self.pool,
+                0,
+                &mut value,
+                vk::QueryResultFlags::TYPE_64 | vk::QueryResultFlags::WAIT,
+            )
+        }
+        .call("vkGetQueryPoolResults")?;
+        Ok(value[0])
+    }
+}
+
+impl Drop for FragmentInvocations {
+    fn drop(&mut self) {
+        unsafe { self.device.raw.destroy_query_pool(self.pool, None) };
+    }
+}

@@ -1,0 +1,173 @@
+//! `error_vs_time.png` / `.svg`: mean texel error against GPU time, log-log, one panel per view
+//! angle, one point per technique and setting, the Pareto front (no other point is both faster and
+//! more accurate) drawn as a line.
+
+use super::report::BenchResult;
+use plotters::coord::Shift;
+use plotters::prelude::*;
+use std::path::Path;
+use std::sync::Once;
+
+/// Plotters draws text with ab_glyph from a registered font (the machine has no fontconfig); the
+/// font comes from egui's font crate.
+pub fn register_font() {
+    static ONCE: Once = Once::new();
+    ONCE.call_once(|| {
+        let _ = plotters::style::register_font(
+            "sans-serif",
+            FontStyle::Normal,
+            epaint_default_fonts::UBUNTU_LIGHT,
+        );
+    });
+}
+
+/// Errors below this are drawn at it (a log axis has no zero).
+const ERROR_FLOOR: f64 = 1e-3;
+
+const PALETTE: [RGBColor; 9] = [
+    RGBColor(120, 120, 120),
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(214, 39, 40),
+    RGBColor(148, 103, 189),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(0, 0, 0),
+];
+
+/// Writes the chart as PNG and SVG next to each other (`stem.png`, `stem.svg`).
+pub fn write_chart(
+    stem: &Path,
+    results: &[BenchResult],
+    techniques: &[String],
+) -> Result<(), String> {
+    register_font();
+    let size = (1400u32, 900u32);
+    let png = stem.with_extension("png");
+    let mut buffer = vec![255u8; (size.0 * size.1 * 3) as usize];
+    {
+        let root = BitMapBackend::with_buffer(&mut buffer, size).into_drawing_area();
+        draw(&root, results, techniques).map_err(|e| format!("chart: {e}"))?;
+        root.present().map_err(|e| format!("chart: {e}"))?;
+    }
+    image::save_buffer(&png, &buffer, size.0, size.1, image::ColorType::Rgb8)
+        .map_err(|e| format!("cannot write {}: {e}", png.display()))?;
+    let svg = stem.with_extension("svg");
+    let root = SVGBackend::new(&svg, size).into_drawing_area();
+    draw(&root, results, techniques).map_err(|e| format!("chart: {e}"))?;
+    root.present()
+        .map_err(|e| format!("cannot write {}: {e}", svg.display()))
+}
+
+fn draw<DB: DrawingBackend>(
+    root: &DrawingArea<DB, Shift>,
+    results: &[BenchResult],
+    techniques: &[String],
+) -> Result<(), Box<dyn std::error::Error + 'static>>
+where
+    DB::ErrorType: 'static,
+{
+    root.fill(&WHITE)?;
+    let mut views: Vec<f64> = results.iter().map(|r| r.view_deg).collect();
+    views.sort_by(f64::total_cmp);
+    views.dedup();
+    let titled = root.titled(
+        "mean texel error against GPU time (scene pass, median)",
+        ("sans-serif", 24),
+    )?;
+    let columns = views.len().clamp(1, 3);
+    let rows = views.len().div_ceil(columns).max(1);
+    let panels = titled.split_evenly((rows, columns));
+    let (tmin, tmax) = bounds(results.iter().map(|r| r.gpu_ms.median));
+    let (emin, emax) = bounds(
+        results
+            .iter()
+            .map(|r| r.uv_error_texels.mean.max(ERROR_FLOOR)),
+    );
+    for (panel, view) in panels.iter().zip(&views) {
+        let mut chart = ChartBuilder::on(panel)
+            .caption(
+                format!("{view} degrees from the normal"),
+                ("sans-serif", 18),
+            )
+            .margin(10)
+            .x_label_area_size(36)
+            .y_label_area_size(56)
+            .build_cartesian_2d((tmin..tmax).log_scale(), (emin..emax).log_scale())?;
+        chart
+            .configure_mesh()
+            .x_desc("GPU ms")
+            .y_desc("mean texel error")
+            .label_style(("sans-serif", 12))
+            .draw()?;
+        let here: Vec<&BenchResult> = results.iter().filter(|r| r.view_deg == *view).collect();
+        let point = |r: &BenchResult| (r.gpu_ms.median, r.uv_error_texels.mean.max(ERROR_FLOOR));
+        chart.draw_series(LineSeries::new(
+            pareto_front(&here, |r| point(r)),
+            BLACK.stroke_width(1),
+        ))?;
+        for (i, name) in techniques.iter().enumerate() {
+            let colour = PALETTE[i % PALETTE.len()];
+            let points: Vec<_> = here
+                .iter()
+                .filter(|r| &r.technique == name)
+                .map(|r| point(r))
+                .collect();
+            chart
+                .draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled())))?
+                .label(name.clone())
+                .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .label_font(("sans-serif", 12))
+            .draw()?;
+    }
+    Ok(())
+}
+
+/// Log-axis bounds with a margin; never empty.
+fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+    let (lo, hi) = values
+        .filter(|v| v.is_finite() && *v > 0.0)
+        .fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));
+    if lo > hi {
+        return (0.1, 10.0);
+    }
+    (lo / 1.5, (hi * 1.5).max(lo * 2.0))
+}
+
+/// The points no other point beats in both time and error, by increasing time.
+pub fn pareto_front<T>(items: &[T], point: impl Fn(&T) -> (f64, f64)) -> Vec<(f64, f64)> {
+    let mut points: Vec<(f64, f64)> = items.iter().map(point).collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0).then(a.1.total_cmp(&b.1)));
+    let mut front: Vec<(f64, f64)> = Vec::new();
+    for p in points {
+        if front.last().is_none_or(|last| p.1 < last.1) {
+            front.push(p);
+        }
+    }
+    front
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pareto_front_keeps_only_undominated_points() {
+        let pts = [
+            (1.0, 5.0),
+            (2.0, 3.0),
+            (3.0, 4.0),
+            (4.0, 1.0),
+            (0.5, 9.0),
+            (2.0, 2.5),
+        ];
+        let front = pareto_front(&pts, |p| *p);
+        assert_eq!(front, vec![(0.5, 9.0), (1.0, 5.0), (2.0, 2.5), (4.0, 1.0)]);
+    }
+}

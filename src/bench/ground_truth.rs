@@ -1,0 +1,221 @@
+//! The exact texture coordinate of every pixel: each pixel's camera ray (DESIGN section 5) meets the
+//! plane model's polygon, and from there the exact oracle intersects the bilinear height field.
+//! Multithreaded over rows; f64 throughout.
+
+use super::oracle::{self, HeightField};
+use crate::scene::camera::Camera;
+use crate::scene::shapes::Shape;
+use crate::scene::Model;
+use glam::{DMat4, DVec3};
+
+/// What the oracle needs to know about the measured surface.
+pub struct PlaneSurface<'a> {
+    pub model: &'a Model,
+    pub heights: &'a HeightField,
+    /// Depth of the field in texture-coordinate units.
+    pub height_scale: f64,
+    /// Discard hits outside the model's uv range (the material's `edge_discard`).
+    pub edge_discard: bool,
+}
+
+impl PlaneSurface<'_> {
+    /// Checks that the model is one the oracle can measure: a plane or grid, uniformly scaled.
+    pub fn check(model: &Model) -> Result<(), String> {
+        if !matches!(model.shape.shape, Shape::Plane | Shape::Grid) {
+            return Err(format!(
+                "the error of a {} cannot be measured: the oracle knows the plane and grid shapes",
+                model.shape.shape.name()
+            ));
+        }
+        let s = model.scale;
+        if (s.x - s.y).abs() > 1e-6 * s.x.abs() || (s.x - s.z).abs() > 1e-6 * s.x.abs() {
+            return Err("the measured plane must be scaled uniformly".into());
+        }
+        Ok(())
+    }
+}
+
+/// Exact uv per pixel of a `width` x `height` image, row 0 at the top; `None` where the ray misses.
+pub fn exact_uvs(
+    camera: &Camera,
+    surface: &PlaneSurface<'_>,
+    width: u32,
+    height: u32,
+) -> Vec<Option<[f64; 2]>> {
+    let to_object = surface.model.transform().as_dmat4().inverse();
+    let eye = to_object.transform_point3(camera.eye.as_dvec3());
+    let k = surface.model.shape.tiling as f64;
+    let bounds = surface.edge_discard.then_some([0.0, 0.0, k, k]);
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let rows_per_chunk = (height as usize).div_ceil(threads).max(1);
+    let mut result = vec![None; (width * height) as usize];
+    std::thread::scope(|scope| {
+        for (chunk_index, chunk) in result
+            .chunks_mut(rows_per_chunk * width as usize)
+            .enumerate()
+        {
+            let first_row = chunk_index * rows_per_chunk;
+            scope.spawn(move || {
+                for (i, out) in chunk.iter_mut().enumerate() {
+                    let x = (i % width as usize) as u32;
+                    let y = (first_row + i / width as usize) as u32;
+                    let dir = to_object.transform_vector3(camera.pixel_ray(x, y, width, height));
+                    *out = pixel(surface, &to_object, eye, dir, k, bounds);
+                }
+            });
+        }
+    });
+    result
+}
+
+fn pixel(
+    surface: &PlaneSurface<'_>,
+    _to_object: &DMat4,
+    eye: DVec3,
+    dir: DVec3,
+    k: f64,
+    bounds: Option<[f64; 4]>,
+) -> Option<[f64; 2]> {
+    // The polygon is y = 0 in object space, |x|, |z| <= 1, seen from above (its back is culled).
+    if dir.y >= 0.0 || eye.y <= 0.0 {
+        return None;
+    }
+    let t = -eye.y / dir.y;
+    let p = eye + dir * t;
+    if p.x.abs() > 1.0 || p.z.abs() > 1.0 {
+        return None;
+    }
+    let uv0 = [k * (p.x + 1.0) * 0.5, k * (1.0 - p.z) * 0.5];
+    // Tangent space of the plane: T = +X, B = -Z, N = +Y; V points to the eye.
+    let v = (-dir).normalize();
+    let view_ts = [v.x, -v.z, v.y];
+    oracle::intersect(surface.heights, surface.height_scale, uv0, view_ts, bounds).map(|h| h.uv)
+}
+
+/// The measured plane of a scene, with its height field loaded: what `exact_uvs` needs, owned.
+pub struct MeasuredPlane {
+    pub model: Model,
+    pub field: HeightField,
+    /// The height map's size, the unit of the texel error.
+    pub texture_size: [u32; 2],
+    pub texture_label: String,
+    pub height_scale: f64,
+    pub edge_discard: bool,
+}
+
+impl MeasuredPlane {
+    /// The scene's one plane model and its material's height field. `max_size` is the device's
+    /// largest image side.
+    pub fn of_scene(scene: &crate::scene::Scene, max_size: u32) -> Result<Self, String> {
+        if scene.models.len() != 1 {
+            return Err(format!(
+                "{}: error measurement needs a scene of one plane model; it has {}",
+                scene.source,
+                scene.models.len()
+            ));
+        }
+        let model = scene.models[0].clone();
+        PlaneSurface::check(&model)?;
+        let material = &scene.materials[model.material];
+        let set = crate::scene::texture_set::load(&material.textures, max_size)?;
+        let heights = set
+            .height
+            .heights()
+            .ok_or("the texture set's height map is not 16-bit")?;
+        Ok(MeasuredPlane {
+            field: HeightField::new(
+                set.height.width as usize,
+                set.height.height as usize,
+                heights,
+            ),
+            texture_size: [set.height.width, set.height.height],
+            texture_label: set.height.label.clone(),
+            height_scale: material.params.height_scale as f64,
+            edge_discard: material.params.edge_discard,
+            model,
+        })
+    }
+
+    /// Exact uv per pixel for `camera`.
+    pub fn exact(&self, camera: &Camera, width: u32, height: u32) -> Vec<Option<[f64; 2]>> {
+        let surface = PlaneSurface {
+            model: &self.model,
+            heights: &self.field,
+            height_scale: self.height_scale,
+            edge_discard: self.edge_discard,
+        };
+        exact_uvs(camera, &surface, width, height)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::shapes::ShapeDesc;
+    use glam::Vec3;
+
+    fn plane(tiling: f32) -> Model {
+        Model {
+            shape: ShapeDesc {
+                shape: Shape::Plane,
+                tiling,
+                subdivisions: 0,
+            },
+            material: 0,
+            position: Vec3::ZERO,
+            rotation_deg: Vec3::ZERO,
+            scale: Vec3::ONE,
+        }
+    }
+
+    #[test]
+    fn straight_down_hits_below_each_pixel_centre() {
+        let model = plane(2.0);
+        let heights = HeightField::from_fn(4, 4, |_, _| 0.5);
+        let surface = PlaneSurface {
+            model: &model,
+            heights: &heights,
+            height_scale: 0.1,
+            edge_discard: false,
+        };
+        let mut camera = Camera {
+            eye: Vec3::new(0.0, 1.5, 0.0),
+            target: Vec3::ZERO,
+            ..Camera::default()
+        };
+        let uvs = exact_uvs(&camera, &surface, 33, 33);
+        // The centre pixel looks straight down at (0, 0, 0): uv (1, 1) with tiling 2, whatever the depth.
+        let centre = uvs[16 * 33 + 16].unwrap();
+        assert!((centre[0] - 1.0).abs() < 1e-9 && (centre[1] - 1.0).abs() < 1e-9);
+        // With -Z as up (looking down +Y's opposite), the top row sees -Z: v = k (1 - z) / 2 > 1.
+        let top = uvs[16].unwrap();
+        assert!(top[1] > 1.0, "{top:?}");
+        assert!(uvs[0].is_some());
+        // From 3 units up, fov 60 sees 1.73 units each side: the corners look past the plane.
+        camera.eye.y = 3.0;
+        let uvs = exact_uvs(&camera, &surface, 33, 33);
+        assert!(uvs[0].is_none() && uvs[16 * 33 + 16].is_some());
+    }
+
+    #[test]
+    fn oblique_rays_travel_away_from_the_eye() {
+        let model = plane(1.0);
+        let heights = HeightField::from_fn(8, 8, |_, _| 0.0);
+        let surface = PlaneSurface {
+            model: &model,
+            heights: &heights,
+            height_scale: 0.1,
+            edge_discard: false,
+        };
+        let camera = Camera {
+            eye: Vec3::new(0.0, 1.0, 1.0),
+            target: Vec3::ZERO,
+            ..Camera::default()
+        };
+        let uvs = exact_uvs(&camera, &surface, 9, 9);
+        // The centre ray comes from +Z at 45 degrees and sinks 0.1 uv: it moves 0.1 toward -Z, +v.
+        let c = uvs[4 * 9 + 4].unwrap();
+        assert!((c[0] - 0.5).abs() < 1e-9);
+        assert!((c[1] - 0.6).abs() < 1e-6, "{c:?}");
+    }
+}
