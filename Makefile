@@ -7,13 +7,9 @@
 setup:
 	./scripts/setup.sh
 
-# The main job: today every technique rendered on the built-in default scene, with its GPU time.
+# The main job: the benchmark on the built-in default scene, into target/tmtechs-bench/.
 bench: setup
-	cargo build
-	mkdir -p target/tmtechs-render
-	for t in $$(./target/debug/tmtechs list techniques | cut -d' ' -f1); do \
-		./target/debug/tmtechs render --technique $$t --out target/tmtechs-render/$$t.png || exit 1; \
-	done
+	cargo run -- bench
 
 # Every test, on lavapipe with the validation layer on.
 test: setup

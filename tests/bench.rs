@@ -1,0 +1,155 @@
+//! The benchmark's correctness: its outputs and schema, the reference against the exact oracle,
+//! and the ordering of the techniques' errors. No test here asserts a time.
+
+mod common;
+
+use common::Gpu;
+use std::path::PathBuf;
+use tmtechs::bench::report::BenchReport;
+use tmtechs::bench::run::{run, BenchConfig};
+use tmtechs::permutation::Technique;
+
+fn out_dir(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// A small, fast configuration: correctness does not need many frames.
+fn small(name: &str, techniques: &[Technique], views: &[f64]) -> BenchConfig {
+    BenchConfig {
+        techniques: techniques.to_vec(),
+        views_deg: views.to_vec(),
+        width: 96,
+        height: 72,
+        frames: 1,
+        warmup: 0,
+        ..BenchConfig::quick(out_dir(name))
+    }
+}
+
+fn mean_error(report: &BenchReport, technique: &str, view: f64, max_layers: Option<f64>) -> f64 {
+    report
+        .results
+        .iter()
+        .find(|r| {
+            r.technique == technique
+                && r.view_deg == view
+                && max_layers.is_none_or(|l| r.settings.get("max_layers") == Some(&l))
+        })
+        .unwrap_or_else(|| panic!("no result for {technique} at {view}"))
+        .uv_error_texels
+        .mean
+}
+
+#[test]
+fn quick_run_writes_every_output_and_the_schema() {
+    let gpu = Gpu::open();
+    let dir = out_dir("bench-quick");
+    let config = BenchConfig {
+        frames: 2,
+        warmup: 1,
+        ..BenchConfig::quick(dir.clone())
+    };
+    let report = run(&gpu.device, &config).unwrap();
+    for file in [
+        "results.json",
+        "results.csv",
+        "report.md",
+        "error_vs_time.png",
+        "error_vs_time.svg",
+    ] {
+        let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
+        assert!(meta.len() > 100, "{file} is nearly empty");
+    }
+    // Every technique (and the reference) at both quick views, each with its picture and heat map.
+    assert_eq!(report.results.len(), 9 * 2);
+    for r in &report.results {
+        assert!(dir.join(&r.picture).exists() && dir.join(&r.error_map).exists());
+    }
+    // The schema of docs/bench-format.md.
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    for key in ["device", "driver", "api"] {
+        assert!(json[key].is_string(), "{key}");
+    }
+    assert_eq!(json["size"], serde_json::json!([128, 96]));
+    let results = json["results"].as_array().unwrap();
+    for r in results {
+        assert!(r["technique"].is_string() && r["view_deg"].is_number());
+        assert!(r["settings"].is_object());
+        for k in ["median", "min", "p90", "max"] {
+            assert!(r["gpu_ms"][k].as_f64().unwrap() >= 0.0, "gpu_ms.{k}");
+        }
+        for k in ["mean", "p95", "max"] {
+            assert!(r["uv_error_texels"][k].as_f64().unwrap() >= 0.0);
+        }
+        for k in ["over_1_texel", "coverage_mismatch", "image_rmse"] {
+            let v = r[k].as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&v), "{k} = {v}");
+        }
+        assert!(r["ns_per_fragment"].is_number() || r["ns_per_fragment"].is_null());
+    }
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + report.results.len());
+    gpu.finish();
+}
+
+#[test]
+fn reference_matches_the_oracle() {
+    let gpu = Gpu::open();
+    let report = run(
+        &gpu.device,
+        &small(
+            "bench-reference",
+            &[Technique::Reference],
+            &[0.0, 45.0, 70.0],
+        ),
+    )
+    .unwrap();
+    for view in [0.0, 45.0, 70.0] {
+        let e = mean_error(&report, "reference", view, None);
+        assert!(
+            e < 0.05,
+            "reference at {view} degrees: mean texel error {e}"
+        );
+    }
+    gpu.finish();
+}
+
+#[test]
+fn refinement_beats_steep_and_more_layers_never_hurt() {
+    let gpu = Gpu::open();
+    let views = [45.0, 70.0, 80.0];
+    let mut config = small(
+        "bench-layers",
+        &[Technique::SteepParallax, Technique::Relief, Technique::Pom],
+        &views,
+    );
+    config.sweep = true;
+    let report = run(&gpu.device, &config).unwrap();
+    for view in views {
+        let steep = mean_error(&report, "steep-parallax", view, Some(32.0));
+        for refined in ["relief", "pom"] {
+            let e = mean_error(&report, refined, view, Some(32.0));
+            assert!(
+                e < steep,
+                "{refined} at {view}: {e} is not below steep's {steep}"
+            );
+        }
+        // Doubling the layers may not make the error larger, beyond 10% and 0.02 texel of noise.
+        for technique in ["steep-parallax", "pom"] {
+            let errors: Vec<f64> = [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
+                .iter()
+                .map(|l| mean_error(&report, technique, view, Some(*l)))
+                .collect();
+            for pair in errors.windows(2) {
+                assert!(
+                    pair[1] <= pair[0] * 1.1 + 0.02,
+                    "{technique} at {view}: error grew with layers: {errors:?}"
+                );
+            }
+        }
+    }
+    gpu.finish();
+}
