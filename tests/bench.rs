@@ -84,7 +84,12 @@ fn quick_run_writes_every_output_and_the_schema() {
         for k in ["mean", "p95", "max"] {
             assert!(r["uv_error_texels"][k].as_f64().unwrap() >= 0.0);
         }
-        for k in ["over_1_texel", "coverage_mismatch", "image_rmse"] {
+        for k in [
+            "over_1_texel",
+            "coverage_mismatch",
+            "image_rmse",
+            "image_flip",
+        ] {
             let v = r[k].as_f64().unwrap();
             assert!((0.0..=1.0).contains(&v), "{k} = {v}");
         }

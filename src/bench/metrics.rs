@@ -101,6 +101,20 @@ pub fn image_rmse(a: &[u8], b: &[u8]) -> f64 {
     }
 }
 
+/// Mean FLIP error (NVIDIA's perceptual metric, 0 = identical, 1 = maximal) of two RGBA8 sRGB
+/// images at the default viewing conditions (67 pixels per degree).
+pub fn image_flip(reference: &[u8], test: &[u8], width: u32, height: u32) -> f64 {
+    let rgb = |rgba: &[u8]| -> Vec<u8> {
+        rgba.chunks_exact(4)
+            .flat_map(|p| [p[0], p[1], p[2]])
+            .collect()
+    };
+    let reference = nv_flip::FlipImageRgb8::with_data(width, height, &rgb(reference));
+    let test = nv_flip::FlipImageRgb8::with_data(width, height, &rgb(test));
+    let error = nv_flip::flip(reference, test, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
+    nv_flip::FlipPool::from_image(&error).mean() as f64
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -124,6 +138,16 @@ mod tests {
         // Four pixels are covered by either; two by only one of them.
         assert_eq!(e.coverage_mismatch, 0.5);
         assert!(per_pixel[2].is_nan() && per_pixel[0] == 0.0);
+    }
+
+    #[test]
+    fn flip_of_images() {
+        let a: Vec<u8> = (0..16 * 16)
+            .flat_map(|i| [(i % 256) as u8, 90, 30, 255])
+            .collect();
+        assert!(image_flip(&a, &a, 16, 16) < 1e-6);
+        let b: Vec<u8> = a.iter().map(|v| 255 - v).collect();
+        assert!(image_flip(&a, &b, 16, 16) > 0.3);
     }
 
     #[test]

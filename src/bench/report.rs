@@ -28,6 +28,8 @@ pub struct BenchResult {
     pub coverage_mismatch: f64,
     /// RMSE of the tone-mapped picture against the `reference` technique's, in [0, 1].
     pub image_rmse: Option<f64>,
+    /// Mean FLIP error of the picture against the reference's, in [0, 1].
+    pub image_flip: Option<f64>,
     /// Pixels where both the technique and the exact surface hit.
     pub compared_pixels: usize,
     /// The picture and the error heat map, relative to the output folder.
@@ -69,13 +71,13 @@ impl BenchReport {
 
     pub fn write_csv(&self, path: &Path) -> Result<(), String> {
         let mut out = String::from(
-            "technique,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse\n",
+            "technique,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.view_deg,
                 settings_text(&r.settings),
@@ -92,6 +94,7 @@ impl BenchReport {
                 r.over_1_texel,
                 r.coverage_mismatch,
                 opt(r.image_rmse),
+                opt(r.image_flip),
             )
             .unwrap();
         }
@@ -101,12 +104,12 @@ impl BenchReport {
     /// The table of `report.md`, also printed at the end of a run.
     pub fn table(&self) -> String {
         let mut out = String::from(
-            "| technique | view | settings | GPU ms (median) | p90 | ns/fragment | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+            "| technique | view | settings | GPU ms (median) | p90 | ns/fragment | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE | FLIP |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for r in &self.results {
             writeln!(
                 out,
-                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.3} | {:.1}% | {:.2}% | {} |",
+                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.3} | {:.1}% | {:.2}% | {} | {} |",
                 r.technique,
                 r.view_deg,
                 settings_text(&r.settings),
@@ -120,6 +123,9 @@ impl BenchReport {
                 100.0 * r.over_1_texel,
                 100.0 * r.coverage_mismatch,
                 r.image_rmse
+                    .map(|v| format!("{v:.4}"))
+                    .unwrap_or_else(|| "-".into()),
+                r.image_flip
                     .map(|v| format!("{v:.4}"))
                     .unwrap_or_else(|| "-".into()),
             )
@@ -156,7 +162,8 @@ impl BenchReport {
              Texel error is `|uv - uv_exact| * texture size` against the exact ray/bilinear \
              height-field intersection, over the pixels both cover; `> 1 texel` is the share of \
              those pixels more than one texel off. Image RMSE is against the `reference` \
-             technique's picture (tone-mapped, [0, 1]).\n"
+             technique's picture (tone-mapped, [0, 1]); FLIP is NVIDIA's perceptual difference (mean, \
+             [0, 1]) against the same picture.\n"
         )
         .unwrap();
         writeln!(out, "![error against time](error_vs_time.png)\n").unwrap();

@@ -4,7 +4,7 @@
 
 use super::chart::write_chart;
 use super::ground_truth::MeasuredPlane;
-use super::metrics::{image_rmse, uv_errors};
+use super::metrics::{image_flip, image_rmse, uv_errors};
 use super::outputs::write_error_map;
 use super::report::{BenchReport, BenchResult};
 use super::stats::TimeStats;
@@ -278,6 +278,9 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
             let image_rmse = reference_pictures
                 .get(&key)
                 .map(|r| image_rmse(r, &picture));
+            let image_flip = reference_pictures
+                .get(&key)
+                .map(|r| image_flip(r, &picture, w, h));
             let gpu_ms = TimeStats::of(&scene_ms).unwrap_or_default();
             results.push(BenchResult {
                 technique: setting.technique.name().into(),
@@ -293,6 +296,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
                 over_1_texel: errors.over_1_texel,
                 coverage_mismatch: errors.coverage_mismatch,
                 image_rmse,
+                image_flip,
                 compared_pixels: errors.compared,
                 picture: picture_path,
                 error_map: error_path,
