@@ -6,6 +6,7 @@ mod common;
 use common::{render, Gpu};
 use glam::Vec3;
 use tmtechs::permutation::Technique;
+use tmtechs::render::headless::Headless;
 use tmtechs::scene::light::Light;
 use tmtechs::scene::presets;
 
@@ -115,4 +116,37 @@ fn validation_catches_a_leaked_object() {
         "destroying a device with a live sampler {raw:?} must be reported"
     );
     std::mem::forget(device);
+}
+
+#[test]
+fn updating_the_scene_matches_building_it_afresh() {
+    let gpu = Gpu::open();
+    let normal = presets::by_name("default").unwrap();
+    let mut pom = normal.clone();
+    pom.set_technique(Technique::Pom);
+    pom.materials[0].params.height_scale = 0.07;
+    let fresh = render(&gpu, &pom, 64, 48);
+
+    let mut headless = Headless::new(&gpu.device, &normal, 64, 48, false).unwrap();
+    headless.render(&normal).unwrap();
+    assert_eq!(headless.renderer.pipeline_count(), 1);
+    // A new technique: its maps are loaded and its pipeline built.
+    headless.update_scene(&pom).unwrap();
+    headless.render(&pom).unwrap();
+    assert_eq!(headless.read_hdr().unwrap(), fresh.hdr);
+    assert_eq!(headless.renderer.pipeline_count(), 2);
+    // Back to normal mapping: the cached pipeline serves, nothing new is built.
+    headless.update_scene(&normal).unwrap();
+    headless.render(&normal).unwrap();
+    assert_eq!(headless.renderer.pipeline_count(), 2);
+    // A parameter only: rewritten in place, and the picture follows it.
+    let mut deeper = pom.clone();
+    deeper.materials[0].params.height_scale = 0.02;
+    headless.update_scene(&deeper).unwrap();
+    headless.render(&deeper).unwrap();
+    let shallow = headless.read_hdr().unwrap();
+    assert_eq!(shallow, render(&gpu, &deeper, 64, 48).hdr);
+    assert_ne!(shallow, fresh.hdr);
+    drop(headless);
+    gpu.finish();
 }

@@ -45,6 +45,7 @@ impl Headless {
                 extent,
                 output_format: OUTPUT_FORMAT,
                 measure,
+                frames_in_flight: 1,
             },
         )?;
         let output = Image::new(
@@ -75,11 +76,17 @@ impl Headless {
             after: state::TRANSFER_SRC,
         };
         let cmd = self.commands.begin()?;
-        self.renderer.record(cmd, scene, &target);
+        self.renderer.record(cmd, 0, scene, &target);
         self.commands.submit(&[], &[])?;
         self.commands.wait()?;
         self.frames += 1;
-        Ok(self.renderer.last_timings()?)
+        Ok(self.renderer.timings(0)?)
+    }
+
+    /// Switches to `scene` (see `Renderer::update_scene`); every frame was waited for, so the GPU
+    /// is idle.
+    pub fn update_scene(&mut self, scene: &Scene) -> Result<(), RenderError> {
+        self.renderer.update_scene(&mut self.commands, scene)
     }
 
     /// The tone-mapped output, RGBA8 sRGB, rows top to bottom. Needs one `render` first.

@@ -4,34 +4,35 @@
 //! A frame is the scene pass (HDR colour + depth [+ measured uv]) and the post pass (tone map into
 //! the target), with a timestamp before, between and after.
 
+pub mod frame_slot;
 pub mod gpu_material;
 pub mod gpu_mesh;
 pub mod headless;
 pub mod pipelines;
 pub mod plan;
 pub mod post;
+pub mod scene_gpu;
 pub mod targets;
 pub mod uniforms;
 
 use crate::permutation::PermutationKey;
 use crate::scene::texture::TextureError;
-use crate::scene::{shapes, texture_set, Scene};
+use crate::scene::Scene;
 use crate::vk::barrier::{state, transition, ImageTransition};
-use crate::vk::descriptors::{write_set, Binding, DescriptorPool};
 use crate::vk::pipeline::Pipeline;
-use crate::vk::query::{FragmentInvocations, TimestampQueries};
 use crate::vk::sampler::{Sampler, SamplerDesc};
-use crate::vk::{Buffer, BufferDesc, Commands, Device, VkError};
+use crate::vk::{Commands, Device, VkError};
 use ash::vk;
-use gpu_material::{Fallbacks, GpuMaterial, MaterialMaps, MaterialSamplers};
-use gpu_mesh::GpuMesh;
+use frame_slot::FrameSlot;
+use gpu_material::{Fallbacks, MaterialSamplers};
 use pipelines::{surface_pipeline, SurfaceLayouts};
 use plan::Plan;
 use post::PostPass;
+use scene_gpu::SceneGpu;
 use std::collections::BTreeMap;
 use std::sync::Arc;
 use targets::SceneTargets;
-use uniforms::{DrawPush, FrameUniforms, MaterialUniforms, PostPush};
+use uniforms::{FrameUniforms, PostPush};
 
 /// Why a renderer could not be built or a frame not drawn.
 #[derive(thiserror::Error, Debug)]
@@ -72,32 +73,24 @@ pub struct RendererDesc {
     pub output_format: vk::Format,
     /// Add the measured-uv attachment (benchmark, tests).
     pub measure: bool,
-}
-
-/// A model ready to draw.
-struct DrawItem {
-    mesh: GpuMesh,
-    material: usize,
-    push: DrawPush,
+    /// Frame slots (uniforms, queries) for frames the GPU may still be drawing.
+    pub frames_in_flight: usize,
 }
 
 pub struct Renderer {
     // Field order is drop order: everything that uses a layout, pool or sampler goes first.
-    pub plan: Plan,
-    pipelines: BTreeMap<PermutationKey, Pipeline>,
-    draws: Vec<DrawItem>,
-    materials: Vec<GpuMaterial>,
-    frame_uniforms: Buffer,
-    frame_set: vk::DescriptorSet,
+    content: SceneGpu,
+    /// Every pipeline built so far, by permutation and wireframe: a change back is free.
+    pipelines: BTreeMap<(PermutationKey, bool), Pipeline>,
+    frames: Vec<FrameSlot>,
     post: PostPass,
     pub targets: SceneTargets,
-    timestamps: Option<TimestampQueries>,
-    fragments: Option<FragmentInvocations>,
-    _pool: DescriptorPool,
     layouts: SurfaceLayouts,
-    _fallbacks: Fallbacks,
-    _samplers: [Sampler; 3],
-    extent: vk::Extent2D,
+    fallbacks: Fallbacks,
+    samplers: [Sampler; 3],
+    desc: RendererDesc,
+    /// The scene the content was built or last updated from.
+    built_from: Scene,
     device: Arc<Device>,
 }
 
@@ -109,26 +102,6 @@ impl Renderer {
         scene: &Scene,
         desc: &RendererDesc,
     ) -> Result<Self, RenderError> {
-        scene.check().map_err(RenderError::Scene)?;
-        let max_size = device.physical.limits.max_image_dimension2_d;
-
-        // CPU side first: texture sets, then the plan from what they offer.
-        let mut sets = Vec::new();
-        for m in &scene.materials {
-            let set = texture_set::load(&m.textures, max_size)
-                .map_err(|e| RenderError::Scene(format!("material `{}`: {e}", m.name)))?;
-            sets.push(set);
-        }
-        let plan = Plan::new(scene, desc.measure, |i| {
-            (sets[i].specular.is_some(), sets[i].ao.is_some())
-        });
-        if plan.tessellation && !device.features.tessellation {
-            return Err(RenderError::Scene(format!(
-                "{} uses tessellation, which device `{}` does not support",
-                scene.source, device.physical.name
-            )));
-        }
-
         let samplers = [
             Sampler::new(device, &SamplerDesc::MATERIAL)?,
             Sampler::new(device, &SamplerDesc::HEIGHT)?,
@@ -136,88 +109,22 @@ impl Renderer {
         ];
         let fallbacks = Fallbacks::new(device, commands)?;
         let layouts = SurfaceLayouts::new(device)?;
-        let n = scene.materials.len() as u32;
-        let pool = DescriptorPool::new(
-            device,
-            1 + n,
-            &[
-                (vk::DescriptorType::UNIFORM_BUFFER, 1 + n),
-                (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 5 * n),
-            ],
-        )?;
-        // Meshes, and the uv range each material's model covers (for edge discard).
-        let mut draws = Vec::new();
-        let mut uv_bounds = vec![[f32::MAX, f32::MAX, f32::MIN, f32::MIN]; scene.materials.len()];
-        for (i, model) in scene.models.iter().enumerate() {
-            let mesh = shapes::build(&model.shape);
-            let b = &mut uv_bounds[model.material];
-            for v in &mesh.vertices {
-                b[0] = b[0].min(v.uv[0]);
-                b[1] = b[1].min(v.uv[1]);
-                b[2] = b[2].max(v.uv[0]);
-                b[3] = b[3].max(v.uv[1]);
-            }
-            draws.push(DrawItem {
-                mesh: GpuMesh::upload(device, commands, &mesh, &format!("model{i}"))?,
-                material: model.material,
-                push: DrawPush::new(model.transform()),
-            });
-        }
-
         let material_samplers = MaterialSamplers {
             maps: samplers[0].raw,
             height: samplers[1].raw,
         };
-        let mut materials = Vec::new();
-        for ((m, set), ((needs, _), bounds)) in scene
-            .materials
-            .iter()
-            .zip(sets)
-            .zip(plan.materials.iter().zip(&uv_bounds))
-        {
-            let maps = MaterialMaps {
-                colour: needs.colour.then_some(set.colour),
-                normal: needs.normal.then_some(set.normal),
-                height: needs.height.then_some(set.height),
-                specular: set.specular.filter(|_| needs.specular),
-                ao: set.ao.filter(|_| needs.ao),
-            };
-            let bounds = if bounds[0] <= bounds[2] {
-                *bounds
-            } else {
-                [0.0, 0.0, 1.0, 1.0]
-            };
-            materials.push(GpuMaterial::new(
-                device,
-                commands,
-                &maps,
-                *needs,
-                &MaterialUniforms::new(m, bounds),
-                &pool,
-                &layouts.material,
-                &fallbacks,
-                &material_samplers,
-            )?);
-        }
-
-        let mut pipelines = BTreeMap::new();
-        for key in &plan.permutations {
-            pipelines.insert(
-                *key,
-                surface_pipeline(device, &layouts, key, plan.wireframe)?,
-            );
-        }
-
-        let frame_size = std::mem::size_of::<FrameUniforms>() as u64;
-        let frame_uniforms =
-            Buffer::new(device, &BufferDesc::uniform(frame_size, "frame uniforms"))?;
-        let frame_set = pool.allocate(&layouts.frame)?;
-        write_set(
+        let content = SceneGpu::new(
             device,
-            frame_set,
-            &[Binding::Uniform(frame_uniforms.raw, frame_size)],
-        );
-
+            commands,
+            scene,
+            desc.measure,
+            &layouts,
+            &fallbacks,
+            &material_samplers,
+        )?;
+        let frames = (0..desc.frames_in_flight.max(1))
+            .map(|_| FrameSlot::new(device, &layouts))
+            .collect::<Result<Vec<_>, _>>()?;
         let targets = SceneTargets::new(device, desc.extent, desc.measure)?;
         let post = PostPass::new(
             device,
@@ -225,51 +132,109 @@ impl Renderer {
             targets.hdr.view,
             samplers[2].raw,
         )?;
-        let timestamps = TimestampQueries::new(device, 3).ok();
-        let fragments = FragmentInvocations::new(device)?;
-
-        Ok(Renderer {
-            plan,
-            pipelines,
-            draws,
-            materials,
-            frame_uniforms,
-            frame_set,
+        let mut renderer = Renderer {
+            content,
+            pipelines: BTreeMap::new(),
+            frames,
             post,
             targets,
-            timestamps,
-            fragments,
-            _pool: pool,
             layouts,
-            _fallbacks: fallbacks,
-            _samplers: samplers,
-            extent: desc.extent,
+            fallbacks,
+            samplers,
+            desc: *desc,
+            built_from: scene.clone(),
             device: device.clone(),
-        })
+        };
+        renderer.build_pipelines()?;
+        Ok(renderer)
     }
 
-    /// Records one frame of `scene` (camera, lights and settings are read each frame) into `cmd`,
-    /// drawing into `target`. The caller submits `cmd` and must not record the next frame before
-    /// this one has finished on the GPU (the frame uniforms are single-buffered).
-    pub fn record(&mut self, cmd: vk::CommandBuffer, scene: &Scene, target: &RenderTarget) {
+    /// Builds the pipelines of the current plan that the cache lacks.
+    fn build_pipelines(&mut self) -> Result<(), RenderError> {
+        let wireframe = self.content.plan.wireframe;
+        for key in &self.content.plan.permutations {
+            if !self.pipelines.contains_key(&(*key, wireframe)) {
+                let pipeline = surface_pipeline(&self.device, &self.layouts, key, wireframe)?;
+                self.pipelines.insert((*key, wireframe), pipeline);
+            }
+        }
+        Ok(())
+    }
+
+    /// Makes the renderer draw `scene` from now on: parameters are rewritten in place; other
+    /// content (models, texture sets, maps a new technique reads) is rebuilt; missing pipelines are
+    /// built once. The GPU must be idle (the caller waits; changes are rare and user-driven).
+    pub fn update_scene(
+        &mut self,
+        commands: &mut Commands,
+        scene: &Scene,
+    ) -> Result<(), RenderError> {
+        scene.check().map_err(RenderError::Scene)?;
+        if self.content.fits(scene, &self.built_from) {
+            self.content.update_parameters(scene);
+        } else {
+            let samplers = MaterialSamplers {
+                maps: self.samplers[0].raw,
+                height: self.samplers[1].raw,
+            };
+            self.content = SceneGpu::new(
+                &self.device,
+                commands,
+                scene,
+                self.desc.measure,
+                &self.layouts,
+                &self.fallbacks,
+                &samplers,
+            )?;
+        }
+        self.built_from = scene.clone();
+        self.build_pipelines()
+    }
+
+    /// New target size (a resized window). The GPU must be idle.
+    pub fn resize(&mut self, extent: vk::Extent2D) -> Result<(), RenderError> {
+        self.targets = SceneTargets::new(&self.device, extent, self.desc.measure)?;
+        self.post
+            .set_input(self.targets.hdr.view, self.samplers[2].raw);
+        self.desc.extent = extent;
+        Ok(())
+    }
+
+    /// The plan the renderer currently draws.
+    pub fn plan(&self) -> &Plan {
+        &self.content.plan
+    }
+
+    /// Records one frame of `scene` (camera, lights and settings are read each frame) into `cmd`
+    /// with frame slot `slot`, drawing into `target`. The caller submits `cmd`, and must not reuse
+    /// `slot` before the GPU has finished this frame.
+    pub fn record(
+        &mut self,
+        cmd: vk::CommandBuffer,
+        slot: usize,
+        scene: &Scene,
+        target: &RenderTarget,
+    ) {
         let device = &self.device.raw;
-        let aspect = self.extent.width as f32 / self.extent.height.max(1) as f32;
+        let extent = self.desc.extent;
+        let aspect = extent.width as f32 / extent.height.max(1) as f32;
         let max_tess = self
             .device
             .physical
             .limits
             .max_tessellation_generation_level as f32;
         let frame = FrameUniforms::new(scene, aspect, max_tess);
-        self.frame_uniforms.write(0, std::slice::from_ref(&frame));
+        let slot = &mut self.frames[slot];
+        slot.uniforms.write(0, std::slice::from_ref(&frame));
 
-        if let Some(q) = &self.fragments {
+        if let Some(q) = &slot.fragments {
             q.reset(cmd);
         }
-        if let Some(q) = &self.timestamps {
+        if let Some(q) = &slot.timestamps {
             q.reset(cmd);
             q.write(cmd, vk::PipelineStageFlags2::TOP_OF_PIPE, 0);
         }
-        if let Some(q) = &self.fragments {
+        if let Some(q) = &slot.fragments {
             q.begin(cmd);
         }
 
@@ -317,7 +282,7 @@ impl Renderer {
             });
         let area = vk::Rect2D {
             offset: vk::Offset2D::default(),
-            extent: self.extent,
+            extent,
         };
         let rendering = vk::RenderingInfo::default()
             .render_area(area)
@@ -328,18 +293,19 @@ impl Renderer {
         // submission (the caller waits before dropping or re-recording).
         unsafe {
             device.cmd_begin_rendering(cmd, &rendering);
-            set_viewport(device, cmd, self.extent);
-            for draw in &self.draws {
-                let material = &self.materials[draw.material];
-                let key = self.plan.materials[draw.material].1;
-                let pipeline = &self.pipelines[&key];
+            set_viewport(device, cmd, extent);
+            let wireframe = self.content.plan.wireframe;
+            for draw in &self.content.draws {
+                let material = &self.content.materials[draw.material];
+                let key = self.content.plan.materials[draw.material].1;
+                let pipeline = &self.pipelines[&(key, wireframe)];
                 device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
                 device.cmd_bind_descriptor_sets(
                     cmd,
                     vk::PipelineBindPoint::GRAPHICS,
                     self.layouts.pipeline.raw,
                     0,
-                    &[self.frame_set, material.set],
+                    &[slot.set, material.set],
                     &[],
                 );
                 device.cmd_push_constants(
@@ -355,10 +321,10 @@ impl Renderer {
             }
             device.cmd_end_rendering(cmd);
         }
-        if let Some(q) = &self.fragments {
+        if let Some(q) = &slot.fragments {
             q.end(cmd);
         }
-        if let Some(q) = &self.timestamps {
+        if let Some(q) = &slot.timestamps {
             q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
         }
 
@@ -408,7 +374,7 @@ impl Renderer {
             device.cmd_draw(cmd, 3, 1, 0, 0);
             device.cmd_end_rendering(cmd);
         }
-        if let Some(q) = &self.timestamps {
+        if let Some(q) = &slot.timestamps {
             q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 2);
         }
         transition(
@@ -422,21 +388,12 @@ impl Renderer {
         );
     }
 
-    /// GPU times of the last recorded frame; call after its submission has completed.
-    pub fn last_timings(&self) -> Result<Option<PassTimings>, VkError> {
-        let Some(q) = &self.timestamps else {
-            return Ok(None);
-        };
-        let ns = q.read_ns()?;
-        let fragments = self.fragments.as_ref().map(|f| f.read()).transpose()?;
-        Ok(Some(PassTimings {
-            scene_ms: (ns[1] - ns[0]) * 1e-6,
-            post_ms: (ns[2] - ns[1]) * 1e-6,
-            fragments,
-        }))
+    /// GPU times of the frame last recorded with `slot`; call after its submission has completed.
+    pub fn timings(&self, slot: usize) -> Result<Option<PassTimings>, VkError> {
+        self.frames[slot].timings()
     }
 
-    /// Number of pipelines built for the scene (one per distinct permutation).
+    /// Number of pipelines built so far (one per distinct permutation and polygon mode).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.len()
     }

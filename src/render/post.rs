@@ -15,6 +15,7 @@ pub struct PostPass {
     pub set: vk::DescriptorSet,
     _pool: DescriptorPool,
     _set_layout: DescriptorSetLayout,
+    device: Arc<Device>,
 }
 
 impl PostPass {
@@ -63,6 +64,16 @@ impl PostPass {
             set,
             _pool: pool,
             _set_layout: set_layout,
+            device: device.clone(),
         })
+    }
+
+    /// Points the pass at a new HDR image (after a resize; the GPU must be idle).
+    pub fn set_input(&mut self, hdr_view: vk::ImageView, sampler: vk::Sampler) {
+        write_set(
+            &self.device,
+            self.set,
+            &[Binding::Texture(hdr_view, sampler)],
+        );
     }
 }

@@ -1,0 +1,51 @@
+//! What each frame in flight owns: its frame uniforms and their descriptor set, and its queries.
+//! A slot may be rewritten only after the GPU has finished the frame that last used it.
+
+use super::uniforms::FrameUniforms;
+use super::{PassTimings, SurfaceLayouts};
+use crate::vk::descriptors::{write_set, Binding, DescriptorPool};
+use crate::vk::query::{FragmentInvocations, TimestampQueries};
+use crate::vk::{Buffer, BufferDesc, Device, VkError, VkResult};
+use ash::vk;
+use std::sync::Arc;
+
+/// Owns one frame's uniform buffer, descriptor set (in the slot's pool) and queries.
+pub struct FrameSlot {
+    pub uniforms: Buffer,
+    pub set: vk::DescriptorSet,
+    pub timestamps: Option<TimestampQueries>,
+    pub fragments: Option<FragmentInvocations>,
+    _pool: DescriptorPool,
+}
+
+impl FrameSlot {
+    pub fn new(device: &Arc<Device>, layouts: &SurfaceLayouts) -> VkResult<Self> {
+        let size = std::mem::size_of::<FrameUniforms>() as u64;
+        let uniforms = Buffer::new(device, &BufferDesc::uniform(size, "frame uniforms"))?;
+        let pool = DescriptorPool::new(device, 1, &[(vk::DescriptorType::UNIFORM_BUFFER, 1)])?;
+        let set = pool.allocate(&layouts.frame)?;
+        write_set(device, set, &[Binding::Uniform(uniforms.raw, size)]);
+        Ok(FrameSlot {
+            uniforms,
+            set,
+            // Timestamps 0: before the scene pass, 1: after it, 2: after the post passes.
+            timestamps: TimestampQueries::new(device, 3).ok(),
+            fragments: FragmentInvocations::new(device)?,
+            _pool: pool,
+        })
+    }
+
+    /// The GPU times of the frame last recorded in this slot; call after its fence.
+    pub fn timings(&self) -> Result<Option<PassTimings>, VkError> {
+        let Some(q) = &self.timestamps else {
+            return Ok(None);
+        };
+        let ns = q.read_ns()?;
+        let fragments = self.fragments.as_ref().map(|f| f.read()).transpose()?;
+        Ok(Some(PassTimings {
+            scene_ms: (ns[1] - ns[0]) * 1e-6,
+            post_ms: (ns[2] - ns[1]) * 1e-6,
+            fragments,
+        }))
+    }
+}
