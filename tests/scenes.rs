@@ -2,40 +2,37 @@
 //! layer on, and the layer says nothing (errors and warnings, leak reports at teardown included).
 //! Small images keep it to seconds on lavapipe.
 
+mod common;
+
+use common::Gpu;
 use tmtechs::render::headless::Headless;
 use tmtechs::scene::{presets, texture_set, xml, Scene};
 
 /// Renders each scene once on one validated device, then tears everything down and asserts the
-/// validation layer reported nothing. Returns each frame's output pixels.
-fn render_validated(scenes: &[Scene]) -> Vec<Vec<u8>> {
-    let device =
-        tmtechs::gpu::open(true, None).expect("a Vulkan device (lavapipe) with validation");
-    let counts = device
-        .instance
-        .validation_counts()
-        .expect("validation is on");
+/// validation layer reported nothing (`Gpu::finish`). Returns each frame's HDR pixels.
+fn render_validated(scenes: &[Scene]) -> Vec<Vec<f32>> {
+    let gpu = Gpu::open();
     let mut frames = Vec::new();
     for scene in scenes {
-        let mut headless = Headless::new(&device, scene, 96, 72, false)
+        // Not common::render: a failure here must say which scene.
+        let mut headless = Headless::new(&gpu.device, scene, 96, 72, false)
             .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
         headless
             .render(scene)
             .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
-        frames.push(headless.read_output().expect("output readback"));
+        frames.push(headless.read_hdr().expect("hdr readback"));
     }
-    drop(device);
-    assert_eq!(
-        (counts.errors(), counts.warnings()),
-        (0, 0),
-        "validation errors/warnings (see stderr)"
-    );
+    gpu.finish();
     frames
 }
 
-/// Whether the picture shows more than the background: some pixel differs from the corner.
-fn shows_something(pixels: &[u8]) -> bool {
-    let corner = &pixels[..4];
-    pixels.chunks_exact(4).any(|p| p != corner)
+/// Whether the picture shows more than the background, and nothing that is not a number.
+fn shows_something(hdr: &[f32], background: [f32; 3]) -> bool {
+    let finite = hdr.iter().all(|v| v.is_finite());
+    let covered = hdr
+        .chunks_exact(4)
+        .any(|p| (0..3).any(|c| (p[c] - background[c]).abs() > 1e-3));
+    finite && covered
 }
 
 #[test]
@@ -45,8 +42,9 @@ fn every_preset_renders_validation_clean() {
         .iter()
         .map(|p| presets::by_name(p.name).unwrap())
         .collect();
-    for (p, frame) in list.iter().zip(render_validated(&scenes)) {
-        assert!(shows_something(&frame), "preset {} is blank", p.name);
+    for ((p, scene), frame) in list.iter().zip(&scenes).zip(render_validated(&scenes)) {
+        let background = scene.settings.background;
+        assert!(shows_something(&frame, background), "preset {}", p.name);
     }
 }
 
@@ -71,7 +69,43 @@ fn file_map_scenes_render_validation_clean() {
         &shared.join("ogre-rockwall"),
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    for frame in render_validated(&[local, rockwall]) {
-        assert!(shows_something(&frame));
+    let scenes = [local, rockwall];
+    for (scene, frame) in scenes.iter().zip(render_validated(&scenes)) {
+        let background = scene.settings.background;
+        assert!(shows_something(&frame, background), "{}", scene.source);
     }
+}
+
+#[test]
+fn render_takes_a_scene_file() {
+    let run = |args: &[&str]| {
+        std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+            .args(args)
+            .current_dir(env!("CARGO_MANIFEST_DIR"))
+            .output()
+            .expect("the tmtechs binary runs")
+    };
+    let out = std::env::temp_dir().join(format!("tmtechs-scene-{}.png", std::process::id()));
+    let out_arg = out.to_str().unwrap();
+    let good = "tests/scenes/good/files.xml";
+    let o = run(&[
+        "render", "--scene", good, "--size", "16x12", "--out", out_arg,
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let _ = std::fs::remove_file(&out);
+    // A bad file: one line naming the file, line and attribute, and a non-zero status.
+    let bad = "tests/scenes/bad/out-of-range.xml";
+    let o = run(&[
+        "render", "--scene", bad, "--size", "16x12", "--out", out_arg,
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.contains(&format!("{bad}:6:")) && stderr.contains("height_scale"),
+        "{stderr}"
+    );
+    // --scene and --preset exclude each other.
+    let o = run(&["render", "--scene", good, "--preset", "default"]);
+    assert!(!o.status.success());
 }

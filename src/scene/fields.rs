@@ -289,7 +289,7 @@ fn map_path(value: &str) -> Option<PathBuf> {
 pub const MATERIAL: &[Field<Material>] = &[
     field("name", |m, v| store(&mut m.name, v.trim().to_string())),
     field("technique", |m, v| {
-        choice(v, &Technique::ALL.map(|t| (t.name(), t))).map(|x| m.technique = x)
+        choice(v, &Technique::COMPILED.map(|t| (t.name(), t))).map(|x| m.technique = x)
     }),
     field("textures", |m, v| {
         let name = choice(v, &texgen::NAMES.map(|n| (n, n)))?;

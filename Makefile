@@ -1,0 +1,20 @@
+# The two commands of README.md. Both install what is missing first (scripts/setup.sh).
+# One cargo profile (dev, optimised in Cargo.toml) serves clippy, tests and the binary: shaderc's
+# C++ build costs ~10 minutes per profile directory.
+
+.PHONY: setup bench test lint
+
+setup:
+	./scripts/setup.sh
+
+# The main job: the benchmark on the built-in default scene, into target/tmtechs-bench/.
+bench: setup
+	cargo run -- bench
+
+# Every test, on lavapipe with the validation layer on.
+test: setup
+	cargo test
+
+lint: setup
+	cargo fmt --check
+	cargo clippy --all-targets -- -D warnings
