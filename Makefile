@@ -13,7 +13,7 @@ bench: setup
 
 # Every test, on lavapipe with the validation layer on.
 test: setup
-	cargo test
+	./scripts/test.sh
 
 lint: setup
 	cargo fmt --check
