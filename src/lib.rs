@@ -1,6 +1,7 @@
 //! tmtechs: surface-detail techniques on raw Vulkan, timed with GPU timestamps and measured against
 //! an exact ground truth. The library holds everything; `main.rs` is the thin command line.
 
+pub mod app;
 pub mod bench;
 pub mod gpu;
 pub mod permutation;

@@ -5,6 +5,7 @@ use anyhow::{anyhow, bail, Context, Result};
 use clap::{Args, Parser, Subcommand};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use tmtechs::app::{ScriptAction, ViewerOptions};
 use tmtechs::bench::ground_truth::MeasuredPlane;
 use tmtechs::bench::run::BenchConfig;
 use tmtechs::bench::{metrics, outputs};
@@ -44,6 +45,8 @@ enum Command {
     Render(RenderArgs),
     /// Time every technique on the GPU and measure its error against the exact oracle.
     Bench(BenchArgs),
+    /// The interactive viewer: a window with the scene, the camera and every parameter on panels.
+    View(ViewArgs),
     /// List techniques or presets.
     List {
         #[arg(value_enum)]
@@ -85,6 +88,52 @@ struct RenderArgs {
     /// Also write a heat map of the texel error against the exact oracle (plane scenes).
     #[arg(long, value_name = "FILE.png")]
     error_out: Option<PathBuf>,
+}
+
+#[derive(Args)]
+struct ViewArgs {
+    /// A scene file (docs/scene-format.md).
+    #[arg(long, value_name = "FILE", conflicts_with = "preset")]
+    scene: Option<PathBuf>,
+    /// A built-in preset (`tmtechs list presets`); `default` when no --scene is given.
+    #[arg(long, value_name = "NAME")]
+    preset: Option<String>,
+    /// Draw every material with this technique.
+    #[arg(long)]
+    technique: Option<String>,
+    /// Change one scene attribute before the first frame.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
+    /// Window size in pixels.
+    #[arg(long, default_value = "1280x720", value_parser = parse_size)]
+    size: (u32, u32),
+    /// Exit after N frames (for automation).
+    #[arg(long)]
+    frames: Option<u64>,
+    /// With --frames: save the last frame, panels included, as a PNG.
+    #[arg(long, value_name = "FILE.png", requires = "frames")]
+    screenshot: Option<PathBuf>,
+    /// At frame N, apply KEY=VALUE (a --set key) or resize the window (`size=WxH`); repeatable.
+    #[arg(long = "at", value_name = "N:KEY=VALUE", value_parser = parse_script_step)]
+    script: Vec<(u64, ScriptAction)>,
+}
+
+fn parse_script_step(s: &str) -> Result<(u64, ScriptAction), String> {
+    let (frame, action) = s
+        .split_once(':')
+        .ok_or_else(|| format!("`{s}` is not FRAME:KEY=VALUE"))?;
+    let frame = frame
+        .parse::<u64>()
+        .map_err(|_| format!("`{frame}` is not a frame number"))?;
+    let action = match action.strip_prefix("size=") {
+        Some(size) => {
+            let (w, h) = parse_size(size)?;
+            ScriptAction::Resize(w, h)
+        }
+        None if action.contains('=') => ScriptAction::Set(action.to_string()),
+        None => return Err(format!("`{action}` is not KEY=VALUE or size=WxH")),
+    };
+    Ok((frame, action))
 }
 
 #[derive(Args)]
@@ -159,6 +208,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Devices => devices(),
         Command::Render(args) => render(&cli.global, args),
         Command::Bench(args) => bench(&cli.global, args),
+        Command::View(args) => view(&cli.global, args),
     }
 }
 
@@ -235,6 +285,37 @@ fn load_scene(mut scene: Scene, technique: Option<&str>, sets: &[String]) -> Res
     }
     scene.check().map_err(|e| anyhow!(e))?;
     Ok(scene)
+}
+
+fn view(global: &Global, args: ViewArgs) -> Result<()> {
+    let base = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
+    let scene = load_scene(base, args.technique.as_deref(), &args.sets)?;
+    for (_, action) in &args.script {
+        if let ScriptAction::Set(assignment) = action {
+            // Check the keys now, so a typo fails before the window opens.
+            overrides::apply(&mut scene.clone(), assignment).map_err(|e| anyhow!("--at: {e}"))?;
+        }
+    }
+    let report = tmtechs::app::run(ViewerOptions {
+        scene,
+        validate: global.validate,
+        device: global.device.clone(),
+        size: args.size,
+        frames: args.frames,
+        screenshot: args.screenshot,
+        script: args.script,
+    })?;
+    if let Some(path) = &report.screenshot {
+        println!("wrote {} after {} frames", path.display(), report.frames);
+    }
+    if report.validation_errors > 0 || report.validation_warnings > 0 {
+        bail!(
+            "validation reported {} errors and {} warnings",
+            report.validation_errors,
+            report.validation_warnings
+        );
+    }
+    Ok(())
 }
 
 fn render(global: &Global, args: RenderArgs) -> Result<()> {

@@ -60,6 +60,11 @@ impl Commands {
         })
     }
 
+    /// The pool, for a library that records its own one-shot buffers (egui's texture uploads).
+    pub fn pool(&self) -> vk::CommandPool {
+        self.pool
+    }
+
     /// Waits for the previous submission (if any), then begins recording.
     pub fn begin(&mut self) -> VkResult<vk::CommandBuffer> {
         self.wait()?;

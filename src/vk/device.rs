@@ -185,8 +185,9 @@ pub struct Device {
     pub queue: vk::Queue,
     pub queue_family: u32,
     pub features: EnabledFeatures,
-    /// `None` only during drop.
-    allocator: Mutex<Option<Allocator>>,
+    /// Shared with the viewer's egui renderer, which must be dropped before the device. `None`
+    /// only during drop.
+    allocator: Mutex<Option<Arc<Mutex<Allocator>>>>,
 }
 
 impl Device {
@@ -255,16 +256,22 @@ impl Device {
             queue,
             queue_family,
             features,
-            allocator: Mutex::new(Some(allocator)),
+            allocator: Mutex::new(Some(Arc::new(Mutex::new(allocator)))),
         }))
+    }
+
+    /// The allocator, for a library that allocates on its own (egui's renderer). Whoever holds
+    /// it must drop it before the device.
+    pub fn allocator(&self) -> Arc<Mutex<Allocator>> {
+        let guard = self.allocator.lock().unwrap_or_else(|e| e.into_inner());
+        guard.clone().expect("allocator alive while the device is")
     }
 
     /// Allocates device memory for a resource.
     pub fn allocate(&self, desc: &AllocationCreateDesc<'_>) -> VkResult<Allocation> {
-        let mut guard = self.allocator.lock().unwrap_or_else(|e| e.into_inner());
-        guard
-            .as_mut()
-            .expect("allocator alive while the device is")
+        let allocator = self.allocator();
+        let mut allocator = allocator.lock().unwrap_or_else(|e| e.into_inner());
+        allocator
             .allocate(desc)
             .map_err(|source| VkError::Allocation {
                 name: desc.name.to_string(),
@@ -274,21 +281,18 @@ impl Device {
 
     /// Returns memory to the allocator. Errors here mean a double free: a bug, reported on stderr.
     pub fn free(&self, allocation: Allocation) {
-        let mut guard = self.allocator.lock().unwrap_or_else(|e| e.into_inner());
-        if let Some(allocator) = guard.as_mut() {
-            if let Err(e) = allocator.free(allocation) {
-                eprintln!("tmtechs: freeing GPU memory failed: {e}");
-            }
+        let allocator = self.allocator();
+        let mut allocator = allocator.lock().unwrap_or_else(|e| e.into_inner());
+        if let Err(e) = allocator.free(allocation) {
+            eprintln!("tmtechs: freeing GPU memory failed: {e}");
         }
     }
 
     /// Bytes of device memory currently allocated through the allocator.
     pub fn allocated_bytes(&self) -> u64 {
-        let guard = self.allocator.lock().unwrap_or_else(|e| e.into_inner());
-        guard
-            .as_ref()
-            .map(|a| a.generate_report().total_allocated_bytes)
-            .unwrap_or(0)
+        let allocator = self.allocator();
+        let allocator = allocator.lock().unwrap_or_else(|e| e.into_inner());
+        allocator.generate_report().total_allocated_bytes
     }
 
     /// Waits until the queue is idle (used before teardown and for readbacks).
@@ -309,6 +313,9 @@ impl Drop for Device {
             .get_mut()
             .unwrap_or_else(|e| e.into_inner())
             .take();
+        if allocator.as_ref().is_some_and(|a| Arc::strong_count(a) > 1) {
+            eprintln!("tmtechs: the GPU allocator outlives its device (a holder was not dropped)");
+        }
         drop(allocator);
         unsafe { self.raw.destroy_device(None) };
     }

@@ -17,6 +17,7 @@ pub mod instance;
 pub mod pipeline;
 pub mod query;
 pub mod sampler;
+pub mod swapchain;
 
 pub use ash::vk;
 pub use buffer::{Buffer, BufferDesc};

@@ -1,0 +1,366 @@
+//! The viewer's parameter panel as data: each widget names its scene attribute by the same key as
+//! `--set` and scene files (`material.height_scale`, `light0.linear`, ...), so the panel, the command
+//! line and the XML can never disagree. A widget reads its value with `get` and writes it through
+//! `scene::overrides::apply`.
+
+use crate::permutation::Technique;
+use crate::scene::light::Light;
+use crate::scene::material::Material;
+use crate::scene::overrides;
+use crate::scene::Scene;
+
+/// How a number is edited.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Kind {
+    Slider { min: f32, max: f32 },
+    Whole { min: u32, max: u32 },
+    Toggle,
+}
+
+/// One widget: a label, its key under the object (`material0.` + key), and how to read it.
+pub struct Param<T> {
+    pub label: &'static str,
+    pub key: &'static str,
+    pub kind: Kind,
+    pub get: fn(&T) -> f32,
+    /// Shown only for materials whose technique this returns true for.
+    pub shown: fn(Technique) -> bool,
+}
+
+fn always(_: Technique) -> bool {
+    true
+}
+fn parallax_family(t: Technique) -> bool {
+    matches!(
+        t,
+        Technique::Parallax | Technique::SteepParallax | Technique::Relief | Technique::Pom
+    )
+}
+fn reads_height(t: Technique) -> bool {
+    t.reads_height()
+}
+fn only_parallax(t: Technique) -> bool {
+    t == Technique::Parallax
+}
+fn layered(t: Technique) -> bool {
+    t.supports_self_shadow()
+}
+fn only_relief(t: Technique) -> bool {
+    t == Technique::Relief
+}
+fn geometric(t: Technique) -> bool {
+    matches!(t, Technique::Displacement | Technique::Tessellation)
+}
+fn only_tessellation(t: Technique) -> bool {
+    t == Technique::Tessellation
+}
+
+const fn slider<T>(
+    label: &'static str,
+    key: &'static str,
+    min: f32,
+    max: f32,
+    get: fn(&T) -> f32,
+    shown: fn(Technique) -> bool,
+) -> Param<T> {
+    Param {
+        label,
+        key,
+        kind: Kind::Slider { min, max },
+        get,
+        shown,
+    }
+}
+
+const fn toggle<T>(
+    label: &'static str,
+    key: &'static str,
+    get: fn(&T) -> f32,
+    shown: fn(Technique) -> bool,
+) -> Param<T> {
+    Param {
+        label,
+        key,
+        kind: Kind::Toggle,
+        get,
+        shown,
+    }
+}
+
+fn b(v: bool) -> f32 {
+    if v {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// The material panel, in the thesis' order.
+pub const MATERIAL_PARAMS: &[Param<Material>] = &[
+    slider(
+        "shininess",
+        "shininess",
+        0.0,
+        256.0,
+        |m| m.params.shininess,
+        always,
+    ),
+    toggle(
+        "colour map",
+        "use_colour_map",
+        |m| b(m.params.use_colour_map),
+        always,
+    ),
+    toggle(
+        "specular map",
+        "use_specular_map",
+        |m| b(m.params.use_specular_map),
+        always,
+    ),
+    toggle("AO map", "use_ao_map", |m| b(m.params.use_ao_map), always),
+    slider(
+        "AO strength",
+        "ao_strength",
+        0.0,
+        1.0,
+        |m| m.params.ao_strength,
+        always,
+    ),
+    slider(
+        "height scale",
+        "height_scale",
+        0.0,
+        0.3,
+        |m| m.params.height_scale,
+        reads_height,
+    ),
+    slider(
+        "height bias",
+        "height_bias",
+        -0.1,
+        0.1,
+        |m| m.params.height_bias,
+        only_parallax,
+    ),
+    slider(
+        "effect clamp",
+        "effect_clamp",
+        0.0,
+        1.0,
+        |m| m.params.effect_clamp,
+        only_parallax,
+    ),
+    toggle(
+        "offset limiting",
+        "offset_limiting",
+        |m| b(m.params.offset_limiting),
+        only_parallax,
+    ),
+    slider(
+        "min layers",
+        "min_layers",
+        1.0,
+        256.0,
+        |m| m.params.min_layers,
+        layered,
+    ),
+    slider(
+        "max layers",
+        "max_layers",
+        1.0,
+        256.0,
+        |m| m.params.max_layers,
+        layered,
+    ),
+    Param {
+        label: "binary steps",
+        key: "binary_steps",
+        kind: Kind::Whole { min: 0, max: 16 },
+        get: |m| m.params.binary_steps as f32,
+        shown: only_relief,
+    },
+    toggle(
+        "edge discard",
+        "edge_discard",
+        |m| b(m.params.edge_discard),
+        parallax_family,
+    ),
+    toggle(
+        "self-shadow",
+        "self_shadow",
+        |m| b(m.params.self_shadow),
+        layered,
+    ),
+    slider(
+        "shadow strength",
+        "shadow_strength",
+        0.0,
+        1.0,
+        |m| m.params.shadow_strength,
+        layered,
+    ),
+    toggle(
+        "shadow only",
+        "show_shadow_only",
+        |m| b(m.params.show_shadow_only),
+        layered,
+    ),
+    slider(
+        "tess. factor",
+        "tess_factor",
+        1.0,
+        64.0,
+        |m| m.params.tess_factor,
+        only_tessellation,
+    ),
+    slider(
+        "tess. dist. min",
+        "tess_dist_min",
+        0.0,
+        20.0,
+        |m| m.params.tess_dist_min,
+        only_tessellation,
+    ),
+    slider(
+        "tess. dist. max",
+        "tess_dist_max",
+        0.0,
+        50.0,
+        |m| m.params.tess_dist_max,
+        only_tessellation,
+    ),
+    slider(
+        "position modifier",
+        "displacement_offset",
+        -0.2,
+        0.2,
+        |m| m.params.displacement_offset,
+        geometric,
+    ),
+];
+
+/// The numbers of one light's panel (vectors and the type are edited separately).
+pub const LIGHT_PARAMS: &[Param<Light>] = &[
+    slider("ambient", "ambient", 0.0, 1.0, |l| l.ambient, always),
+    slider("diffuse", "diffuse", 0.0, 2.0, |l| l.diffuse, always),
+    slider("specular", "specular", 0.0, 2.0, |l| l.specular, always),
+    slider("constant", "constant", 0.0, 2.0, |l| l.constant, always),
+    slider("linear", "linear", 0.0, 1.0, |l| l.linear, always),
+    slider("quadratic", "quadratic", 0.0, 1.0, |l| l.quadratic, always),
+    slider("inner cut-off", "inner", 0.0, 90.0, |l| l.inner_deg, always),
+    slider("outer cut-off", "outer", 0.0, 90.0, |l| l.outer_deg, always),
+];
+
+/// The text `--set` takes for `value` of a widget of `kind`.
+pub fn value_text(kind: Kind, value: f32) -> String {
+    match kind {
+        Kind::Toggle => (value != 0.0).to_string(),
+        Kind::Whole { .. } => (value.round().max(0.0) as u32).to_string(),
+        Kind::Slider { .. } => format!("{value}"),
+    }
+}
+
+/// Writes `value` into `object.key` (e.g. `material0`, `light2`) of `scene`.
+pub fn apply<T>(
+    scene: &mut Scene,
+    object: &str,
+    param: &Param<T>,
+    value: f32,
+) -> Result<(), String> {
+    overrides::apply(
+        scene,
+        &format!("{object}.{}={}", param.key, value_text(param.kind, value)),
+    )
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::presets;
+
+    /// A value inside the widget's range that differs from the current one.
+    fn other_value(kind: Kind, current: f32) -> f32 {
+        match kind {
+            Kind::Toggle => 1.0 - current.min(1.0),
+            Kind::Whole { min, max } => {
+                if current as u32 == max {
+                    min as f32
+                } else {
+                    max as f32
+                }
+            }
+            Kind::Slider { min, max } => {
+                let v = min + 0.37 * (max - min);
+                if (v - current).abs() < 1e-6 {
+                    min + 0.61 * (max - min)
+                } else {
+                    v
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn every_material_widget_writes_the_field_it_reads() {
+        for param in MATERIAL_PARAMS {
+            let mut scene = presets::by_name("pom").unwrap();
+            let before = (param.get)(&scene.materials[0]);
+            let mut value = other_value(param.kind, before);
+            // Keep min <= max while moving one of them.
+            if param.key == "min_layers" {
+                value = value.min(scene.materials[0].params.max_layers);
+            }
+            apply(&mut scene, "material0", param, value)
+                .unwrap_or_else(|e| panic!("{}: {e}", param.key));
+            let after = (param.get)(&scene.materials[0]);
+            assert!(
+                (after - value).abs() < 1e-4,
+                "{}: wrote {value}, read {after}",
+                param.key
+            );
+            // And nothing else changed: reading every other widget gives its old value.
+            let fresh = presets::by_name("pom").unwrap();
+            for other in MATERIAL_PARAMS.iter().filter(|p| p.key != param.key) {
+                assert_eq!(
+                    (other.get)(&scene.materials[0]),
+                    (other.get)(&fresh.materials[0]),
+                    "{} moved {}",
+                    param.key,
+                    other.key
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn every_light_widget_writes_the_field_it_reads() {
+        for param in LIGHT_PARAMS {
+            let mut scene = presets::by_name("default").unwrap();
+            let before = (param.get)(&scene.lights[0]);
+            let value = other_value(param.kind, before);
+            apply(&mut scene, "light0", param, value)
+                .unwrap_or_else(|e| panic!("{}: {e}", param.key));
+            assert!(
+                ((param.get)(&scene.lights[0]) - value).abs() < 1e-4,
+                "{}",
+                param.key
+            );
+        }
+    }
+
+    #[test]
+    fn shown_widgets_follow_the_technique() {
+        let shown = |t: Technique| -> Vec<&str> {
+            MATERIAL_PARAMS
+                .iter()
+                .filter(|p| (p.shown)(t))
+                .map(|p| p.key)
+                .collect()
+        };
+        assert!(!shown(Technique::Normal).contains(&"height_scale"));
+        assert!(shown(Technique::Pom).contains(&"self_shadow"));
+        assert!(shown(Technique::Relief).contains(&"binary_steps"));
+        assert!(!shown(Technique::Pom).contains(&"binary_steps"));
+        assert!(shown(Technique::Tessellation).contains(&"tess_factor"));
+    }
+}

@@ -1,0 +1,492 @@
+//! The viewer's panels (egui): the thesis' menus (main, material, lights, model, camera, settings,
+//! scene) plus live GPU times and a frame-time graph. Every edit goes through `params::apply` or
+//! `overrides::apply` on the scene, by the names `--set` uses.
+
+use super::camera_controller::CameraController;
+use super::params::{self, Kind, Param, LIGHT_PARAMS, MATERIAL_PARAMS};
+use crate::permutation::Technique;
+use crate::render::PassTimings;
+use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
+use crate::scene::shapes::Shape;
+use crate::scene::{overrides, presets, texgen, Scene};
+use crate::vk::swapchain::PresentMode;
+use glam::Vec3;
+use std::collections::VecDeque;
+
+/// Frame times kept for the graph.
+const GRAPH_FRAMES: usize = 240;
+
+/// What the panels show and edit.
+pub struct UiState {
+    pub scene: Scene,
+    pub controller: CameraController,
+    pub present_mode: PresentMode,
+    pub show_help: bool,
+    pub scene_path: String,
+    /// The last error or notice, shown at the top of the panel.
+    pub message: Option<String>,
+    /// Exponentially smoothed GPU times.
+    pub gpu: PassTimings,
+    pub frame_ms: VecDeque<f32>,
+}
+
+/// What the panels asked for this frame.
+#[derive(Default)]
+pub struct UiActions {
+    /// The scene's content or parameters changed (the renderer must update).
+    pub scene_changed: bool,
+    pub present_mode_changed: bool,
+    pub screenshot: bool,
+    /// Load this scene file.
+    pub load_scene: Option<std::path::PathBuf>,
+}
+
+impl UiState {
+    pub fn new(scene: Scene, present_mode: PresentMode) -> Self {
+        UiState {
+            controller: CameraController::new(&scene.camera),
+            scene,
+            present_mode,
+            show_help: false,
+            scene_path: String::new(),
+            message: None,
+            gpu: PassTimings::default(),
+            frame_ms: VecDeque::new(),
+        }
+    }
+
+    /// Folds one frame's GPU times and CPU frame time into the smoothed values and the graph.
+    pub fn record_times(&mut self, timings: Option<PassTimings>, frame_ms: f32) {
+        if let Some(t) = timings {
+            let k = 0.1;
+            self.gpu.scene_ms += (t.scene_ms - self.gpu.scene_ms) * k;
+            self.gpu.post_ms += (t.post_ms - self.gpu.post_ms) * k;
+            self.gpu.fragments = t.fragments;
+        }
+        self.frame_ms.push_back(frame_ms);
+        while self.frame_ms.len() > GRAPH_FRAMES {
+            self.frame_ms.pop_front();
+        }
+    }
+
+    /// Applies a `--set` assignment if the scene it makes is valid; otherwise keeps the scene
+    /// and shows why.
+    pub fn set(&mut self, assignment: &str, actions: &mut UiActions) {
+        let mut scene = self.scene.clone();
+        let result = overrides::apply(&mut scene, assignment).and_then(|()| scene.check());
+        self.commit(scene, result, actions);
+    }
+
+    fn set_param<T>(
+        &mut self,
+        object: &str,
+        param: &Param<T>,
+        value: f32,
+        actions: &mut UiActions,
+    ) {
+        let mut scene = self.scene.clone();
+        let result = params::apply(&mut scene, object, param, value).and_then(|()| scene.check());
+        self.commit(scene, result, actions);
+    }
+
+    fn commit(&mut self, scene: Scene, result: Result<(), String>, actions: &mut UiActions) {
+        match result {
+            Ok(()) => {
+                self.scene = scene;
+                actions.scene_changed = true;
+            }
+            Err(e) => self.message = Some(e),
+        }
+    }
+}
+
+/// Draws every panel into `ui`; returns what the user asked for.
+pub fn draw(ui: &mut egui::Ui, state: &mut UiState) -> UiActions {
+    let mut actions = UiActions::default();
+    egui::Panel::left("tmtechs panels")
+        .default_size(300.0)
+        .max_size(360.0)
+        .show(ui, |ui| {
+            egui::ScrollArea::vertical().show(ui, |ui| {
+                if let Some(message) = state.message.clone() {
+                    ui.horizontal(|ui| {
+                        ui.colored_label(egui::Color32::from_rgb(255, 120, 80), &message);
+                        if ui.small_button("x").clicked() {
+                            state.message = None;
+                        }
+                    });
+                }
+                main_section(ui, state, &mut actions);
+                timing_section(ui, state);
+                material_section(ui, state, &mut actions);
+                light_section(ui, state, &mut actions);
+                model_section(ui, state, &mut actions);
+                camera_section(ui, state);
+                settings_section(ui, state, &mut actions);
+                scene_section(ui, state, &mut actions);
+            });
+        });
+    let ctx = ui.ctx().clone();
+    egui::Window::new("Help")
+        .open(&mut state.show_help)
+        .default_width(420.0)
+        .show(&ctx, help);
+    actions
+}
+
+fn main_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions) {
+    ui.heading("tmtechs");
+    ui.horizontal(|ui| {
+        egui::ComboBox::from_label("preset")
+            .selected_text("choose")
+            .show_ui(ui, |ui| {
+                for p in presets::list() {
+                    if ui.selectable_label(false, p.name).clicked() {
+                        if let Some(scene) = presets::by_name(p.name) {
+                            state.controller = CameraController::new(&scene.camera);
+                            state.scene = scene;
+                            actions.scene_changed = true;
+                        }
+                    }
+                }
+            });
+        ui.checkbox(&mut state.show_help, "help");
+        if ui.button("screenshot (F12)").clicked() {
+            actions.screenshot = true;
+        }
+    });
+    ui.label(format!("scene: {}", state.scene.source));
+}
+
+fn timing_section(ui: &mut egui::Ui, state: &mut UiState) {
+    egui::CollapsingHeader::new("GPU time")
+        .default_open(true)
+        .show(ui, |ui| {
+            let g = &state.gpu;
+            ui.label(format!(
+                "scene pass {:.3} ms, post pass {:.3} ms",
+                g.scene_ms, g.post_ms
+            ));
+            if let Some(f) = g.fragments {
+                ui.label(format!(
+                    "{f} fragments, {:.1} ns per fragment",
+                    g.scene_ms * 1e6 / f.max(1) as f64
+                ));
+            }
+            let last = state.frame_ms.back().copied().unwrap_or(0.0);
+            ui.label(format!("frame {last:.1} ms (CPU clock)"));
+            frame_graph(ui, &state.frame_ms);
+        });
+}
+
+/// The frame-time graph: one bar per frame, scaled to the slowest.
+fn frame_graph(ui: &mut egui::Ui, times: &VecDeque<f32>) {
+    let (rect, _) =
+        ui.allocate_exact_size(egui::vec2(ui.available_width(), 48.0), egui::Sense::hover());
+    let painter = ui.painter_at(rect);
+    painter.rect_filled(rect, 2.0, egui::Color32::from_gray(30));
+    let max = times.iter().copied().fold(1.0f32, f32::max);
+    let n = GRAPH_FRAMES as f32;
+    for (i, t) in times.iter().enumerate() {
+        let x = rect.left() + rect.width() * i as f32 / n;
+        let h = rect.height() * (t / max).min(1.0);
+        painter.line_segment(
+            [
+                egui::pos2(x, rect.bottom()),
+                egui::pos2(x, rect.bottom() - h),
+            ],
+            egui::Stroke::new(1.0, egui::Color32::from_rgb(120, 200, 120)),
+        );
+    }
+    painter.text(
+        rect.left_top(),
+        egui::Align2::LEFT_TOP,
+        format!("{max:.0} ms"),
+        egui::FontId::monospace(10.0),
+        egui::Color32::GRAY,
+    );
+}
+
+fn param_widget<T>(ui: &mut egui::Ui, param: &Param<T>, current: f32) -> Option<f32> {
+    let mut v = current;
+    let changed = match param.kind {
+        Kind::Slider { min, max } => ui
+            .add(egui::Slider::new(&mut v, min..=max).text(param.label))
+            .changed(),
+        Kind::Whole { min, max } => {
+            let mut n = v as u32;
+            let r = ui.add(egui::Slider::new(&mut n, min..=max).text(param.label));
+            v = n as f32;
+            r.changed()
+        }
+        Kind::Toggle => {
+            let mut on = v != 0.0;
+            let r = ui.checkbox(&mut on, param.label);
+            v = if on { 1.0 } else { 0.0 };
+            r.changed()
+        }
+    };
+    changed.then_some(v)
+}
+
+fn material_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions) {
+    egui::CollapsingHeader::new("Material")
+        .default_open(true)
+        .show(ui, |ui| {
+            for i in 0..state.scene.materials.len() {
+                let object = format!("material{i}");
+                let m = state.scene.materials[i].clone();
+                ui.label(format!("`{}`", m.name));
+                egui::ComboBox::from_id_salt(format!("technique{i}"))
+                    .selected_text(m.technique.name())
+                    .show_ui(ui, |ui| {
+                        for t in Technique::COMPILED {
+                            if ui.selectable_label(t == m.technique, t.name()).clicked() {
+                                // Self-shadowing belongs to the layered searches only.
+                                if !t.supports_self_shadow() {
+                                    state.set(&format!("{object}.self_shadow=false"), actions);
+                                }
+                                state.set(&format!("{object}.technique={}", t.name()), actions);
+                            }
+                        }
+                    });
+                egui::ComboBox::from_id_salt(format!("textures{i}"))
+                    .selected_text("texture set")
+                    .show_ui(ui, |ui| {
+                        for name in texgen::NAMES {
+                            if ui.selectable_label(false, name).clicked() {
+                                state.set(&format!("{object}.textures={name}"), actions);
+                            }
+                        }
+                    });
+                for param in MATERIAL_PARAMS.iter().filter(|p| (p.shown)(m.technique)) {
+                    if let Some(v) = param_widget(ui, param, (param.get)(&m)) {
+                        state.set_param(&object, param, v, actions);
+                    }
+                }
+                ui.separator();
+            }
+        });
+}
+
+/// Three drag values; `Some` when one changed.
+fn vec3_edit(ui: &mut egui::Ui, label: &str, v: Vec3, speed: f64) -> Option<Vec3> {
+    let mut a = v.to_array();
+    let mut changed = false;
+    ui.horizontal(|ui| {
+        ui.label(label);
+        for c in &mut a {
+            changed |= ui.add(egui::DragValue::new(c).speed(speed)).changed();
+        }
+    });
+    changed.then(|| Vec3::from_array(a))
+}
+
+fn vec_text(v: Vec3) -> String {
+    format!("{},{},{}", v.x, v.y, v.z)
+}
+
+fn light_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions) {
+    egui::CollapsingHeader::new("Lights").show(ui, |ui| {
+        ui.horizontal(|ui| {
+            for term in ["ambient", "diffuse", "specular"] {
+                let mut on = match term {
+                    "ambient" => state.scene.settings.ambient,
+                    "diffuse" => state.scene.settings.diffuse,
+                    _ => state.scene.settings.specular,
+                };
+                if ui.checkbox(&mut on, term).changed() {
+                    state.set(&format!("settings.{term}={on}"), actions);
+                }
+            }
+        });
+        let mut remove = None;
+        for i in 0..state.scene.lights.len() {
+            let l = state.scene.lights[i];
+            let object = format!("light{i}");
+            egui::CollapsingHeader::new(format!("light {i}: {}", l.kind.name()))
+                .id_salt(format!("light{i}"))
+                .show(ui, |ui| {
+                    let mut enabled = l.enabled;
+                    if ui.checkbox(&mut enabled, "enabled").changed() {
+                        state.set(&format!("{object}.enabled={enabled}"), actions);
+                    }
+                    egui::ComboBox::from_id_salt(format!("kind{i}"))
+                        .selected_text(l.kind.name())
+                        .show_ui(ui, |ui| {
+                            for k in [LightKind::Directional, LightKind::Point, LightKind::Spot] {
+                                if ui.selectable_label(k == l.kind, k.name()).clicked() {
+                                    state.set(&format!("{object}.kind={}", k.name()), actions);
+                                }
+                            }
+                        });
+                    let mut colour = l.colour.to_array();
+                    ui.horizontal(|ui| {
+                        ui.label("colour");
+                        if ui.color_edit_button_rgb(&mut colour).changed() {
+                            let c = Vec3::from_array(colour);
+                            state.set(&format!("{object}.colour={}", vec_text(c)), actions);
+                        }
+                    });
+                    if l.kind != LightKind::Point {
+                        if let Some(d) = vec3_edit(ui, "direction", l.direction, 0.01) {
+                            state.set(&format!("{object}.direction={}", vec_text(d)), actions);
+                        }
+                    }
+                    if l.kind != LightKind::Directional {
+                        if let Some(p) = vec3_edit(ui, "position", l.position, 0.01) {
+                            state.set(&format!("{object}.position={}", vec_text(p)), actions);
+                        }
+                    }
+                    for param in LIGHT_PARAMS {
+                        if let Some(v) = param_widget(ui, param, (param.get)(&l)) {
+                            state.set_param(&object, param, v, actions);
+                        }
+                    }
+                    if ui.button("remove").clicked() {
+                        remove = Some(i);
+                    }
+                });
+        }
+        if let Some(i) = remove {
+            state.scene.lights.remove(i);
+            actions.scene_changed = true;
+        }
+        if state.scene.lights.len() < MAX_LIGHTS && ui.button("add point light").clicked() {
+            state
+                .scene
+                .lights
+                .push(Light::point(state.controller.position));
+            actions.scene_changed = true;
+        }
+    });
+}
+
+fn model_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions) {
+    egui::CollapsingHeader::new("Model").show(ui, |ui| {
+        for i in 0..state.scene.models.len() {
+            let m = state.scene.models[i].clone();
+            let object = format!("model{i}");
+            egui::ComboBox::from_id_salt(format!("shape{i}"))
+                .selected_text(m.shape.shape.name())
+                .show_ui(ui, |ui| {
+                    for s in Shape::ALL {
+                        if ui.selectable_label(s == m.shape.shape, s.name()).clicked() {
+                            state.set(&format!("{object}.shape={}", s.name()), actions);
+                        }
+                    }
+                });
+            if let Some(p) = vec3_edit(ui, "position", m.position, 0.01) {
+                state.set(&format!("{object}.position={}", vec_text(p)), actions);
+            }
+            if let Some(r) = vec3_edit(ui, "rotation", m.rotation_deg, 1.0) {
+                state.set(&format!("{object}.rotation={}", vec_text(r)), actions);
+            }
+            if let Some(s) = vec3_edit(ui, "scale", m.scale, 0.01) {
+                state.set(&format!("{object}.scale={}", vec_text(s)), actions);
+            }
+            let mut tiling = m.shape.tiling;
+            if ui
+                .add(egui::Slider::new(&mut tiling, 0.25..=16.0).text("tiling"))
+                .changed()
+            {
+                state.set(&format!("{object}.tiling={tiling}"), actions);
+            }
+        }
+    });
+}
+
+fn camera_section(ui: &mut egui::Ui, state: &mut UiState) {
+    egui::CollapsingHeader::new("Camera").show(ui, |ui| {
+        let c = &mut state.controller;
+        let p = c.position;
+        let f = c.forward();
+        ui.label(format!("position {:.2}, {:.2}, {:.2}", p.x, p.y, p.z));
+        ui.label(format!("direction {:.2}, {:.2}, {:.2}", f.x, f.y, f.z));
+        ui.add(
+            egui::Slider::new(&mut c.speed, 0.01..=100.0)
+                .logarithmic(true)
+                .text("speed"),
+        );
+        ui.add(egui::Slider::new(&mut state.scene.camera.fov_y_deg, 10.0..=120.0).text("fov y"));
+        if ui.button("reset camera").clicked() {
+            c.reset();
+        }
+    });
+}
+
+fn settings_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions) {
+    egui::CollapsingHeader::new("Settings").show(ui, |ui| {
+        let s = state.scene.settings.clone();
+        let mut wireframe = s.wireframe;
+        if ui.checkbox(&mut wireframe, "wireframe").changed() {
+            state.set(&format!("settings.wireframe={wireframe}"), actions);
+        }
+        let mut bg = s.background;
+        ui.horizontal(|ui| {
+            ui.label("background");
+            if ui.color_edit_button_rgb(&mut bg).changed() {
+                state.set(
+                    &format!("settings.background={}", vec_text(Vec3::from_array(bg))),
+                    actions,
+                );
+            }
+        });
+        let mut exposure = s.exposure;
+        if ui
+            .add(egui::Slider::new(&mut exposure, 0.1..=8.0).text("exposure"))
+            .changed()
+        {
+            state.set(&format!("settings.exposure={exposure}"), actions);
+        }
+        let mut aces = s.aces;
+        if ui.checkbox(&mut aces, "ACES tone map").changed() {
+            let name = if aces { "aces" } else { "clamp" };
+            state.set(&format!("settings.tone_map={name}"), actions);
+        }
+        egui::ComboBox::from_label("present mode")
+            .selected_text(state.present_mode.name())
+            .show_ui(ui, |ui| {
+                for mode in PresentMode::ALL {
+                    if ui
+                        .selectable_value(&mut state.present_mode, mode, mode.name())
+                        .clicked()
+                    {
+                        actions.present_mode_changed = true;
+                    }
+                }
+            });
+    });
+}
+
+fn scene_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions) {
+    egui::CollapsingHeader::new("Scene").show(ui, |ui| {
+        ui.horizontal(|ui| {
+            ui.text_edit_singleline(&mut state.scene_path);
+            if ui.button("load").clicked() {
+                actions.load_scene = Some(state.scene_path.clone().into());
+            }
+        });
+        ui.label("or drop a scene file (.xml) or an image onto the window");
+    });
+}
+
+fn help(ui: &mut egui::Ui) {
+    ui.label("Controls");
+    for line in [
+        "W/S or Up/Down: move forward / back",
+        "A/D or Left/Right: move left / right",
+        "Q/E: move down / up",
+        "Shift: move four times faster",
+        "left mouse drag: look around",
+        "mouse wheel: change the speed",
+        "R: reset the camera, F12: screenshot, F1: this help",
+    ] {
+        ui.label(line);
+    }
+    ui.separator();
+    ui.label("Techniques");
+    for t in Technique::COMPILED {
+        ui.label(format!("{}: {}", t.name(), t.description()));
+    }
+}
