@@ -37,3 +37,76 @@ impl Mesh {
         self.indices.len() / 3
     }
 }
+
+impl Vertex {
+    /// What breaks the frame contract of DESIGN section 5 at this vertex, if anything: a non-finite
+    /// number, a normal or tangent not of unit length, a tangent not perpendicular to the normal, a
+    /// handedness other than +1 or -1, or a `uv_length` that is not positive. For tests and checks of
+    /// loaded models; the tolerance (1e-4) is far above f32 rounding and far below a visible error.
+    pub fn frame_problem(&self) -> Option<&'static str> {
+        let n = glam::Vec3::from(self.normal);
+        let t = glam::Vec3::from_slice(&self.tangent[..3]);
+        let numbers = self.position.iter().chain(&self.normal).chain(&self.uv);
+        if !numbers
+            .chain(&self.tangent)
+            .chain([&self.uv_length])
+            .all(|x| x.is_finite())
+        {
+            Some("a number is not finite")
+        } else if (n.length() - 1.0).abs() > 1e-4 {
+            Some("the normal is not of unit length")
+        } else if (t.length() - 1.0).abs() > 1e-4 {
+            Some("the tangent is not of unit length")
+        } else if n.dot(t).abs() > 1e-4 {
+            Some("the tangent is not perpendicular to the normal")
+        } else if self.tangent[3].abs() != 1.0 {
+            Some("the handedness is not +1 or -1")
+        } else if self.uv_length <= 0.0 {
+            Some("uv_length is not positive")
+        } else {
+            None
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn frame_problems_are_named() {
+        let good = Vertex {
+            normal: [0.0, 1.0, 0.0],
+            tangent: [1.0, 0.0, 0.0, -1.0],
+            uv_length: 0.5,
+            ..Vertex::default()
+        };
+        assert_eq!(good.frame_problem(), None);
+        let with = |change: fn(&mut Vertex)| {
+            let mut v = good;
+            change(&mut v);
+            v.frame_problem()
+        };
+        assert_eq!(with(|v| v.uv[0] = f32::NAN), Some("a number is not finite"));
+        assert_eq!(
+            with(|v| v.normal = [0.0; 3]),
+            Some("the normal is not of unit length")
+        );
+        assert_eq!(
+            with(|v| v.tangent[0] = 2.0),
+            Some("the tangent is not of unit length")
+        );
+        assert_eq!(
+            with(|v| v.tangent = [0.0, 1.0, 0.0, 1.0]),
+            Some("the tangent is not perpendicular to the normal")
+        );
+        assert_eq!(
+            with(|v| v.tangent[3] = 0.0),
+            Some("the handedness is not +1 or -1")
+        );
+        assert_eq!(
+            with(|v| v.uv_length = 0.0),
+            Some("uv_length is not positive")
+        );
+    }
+}

@@ -9,6 +9,7 @@ pub mod mesh;
 pub mod overrides;
 pub mod presets;
 pub mod shapes;
+pub mod shared_data;
 pub mod tangents;
 pub mod texgen;
 pub mod texture;
