@@ -6,6 +6,7 @@ pub mod camera;
 pub mod light;
 pub mod material;
 pub mod mesh;
+pub mod obj;
 pub mod overrides;
 pub mod presets;
 pub mod shapes;
