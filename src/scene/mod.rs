@@ -11,6 +11,7 @@ pub mod overrides;
 pub mod presets;
 pub mod shapes;
 pub mod shared_data;
+pub mod stress;
 pub mod tangents;
 pub mod texgen;
 pub mod texture;
