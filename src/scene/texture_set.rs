@@ -12,7 +12,7 @@
 use super::material::{HeightKind, TextureFiles, TextureSource};
 use super::texgen::{self, TextureSet};
 use super::texture::{load_height_from_alpha, load_map, MapKind, TextureData};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 
 /// The CPU maps of `source`. `max_size` is the device's largest image side.
 pub fn load(source: &TextureSource, max_size: u32) -> Result<TextureSet, String> {
@@ -92,55 +92,10 @@ fn set_name(files: &TextureFiles) -> String {
         .unwrap_or_else(|| "files".into())
 }
 
-/// The environment variable that names the `shared` folder explicitly (it holds `textures/`).
-pub const SHARED_DIR_VAR: &str = "TMTECHS_SHARED_DIR";
-
-/// The real texture sets, `shared/textures`, which live beside the repository, never in it.
-///
-/// Looks, in order: in `$TMTECHS_SHARED_DIR/textures`; then for `shared/textures` in the crate's
-/// source folder (fixed at compile time) and each of its parents; then the same from the current
-/// folder and from the executable's folder. So it works in a checkout with `shared/` beside it (as
-/// CI clones it), with `shared/` inside it, and for an installed binary run from such a folder. A
-/// folder counts only if it has the README that documents the sets.
+/// The real texture sets, `shared/textures`, which live beside the repository, never in it (found
+/// by `shared_data::shared_dir`).
 pub fn shared_textures_dir() -> Result<PathBuf, String> {
-    if let Some(dir) = std::env::var_os(SHARED_DIR_VAR) {
-        let textures = PathBuf::from(&dir).join("textures");
-        return if is_shared_textures(&textures) {
-            Ok(textures)
-        } else {
-            Err(format!(
-                "{SHARED_DIR_VAR}={} has no textures/README.md",
-                Path::new(&dir).display()
-            ))
-        };
-    }
-    let mut starts = vec![PathBuf::from(env!("CARGO_MANIFEST_DIR"))];
-    starts.extend(std::env::current_dir().ok());
-    starts.extend(
-        std::env::current_exe()
-            .ok()
-            .and_then(|e| e.parent().map(Path::to_path_buf)),
-    );
-    starts.dedup();
-    for start in &starts {
-        // A few levels up: the repository root from target/debug/deps is four.
-        for dir in start.ancestors().take(6) {
-            let textures = dir.join("shared").join("textures");
-            if is_shared_textures(&textures) {
-                return Ok(textures);
-            }
-        }
-    }
-    let looked: Vec<String> = starts.iter().map(|s| s.display().to_string()).collect();
-    Err(format!(
-        "the shared texture sets (shared/textures/README.md) were not found beside or above {}; \
-         put the `shared` folder beside the repository or set {SHARED_DIR_VAR}",
-        looked.join(", ")
-    ))
-}
-
-fn is_shared_textures(dir: &Path) -> bool {
-    dir.join("README.md").is_file()
+    Ok(super::shared_data::shared_dir()?.join("textures"))
 }
 
 #[cfg(test)]
