@@ -3,6 +3,7 @@
 //! each other: the height field's slope must agree in sign with the normal map.
 
 use super::*;
+use std::path::Path;
 use crate::scene::material::NormalY;
 use crate::scene::texture::TexelFormat;
 
