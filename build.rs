@@ -99,10 +99,12 @@ fn main() {
     }
     table.push_str("];\n\n");
 
-    // The post pass: tone mapping into the output image.
+    // The post passes: tone mapping, FXAA, greyscale.
     for (file, kind, constant) in [
         ("post.vert", ShaderKind::Vertex, "POST_VERT"),
         ("post.frag", ShaderKind::Fragment, "POST_FRAG"),
+        ("fxaa.frag", ShaderKind::Fragment, "FXAA_FRAG"),
+        ("greyscale.frag", ShaderKind::Fragment, "GREYSCALE_FRAG"),
     ] {
         let spv = shaders.compile(file, kind, &[]);
         shaders.write(&format!("{file}.spv"), &spv);

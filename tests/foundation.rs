@@ -150,3 +150,51 @@ fn updating_the_scene_matches_building_it_afresh() {
     drop(headless);
     gpu.finish();
 }
+
+#[test]
+fn post_effects_are_recorded_only_when_on() {
+    let gpu = Gpu::open();
+    let plain = presets::by_name("pom").unwrap();
+    let mut grey = plain.clone();
+    grey.settings.greyscale = true;
+    let mut fxaa = plain.clone();
+    fxaa.settings.fxaa = true;
+    let mut both = fxaa.clone();
+    both.settings.greyscale = true;
+
+    let mut headless = Headless::new(&gpu.device, &plain, 96, 72, false).unwrap();
+    assert_eq!(headless.renderer.post_pass_count(), 1);
+    headless.render(&plain).unwrap();
+    let colour = headless.read_output().unwrap();
+
+    headless.update_scene(&grey).unwrap();
+    assert_eq!(headless.renderer.post_pass_count(), 2);
+    headless.render(&grey).unwrap();
+    let g = headless.read_output().unwrap();
+    assert!(g
+        .chunks_exact(4)
+        .all(|p| p[0].abs_diff(p[1]) <= 1 && p[1].abs_diff(p[2]) <= 1));
+    assert!(colour.chunks_exact(4).any(|p| p[0].abs_diff(p[2]) > 20));
+
+    headless.update_scene(&fxaa).unwrap();
+    headless.render(&fxaa).unwrap();
+    let f = headless.read_output().unwrap();
+    // FXAA moves some pixels (edges) and leaves most (flat areas) as they were.
+    let changed = colour
+        .chunks_exact(4)
+        .zip(f.chunks_exact(4))
+        .filter(|(a, b)| (0..3).any(|c| a[c].abs_diff(b[c]) > 2))
+        .count();
+    let n = colour.len() / 4;
+    assert!(
+        changed > 0 && changed < n / 2,
+        "{changed} of {n} pixels changed"
+    );
+
+    headless.update_scene(&both).unwrap();
+    assert_eq!(headless.renderer.post_pass_count(), 3);
+    headless.update_scene(&plain).unwrap();
+    assert_eq!(headless.renderer.post_pass_count(), 1);
+    drop(headless);
+    gpu.finish();
+}

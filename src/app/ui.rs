@@ -439,6 +439,12 @@ fn settings_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
         {
             state.set(&format!("settings.exposure={exposure}"), actions);
         }
+        for (name, on) in [("fxaa", s.fxaa), ("greyscale", s.greyscale)] {
+            let mut on = on;
+            if ui.checkbox(&mut on, name).changed() {
+                state.set(&format!("settings.{name}={on}"), actions);
+            }
+        }
         let mut aces = s.aces;
         if ui.checkbox(&mut aces, "ACES tone map").changed() {
             let name = if aces { "aces" } else { "clamp" };

@@ -27,7 +27,7 @@ use frame_slot::FrameSlot;
 use gpu_material::{Fallbacks, MaterialSamplers};
 use pipelines::{surface_pipeline, SurfaceLayouts};
 use plan::Plan;
-use post::PostPass;
+use post::{PostChain, PostEffects};
 use scene_gpu::SceneGpu;
 use std::collections::BTreeMap;
 use std::sync::Arc;
@@ -83,7 +83,7 @@ pub struct Renderer {
     /// Every pipeline built so far, by permutation and wireframe: a change back is free.
     pipelines: BTreeMap<(PermutationKey, bool), Pipeline>,
     frames: Vec<FrameSlot>,
-    post: PostPass,
+    post: PostChain,
     pub targets: SceneTargets,
     layouts: SurfaceLayouts,
     fallbacks: Fallbacks,
@@ -126,11 +126,13 @@ impl Renderer {
             .map(|_| FrameSlot::new(device, &layouts))
             .collect::<Result<Vec<_>, _>>()?;
         let targets = SceneTargets::new(device, desc.extent, desc.measure)?;
-        let post = PostPass::new(
+        let post = PostChain::new(
             device,
             desc.output_format,
+            desc.extent,
             targets.hdr.view,
             samplers[2].raw,
+            effects_of(scene),
         )?;
         let mut renderer = Renderer {
             content,
@@ -188,16 +190,29 @@ impl Renderer {
             )?;
         }
         self.built_from = scene.clone();
+        if self.post.effects != effects_of(scene) {
+            self.rebuild_post()?;
+        }
         self.build_pipelines()
+    }
+
+    fn rebuild_post(&mut self) -> Result<(), RenderError> {
+        self.post = PostChain::new(
+            &self.device,
+            self.desc.output_format,
+            self.desc.extent,
+            self.targets.hdr.view,
+            self.samplers[2].raw,
+            effects_of(&self.built_from),
+        )?;
+        Ok(())
     }
 
     /// New target size (a resized window). The GPU must be idle.
     pub fn resize(&mut self, extent: vk::Extent2D) -> Result<(), RenderError> {
         self.targets = SceneTargets::new(&self.device, extent, self.desc.measure)?;
-        self.post
-            .set_input(self.targets.hdr.view, self.samplers[2].raw);
         self.desc.extent = extent;
-        Ok(())
+        self.rebuild_post()
     }
 
     /// The plan the renderer currently draws.
@@ -331,49 +346,17 @@ impl Renderer {
         transition(
             device,
             cmd,
-            &[
-                ImageTransition::colour(t.hdr.raw, state::COLOUR_ATTACHMENT, state::SHADER_READ),
-                ImageTransition::colour(target.image, target.before, state::COLOUR_ATTACHMENT),
-            ],
+            &[ImageTransition::colour(
+                t.hdr.raw,
+                state::COLOUR_ATTACHMENT,
+                state::SHADER_READ,
+            )],
         );
-        let post_attachment = [colour_attachment(
-            target.view,
-            vk::AttachmentLoadOp::DONT_CARE,
-            [0.0; 4],
-        )];
-        let rendering = vk::RenderingInfo::default()
-            .render_area(vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent: target.extent,
-            })
-            .layer_count(1)
-            .color_attachments(&post_attachment);
         let push = PostPush {
             exposure: scene.settings.exposure,
             tone_map: u32::from(scene.settings.aces),
         };
-        unsafe {
-            device.cmd_begin_rendering(cmd, &rendering);
-            set_viewport(device, cmd, target.extent);
-            device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, self.post.pipeline.raw);
-            device.cmd_bind_descriptor_sets(
-                cmd,
-                vk::PipelineBindPoint::GRAPHICS,
-                self.post.layout.raw,
-                0,
-                &[self.post.set],
-                &[],
-            );
-            device.cmd_push_constants(
-                cmd,
-                self.post.layout.raw,
-                vk::ShaderStageFlags::FRAGMENT,
-                0,
-                crate::vk::buffer::as_bytes(std::slice::from_ref(&push)),
-            );
-            device.cmd_draw(cmd, 3, 1, 0, 0);
-            device.cmd_end_rendering(cmd);
-        }
+        self.post.record(device, cmd, target, &push);
         if let Some(q) = &slot.timestamps {
             q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 2);
         }
@@ -399,6 +382,21 @@ impl Renderer {
     }
 }
 
+/// The post effects a scene turns on.
+fn effects_of(scene: &Scene) -> PostEffects {
+    PostEffects {
+        fxaa: scene.settings.fxaa,
+        greyscale: scene.settings.greyscale,
+    }
+}
+
+/// The number of post passes recorded per frame (tone map plus the effects that are on).
+impl Renderer {
+    pub fn post_pass_count(&self) -> usize {
+        self.post.pass_count()
+    }
+}
+
 fn colour_attachment(
     view: vk::ImageView,
     load: vk::AttachmentLoadOp,
@@ -415,7 +413,11 @@ fn colour_attachment(
 }
 
 /// Full-extent viewport (positive height: the projection flips y) and scissor.
-unsafe fn set_viewport(device: &ash::Device, cmd: vk::CommandBuffer, extent: vk::Extent2D) {
+pub(crate) unsafe fn set_viewport(
+    device: &ash::Device,
+    cmd: vk::CommandBuffer,
+    extent: vk::Extent2D,
+) {
     let viewport = vk::Viewport {
         x: 0.0,
         y: 0.0,

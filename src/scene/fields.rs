@@ -195,6 +195,8 @@ pub const SETTINGS: &[Field<Settings>] = &[
     field("tone_map", |s, v| {
         choice(v, &[("aces", true), ("clamp", false)]).map(|x| s.aces = x)
     }),
+    field("fxaa", |s, v| parse_bool(v).map(|x| s.fxaa = x)),
+    field("greyscale", |s, v| parse_bool(v).map(|x| s.greyscale = x)),
 ];
 
 /// `(name, value)` pairs for [`choice`], spelt by the type's own `name()`.

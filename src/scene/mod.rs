@@ -41,6 +41,10 @@ pub struct Settings {
     pub exposure: f32,
     /// `true`: ACES fit; `false`: clamp (the thesis' LDR look).
     pub aces: bool,
+    /// FXAA after tone mapping (a post pass recorded only when on).
+    pub fxaa: bool,
+    /// The thesis' greyscale effect (a post pass recorded only when on).
+    pub greyscale: bool,
 }
 
 impl Settings {
@@ -75,6 +79,8 @@ impl Default for Settings {
             specular: true,
             exposure: 1.0,
             aces: false,
+            fxaa: false,
+            greyscale: false,
         }
     }
 }

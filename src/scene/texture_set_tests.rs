@@ -3,9 +3,9 @@
 //! each other: the height field's slope must agree in sign with the normal map.
 
 use super::*;
-use std::path::Path;
 use crate::scene::material::NormalY;
 use crate::scene::texture::TexelFormat;
+use std::path::Path;
 
 const MAX: u32 = 16384;
 
