@@ -198,3 +198,27 @@ fn post_effects_are_recorded_only_when_on() {
     drop(headless);
     gpu.finish();
 }
+
+#[test]
+fn split_view_draws_each_half_with_its_technique() {
+    let gpu = Gpu::open();
+    let pom = presets::by_name("pom").unwrap();
+    let mut normal = pom.clone();
+    normal.set_technique(Technique::Normal);
+    let mut split = pom.clone();
+    split.settings.split = Some(Technique::Normal);
+    let (w, h) = (64u32, 48u32);
+    let a = render(&gpu, &pom, w, h);
+    let b = render(&gpu, &normal, w, h);
+    let s = render(&gpu, &split, w, h);
+    for y in 0..h {
+        for x in 0..w {
+            let i = ((y * w + x) * 4) as usize;
+            let expected = if x < w / 2 { &a.hdr } else { &b.hdr };
+            assert_eq!(&s.hdr[i..i + 4], &expected[i..i + 4], "pixel ({x}, {y})");
+        }
+    }
+    // And the halves really differ, so the comparison above could fail.
+    assert!(a.max_diff(&b) > 0.01);
+    gpu.finish();
+}

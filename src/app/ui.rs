@@ -61,6 +61,9 @@ impl UiState {
             let k = 0.1;
             self.gpu.scene_ms += (t.scene_ms - self.gpu.scene_ms) * k;
             self.gpu.post_ms += (t.post_ms - self.gpu.post_ms) * k;
+            for (smooth, now) in self.gpu.halves_ms.iter_mut().zip(t.halves_ms) {
+                *smooth += (now - *smooth) * k;
+            }
             self.gpu.fragments = t.fragments;
         }
         self.frame_ms.push_back(frame_ms);
@@ -164,9 +167,22 @@ fn timing_section(ui: &mut egui::Ui, state: &mut UiState) {
         .show(ui, |ui| {
             let g = &state.gpu;
             ui.label(format!(
-                "scene pass {:.3} ms, post pass {:.3} ms",
+                "scene pass {:.3} ms, post passes {:.3} ms",
                 g.scene_ms, g.post_ms
             ));
+            if let Some(right) = state.scene.settings.split {
+                let left = state
+                    .scene
+                    .materials
+                    .first()
+                    .map_or("-", |m| m.technique.name());
+                ui.label(format!(
+                    "split: left {left} {:.3} ms | right {} {:.3} ms",
+                    g.halves_ms[0],
+                    right.name(),
+                    g.halves_ms[1]
+                ));
+            }
             if let Some(f) = g.fragments {
                 ui.label(format!(
                     "{f} fragments, {:.1} ns per fragment",
@@ -450,6 +466,19 @@ fn settings_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
             let name = if aces { "aces" } else { "clamp" };
             state.set(&format!("settings.tone_map={name}"), actions);
         }
+        let split = s.split.map_or("none", |t| t.name());
+        egui::ComboBox::from_label("split view (right half)")
+            .selected_text(split)
+            .show_ui(ui, |ui| {
+                if ui.selectable_label(s.split.is_none(), "none").clicked() {
+                    state.set("settings.split=none", actions);
+                }
+                for t in Technique::COMPILED {
+                    if ui.selectable_label(s.split == Some(t), t.name()).clicked() {
+                        state.set(&format!("settings.split={}", t.name()), actions);
+                    }
+                }
+            });
         egui::ComboBox::from_label("present mode")
             .selected_text(state.present_mode.name())
             .show_ui(ui, |ui| {

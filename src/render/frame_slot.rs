@@ -28,8 +28,10 @@ impl FrameSlot {
         Ok(FrameSlot {
             uniforms,
             set,
-            // Timestamps 0: before the scene pass, 1: after it, 2: after the post passes.
-            timestamps: TimestampQueries::new(device, 3).ok(),
+            // Timestamps 0: before the scene pass, 1: after its left half (a split view) or the
+            // same as 2, 2: after the scene pass, 3: after the post passes. All four are written
+            // every frame, so reading them never waits on an unwritten query.
+            timestamps: TimestampQueries::new(device, 4).ok(),
             fragments: FragmentInvocations::new(device)?,
             _pool: pool,
         })
@@ -43,9 +45,10 @@ impl FrameSlot {
         let ns = q.read_ns()?;
         let fragments = self.fragments.as_ref().map(|f| f.read()).transpose()?;
         Ok(Some(PassTimings {
-            scene_ms: (ns[1] - ns[0]) * 1e-6,
-            post_ms: (ns[2] - ns[1]) * 1e-6,
+            scene_ms: (ns[2] - ns[0]) * 1e-6,
+            post_ms: (ns[3] - ns[2]) * 1e-6,
             fragments,
+            halves_ms: [(ns[1] - ns[0]) * 1e-6, (ns[2] - ns[1]) * 1e-6],
         }))
     }
 }

@@ -63,6 +63,8 @@ pub struct PassTimings {
     pub post_ms: f64,
     /// Fragment shader invocations of the scene pass, where the device counts them.
     pub fragments: Option<u64>,
+    /// With a split view, the scene pass's left and right halves (the right is 0 without one).
+    pub halves_ms: [f64; 2],
 }
 
 /// What to build besides the scene's needs.
@@ -239,8 +241,10 @@ impl Renderer {
             .limits
             .max_tessellation_generation_level as f32;
         let frame = FrameUniforms::new(scene, aspect, max_tess);
-        let slot = &mut self.frames[slot];
-        slot.uniforms.write(0, std::slice::from_ref(&frame));
+        self.frames[slot]
+            .uniforms
+            .write(0, std::slice::from_ref(&frame));
+        let slot = &self.frames[slot];
 
         if let Some(q) = &slot.fragments {
             q.reset(cmd);
@@ -309,30 +313,37 @@ impl Renderer {
         unsafe {
             device.cmd_begin_rendering(cmd, &rendering);
             set_viewport(device, cmd, extent);
-            let wireframe = self.content.plan.wireframe;
-            for draw in &self.content.draws {
-                let material = &self.content.materials[draw.material];
-                let key = self.content.plan.materials[draw.material].1;
-                let pipeline = &self.pipelines[&(key, wireframe)];
-                device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
-                device.cmd_bind_descriptor_sets(
-                    cmd,
-                    vk::PipelineBindPoint::GRAPHICS,
-                    self.layouts.pipeline.raw,
-                    0,
-                    &[slot.set, material.set],
-                    &[],
-                );
-                device.cmd_push_constants(
-                    cmd,
-                    self.layouts.pipeline.raw,
-                    vk::ShaderStageFlags::ALL_GRAPHICS,
-                    0,
-                    crate::vk::buffer::as_bytes(std::slice::from_ref(&draw.push)),
-                );
-                device.cmd_bind_vertex_buffers(cmd, 0, &[draw.mesh.vertices.raw], &[0]);
-                device.cmd_bind_index_buffer(cmd, draw.mesh.indices.raw, 0, vk::IndexType::UINT32);
-                device.cmd_draw_indexed(cmd, draw.mesh.index_count, 1, 0, 0, 0);
+            let plan = &self.content.plan;
+            let split = plan.split.iter().any(Option::is_some);
+            let left = vk::Extent2D {
+                width: if split {
+                    extent.width / 2
+                } else {
+                    extent.width
+                },
+                height: extent.height,
+            };
+            let keys: Vec<PermutationKey> = plan.materials.iter().map(|(_, k)| *k).collect();
+            self.draw_all(device, cmd, slot.set, &keys, vk::Offset2D::default(), left);
+            if let Some(q) = &slot.timestamps {
+                q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
+            }
+            if split {
+                let keys: Vec<PermutationKey> = plan
+                    .split
+                    .iter()
+                    .zip(&plan.materials)
+                    .map(|(s, (_, k))| s.unwrap_or(*k))
+                    .collect();
+                let offset = vk::Offset2D {
+                    x: left.width as i32,
+                    y: 0,
+                };
+                let right = vk::Extent2D {
+                    width: extent.width - left.width,
+                    height: extent.height,
+                };
+                self.draw_all(device, cmd, slot.set, &keys, offset, right);
             }
             device.cmd_end_rendering(cmd);
         }
@@ -340,7 +351,7 @@ impl Renderer {
             q.end(cmd);
         }
         if let Some(q) = &slot.timestamps {
-            q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
+            q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 2);
         }
 
         transition(
@@ -358,7 +369,7 @@ impl Renderer {
         };
         self.post.record(device, cmd, target, &push);
         if let Some(q) = &slot.timestamps {
-            q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 2);
+            q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 3);
         }
         transition(
             device,
@@ -369,6 +380,47 @@ impl Renderer {
                 target.after,
             )],
         );
+    }
+
+    /// Draws every model with its material's key from `keys`, clipped to the scissor rectangle.
+    fn draw_all(
+        &self,
+        device: &ash::Device,
+        cmd: vk::CommandBuffer,
+        frame_set: vk::DescriptorSet,
+        keys: &[PermutationKey],
+        offset: vk::Offset2D,
+        extent: vk::Extent2D,
+    ) {
+        let wireframe = self.content.plan.wireframe;
+        // SAFETY: cmd is recording inside the scene pass; every handle is owned by self and
+        // outlives the submission.
+        unsafe {
+            device.cmd_set_scissor(cmd, 0, &[vk::Rect2D { offset, extent }]);
+            for draw in &self.content.draws {
+                let material = &self.content.materials[draw.material];
+                let pipeline = &self.pipelines[&(keys[draw.material], wireframe)];
+                device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
+                device.cmd_bind_descriptor_sets(
+                    cmd,
+                    vk::PipelineBindPoint::GRAPHICS,
+                    self.layouts.pipeline.raw,
+                    0,
+                    &[frame_set, material.set],
+                    &[],
+                );
+                device.cmd_push_constants(
+                    cmd,
+                    self.layouts.pipeline.raw,
+                    vk::ShaderStageFlags::ALL_GRAPHICS,
+                    0,
+                    crate::vk::buffer::as_bytes(std::slice::from_ref(&draw.push)),
+                );
+                device.cmd_bind_vertex_buffers(cmd, 0, &[draw.mesh.vertices.raw], &[0]);
+                device.cmd_bind_index_buffer(cmd, draw.mesh.indices.raw, 0, vk::IndexType::UINT32);
+                device.cmd_draw_indexed(cmd, draw.mesh.index_count, 1, 0, 0, 0);
+            }
+        }
     }
 
     /// GPU times of the frame last recorded with `slot`; call after its submission has completed.

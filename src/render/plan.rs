@@ -32,6 +32,19 @@ impl MapNeeds {
     }
 }
 
+impl MapNeeds {
+    /// The maps either needs.
+    pub fn union(&self, other: &MapNeeds) -> MapNeeds {
+        MapNeeds {
+            colour: self.colour || other.colour,
+            normal: self.normal || other.normal,
+            height: self.height || other.height,
+            specular: self.specular || other.specular,
+            ao: self.ao || other.ao,
+        }
+    }
+}
+
 /// The permutation a material is drawn with.
 pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> PermutationKey {
     PermutationKey {
@@ -48,6 +61,8 @@ pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> Pe
 pub struct Plan {
     /// Per material, in scene order: its maps and its permutation.
     pub materials: Vec<(MapNeeds, PermutationKey)>,
+    /// With a split view (`settings.split`), per material the permutation of the right half.
+    pub split: Vec<Option<PermutationKey>>,
     /// The distinct permutations, one pipeline each.
     pub permutations: BTreeSet<PermutationKey>,
     pub tessellation: bool,
@@ -60,21 +75,37 @@ impl Plan {
     pub fn new(scene: &Scene, measure: bool, offers: impl Fn(usize) -> (bool, bool)) -> Plan {
         let used: BTreeSet<usize> = scene.models.iter().map(|m| m.material).collect();
         let mut materials = Vec::new();
+        let mut split = Vec::new();
         let mut permutations = BTreeSet::new();
         for (i, m) in scene.materials.iter().enumerate() {
             let (spec, ao) = offers(i);
-            let maps = MapNeeds::of(m, spec, ao);
+            let mut maps = MapNeeds::of(m, spec, ao);
+            // The right half of a split view draws the same material with another technique: it
+            // needs the maps of both.
+            let other = scene.settings.split.map(|t| {
+                let mut o = m.clone();
+                o.technique = t;
+                o.params.self_shadow &= t.supports_self_shadow();
+                o
+            });
+            if let Some(o) = &other {
+                maps = maps.union(&MapNeeds::of(o, spec, ao));
+            }
             let key = permutation_of(m, &maps, measure);
+            let split_key = other.map(|o| permutation_of(&o, &maps, measure));
             if used.contains(&i) {
                 permutations.insert(key);
+                permutations.extend(split_key);
             }
             materials.push((maps, key));
+            split.push(split_key);
         }
         let tessellation = permutations
             .iter()
             .any(|k| k.technique == Technique::Tessellation);
         Plan {
             materials,
+            split,
             permutations,
             tessellation,
             measure,

@@ -197,6 +197,13 @@ pub const SETTINGS: &[Field<Settings>] = &[
     }),
     field("fxaa", |s, v| parse_bool(v).map(|x| s.fxaa = x)),
     field("greyscale", |s, v| parse_bool(v).map(|x| s.greyscale = x)),
+    field("split", |s, v| {
+        if v == "none" {
+            s.split = None;
+            return Ok(());
+        }
+        choice(v, &Technique::COMPILED.map(|t| (t.name(), t))).map(|x| s.split = Some(x))
+    }),
 ];
 
 /// `(name, value)` pairs for [`choice`], spelt by the type's own `name()`.

@@ -45,6 +45,9 @@ pub struct Settings {
     pub fxaa: bool,
     /// The thesis' greyscale effect (a post pass recorded only when on).
     pub greyscale: bool,
+    /// A split view: the right half of the image drawn with this technique, the left half with
+    /// the materials' own, each timed on its own.
+    pub split: Option<Technique>,
 }
 
 impl Settings {
@@ -81,6 +84,7 @@ impl Default for Settings {
             aces: false,
             fxaa: false,
             greyscale: false,
+            split: None,
         }
     }
 }
