@@ -25,6 +25,8 @@ pub struct UiState {
     pub scene_path: String,
     /// The last error or notice, shown at the top of the panel.
     pub message: Option<String>,
+    /// Per material, the map paths being typed (colour, normal, height, specular, AO).
+    pub map_paths: Vec<[String; 5]>,
     /// Exponentially smoothed GPU times.
     pub gpu: PassTimings,
     pub frame_ms: VecDeque<f32>,
@@ -50,6 +52,7 @@ impl UiState {
             show_help: false,
             scene_path: String::new(),
             message: None,
+            map_paths: Vec::new(),
             gpu: PassTimings::default(),
             frame_ms: VecDeque::new(),
         }
@@ -280,7 +283,59 @@ fn material_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
                         state.set_param(&object, param, v, actions);
                     }
                 }
+                map_files(ui, state, i, actions);
                 ui.separator();
+            }
+        });
+}
+
+/// Loading each map of material `i` by path, with the set's conventions.
+fn map_files(ui: &mut egui::Ui, state: &mut UiState, i: usize, actions: &mut UiActions) {
+    const MAPS: [&str; 5] = ["colour", "normal", "height", "specular", "ao"];
+    if state.map_paths.len() <= i {
+        state.map_paths.resize(i + 1, Default::default());
+    }
+    let object = format!("material{i}");
+    egui::CollapsingHeader::new("maps from files")
+        .id_salt(format!("maps{i}"))
+        .show(ui, |ui| {
+            for (k, map) in MAPS.iter().enumerate() {
+                ui.horizontal(|ui| {
+                    ui.label(*map);
+                    ui.text_edit_singleline(&mut state.map_paths[i][k]);
+                });
+            }
+            let m = &state.scene.materials[i];
+            let (normal_y, height_kind) = match &m.textures {
+                crate::scene::material::TextureSource::Files(f) => {
+                    (m.normal_y.name(), f.height_kind.name())
+                }
+                _ => (m.normal_y.name(), "height"),
+            };
+            ui.horizontal(|ui| {
+                for choice in ["gl", "dx"] {
+                    if ui
+                        .selectable_label(normal_y == choice, format!("normal {choice}"))
+                        .clicked()
+                    {
+                        state.set(&format!("{object}.normal_y={choice}"), actions);
+                    }
+                }
+            });
+            ui.horizontal(|ui| {
+                for choice in ["height", "depth", "normal-alpha"] {
+                    if ui.selectable_label(height_kind == choice, choice).clicked() {
+                        state.set(&format!("{object}.height_kind={choice}"), actions);
+                    }
+                }
+            });
+            if ui.button("load maps").clicked() {
+                for (k, map) in MAPS.iter().enumerate() {
+                    let path = state.map_paths[i][k].trim().to_string();
+                    if !path.is_empty() {
+                        state.set(&format!("{object}.{map}={path}"), actions);
+                    }
+                }
             }
         });
 }

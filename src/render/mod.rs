@@ -275,77 +275,69 @@ impl Renderer {
         transition(device, cmd, &to_attachment);
 
         let bg = scene.settings.background;
-        let mut colour_attachments = vec![colour_attachment(
-            t.hdr.view,
-            vk::AttachmentLoadOp::CLEAR,
-            [bg[0], bg[1], bg[2], 1.0],
-        )];
-        if let Some(uv) = &t.uv {
-            // NaN marks pixels that show no surface.
-            colour_attachments.push(colour_attachment(
-                uv.view,
-                vk::AttachmentLoadOp::CLEAR,
-                [f32::NAN, f32::NAN, 0.0, 0.0],
-            ));
-        }
-        let depth_attachment = vk::RenderingAttachmentInfo::default()
-            .image_view(t.depth.view)
-            .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::CLEAR)
-            .store_op(vk::AttachmentStoreOp::DONT_CARE)
-            .clear_value(vk::ClearValue {
-                depth_stencil: vk::ClearDepthStencilValue {
-                    depth: 1.0,
-                    stencil: 0,
-                },
-            });
-        let area = vk::Rect2D {
+        let plan = &self.content.plan;
+        let split = plan.split.iter().any(Option::is_some);
+        let left = vk::Extent2D {
+            width: if split {
+                extent.width / 2
+            } else {
+                extent.width
+            },
+            height: extent.height,
+        };
+        let full = vk::Rect2D {
             offset: vk::Offset2D::default(),
             extent,
         };
-        let rendering = vk::RenderingInfo::default()
-            .render_area(area)
-            .layer_count(1)
-            .color_attachments(&colour_attachments)
-            .depth_attachment(&depth_attachment);
         // SAFETY: cmd is recording; every handle bound below is owned by self and outlives the
         // submission (the caller waits before dropping or re-recording).
         unsafe {
-            device.cmd_begin_rendering(cmd, &rendering);
+            begin_scene_rendering(device, cmd, t, bg, full, true);
             set_viewport(device, cmd, extent);
-            let plan = &self.content.plan;
-            let split = plan.split.iter().any(Option::is_some);
-            let left = vk::Extent2D {
-                width: if split {
-                    extent.width / 2
-                } else {
-                    extent.width
-                },
-                height: extent.height,
-            };
             let keys: Vec<PermutationKey> = plan.materials.iter().map(|(_, k)| *k).collect();
             self.draw_all(device, cmd, slot.set, &keys, vk::Offset2D::default(), left);
-            if let Some(q) = &slot.timestamps {
-                q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
-            }
-            if split {
-                let keys: Vec<PermutationKey> = plan
-                    .split
-                    .iter()
-                    .zip(&plan.materials)
-                    .map(|(s, (_, k))| s.unwrap_or(*k))
-                    .collect();
-                let offset = vk::Offset2D {
+            device.cmd_end_rendering(cmd);
+        }
+        if let Some(q) = &slot.timestamps {
+            q.write(cmd, vk::PipelineStageFlags2::BOTTOM_OF_PIPE, 1);
+        }
+        if split {
+            // The right half is a render pass instance of its own, so that its timestamps bracket
+            // its work on tiling renderers too (which draw a pass only when it ends).
+            let keys: Vec<PermutationKey> = plan
+                .split
+                .iter()
+                .zip(&plan.materials)
+                .map(|(s, (_, k))| s.unwrap_or(*k))
+                .collect();
+            let right = vk::Rect2D {
+                offset: vk::Offset2D {
                     x: left.width as i32,
                     y: 0,
-                };
-                let right = vk::Extent2D {
+                },
+                extent: vk::Extent2D {
                     width: extent.width - left.width,
                     height: extent.height,
-                };
-                self.draw_all(device, cmd, slot.set, &keys, offset, right);
+                },
+            };
+            // Both halves write the colour attachments; the second pass reads the first's.
+            let colour: Vec<_> = std::iter::once(&t.hdr)
+                .chain(&t.uv)
+                .map(|image| {
+                    ImageTransition::colour(
+                        image.raw,
+                        state::COLOUR_ATTACHMENT,
+                        state::COLOUR_ATTACHMENT,
+                    )
+                })
+                .collect();
+            transition(device, cmd, &colour);
+            unsafe {
+                begin_scene_rendering(device, cmd, t, bg, right, false);
+                set_viewport(device, cmd, extent);
+                self.draw_all(device, cmd, slot.set, &keys, right.offset, right.extent);
+                device.cmd_end_rendering(cmd);
             }
-            device.cmd_end_rendering(cmd);
         }
         if let Some(q) = &slot.fragments {
             q.end(cmd);
@@ -447,6 +439,56 @@ impl Renderer {
     pub fn post_pass_count(&self) -> usize {
         self.post.pass_count()
     }
+}
+
+/// Begins the scene pass over `area`: the first instance of a frame clears colour (to the
+/// background), the measured uv (to NaN) and depth; a later one keeps the colour and uv and clears
+/// only depth within its area.
+unsafe fn begin_scene_rendering(
+    device: &ash::Device,
+    cmd: vk::CommandBuffer,
+    targets: &SceneTargets,
+    background: [f32; 3],
+    area: vk::Rect2D,
+    first: bool,
+) {
+    let load = if first {
+        vk::AttachmentLoadOp::CLEAR
+    } else {
+        vk::AttachmentLoadOp::LOAD
+    };
+    let bg = background;
+    let mut colour_attachments = vec![colour_attachment(
+        targets.hdr.view,
+        load,
+        [bg[0], bg[1], bg[2], 1.0],
+    )];
+    if let Some(uv) = &targets.uv {
+        // NaN marks pixels that show no surface.
+        colour_attachments.push(colour_attachment(
+            uv.view,
+            load,
+            [f32::NAN, f32::NAN, 0.0, 0.0],
+        ));
+    }
+    let depth_attachment = vk::RenderingAttachmentInfo::default()
+        .image_view(targets.depth.view)
+        .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
+        .load_op(vk::AttachmentLoadOp::CLEAR)
+        .store_op(vk::AttachmentStoreOp::DONT_CARE)
+        .clear_value(vk::ClearValue {
+            depth_stencil: vk::ClearDepthStencilValue {
+                depth: 1.0,
+                stencil: 0,
+            },
+        });
+    let rendering = vk::RenderingInfo::default()
+        .render_area(area)
+        .layer_count(1)
+        .color_attachments(&colour_attachments)
+        .depth_attachment(&depth_attachment);
+    // SAFETY: the caller's contract: cmd is recording, outside a render pass instance.
+    unsafe { device.cmd_begin_rendering(cmd, &rendering) };
 }
 
 fn colour_attachment(
