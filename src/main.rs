@@ -62,8 +62,9 @@ enum ListWhat {
     Presets,
 }
 
+/// Which scene a command draws: a file or a preset, then --technique, then each --set in order.
 #[derive(Args)]
-struct RenderArgs {
+struct SceneArgs {
     /// A scene file (docs/scene-format.md).
     #[arg(long, value_name = "FILE", conflicts_with = "preset")]
     scene: Option<PathBuf>,
@@ -76,6 +77,19 @@ struct RenderArgs {
     /// Override a scene attribute, e.g. `material.height_scale=0.08` or `camera.eye=0,1,2`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
+}
+
+impl SceneArgs {
+    fn load(&self) -> Result<Scene> {
+        let base = base_scene(self.scene.as_deref(), self.preset.as_deref())?;
+        load_scene(base, self.technique.as_deref(), &self.sets)
+    }
+}
+
+#[derive(Args)]
+struct RenderArgs {
+    #[command(flatten)]
+    scene: SceneArgs,
     /// Output size in pixels.
     #[arg(long, default_value = "640x480", value_parser = parse_size)]
     size: (u32, u32),
@@ -92,18 +106,8 @@ struct RenderArgs {
 
 #[derive(Args)]
 struct ViewArgs {
-    /// A scene file (docs/scene-format.md).
-    #[arg(long, value_name = "FILE", conflicts_with = "preset")]
-    scene: Option<PathBuf>,
-    /// A built-in preset (`tmtechs list presets`); `default` when no --scene is given.
-    #[arg(long, value_name = "NAME")]
-    preset: Option<String>,
-    /// Draw every material with this technique.
-    #[arg(long)]
-    technique: Option<String>,
-    /// Change one scene attribute before the first frame.
-    #[arg(long = "set", value_name = "KEY=VALUE")]
-    sets: Vec<String>,
+    #[command(flatten)]
+    scene: SceneArgs,
     /// Window size in pixels.
     #[arg(long, default_value = "1280x720", value_parser = parse_size)]
     size: (u32, u32),
@@ -288,8 +292,7 @@ fn load_scene(mut scene: Scene, technique: Option<&str>, sets: &[String]) -> Res
 }
 
 fn view(global: &Global, args: ViewArgs) -> Result<()> {
-    let base = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
-    let scene = load_scene(base, args.technique.as_deref(), &args.sets)?;
+    let scene = args.scene.load()?;
     for (_, action) in &args.script {
         if let ScriptAction::Set(assignment) = action {
             // Check the keys now, so a typo fails before the window opens.
@@ -320,8 +323,7 @@ fn view(global: &Global, args: ViewArgs) -> Result<()> {
 
 fn render(global: &Global, args: RenderArgs) -> Result<()> {
     let start = Instant::now();
-    let base = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
-    let scene = load_scene(base, args.technique.as_deref(), &args.sets)?;
+    let scene = args.scene.load()?;
     let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let (w, h) = args.size;

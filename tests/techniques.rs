@@ -42,16 +42,13 @@ fn draw(gpu: &Gpu, scene: &Scene, name: &str) -> Frame {
     frame
 }
 
-#[test]
-fn zero_height_scale_makes_the_parallax_family_normal_mapping() {
-    let gpu = Gpu::open();
-    let mut reference = scene_with(Technique::Normal, "bricks");
-    reference.materials[0].params.height_scale = 0.0;
-    let normal = draw(&gpu, &reference, "zero-scale-normal");
+/// Every parallax technique draws `reference` (a normal-mapped scene) exactly as normal mapping.
+fn assert_family_equals_normal_mapping(gpu: &Gpu, reference: &Scene, name: &str) {
+    let normal = draw(gpu, reference, &format!("{name}-normal"));
     for t in PARALLAX_FAMILY {
         let mut scene = reference.clone();
         scene.set_technique(t);
-        let frame = draw(&gpu, &scene, &format!("zero-scale-{}", t.name()));
+        let frame = draw(gpu, &scene, &format!("{name}-{}", t.name()));
         let d = frame.max_diff(&normal);
         assert!(
             d < 1e-3,
@@ -59,6 +56,14 @@ fn zero_height_scale_makes_the_parallax_family_normal_mapping() {
             t.name()
         );
     }
+}
+
+#[test]
+fn zero_height_scale_makes_the_parallax_family_normal_mapping() {
+    let gpu = Gpu::open();
+    let mut reference = scene_with(Technique::Normal, "bricks");
+    reference.materials[0].params.height_scale = 0.0;
+    assert_family_equals_normal_mapping(&gpu, &reference, "zero-scale");
     gpu.finish();
 }
 
@@ -68,18 +73,7 @@ fn constant_height_makes_the_parallax_family_normal_mapping() {
     // The flat set's height is 1 everywhere: the true surface is the polygon itself.
     let mut reference = scene_with(Technique::Normal, "flat");
     reference.materials[0].params.height_scale = 0.1;
-    let normal = draw(&gpu, &reference, "flat-height-normal");
-    for t in PARALLAX_FAMILY {
-        let mut scene = reference.clone();
-        scene.set_technique(t);
-        let frame = draw(&gpu, &scene, &format!("flat-height-{}", t.name()));
-        let d = frame.max_diff(&normal);
-        assert!(
-            d < 1e-3,
-            "{}: max difference {d} from normal mapping",
-            t.name()
-        );
-    }
+    assert_family_equals_normal_mapping(&gpu, &reference, "flat-height");
     gpu.finish();
 }
 

@@ -220,19 +220,10 @@ impl WindowGpu {
             },
         );
         let raw = &self.device.raw;
-        let attachment = [vk::RenderingAttachmentInfo::default()
-            .image_view(view)
-            .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::LOAD)
-            .store_op(vk::AttachmentStoreOp::STORE)];
-        let rendering = vk::RenderingInfo::default()
-            .render_area(vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent,
-            })
-            .layer_count(1)
-            .color_attachments(&attachment);
-        unsafe { raw.cmd_begin_rendering(cmd, &rendering) };
+        // SAFETY: the renderer left the image a colour attachment; egui draws over the scene.
+        unsafe {
+            crate::render::begin_colour_pass(raw, cmd, view, extent, vk::AttachmentLoadOp::LOAD)
+        };
         self.egui
             .cmd_draw(
                 cmd,

@@ -426,6 +426,28 @@ impl Renderer {
     }
 }
 
+/// Begins a render pass instance drawing into one colour attachment `view` of size `extent`.
+///
+/// # Safety
+/// `cmd` is recording, outside a render pass instance; `view` is in COLOR_ATTACHMENT_OPTIMAL.
+pub unsafe fn begin_colour_pass(
+    device: &ash::Device,
+    cmd: vk::CommandBuffer,
+    view: vk::ImageView,
+    extent: vk::Extent2D,
+    load: vk::AttachmentLoadOp,
+) {
+    let attachment = [colour_attachment(view, load, [0.0; 4])];
+    let rendering = vk::RenderingInfo::default()
+        .render_area(vk::Rect2D {
+            offset: vk::Offset2D::default(),
+            extent,
+        })
+        .layer_count(1)
+        .color_attachments(&attachment);
+    unsafe { device.cmd_begin_rendering(cmd, &rendering) };
+}
+
 /// The post effects a scene turns on.
 fn effects_of(scene: &Scene) -> PostEffects {
     PostEffects {

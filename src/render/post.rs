@@ -87,22 +87,10 @@ impl FullscreenPass {
         extent: vk::Extent2D,
         push: &PostPush,
     ) {
-        let attachment = [vk::RenderingAttachmentInfo::default()
-            .image_view(view)
-            .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
-            .load_op(vk::AttachmentLoadOp::DONT_CARE)
-            .store_op(vk::AttachmentStoreOp::STORE)];
-        let rendering = vk::RenderingInfo::default()
-            .render_area(vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent,
-            })
-            .layer_count(1)
-            .color_attachments(&attachment);
         // SAFETY: cmd is recording; the pipeline, layout and set are owned by self, which the
         // renderer keeps until the frame has finished.
         unsafe {
-            device.cmd_begin_rendering(cmd, &rendering);
+            super::begin_colour_pass(device, cmd, view, extent, vk::AttachmentLoadOp::DONT_CARE);
             super::set_viewport(device, cmd, extent);
             device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, self.pipeline.raw);
             device.cmd_bind_descriptor_sets(
