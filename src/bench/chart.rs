@@ -76,9 +76,17 @@ where
         "mean texel error against GPU time (scene pass, median)",
         ("sans-serif", 24),
     )?;
+    // The legend gets a strip of its own on the right, so it never hides a point.
+    let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 160);
+    for (i, name) in techniques.iter().enumerate() {
+        let colour = PALETTE[i % PALETTE.len()];
+        let y = 40 + 22 * i as i32;
+        legend.draw(&Circle::new((16, y), 5, colour.filled()))?;
+        legend.draw(&Text::new(name.clone(), (28, y - 7), ("sans-serif", 14)))?;
+    }
     let columns = views.len().clamp(1, 3);
     let rows = views.len().div_ceil(columns).max(1);
-    let panels = titled.split_evenly((rows, columns));
+    let panels = plots.split_evenly((rows, columns));
     let (tmin, tmax) = bounds(results.iter().map(|r| r.gpu_ms.median));
     let (emin, emax) = bounds(
         results
@@ -99,6 +107,11 @@ where
             .configure_mesh()
             .x_desc("GPU ms")
             .y_desc("mean texel error")
+            .x_labels(6)
+            .y_labels(6)
+            .x_label_formatter(&|v| format!("{v:.3}"))
+            .y_label_formatter(&|v| format!("{v:.3}"))
+            .light_line_style(WHITE.mix(0.0))
             .label_style(("sans-serif", 12))
             .draw()?;
         let here: Vec<&BenchResult> = results.iter().filter(|r| r.view_deg == *view).collect();
@@ -114,17 +127,8 @@ where
                 .filter(|r| &r.technique == name)
                 .map(|r| point(r))
                 .collect();
-            chart
-                .draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled())))?
-                .label(name.clone())
-                .legend(move |(x, y)| Circle::new((x, y), 4, colour.filled()));
+            chart.draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled())))?;
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.8))
-            .border_style(BLACK)
-            .label_font(("sans-serif", 12))
-            .draw()?;
     }
     Ok(())
 }
