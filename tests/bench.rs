@@ -123,6 +123,42 @@ fn reference_matches_the_oracle() {
 }
 
 #[test]
+fn reference_matches_the_oracle_on_a_real_texture_set() {
+    use tmtechs::scene::material::{HeightKind, NormalY, TextureFiles, TextureSource};
+    let gpu = Gpu::open();
+    let dir = tmtechs::scene::texture_set::shared_textures_dir()
+        .unwrap_or_else(|e| panic!("{e}"))
+        .join("ambientcg-ground054");
+    let file = |name: &str| Some(dir.join(format!("Ground054_1K-JPG_{name}.jpg")));
+    let mut config = small(
+        "bench-reference-real",
+        &[Technique::Reference],
+        &[0.0, 45.0, 70.0],
+    );
+    let material = &mut config.scene.materials[0];
+    material.textures = TextureSource::Files(TextureFiles {
+        colour: file("Color"),
+        normal: file("NormalGL"),
+        height: file("Displacement"),
+        height_kind: HeightKind::Height,
+        specular: None,
+        ao: file("AmbientOcclusion"),
+    });
+    material.normal_y = NormalY::Gl;
+    let report = run(&gpu.device, &config).unwrap();
+    assert_eq!(report.texture_size, [1024, 1024]);
+    for view in [0.0, 45.0, 70.0] {
+        let e = mean_error(&report, "reference", view, None);
+        eprintln!("reference on Ground054 at {view} degrees: mean texel error {e:.4}");
+        assert!(
+            e < 0.05,
+            "reference at {view} degrees: mean texel error {e}"
+        );
+    }
+    gpu.finish();
+}
+
+#[test]
 fn refinement_beats_steep_and_more_layers_never_hurt() {
     let gpu = Gpu::open();
     let views = [45.0, 70.0, 80.0];
