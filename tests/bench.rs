@@ -179,7 +179,7 @@ fn refinement_beats_steep_and_more_layers_never_hurt() {
             );
         }
         // Doubling the layers may not make the error larger, beyond 10% and 0.02 texel of noise.
-        for technique in ["steep-parallax", "pom"] {
+        for technique in ["steep-parallax", "relief", "pom"] {
             let errors: Vec<f64> = [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
                 .iter()
                 .map(|l| mean_error(&report, technique, view, Some(*l)))
