@@ -111,7 +111,7 @@ impl WindowGpu {
             swapchain,
             surface,
             frame_index: 0,
-            present_mode: swapchain_mode(present_mode),
+            present_mode,
             needs_recreate: false,
             pending_frees: Vec::new(),
             device: device.clone(),
@@ -361,9 +361,4 @@ fn egui_renderer(
         },
     )
     .map_err(|e| RenderError::Scene(format!("egui renderer: {e}")))
-}
-
-/// The mode a new swapchain is asked for (the swapchain falls back to FIFO itself).
-fn swapchain_mode(mode: PresentMode) -> PresentMode {
-    mode
 }

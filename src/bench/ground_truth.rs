@@ -6,7 +6,7 @@ use super::oracle::{self, HeightField};
 use crate::scene::camera::Camera;
 use crate::scene::shapes::Shape;
 use crate::scene::Model;
-use glam::{DMat4, DVec3};
+use glam::DVec3;
 
 /// What the oracle needs to know about the measured surface.
 pub struct PlaneSurface<'a> {
@@ -60,7 +60,7 @@ pub fn exact_uvs(
                     let x = (i % width as usize) as u32;
                     let y = (first_row + i / width as usize) as u32;
                     let dir = to_object.transform_vector3(camera.pixel_ray(x, y, width, height));
-                    *out = pixel(surface, &to_object, eye, dir, k, bounds);
+                    *out = pixel(surface, eye, dir, k, bounds);
                 }
             });
         }
@@ -70,7 +70,6 @@ pub fn exact_uvs(
 
 fn pixel(
     surface: &PlaneSurface<'_>,
-    _to_object: &DMat4,
     eye: DVec3,
     dir: DVec3,
     k: f64,

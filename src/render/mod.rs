@@ -420,6 +420,11 @@ impl Renderer {
         self.frames[slot].timings()
     }
 
+    /// The number of post passes recorded per frame (tone map plus the effects that are on).
+    pub fn post_pass_count(&self) -> usize {
+        self.post.pass_count()
+    }
+
     /// Number of pipelines built so far (one per distinct permutation and polygon mode).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.len()
@@ -456,12 +461,6 @@ fn effects_of(scene: &Scene) -> PostEffects {
     }
 }
 
-/// The number of post passes recorded per frame (tone map plus the effects that are on).
-impl Renderer {
-    pub fn post_pass_count(&self) -> usize {
-        self.post.pass_count()
-    }
-}
 
 /// Begins the scene pass over `area`: the first instance of a frame clears colour (to the
 /// background), the measured uv (to NaN) and depth; a later one keeps the colour and uv and clears
