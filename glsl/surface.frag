@@ -1,7 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
-// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP and MEASURE are options (src/permutation.rs).
+// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST and MEASURE are options
+// (src/permutation.rs).
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"
@@ -27,8 +28,14 @@ layout(location = 0) out vec4 out_colour;
 layout(location = 1) out vec2 out_uv;
 #endif
 
+// Masked materials keep the fragments whose colour-map alpha reaches this (the glTF default).
+const float ALPHA_CUTOFF = 0.5;
+
 void main() {
-    mat3 tbn = tangent_frame(v_normal, v_tangent);
+    // Back faces reach this shader only for double-sided materials (culling removes them
+    // otherwise): seen from behind, the surface faces the other way.
+    vec3 normal = gl_FrontFacing ? v_normal : -v_normal;
+    mat3 tbn = tangent_frame(normal, v_tangent);
     vec3 view_ts = normalize_or(transpose(tbn) * (frame.eye.xyz - v_world_pos), vec3(0.0, 0.0, 1.0));
     vec2 uv = v_uv;
     float hit_depth = 0.0;  // layer units, for the self-shadow march
@@ -53,6 +60,13 @@ void main() {
     vec4 bounds = material.uv_bounds;
     if (material_flag(FLAG_EDGE_DISCARD)
         && (uv.x < bounds.x || uv.y < bounds.y || uv.x > bounds.z || uv.y > bounds.w)) {
+        discard;
+    }
+#endif
+
+#ifdef ALPHA_TEST
+    // At the final uv, so a parallax-shifted mask stays on the shifted colour.
+    if (texture(colour_map, uv).a < ALPHA_CUTOFF) {
         discard;
     }
 #endif

@@ -4,8 +4,8 @@
 //! crate (which looks keys up in the generated table), so the list of valid combinations lives in exactly
 //! one place. It must therefore stay dependency-free plain Rust.
 //!
-//! Axes (DESIGN section 3): technique, self-shadow, optional maps present (specular, AO) and the
-//! measurement output. Light types are not an axis: the light loop branches on a per-light uniform,
+//! Axes (DESIGN section 3): technique, self-shadow, optional maps present (specular, AO), the alpha
+//! test (masked materials such as foliage and chains) and the measurement output. Light types are not an axis: the light loop branches on a per-light uniform,
 //! which is coherent across a draw, and an axis per combination of light types would multiply the
 //! fragment variants by eight. Continuous numbers (height scale, layer counts, ...) are uniforms.
 
@@ -119,6 +119,11 @@ impl Technique {
         )
     }
 
+    /// Techniques that can discard masked fragments: all but the benchmark's reference.
+    pub fn supports_alpha_test(self) -> bool {
+        self != Technique::Reference
+    }
+
     /// Whether the technique reads the height map (and so the plan must load one).
     pub fn reads_height(self) -> bool {
         !matches!(self, Technique::Texture | Technique::Normal)
@@ -184,6 +189,9 @@ pub struct PermutationKey {
     pub specular_map: bool,
     /// An ambient-occlusion map modulates the ambient term.
     pub ao_map: bool,
+    /// Discard fragments whose colour-map alpha is below 0.5 (masked materials). Not with the
+    /// benchmark's reference, which draws the height field only.
+    pub alpha_test: bool,
     /// Write the final texture coordinate to a second colour attachment (benchmark and tests only).
     pub measure: bool,
 }
@@ -196,13 +204,16 @@ impl PermutationKey {
             self_shadow: false,
             specular_map: false,
             ao_map: false,
+            alpha_test: false,
             measure: false,
         }
     }
 
-    /// Invalid combinations are never compiled: self-shadow needs a layered search.
+    /// Invalid combinations are never compiled: self-shadow needs a layered search, and the
+    /// reference (the benchmark's picture of the bare height field) has no alpha test.
     pub fn is_valid(&self) -> bool {
-        !self.self_shadow || self.technique.supports_self_shadow()
+        (!self.self_shadow || self.technique.supports_self_shadow())
+            && (!self.alpha_test || self.technique.supports_alpha_test())
     }
 
     /// Every valid key, in a stable order (the order of the generated table).
@@ -212,16 +223,19 @@ impl PermutationKey {
             for self_shadow in [false, true] {
                 for specular_map in [false, true] {
                     for ao_map in [false, true] {
-                        for measure in [false, true] {
-                            let key = PermutationKey {
-                                technique,
-                                self_shadow,
-                                specular_map,
-                                ao_map,
-                                measure,
-                            };
-                            if key.is_valid() {
-                                keys.push(key);
+                        for alpha_test in [false, true] {
+                            for measure in [false, true] {
+                                let key = PermutationKey {
+                                    technique,
+                                    self_shadow,
+                                    specular_map,
+                                    ao_map,
+                                    alpha_test,
+                                    measure,
+                                };
+                                if key.is_valid() {
+                                    keys.push(key);
+                                }
                             }
                         }
                     }
@@ -243,19 +257,23 @@ impl PermutationKey {
         if self.ao_map {
             defines.push("AO_MAP");
         }
+        if self.alpha_test {
+            defines.push("ALPHA_TEST");
+        }
         if self.measure {
             defines.push("MEASURE");
         }
         defines
     }
 
-    /// A file-name-safe name, e.g. `pom+shadow+ao+measure`.
+    /// A file-name-safe name, e.g. `pom+shadow+ao+alpha+measure`.
     pub fn label(&self) -> String {
         let mut label = self.technique.name().to_string();
         for (on, part) in [
             (self.self_shadow, "+shadow"),
             (self.specular_map, "+spec"),
             (self.ao_map, "+ao"),
+            (self.alpha_test, "+alpha"),
             (self.measure, "+measure"),
         ] {
             if on {

@@ -7,6 +7,7 @@ use common::Gpu;
 use std::collections::BTreeSet;
 use tmtechs::permutation::{PermutationKey, Technique};
 use tmtechs::render::pipelines::{surface_pipeline, SurfaceLayouts};
+use tmtechs::render::plan::PipelineKey;
 use tmtechs::shaders::SURFACE_PERMUTATIONS;
 
 #[test]
@@ -14,8 +15,9 @@ fn table_holds_exactly_the_valid_keys() {
     let table: BTreeSet<PermutationKey> = SURFACE_PERMUTATIONS.iter().map(|(k, _)| *k).collect();
     assert_eq!(table.len(), SURFACE_PERMUTATIONS.len(), "duplicate keys");
     // Counted independently of `all_valid`: 9 techniques (the thesis' 8 and the reference) x spec
-    // x AO x measure, and a self-shadow variant only for the three layered searches.
-    assert_eq!(table.len(), 9 * 8 + 3 * 8);
+    // x AO x measure, an alpha-test variant of each for all but the reference, and a self-shadow
+    // variant (with and without the alpha test) only for the three layered searches.
+    assert_eq!(table.len(), (9 + 8) * 8 + 3 * 2 * 8);
     for key in &table {
         assert!(
             !key.self_shadow
@@ -23,6 +25,10 @@ fn table_holds_exactly_the_valid_keys() {
                     key.technique,
                     Technique::SteepParallax | Technique::Relief | Technique::Pom
                 ),
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.alpha_test || key.technique != Technique::Reference,
             "invalid key {key:?} compiled"
         );
     }
@@ -43,13 +49,24 @@ fn every_permutation_builds_a_pipeline() {
     let gpu = Gpu::open();
     let layouts = SurfaceLayouts::new(&gpu.device).unwrap();
     for (key, _) in SURFACE_PERMUTATIONS {
-        let pipeline = surface_pipeline(&gpu.device, &layouts, key, false)
+        let key = PipelineKey {
+            permutation: *key,
+            double_sided: false,
+            wireframe: false,
+        };
+        let pipeline = surface_pipeline(&gpu.device, &layouts, &key)
             .unwrap_or_else(|e| panic!("{}: {e}", key.label()));
         drop(pipeline);
     }
-    // Wireframe is a pipeline state, not a permutation: one check is enough.
-    let key = PermutationKey::plain(Technique::Pom);
-    drop(surface_pipeline(&gpu.device, &layouts, &key, true).unwrap());
+    // Wireframe and double-sided are pipeline states, not permutations: one check each is enough.
+    for (double_sided, wireframe) in [(false, true), (true, false)] {
+        let key = PipelineKey {
+            permutation: PermutationKey::plain(Technique::Pom),
+            double_sided,
+            wireframe,
+        };
+        drop(surface_pipeline(&gpu.device, &layouts, &key).unwrap());
+    }
     drop(layouts);
     gpu.finish();
 }

@@ -194,7 +194,7 @@ fn degenerate_inputs_stay_finite() {
             draw(&gpu, &scene, &format!("guards-{}-{i}", t.name()));
         }
         // A sphere: interpolated normals give V.z <= 0 along its silhouette.
-        scene.models[0].shape.shape = Shape::Sphere;
+        scene.models[0].shape_mut().unwrap().shape = Shape::Sphere;
         scene.camera.eye = Vec3::new(0.0, 0.5, 2.5);
         draw(&gpu, &scene, &format!("guards-{}-sphere", t.name()));
     }
@@ -207,8 +207,9 @@ fn every_technique_on_every_shape() {
     for shape in Shape::ALL {
         for t in Technique::ALL {
             let mut scene = scene_with(t, "bricks");
-            scene.models[0].shape.shape = shape;
-            scene.models[0].shape.tiling = 1.0;
+            let desc = scene.models[0].shape_mut().unwrap();
+            desc.shape = shape;
+            desc.tiling = 1.0;
             scene.camera.eye = Vec3::new(1.5, 1.8, 2.2);
             let frame = render(&gpu, &scene, 48, 36);
             assert!(

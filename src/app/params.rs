@@ -118,6 +118,18 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         always,
     ),
     toggle("AO map", "use_ao_map", |m| b(m.params.use_ao_map), always),
+    toggle(
+        "alpha test",
+        "alpha_test",
+        |m| b(m.params.alpha_test),
+        |t| t.supports_alpha_test(),
+    ),
+    toggle(
+        "double-sided",
+        "double_sided",
+        |m| b(m.params.double_sided),
+        always,
+    ),
     slider(
         "AO strength",
         "ao_strength",

@@ -8,7 +8,7 @@ use crate::permutation::Technique;
 use crate::render::PassTimings;
 use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
 use crate::scene::shapes::Shape;
-use crate::scene::{overrides, presets, texgen, Scene};
+use crate::scene::{overrides, presets, texgen, Geometry, Scene};
 use crate::vk::swapchain::PresentMode;
 use glam::Vec3;
 use std::collections::VecDeque;
@@ -367,15 +367,23 @@ fn model_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions
         for i in 0..state.scene.models.len() {
             let m = state.scene.models[i].clone();
             let object = format!("model{i}");
-            egui::ComboBox::from_id_salt(format!("shape{i}"))
-                .selected_text(m.shape.shape.name())
-                .show_ui(ui, |ui| {
-                    for s in Shape::ALL {
-                        if ui.selectable_label(s == m.shape.shape, s.name()).clicked() {
-                            state.set(&format!("{object}.shape={}", s.name()), actions);
-                        }
-                    }
-                });
+            match &m.geometry {
+                Geometry::Shape(shape) => {
+                    egui::ComboBox::from_id_salt(format!("shape{i}"))
+                        .selected_text(shape.shape.name())
+                        .show_ui(ui, |ui| {
+                            for s in Shape::ALL {
+                                if ui.selectable_label(s == shape.shape, s.name()).clicked() {
+                                    state.set(&format!("{object}.shape={}", s.name()), actions);
+                                }
+                            }
+                        });
+                }
+                Geometry::Obj(obj) => {
+                    let name = obj.path.file_name().unwrap_or_default().to_string_lossy();
+                    ui.label(format!("{object}: {name}"));
+                }
+            }
             if let Some(p) = vec3_edit(ui, "position", m.position, 0.01) {
                 state.set(&format!("{object}.position={}", vec_text(p)), actions);
             }
@@ -385,12 +393,14 @@ fn model_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions
             if let Some(s) = vec3_edit(ui, "scale", m.scale, 0.01) {
                 state.set(&format!("{object}.scale={}", vec_text(s)), actions);
             }
-            let mut tiling = m.shape.tiling;
-            if ui
-                .add(egui::Slider::new(&mut tiling, 0.25..=16.0).text("tiling"))
-                .changed()
-            {
-                state.set(&format!("{object}.tiling={tiling}"), actions);
+            if let Some(shape) = m.shape() {
+                let mut tiling = shape.tiling;
+                if ui
+                    .add(egui::Slider::new(&mut tiling, 0.25..=16.0).text("tiling"))
+                    .changed()
+                {
+                    state.set(&format!("{object}.tiling={tiling}"), actions);
+                }
             }
         }
     });

@@ -21,10 +21,16 @@ pub struct PlaneSurface<'a> {
 impl PlaneSurface<'_> {
     /// Checks that the model is one the oracle can measure: a plane or grid, uniformly scaled.
     pub fn check(model: &Model) -> Result<(), String> {
-        if !matches!(model.shape.shape, Shape::Plane | Shape::Grid) {
+        let Some(shape) = model.shape() else {
+            return Err(
+                "the error of an OBJ model cannot be measured: the oracle knows the plane and grid shapes"
+                    .into(),
+            );
+        };
+        if !matches!(shape.shape, Shape::Plane | Shape::Grid) {
             return Err(format!(
                 "the error of a {} cannot be measured: the oracle knows the plane and grid shapes",
-                model.shape.shape.name()
+                shape.shape.name()
             ));
         }
         let s = model.scale;
@@ -44,7 +50,7 @@ pub fn exact_uvs(
 ) -> Vec<Option<[f64; 2]>> {
     let to_object = surface.model.transform().as_dmat4().inverse();
     let eye = to_object.transform_point3(camera.eye.as_dvec3());
-    let k = surface.model.shape.tiling as f64;
+    let k = surface.model.shape().map_or(1.0, |s| s.tiling) as f64;
     let bounds = surface.edge_discard.then_some([0.0, 0.0, k, k]);
     let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
     let rows_per_chunk = (height as usize).div_ceil(threads).max(1);
@@ -155,17 +161,11 @@ mod tests {
     use glam::Vec3;
 
     fn plane(tiling: f32) -> Model {
-        Model {
-            shape: ShapeDesc {
-                shape: Shape::Plane,
-                tiling,
-                subdivisions: 0,
-            },
-            material: 0,
-            position: Vec3::ZERO,
-            rotation_deg: Vec3::ZERO,
-            scale: Vec3::ONE,
-        }
+        Model::new(ShapeDesc {
+            shape: Shape::Plane,
+            tiling,
+            subdivisions: 0,
+        })
     }
 
     #[test]

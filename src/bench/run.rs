@@ -13,7 +13,7 @@ use crate::render::headless::Headless;
 use crate::render::RenderError;
 use crate::scene::camera::Camera;
 use crate::scene::shapes::Shape;
-use crate::scene::{presets, Scene};
+use crate::scene::{presets, Model, Scene};
 use crate::vk::Device;
 use glam::Vec3;
 use std::collections::BTreeMap;
@@ -134,14 +134,14 @@ fn scene_for(base: &Scene, setting: &Setting) -> Result<Scene, String> {
     for (key, value) in &setting.values {
         crate::scene::overrides::apply(&mut scene, &format!("material.{key}={value}"))?;
     }
-    for model in &mut scene.models {
+    for shape in scene.models.iter_mut().filter_map(Model::shape_mut) {
         match setting.technique {
             Technique::Displacement => {
-                model.shape.shape = Shape::Grid;
+                shape.shape = Shape::Grid;
             }
             Technique::Tessellation => {
-                model.shape.shape = Shape::Grid;
-                model.shape.subdivisions = 8;
+                shape.shape = Shape::Grid;
+                shape.subdivisions = 8;
             }
             _ => {}
         }

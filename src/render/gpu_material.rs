@@ -1,12 +1,15 @@
-//! A material on the GPU: the maps its plan needs, its parameter block and its descriptor set.
-//! Maps the technique does not read are never created; their bindings point at shared 1x1 neutral
-//! textures (`Fallbacks`), so every permutation shares one set layout.
+//! A material on the GPU: the maps its plan needs (shared textures, see `textures.rs`), its
+//! parameter block and its descriptor set. Maps the technique does not read are never created;
+//! their bindings point at shared 1x1 neutral textures (`Fallbacks`), so every permutation shares
+//! one set layout.
 
 use super::plan::MapNeeds;
+use super::textures::{upload_texture, GpuTexture};
 use super::uniforms::MaterialUniforms;
-use crate::scene::texture::{TexelFormat, TextureData};
+use crate::scene::texture::TextureData;
+use crate::scene::texture_set::MapRole;
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
-use crate::vk::{Buffer, BufferDesc, Commands, Device, Image, ImageDesc, VkResult};
+use crate::vk::{Buffer, BufferDesc, Commands, Device, Image, VkResult};
 use ash::vk;
 use std::sync::Arc;
 
@@ -19,26 +22,6 @@ pub const MATERIAL_BINDINGS: [vk::DescriptorType; 6] = [
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // specular
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // ambient occlusion
 ];
-
-/// Uploads a CPU texture. Colour-like maps get a mip chain; the height map gets exactly one level
-/// (DESIGN section 5 reads it at mip 0, and the searches' implicit-LOD samples then agree).
-pub fn upload_texture(
-    device: &Arc<Device>,
-    commands: &mut Commands,
-    texture: &TextureData,
-) -> VkResult<Image> {
-    let (format, mips) = match texture.format {
-        TexelFormat::Rgba8Srgb => (vk::Format::R8G8B8A8_SRGB, true),
-        TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, true),
-        TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
-    };
-    let image = Image::new(
-        device,
-        &ImageDesc::texture(texture.width, texture.height, format, mips, &texture.label),
-    )?;
-    image.upload(commands, &texture.data)?;
-    Ok(image)
-}
 
 /// 1x1 neutral maps bound where a material has no map of that kind.
 pub struct Fallbacks {
@@ -70,23 +53,11 @@ impl Fallbacks {
     }
 }
 
-/// The CPU maps of one material, already filtered by its `MapNeeds`.
-#[derive(Default)]
-pub struct MaterialMaps {
-    pub colour: Option<TextureData>,
-    pub normal: Option<TextureData>,
-    pub height: Option<TextureData>,
-    pub specular: Option<TextureData>,
-    pub ao: Option<TextureData>,
-}
-
-/// Owns a material's images and uniform buffer; its descriptor set lives in the renderer's pool.
+/// Owns a material's uniform buffer and shares its textures; its descriptor set lives in the
+/// scene's pool.
 pub struct GpuMaterial {
-    pub colour: Option<Image>,
-    pub normal: Option<Image>,
-    pub height: Option<Image>,
-    pub specular: Option<Image>,
-    pub ao: Option<Image>,
+    /// Per role (`MapRole::ALL` order), the texture bound there; `None`: the neutral fallback.
+    pub maps: [Option<Arc<GpuTexture>>; 5],
     pub uniforms: Buffer,
     pub set: vk::DescriptorSet,
     pub needs: MapNeeds,
@@ -98,12 +69,23 @@ pub struct MaterialSamplers {
     pub height: vk::Sampler,
 }
 
+impl Fallbacks {
+    /// The stand-in bound for a missing map of `role`.
+    pub fn of(&self, role: MapRole) -> &Image {
+        match role {
+            MapRole::Colour => &self.white_srgb,
+            MapRole::Normal => &self.flat_normal,
+            MapRole::Height => &self.height_top,
+            MapRole::Specular | MapRole::Ao => &self.white_linear,
+        }
+    }
+}
+
 impl GpuMaterial {
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,
-        commands: &mut Commands,
-        maps: &MaterialMaps,
+        maps: [Option<Arc<GpuTexture>>; 5],
         needs: MapNeeds,
         uniforms: &MaterialUniforms,
         pool: &DescriptorPool,
@@ -111,16 +93,6 @@ impl GpuMaterial {
         fallbacks: &Fallbacks,
         samplers: &MaterialSamplers,
     ) -> VkResult<Self> {
-        let mut upload = |t: &Option<TextureData>| -> VkResult<Option<Image>> {
-            t.as_ref()
-                .map(|t| upload_texture(device, commands, t))
-                .transpose()
-        };
-        let colour = upload(&maps.colour)?;
-        let normal = upload(&maps.normal)?;
-        let height = upload(&maps.height)?;
-        let specular = upload(&maps.specular)?;
-        let ao = upload(&maps.ao)?;
         let size = std::mem::size_of::<MaterialUniforms>() as u64;
         let buffer = Buffer::with_data(
             device,
@@ -128,26 +100,21 @@ impl GpuMaterial {
             std::slice::from_ref(uniforms),
         )?;
         let set = pool.allocate(layout)?;
-        let view =
-            |image: &Option<Image>, fallback: &Image| image.as_ref().unwrap_or(fallback).view;
-        write_set(
-            device,
-            set,
-            &[
-                Binding::Uniform(buffer.raw, size),
-                Binding::Texture(view(&colour, &fallbacks.white_srgb), samplers.maps),
-                Binding::Texture(view(&normal, &fallbacks.flat_normal), samplers.maps),
-                Binding::Texture(view(&height, &fallbacks.height_top), samplers.height),
-                Binding::Texture(view(&specular, &fallbacks.white_linear), samplers.maps),
-                Binding::Texture(view(&ao, &fallbacks.white_linear), samplers.maps),
-            ],
-        );
+        let binding = |role: MapRole| {
+            let texture = maps[role as usize].as_ref();
+            let view = texture.map_or(fallbacks.of(role).view, |t| t.image.view);
+            let sampler = if role == MapRole::Height {
+                samplers.height
+            } else {
+                samplers.maps
+            };
+            Binding::Texture(view, sampler)
+        };
+        let mut bindings = vec![Binding::Uniform(buffer.raw, size)];
+        bindings.extend(MapRole::ALL.map(binding));
+        write_set(device, set, &bindings);
         Ok(GpuMaterial {
-            colour,
-            normal,
-            height,
-            specular,
-            ao,
+            maps,
             uniforms: buffer,
             set,
             needs,

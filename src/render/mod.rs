@@ -13,9 +13,9 @@ pub mod plan;
 pub mod post;
 pub mod scene_gpu;
 pub mod targets;
+pub mod textures;
 pub mod uniforms;
 
-use crate::permutation::PermutationKey;
 use crate::scene::texture::TextureError;
 use crate::scene::Scene;
 use crate::vk::barrier::{state, transition, ImageTransition};
@@ -26,12 +26,14 @@ use ash::vk;
 use frame_slot::FrameSlot;
 use gpu_material::{Fallbacks, MaterialSamplers};
 use pipelines::{surface_pipeline, SurfaceLayouts};
-use plan::Plan;
+use plan::{PipelineKey, Plan};
 use post::PostPass;
 use scene_gpu::SceneGpu;
 use std::collections::BTreeMap;
 use std::sync::Arc;
+use std::time::Instant;
 use targets::SceneTargets;
+use textures::TextureCache;
 use uniforms::{FrameUniforms, PostPush};
 
 /// Why a renderer could not be built or a frame not drawn.
@@ -65,6 +67,21 @@ pub struct PassTimings {
     pub fragments: Option<u64>,
 }
 
+/// Where the time to load a scene's content went, in seconds, measured where the work happens.
+/// Parsing the scene file and its OBJ files (and their tangent frames) happens before the renderer
+/// sees the scene: `scene::obj::LoadStats` has those.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct LoadStats {
+    /// Building procedural meshes (with their tangent frames).
+    pub mesh_seconds: f64,
+    /// Decoding texture files and generating the project's sets (in parallel: wall time).
+    pub decode_seconds: f64,
+    /// Creating and filling vertex, index and image memory, mipmaps included.
+    pub upload_seconds: f64,
+    /// Creating surface pipelines (the ones this content needed that were not built yet).
+    pub pipeline_seconds: f64,
+}
+
 /// What to build besides the scene's needs.
 #[derive(Clone, Copy, Debug)]
 pub struct RendererDesc {
@@ -80,8 +97,12 @@ pub struct RendererDesc {
 pub struct Renderer {
     // Field order is drop order: everything that uses a layout, pool or sampler goes first.
     content: SceneGpu,
-    /// Every pipeline built so far, by permutation and wireframe: a change back is free.
-    pipelines: BTreeMap<(PermutationKey, bool), Pipeline>,
+    /// Every texture loaded so far that some material still binds (or may again).
+    textures: TextureCache,
+    /// Every pipeline built so far: a change back is free.
+    pipelines: BTreeMap<PipelineKey, Pipeline>,
+    /// The load times of the current content.
+    stats: LoadStats,
     frames: Vec<FrameSlot>,
     post: PostPass,
     pub targets: SceneTargets,
@@ -113,6 +134,7 @@ impl Renderer {
             maps: samplers[0].raw,
             height: samplers[1].raw,
         };
+        let mut textures = TextureCache::default();
         let content = SceneGpu::new(
             device,
             commands,
@@ -121,6 +143,7 @@ impl Renderer {
             &layouts,
             &fallbacks,
             &material_samplers,
+            &mut textures,
         )?;
         let frames = (0..desc.frames_in_flight.max(1))
             .map(|_| FrameSlot::new(device, &layouts))
@@ -133,7 +156,9 @@ impl Renderer {
             samplers[2].raw,
         )?;
         let mut renderer = Renderer {
+            stats: content.stats,
             content,
+            textures,
             pipelines: BTreeMap::new(),
             frames,
             post,
@@ -151,13 +176,14 @@ impl Renderer {
 
     /// Builds the pipelines of the current plan that the cache lacks.
     fn build_pipelines(&mut self) -> Result<(), RenderError> {
-        let wireframe = self.content.plan.wireframe;
-        for key in &self.content.plan.permutations {
-            if !self.pipelines.contains_key(&(*key, wireframe)) {
-                let pipeline = surface_pipeline(&self.device, &self.layouts, key, wireframe)?;
-                self.pipelines.insert((*key, wireframe), pipeline);
+        let start = Instant::now();
+        for key in self.content.plan.pipelines() {
+            if !self.pipelines.contains_key(&key) {
+                let pipeline = surface_pipeline(&self.device, &self.layouts, &key)?;
+                self.pipelines.insert(key, pipeline);
             }
         }
+        self.stats.pipeline_seconds += start.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -177,7 +203,7 @@ impl Renderer {
                 maps: self.samplers[0].raw,
                 height: self.samplers[1].raw,
             };
-            self.content = SceneGpu::new(
+            let content = SceneGpu::new(
                 &self.device,
                 commands,
                 scene,
@@ -185,7 +211,11 @@ impl Renderer {
                 &self.layouts,
                 &self.fallbacks,
                 &samplers,
+                &mut self.textures,
             )?;
+            self.content = content;
+            self.textures.prune();
+            self.stats = self.content.stats;
         }
         self.built_from = scene.clone();
         self.build_pipelines()
@@ -203,6 +233,21 @@ impl Renderer {
     /// The plan the renderer currently draws.
     pub fn plan(&self) -> &Plan {
         &self.content.plan
+    }
+
+    /// The content the renderer currently draws: meshes, materials, textures, what was left out.
+    pub fn content(&self) -> &SceneGpu {
+        &self.content
+    }
+
+    /// Where the time to load the current content went (pipelines: those it had to build).
+    pub fn load_stats(&self) -> LoadStats {
+        self.stats
+    }
+
+    /// The surface pipelines built so far, by key.
+    pub fn pipeline_keys(&self) -> impl Iterator<Item = &PipelineKey> {
+        self.pipelines.keys()
     }
 
     /// Records one frame of `scene` (camera, lights and settings are read each frame) into `cmd`
@@ -294,20 +339,29 @@ impl Renderer {
         unsafe {
             device.cmd_begin_rendering(cmd, &rendering);
             set_viewport(device, cmd, extent);
-            let wireframe = self.content.plan.wireframe;
+            // Draws are sorted by pipeline and material: bind each only when it changes.
+            let (mut bound_pipeline, mut bound_material) = (None, None);
             for draw in &self.content.draws {
-                let material = &self.content.materials[draw.material];
-                let key = self.content.plan.materials[draw.material].1;
-                let pipeline = &self.pipelines[&(key, wireframe)];
-                device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
-                device.cmd_bind_descriptor_sets(
-                    cmd,
-                    vk::PipelineBindPoint::GRAPHICS,
-                    self.layouts.pipeline.raw,
-                    0,
-                    &[slot.set, material.set],
-                    &[],
-                );
+                let key = self.content.pipeline_of(draw);
+                if bound_pipeline != Some(key) {
+                    let pipeline = &self.pipelines[&key];
+                    device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
+                    bound_pipeline = Some(key);
+                    bound_material = None;
+                }
+                if bound_material != Some(draw.material) {
+                    let material = &self.content.materials[draw.material];
+                    device.cmd_bind_descriptor_sets(
+                        cmd,
+                        vk::PipelineBindPoint::GRAPHICS,
+                        self.layouts.pipeline.raw,
+                        0,
+                        &[slot.set, material.set],
+                        &[],
+                    );
+                    bound_material = Some(draw.material);
+                }
+                let mesh = &self.content.meshes[draw.mesh].gpu;
                 device.cmd_push_constants(
                     cmd,
                     self.layouts.pipeline.raw,
@@ -315,9 +369,9 @@ impl Renderer {
                     0,
                     crate::vk::buffer::as_bytes(std::slice::from_ref(&draw.push)),
                 );
-                device.cmd_bind_vertex_buffers(cmd, 0, &[draw.mesh.vertices.raw], &[0]);
-                device.cmd_bind_index_buffer(cmd, draw.mesh.indices.raw, 0, vk::IndexType::UINT32);
-                device.cmd_draw_indexed(cmd, draw.mesh.index_count, 1, 0, 0, 0);
+                device.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
+                device.cmd_bind_index_buffer(cmd, mesh.indices.raw, 0, vk::IndexType::UINT32);
+                device.cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, 0);
             }
             device.cmd_end_rendering(cmd);
         }

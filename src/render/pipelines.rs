@@ -4,9 +4,9 @@
 
 use super::gpu_material::MATERIAL_BINDINGS;
 use super::gpu_mesh;
+use super::plan::PipelineKey;
 use super::targets::{SceneTargets, DEPTH_FORMAT};
 use super::uniforms::DrawPush;
-use crate::permutation::PermutationKey;
 use crate::shaders;
 use crate::vk::descriptors::DescriptorSetLayout;
 use crate::vk::pipeline::{GraphicsPipelineDesc, Pipeline, PipelineLayout};
@@ -49,15 +49,19 @@ impl SurfaceLayouts {
     }
 }
 
-/// The pipeline of permutation `key`; its colour attachments follow `key.measure`.
+/// The pipeline of `key`: its permutation's shaders, colour attachments following
+/// `measure`, back faces culled unless double-sided.
 pub fn surface_pipeline(
     device: &Arc<Device>,
     layouts: &SurfaceLayouts,
-    key: &PermutationKey,
-    wireframe: bool,
+    key: &PipelineKey,
 ) -> VkResult<Pipeline> {
-    let modules = shaders::surface(key).ok_or_else(|| {
-        VkError::Unsupported(format!("permutation {} was not compiled", key.label()))
+    let permutation = &key.permutation;
+    let modules = shaders::surface(permutation).ok_or_else(|| {
+        VkError::Unsupported(format!(
+            "permutation {} was not compiled",
+            permutation.label()
+        ))
     })?;
     Pipeline::graphics(
         device,
@@ -67,9 +71,13 @@ pub fn surface_pipeline(
             tessellation: modules.tess_control.zip(modules.tess_eval),
             fragment: modules.fragment,
             vertex_layout: gpu_mesh::vertex_layout(),
-            wireframe,
-            cull_mode: vk::CullModeFlags::BACK,
-            colour_formats: SceneTargets::colour_formats(key.measure),
+            wireframe: key.wireframe,
+            cull_mode: if key.double_sided {
+                vk::CullModeFlags::NONE
+            } else {
+                vk::CullModeFlags::BACK
+            },
+            colour_formats: SceneTargets::colour_formats(permutation.measure),
             depth_format: Some(DEPTH_FORMAT),
             layout: layouts.pipeline.raw,
         },

@@ -1,75 +1,103 @@
 //! The plan: what this scene needs, decided before anything is created (DESIGN section 4). Only the
-//! pipelines of permutations some material uses, only the maps a material's technique reads, the
-//! tessellation stages only if a material tessellates, the measurement attachment only if asked.
+//! pipelines of permutations some drawn material uses, only the maps a material's technique reads
+//! (a material no model draws loads nothing), the tessellation stages only if a material
+//! tessellates, the measurement attachment only if asked.
 
 use crate::permutation::{PermutationKey, Technique};
 use crate::scene::material::Material;
 use crate::scene::Scene;
 use std::collections::BTreeSet;
 
-/// Which maps a material loads.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
-pub struct MapNeeds {
-    pub colour: bool,
-    pub normal: bool,
-    pub height: bool,
-    pub specular: bool,
-    pub ao: bool,
-}
-
-impl MapNeeds {
-    /// What `material` reads, given what its texture set offers (`has_specular`, `has_ao`).
-    pub fn of(material: &Material, has_specular: bool, has_ao: bool) -> MapNeeds {
-        let t = material.technique;
-        let p = &material.params;
-        MapNeeds {
-            colour: p.use_colour_map,
-            normal: t.reads_normal_map(),
-            height: t.reads_height(),
-            specular: has_specular && p.use_specular_map,
-            ao: has_ao && p.use_ao_map,
-        }
-    }
-}
+pub use crate::scene::texture_set::MapNeeds;
 
 /// The permutation a material is drawn with.
 pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> PermutationKey {
+    let t = material.technique;
     PermutationKey {
-        technique: material.technique,
-        self_shadow: material.params.self_shadow && material.technique.supports_self_shadow(),
+        technique: t,
+        self_shadow: material.params.self_shadow && t.supports_self_shadow(),
         specular_map: maps.specular,
         ao_map: maps.ao,
+        alpha_test: material.params.alpha_test && t.supports_alpha_test(),
         measure,
     }
+}
+
+/// One surface pipeline: a permutation and the fixed-function state that goes with it.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub struct PipelineKey {
+    pub permutation: PermutationKey,
+    /// No back-face culling (the material's `double_sided`).
+    pub double_sided: bool,
+    /// Lines instead of filled triangles (the scene's `wireframe`).
+    pub wireframe: bool,
+}
+
+impl PipelineKey {
+    /// The permutation's label with the state, e.g. `pom+alpha double-sided`.
+    pub fn label(&self) -> String {
+        let mut label = self.permutation.label();
+        if self.double_sided {
+            label.push_str(" double-sided");
+        }
+        if self.wireframe {
+            label.push_str(" wireframe");
+        }
+        label
+    }
+}
+
+/// What one material is drawn with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct MaterialPlan {
+    /// Some model draws it; an unused material loads nothing and builds no pipeline.
+    pub used: bool,
+    /// The maps it loads (none when unused).
+    pub maps: MapNeeds,
+    pub permutation: PermutationKey,
+    pub double_sided: bool,
 }
 
 /// What the renderer builds for a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {
-    /// Per material, in scene order: its maps and its permutation.
-    pub materials: Vec<(MapNeeds, PermutationKey)>,
-    /// The distinct permutations, one pipeline each.
+    /// Per material, in scene order.
+    pub materials: Vec<MaterialPlan>,
+    /// The distinct permutations of the used materials.
     pub permutations: BTreeSet<PermutationKey>,
+    /// Some used material tessellates: the pipelines with tessellation stages are needed.
     pub tessellation: bool,
     pub measure: bool,
     pub wireframe: bool,
 }
 
 impl Plan {
-    /// `offers(i)` says whether material i's texture set has (specular, AO) maps.
-    pub fn new(scene: &Scene, measure: bool, offers: impl Fn(usize) -> (bool, bool)) -> Plan {
-        let used: BTreeSet<usize> = scene.models.iter().map(|m| m.material).collect();
-        let mut materials = Vec::new();
-        let mut permutations = BTreeSet::new();
-        for (i, m) in scene.materials.iter().enumerate() {
-            let (spec, ao) = offers(i);
-            let maps = MapNeeds::of(m, spec, ao);
-            let key = permutation_of(m, &maps, measure);
-            if used.contains(&i) {
-                permutations.insert(key);
-            }
-            materials.push((maps, key));
-        }
+    pub fn new(scene: &Scene, measure: bool) -> Plan {
+        let used = scene.used_materials();
+        let materials: Vec<MaterialPlan> = scene
+            .materials
+            .iter()
+            .enumerate()
+            .map(|(i, m)| {
+                let used = used.contains(&i);
+                let maps = if used {
+                    MapNeeds::of(m)
+                } else {
+                    MapNeeds::default()
+                };
+                MaterialPlan {
+                    used,
+                    maps,
+                    permutation: permutation_of(m, &maps, measure),
+                    double_sided: m.params.double_sided,
+                }
+            })
+            .collect();
+        let permutations: BTreeSet<PermutationKey> = materials
+            .iter()
+            .filter(|m| m.used)
+            .map(|m| m.permutation)
+            .collect();
         let tessellation = permutations
             .iter()
             .any(|k| k.technique == Technique::Tessellation);
@@ -80,5 +108,23 @@ impl Plan {
             measure,
             wireframe: scene.settings.wireframe,
         }
+    }
+
+    /// The pipeline material `index` is drawn with.
+    pub fn pipeline_of(&self, index: usize) -> PipelineKey {
+        let m = &self.materials[index];
+        PipelineKey {
+            permutation: m.permutation,
+            double_sided: m.double_sided,
+            wireframe: self.wireframe,
+        }
+    }
+
+    /// Every pipeline the used materials need, one per distinct key.
+    pub fn pipelines(&self) -> BTreeSet<PipelineKey> {
+        (0..self.materials.len())
+            .filter(|&i| self.materials[i].used)
+            .map(|i| self.pipeline_of(i))
+            .collect()
     }
 }

@@ -1,37 +1,86 @@
-//! The GPU side of one scene's content: its plan, its models' meshes and its materials' maps and
-//! parameter blocks. Rebuilt as a whole when the content changes; parameters alone are rewritten.
+//! The GPU side of one scene's content: its plan, its meshes, its materials' maps and parameter
+//! blocks, and the draws that pair them. Rebuilt as a whole when the content changes; parameters
+//! alone are rewritten in place.
+//!
+//! Everything is shared where it can be: models of the same shape (a stress grid of thousands) and
+//! every model of one OBJ file use one mesh each, and materials that read the same map file use one
+//! texture (through the renderer's `TextureCache`).
 
-use super::gpu_material::{Fallbacks, GpuMaterial, MaterialMaps, MaterialSamplers};
+use super::gpu_material::{Fallbacks, GpuMaterial, MaterialSamplers};
 use super::gpu_mesh::GpuMesh;
-use super::plan::Plan;
+use super::plan::{PipelineKey, Plan};
+use super::textures::{GpuTexture, TextureCache};
 use super::uniforms::{DrawPush, MaterialUniforms};
-use super::{RenderError, SurfaceLayouts};
-use crate::scene::{shapes, texture_set, Scene};
+use super::{LoadStats, RenderError, SurfaceLayouts};
+use crate::scene::mesh::Mesh;
+use crate::scene::shapes::{self, Shape};
+use crate::scene::texture_set::{self, MapRole, TextureKey};
+use crate::scene::{Geometry, Scene};
 use crate::vk::descriptors::DescriptorPool;
 use crate::vk::{Commands, Device};
 use ash::vk;
+use std::collections::HashMap;
 use std::sync::Arc;
+use std::time::Instant;
 
-/// A model ready to draw.
+/// One draw call: a mesh with a material, placed by a model.
 pub struct DrawItem {
-    pub mesh: GpuMesh,
+    /// Index into `SceneGpu::meshes`.
+    pub mesh: usize,
     pub material: usize,
+    /// The model it draws (for its transform).
+    pub model: usize,
     pub push: DrawPush,
 }
 
-/// Owns the meshes, materials and their descriptor pool.
+/// A mesh in device memory and what it is.
+pub struct SceneMesh {
+    pub gpu: GpuMesh,
+    /// `plane 1x0`, `sponza.obj: sponza_00`: for reports.
+    pub label: String,
+    pub triangles: usize,
+    /// The uv range of its vertices (umin, vmin, umax, vmax).
+    pub uv_bounds: [f32; 4],
+}
+
+/// A map the plan did not load because no technique reads it.
+#[derive(Clone, Debug)]
+pub struct UnreadMap {
+    pub material: String,
+    pub role: MapRole,
+    pub key: TextureKey,
+}
+
+/// Owns the meshes, materials and their descriptor pool; shares the textures.
 pub struct SceneGpu {
     pub plan: Plan,
+    /// Sorted by pipeline, then material, so that binds change as rarely as possible.
     pub draws: Vec<DrawItem>,
+    pub meshes: Vec<SceneMesh>,
     pub materials: Vec<GpuMaterial>,
-    /// The uv range each material's models cover (for edge discard).
+    /// The distinct textures the materials bind, in first-use order.
+    pub textures: Vec<Arc<GpuTexture>>,
+    /// Per distinct texture, the materials that bind it.
+    pub texture_users: Vec<Vec<usize>>,
+    pub unread: Vec<UnreadMap>,
+    /// Time spent on meshes, decoding and uploads for this content.
+    pub stats: LoadStats,
+    /// The uv range each material's meshes cover (for edge discard).
     uv_bounds: Vec<[f32; 4]>,
-    /// Per material, whether its texture set has (specular, AO) maps.
-    offers: Vec<(bool, bool)>,
     _pool: DescriptorPool,
 }
 
+/// What makes two meshes the same: the shape and its parameters, or one mesh of one loaded OBJ.
+#[derive(Clone, Copy, PartialEq, Eq, Hash)]
+enum MeshKey {
+    Shape(Shape, u32, u32),
+    Obj(usize, usize),
+}
+
+const EMPTY_BOUNDS: [f32; 4] = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
+
 impl SceneGpu {
+    #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,
         commands: &mut Commands,
@@ -40,28 +89,71 @@ impl SceneGpu {
         layouts: &SurfaceLayouts,
         fallbacks: &Fallbacks,
         samplers: &MaterialSamplers,
+        cache: &mut TextureCache,
     ) -> Result<Self, RenderError> {
         scene.check().map_err(RenderError::Scene)?;
-        let max_size = device.physical.limits.max_image_dimension2_d;
-
-        // CPU side first: texture sets, then the plan from what they offer.
-        let mut sets = Vec::new();
-        for m in &scene.materials {
-            let set = texture_set::load(&m.textures, max_size)
-                .map_err(|e| RenderError::Scene(format!("material `{}`: {e}", m.name)))?;
-            sets.push(set);
-        }
-        let offers: Vec<(bool, bool)> = sets
-            .iter()
-            .map(|s| (s.specular.is_some(), s.ao.is_some()))
-            .collect();
-        let plan = Plan::new(scene, measure, |i| offers[i]);
+        let plan = Plan::new(scene, measure);
         if plan.tessellation && !device.features.tessellation {
             return Err(RenderError::Scene(format!(
                 "{} uses tessellation, which device `{}` does not support",
                 scene.source, device.physical.name
             )));
         }
+        let mut stats = LoadStats::default();
+
+        let (meshes, mut draws) = build_meshes(device, commands, scene, &mut stats)?;
+        draws.sort_by_key(|d| (plan.pipeline_of(d.material), d.material));
+        let mut uv_bounds = vec![EMPTY_BOUNDS; scene.materials.len()];
+        for d in &draws {
+            let (b, m) = (&mut uv_bounds[d.material], meshes[d.mesh].uv_bounds);
+            *b = [
+                b[0].min(m[0]),
+                b[1].min(m[1]),
+                b[2].max(m[2]),
+                b[3].max(m[3]),
+            ];
+        }
+        for b in &mut uv_bounds {
+            if b[0] > b[2] {
+                *b = [0.0, 0.0, 1.0, 1.0];
+            }
+        }
+
+        // The maps each material reads, as keys; each distinct key is loaded once.
+        let mut distinct: Vec<TextureKey> = Vec::new();
+        let mut texture_users: Vec<Vec<usize>> = Vec::new();
+        let mut slots = Vec::new();
+        let mut unread = Vec::new();
+        for (i, (m, mp)) in scene.materials.iter().zip(&plan.materials).enumerate() {
+            let keys = texture_set::keys(&m.textures, &mp.maps);
+            slots.push(keys.map(|(_, key)| {
+                key.map(|key| {
+                    let at = distinct.iter().position(|k| *k == key).unwrap_or_else(|| {
+                        distinct.push(key);
+                        texture_users.push(Vec::new());
+                        distinct.len() - 1
+                    });
+                    if !texture_users[at].contains(&i) {
+                        texture_users[at].push(i);
+                    }
+                    at
+                })
+            }));
+            if mp.used {
+                unread.extend(texture_set::unread(&m.textures, &mp.maps).into_iter().map(
+                    |(role, key)| UnreadMap {
+                        material: m.name.clone(),
+                        role,
+                        key,
+                    },
+                ));
+            }
+        }
+        let users: Vec<String> = texture_users
+            .iter()
+            .map(|u| format!("material `{}`", scene.materials[u[0]].name))
+            .collect();
+        let textures = cache.get(device, commands, &distinct, &users, &mut stats)?;
 
         let n = scene.materials.len() as u32;
         let pool = DescriptorPool::new(
@@ -72,48 +164,18 @@ impl SceneGpu {
                 (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 5 * n),
             ],
         )?;
-        let mut draws = Vec::new();
-        let mut uv_bounds = vec![[f32::MAX, f32::MAX, f32::MIN, f32::MIN]; scene.materials.len()];
-        for (i, model) in scene.models.iter().enumerate() {
-            let mesh = shapes::build(&model.shape);
-            let b = &mut uv_bounds[model.material];
-            for v in &mesh.vertices {
-                b[0] = b[0].min(v.uv[0]);
-                b[1] = b[1].min(v.uv[1]);
-                b[2] = b[2].max(v.uv[0]);
-                b[3] = b[3].max(v.uv[1]);
-            }
-            draws.push(DrawItem {
-                mesh: GpuMesh::upload(device, commands, &mesh, &format!("model{i}"))?,
-                material: model.material,
-                push: DrawPush::new(model.transform()),
-            });
-        }
-        for b in &mut uv_bounds {
-            if b[0] > b[2] {
-                *b = [0.0, 0.0, 1.0, 1.0];
-            }
-        }
-
         let mut materials = Vec::new();
-        for ((m, set), ((needs, _), bounds)) in scene
+        for (((m, mp), slots), bounds) in scene
             .materials
             .iter()
-            .zip(sets)
-            .zip(plan.materials.iter().zip(&uv_bounds))
+            .zip(&plan.materials)
+            .zip(slots)
+            .zip(&uv_bounds)
         {
-            let maps = MaterialMaps {
-                colour: needs.colour.then_some(set.colour),
-                normal: needs.normal.then_some(set.normal),
-                height: needs.height.then_some(set.height),
-                specular: set.specular.filter(|_| needs.specular),
-                ao: set.ao.filter(|_| needs.ao),
-            };
             materials.push(GpuMaterial::new(
                 device,
-                commands,
-                &maps,
-                *needs,
+                slots.map(|s| s.map(|i| textures[i].clone())),
+                mp.maps,
                 &MaterialUniforms::new(m, *bounds),
                 &pool,
                 &layouts.material,
@@ -124,22 +186,26 @@ impl SceneGpu {
         Ok(SceneGpu {
             plan,
             draws,
+            meshes,
             materials,
+            textures,
+            texture_users,
+            unread,
+            stats,
             uv_bounds,
-            offers,
             _pool: pool,
         })
     }
 
     /// Whether `scene` can be drawn with these resources after `update_parameters`: the same
-    /// models, texture sets and plan (maps and permutations).
+    /// models, texture sets and plan (maps, permutations, pipeline state).
     pub fn fits(&self, scene: &Scene, previous: &Scene) -> bool {
         let same_models = scene.models.len() == previous.models.len()
             && scene
                 .models
                 .iter()
                 .zip(&previous.models)
-                .all(|(a, b)| a.shape == b.shape && a.material == b.material);
+                .all(|(a, b)| a.geometry == b.geometry && a.material == b.material);
         let same_content = same_models
             && scene.materials.len() == previous.materials.len()
             && scene
@@ -147,11 +213,7 @@ impl SceneGpu {
                 .iter()
                 .zip(&previous.materials)
                 .all(|(a, b)| a.textures == b.textures);
-        if !same_content {
-            return false;
-        }
-        let plan = Plan::new(scene, self.plan.measure, |i| self.offers[i]);
-        plan.materials == self.plan.materials
+        same_content && Plan::new(scene, self.plan.measure).materials == self.plan.materials
     }
 
     /// Rewrites the parameter blocks and model transforms (the GPU must be idle).
@@ -164,9 +226,98 @@ impl SceneGpu {
         {
             gpu.update(&MaterialUniforms::new(m, *bounds));
         }
-        for (draw, model) in self.draws.iter_mut().zip(&scene.models) {
-            draw.push = DrawPush::new(model.transform());
+        for draw in &mut self.draws {
+            draw.push = DrawPush::new(scene.models[draw.model].transform());
         }
         self.plan.wireframe = scene.settings.wireframe;
     }
+
+    /// The pipeline a draw uses.
+    pub fn pipeline_of(&self, draw: &DrawItem) -> PipelineKey {
+        self.plan.pipeline_of(draw.material)
+    }
+}
+
+/// Builds and uploads every distinct mesh the models draw, and one draw per (model, mesh).
+fn build_meshes(
+    device: &Arc<Device>,
+    commands: &mut Commands,
+    scene: &Scene,
+    stats: &mut LoadStats,
+) -> Result<(Vec<SceneMesh>, Vec<DrawItem>), RenderError> {
+    let mut meshes: Vec<SceneMesh> = Vec::new();
+    let mut index: HashMap<MeshKey, usize> = HashMap::new();
+    let mut upload = |label: String, mesh: &Mesh, stats: &mut LoadStats| {
+        let start = Instant::now();
+        let gpu = GpuMesh::upload(device, commands, mesh, &label)?;
+        stats.upload_seconds += start.elapsed().as_secs_f64();
+        meshes.push(SceneMesh {
+            gpu,
+            label,
+            triangles: mesh.triangle_count(),
+            uv_bounds: uv_bounds(mesh),
+        });
+        Ok::<usize, RenderError>(meshes.len() - 1)
+    };
+    let mut draws = Vec::new();
+    for (i, model) in scene.models.iter().enumerate() {
+        let push = DrawPush::new(model.transform());
+        let draw = |mesh, material| DrawItem {
+            mesh,
+            material,
+            model: i,
+            push,
+        };
+        match &model.geometry {
+            Geometry::Shape(desc) => {
+                let key = MeshKey::Shape(desc.shape, desc.tiling.to_bits(), desc.subdivisions);
+                let mesh = match index.get(&key) {
+                    Some(&at) => at,
+                    None => {
+                        let start = Instant::now();
+                        let mesh = shapes::build(desc);
+                        stats.mesh_seconds += start.elapsed().as_secs_f64();
+                        let label = format!(
+                            "{} tiling {} subdivisions {}",
+                            desc.shape.name(),
+                            desc.tiling,
+                            desc.subdivisions
+                        );
+                        let at = upload(label, &mesh, stats)?;
+                        index.insert(key, at);
+                        at
+                    }
+                };
+                draws.push(draw(mesh, model.material));
+            }
+            Geometry::Obj(obj) => {
+                let file = obj.path.file_name().unwrap_or_default().to_string_lossy();
+                let materials = obj.mesh_materials(model.material);
+                for (j, (m, material)) in obj.data.meshes.iter().zip(materials).enumerate() {
+                    let key = MeshKey::Obj(Arc::as_ptr(&obj.data) as usize, j);
+                    let mesh = match index.get(&key) {
+                        Some(&at) => at,
+                        None => {
+                            let at = upload(format!("{file}: {}", m.name), &m.mesh, stats)?;
+                            index.insert(key, at);
+                            at
+                        }
+                    };
+                    draws.push(draw(mesh, material));
+                }
+            }
+        }
+    }
+    Ok((meshes, draws))
+}
+
+fn uv_bounds(mesh: &Mesh) -> [f32; 4] {
+    mesh.vertices.iter().fold(EMPTY_BOUNDS, |b, v| {
+        [
+            b[0].min(v.uv[0]),
+            b[1].min(v.uv[1]),
+            b[2].max(v.uv[0]),
+            b[3].max(v.uv[1]),
+        ]
+    })
 }

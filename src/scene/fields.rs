@@ -11,9 +11,9 @@
 use super::camera::Camera;
 use super::light::{Light, LightKind};
 use super::material::{HeightKind, Material, NormalY, TextureFiles, TextureSource, GENERATED_SIZE};
-use super::shapes::Shape;
+use super::shapes::{Shape, ShapeDesc};
 use super::texgen;
-use super::{Model, Settings};
+use super::{Geometry, Model, Settings};
 use crate::permutation::Technique;
 use glam::Vec3;
 use std::path::PathBuf;
@@ -229,16 +229,37 @@ pub const LIGHT: &[Field<Light>] = &[
 /// (see [`material_index`]).
 pub const MODEL: &[Field<Model>] = &[
     field("shape", |m, v| {
-        choice(v, &Shape::ALL.map(|s| (s.name(), s))).map(|x| m.shape.shape = x)
+        let shape = choice(v, &Shape::ALL.map(|s| (s.name(), s)))?;
+        match m.shape_mut() {
+            Some(desc) => desc.shape = shape,
+            // An OBJ model becomes the shape.
+            None => {
+                m.geometry = Geometry::Shape(ShapeDesc {
+                    shape,
+                    ..ShapeDesc::default()
+                })
+            }
+        }
+        Ok(())
     }),
-    field("tiling", |m, v| parse_f32(v).map(|x| m.shape.tiling = x)),
+    field("tiling", |m, v| {
+        let tiling = parse_f32(v)?;
+        shape_of(m, "tiling").map(|s| s.tiling = tiling)
+    }),
     field("subdivisions", |m, v| {
-        parse_u32(v).map(|x| m.shape.subdivisions = x)
+        let subdivisions = parse_u32(v)?;
+        shape_of(m, "subdivisions").map(|s| s.subdivisions = subdivisions)
     }),
     field("position", |m, v| parse_vec3(v).map(|x| m.position = x)),
     field("rotation", |m, v| parse_vec3(v).map(|x| m.rotation_deg = x)),
     field("scale", |m, v| parse_vec3(v).map(|x| m.scale = x)),
 ];
+
+/// The model's shape, for a field that only shapes have.
+fn shape_of<'a>(m: &'a mut Model, field: &str) -> Result<&'a mut ShapeDesc, String> {
+    m.shape_mut()
+        .ok_or_else(|| format!("{field} applies to shape models, not to an OBJ model"))
+}
 
 /// The material a model's `material` value names: a material's name, or its index in the scene.
 pub fn material_index(materials: &[Material], value: &str) -> Result<usize, String> {
@@ -321,6 +342,7 @@ pub const MATERIAL: &[Field<Material>] = &[
         store(&mut files_mut(m).specular, map_path(v))
     }),
     field("ao", |m, v| store(&mut files_mut(m).ao, map_path(v))),
+    field("alpha", |m, v| store(&mut files_mut(m).alpha, map_path(v))),
     field("height_kind", |m, v| {
         choice(
             v,
@@ -403,6 +425,12 @@ pub const MATERIAL: &[Field<Material>] = &[
     }),
     field("use_ao_map", |m, v| {
         parse_bool(v).map(|x| m.params.use_ao_map = x)
+    }),
+    field("alpha_test", |m, v| {
+        parse_bool(v).map(|x| m.params.alpha_test = x)
+    }),
+    field("double_sided", |m, v| {
+        parse_bool(v).map(|x| m.params.double_sided = x)
     }),
 ];
 

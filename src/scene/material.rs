@@ -20,6 +20,20 @@ pub enum TextureSource {
     Files(TextureFiles),
 }
 
+impl TextureSource {
+    /// Whether the set has (specular, AO) maps, known without loading it: their presence picks the
+    /// permutation.
+    pub fn offers(&self) -> (bool, bool) {
+        match self {
+            TextureSource::Generated { name, .. } => {
+                let both = super::texgen::has_ao_specular(name);
+                (both, both)
+            }
+            TextureSource::Files(files) => (files.specular.is_some(), files.ao.is_some()),
+        }
+    }
+}
+
 /// How a set's height field is stored.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum HeightKind {
@@ -60,17 +74,21 @@ pub struct TextureFiles {
     pub specular: Option<PathBuf>,
     /// Ambient occlusion, linear grey.
     pub ao: Option<PathBuf>,
+    /// An alpha mask for the colour map (MTL `map_d`): its alpha channel if it has one, else its
+    /// grey level, becomes the colour map's alpha. `None`: the colour map's own alpha.
+    pub alpha: Option<PathBuf>,
 }
 
 impl TextureFiles {
     /// Every map with its field name, in a fixed order.
-    pub fn maps(&self) -> [(&'static str, Option<&Path>); 5] {
+    pub fn maps(&self) -> [(&'static str, Option<&Path>); 6] {
         [
             ("colour", self.colour.as_deref()),
             ("normal", self.normal.as_deref()),
             ("height", self.height.as_deref()),
             ("specular", self.specular.as_deref()),
             ("ao", self.ao.as_deref()),
+            ("alpha", self.alpha.as_deref()),
         ]
     }
 
@@ -83,6 +101,7 @@ impl TextureFiles {
             &mut self.height,
             &mut self.specular,
             &mut self.ao,
+            &mut self.alpha,
         ] {
             if let Some(path) = slot.as_mut().filter(|p| p.is_relative()) {
                 *path = base.join(&*path);
@@ -166,6 +185,10 @@ pub struct MaterialParams {
     pub use_colour_map: bool,
     pub use_specular_map: bool,
     pub use_ao_map: bool,
+    /// Discard fragments whose colour-map alpha is below 0.5 (foliage, chains): a permutation.
+    pub alpha_test: bool,
+    /// Draw back faces too, lit from their own side (thin foliage): a pipeline state.
+    pub double_sided: bool,
 }
 
 impl Default for MaterialParams {
@@ -191,6 +214,8 @@ impl Default for MaterialParams {
             use_colour_map: true,
             use_specular_map: true,
             use_ao_map: true,
+            alpha_test: false,
+            double_sided: false,
         }
     }
 }
@@ -295,6 +320,12 @@ impl Material {
                     "self_shadow needs steep-parallax, relief or pom, not {}",
                     self.technique.name()
                 ),
+            ));
+        }
+        if self.params.alpha_test && !self.technique.supports_alpha_test() {
+            return Err(FieldError::new(
+                "alpha_test",
+                format!("alpha_test is not available with {}", self.technique.name()),
             ));
         }
         match &self.textures {

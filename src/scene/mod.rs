@@ -25,7 +25,11 @@ use fields::FieldError;
 use glam::{Mat4, Quat, Vec3};
 use light::Light;
 use material::Material;
+use obj::ObjScene;
 use shapes::ShapeDesc;
+use std::collections::BTreeSet;
+use std::path::PathBuf;
+use std::sync::Arc;
 
 /// Global settings of a scene.
 #[derive(Clone, Debug, PartialEq)]
@@ -79,11 +83,53 @@ impl Default for Settings {
     }
 }
 
-/// One object: a shape with a material, placed in the world.
+/// What a model is made of.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Geometry {
+    /// A procedural shape, built when the renderer needs it.
+    Shape(ShapeDesc),
+    /// The meshes of an OBJ file.
+    Obj(ObjModel),
+}
+
+/// An OBJ file as a scene draws it.
+#[derive(Clone, Debug)]
+pub struct ObjModel {
+    /// The file, as the scene file's folder resolves it.
+    pub path: PathBuf,
+    /// Its meshes and MTL materials, loaded once and shared by every model that names the file.
+    pub data: Arc<ObjScene>,
+    /// Per MTL material of `data` (same order), the scene material that draws it.
+    pub materials: Vec<usize>,
+}
+
+/// Equal when they are the same load of the same file drawn with the same materials (comparing
+/// the meshes themselves would cost as much as loading them).
+impl PartialEq for ObjModel {
+    fn eq(&self, other: &Self) -> bool {
+        self.path == other.path
+            && Arc::ptr_eq(&self.data, &other.data)
+            && self.materials == other.materials
+    }
+}
+
+impl ObjModel {
+    /// The scene material of each of the file's meshes: its MTL material's, or `fallback` where
+    /// the faces have none (no `usemtl`, or a material no MTL file defines).
+    pub fn mesh_materials(&self, fallback: usize) -> impl Iterator<Item = usize> + '_ {
+        self.data
+            .meshes
+            .iter()
+            .map(move |m| m.material.map_or(fallback, |i| self.materials[i]))
+    }
+}
+
+/// One object: a shape or an OBJ file, with a material, placed in the world.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Model {
-    pub shape: ShapeDesc,
-    /// Index into `Scene::materials`.
+    pub geometry: Geometry,
+    /// Index into `Scene::materials`: the material of a shape, or of an OBJ file's faces that have
+    /// no material of their own.
     pub material: usize,
     pub position: Vec3,
     /// Euler angles in degrees, applied X, then Y, then Z.
@@ -95,7 +141,7 @@ impl Model {
     /// The model's shape at the origin: no rotation, unit scale, material 0.
     pub fn new(shape: ShapeDesc) -> Model {
         Model {
-            shape,
+            geometry: Geometry::Shape(shape),
             material: 0,
             position: Vec3::ZERO,
             rotation_deg: Vec3::ZERO,
@@ -106,12 +152,14 @@ impl Model {
     /// Rejects values that make no sense, naming the field (the material index is the scene's to
     /// check).
     pub fn check(&self) -> Result<(), FieldError> {
-        let tiling = self.shape.tiling;
-        if !(tiling > 0.0 && tiling <= 1000.0) {
-            return Err(FieldError::new(
-                "tiling",
-                format!("tiling = {tiling} is outside (0, 1000]"),
-            ));
+        if let Some(shape) = self.shape() {
+            let tiling = shape.tiling;
+            if !(tiling > 0.0 && tiling <= 1000.0) {
+                return Err(FieldError::new(
+                    "tiling",
+                    format!("tiling = {tiling} is outside (0, 1000]"),
+                ));
+            }
         }
         // A negative scale mirrors the model and turns its triangles inside out for back-face
         // culling; a zero one flattens it and breaks its normals.
@@ -122,6 +170,30 @@ impl Model {
             ));
         }
         Ok(())
+    }
+
+    /// The shape, if the model is one.
+    pub fn shape(&self) -> Option<&ShapeDesc> {
+        match &self.geometry {
+            Geometry::Shape(shape) => Some(shape),
+            Geometry::Obj(_) => None,
+        }
+    }
+
+    /// The shape, if the model is one, to change.
+    pub fn shape_mut(&mut self) -> Option<&mut ShapeDesc> {
+        match &mut self.geometry {
+            Geometry::Shape(shape) => Some(shape),
+            Geometry::Obj(_) => None,
+        }
+    }
+
+    /// Every material the model draws with.
+    pub fn materials(&self) -> Vec<usize> {
+        match &self.geometry {
+            Geometry::Shape(_) => vec![self.material],
+            Geometry::Obj(obj) => obj.mesh_materials(self.material).collect(),
+        }
     }
 
     /// World from object space: scale, then rotate (X, then Y, then Z, in degrees), then translate.
@@ -157,6 +229,9 @@ impl Scene {
             if !technique.supports_self_shadow() {
                 m.params.self_shadow = false;
             }
+            if !technique.supports_alpha_test() {
+                m.params.alpha_test = false;
+            }
         }
     }
 
@@ -187,14 +262,41 @@ impl Scene {
             model
                 .check()
                 .map_err(|e| format!("{source}: model{i}.{e}"))?;
-            if model.material >= self.materials.len() {
+            let count = self.materials.len();
+            if let Some(m) = model.materials().into_iter().find(|&m| m >= count) {
                 return Err(format!(
-                    "{source}: model{i} names material {} but there are {}",
-                    model.material,
-                    self.materials.len()
+                    "{source}: model{i} names material {m} but there are {count}"
                 ));
+            }
+            if let Geometry::Obj(obj) = &model.geometry {
+                if obj.materials.len() != obj.data.materials.len() {
+                    return Err(format!(
+                        "{source}: model{i}: {} has {} MTL materials but {} are mapped",
+                        obj.path.display(),
+                        obj.data.materials.len(),
+                        obj.materials.len()
+                    ));
+                }
             }
         }
         Ok(())
+    }
+
+    /// The materials some model draws with.
+    pub fn used_materials(&self) -> BTreeSet<usize> {
+        self.models.iter().flat_map(Model::materials).collect()
+    }
+
+    /// The distinct OBJ files the models draw, each once.
+    pub fn obj_files(&self) -> Vec<&ObjModel> {
+        let mut files: Vec<&ObjModel> = Vec::new();
+        for model in &self.models {
+            if let Geometry::Obj(obj) = &model.geometry {
+                if !files.iter().any(|f| Arc::ptr_eq(&f.data, &obj.data)) {
+                    files.push(obj);
+                }
+            }
+        }
+        files
     }
 }

@@ -140,7 +140,10 @@ mod tests {
         assert!(s.settings.aces);
         assert_eq!(s.lights[0].kind, super::super::light::LightKind::Spot);
         assert_eq!(s.materials[0].params.height_scale, 0.08);
-        assert_eq!(s.models[0].shape.shape, super::super::shapes::Shape::Sphere);
+        assert_eq!(
+            s.models[0].shape().unwrap().shape,
+            super::super::shapes::Shape::Sphere
+        );
     }
 
     #[test]

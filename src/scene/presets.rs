@@ -93,7 +93,7 @@ mod tests {
             let scene = by_name(t.name()).unwrap_or_else(|| panic!("no preset {}", t.name()));
             assert!(scene.materials.iter().all(|m| m.technique == t));
         }
-        let shape = |name| by_name(name).unwrap().models[0].shape.shape;
+        let shape = |name| by_name(name).unwrap().models[0].shape().unwrap().shape;
         assert_eq!(shape("displacement"), Shape::Grid);
         assert_eq!(shape("tess-sphere"), Shape::Sphere);
     }
@@ -129,7 +129,7 @@ mod tests {
         let expected =
             crate::scene::material::Material::generated("bricks", Technique::Normal, "bricks");
         assert_eq!(*m, expected);
-        assert_eq!(s.models[0].shape.tiling, 2.0);
-        assert_eq!(s.models[0].shape.shape, Shape::Plane);
+        assert_eq!(s.models[0].shape().unwrap().tiling, 2.0);
+        assert_eq!(s.models[0].shape().unwrap().shape, Shape::Plane);
     }
 }

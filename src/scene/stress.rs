@@ -8,7 +8,7 @@
 
 use crate::scene::mesh::Mesh;
 use crate::scene::shapes::{self, Shape, ShapeDesc, MAX_SUBDIVISIONS};
-use crate::scene::Model;
+use crate::scene::{Geometry, Model};
 use glam::Vec3;
 
 /// Distance between neighbouring objects of [`stress_grid`], in world units: the shapes span at most
@@ -32,10 +32,10 @@ pub fn stress_grid(count_x: u32, count_z: u32, materials: usize) -> Vec<Model> {
         .flat_map(|z| (0..count_x).map(move |x| (x, z)))
         .enumerate()
         .map(|(i, (x, z))| Model {
-            shape: ShapeDesc {
+            geometry: Geometry::Shape(ShapeDesc {
                 shape: shapes[i % shapes.len()],
                 ..ShapeDesc::default()
-            },
+            }),
             material: i % materials.max(1),
             position: Vec3::new(centre(count_x, x), 0.0, centre(count_z, z)),
             // The golden angle spreads the turns evenly whatever the count.
@@ -83,11 +83,13 @@ mod tests {
             Vec3::Z * GRID_SPACING
         );
         assert!(models.iter().all(|m| m.material < 3));
-        assert!(models.iter().all(|m| m.shape.shape != Shape::Grid));
+        assert!(models
+            .iter()
+            .all(|m| m.shape().unwrap().shape != Shape::Grid));
         assert!(models
             .iter()
             .all(|m| (0.0..360.0).contains(&m.rotation_deg.y)));
-        let kinds = models.iter().map(|m| m.shape.shape);
+        let kinds = models.iter().map(|m| m.shape().unwrap().shape);
         assert_eq!(kinds.collect::<std::collections::HashSet<_>>().len(), 7);
         assert!(stress_grid(0, 5, 1).is_empty());
         assert_eq!(stress_grid(1, 1, 0)[0].material, 0);

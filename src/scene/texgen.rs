@@ -23,6 +23,12 @@ pub const HEIGHT_SCALE_REF: f32 = 0.05;
 /// The names [`by_name`] knows, in a stable order.
 pub const NAMES: [&str; 4] = ["bricks", "tiles", "sine", "flat"];
 
+/// Whether generated set `name` has AO and specular maps (known without generating it, so the plan
+/// can pick a permutation before anything is loaded).
+pub fn has_ao_specular(name: &str) -> bool {
+    matches!(name, "bricks" | "tiles")
+}
+
 /// Colour of the [`flat`] set (sRGB), for known-answer tests.
 pub const FLAT_COLOUR: [u8; 4] = [230, 230, 230, 255];
 

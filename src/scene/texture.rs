@@ -156,7 +156,7 @@ fn texel_count(width: u32, height: u32) -> usize {
 }
 
 /// What a file holds, which decides how it is converted.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum MapKind {
     /// sRGB colour (albedo): `Rgba8Srgb`, grey expanded to RGB, alpha kept (255 if none).
     Colour,
@@ -270,6 +270,55 @@ pub fn load_height_from_alpha(path: &Path, max_size: u32) -> Result<TextureData,
         alpha,
         path.display().to_string(),
     ))
+}
+
+/// Loads an alpha mask (MTL `map_d`): the file's alpha channel if it has one, else its grey level
+/// (Rec. 709 luma), one byte per texel.
+pub fn load_mask(path: &Path, max_size: u32) -> Result<Mask, TextureError> {
+    let image = decode(path, max_size)?;
+    let (width, height) = (image.width(), image.height());
+    let values = if image.color().has_alpha() {
+        image.into_rgba8().pixels().map(|p| p.0[3]).collect()
+    } else {
+        image.into_luma8().into_raw()
+    };
+    Ok(Mask {
+        width,
+        height,
+        values,
+    })
+}
+
+/// One byte per texel, row 0 first: an alpha mask.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Mask {
+    pub width: u32,
+    pub height: u32,
+    pub values: Vec<u8>,
+}
+
+impl TextureData {
+    /// Replaces the alpha channel of an RGBA8 texture with `mask`, sampled at the nearest texel
+    /// where the sizes differ (a mask need not match its colour map's size).
+    ///
+    /// # Panics
+    /// If the texture is not RGBA8.
+    pub fn set_alpha(&mut self, mask: &Mask) {
+        assert_ne!(
+            self.format,
+            TexelFormat::R16Unorm,
+            "alpha of an RGBA8 texture"
+        );
+        let (w, h) = (self.width as usize, self.height as usize);
+        let (mw, mh) = (mask.width as usize, mask.height as usize);
+        for j in 0..h {
+            let mj = j * mh / h;
+            for i in 0..w {
+                let mi = i * mw / w;
+                self.data[(j * w + i) * 4 + 3] = mask.values[mj * mw + mi];
+            }
+        }
+    }
 }
 
 /// Reads and decodes a file.

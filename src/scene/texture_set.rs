@@ -1,36 +1,350 @@
-//! Loading a material's texture set from its `TextureSource`: the project's generated sets, or image
-//! files with the conventions the material states (DESIGN section 5, `../shared/textures/README.md`).
+//! Loading a material's maps from its `TextureSource`: the project's generated sets, or image files
+//! with the conventions the material states (DESIGN section 5, `../shared/textures/README.md`).
 //!
-//! Every set the renderer gets has a colour, a normal and a height map; a map a file set lacks is a
-//! neutral 1x1 stand-in (white, flat, height 1 = the polygon), so a missing map changes nothing
-//! rather than needing a special case in the plan or the shaders. Specular and AO stay optional,
-//! because their absence selects a cheaper permutation.
+//! The renderer loads only what a material's technique reads (DESIGN section 4): the plan says which
+//! maps that is ([`MapNeeds`]), [`keys`] turns a source and its needs into one [`TextureKey`] per
+//! map, and [`load_keys`] decodes or generates each distinct key once, in parallel. Equal keys are
+//! one texture, so materials that name the same file share it. A map the source lacks has no key:
+//! the renderer binds a 1x1 neutral stand-in (white, flat, height 1 = the polygon), so a missing map
+//! changes nothing rather than needing a special case in the shaders.
 //!
-//! Also here: [`shared_textures_dir`], the one place that finds the real texture sets beside the
-//! repository, for tests and scenes that use them.
+//! [`load`] builds a whole [`TextureSet`] (every map, neutral where missing), for the benchmark's
+//! oracle and the tests. Also here: [`shared_textures_dir`], the one place that finds the real
+//! texture sets beside the repository, for tests and scenes that use them.
 
-use super::material::{HeightKind, TextureFiles, TextureSource};
+use super::material::{HeightKind, Material, TextureFiles, TextureSource};
 use super::texgen::{self, TextureSet};
-use super::texture::{load_height_from_alpha, load_map, MapKind, TextureData};
+use super::texture::{load_height_from_alpha, load_map, load_mask, MapKind, TextureData};
+use std::collections::BTreeMap;
 use std::path::PathBuf;
 
-/// The CPU maps of `source`. `max_size` is the device's largest image side.
-pub fn load(source: &TextureSource, max_size: u32) -> Result<TextureSet, String> {
-    match source {
-        TextureSource::Generated { name, size } => {
-            if *size == 0 || *size > max_size {
-                return Err(format!(
-                    "texture_size {size} of generated set `{name}` is outside [1, {max_size}] (this device's limit)"
-                ));
-            }
-            texgen::by_name(name, *size).ok_or_else(|| {
-                format!(
-                    "unknown generated texture set `{name}` (have: {})",
-                    texgen::NAMES.join(", ")
-                )
-            })
+/// Which maps a material reads, decided by the plan before anything is loaded.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
+pub struct MapNeeds {
+    pub colour: bool,
+    pub normal: bool,
+    pub height: bool,
+    pub specular: bool,
+    pub ao: bool,
+}
+
+impl MapNeeds {
+    /// Every map (a whole set).
+    pub const ALL: MapNeeds = MapNeeds {
+        colour: true,
+        normal: true,
+        height: true,
+        specular: true,
+        ao: true,
+    };
+
+    /// What `material`'s technique and switches read of what its texture set offers: texture
+    /// mapping never reads a normal or height map, normal mapping never a height map; the colour
+    /// map is read for its colour or for the alpha test.
+    pub fn of(material: &Material) -> MapNeeds {
+        let t = material.technique;
+        let p = &material.params;
+        let (has_specular, has_ao) = material.textures.offers();
+        MapNeeds {
+            colour: p.use_colour_map || p.alpha_test,
+            normal: t.reads_normal_map(),
+            height: t.reads_height(),
+            specular: has_specular && p.use_specular_map,
+            ao: has_ao && p.use_ao_map,
         }
-        TextureSource::Files(files) => load_files(files, max_size),
+    }
+
+    /// Whether `role` is read.
+    pub fn reads(&self, role: MapRole) -> bool {
+        match role {
+            MapRole::Colour => self.colour,
+            MapRole::Normal => self.normal,
+            MapRole::Height => self.height,
+            MapRole::Specular => self.specular,
+            MapRole::Ao => self.ao,
+        }
+    }
+}
+
+/// The maps of a material, in binding order (glsl/include/material.glsl).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+#[serde(rename_all = "lowercase")]
+pub enum MapRole {
+    Colour,
+    Normal,
+    Height,
+    Specular,
+    Ao,
+}
+
+impl MapRole {
+    pub const ALL: [MapRole; 5] = [
+        MapRole::Colour,
+        MapRole::Normal,
+        MapRole::Height,
+        MapRole::Specular,
+        MapRole::Ao,
+    ];
+
+    pub fn name(self) -> &'static str {
+        match self {
+            MapRole::Colour => "colour",
+            MapRole::Normal => "normal",
+            MapRole::Height => "height",
+            MapRole::Specular => "specular",
+            MapRole::Ao => "ao",
+        }
+    }
+}
+
+/// What one texture is made from. Two materials whose maps have equal keys share one texture.
+#[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum TextureKey {
+    /// An image file converted for `kind`.
+    File { path: PathBuf, kind: MapKind },
+    /// A colour map (white where `None`) whose alpha comes from the mask file `mask`.
+    MaskedColour {
+        colour: Option<PathBuf>,
+        mask: PathBuf,
+    },
+    /// The height in the alpha channel of a packed normal+height file.
+    PackedHeight { path: PathBuf },
+    /// One map of a generated set.
+    Generated {
+        set: String,
+        size: u32,
+        role: MapRole,
+    },
+}
+
+impl TextureKey {
+    /// What the texture is, for messages and reports: a file path or `bricks 256 normal`.
+    pub fn describe(&self) -> String {
+        match self {
+            TextureKey::File { path, .. } => path.display().to_string(),
+            TextureKey::MaskedColour {
+                colour: Some(colour),
+                mask,
+            } => format!("{} with alpha from {}", colour.display(), mask.display()),
+            TextureKey::MaskedColour { colour: None, mask } => {
+                format!("white with alpha from {}", mask.display())
+            }
+            TextureKey::PackedHeight { path } => format!("{} (alpha)", path.display()),
+            TextureKey::Generated { set, size, role } => {
+                format!("generated {set} {size}x{size} {}", role.name())
+            }
+        }
+    }
+}
+
+/// Per role, the key of the map `source` has for it among those `needs` asks for; `None` where the
+/// source has no such map or it is not needed (the renderer binds the neutral stand-in).
+pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 5] {
+    MapRole::ALL.map(|role| {
+        let key = if needs.reads(role) {
+            key_of(source, role)
+        } else {
+            None
+        };
+        (role, key)
+    })
+}
+
+/// The maps `source` has that `needs` does not ask for: what the plan leaves unloaded.
+pub fn unread(source: &TextureSource, needs: &MapNeeds) -> Vec<(MapRole, TextureKey)> {
+    MapRole::ALL
+        .into_iter()
+        .filter(|role| !needs.reads(*role))
+        .filter_map(|role| key_of(source, role).map(|key| (role, key)))
+        .collect()
+}
+
+fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
+    let files = match source {
+        TextureSource::Generated { name, size } => {
+            let optional = matches!(role, MapRole::Specular | MapRole::Ao);
+            return (!optional || texgen::has_ao_specular(name)).then(|| TextureKey::Generated {
+                set: name.clone(),
+                size: *size,
+                role,
+            });
+        }
+        TextureSource::Files(files) => files,
+    };
+    let file =
+        |path: &Option<PathBuf>, kind| path.clone().map(|path| TextureKey::File { path, kind });
+    match role {
+        MapRole::Colour => match &files.alpha {
+            Some(mask) => Some(TextureKey::MaskedColour {
+                colour: files.colour.clone(),
+                mask: mask.clone(),
+            }),
+            None => file(&files.colour, MapKind::Colour),
+        },
+        MapRole::Normal => file(&files.normal, MapKind::Normal),
+        MapRole::Height => match files.height_kind {
+            HeightKind::Height => file(&files.height, MapKind::Height),
+            HeightKind::Depth => file(&files.height, MapKind::Depth),
+            HeightKind::NormalAlpha => files
+                .normal
+                .clone()
+                .map(|path| TextureKey::PackedHeight { path }),
+        },
+        MapRole::Specular => file(&files.specular, MapKind::Linear),
+        MapRole::Ao => file(&files.ao, MapKind::Linear),
+    }
+}
+
+/// Loads every key: each file decoded once, each generated set generated once, on all cores.
+/// `max_size` is the device's largest image side. Results are in the order of `keys`; an error
+/// names the map's role and file.
+pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, String>> {
+    // Generated sets make all their maps at once: one job per set, the files one job each.
+    let mut sets: BTreeMap<(&str, u32), Vec<usize>> = BTreeMap::new();
+    let mut files = Vec::new();
+    for (i, key) in keys.iter().enumerate() {
+        match key {
+            TextureKey::Generated { set, size, .. } => {
+                sets.entry((set, *size)).or_default().push(i)
+            }
+            _ => files.push(i),
+        }
+    }
+    let mut results: Vec<Option<Result<TextureData, String>>> = keys.iter().map(|_| None).collect();
+    for ((name, size), users) in sets {
+        match generate(name, size, max_size) {
+            Ok(mut set) => {
+                for i in users {
+                    let TextureKey::Generated { role, .. } = &keys[i] else {
+                        unreachable!("grouped as generated")
+                    };
+                    results[i] = Some(take_map(&mut set, *role, name));
+                }
+            }
+            Err(e) => users
+                .into_iter()
+                .for_each(|i| results[i] = Some(Err(e.clone()))),
+        }
+    }
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let decoded = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(files.len()) {
+            scope.spawn(|| loop {
+                let n = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&i) = files.get(n) else { break };
+                let result = load_file_key(&keys[i], max_size);
+                decoded.lock().expect("no loader panics").push((i, result));
+            });
+        }
+    });
+    for (i, result) in decoded.into_inner().expect("no loader panics") {
+        results[i] = Some(result);
+    }
+    results
+        .into_iter()
+        .map(|r| r.expect("every key was loaded"))
+        .collect()
+}
+
+fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> {
+    if size == 0 || size > max_size {
+        return Err(format!(
+            "texture_size {size} of generated set `{name}` is outside [1, {max_size}] (this device's limit)"
+        ));
+    }
+    texgen::by_name(name, size).ok_or_else(|| {
+        format!(
+            "unknown generated texture set `{name}` (have: {})",
+            texgen::NAMES.join(", ")
+        )
+    })
+}
+
+/// Takes map `role` out of a generated set (each role is taken at most once: keys are distinct).
+fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureData, String> {
+    let placeholder = || neutral(role);
+    let map = match role {
+        MapRole::Colour => Some(std::mem::replace(&mut set.colour, placeholder())),
+        MapRole::Normal => Some(std::mem::replace(&mut set.normal, placeholder())),
+        MapRole::Height => Some(std::mem::replace(&mut set.height, placeholder())),
+        MapRole::Specular => set.specular.take(),
+        MapRole::Ao => set.ao.take(),
+    };
+    map.ok_or_else(|| format!("generated set `{name}` has no {} map", role.name()))
+}
+
+/// Decodes a file key; the message names the role and the file.
+fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String> {
+    let role = |kind: MapKind| match kind {
+        MapKind::Colour => "colour",
+        MapKind::Normal => "normal",
+        MapKind::Height | MapKind::Depth => "height",
+        MapKind::Linear => "data",
+    };
+    match key {
+        TextureKey::File { path, kind } => {
+            load_map(path, *kind, max_size).map_err(|e| format!("{} map: {e}", role(*kind)))
+        }
+        TextureKey::MaskedColour { colour, mask } => {
+            let alpha = load_mask(mask, max_size).map_err(|e| format!("alpha mask: {e}"))?;
+            let mut texture = match colour {
+                Some(path) => load_map(path, MapKind::Colour, max_size)
+                    .map_err(|e| format!("colour map: {e}"))?,
+                None => TextureData::rgba8(
+                    alpha.width,
+                    alpha.height,
+                    vec![255; alpha.values.len() * 4],
+                    true,
+                    mask.display().to_string(),
+                ),
+            };
+            texture.set_alpha(&alpha);
+            Ok(texture)
+        }
+        TextureKey::PackedHeight { path } => load_height_from_alpha(path, max_size)
+            .map_err(|e| format!("height (normal map alpha): {e}")),
+        TextureKey::Generated { .. } => unreachable!("generated keys are not files"),
+    }
+}
+
+/// The CPU maps of `source`, every one of them (neutral where the source has none).
+/// `max_size` is the device's largest image side.
+pub fn load(source: &TextureSource, max_size: u32) -> Result<TextureSet, String> {
+    if let TextureSource::Files(files) = source {
+        files.check().map_err(|e| e.to_string())?;
+    }
+    let roles = keys(source, &MapNeeds::ALL);
+    let wanted: Vec<TextureKey> = roles.iter().filter_map(|(_, k)| k.clone()).collect();
+    let mut loaded = load_keys(&wanted, max_size).into_iter();
+    let mut maps: BTreeMap<MapRole, TextureData> = BTreeMap::new();
+    for (role, key) in roles {
+        if key.is_some() {
+            let map = loaded.next().expect("one result per key")?;
+            maps.insert(role, map);
+        }
+    }
+    let mut take = |role| maps.remove(&role);
+    Ok(TextureSet {
+        name: set_name(source),
+        colour: take(MapRole::Colour).unwrap_or_else(neutral_colour),
+        normal: take(MapRole::Normal).unwrap_or_else(neutral_normal),
+        height: take(MapRole::Height).unwrap_or_else(neutral_height),
+        specular: take(MapRole::Specular),
+        ao: take(MapRole::Ao),
+    })
+}
+
+/// The neutral stand-in of `role`: what a missing map means.
+pub fn neutral(role: MapRole) -> TextureData {
+    match role {
+        MapRole::Colour => neutral_colour(),
+        MapRole::Normal => neutral_normal(),
+        MapRole::Height => neutral_height(),
+        MapRole::Specular | MapRole::Ao => {
+            TextureData::solid_rgba8([255, 255, 255, 255], false, "neutral data")
+        }
     }
 }
 
@@ -49,39 +363,16 @@ pub fn neutral_height() -> TextureData {
     TextureData::from_heights(1, 1, &[1.0], "neutral height")
 }
 
-fn load_files(files: &TextureFiles, max_size: u32) -> Result<TextureSet, String> {
-    files.check().map_err(|e| e.to_string())?;
-    // TextureError's message names the file; the map's role is added in front.
-    let map = |role: &str, path: &Option<PathBuf>, kind: MapKind| {
-        path.as_deref()
-            .map(|p| load_map(p, kind, max_size).map_err(|e| format!("{role} map: {e}")))
-            .transpose()
-    };
-    let height = match files.height_kind {
-        HeightKind::Height => map("height", &files.height, MapKind::Height)?,
-        HeightKind::Depth => map("height", &files.height, MapKind::Depth)?,
-        HeightKind::NormalAlpha => {
-            let normal = files
-                .normal
-                .as_deref()
-                .expect("checked: normal-alpha has a normal");
-            let height = load_height_from_alpha(normal, max_size)
-                .map_err(|e| format!("height (normal map alpha): {e}"))?;
-            Some(height)
-        }
-    };
-    Ok(TextureSet {
-        name: set_name(files),
-        colour: map("colour", &files.colour, MapKind::Colour)?.unwrap_or_else(neutral_colour),
-        normal: map("normal", &files.normal, MapKind::Normal)?.unwrap_or_else(neutral_normal),
-        height: height.unwrap_or_else(neutral_height),
-        ao: map("ao", &files.ao, MapKind::Linear)?,
-        specular: map("specular", &files.specular, MapKind::Linear)?,
-    })
+/// A short name for messages: the generated set's name, or the folder of the first map file, e.g.
+/// `godot-bricks`.
+fn set_name(source: &TextureSource) -> String {
+    match source {
+        TextureSource::Generated { name, .. } => name.clone(),
+        TextureSource::Files(files) => files_name(files),
+    }
 }
 
-/// A short name for messages: the folder of the first map, e.g. `godot-bricks`.
-fn set_name(files: &TextureFiles) -> String {
+fn files_name(files: &TextureFiles) -> String {
     files
         .maps()
         .into_iter()

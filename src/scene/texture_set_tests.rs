@@ -3,9 +3,10 @@
 //! each other: the height field's slope must agree in sign with the normal map.
 
 use super::*;
-use std::path::Path;
+use crate::permutation::Technique;
 use crate::scene::material::NormalY;
 use crate::scene::texture::TexelFormat;
+use std::path::Path;
 
 const MAX: u32 = 16384;
 
@@ -16,8 +17,7 @@ fn files(dir: &Path, colour: &str, normal: &str, height: &str, kind: HeightKind)
         normal: path(normal),
         height: path(height),
         height_kind: kind,
-        specular: None,
-        ao: None,
+        ..TextureFiles::default()
     }
 }
 
@@ -199,6 +199,84 @@ fn errors_name_the_map_and_the_file() {
     let source = TextureSource::Files(files(&dir, "", "", "", HeightKind::NormalAlpha));
     let e = load(&source, MAX).expect_err("normal-alpha without normal");
     assert!(e.contains("normal-alpha"), "{e}");
+}
+
+#[test]
+fn generated_sets_offer_what_they_generate() {
+    for name in texgen::NAMES {
+        let set = texgen::by_name(name, 4).unwrap();
+        let has = texgen::has_ao_specular(name);
+        assert_eq!(
+            (set.ao.is_some(), set.specular.is_some()),
+            (has, has),
+            "{name}"
+        );
+    }
+}
+
+#[test]
+fn only_the_maps_a_technique_reads_get_keys() {
+    let dir = Path::new("/sets/x");
+    let source = TextureSource::Files(files(dir, "c.png", "n.png", "h.png", HeightKind::Height));
+    let mut material = crate::scene::material::Material::generated("m", Technique::Normal, "flat");
+    material.textures = source.clone();
+    let needs = MapNeeds::of(&material);
+    let keyed: Vec<MapRole> = keys(&source, &needs)
+        .into_iter()
+        .filter_map(|(role, key)| key.map(|_| role))
+        .collect();
+    assert_eq!(keyed, [MapRole::Colour, MapRole::Normal]);
+    let unread_roles: Vec<MapRole> = unread(&source, &needs)
+        .into_iter()
+        .map(|(r, _)| r)
+        .collect();
+    assert_eq!(unread_roles, [MapRole::Height]);
+    material.technique = Technique::Texture;
+    let needs = MapNeeds::of(&material);
+    assert!(!needs.normal && !needs.height && needs.colour);
+    // The alpha test reads the colour map even when its colour is switched off.
+    material.params.use_colour_map = false;
+    assert!(!MapNeeds::of(&material).colour);
+    material.params.alpha_test = true;
+    assert!(MapNeeds::of(&material).colour);
+}
+
+#[test]
+fn shared_files_are_one_key_and_masks_fill_the_alpha() {
+    let dir = std::env::temp_dir().join(format!("tmtechs-mask-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let colour = dir.join("c.png");
+    image::RgbImage::from_pixel(4, 2, image::Rgb([200, 100, 50]))
+        .save(&colour)
+        .unwrap();
+    let mask = dir.join("m.png");
+    image::GrayImage::from_fn(2, 1, |x, _| image::Luma([if x == 0 { 0 } else { 255 }]))
+        .save(&mask)
+        .unwrap();
+    let files = TextureFiles {
+        colour: Some(colour.clone()),
+        alpha: Some(mask.clone()),
+        ..TextureFiles::default()
+    };
+    let set = load(&TextureSource::Files(files), MAX).unwrap();
+    let alpha: Vec<u8> = set.colour.data.chunks_exact(4).map(|t| t[3]).collect();
+    // The 2x1 mask stretched over the 4x2 colour map, nearest texel.
+    assert_eq!(alpha, [0, 0, 255, 255, 0, 0, 255, 255]);
+    assert_eq!(&set.colour.data[..3], &[200, 100, 50]);
+    // Two materials naming one file: one key, loaded once.
+    let key = TextureKey::File {
+        path: colour,
+        kind: MapKind::Colour,
+    };
+    let a = keys(
+        &TextureSource::Files(TextureFiles {
+            colour: Some(dir.join("c.png")),
+            ..TextureFiles::default()
+        }),
+        &MapNeeds::ALL,
+    );
+    assert_eq!(a[0].1.as_ref(), Some(&key));
+    let _ = std::fs::remove_dir_all(&dir);
 }
 
 #[test]

@@ -50,7 +50,7 @@ pub enum SceneError {
 const ELEMENTS: [&str; 5] = ["settings", "camera", "light", "material", "model"];
 
 /// The `<material>` attributes that make its textures a file set.
-const FILE_ATTRIBUTES: [&str; 7] = [
+const FILE_ATTRIBUTES: [&str; 8] = [
     "colour",
     "color",
     "normal",
@@ -58,6 +58,7 @@ const FILE_ATTRIBUTES: [&str; 7] = [
     "height_kind",
     "specular",
     "ao",
+    "alpha",
 ];
 
 /// Reads and parses the scene file at `path`; its relative paths are relative to its folder.

@@ -62,8 +62,17 @@ fn a_good_scene_reads_completely() {
     assert_eq!(bricks.base_colour, [0.5; 3]);
     assert_eq!(scene.models.len(), 2);
     let torus = &scene.models[0];
-    assert_eq!((torus.shape.shape, torus.material), (Shape::Torus, 1));
-    assert_eq!((torus.shape.tiling, torus.shape.subdivisions), (3.0, 32));
+    assert_eq!(
+        (torus.shape().unwrap().shape, torus.material),
+        (Shape::Torus, 1)
+    );
+    assert_eq!(
+        (
+            torus.shape().unwrap().tiling,
+            torus.shape().unwrap().subdivisions
+        ),
+        (3.0, 32)
+    );
     assert_eq!(torus.rotation_deg, Vec3::new(0.0, 90.0, 0.0));
     assert_eq!(torus.scale, Vec3::splat(2.0));
     assert_eq!(scene.models[1].material, 0);
@@ -90,8 +99,7 @@ fn file_maps_are_relative_to_the_scene_file() {
         normal: Some(dir.join("flat-normal.png")),
         height: Some(dir.join("ramp-height.png")),
         height_kind: HeightKind::Depth,
-        specular: None,
-        ao: None,
+        ..TextureFiles::default()
     };
     assert_eq!(scene.materials[0].textures, TextureSource::Files(expected));
     assert_eq!(scene.materials[0].normal_y, NormalY::Gl);

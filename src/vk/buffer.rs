@@ -109,6 +109,11 @@ impl Buffer {
     }
 
     /// A host-visible buffer holding `data`.
+    /// Bytes of device memory the buffer occupies (its allocation).
+    pub fn memory_bytes(&self) -> u64 {
+        self.allocation.as_ref().map_or(0, |a| a.size())
+    }
+
     pub fn with_data<T: Copy>(
         device: &Arc<Device>,
         desc: &BufferDesc,

@@ -162,6 +162,11 @@ impl Image {
         self.desc.extent()
     }
 
+    /// Bytes of device memory the image occupies (its allocation, mips included).
+    pub fn memory_bytes(&self) -> u64 {
+        self.allocation.as_ref().map_or(0, |a| a.size())
+    }
+
     /// Uploads mip 0 from `texels` (tightly packed), generates the other mips by linear blits, and
     /// leaves the image in SHADER_READ_ONLY_OPTIMAL.
     pub fn upload(&self, commands: &mut Commands, texels: &[u8]) -> VkResult<()> {
