@@ -253,7 +253,9 @@ fn devices() -> Result<()> {
 /// exclusive), `default` when neither is given.
 fn base_scene(file: Option<&Path>, preset: Option<&str>) -> Result<Scene> {
     if let Some(path) = file {
-        return Ok(xml::load_scene(path)?);
+        let scene = xml::load_scene(path)?;
+        print_warnings(&scene);
+        return Ok(scene);
     }
     let preset = preset.unwrap_or("default");
     presets::by_name(preset).ok_or_else(|| {
@@ -266,6 +268,14 @@ fn base_scene(file: Option<&Path>, preset: Option<&str>) -> Result<Scene> {
                 .join(", ")
         )
     })
+}
+
+/// What was missing but did not stop the scene (an OBJ file's MTL or textures), one line each on
+/// stderr; they never start with `tmtechs:`, which marks the one line of a failure.
+fn print_warnings(scene: &Scene) {
+    for w in &scene.warnings {
+        eprintln!("warning: {w}");
+    }
 }
 
 /// The scene a command works on: the file or preset, then `--technique`, then each `--set` in

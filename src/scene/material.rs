@@ -92,21 +92,16 @@ impl TextureFiles {
         ]
     }
 
-    /// Makes every relative path relative to `base` instead of the current folder (a scene file's
-    /// paths are relative to the scene file).
-    pub fn resolve_relative_to(&mut self, base: &Path) {
-        for slot in [
-            &mut self.colour,
-            &mut self.normal,
-            &mut self.height,
-            &mut self.specular,
-            &mut self.ao,
-            &mut self.alpha,
-        ] {
-            if let Some(path) = slot.as_mut().filter(|p| p.is_relative()) {
-                *path = base.join(&*path);
-            }
-        }
+    /// Every map slot with its field name, in the order of [`TextureFiles::maps`].
+    pub fn maps_mut(&mut self) -> [(&'static str, &mut Option<PathBuf>); 6] {
+        [
+            ("colour", &mut self.colour),
+            ("normal", &mut self.normal),
+            ("height", &mut self.height),
+            ("specular", &mut self.specular),
+            ("ao", &mut self.ao),
+            ("alpha", &mut self.alpha),
+        ]
     }
 
     /// Rejects combinations that cannot be loaded.

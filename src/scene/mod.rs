@@ -14,6 +14,8 @@ pub mod shapes;
 pub mod shared_data;
 pub mod stress;
 pub mod tangents;
+#[cfg(test)]
+pub(crate) mod test_dir;
 pub mod texgen;
 pub mod texture;
 pub mod texture_set;
@@ -219,6 +221,9 @@ pub struct Scene {
     pub lights: Vec<Light>,
     pub materials: Vec<Material>,
     pub models: Vec<Model>,
+    /// What was missing or odd but did not stop the scene from loading (an OBJ file's missing MTL
+    /// file or textures, each naming the file); the command line prints them.
+    pub warnings: Vec<String>,
 }
 
 impl Scene {

@@ -17,6 +17,10 @@ mod scan;
 #[cfg(test)]
 mod tests;
 
+use crate::permutation::Technique;
+use crate::scene::material::{
+    HeightKind, Material, MaterialParams, NormalY, TextureFiles, TextureSource,
+};
 use crate::scene::mesh::{Mesh, Vertex};
 use crate::scene::tangents::{generate_normals, generate_tangents};
 use std::cell::RefCell;
@@ -64,6 +68,47 @@ impl Default for ObjMaterial {
             specular: [0.0; 3],
             shininess: 32.0,
         }
+    }
+}
+
+impl ObjMaterial {
+    /// The scene material that draws it, called `name`: its maps as a file set, `Kd` as the base
+    /// colour, `Ns` as the shininess (within the scene format's range). Normal mapping where it
+    /// has a normal map, texture mapping otherwise; a scene file picks other techniques by name.
+    /// Normal maps are taken as GL convention (green toward the top of the image: what OBJ/MTL
+    /// and glTF tools write), height maps as white = high. An alpha mask (`map_d`) turns on the
+    /// alpha test and double-siding (masked MTL materials are foliage and chains); a mask that is
+    /// the colour map itself is read from the colour map's alpha. `Ks` is not used: the lights'
+    /// specular factors and a `map_Ks` map make the highlight.
+    pub fn to_material(&self, name: String) -> Material {
+        let technique = if self.normal_map.is_some() {
+            Technique::Normal
+        } else {
+            Technique::Texture
+        };
+        let mut material = Material::generated(&name, technique, "flat");
+        material.textures = TextureSource::Files(TextureFiles {
+            colour: self.colour_map.clone(),
+            normal: self.normal_map.clone(),
+            height: self.height_map.clone(),
+            height_kind: HeightKind::Height,
+            specular: self.specular_map.clone(),
+            ao: None,
+            alpha: self
+                .alpha_map
+                .clone()
+                .filter(|a| Some(a) != self.colour_map.as_ref()),
+        });
+        material.normal_y = NormalY::Gl;
+        material.base_colour = self.diffuse.map(|c| c.max(0.0));
+        material.params.shininess = if self.shininess.is_finite() {
+            self.shininess.clamp(0.0, 10000.0)
+        } else {
+            MaterialParams::default().shininess
+        };
+        material.params.alpha_test = self.alpha_map.is_some();
+        material.params.double_sided = self.alpha_map.is_some();
+        material
     }
 }
 

@@ -47,6 +47,41 @@ pub fn shared_dir() -> Result<PathBuf, String> {
     ))
 }
 
+/// A path a scene file names: relative to the file's folder `base` (or absolute). A relative path
+/// that does not exist there and goes through a folder named `shared` is taken from the shared data
+/// folder instead, as [`shared_dir`] finds it: scenes say `../../shared/sponza/sponza.obj`, which
+/// is right for a clone with `shared/` beside it, and still load from a checkout elsewhere when
+/// `$TMTECHS_SHARED_DIR` says where the folder is.
+pub fn resolve(base: &Path, path: &Path) -> PathBuf {
+    let direct = base.join(path);
+    if path.is_absolute() || direct.exists() {
+        return direct;
+    }
+    let components: Vec<_> = path.components().collect();
+    let Some(at) = components.iter().position(|c| c.as_os_str() == "shared") else {
+        return direct;
+    };
+    let Ok(dir) = shared_dir() else {
+        return direct;
+    };
+    let inside = dir.join(components[at + 1..].iter().collect::<PathBuf>());
+    if inside.exists() {
+        inside
+    } else {
+        direct
+    }
+}
+
+/// Why `path` (as a scene file names it) is not there: `no such file P`, and where the path goes
+/// through `shared/`, what the finder says about the shared data folder.
+pub fn missing(path: &Path, resolved: &Path) -> String {
+    let through_shared = path.components().any(|c| c.as_os_str() == "shared");
+    match (through_shared, shared_dir()) {
+        (true, Err(why)) => format!("no such file {} ({why})", resolved.display()),
+        _ => format!("no such file {}", resolved.display()),
+    }
+}
+
 fn is_shared(dir: &Path) -> bool {
     dir.join("textures").join("README.md").is_file()
 }

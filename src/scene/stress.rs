@@ -19,10 +19,11 @@ pub const GRID_SPACING: f32 = 3.0;
 /// apart, on y = 0.
 ///
 /// The models cycle through the built-in shapes (all but the dense grid, which would make the draw
-/// calls' vertex work dominate) and through `materials` material indices (`0..materials`; 0 is
-/// taken as 1), and each is turned about Y by its own angle, so that no two neighbours are drawn
-/// identically. Row-major: model `i` is at column `i % count_x`, row `i / count_x`.
-pub fn stress_grid(count_x: u32, count_z: u32, materials: usize) -> Vec<Model> {
+/// calls' vertex work dominate), each with `subdivisions` (0: the shape's default), and through
+/// `materials` material indices (`0..materials`; 0 is taken as 1), and each is turned about Y by
+/// its own angle, so that no two neighbours are drawn identically. Row-major: model `i` is at
+/// column `i % count_x`, row `i / count_x`.
+pub fn stress_grid(count_x: u32, count_z: u32, materials: usize, subdivisions: u32) -> Vec<Model> {
     let shapes: Vec<Shape> = Shape::ALL
         .into_iter()
         .filter(|&s| s != Shape::Grid)
@@ -34,6 +35,7 @@ pub fn stress_grid(count_x: u32, count_z: u32, materials: usize) -> Vec<Model> {
         .map(|(i, (x, z))| Model {
             geometry: Geometry::Shape(ShapeDesc {
                 shape: shapes[i % shapes.len()],
+                subdivisions,
                 ..ShapeDesc::default()
             }),
             material: i % materials.max(1),
@@ -49,11 +51,16 @@ pub fn stress_grid(count_x: u32, count_z: u32, materials: usize) -> Vec<Model> {
 /// `n` that reaches the count), up to the grid's limit of 2 x [`MAX_SUBDIVISIONS`]^2 (about 8.4
 /// million). `dense_mesh(1_000_000)` has 1,002,528 triangles on 709 x 709 vertices.
 pub fn dense_mesh(triangles: usize) -> Mesh {
-    shapes::build(&ShapeDesc {
+    shapes::build(&dense_mesh_desc(triangles))
+}
+
+/// The shape [`dense_mesh`] builds: the grid with the least subdivisions that reach `triangles`.
+pub fn dense_mesh_desc(triangles: usize) -> ShapeDesc {
+    ShapeDesc {
         shape: Shape::Grid,
         tiling: 1.0,
         subdivisions: quads_per_side(triangles),
-    })
+    }
 }
 
 /// The least `n` with `2 n^2 >= triangles`, within `1..=MAX_SUBDIVISIONS` (0 would mean the grid's
@@ -69,7 +76,7 @@ mod tests {
 
     #[test]
     fn grid_places_every_model_apart_and_centred() {
-        let models = stress_grid(40, 25, 3);
+        let models = stress_grid(40, 25, 3, 0);
         assert_eq!(models.len(), 1000);
         let sum: Vec3 = models.iter().map(|m| m.position).sum();
         assert!(sum.abs_diff_eq(Vec3::ZERO, 1e-2), "{sum}");
@@ -91,8 +98,9 @@ mod tests {
             .all(|m| (0.0..360.0).contains(&m.rotation_deg.y)));
         let kinds = models.iter().map(|m| m.shape().unwrap().shape);
         assert_eq!(kinds.collect::<std::collections::HashSet<_>>().len(), 7);
-        assert!(stress_grid(0, 5, 1).is_empty());
-        assert_eq!(stress_grid(1, 1, 0)[0].material, 0);
+        assert!(stress_grid(0, 5, 1, 0).is_empty());
+        assert_eq!(stress_grid(1, 1, 0, 8)[0].material, 0);
+        assert_eq!(stress_grid(1, 1, 0, 8)[0].shape().unwrap().subdivisions, 8);
     }
 
     #[test]

@@ -382,32 +382,12 @@ fn decode_bytes(path: &Path, bytes: &[u8], max_size: u32) -> Result<DynamicImage
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::test_dir::TempDir;
     use image::{ExtendedColorType, ImageBuffer, Luma, LumaA, Rgb, Rgba};
-    use std::path::PathBuf;
 
-    /// A directory of its own for each test, removed afterwards.
-    struct TempDir(PathBuf);
-
-    impl TempDir {
-        fn new(test: &str) -> Self {
-            let dir =
-                std::env::temp_dir().join(format!("tmtechs-texture-{test}-{}", std::process::id()));
-            let _ = std::fs::remove_dir_all(&dir);
-            std::fs::create_dir_all(&dir).unwrap();
-            TempDir(dir)
-        }
-
-        fn file(&self, name: &str, bytes: &[u8]) -> PathBuf {
-            let path = self.0.join(name);
-            std::fs::write(&path, bytes).unwrap();
-            path
-        }
-    }
-
-    impl Drop for TempDir {
-        fn drop(&mut self) {
-            let _ = std::fs::remove_dir_all(&self.0);
-        }
+    /// A folder of its own for each test.
+    fn temp_dir(test: &str) -> TempDir {
+        TempDir::new("texture", test)
     }
 
     const MAX: u32 = 16384;
@@ -434,7 +414,7 @@ mod tests {
 
     #[test]
     fn png_8_bit_grey_grey_alpha_rgb_rgba() {
-        let dir = TempDir::new("png8");
+        let dir = temp_dir("png8");
         let l = dir.0.join("l.png");
         ImageBuffer::<Luma<u8>, _>::from_raw(2, 1, vec![100, 7])
             .unwrap()
@@ -502,7 +482,7 @@ mod tests {
 
     #[test]
     fn png_16_bit_keeps_full_precision_for_heights() {
-        let dir = TempDir::new("png16");
+        let dir = temp_dir("png16");
         let l16 = dir.0.join("l16.png");
         ImageBuffer::<Luma<u16>, _>::from_raw(4, 1, vec![0, 1234, 40000, 65535])
             .unwrap()
@@ -540,7 +520,7 @@ mod tests {
 
     #[test]
     fn depth_maps_invert_into_heights() {
-        let dir = TempDir::new("depth");
+        let dir = temp_dir("depth");
         let path = dir.0.join("depth.png");
         ImageBuffer::<Luma<u8>, _>::from_raw(3, 1, vec![0, 255, 51])
             .unwrap()
@@ -553,7 +533,7 @@ mod tests {
 
     #[test]
     fn normal_maps_keep_their_channels() {
-        let dir = TempDir::new("normal");
+        let dir = temp_dir("normal");
         let rgb = dir.0.join("n.png");
         ImageBuffer::<Rgb<u8>, _>::from_raw(2, 1, vec![10, 200, 240, 128, 128, 255])
             .unwrap()
@@ -581,7 +561,7 @@ mod tests {
 
     #[test]
     fn jpeg_tga_and_bmp_decode() {
-        let dir = TempDir::new("formats");
+        let dir = temp_dir("formats");
         let texels: Vec<u8> = (0..8 * 8).flat_map(|_| [200u8, 100, 50]).collect();
         let jpeg = dir.0.join("c.jpg");
         ImageBuffer::<Rgb<u8>, _>::from_raw(8, 8, texels.clone())
@@ -633,7 +613,7 @@ mod tests {
 
     #[test]
     fn content_decides_the_format_before_the_extension() {
-        let dir = TempDir::new("mislabelled");
+        let dir = temp_dir("mislabelled");
         let path = dir.0.join("really-a-png.tga");
         ImageBuffer::<Luma<u8>, _>::from_raw(1, 1, vec![42])
             .unwrap()
@@ -715,11 +695,11 @@ mod tests {
 
     #[test]
     fn palette_images_expand() {
-        let dir = TempDir::new("palette");
+        let dir = temp_dir("palette");
         let palette = [[255, 0, 0], [60, 60, 60], [0, 0, 255]];
         let png = dir.file(
             "p.png",
-            &indexed_png(3, 2, 8, &palette, &[], &[0, 1, 2, 2, 1, 0]),
+            indexed_png(3, 2, 8, &palette, &[], &[0, 1, 2, 2, 1, 0]),
         );
         let t = load(&png, MapKind::Colour);
         assert_eq!((t.width, t.height), (3, 2));
@@ -739,7 +719,7 @@ mod tests {
         // 4-bit indices with a transparency table: alpha comes from tRNS.
         let png4 = dir.file(
             "p4.png",
-            &indexed_png(3, 1, 4, &palette, &[255, 10], &[1, 0, 2]),
+            indexed_png(3, 1, 4, &palette, &[255, 10], &[1, 0, 2]),
         );
         let t = load(&png4, MapKind::Colour);
         assert_eq!(
@@ -770,13 +750,13 @@ mod tests {
 
     #[test]
     fn missing_empty_and_directory_paths_are_errors() {
-        let dir = TempDir::new("missing");
+        let dir = temp_dir("missing");
         let missing = dir.0.join("nope.png");
         let err = expect_err(load_map(&missing, MapKind::Colour, MAX), &missing);
         assert!(matches!(err, TextureError::Io { .. }), "{err}");
-        let empty = dir.file("empty.png", &[]);
+        let empty = dir.file("empty.png", []);
         expect_err(load_map(&empty, MapKind::Height, MAX), &empty);
-        let empty = dir.file("empty.tga", &[]);
+        let empty = dir.file("empty.tga", []);
         expect_err(load_map(&empty, MapKind::Height, MAX), &empty);
         expect_err(load_map(&dir.0, MapKind::Colour, MAX), &dir.0);
         expect_err(load_height_from_alpha(&missing, MAX), &missing);
@@ -784,7 +764,7 @@ mod tests {
 
     #[test]
     fn truncated_and_garbage_files_are_errors() {
-        let dir = TempDir::new("corrupt");
+        let dir = temp_dir("corrupt");
         let mut png = Vec::new();
         ImageBuffer::<Rgb<u8>, _>::from_fn(16, 16, |x, y| Rgb([x as u8 * 16, y as u8 * 16, 7]))
             .write_to(&mut Cursor::new(&mut png), ImageFormat::Png)
@@ -816,7 +796,7 @@ mod tests {
     /// is acceptable except a panic, and an error must name the file.
     #[test]
     fn damaged_files_never_panic() {
-        let dir = TempDir::new("fuzz");
+        let dir = temp_dir("fuzz");
         let image = ImageBuffer::<Rgba<u8>, _>::from_fn(5, 3, |x, y| {
             Rgba([x as u8 * 50, y as u8 * 80, 9, 200])
         });
@@ -857,7 +837,7 @@ mod tests {
 
     #[test]
     fn sizes_above_the_limit_and_zero_sizes_are_errors() {
-        let dir = TempDir::new("size");
+        let dir = temp_dir("size");
         let wide = dir.0.join("wide.png");
         ImageBuffer::<Luma<u8>, _>::from_raw(8, 4, vec![0; 32])
             .unwrap()
@@ -892,7 +872,7 @@ mod tests {
 
     #[test]
     fn packed_height_needs_an_alpha_channel() {
-        let dir = TempDir::new("noalpha");
+        let dir = temp_dir("noalpha");
         let path = dir.0.join("rgb.png");
         ImageBuffer::<Rgb<u8>, _>::from_raw(1, 1, vec![1, 2, 3])
             .unwrap()

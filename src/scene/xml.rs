@@ -8,15 +8,18 @@
 //! for what spans objects. Unknown elements and attributes are errors with the nearest valid name:
 //! a typo must not silently leave a default in place.
 //!
-//! Paths in the file are relative to the file's folder, and texture files must exist when the scene
-//! is read, so a missing file is reported where it is named rather than when the renderer loads it.
+//! Paths in the file are relative to the file's folder (`shared_data::resolve`, which also finds
+//! `../../shared/...` through the shared data finder), and texture and OBJ files must exist when the
+//! scene is read, so a missing file is reported where it is named rather than when the renderer
+//! loads it. OBJ files are loaded here, once each (`xml_models.rs`), because their MTL materials are
+//! scene materials that the file's `<material>` elements may refine by name; what is missing inside
+//! an OBJ file (its MTL, a texture) is a warning in `Scene::warnings`, not an error.
 
 use super::camera::Camera;
 use super::fields::{self, Field, FieldError};
 use super::light::{self, Light, LightKind};
 use super::material::{Material, TextureSource};
-use super::shapes::ShapeDesc;
-use super::{Model, Scene, Settings};
+use super::{shared_data, Scene, Settings};
 use crate::permutation::Technique;
 use glam::Vec3;
 use roxmltree::{Attribute, Document, Node};
@@ -47,7 +50,7 @@ pub enum SceneError {
 }
 
 /// The child elements of `<scene>`.
-const ELEMENTS: [&str; 5] = ["settings", "camera", "light", "material", "model"];
+const ELEMENTS: [&str; 6] = ["settings", "camera", "light", "material", "model", "stress"];
 
 /// The `<material>` attributes that make its textures a file set.
 const FILE_ATTRIBUTES: [&str; 8] = [
@@ -140,10 +143,13 @@ impl Reader<'_, '_> {
             lights: Vec::new(),
             materials: Vec::new(),
             models: Vec::new(),
+            warnings: Vec::new(),
         };
         self.fill::<()>(root, &[], &mut (), &["description"])?;
         let (mut settings_seen, mut camera_seen) = (false, false);
-        let mut models = Vec::new();
+        // Materials and models are read after the rest, so that a model may come before its
+        // material and a material may refine one that an OBJ file brings.
+        let (mut material_nodes, mut placed) = (Vec::new(), Vec::new());
         for node in self.children(root)? {
             match node.tag_name().name() {
                 "settings" => {
@@ -166,16 +172,8 @@ impl Reader<'_, '_> {
                     }
                     scene.lights.push(self.light(node)?);
                 }
-                "material" => {
-                    let material = self.material(node)?;
-                    if scene.materials.iter().any(|m| m.name == material.name) {
-                        let message = format!("material name `{}` is used twice", material.name);
-                        return Err(self.at_attribute(node, "name", message));
-                    }
-                    scene.materials.push(material);
-                }
-                // After every material is known, so that a model may come first.
-                "model" => models.push(node),
+                "material" => material_nodes.push(node),
+                "model" | "stress" => placed.push(node),
                 other => {
                     let message = fields::unknown("element", other, ELEMENTS.into_iter());
                     return Err(self.at_node(node, message));
@@ -187,11 +185,53 @@ impl Reader<'_, '_> {
                 return Err(self.at_node(child, message));
             }
         }
-        for node in models {
-            scene.models.push(self.model(node, &scene.materials)?);
+        let mut objs = self.obj_files(&placed)?;
+        // The file's own materials first, then those of its OBJ files, then refinements of those.
+        let mut refinements = Vec::new();
+        for node in material_nodes {
+            match self.refined(node, &objs)? {
+                Some(target) => refinements.push((node, target)),
+                None => {
+                    let material = self.material(node)?;
+                    self.add_material(&mut scene.materials, material, node)?;
+                }
+            }
+        }
+        for obj in &mut objs {
+            obj.place_materials(&mut scene.materials);
+            scene.warnings.extend(obj.data.warnings.iter().cloned());
+        }
+        for (node, target) in refinements {
+            for index in target.indices(&objs) {
+                self.material_attributes(node, &mut scene.materials[index], &["name"])?;
+            }
+        }
+        for node in placed {
+            if node.tag_name().name() == "stress" {
+                scene.models.extend(self.stress(node, &scene.materials)?);
+            } else {
+                scene
+                    .models
+                    .push(self.model(node, &scene.materials, &objs)?);
+            }
         }
         scene.check().map_err(SceneError::Invalid)?;
         Ok(scene)
+    }
+
+    /// Adds `material`, read from `node`, unless its name is taken.
+    fn add_material(
+        &self,
+        materials: &mut Vec<Material>,
+        material: Material,
+        node: Node,
+    ) -> Result<(), SceneError> {
+        if materials.iter().any(|m| m.name == material.name) {
+            let message = format!("material name `{}` is used twice", material.name);
+            return Err(self.at_attribute(node, "name", message));
+        }
+        materials.push(material);
+        Ok(())
     }
 
     /// The element children of `node`; text other than white space is an error.
@@ -306,7 +346,25 @@ impl Reader<'_, '_> {
         Ok(light)
     }
 
+    /// A new material: its name and attributes over the defaults.
     fn material(&self, node: Node) -> Result<Material, SceneError> {
+        let mut material = Material::generated("", Technique::Normal, "bricks");
+        self.material_attributes(node, &mut material, &[])?;
+        if material.name.is_empty() {
+            let message = "a <material> needs a name=\"...\" (models refer to it)".to_string();
+            return Err(self.at_node(node, message));
+        }
+        Ok(material)
+    }
+
+    /// Applies the attributes of `node` (but those in `handled`) to `material` and checks it: map
+    /// files resolved against the scene file's folder and present, their conventions stated.
+    fn material_attributes(
+        &self,
+        node: Node,
+        material: &mut Material,
+        handled: &[&str],
+    ) -> Result<(), SceneError> {
         // Checked before the attributes are applied: applied in order, the last would win.
         let file_map = node
             .attributes()
@@ -320,76 +378,52 @@ impl Reader<'_, '_> {
             );
             return Err(self.at(set.range().start, message));
         }
-        let mut material = Material::generated("", Technique::Normal, "bricks");
-        self.fill(node, fields::MATERIAL, &mut material, &[])?;
-        if material.name.is_empty() {
-            let message = "a <material> needs a name=\"...\" (models refer to it)".to_string();
-            return Err(self.at_node(node, message));
-        }
+        self.fill(node, fields::MATERIAL, material, handled)?;
         if let TextureSource::Files(files) = &mut material.textures {
             let element = self.element_label(node);
-            files.resolve_relative_to(self.base_dir);
-            for (field, path) in files.maps() {
-                if let Some(path) = path.filter(|p| !p.is_file()) {
-                    let message = format!("{element} {field}: no such file {}", path.display());
-                    return Err(self.at_attribute(node, field, message));
+            // Only the maps this element names: the others are resolved already (an OBJ file's
+            // maps against its MTL file's folder).
+            for (field, slot) in files.maps_mut() {
+                let named = node
+                    .attributes()
+                    .any(|a| a.name() == field || (field == "colour" && a.name() == "color"));
+                let Some(path) = slot.as_mut().filter(|_| named) else {
+                    continue;
+                };
+                let resolved = shared_data::resolve(self.base_dir, path);
+                if !resolved.is_file() {
+                    let why = shared_data::missing(path, &resolved);
+                    return Err(self.at_attribute(
+                        node,
+                        field,
+                        format!("{element} {field}: {why}"),
+                    ));
                 }
+                *path = resolved;
             }
             // A file's conventions differ from set to set and a wrong one is a subtle error (the
             // relief inverts), so a scene must state them (see the textures README).
-            let has_height = files.height.is_some();
             let requirements = [
+                ("normal", "normal_y", "normal_y=\"gl\" or \"dx\""),
                 (
-                    files.normal.is_some(),
-                    "normal_y",
-                    "normal_y=\"gl\" or \"dx\"",
-                ),
-                (
-                    has_height,
+                    "height",
                     "height_kind",
                     "height_kind=\"height\" or \"depth\"",
                 ),
             ];
-            for (needed, attribute, what) in requirements {
-                if needed && node.attribute(attribute).is_none() {
+            for (map, attribute, what) in requirements {
+                if node.attribute(map).is_some() && node.attribute(attribute).is_none() {
                     let message = format!("{element}: a map file needs its convention: say {what}");
                     return Err(self.at_node(node, message));
                 }
             }
         }
-        self.checked(node, material.check())?;
-        Ok(material)
-    }
-
-    fn model(&self, node: Node, materials: &[Material]) -> Result<Model, SceneError> {
-        if let Some(a) = node.attribute_node("obj") {
-            let message =
-                "<model> obj=\"...\": OBJ models are not supported yet; use shape=\"...\"";
-            return Err(self.at(a.range().start, message.into()));
-        }
-        let mut model = Model::new(ShapeDesc::default());
-        self.fill(node, fields::MODEL, &mut model, &["material", "obj"])?;
-        model.material = match node.attribute_node("material") {
-            Some(a) => fields::material_index(materials, a.value()).map_err(|e| {
-                self.at(
-                    a.range().start,
-                    format!("<model> material=\"{}\": {e}", a.value()),
-                )
-            })?,
-            None if materials.len() == 1 => 0,
-            None => {
-                let message = format!(
-                    "<model> needs material=\"NAME\": the scene has {} materials",
-                    materials.len()
-                );
-                return Err(self.at_node(node, message));
-            }
-        };
-        self.checked(node, model.check())?;
-        Ok(model)
+        self.checked(node, material.check())
     }
 }
 
+#[path = "xml_models.rs"]
+mod models;
 #[cfg(test)]
 #[path = "xml_tests.rs"]
 mod tests;

@@ -4,7 +4,34 @@
 
 use super::*;
 use crate::scene::material::{HeightKind, NormalY, TextureFiles};
-use crate::scene::shapes::Shape;
+use crate::scene::shapes::{Shape, ShapeDesc};
+use crate::scene::test_dir::TempDir;
+use crate::scene::{Geometry, Model};
+
+/// Two quads with two MTL materials, one with an alpha mask and a normal map, and one quad with
+/// no material.
+fn obj_folder(test: &str) -> TempDir {
+    let dir = TempDir::new("xml", test);
+    let png = |name: &str| {
+        image::RgbaImage::from_pixel(2, 2, image::Rgba([128, 128, 255, 200]))
+            .save(dir.0.join(name))
+            .unwrap();
+    };
+    png("leaf.png");
+    png("leaf_n.png");
+    png("stone.png");
+    dir.file(
+        "m.mtl",
+        "newmtl Leaf\nKd 0.5 1 0.5\nNs 10\nmap_Kd leaf.png\nmap_d leaf.png\nnorm leaf_n.png\n\
+         newmtl Stone\nmap_Kd stone.png\nmap_Bump missing.png\n",
+    );
+    dir.file(
+        "m.obj",
+        "mtllib m.mtl\nv 0 0 0\nv 1 0 0\nv 1 0 -1\nv 0 0 -1\nvt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\n\
+         f 1/1 2/2 3/3 4/4\nusemtl Leaf\nf 1/1 2/2 3/3 4/4\nusemtl Stone\nf 1/1 2/2 3/3 4/4\n",
+    );
+    dir
+}
 
 fn crate_path(relative: &str) -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join(relative)
@@ -203,4 +230,157 @@ fn set_and_attributes_share_names() {
         crate::scene::overrides::apply(&mut from_set, a).unwrap();
     }
     assert_eq!(from_xml.materials, from_set.materials);
+}
+
+#[test]
+fn obj_models_bring_their_mtl_materials() {
+    let dir = obj_folder("obj-materials");
+    let scene = dir.file(
+        "s.xml",
+        r#"<scene>
+             <model obj="m.obj" position="1,0,0"/>
+             <material name="m.obj/*" shininess="50"/>
+             <material name="m.obj/Stone" technique="pom" height="stone.png" height_kind="depth"/>
+           </scene>"#,
+    );
+    let scene = load_scene(&scene).unwrap_or_else(|e| panic!("{e}"));
+    let names: Vec<&str> = scene.materials.iter().map(|m| m.name.as_str()).collect();
+    assert_eq!(names, ["m.obj/Leaf", "m.obj/Stone", "m.obj/default"]);
+    let (leaf, stone, neutral) = (
+        &scene.materials[0],
+        &scene.materials[1],
+        &scene.materials[2],
+    );
+    // The MTL's values, then the refinements in file order.
+    assert_eq!(leaf.technique, Technique::Normal);
+    assert_eq!(leaf.normal_y, NormalY::Gl);
+    assert_eq!(leaf.base_colour, [0.5, 1.0, 0.5]);
+    assert!(leaf.params.alpha_test && leaf.params.double_sided);
+    assert_eq!(leaf.params.shininess, 50.0);
+    let TextureSource::Files(files) = &leaf.textures else {
+        panic!("file maps")
+    };
+    // map_d names the colour map: its own alpha.
+    assert_eq!(files.alpha, None);
+    assert_eq!(files.colour, Some(dir.0.join("leaf.png")));
+    assert_eq!(stone.technique, Technique::Pom);
+    let TextureSource::Files(files) = &stone.textures else {
+        panic!("file maps")
+    };
+    assert_eq!(files.height, Some(dir.0.join("stone.png")));
+    assert_eq!(files.height_kind, HeightKind::Depth);
+    assert_eq!(files.normal, None, "the missing normal map is left out");
+    assert_eq!(neutral.technique, Technique::Texture);
+    // The missing texture is a warning naming it.
+    assert!(
+        scene.warnings.iter().any(|w| w.contains("missing.png")),
+        "{:?}",
+        scene.warnings
+    );
+    let model = &scene.models[0];
+    let Geometry::Obj(obj) = &model.geometry else {
+        panic!("an OBJ model")
+    };
+    assert_eq!(obj.materials, [0, 1]);
+    assert_eq!(
+        model.material, 2,
+        "faces without a material: the neutral one"
+    );
+    assert_eq!(model.position, Vec3::X);
+    let mut used: Vec<usize> = scene.used_materials().into_iter().collect();
+    used.sort();
+    assert_eq!(used, [0, 1, 2]);
+}
+
+#[test]
+fn two_models_of_one_obj_file_share_it() {
+    let dir = obj_folder("obj-shared");
+    let scene = dir.file(
+        "s.xml",
+        r#"<scene>
+             <material name="own"/>
+             <model obj="m.obj" material="own"/>
+             <model obj="./m.obj" position="2,0,0"/>
+           </scene>"#,
+    );
+    let scene = load_scene(&scene).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.materials.len(), 4);
+    assert_eq!(scene.obj_files().len(), 1);
+    assert_eq!(scene.models[0].material, 0);
+    assert_eq!(scene.models[1].material, 3);
+}
+
+#[test]
+fn obj_model_errors_name_the_place() {
+    let dir = obj_folder("obj-errors");
+    dir.file("bad.obj", "v 0 0 0\nv 1 0 0\nf 1 2 7\n");
+    dir.file("empty.obj", "v 0 0 0\n");
+    let cases = [
+        (r#"<model obj="m.obj" shape="cube"/>"#, "not both"),
+        (r#"<model obj="m.obj" tiling="2"/>"#, "not both"),
+        (r#"<model obj="nope.obj"/>"#, "no such file"),
+        (
+            r#"<model obj="bad.obj"/>"#,
+            "bad.obj:3: vertex index 7 is out of range",
+        ),
+        (r#"<model obj="empty.obj"/>"#, "no faces"),
+        (
+            r#"<model obj="m.obj"/><material name="m.obj/Stnoe"/>"#,
+            "did you mean `Stone`",
+        ),
+        (
+            r#"<model obj="m.obj"/><material name="n.obj/Stone"/>"#,
+            "unknown OBJ file `n.obj`; did you mean `m.obj`",
+        ),
+        (
+            r#"<model obj="m.obj"/><material name="m.obj/Stone" normal="stone.png"/>"#,
+            "normal_y",
+        ),
+    ];
+    for (body, needle) in cases {
+        let path = dir.file("s.xml", format!("<scene>\n  {body}\n</scene>"));
+        let message = load_scene(&path).map(|_| ()).unwrap_err().to_string();
+        let at = format!("{}:2:", path.display());
+        assert!(message.starts_with(&at), "{body}: {message}");
+        assert!(
+            message.contains(needle),
+            "{body}: `{message}` lacks `{needle}`"
+        );
+        assert_eq!(message.lines().count(), 1, "{message}");
+    }
+}
+
+#[test]
+fn stress_elements_make_grids_and_dense_meshes() {
+    let scene = parse(
+        r#"<scene>
+             <material name="a"/><material name="b"/>
+             <stress kind="grid" count="20,10" materials="a,b" subdivisions="8" position="0,1,0"/>
+             <stress kind="mesh" triangles="20000" material="b" scale="5,1,5"/>
+           </scene>"#,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.models.len(), 201);
+    assert!(scene.models[..200].iter().all(|m| m.position.y == 1.0));
+    assert_eq!((scene.models[0].material, scene.models[1].material), (0, 1));
+    assert_eq!(scene.models[0].shape().unwrap().subdivisions, 8);
+    let dense = &scene.models[200];
+    assert_eq!(dense.shape().unwrap().shape, Shape::Grid);
+    assert!(crate::scene::shapes::build(dense.shape().unwrap()).triangle_count() >= 20000);
+    assert_eq!((dense.material, dense.scale), (1, Vec3::new(5.0, 1.0, 5.0)));
+    for (body, needle) in [
+        (r#"<stress kind="grid" count="0,3"/>"#, "COLUMNS,ROWS"),
+        (r#"<stress kind="blob"/>"#, "kind=\"grid\" or \"mesh\""),
+        (r#"<stress kind="mesh" triangles="-1"/>"#, "triangles"),
+        (
+            r#"<stress kind="mesh" count="2,2"/>"#,
+            "unknown attribute `count`",
+        ),
+        (r#"<stress kind="grid" materials="a,zz"/>"#, "zz"),
+    ] {
+        let text = format!("<scene><material name='a'/>\n{body}</scene>");
+        let message = parse(&text).map(|_| ()).unwrap_err().to_string();
+        assert!(message.starts_with("test.xml:2:"), "{message}");
+        assert!(message.contains(needle), "`{message}` lacks `{needle}`");
+    }
 }

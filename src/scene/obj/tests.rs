@@ -3,33 +3,8 @@
 
 use super::*;
 use crate::scene::shared_data::shared_dir;
+use crate::scene::test_dir::TempDir;
 use glam::Vec3;
-
-/// A folder of its own for each test, removed afterwards.
-struct Dir(PathBuf);
-
-impl Dir {
-    fn new(test: &str) -> Self {
-        let dir = std::env::temp_dir().join(format!("tmtechs-obj-{test}-{}", std::process::id()));
-        let _ = std::fs::remove_dir_all(&dir);
-        std::fs::create_dir_all(&dir).unwrap();
-        Dir(dir)
-    }
-
-    /// Writes `bytes` to `name` (which may name subfolders) and returns its path.
-    fn file(&self, name: &str, bytes: impl AsRef<[u8]>) -> PathBuf {
-        let path = self.0.join(name);
-        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
-        std::fs::write(&path, bytes).unwrap();
-        path
-    }
-}
-
-impl Drop for Dir {
-    fn drop(&mut self) {
-        let _ = std::fs::remove_dir_all(&self.0);
-    }
-}
 
 /// `sub` in the shared data folder, or `None` after saying why the test is skipped.
 fn shared(sub: &str) -> Option<PathBuf> {
@@ -44,12 +19,12 @@ fn load(path: &Path) -> ObjScene {
 }
 
 fn load_text(test: &str, obj: &str) -> ObjScene {
-    let dir = Dir::new(test);
+    let dir = TempDir::new("obj", test);
     load(&dir.file("m.obj", obj))
 }
 
 fn error_text(test: &str, obj: impl AsRef<[u8]>) -> String {
-    let dir = Dir::new(test);
+    let dir = TempDir::new("obj", test);
     match load_obj(&dir.file("m.obj", obj)) {
         Ok(scene) => panic!("loaded: {:?}", scene.stats),
         Err(e) => e.to_string(),
@@ -153,7 +128,7 @@ fn missing_normals_are_generated_per_object() {
 
 #[test]
 fn one_mesh_per_object_and_material() {
-    let dir = Dir::new("groups");
+    let dir = TempDir::new("obj", "groups");
     dir.file(
         "m.mtl",
         "newmtl A\nKd 1 0 0\nnewmtl B\nKs 0.5 0.5 0.5\nNs 8\n",
@@ -184,7 +159,7 @@ fn one_mesh_per_object_and_material() {
 
 #[test]
 fn maps_resolve_relative_to_the_mtl_folder() {
-    let dir = Dir::new("maps");
+    let dir = TempDir::new("obj", "maps");
     for name in [
         "colour.png",
         "normal.png",
@@ -248,7 +223,7 @@ fn missing_mtl_is_a_warning() {
 
 #[test]
 fn broken_mtl_is_a_warning_naming_its_line() {
-    let dir = Dir::new("badmtl");
+    let dir = TempDir::new("obj", "badmtl");
     dir.file("m.mtl", "newmtl a\nKd 1 1 1\nKd 1 x 1\n");
     let scene = load(&dir.file("m.obj", format!("mtllib m.mtl\n{QUAD}")));
     assert!(scene.materials.is_empty());
@@ -318,7 +293,7 @@ fn garbage_and_truncated_files_are_errors_not_panics() {
     error_text("noise", &noise);
     // Token soup from OBJ's own vocabulary: whatever tobj makes of it, it must not reach the
     // catch-all for a tobj panic.
-    let dir = Dir::new("soup");
+    let dir = TempDir::new("obj", "soup");
     let words = [
         "v", "vt", "vn", "f", "l", "o", "g", "usemtl", "mtllib", "1", "2", "-1", "-7", "0", "0.5",
         "nan", "1/1/1", "2//1", "-1/-1", "3/0", "x", "\n", "\n", "\n",
@@ -335,7 +310,7 @@ fn garbage_and_truncated_files_are_errors_not_panics() {
         }
     }
     // Every prefix of a valid file, cut mid-line and all: loads or errors, never panics.
-    let dir = Dir::new("truncated");
+    let dir = TempDir::new("obj", "truncated");
     dir.file("m.mtl", "newmtl a\nmap_Kd -bm 1 c.png\n");
     let full = format!("mtllib m.mtl\nusemtl a\n{QUAD}f -4/-4/-1 -3/-3/-1 -2/-2/-1\n");
     for end in 0..=full.len() {
