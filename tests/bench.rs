@@ -143,6 +143,7 @@ fn reference_matches_the_oracle_on_a_real_texture_set() {
         height_kind: HeightKind::Height,
         specular: None,
         ao: file("AmbientOcclusion"),
+        ..TextureFiles::default()
     });
     material.normal_y = NormalY::Gl;
     let report = run(&gpu.device, &config).unwrap();

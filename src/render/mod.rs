@@ -13,9 +13,9 @@ pub mod plan;
 pub mod post;
 pub mod scene_gpu;
 pub mod targets;
+pub mod textures;
 pub mod uniforms;
 
-use crate::permutation::PermutationKey;
 use crate::scene::texture::TextureError;
 use crate::scene::Scene;
 use crate::vk::barrier::{state, transition, ImageTransition};
@@ -26,12 +26,14 @@ use ash::vk;
 use frame_slot::FrameSlot;
 use gpu_material::{Fallbacks, MaterialSamplers};
 use pipelines::{surface_pipeline, SurfaceLayouts};
-use plan::Plan;
+use plan::{PipelineKey, Plan};
 use post::{PostChain, PostEffects};
 use scene_gpu::SceneGpu;
 use std::collections::BTreeMap;
 use std::sync::Arc;
+use std::time::Instant;
 use targets::SceneTargets;
+use textures::TextureCache;
 use uniforms::{FrameUniforms, PostPush};
 
 /// Why a renderer could not be built or a frame not drawn.
@@ -67,6 +69,21 @@ pub struct PassTimings {
     pub halves_ms: [f64; 2],
 }
 
+/// Where the time to load a scene's content went, in seconds, measured where the work happens.
+/// Parsing the scene file and its OBJ files (and their tangent frames) happens before the renderer
+/// sees the scene: `scene::obj::LoadStats` has those.
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
+pub struct LoadStats {
+    /// Building procedural meshes (with their tangent frames).
+    pub mesh_seconds: f64,
+    /// Decoding texture files and generating the project's sets (in parallel: wall time).
+    pub decode_seconds: f64,
+    /// Creating and filling vertex, index and image memory, mipmaps included.
+    pub upload_seconds: f64,
+    /// Creating surface pipelines (the ones this content needed that were not built yet).
+    pub pipeline_seconds: f64,
+}
+
 /// What to build besides the scene's needs.
 #[derive(Clone, Copy, Debug)]
 pub struct RendererDesc {
@@ -82,8 +99,12 @@ pub struct RendererDesc {
 pub struct Renderer {
     // Field order is drop order: everything that uses a layout, pool or sampler goes first.
     content: SceneGpu,
-    /// Every pipeline built so far, by permutation and wireframe: a change back is free.
-    pipelines: BTreeMap<(PermutationKey, bool), Pipeline>,
+    /// Every texture loaded so far that some material still binds (or may again).
+    textures: TextureCache,
+    /// Every pipeline built so far: a change back is free.
+    pipelines: BTreeMap<PipelineKey, Pipeline>,
+    /// The load times of the current content.
+    stats: LoadStats,
     frames: Vec<FrameSlot>,
     post: PostChain,
     pub targets: SceneTargets,
@@ -115,6 +136,7 @@ impl Renderer {
             maps: samplers[0].raw,
             height: samplers[1].raw,
         };
+        let mut textures = TextureCache::default();
         let content = SceneGpu::new(
             device,
             commands,
@@ -123,6 +145,7 @@ impl Renderer {
             &layouts,
             &fallbacks,
             &material_samplers,
+            &mut textures,
         )?;
         let frames = (0..desc.frames_in_flight.max(1))
             .map(|_| FrameSlot::new(device, &layouts))
@@ -137,7 +160,9 @@ impl Renderer {
             effects_of(scene),
         )?;
         let mut renderer = Renderer {
+            stats: content.stats,
             content,
+            textures,
             pipelines: BTreeMap::new(),
             frames,
             post,
@@ -155,13 +180,14 @@ impl Renderer {
 
     /// Builds the pipelines of the current plan that the cache lacks.
     fn build_pipelines(&mut self) -> Result<(), RenderError> {
-        let wireframe = self.content.plan.wireframe;
-        for key in &self.content.plan.permutations {
-            if !self.pipelines.contains_key(&(*key, wireframe)) {
-                let pipeline = surface_pipeline(&self.device, &self.layouts, key, wireframe)?;
-                self.pipelines.insert((*key, wireframe), pipeline);
+        let start = Instant::now();
+        for key in self.content.plan.pipelines() {
+            if !self.pipelines.contains_key(&key) {
+                let pipeline = surface_pipeline(&self.device, &self.layouts, &key)?;
+                self.pipelines.insert(key, pipeline);
             }
         }
+        self.stats.pipeline_seconds += start.elapsed().as_secs_f64();
         Ok(())
     }
 
@@ -181,7 +207,7 @@ impl Renderer {
                 maps: self.samplers[0].raw,
                 height: self.samplers[1].raw,
             };
-            self.content = SceneGpu::new(
+            let content = SceneGpu::new(
                 &self.device,
                 commands,
                 scene,
@@ -189,7 +215,11 @@ impl Renderer {
                 &self.layouts,
                 &self.fallbacks,
                 &samplers,
+                &mut self.textures,
             )?;
+            self.content = content;
+            self.textures.prune();
+            self.stats = self.content.stats;
         }
         self.built_from = scene.clone();
         if self.post.effects != effects_of(scene) {
@@ -220,6 +250,21 @@ impl Renderer {
     /// The plan the renderer currently draws.
     pub fn plan(&self) -> &Plan {
         &self.content.plan
+    }
+
+    /// The content the renderer currently draws: meshes, materials, textures, what was left out.
+    pub fn content(&self) -> &SceneGpu {
+        &self.content
+    }
+
+    /// Where the time to load the current content went (pipelines: those it had to build).
+    pub fn load_stats(&self) -> LoadStats {
+        self.stats
+    }
+
+    /// The surface pipelines built so far, by key.
+    pub fn pipeline_keys(&self) -> impl Iterator<Item = &PipelineKey> {
+        self.pipelines.keys()
     }
 
     /// Records one frame of `scene` (camera, lights and settings are read each frame) into `cmd`
@@ -275,8 +320,7 @@ impl Renderer {
         transition(device, cmd, &to_attachment);
 
         let bg = scene.settings.background;
-        let plan = &self.content.plan;
-        let split = plan.split.iter().any(Option::is_some);
+        let split = self.content.plan.is_split();
         let left = vk::Extent2D {
             width: if split {
                 extent.width / 2
@@ -294,8 +338,7 @@ impl Renderer {
         unsafe {
             begin_scene_rendering(device, cmd, t, bg, full, true);
             set_viewport(device, cmd, extent);
-            let keys: Vec<PermutationKey> = plan.materials.iter().map(|(_, k)| *k).collect();
-            self.draw_all(device, cmd, slot.set, &keys, vk::Offset2D::default(), left);
+            self.draw_all(device, cmd, slot.set, false, vk::Offset2D::default(), left);
             device.cmd_end_rendering(cmd);
         }
         if let Some(q) = &slot.timestamps {
@@ -304,12 +347,6 @@ impl Renderer {
         if split {
             // The right half is a render pass instance of its own, so that its timestamps bracket
             // its work on tiling renderers too (which draw a pass only when it ends).
-            let keys: Vec<PermutationKey> = plan
-                .split
-                .iter()
-                .zip(&plan.materials)
-                .map(|(s, (_, k))| s.unwrap_or(*k))
-                .collect();
             let right = vk::Rect2D {
                 offset: vk::Offset2D {
                     x: left.width as i32,
@@ -335,7 +372,7 @@ impl Renderer {
             unsafe {
                 begin_scene_rendering(device, cmd, t, bg, right, false);
                 set_viewport(device, cmd, extent);
-                self.draw_all(device, cmd, slot.set, &keys, right.offset, right.extent);
+                self.draw_all(device, cmd, slot.set, true, right.offset, right.extent);
                 device.cmd_end_rendering(cmd);
             }
         }
@@ -374,33 +411,49 @@ impl Renderer {
         );
     }
 
-    /// Draws every model with its material's key from `keys`, clipped to the scissor rectangle.
+    /// Draws every model, clipped to the scissor rectangle; `right_half` draws each material with
+    /// its split-view permutation.
     fn draw_all(
         &self,
         device: &ash::Device,
         cmd: vk::CommandBuffer,
         frame_set: vk::DescriptorSet,
-        keys: &[PermutationKey],
+        right_half: bool,
         offset: vk::Offset2D,
         extent: vk::Extent2D,
     ) {
-        let wireframe = self.content.plan.wireframe;
+        let plan = &self.content.plan;
         // SAFETY: cmd is recording inside the scene pass; every handle is owned by self and
         // outlives the submission.
         unsafe {
             device.cmd_set_scissor(cmd, 0, &[vk::Rect2D { offset, extent }]);
+            // Draws are sorted by pipeline and material: bind each only when it changes.
+            let (mut bound_pipeline, mut bound_material) = (None, None);
             for draw in &self.content.draws {
-                let material = &self.content.materials[draw.material];
-                let pipeline = &self.pipelines[&(keys[draw.material], wireframe)];
-                device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
-                device.cmd_bind_descriptor_sets(
-                    cmd,
-                    vk::PipelineBindPoint::GRAPHICS,
-                    self.layouts.pipeline.raw,
-                    0,
-                    &[frame_set, material.set],
-                    &[],
-                );
+                let key = match right_half {
+                    true => plan.split_pipeline_of(draw.material),
+                    false => None,
+                }
+                .unwrap_or_else(|| self.content.pipeline_of(draw));
+                if bound_pipeline != Some(key) {
+                    let pipeline = &self.pipelines[&key];
+                    device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, pipeline.raw);
+                    bound_pipeline = Some(key);
+                    bound_material = None;
+                }
+                if bound_material != Some(draw.material) {
+                    let material = &self.content.materials[draw.material];
+                    device.cmd_bind_descriptor_sets(
+                        cmd,
+                        vk::PipelineBindPoint::GRAPHICS,
+                        self.layouts.pipeline.raw,
+                        0,
+                        &[frame_set, material.set],
+                        &[],
+                    );
+                    bound_material = Some(draw.material);
+                }
+                let mesh = &self.content.meshes[draw.mesh].gpu;
                 device.cmd_push_constants(
                     cmd,
                     self.layouts.pipeline.raw,
@@ -408,9 +461,9 @@ impl Renderer {
                     0,
                     crate::vk::buffer::as_bytes(std::slice::from_ref(&draw.push)),
                 );
-                device.cmd_bind_vertex_buffers(cmd, 0, &[draw.mesh.vertices.raw], &[0]);
-                device.cmd_bind_index_buffer(cmd, draw.mesh.indices.raw, 0, vk::IndexType::UINT32);
-                device.cmd_draw_indexed(cmd, draw.mesh.index_count, 1, 0, 0, 0);
+                device.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
+                device.cmd_bind_index_buffer(cmd, mesh.indices.raw, 0, vk::IndexType::UINT32);
+                device.cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, 0);
             }
         }
     }
@@ -460,7 +513,6 @@ fn effects_of(scene: &Scene) -> PostEffects {
         greyscale: scene.settings.greyscale,
     }
 }
-
 
 /// Begins the scene pass over `area`: the first instance of a frame clears colour (to the
 /// background), the measured uv (to NaN) and depth; a later one keeps the colour and uv and clears
