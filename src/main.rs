@@ -11,6 +11,7 @@ use tmtechs::bench::run::BenchConfig;
 use tmtechs::bench::{metrics, outputs};
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
+use tmtechs::render::info::SceneInfo;
 use tmtechs::scene::{overrides, presets, xml, Scene};
 use tmtechs::vk::debug::MessageCounts;
 use tmtechs::vk::{device, Instance, InstanceDesc};
@@ -47,7 +48,10 @@ enum Command {
     Bench(BenchArgs),
     /// The interactive viewer: a window with the scene, the camera and every parameter on panels.
     View(ViewArgs),
-    /// List techniques or presets.
+    /// Build a scene file's plan on the device and print it: permutations, pipelines, textures
+    /// (and the maps left out), passes, GPU memory and the load-time breakdown.
+    SceneInfo(SceneInfoArgs),
+    /// List techniques, presets or the scene files in scenes/.
     List {
         #[arg(value_enum)]
         what: ListWhat,
@@ -60,6 +64,22 @@ enum Command {
 enum ListWhat {
     Techniques,
     Presets,
+    Scenes,
+}
+
+#[derive(Args)]
+struct SceneInfoArgs {
+    /// The scene file (docs/scene-format.md).
+    file: PathBuf,
+    /// Print JSON instead of text (docs/cli.md).
+    #[arg(long)]
+    json: bool,
+    /// Draw every material with this technique first.
+    #[arg(long)]
+    technique: Option<String>,
+    /// Change one scene attribute first, as for `render`.
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    sets: Vec<String>,
 }
 
 #[derive(Args)]
@@ -201,18 +221,16 @@ fn one_line(e: &anyhow::Error) -> String {
 
 fn run(cli: Cli) -> Result<()> {
     match cli.command {
-        Command::List { what } => {
-            list(what);
-            Ok(())
-        }
+        Command::List { what } => list(what),
         Command::Devices => devices(),
         Command::Render(args) => render(&cli.global, args),
         Command::Bench(args) => bench(&cli.global, args),
         Command::View(args) => view(&cli.global, args),
+        Command::SceneInfo(args) => scene_info(&cli.global, args),
     }
 }
 
-fn list(what: ListWhat) {
+fn list(what: ListWhat) -> Result<()> {
     match what {
         ListWhat::Techniques => {
             for t in Technique::COMPILED {
@@ -224,8 +242,64 @@ fn list(what: ListWhat) {
                 println!("{:<16} {}", p.name, p.description);
             }
         }
+        ListWhat::Scenes => {
+            for (path, description) in scene_files()? {
+                println!("{:<28} {description}", path.display());
+            }
+        }
     }
+    Ok(())
 }
+
+/// The scene files in `scenes/` (of the current folder, else of the source tree this binary was
+/// built from) with their descriptions, by name.
+fn scene_files() -> Result<Vec<(PathBuf, String)>> {
+    let here = Path::new("scenes");
+    let dir = if here.is_dir() {
+        here.to_path_buf()
+    } else {
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes")
+    };
+    let entries =
+        std::fs::read_dir(&dir).with_context(|| format!("cannot list {}", dir.display()))?;
+    let mut files: Vec<PathBuf> = entries
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.is_file() && p.extension().is_some_and(|e| e == "xml"))
+        .collect();
+    files.sort();
+    Ok(files
+        .into_iter()
+        .map(|path| {
+            let text = std::fs::read_to_string(&path).unwrap_or_default();
+            let description = xml::description(&text).unwrap_or_default();
+            (path, description)
+        })
+        .collect())
+}
+
+fn scene_info(global: &Global, args: SceneInfoArgs) -> Result<()> {
+    let start = Instant::now();
+    let base = base_scene(Some(&args.file), None)?;
+    let load_seconds = start.elapsed().as_secs_f64();
+    let scene = load_scene(base, args.technique.as_deref(), &args.sets)?;
+    let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
+    let counts = device.instance.validation_counts();
+    let (w, h) = INFO_SIZE;
+    let headless = Headless::new(&device, &scene, w, h, false)?;
+    let info = SceneInfo::new(&scene, &headless.renderer, load_seconds);
+    if args.json {
+        println!("{}", serde_json::to_string_pretty(&info)?);
+    } else {
+        print!("{}", info.text());
+        println!("(targets at {w}x{h}, the default render size)");
+    }
+    drop(headless);
+    drop(device);
+    check_validation(counts)
+}
+
+/// The target size `scene-info` builds at: `render`'s default.
+const INFO_SIZE: (u32, u32) = (640, 480);
 
 fn devices() -> Result<()> {
     let instance = Instance::new(&InstanceDesc::headless(false))?;

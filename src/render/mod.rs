@@ -8,6 +8,7 @@ pub mod frame_slot;
 pub mod gpu_material;
 pub mod gpu_mesh;
 pub mod headless;
+pub mod info;
 pub mod pipelines;
 pub mod plan;
 pub mod post;

@@ -45,6 +45,15 @@ pub struct Frame {
     pub output: Vec<u8>,
 }
 
+/// Runs the `tmtechs` binary with `args` in the crate's folder (so `tests/...` paths work).
+pub fn tmtechs(args: &[&str]) -> std::process::Output {
+    std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .output()
+        .expect("the tmtechs binary runs")
+}
+
 pub fn render(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Frame {
     let mut headless =
         Headless::new(&gpu.device, scene, width, height, false).expect("renderer for the scene");

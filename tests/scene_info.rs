@@ -1,0 +1,150 @@
+//! `scene-info` tells the truth (DESIGN section 4): what a scene's plan builds is only what its
+//! materials' techniques read, and the report says so. Checked on the renderer's own account of
+//! what it built, and once through the command line's JSON.
+
+mod common;
+
+use common::{tmtechs, Gpu};
+use std::path::Path;
+use tmtechs::render::headless::Headless;
+use tmtechs::render::info::SceneInfo;
+use tmtechs::scene::{xml, Scene};
+
+/// `tests/scenes/good/`, where the small map files are.
+fn good_dir() -> &'static Path {
+    Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/good"))
+}
+
+fn scene(body: &str) -> Scene {
+    let text = format!("<scene><light kind='point' position='0,1,0'/>{body}</scene>");
+    xml::parse_scene(&text, "test scene", good_dir()).unwrap_or_else(|e| panic!("{e}"))
+}
+
+fn info_of(gpu: &Gpu, scene: &Scene) -> SceneInfo {
+    let headless = Headless::new(&gpu.device, scene, 32, 24, false).expect("renderer");
+    SceneInfo::new(scene, &headless.renderer, 0.0)
+}
+
+/// A material of every map file, drawn with `technique`.
+fn files_material(name: &str, technique: &str) -> String {
+    format!(
+        "<material name='{name}' technique='{technique}' colour='grey-colour.png'
+                   normal='flat-normal.png' normal_y='gl' height='ramp-height.png'
+                   height_kind='depth'/>"
+    )
+}
+
+#[test]
+fn normal_mapping_builds_one_pipeline_and_loads_no_height_map() {
+    let gpu = Gpu::open();
+    let s = scene(&format!(
+        "{}{}<model shape='plane' material='a'/><model shape='sphere' material='b'/>",
+        files_material("a", "normal"),
+        files_material("b", "normal")
+    ));
+    let info = info_of(&gpu, &s);
+    assert_eq!(info.pipelines.len(), 1, "{:?}", info.pipelines);
+    assert_eq!(info.pipelines[0].label, "normal");
+    assert_eq!(info.pipelines[0].stages, ["vertex", "fragment"]);
+    assert!(!info.tessellation);
+    // Both materials read the same two files: two textures, each bound twice; no height map.
+    assert_eq!(info.textures.len(), 2, "{:?}", info.textures);
+    for t in &info.textures {
+        assert!(!t.source.contains("ramp-height"), "{t:?}");
+        assert_ne!(t.format, "R16_UNORM", "{t:?}");
+        assert_eq!(t.used_as.len(), 2, "{t:?}");
+    }
+    let not_loaded: Vec<(&str, &str)> = info
+        .not_loaded
+        .iter()
+        .map(|n| (n.material.as_str(), n.role.as_str()))
+        .collect();
+    assert_eq!(not_loaded, [("a", "height"), ("b", "height")]);
+    assert!(info.text().contains("tessellation stages: none"));
+    gpu.finish();
+}
+
+#[test]
+fn texture_mapping_loads_neither_normal_nor_height_and_unused_materials_nothing() {
+    let gpu = Gpu::open();
+    let s = scene(&format!(
+        "{}{}<model shape='plane' material='t'/>",
+        files_material("t", "texture"),
+        files_material("unused", "pom")
+    ));
+    let info = info_of(&gpu, &s);
+    assert_eq!(info.textures.len(), 1);
+    assert!(info.textures[0].source.ends_with("grey-colour.png"));
+    assert_eq!(info.permutations, ["texture"]);
+    let unused = info.materials.iter().find(|m| m.name == "unused").unwrap();
+    assert!(!unused.used && unused.maps.is_empty());
+    gpu.finish();
+}
+
+#[test]
+fn the_tessellation_pipeline_is_listed_only_when_a_material_tessellates() {
+    let gpu = Gpu::open();
+    let tessellated = scene(
+        "<material name='t' technique='tessellation' textures='bricks' texture_size='16'/>
+         <material name='p' technique='pom' textures='bricks' texture_size='16'/>
+         <model shape='grid' subdivisions='4' material='t'/><model shape='plane' material='p'/>",
+    );
+    let info = info_of(&gpu, &tessellated);
+    assert!(info.tessellation);
+    let labels: Vec<&str> = info.pipelines.iter().map(|p| p.label.as_str()).collect();
+    assert_eq!(labels, ["pom+spec+ao", "tessellation+spec+ao"]);
+    assert_eq!(
+        info.pipelines[1].stages,
+        [
+            "vertex",
+            "tessellation control",
+            "tessellation evaluation",
+            "fragment"
+        ]
+    );
+    assert!(info.text().contains("tessellation stages: yes"));
+    // The generated set is made once for both materials and its maps shared.
+    assert!(info.textures.iter().all(|t| t.used_as.len() == 2));
+
+    let mut without = tessellated.clone();
+    without.materials[0].technique = tmtechs::permutation::Technique::Displacement;
+    let info_without = info_of(&gpu, &without);
+    assert!(!info_without.tessellation);
+    assert!(info_without.pipelines.iter().all(|p| p.stages.len() == 2));
+    gpu.finish();
+}
+
+#[test]
+fn scene_info_prints_text_and_json() {
+    let file = "tests/scenes/good/files.xml";
+    let o = tmtechs(&["scene-info", "--validate", file]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = String::from_utf8_lossy(&o.stdout);
+    for part in [
+        "pipelines (1)",
+        "textures (3",
+        "passes:",
+        "GPU memory",
+        "load time",
+    ] {
+        assert!(text.contains(part), "no `{part}` in\n{text}");
+    }
+    let o = tmtechs(&["scene-info", file, "--json", "--technique", "normal"]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let json: serde_json::Value = serde_json::from_slice(&o.stdout).expect("JSON");
+    assert_eq!(json["permutations"], serde_json::json!(["normal"]));
+    assert_eq!(json["not_loaded"][0]["role"], "height");
+    assert!(json["gpu_memory"]["total"].as_u64().unwrap() > 0);
+    for key in [
+        "parse",
+        "decode",
+        "tangents",
+        "upload",
+        "pipelines",
+        "total",
+    ] {
+        assert!(json["load_seconds"][key].is_number(), "{key}");
+    }
+    let o = tmtechs(&["scene-info", "tests/scenes/bad/out-of-range.xml"]);
+    assert!(!o.status.success());
+}
