@@ -1,26 +1,33 @@
-//! Scene files end to end: every preset and the file-map scenes render headless with the validation
-//! layer on, and the layer says nothing (errors and warnings, leak reports at teardown included).
-//! Small images keep it to seconds on lavapipe.
+//! Scene files end to end: every preset, the file-map scenes and every shipped scene in `scenes/`
+//! (Sponza included) render headless with the validation layer on, and the layer says nothing
+//! (errors and warnings, leak reports at teardown included). Small images keep it to seconds on
+//! lavapipe.
 
 mod common;
 
-use common::Gpu;
+use common::{tmtechs, Gpu};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
 use tmtechs::render::headless::Headless;
 use tmtechs::scene::{presets, texture_set, xml, Scene};
 
-/// Renders each scene once on one validated device, then tears everything down and asserts the
-/// validation layer reported nothing (`Gpu::finish`). Returns each frame's HDR pixels.
-fn render_validated(scenes: &[Scene]) -> Vec<Vec<f32>> {
+/// Renders each scene once on one validated device at `width` x `height`, then tears everything
+/// down and asserts the validation layer reported nothing (`Gpu::finish`). Returns each frame's
+/// HDR pixels.
+fn render_validated(scenes: &[Scene], width: u32, height: u32) -> Vec<Vec<f32>> {
     let gpu = Gpu::open();
     let mut frames = Vec::new();
     for scene in scenes {
         // Not common::render: a failure here must say which scene.
-        let mut headless = Headless::new(&gpu.device, scene, 96, 72, false)
+        let start = Instant::now();
+        let mut headless = Headless::new(&gpu.device, scene, width, height, false)
             .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
         headless
             .render(scene)
             .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
         frames.push(headless.read_hdr().expect("hdr readback"));
+        let seconds = start.elapsed().as_secs_f64();
+        eprintln!("{}: built and drawn in {seconds:.2} s", scene.source);
     }
     gpu.finish();
     frames
@@ -42,7 +49,11 @@ fn every_preset_renders_validation_clean() {
         .iter()
         .map(|p| presets::by_name(p.name).unwrap())
         .collect();
-    for ((p, scene), frame) in list.iter().zip(&scenes).zip(render_validated(&scenes)) {
+    for ((p, scene), frame) in list
+        .iter()
+        .zip(&scenes)
+        .zip(render_validated(&scenes, 96, 72))
+    {
         let background = scene.settings.background;
         assert!(shows_something(&frame, background), "preset {}", p.name);
     }
@@ -70,32 +81,90 @@ fn file_map_scenes_render_validation_clean() {
     )
     .unwrap_or_else(|e| panic!("{e}"));
     let scenes = [local, rockwall];
-    for (scene, frame) in scenes.iter().zip(render_validated(&scenes)) {
+    for (scene, frame) in scenes.iter().zip(render_validated(&scenes, 96, 72)) {
+        let background = scene.settings.background;
+        assert!(shows_something(&frame, background), "{}", scene.source);
+    }
+}
+
+/// The scene files shipped in `scenes/` (not the presets), by name.
+fn shipped_scenes() -> Vec<PathBuf> {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn every_shipped_scene_renders_validation_clean() {
+    let files = shipped_scenes();
+    let names: Vec<String> = files
+        .iter()
+        .map(|p| p.file_stem().unwrap().to_string_lossy().into_owned())
+        .collect();
+    for expected in [
+        "frog",
+        "gallery",
+        "geometry-pack",
+        "multi-light",
+        "sponza",
+        "stress",
+    ] {
+        assert!(
+            names.iter().any(|n| n == expected),
+            "no scenes/{expected}.xml"
+        );
+    }
+    let scenes: Vec<Scene> = files
+        .iter()
+        .map(|path| {
+            let start = Instant::now();
+            let scene = xml::load_scene(path).unwrap_or_else(|e| panic!("{e}"));
+            let seconds = start.elapsed().as_secs_f64();
+            eprintln!("{}: read in {seconds:.2} s", path.display());
+            scene
+        })
+        .collect();
+    // Small, so that Sponza's 262k triangles and parallax walls take seconds on lavapipe.
+    for (scene, frame) in scenes.iter().zip(render_validated(&scenes, 160, 120)) {
         let background = scene.settings.background;
         assert!(shows_something(&frame, background), "{}", scene.source);
     }
 }
 
 #[test]
+fn list_scenes_names_every_shipped_scene() {
+    let o = tmtechs(&["list", "scenes"]);
+    assert!(o.status.success());
+    let listed = String::from_utf8_lossy(&o.stdout);
+    for path in shipped_scenes() {
+        let name = path.file_name().unwrap().to_string_lossy();
+        let line = listed
+            .lines()
+            .find(|l| l.contains(name.as_ref()))
+            .unwrap_or_else(|| panic!("`list scenes` lacks {name}:\n{listed}"));
+        // With its description.
+        assert!(line.split_whitespace().count() > 2, "{line}");
+    }
+}
+
+#[test]
 fn render_takes_a_scene_file() {
-    let run = |args: &[&str]| {
-        std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
-            .args(args)
-            .current_dir(env!("CARGO_MANIFEST_DIR"))
-            .output()
-            .expect("the tmtechs binary runs")
-    };
     let out = std::env::temp_dir().join(format!("tmtechs-scene-{}.png", std::process::id()));
     let out_arg = out.to_str().unwrap();
     let good = "tests/scenes/good/files.xml";
-    let o = run(&[
+    let o = tmtechs(&[
         "render", "--scene", good, "--size", "16x12", "--out", out_arg,
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let _ = std::fs::remove_file(&out);
     // A bad file: one line naming the file, line and attribute, and a non-zero status.
     let bad = "tests/scenes/bad/out-of-range.xml";
-    let o = run(&[
+    let o = tmtechs(&[
         "render", "--scene", bad, "--size", "16x12", "--out", out_arg,
     ]);
     let stderr = String::from_utf8_lossy(&o.stderr);
@@ -106,6 +175,6 @@ fn render_takes_a_scene_file() {
         "{stderr}"
     );
     // --scene and --preset exclude each other.
-    let o = run(&["render", "--scene", good, "--preset", "default"]);
+    let o = tmtechs(&["render", "--scene", good, "--preset", "default"]);
     assert!(!o.status.success());
 }

@@ -60,8 +60,6 @@ pub struct SceneGpu {
     pub materials: Vec<GpuMaterial>,
     /// The distinct textures the materials bind, in first-use order.
     pub textures: Vec<Arc<GpuTexture>>,
-    /// Per distinct texture, the materials that bind it.
-    pub texture_users: Vec<Vec<usize>>,
     pub unread: Vec<UnreadMap>,
     /// Time spent on meshes, decoding and uploads for this content.
     pub stats: LoadStats,
@@ -119,24 +117,21 @@ impl SceneGpu {
             }
         }
 
-        // The maps each material reads, as keys; each distinct key is loaded once.
+        // The maps each material reads, as keys; each distinct key is loaded once. `users` names
+        // the first material and map that reads each, for a message if it cannot be loaded.
         let mut distinct: Vec<TextureKey> = Vec::new();
-        let mut texture_users: Vec<Vec<usize>> = Vec::new();
+        let mut users: Vec<String> = Vec::new();
         let mut slots = Vec::new();
         let mut unread = Vec::new();
-        for (i, (m, mp)) in scene.materials.iter().zip(&plan.materials).enumerate() {
+        for (m, mp) in scene.materials.iter().zip(&plan.materials) {
             let keys = texture_set::keys(&m.textures, &mp.maps);
-            slots.push(keys.map(|(_, key)| {
+            slots.push(keys.map(|(role, key)| {
                 key.map(|key| {
-                    let at = distinct.iter().position(|k| *k == key).unwrap_or_else(|| {
+                    distinct.iter().position(|k| *k == key).unwrap_or_else(|| {
                         distinct.push(key);
-                        texture_users.push(Vec::new());
+                        users.push(format!("material `{}`: {} map", m.name, role.name()));
                         distinct.len() - 1
-                    });
-                    if !texture_users[at].contains(&i) {
-                        texture_users[at].push(i);
-                    }
-                    at
+                    })
                 })
             }));
             if mp.used {
@@ -149,10 +144,6 @@ impl SceneGpu {
                 ));
             }
         }
-        let users: Vec<String> = texture_users
-            .iter()
-            .map(|u| format!("material `{}`", scene.materials[u[0]].name))
-            .collect();
         let textures = cache.get(device, commands, &distinct, &users, &mut stats)?;
 
         let n = scene.materials.len() as u32;
@@ -189,7 +180,6 @@ impl SceneGpu {
             meshes,
             materials,
             textures,
-            texture_users,
             unread,
             stats,
             uv_bounds,

@@ -307,7 +307,7 @@ fn parse(path: &Path, text: &str) -> Result<Parsed, ObjError> {
     for (name, line) in &scanned.materials_used {
         if !materials.iter().any(|m| &m.name == name) {
             warnings.push(format!(
-                "{}:{line}: usemtl `{name}`: no loaded MTL file defines it; its faces use a neutral material",
+                "{}:{line}: usemtl `{name}`: no loaded MTL file defines it; its faces use the model's material (neutral unless the scene names one)",
                 path.display()
             ));
         }

@@ -199,6 +199,9 @@ pub enum TextureError {
     /// The decoder panicked on the file (caught, so that one bad file is one error).
     #[error("the image decoder failed on texture {} (corrupt file?)", .path.display())]
     DecoderPanic { path: PathBuf },
+    /// The file has no bytes at all.
+    #[error("texture {} is an empty file (0 bytes)", .path.display())]
+    EmptyFile { path: PathBuf },
     /// The image has no texels.
     #[error("texture {} is empty ({width}x{height})", .path.display())]
     ZeroSize {
@@ -327,6 +330,9 @@ fn decode(path: &Path, max_size: u32) -> Result<DynamicImage, TextureError> {
         path: path.into(),
         source,
     })?;
+    if bytes.is_empty() {
+        return Err(TextureError::EmptyFile { path: path.into() });
+    }
     // The decoders are meant never to panic, but a file is untrusted input and a texture is not worth
     // the whole program: a panic inside one becomes an error naming the file.
     std::panic::catch_unwind(|| decode_bytes(path, &bytes, max_size))
@@ -754,10 +760,11 @@ mod tests {
         let missing = dir.0.join("nope.png");
         let err = expect_err(load_map(&missing, MapKind::Colour, MAX), &missing);
         assert!(matches!(err, TextureError::Io { .. }), "{err}");
-        let empty = dir.file("empty.png", []);
-        expect_err(load_map(&empty, MapKind::Height, MAX), &empty);
-        let empty = dir.file("empty.tga", []);
-        expect_err(load_map(&empty, MapKind::Height, MAX), &empty);
+        for name in ["empty.png", "empty.tga"] {
+            let empty = dir.file(name, []);
+            let err = expect_err(load_map(&empty, MapKind::Height, MAX), &empty);
+            assert!(matches!(err, TextureError::EmptyFile { .. }), "{err}");
+        }
         expect_err(load_map(&dir.0, MapKind::Colour, MAX), &dir.0);
         expect_err(load_height_from_alpha(&missing, MAX), &missing);
     }

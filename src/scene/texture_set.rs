@@ -197,7 +197,7 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
 
 /// Loads every key: each file decoded once, each generated set generated once, on all cores.
 /// `max_size` is the device's largest image side. Results are in the order of `keys`; an error
-/// names the map's role and file.
+/// names the file (the caller knows which material and map asked for it).
 pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, String>> {
     // Generated sets make all their maps at once: one job per set, the files one job each.
     let mut sets: BTreeMap<(&str, u32), Vec<usize>> = BTreeMap::new();
@@ -275,23 +275,15 @@ fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureDa
     map.ok_or_else(|| format!("generated set `{name}` has no {} map", role.name()))
 }
 
-/// Decodes a file key; the message names the role and the file.
+/// Decodes a file key; the message names the file (and, for a combined texture, which part).
 fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String> {
-    let role = |kind: MapKind| match kind {
-        MapKind::Colour => "colour",
-        MapKind::Normal => "normal",
-        MapKind::Height | MapKind::Depth => "height",
-        MapKind::Linear => "data",
-    };
+    let text = |e: super::texture::TextureError| e.to_string();
     match key {
-        TextureKey::File { path, kind } => {
-            load_map(path, *kind, max_size).map_err(|e| format!("{} map: {e}", role(*kind)))
-        }
+        TextureKey::File { path, kind } => load_map(path, *kind, max_size).map_err(text),
         TextureKey::MaskedColour { colour, mask } => {
             let alpha = load_mask(mask, max_size).map_err(|e| format!("alpha mask: {e}"))?;
             let mut texture = match colour {
-                Some(path) => load_map(path, MapKind::Colour, max_size)
-                    .map_err(|e| format!("colour map: {e}"))?,
+                Some(path) => load_map(path, MapKind::Colour, max_size).map_err(text)?,
                 None => TextureData::rgba8(
                     alpha.width,
                     alpha.height,
@@ -304,7 +296,7 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
             Ok(texture)
         }
         TextureKey::PackedHeight { path } => load_height_from_alpha(path, max_size)
-            .map_err(|e| format!("height (normal map alpha): {e}")),
+            .map_err(|e| format!("the normal map's alpha: {e}")),
         TextureKey::Generated { .. } => unreachable!("generated keys are not files"),
     }
 }
@@ -321,7 +313,10 @@ pub fn load(source: &TextureSource, max_size: u32) -> Result<TextureSet, String>
     let mut maps: BTreeMap<MapRole, TextureData> = BTreeMap::new();
     for (role, key) in roles {
         if key.is_some() {
-            let map = loaded.next().expect("one result per key")?;
+            let map = loaded
+                .next()
+                .expect("one result per key")
+                .map_err(|e| format!("{} map: {e}", role.name()))?;
             maps.insert(role, map);
         }
     }

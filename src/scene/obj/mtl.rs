@@ -62,7 +62,7 @@ impl Libraries {
         for file in files {
             let Some(path) = find(folder, file) else {
                 self.warnings.push(format!(
-                    "{}: material library `{file}` not found in {}; its materials are neutral",
+                    "{}: material library `{file}` not found in {}; its faces use the model's material",
                     obj.display(),
                     folder.display()
                 ));
@@ -74,7 +74,7 @@ impl Libraries {
                     materials.extend(mats);
                 }
                 Err(message) => self.warnings.push(format!(
-                    "{message}; its materials are neutral (required by {})",
+                    "{message}; its faces use the model's material (required by {})",
                     obj.display()
                 )),
             }
