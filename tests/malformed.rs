@@ -9,6 +9,8 @@
 //! - `fallback/*.xml`: what is missing inside an OBJ model (its MTL file, its textures) is a
 //!   documented fallback: the scene renders, and stderr warns about each (`<!-- warns: words -->`).
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 use std::time::{Duration, Instant};
@@ -52,18 +54,8 @@ fn render(scene: &Path) -> Run {
     }
 }
 
-/// The `.xml` files of `tests/scenes/FOLDER`, relative to the crate (as the messages name them).
 fn corpus(folder: &str) -> Vec<PathBuf> {
-    let dir = Path::new("tests/scenes").join(folder);
-    let mut files: Vec<PathBuf> =
-        std::fs::read_dir(Path::new(env!("CARGO_MANIFEST_DIR")).join(&dir))
-            .unwrap()
-            .map(|e| dir.join(e.unwrap().file_name()))
-            .filter(|p| p.extension().is_some_and(|e| e == "xml"))
-            .collect();
-    files.sort();
-    assert!(!files.is_empty(), "no files in {}", dir.display());
-    files
+    common::xml_files(&format!("tests/scenes/{folder}"))
 }
 
 /// The words after `key` in the file's first comment, split at `;`.

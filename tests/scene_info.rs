@@ -148,3 +148,60 @@ fn scene_info_prints_text_and_json() {
     let o = tmtechs(&["scene-info", "tests/scenes/bad/out-of-range.xml"]);
     assert!(!o.status.success());
 }
+
+#[test]
+fn odd_files_upload_at_their_own_sizes() {
+    let gpu = Gpu::open();
+    let s = xml::load_scene(&good_dir().join("odd-textures.xml")).unwrap_or_else(|e| panic!("{e}"));
+    let info = info_of(&gpu, &s);
+    let sizes: Vec<(String, u32, u32, &str, u32)> = info
+        .textures
+        .iter()
+        .map(|t| {
+            let name = t.source.rsplit('/').next().unwrap().to_string();
+            (name, t.width, t.height, t.format.as_str(), t.mips)
+        })
+        .collect();
+    let expected = [
+        ("palette-colour.png", 5, 3, "R8G8B8A8_SRGB", 3),
+        ("flat-normal.png", 4, 4, "R8G8B8A8_UNORM", 3),
+        ("ramp16-height.png", 7, 5, "R16_UNORM", 1),
+        ("grey-ao.png", 3, 3, "R8G8B8A8_UNORM", 2),
+    ];
+    let expected: Vec<(String, u32, u32, &str, u32)> = expected
+        .iter()
+        .map(|(n, w, h, f, m)| (n.to_string(), *w, *h, *f, *m))
+        .collect();
+    assert_eq!(sizes, expected);
+    gpu.finish();
+}
+
+#[test]
+fn switching_technique_loads_only_the_new_maps_and_matches_a_fresh_build() {
+    let gpu = Gpu::open();
+    let normal = scene(&format!(
+        "{}<model shape='plane' material='a'/>",
+        files_material("a", "normal")
+    ));
+    let mut pom = normal.clone();
+    pom.set_technique(tmtechs::permutation::Technique::Pom);
+    let mut headless = Headless::new(&gpu.device, &normal, 32, 24, false).unwrap();
+    let textures = |h: &Headless| h.renderer.content().textures.len();
+    assert_eq!(textures(&headless), 2, "colour and normal");
+    headless.update_scene(&pom).unwrap();
+    assert_eq!(textures(&headless), 3, "and now the height map");
+    headless.render(&pom).unwrap();
+    assert_eq!(
+        headless.read_hdr().unwrap(),
+        common::render(&gpu, &pom, 32, 24).hdr
+    );
+    headless.update_scene(&normal).unwrap();
+    assert_eq!(textures(&headless), 2, "the height map is let go");
+    headless.render(&normal).unwrap();
+    assert_eq!(
+        headless.read_hdr().unwrap(),
+        common::render(&gpu, &normal, 32, 24).hdr
+    );
+    drop(headless);
+    gpu.finish();
+}

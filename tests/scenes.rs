@@ -5,7 +5,7 @@
 
 mod common;
 
-use common::{tmtechs, Gpu};
+use common::{tmtechs, xml_files, Gpu};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use tmtechs::render::headless::Headless;
@@ -61,10 +61,11 @@ fn every_preset_renders_validation_clean() {
 
 #[test]
 fn file_map_scenes_render_validation_clean() {
-    let local = xml::load_scene(
-        &std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/good/files.xml"),
-    )
-    .unwrap_or_else(|e| panic!("{e}"));
+    // Every scene in tests/scenes/good: map files beside it, of every kind a real file can be.
+    let mut scenes: Vec<Scene> = xml_files("tests/scenes/good")
+        .iter()
+        .map(|p| xml::load_scene(p).unwrap_or_else(|e| panic!("{e}")))
+        .collect();
     // A real set with a packed normal+height map under a colour map of another size.
     let shared = texture_set::shared_textures_dir().unwrap_or_else(|e| panic!("{e}"));
     let rockwall = xml::parse_scene(
@@ -80,7 +81,7 @@ fn file_map_scenes_render_validation_clean() {
         &shared.join("ogre-rockwall"),
     )
     .unwrap_or_else(|e| panic!("{e}"));
-    let scenes = [local, rockwall];
+    scenes.push(rockwall);
     for (scene, frame) in scenes.iter().zip(render_validated(&scenes, 96, 72)) {
         let background = scene.settings.background;
         assert!(shows_something(&frame, background), "{}", scene.source);
@@ -89,14 +90,10 @@ fn file_map_scenes_render_validation_clean() {
 
 /// The scene files shipped in `scenes/` (not the presets), by name.
 fn shipped_scenes() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
-    let mut files: Vec<PathBuf> = std::fs::read_dir(&dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
-        .collect();
-    files.sort();
-    files
+    xml_files("scenes")
+        .into_iter()
+        .map(|p| Path::new(env!("CARGO_MANIFEST_DIR")).join(p))
+        .collect()
 }
 
 #[test]

@@ -54,6 +54,21 @@ pub fn tmtechs(args: &[&str]) -> std::process::Output {
         .expect("the tmtechs binary runs")
 }
 
+/// The `.xml` files of `dir` (relative to the crate), by name, as paths relative to the crate (as
+/// the binary, run in the crate's folder, names them in messages). Panics if there are none.
+pub fn xml_files(dir: &str) -> Vec<std::path::PathBuf> {
+    let dir = std::path::Path::new(dir);
+    let absolute = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(dir);
+    let mut files: Vec<_> = std::fs::read_dir(&absolute)
+        .unwrap_or_else(|e| panic!("{}: {e}", absolute.display()))
+        .map(|e| dir.join(e.unwrap().file_name()))
+        .filter(|p| p.extension().is_some_and(|e| e == "xml"))
+        .collect();
+    files.sort();
+    assert!(!files.is_empty(), "no scene files in {}", dir.display());
+    files
+}
+
 pub fn render(gpu: &Gpu, scene: &Scene, width: u32, height: u32) -> Frame {
     let mut headless =
         Headless::new(&gpu.device, scene, width, height, false).expect("renderer for the scene");
