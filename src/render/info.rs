@@ -173,7 +173,7 @@ impl SceneInfo {
             .obj_files()
             .iter()
             .map(|o| o.data.stats.tangent_seconds)
-            .sum();
+            .fold(0.0, |a, b| a + b);
         let stats = renderer.load_stats();
         let load = LoadTimes {
             parse: (scene_load_seconds - obj_tangents).max(0.0),

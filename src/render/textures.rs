@@ -54,8 +54,9 @@ pub struct TextureCache {
 }
 
 impl TextureCache {
-    /// The texture of each key, loading (in parallel) and uploading those the cache lacks.
-    /// `users[i]` names who reads `keys[i]` (e.g. "material `bricks`"), for the error message.
+    /// The texture of each key (the keys distinct), loading (in parallel) and uploading those the
+    /// cache lacks. `users[i]` names who reads `keys[i]` (e.g. "material `bricks`: normal map"),
+    /// for the error message.
     pub fn get(
         &mut self,
         device: &Arc<Device>,
