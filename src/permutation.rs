@@ -46,17 +46,15 @@ impl Technique {
     ];
 
     /// Every technique that has shaders: the thesis' eight and the benchmark's reference.
-    pub const COMPILED: [Technique; 9] = [
-        Technique::Texture,
-        Technique::Normal,
-        Technique::Parallax,
-        Technique::SteepParallax,
-        Technique::Relief,
-        Technique::Pom,
-        Technique::Displacement,
-        Technique::Tessellation,
-        Technique::Reference,
-    ];
+    pub const COMPILED: [Technique; 9] = {
+        let mut all = [Technique::Reference; 9];
+        let mut i = 0;
+        while i < Technique::ALL.len() {
+            all[i] = Technique::ALL[i];
+            i += 1;
+        }
+        all
+    };
 
     /// The command-line name.
     pub fn name(self) -> &'static str {
