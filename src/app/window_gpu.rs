@@ -233,57 +233,30 @@ impl WindowGpu {
             )
             .map_err(|e| RenderError::Scene(format!("egui draw: {e}")))?;
         unsafe { raw.cmd_end_rendering(cmd) };
+        // A screenshot copies the finished image (panels included) out before presenting it.
+        let mut before_present = state::COLOUR_ATTACHMENT;
         if let Some(buffer) = &readback {
             transition(
                 raw,
                 cmd,
                 &[ImageTransition::colour(
                     image,
-                    state::COLOUR_ATTACHMENT,
+                    before_present,
                     state::TRANSFER_SRC,
                 )],
             );
-            let region = vk::BufferImageCopy::default()
-                .image_subresource(vk::ImageSubresourceLayers {
-                    aspect_mask: vk::ImageAspectFlags::COLOR,
-                    mip_level: 0,
-                    base_array_layer: 0,
-                    layer_count: 1,
-                })
-                .image_extent(vk::Extent3D {
-                    width: extent.width,
-                    height: extent.height,
-                    depth: 1,
-                });
-            unsafe {
-                raw.cmd_copy_image_to_buffer(
-                    cmd,
-                    image,
-                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                    buffer.raw,
-                    &[region],
-                )
-            };
-            transition(
-                raw,
-                cmd,
-                &[ImageTransition::colour(
-                    image,
-                    state::TRANSFER_SRC,
-                    state::PRESENT,
-                )],
-            );
-        } else {
-            transition(
-                raw,
-                cmd,
-                &[ImageTransition::colour(
-                    image,
-                    state::COLOUR_ATTACHMENT,
-                    state::PRESENT,
-                )],
-            );
+            crate::vk::image::copy_to_buffer(raw, cmd, image, extent, buffer.raw);
+            before_present = state::TRANSFER_SRC;
         }
+        transition(
+            raw,
+            cmd,
+            &[ImageTransition::colour(
+                image,
+                before_present,
+                state::PRESENT,
+            )],
+        );
         let frame = &mut self.frames[slot];
         frame.commands.submit(
             &[(

@@ -6,8 +6,7 @@
 use super::plan::MapNeeds;
 use super::textures::{upload_texture, GpuTexture};
 use super::uniforms::MaterialUniforms;
-use crate::scene::texture::TextureData;
-use crate::scene::texture_set::MapRole;
+use crate::scene::texture_set::{self, MapRole};
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
 use crate::vk::{Buffer, BufferDesc, Commands, Device, Image, VkResult};
 use ash::vk;
@@ -32,23 +31,15 @@ pub struct Fallbacks {
 }
 
 impl Fallbacks {
+    /// Uploads `texture_set::neutral` of each role: one definition of what a missing map means.
     pub fn new(device: &Arc<Device>, commands: &mut Commands) -> VkResult<Self> {
-        let solid = |rgba: [u8; 4], srgb: bool, label: &str, commands: &mut Commands| {
-            upload_texture(
-                device,
-                commands,
-                &TextureData::solid_rgba8(rgba, srgb, label),
-            )
-        };
+        let mut upload =
+            |role: MapRole| upload_texture(device, commands, &texture_set::neutral(role));
         Ok(Fallbacks {
-            white_srgb: solid([255, 255, 255, 255], true, "fallback colour", commands)?,
-            flat_normal: solid([128, 128, 255, 255], false, "fallback normal", commands)?,
-            height_top: upload_texture(
-                device,
-                commands,
-                &TextureData::from_heights(1, 1, &[1.0], "fallback height"),
-            )?,
-            white_linear: solid([255, 255, 255, 255], false, "fallback linear", commands)?,
+            white_srgb: upload(MapRole::Colour)?,
+            flat_normal: upload(MapRole::Normal)?,
+            height_top: upload(MapRole::Height)?,
+            white_linear: upload(MapRole::Specular)?,
         })
     }
 }

@@ -289,22 +289,7 @@ impl Image {
                     )],
                 );
             }
-            let region = vk::BufferImageCopy::default()
-                .image_subresource(colour_layers(0))
-                .image_extent(vk::Extent3D {
-                    width: self.desc.width,
-                    height: self.desc.height,
-                    depth: 1,
-                });
-            unsafe {
-                raw.cmd_copy_image_to_buffer(
-                    cmd,
-                    self.raw,
-                    vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
-                    buffer.raw,
-                    &[region],
-                )
-            };
+            copy_to_buffer(raw, cmd, self.raw, self.extent(), buffer.raw);
             if layout.2 != vk::ImageLayout::TRANSFER_SRC_OPTIMAL {
                 transition(
                     raw,
@@ -334,6 +319,34 @@ impl Drop for Image {
             self.device.free(a);
         }
     }
+}
+
+/// Records a copy of mip 0 of `image` (in TRANSFER_SRC_OPTIMAL) into `buffer`, rows tightly packed.
+pub fn copy_to_buffer(
+    device: &ash::Device,
+    cmd: vk::CommandBuffer,
+    image: vk::Image,
+    extent: vk::Extent2D,
+    buffer: vk::Buffer,
+) {
+    let region = vk::BufferImageCopy::default()
+        .image_subresource(colour_layers(0))
+        .image_extent(vk::Extent3D {
+            width: extent.width,
+            height: extent.height,
+            depth: 1,
+        });
+    // SAFETY: the caller's contract: cmd is recording, image is in TRANSFER_SRC_OPTIMAL and
+    // buffer holds at least width * height texels.
+    unsafe {
+        device.cmd_copy_image_to_buffer(
+            cmd,
+            image,
+            vk::ImageLayout::TRANSFER_SRC_OPTIMAL,
+            buffer,
+            &[region],
+        )
+    };
 }
 
 fn colour_layers(mip: u32) -> vk::ImageSubresourceLayers {
