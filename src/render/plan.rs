@@ -60,19 +60,6 @@ pub struct MaterialPlan {
     pub double_sided: bool,
 }
 
-impl MapNeeds {
-    /// The maps either needs.
-    pub fn union(&self, other: &MapNeeds) -> MapNeeds {
-        MapNeeds {
-            colour: self.colour || other.colour,
-            normal: self.normal || other.normal,
-            height: self.height || other.height,
-            specular: self.specular || other.specular,
-            ao: self.ao || other.ao,
-        }
-    }
-}
-
 /// What the renderer builds for a scene.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Plan {

@@ -54,6 +54,17 @@ impl MapNeeds {
         }
     }
 
+    /// The maps either needs.
+    pub fn union(&self, other: &MapNeeds) -> MapNeeds {
+        MapNeeds {
+            colour: self.colour || other.colour,
+            normal: self.normal || other.normal,
+            height: self.height || other.height,
+            specular: self.specular || other.specular,
+            ao: self.ao || other.ao,
+        }
+    }
+
     /// Whether `role` is read.
     pub fn reads(&self, role: MapRole) -> bool {
         match role {
