@@ -1,7 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Uses ../shared/textures/monsterfrog (walbourn/directx-sdk-samples Media/SubD10, MIT; model by
-     Bay Raitt), found beside the repository (or through $TMTECHS_SHARED_DIR). The OBJ is in
-     centimetres, all quads, and names an MTL file that is not there: a warning, and the model's
+<!-- Uses assets/monsterfrog (walbourn/directx-sdk-samples Media/SubD10, MIT; model by
+     Bay Raitt). The OBJ is in centimetres, all quads, and names an MTL file that is not there: a warning, and the model's
      own material instead. Its packed map holds the normal (GL) in RGB and the height in alpha,
      which tessellation displacement reads. -->
 <scene description="the monster frog, tessellated and displaced by its packed normal+height map">
@@ -10,9 +9,9 @@
   <light kind="directional" direction="-0.4,-0.6,-0.7" specular="0.3"/>
   <light kind="point" position="0.4,0.4,0.3" colour="1,0.9,0.8" ambient="0"/>
   <material name="frog" technique="tessellation" base_colour="0.45,0.6,0.3" shininess="40"
-            normal="../../shared/textures/monsterfrog/monsterfrog_normal_height.png"
+            normal="../assets/monsterfrog/monsterfrog_normal_height.png"
             normal_y="gl" height_kind="normal-alpha" height_scale="0.015"
             tess_factor="16" tess_dist_min="0.3" tess_dist_max="3"/>
-  <model obj="../../shared/textures/monsterfrog/monsterfrog_mapped_00.obj" material="frog"
+  <model obj="../assets/monsterfrog/monsterfrog_mapped_00.obj" material="frog"
          scale="0.01,0.01,0.01"/>
 </scene>

@@ -1,7 +1,8 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Uses ../shared/sponza (the Crytek Sponza, CC BY 3.0; see its README), found beside the
-     repository (or through $TMTECHS_SHARED_DIR). The thesis' showcase: the atrium seen from its
-     west end, parallax occlusion and relief mapping on the five materials that have height maps,
+<!-- Uses the Crytek Sponza (CC BY 3.0), which stays outside the repository: found in a
+     git-ignored assets/sponza/, else in ../shared/sponza/ beside the repository, or through
+     $TMTECHS_SHARED_DIR (assets/README.md says where to get it). The thesis' showcase: the
+     atrium seen from its west end, parallax occlusion and relief mapping on the five materials that have height maps,
      normal mapping where the MTL gives a normal map, texture mapping elsewhere, the plants and
      chains alpha-masked, under a sun and three warm point lights along the arcade. -->
 <scene description="Crytek Sponza: POM and relief where it has height maps, masked plants, a sun and three lights">
@@ -16,24 +17,24 @@
   <light kind="point" position="8,6,-0.7" colour="1,0.75,0.45" ambient="0" specular="0.2"
          linear="0.09" quadratic="0.032"/>
 
-  <model obj="../../shared/sponza/sponza.obj"/>
+  <model obj="../assets/sponza/sponza.obj"/>
 
   <!-- Every material first (the MTL's Ns is a converted roughness, too broad for Phong). -->
   <material name="sponza.obj/*" shininess="24"/>
   <!-- The height maps are McGuire's, white = high; the MTL does not name them. -->
   <material name="sponza.obj/Bricks" technique="pom" height_scale="0.03" min_layers="8"
-            max_layers="24" height="../../shared/sponza/textures/spnza_bricks_a_bump.png"
+            max_layers="24" height="../assets/sponza/textures/spnza_bricks_a_bump.png"
             height_kind="height"/>
   <material name="sponza.obj/Arches" technique="pom" height_scale="0.02" min_layers="8"
-            max_layers="24" height="../../shared/sponza/textures/sponza_arch_bump.png"
+            max_layers="24" height="../assets/sponza/textures/sponza_arch_bump.png"
             height_kind="height"/>
   <material name="sponza.obj/ColumnA" technique="relief" height_scale="0.02" min_layers="8"
             max_layers="24" binary_steps="5"
-            height="../../shared/sponza/textures/sponza_column_a_bump.png" height_kind="height"/>
+            height="../assets/sponza/textures/sponza_column_a_bump.png" height_kind="height"/>
   <material name="sponza.obj/Lion" technique="relief" height_scale="0.03" min_layers="8"
-            max_layers="24" binary_steps="5" height="../../shared/sponza/textures/lion_bump.png"
+            max_layers="24" binary_steps="5" height="../assets/sponza/textures/lion_bump.png"
             height_kind="height"/>
   <material name="sponza.obj/VaseRound" technique="relief" height_scale="0.02" min_layers="8"
             max_layers="24" binary_steps="5"
-            height="../../shared/sponza/textures/vase_round_bump.png" height_kind="height"/>
+            height="../assets/sponza/textures/vase_round_bump.png" height_kind="height"/>
 </scene>

@@ -126,9 +126,7 @@ fn reference_matches_the_oracle() {
 fn reference_matches_the_oracle_on_a_real_texture_set() {
     use tmtechs::scene::material::{HeightKind, NormalY, TextureFiles, TextureSource};
     let gpu = Gpu::open();
-    let dir = tmtechs::scene::texture_set::shared_textures_dir()
-        .unwrap_or_else(|e| panic!("{e}"))
-        .join("ambientcg-ground054");
+    let dir = tmtechs::scene::texture_set::real_sets_dir().join("ambientcg-ground054");
     let file = |name: &str| Some(dir.join(format!("Ground054_1K-JPG_{name}.jpg")));
     let mut config = small(
         "bench-reference-real",

@@ -1,5 +1,5 @@
 //! Scene files end to end: every preset, the file-map scenes and every shipped scene in `scenes/`
-//! (Sponza included) render headless with the validation layer on, and the layer says nothing
+//! (Sponza apart, skipped where it is absent) render headless with the validation layer on, and the layer says nothing
 //! (errors and warnings, leak reports at teardown included). Small images keep it to seconds on
 //! lavapipe.
 
@@ -9,7 +9,7 @@ use common::{tmtechs, xml_files, Gpu};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{presets, texture_set, xml, Scene};
+use tmtechs::scene::{presets, shared_data, texture_set, xml, Scene};
 
 /// Renders each scene once on one validated device at `width` x `height`, then tears everything
 /// down and asserts the validation layer reported nothing (`Gpu::finish`). Returns each frame's
@@ -67,7 +67,7 @@ fn file_map_scenes_render_validation_clean() {
         .map(|p| xml::load_scene(p).unwrap_or_else(|e| panic!("{e}")))
         .collect();
     // A real set with a packed normal+height map under a colour map of another size.
-    let shared = texture_set::shared_textures_dir().unwrap_or_else(|e| panic!("{e}"));
+    let assets = texture_set::real_sets_dir();
     let rockwall = xml::parse_scene(
         r#"<scene>
              <camera eye="0,1,1.5"/>
@@ -78,7 +78,7 @@ fn file_map_scenes_render_validation_clean() {
              <model shape="plane" tiling="2"/>
            </scene>"#,
         "rockwall scene",
-        &shared.join("ogre-rockwall"),
+        &assets.join("ogre-rockwall"),
     )
     .unwrap_or_else(|e| panic!("{e}"));
     scenes.push(rockwall);
@@ -116,6 +116,32 @@ fn every_shipped_scene_renders_validation_clean() {
             "no scenes/{expected}.xml"
         );
     }
+    let (sponza, own): (Vec<PathBuf>, Vec<PathBuf>) =
+        files.into_iter().partition(|p| needs_sponza(p));
+    assert!(!sponza.is_empty() && !own.is_empty());
+    render_scene_files(&own);
+}
+
+#[test]
+fn sponza_scenes_render_validation_clean() {
+    // The scenes that draw Sponza, which stays outside the repository: skipped where it is absent.
+    if shared_data::sponza_for_test("sponza_scenes_render_validation_clean").is_none() {
+        return;
+    }
+    let files: Vec<PathBuf> = shipped_scenes()
+        .into_iter()
+        .filter(|p| needs_sponza(p))
+        .collect();
+    render_scene_files(&files);
+}
+
+/// Whether a shipped scene draws Sponza (it names `assets/sponza/`).
+fn needs_sponza(path: &Path) -> bool {
+    std::fs::read_to_string(path).is_ok_and(|text| text.contains("assets/sponza/"))
+}
+
+/// Reads each scene file (timing it) and renders it small with validation on: something shows.
+fn render_scene_files(files: &[PathBuf]) {
     let scenes: Vec<Scene> = files
         .iter()
         .map(|path| {

@@ -2,7 +2,7 @@
 //! the texture set it reads and the set's conventions.
 //!
 //! A file's conventions (green up or down, height or depth) are part of the material, not of the
-//! file: real sets differ (see `../shared/textures/README.md`), and the files are used as they are.
+//! file: real sets differ (see `assets/README.md`), and the files are used as they are.
 
 use super::fields::FieldError;
 use crate::permutation::Technique;

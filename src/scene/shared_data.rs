@@ -1,15 +1,29 @@
-//! Where the data made by others lives: the `shared/` folder beside the repository (`textures/`,
-//! `sponza/`), kept out of the repository (see its READMEs). One place finds it, so that every test,
-//! scene and command that needs it says the same thing when it is absent.
+//! Where the data made by others lives. The real texture sets and the frog are in the repository's
+//! `assets/` (with their sources and licences in `assets/README.md`), so a clone tests on its own.
+//! Crytek Sponza (92 MB) stays outside: it is found in a git-ignored `assets/sponza/`, else in the
+//! `shared/` folder beside the repository (`shared/sponza/`), or where `$TMTECHS_SHARED_DIR` says.
+//! One place finds each, so every test, scene and command that needs them says the same thing
+//! when they are absent, and the tests that need Sponza skip (or, under CI, fail) in one way.
 
+use std::io::Write;
 use std::path::{Path, PathBuf};
 
-/// The environment variable that overrides the folder (for a checkout that is not beside it).
+/// The environment variable that overrides the shared folder (for a checkout not beside it).
 pub const SHARED_DIR_VAR: &str = "TMTECHS_SHARED_DIR";
 
+/// The environment variable naming the file where tests that skip append their names
+/// (`scripts/test.sh` sets it and lists them in its closing line).
+pub const SKIP_LOG_VAR: &str = "TMTECHS_SKIP_LOG";
+
+/// The repository's `assets/` folder: the real texture sets the tests, scenes and benchmark use.
+pub fn assets_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("assets")
+}
+
 /// The shared data folder: `$TMTECHS_SHARED_DIR` if set, else the first `shared/` holding a
-/// `textures/README.md` beside or above the crate, the current folder or the executable (CI clones
-/// the repository into a fresh folder with `shared/` beside it). The error says where it looked.
+/// `sponza/` or `textures/` beside or above the crate, the current folder or the executable (CI
+/// clones the repository into a fresh folder with `shared/` beside it). The error says where it
+/// looked.
 pub fn shared_dir() -> Result<PathBuf, String> {
     if let Some(dir) = std::env::var_os(SHARED_DIR_VAR) {
         let dir = PathBuf::from(dir);
@@ -17,7 +31,7 @@ pub fn shared_dir() -> Result<PathBuf, String> {
             Ok(dir)
         } else {
             Err(format!(
-                "{SHARED_DIR_VAR}={} has no textures/README.md",
+                "{SHARED_DIR_VAR}={} has no sponza/ or textures/",
                 dir.display()
             ))
         };
@@ -41,47 +55,170 @@ pub fn shared_dir() -> Result<PathBuf, String> {
     }
     let looked: Vec<String> = starts.iter().map(|s| s.display().to_string()).collect();
     Err(format!(
-        "the shared data folder (shared/textures/README.md) was not found beside or above {}; \
-         put the `shared` folder beside the repository or set {SHARED_DIR_VAR}",
+        "no shared/ folder (with sponza/ or textures/) beside or above {}, and {SHARED_DIR_VAR} is unset",
         looked.join(", ")
     ))
 }
 
+/// The Sponza folder (holding `sponza.obj`): `assets/sponza/`, else the shared folder's `sponza/`.
+/// The error names every place looked at and where to get it.
+pub fn sponza_dir() -> Result<PathBuf, String> {
+    let in_assets = assets_dir().join("sponza");
+    if is_sponza(&in_assets) {
+        return Ok(in_assets);
+    }
+    let shared = shared_dir().map(|d| d.join("sponza"));
+    match shared {
+        Ok(dir) if is_sponza(&dir) => Ok(dir),
+        Ok(dir) => Err(sponza_missing(&in_assets, &dir.display().to_string())),
+        Err(why) => Err(sponza_missing(&in_assets, &why)),
+    }
+}
+
+fn sponza_missing(in_assets: &Path, shared: &str) -> String {
+    format!(
+        "Sponza not found (no sponza.obj in {} nor in {shared}); see assets/README.md for where to \
+         get it",
+        in_assets.display()
+    )
+}
+
+/// For a test that needs Sponza: its folder, or `None` after recording that `test` is skipped
+/// (on stderr and in `$TMTECHS_SKIP_LOG`). Under `CI=true` a missing Sponza fails the test
+/// instead, so CI always runs what needs it.
+pub fn sponza_for_test(test: &str) -> Option<PathBuf> {
+    match sponza_dir() {
+        Ok(dir) => Some(dir),
+        Err(why) if std::env::var("CI").is_ok_and(|v| v == "true") => {
+            panic!("{test}: {why} (CI=true: tests that need Sponza must run)")
+        }
+        Err(why) => {
+            eprintln!("skipped {test}: {why}");
+            if let Some(log) = std::env::var_os(SKIP_LOG_VAR) {
+                if let Ok(mut file) = std::fs::OpenOptions::new()
+                    .create(true)
+                    .append(true)
+                    .open(log)
+                {
+                    let _ = writeln!(file, "{test}");
+                }
+            }
+            None
+        }
+    }
+}
+
 /// A path a scene file names: relative to the file's folder `base` (or absolute). A relative path
-/// that does not exist there and goes through a folder named `shared` is taken from the shared data
-/// folder instead, as [`shared_dir`] finds it: scenes say `../../shared/sponza/sponza.obj`, which
-/// is right for a clone with `shared/` beside it, and still load from a checkout elsewhere when
-/// `$TMTECHS_SHARED_DIR` says where the folder is.
+/// that does not exist there is looked up where the data it names may live instead: a path
+/// through `assets/sponza` (`scenes/sponza.xml` says `../assets/sponza/sponza.obj`) in
+/// [`sponza_dir`], and a path through a folder named `shared` (older scenes say
+/// `../../shared/...`) in [`shared_dir`].
 pub fn resolve(base: &Path, path: &Path) -> PathBuf {
     let direct = base.join(path);
     if path.is_absolute() || direct.exists() {
         return direct;
     }
-    let components: Vec<_> = path.components().collect();
-    let Some(at) = components.iter().position(|c| c.as_os_str() == "shared") else {
-        return direct;
-    };
-    let Ok(dir) = shared_dir() else {
-        return direct;
-    };
-    let inside = dir.join(components[at + 1..].iter().collect::<PathBuf>());
-    if inside.exists() {
-        inside
+    let names: Vec<&std::ffi::OsStr> = path.components().map(|c| c.as_os_str()).collect();
+    let relocated = if let Some(at) = names
+        .windows(2)
+        .position(|w| w[0] == "assets" && w[1] == "sponza")
+    {
+        sponza_dir().ok().map(|dir| (dir, at + 2))
+    } else if let Some(at) = names.iter().position(|n| *n == "shared") {
+        shared_dir().ok().map(|dir| (dir, at + 1))
     } else {
-        direct
+        None
+    };
+    match relocated {
+        Some((dir, rest)) => {
+            let inside = dir.join(names[rest..].iter().collect::<PathBuf>());
+            if inside.exists() {
+                inside
+            } else {
+                direct
+            }
+        }
+        None => direct,
     }
 }
 
 /// Why `path` (as a scene file names it) is not there: `no such file P`, and where the path goes
-/// through `shared/`, what the finder says about the shared data folder.
+/// through `assets/sponza` or `shared/`, what the finder says about that folder.
 pub fn missing(path: &Path, resolved: &Path) -> String {
-    let through_shared = path.components().any(|c| c.as_os_str() == "shared");
-    match (through_shared, shared_dir()) {
-        (true, Err(why)) => format!("no such file {} ({why})", resolved.display()),
-        _ => format!("no such file {}", resolved.display()),
+    let names: Vec<_> = path.components().map(|c| c.as_os_str()).collect();
+    let why = if names
+        .windows(2)
+        .any(|w| w[0] == "assets" && w[1] == "sponza")
+    {
+        sponza_dir().err()
+    } else if names.contains(&std::ffi::OsStr::new("shared")) {
+        shared_dir().err()
+    } else {
+        None
+    };
+    match why {
+        Some(why) => format!("no such file {} ({why})", resolved.display()),
+        None => format!("no such file {}", resolved.display()),
     }
 }
 
 fn is_shared(dir: &Path) -> bool {
-    dir.join("textures").join("README.md").is_file()
+    dir.join("sponza").is_dir() || dir.join("textures").is_dir()
+}
+
+fn is_sponza(dir: &Path) -> bool {
+    dir.join("sponza.obj").is_file()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn sponza_paths_resolve_where_sponza_is_or_say_why_not() {
+        let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+        let named = Path::new("../assets/sponza/textures/lion_bump.png");
+        let resolved = resolve(&base, named);
+        match sponza_dir() {
+            Ok(dir) => assert_eq!(
+                resolved.canonicalize().unwrap(),
+                dir.join("textures/lion_bump.png").canonicalize().unwrap()
+            ),
+            Err(why) => {
+                assert!(why.contains("Sponza not found"), "{why}");
+                assert_eq!(resolved, base.join(named));
+                let message = missing(named, &resolved);
+                assert!(message.contains("assets/README.md"), "{message}");
+            }
+        }
+    }
+
+    #[test]
+    fn other_paths_stay_relative_to_the_scene_file() {
+        let base = Path::new("/nonexistent/scenes");
+        let named = Path::new("../assets/godot-bricks/none.png");
+        assert_eq!(resolve(base, named), base.join(named));
+        assert_eq!(
+            missing(named, &base.join(named)),
+            "no such file /nonexistent/scenes/../assets/godot-bricks/none.png"
+        );
+    }
+
+    #[test]
+    fn the_assets_folder_holds_every_set_with_its_readme() {
+        let assets = assets_dir();
+        let readme = std::fs::read_to_string(assets.join("README.md")).unwrap();
+        for set in [
+            "ambientcg-bricks102",
+            "ambientcg-ground054",
+            "bevy-parallax-cube",
+            "godot-bricks",
+            "godot-cheese",
+            "ogre-rockwall",
+            "monsterfrog",
+        ] {
+            assert!(assets.join(set).is_dir(), "assets/{set}");
+            assert!(readme.contains(&format!("`{set}`")), "README lacks {set}");
+        }
+    }
 }

@@ -1,5 +1,5 @@
 //! Loading a material's maps from its `TextureSource`: the project's generated sets, or image files
-//! with the conventions the material states (DESIGN section 5, `../shared/textures/README.md`).
+//! with the conventions the material states (DESIGN section 5, `assets/README.md`).
 //!
 //! The renderer loads only what a material's technique reads (DESIGN section 4): the plan says which
 //! maps that is ([`MapNeeds`]), [`keys`] turns a source and its needs into one [`TextureKey`] per
@@ -9,8 +9,8 @@
 //! changes nothing rather than needing a special case in the shaders.
 //!
 //! [`load`] builds a whole [`TextureSet`] (every map, neutral where missing), for the benchmark's
-//! oracle and the tests. Also here: [`shared_textures_dir`], the one place that finds the real
-//! texture sets beside the repository, for tests and scenes that use them.
+//! oracle and the tests. Also here: [`real_sets_dir`], the one place that finds the real
+//! texture sets in the repository's `assets/`, for tests and scenes that use them.
 
 use super::material::{HeightKind, Material, TextureFiles, TextureSource};
 use super::texgen::{self, TextureSet};
@@ -389,10 +389,9 @@ fn files_name(files: &TextureFiles) -> String {
         .unwrap_or_else(|| "files".into())
 }
 
-/// The real texture sets, `shared/textures`, which live beside the repository, never in it (found
-/// by `shared_data::shared_dir`).
-pub fn shared_textures_dir() -> Result<PathBuf, String> {
-    Ok(super::shared_data::shared_dir()?.join("textures"))
+/// The real texture sets: the repository's `assets/` (see `assets/README.md`).
+pub fn real_sets_dir() -> PathBuf {
+    super::shared_data::assets_dir()
 }
 
 #[cfg(test)]

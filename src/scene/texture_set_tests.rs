@@ -1,9 +1,10 @@
 //! Tests of `texture_set`: file sets with neutral fallbacks and errors that name the file, and the
-//! real sets in `../shared/textures` loaded with the conventions their README gives, checked against
+//! real sets in `assets/` loaded with the conventions their README gives, checked against
 //! each other: the height field's slope must agree in sign with the normal map.
 
 use super::*;
 use crate::permutation::Technique;
+use crate::scene::convention::{self, correlation, Probe};
 use crate::scene::material::NormalY;
 use crate::scene::texture::TexelFormat;
 use std::path::Path;
@@ -22,7 +23,7 @@ fn files(dir: &Path, colour: &str, normal: &str, height: &str, kind: HeightKind)
 }
 
 /// Each set of the README, with its conventions: (folder, colour, normal, height, kind, normal_y).
-const SHARED_SETS: &[(&str, &str, &str, &str, HeightKind, NormalY)] = &[
+const ASSET_SETS: &[(&str, &str, &str, &str, HeightKind, NormalY)] = &[
     (
         "ambientcg-bricks102",
         "Bricks102_1K-JPG_Color.jpg",
@@ -97,19 +98,6 @@ const SHARED_SETS: &[(&str, &str, &str, &str, HeightKind, NormalY)] = &[
     ),
 ];
 
-/// Pearson correlation of two equally long series.
-fn correlation(a: &[f64], b: &[f64]) -> f64 {
-    let n = a.len() as f64;
-    let (ma, mb) = (a.iter().sum::<f64>() / n, b.iter().sum::<f64>() / n);
-    let (mut ab, mut aa, mut bb) = (0.0, 0.0, 0.0);
-    for (x, y) in a.iter().zip(b) {
-        ab += (x - ma) * (y - mb);
-        aa += (x - ma) * (x - ma);
-        bb += (y - mb) * (y - mb);
-    }
-    ab / (aa * bb).sqrt().max(1e-30)
-}
-
 /// Correlations of the normal map's x with `-dh/du` and of its y (times the convention's sign,
 /// so +v) with `-dh/dv`, over every normal texel. The height is read as the GPU reads it (the
 /// `R16Unorm` values, a depth map already inverted), by the nearest texel where the sizes differ.
@@ -138,9 +126,9 @@ fn slope_agreement(set: &TextureSet, normal_y: NormalY) -> (f64, f64) {
 }
 
 #[test]
-fn shared_sets_follow_their_readme_conventions() {
-    let root = shared_textures_dir().unwrap_or_else(|e| panic!("{e}"));
-    for &(folder, colour, normal, height, kind, normal_y) in SHARED_SETS {
+fn asset_sets_follow_their_readme_conventions() {
+    let root = real_sets_dir();
+    for &(folder, colour, normal, height, kind, normal_y) in ASSET_SETS {
         let source = TextureSource::Files(files(&root.join(folder), colour, normal, height, kind));
         let set = load(&source, MAX).unwrap_or_else(|e| panic!("{folder}: {e}"));
         assert_eq!(set.name, folder);
@@ -161,7 +149,7 @@ fn shared_sets_follow_their_readme_conventions() {
 fn the_wrong_convention_is_detected() {
     // The check above can fail: declaring a GL map DX flips the y correlation, and reading a
     // depth map as a height flips both.
-    let root = shared_textures_dir().unwrap_or_else(|e| panic!("{e}"));
+    let root = real_sets_dir();
     let dir = root.join("godot-bricks");
     let (normal, depth) = ("texture_bricks_normal.jpg", "texture_bricks_depth.jpg");
     let as_depth = load(
@@ -178,6 +166,53 @@ fn the_wrong_convention_is_detected() {
     .unwrap();
     let (x, y) = slope_agreement(&as_height, NormalY::Gl);
     assert!(x < -0.1 && y < -0.1, "x {x}, y {y}");
+}
+
+/// The loader's check (`scene::convention`, on probe grids) on one set as loaded.
+fn convention_problem(set: &TextureSet, normal_y: NormalY, kind: HeightKind) -> Option<String> {
+    let normal = Probe::of(&set.normal, true).unwrap();
+    let height = Probe::of(&set.height, false).unwrap();
+    convention::agreement(&normal, &height)
+        .unwrap()
+        .problem(normal_y, kind)
+}
+
+#[test]
+fn the_convention_check_passes_every_asset_set_as_declared_and_warns_when_wrong() {
+    let root = real_sets_dir();
+    let flipped = |y| match y {
+        NormalY::Gl => NormalY::Dx,
+        NormalY::Dx => NormalY::Gl,
+    };
+    for &(folder, colour, normal, height, kind, normal_y) in ASSET_SETS {
+        let dir = root.join(folder);
+        let set = load(
+            &TextureSource::Files(files(&dir, colour, normal, height, kind)),
+            MAX,
+        )
+        .unwrap();
+        assert_eq!(
+            convention_problem(&set, normal_y, kind),
+            None,
+            "{folder}/{normal}"
+        );
+        let wrong = convention_problem(&set, flipped(normal_y), kind)
+            .unwrap_or_else(|| panic!("{folder}/{normal}: GL/DX swapped says nothing"));
+        assert!(wrong.starts_with("normal map looks"), "{wrong}");
+        let other = match kind {
+            HeightKind::Height => HeightKind::Depth,
+            HeightKind::Depth => HeightKind::Height,
+            HeightKind::NormalAlpha => continue,
+        };
+        let set = load(
+            &TextureSource::Files(files(&dir, colour, normal, height, other)),
+            MAX,
+        )
+        .unwrap();
+        let wrong = convention_problem(&set, normal_y, other)
+            .unwrap_or_else(|| panic!("{folder}/{height}: read as {other:?} says nothing"));
+        assert!(wrong.contains("map looks like a"), "{wrong}");
+    }
 }
 
 #[test]

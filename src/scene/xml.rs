@@ -9,7 +9,7 @@
 //! a typo must not silently leave a default in place.
 //!
 //! Paths in the file are relative to the file's folder (`shared_data::resolve`, which also finds
-//! `../../shared/...` through the shared data finder), and texture and OBJ files must exist when the
+//! Sponza's `../assets/sponza/...` wherever it is), and texture and OBJ files must exist when the
 //! scene is read, so a missing file is reported where it is named rather than when the renderer
 //! loads it. OBJ files are loaded here, once each (`xml_models.rs`), because their MTL materials are
 //! scene materials that the file's `<material>` elements may refine by name; what is missing inside

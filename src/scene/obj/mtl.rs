@@ -5,7 +5,7 @@
 //! file on disk, map options such as `-bm 0.5` before the name. This module owns that leniency, so
 //! the rest of the project sees either a path that exists or `None` with a warning saying why.
 //!
-//! Which MTL key fills which map (the meaning follows `../shared/sponza/README.md`, the one real
+//! Which MTL key fills which map (the meaning follows Sponza's README, see assets/README.md: the one real
 //! MTL this project ships against, where `map_Bump` and `norm` name tangent-space normal maps):
 //!
 //! | map | keys (first found wins) |

@@ -1,18 +1,10 @@
-//! Tests of the OBJ loader: small files written to a temporary folder, then the real frog and Sponza
-//! from `../shared` (skipped, saying why, where that folder is absent).
+//! Tests of the OBJ loader: small files written to a temporary folder, then the real frog from
+//! `assets/` and Sponza (skipped, by name, where it is absent; see `shared_data::sponza_for_test`).
 
 use super::*;
-use crate::scene::shared_data::shared_dir;
+use crate::scene::shared_data::{assets_dir, sponza_for_test};
 use crate::scene::test_dir::TempDir;
 use glam::Vec3;
-
-/// `sub` in the shared data folder, or `None` after saying why the test is skipped.
-fn shared(sub: &str) -> Option<PathBuf> {
-    shared_dir()
-        .map(|dir| dir.join(sub))
-        .inspect_err(|why| eprintln!("skipped: {why}"))
-        .ok()
-}
 
 fn load(path: &Path) -> ObjScene {
     load_obj(path).unwrap_or_else(|e| panic!("{e}"))
@@ -321,9 +313,7 @@ fn garbage_and_truncated_files_are_errors_not_panics() {
 
 #[test]
 fn monsterfrog_loads_its_quads_without_its_mtl() {
-    let Some(dir) = shared("textures/monsterfrog") else {
-        return;
-    };
+    let dir = assets_dir().join("monsterfrog");
     let scene = load(&dir.join("monsterfrog_mapped_00.obj"));
     assert_eq!(scene.stats.triangles, 2584);
     assert!(scene.meshes.iter().all(|m| m.material.is_none()));
@@ -340,7 +330,7 @@ fn monsterfrog_loads_its_quads_without_its_mtl() {
 
 #[test]
 fn sponza_loads_with_its_materials() {
-    let Some(dir) = shared("sponza") else {
+    let Some(dir) = sponza_for_test("sponza_loads_with_its_materials") else {
         return;
     };
     let scene = load(&dir.join("sponza.obj"));
