@@ -30,7 +30,7 @@ use pipelines::{surface_pipeline, SurfaceLayouts};
 use plan::{PipelineKey, Plan};
 use post::{PostChain, PostEffects};
 use scene_gpu::SceneGpu;
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, HashSet};
 use std::sync::Arc;
 use std::time::Instant;
 use targets::SceneTargets;
@@ -115,6 +115,9 @@ pub struct Renderer {
     desc: RendererDesc,
     /// The scene the content was built or last updated from.
     built_from: Scene,
+    /// Convention warnings already printed, so a rebuild (a technique switch in the viewer) does
+    /// not repeat them: each is said once per material.
+    warned: HashSet<String>,
     device: Arc<Device>,
 }
 
@@ -173,10 +176,28 @@ impl Renderer {
             samplers,
             desc: *desc,
             built_from: scene.clone(),
+            warned: HashSet::new(),
             device: device.clone(),
         };
+        renderer.warn_conventions();
         renderer.build_pipelines()?;
         Ok(renderer)
+    }
+
+    /// Prints, once each, the content's texture-convention warnings on stderr (like the scene
+    /// loader's warnings: a `warning:` line, never the `tmtechs:` line of a failure), whichever
+    /// driver renders.
+    fn warn_conventions(&mut self) {
+        for w in &self.content.convention_warnings {
+            if self.warned.insert(w.clone()) {
+                eprintln!("warning: {w}");
+            }
+        }
+    }
+
+    /// Every texture-convention warning of this renderer's content so far.
+    pub fn convention_warnings(&self) -> &[String] {
+        &self.content.convention_warnings
     }
 
     /// Builds the pipelines of the current plan that the cache lacks.
@@ -221,6 +242,7 @@ impl Renderer {
             self.content = content;
             self.textures.prune();
             self.stats = self.content.stats;
+            self.warn_conventions();
         }
         self.built_from = scene.clone();
         if self.post.effects != effects_of(scene) {

@@ -12,6 +12,8 @@ use super::plan::{PipelineKey, Plan};
 use super::textures::{GpuTexture, TextureCache};
 use super::uniforms::{DrawPush, MaterialUniforms};
 use super::{LoadStats, RenderError, SurfaceLayouts};
+use crate::scene::convention;
+use crate::scene::material::TextureSource;
 use crate::scene::mesh::Mesh;
 use crate::scene::shapes::{self, Shape};
 use crate::scene::texture_set::{self, MapRole, TextureKey};
@@ -61,6 +63,9 @@ pub struct SceneGpu {
     /// The distinct textures the materials bind, in first-use order.
     pub textures: Vec<Arc<GpuTexture>>,
     pub unread: Vec<UnreadMap>,
+    /// Materials whose normal and height maps disagree with the conventions declared for them
+    /// (`material NAME: normal map looks GL ...`), one line each (`scene::convention`).
+    pub convention_warnings: Vec<String>,
     /// Time spent on meshes, decoding and uploads for this content.
     pub stats: LoadStats,
     /// The uv range each material's meshes cover (for edge discard).
@@ -145,6 +150,24 @@ impl SceneGpu {
             }
         }
         let textures = cache.get(device, commands, &distinct, &users, &mut stats)?;
+        let convention_warnings = scene
+            .materials
+            .iter()
+            .zip(&plan.materials)
+            .zip(&slots)
+            .filter(|((_, mp), _)| mp.used)
+            .filter_map(|((m, _), slots)| {
+                let probe =
+                    |role: MapRole| slots[role as usize].and_then(|i| textures[i].probe.as_ref());
+                let TextureSource::Files(files) = &m.textures else {
+                    return None;
+                };
+                let agreement =
+                    convention::agreement(probe(MapRole::Normal)?, probe(MapRole::Height)?)?;
+                let problem = agreement.problem(m.normal_y, files.height_kind)?;
+                Some(format!("material {}: {problem}", m.name))
+            })
+            .collect();
 
         let n = scene.materials.len() as u32;
         let pool = DescriptorPool::new(
@@ -181,6 +204,7 @@ impl SceneGpu {
             materials,
             textures,
             unread,
+            convention_warnings,
             stats,
             uv_bounds,
             _pool: pool,

@@ -6,7 +6,8 @@
 //! [`TextureCache::prune`] lets go of those no material binds any more.
 
 use super::{LoadStats, RenderError};
-use crate::scene::texture::{TexelFormat, TextureData};
+use crate::scene::convention::Probe;
+use crate::scene::texture::{MapKind, TexelFormat, TextureData};
 use crate::scene::texture_set::{load_keys, TextureKey};
 use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
@@ -18,6 +19,10 @@ use std::time::Instant;
 pub struct GpuTexture {
     pub image: Image,
     pub key: TextureKey,
+    /// For a normal or height map from a file: its small convention probe, kept so that a
+    /// material's normal and height maps can be checked against each other whichever was loaded
+    /// first (`scene::convention`).
+    pub probe: Option<Probe>,
 }
 
 impl GpuTexture {
@@ -77,9 +82,22 @@ impl TextureCache {
         for (i, data) in missing.into_iter().zip(loaded) {
             let data = data.map_err(|e| RenderError::Scene(format!("{}: {e}", users[i])))?;
             let image = upload_texture(device, commands, &data)?;
+            let probe = match &keys[i] {
+                TextureKey::File {
+                    kind: MapKind::Normal,
+                    ..
+                } => Probe::of(&data, true),
+                TextureKey::File {
+                    kind: MapKind::Height | MapKind::Depth,
+                    ..
+                }
+                | TextureKey::PackedHeight { .. } => Probe::of(&data, false),
+                _ => None,
+            };
             let texture = GpuTexture {
                 image,
                 key: keys[i].clone(),
+                probe,
             };
             self.entries.insert(keys[i].clone(), Arc::new(texture));
         }

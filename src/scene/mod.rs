@@ -3,6 +3,8 @@
 //! renderer's plan decides from it what to build.
 
 pub mod camera;
+pub mod check_textures;
+pub mod convention;
 pub mod fields;
 pub mod light;
 pub mod material;
