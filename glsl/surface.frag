@@ -80,7 +80,7 @@ void main() {
     s.normal_ts = vec3(0.0, 0.0, 1.0);
 #else
     vec3 n = texture(normal_map, uv).xyz * 2.0 - 1.0;
-    n.y *= material.normal_y_sign;
+    n.xy *= vec2(material.normal_scale, material.normal_y_sign * material.normal_scale);
     s.normal_ts = normalize_or(n, vec3(0.0, 0.0, 1.0));
 #endif
     s.view_ts = view_ts;

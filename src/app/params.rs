@@ -139,6 +139,14 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         always,
     ),
     slider(
+        "normal scale",
+        "normal_scale",
+        0.0,
+        4.0,
+        |m| m.params.normal_scale,
+        |t| t.reads_normal_map(),
+    ),
+    slider(
         "height scale",
         "height_scale",
         0.0,

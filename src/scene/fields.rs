@@ -423,6 +423,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("ao_strength", |m, v| {
         parse_f32(v).map(|x| m.params.ao_strength = x)
     }),
+    field("normal_scale", |m, v| {
+        parse_f32(v).map(|x| m.params.normal_scale = x)
+    }),
     field("use_colour_map", |m, v| {
         parse_bool(v).map(|x| m.params.use_colour_map = x)
     }),

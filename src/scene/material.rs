@@ -177,6 +177,8 @@ pub struct MaterialParams {
     pub shininess: f32,
     /// How much the AO map darkens the ambient term, 0..1.
     pub ao_strength: f32,
+    /// Scales the normal map's x and y before normalising (glTF's `normalTexture.scale`); 1 keeps it.
+    pub normal_scale: f32,
     pub use_colour_map: bool,
     pub use_specular_map: bool,
     pub use_ao_map: bool,
@@ -206,6 +208,7 @@ impl Default for MaterialParams {
             displacement_offset: 0.0,
             shininess: 32.0,
             ao_strength: 1.0,
+            normal_scale: 1.0,
             use_colour_map: true,
             use_specular_map: true,
             use_ao_map: true,
@@ -218,7 +221,7 @@ impl Default for MaterialParams {
 impl MaterialParams {
     /// Rejects values that make no sense, naming the field.
     pub fn check(&self) -> Result<(), FieldError> {
-        let ranges: [(&str, f32, f32, f32); 11] = [
+        let ranges: [(&str, f32, f32, f32); 12] = [
             ("height_scale", self.height_scale, 0.0, 1.0),
             ("height_bias", self.height_bias, -1.0, 1.0),
             ("effect_clamp", self.effect_clamp, 0.0, 10.0),
@@ -230,6 +233,7 @@ impl MaterialParams {
             ("tess_dist_max", self.tess_dist_max, 0.0, 1e6),
             ("shininess", self.shininess, 0.0, 10000.0),
             ("ao_strength", self.ao_strength, 0.0, 1.0),
+            ("normal_scale", self.normal_scale, 0.0, 10.0),
         ];
         for (name, value, lo, hi) in ranges {
             if !value.is_finite() || value < lo || value > hi {

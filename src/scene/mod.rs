@@ -6,6 +6,7 @@ pub mod camera;
 pub mod check_textures;
 pub mod convention;
 pub mod fields;
+pub mod gltf;
 pub mod light;
 pub mod material;
 pub mod mesh;

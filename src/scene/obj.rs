@@ -44,14 +44,27 @@ pub struct ObjMaterial {
     pub height_map: Option<PathBuf>,
     /// `map_Ks` (linear).
     pub specular_map: Option<PathBuf>,
-    /// `map_d`: the alpha mask (linear).
+    /// `map_d`: the alpha mask (linear); the colour map itself where its own alpha is the mask.
     pub alpha_map: Option<PathBuf>,
+    /// Ambient occlusion (glTF's occlusion texture; MTL has none), linear, read from its red channel.
+    pub ao_map: Option<PathBuf>,
+    /// How much the AO map darkens (glTF's occlusion `strength`); default 1.
+    pub ao_strength: f32,
+    /// The normal map's x/y scale (glTF's `normalTexture.scale`); default 1.
+    pub normal_scale: f32,
+    /// Discard where the colour alpha is below 0.5 (MTL: a `map_d` mask; glTF: MASK or BLEND).
+    pub alpha_test: bool,
+    /// Draw back faces too (MTL: with a `map_d` mask; glTF: `doubleSided`).
+    pub double_sided: bool,
     /// `Kd`, linear RGB; default 1 (the colour map shows unchanged).
     pub diffuse: [f32; 3],
     /// `Ks`, linear RGB; default 0 (no highlight unless the file asks for one).
     pub specular: [f32; 3],
     /// `Ns`, the Phong exponent; default 32 (as `MaterialParams`).
     pub shininess: f32,
+    /// A glTF `KHR_texture_transform`, already baked into the UVs of the meshes that use it
+    /// (kept for reports); `None` for MTL.
+    pub uv_transform: Option<crate::scene::gltf::UvTransform>,
 }
 
 impl Default for ObjMaterial {
@@ -64,9 +77,15 @@ impl Default for ObjMaterial {
             height_map: None,
             specular_map: None,
             alpha_map: None,
+            ao_map: None,
+            ao_strength: 1.0,
+            normal_scale: 1.0,
+            alpha_test: false,
+            double_sided: false,
             diffuse: [1.0; 3],
             specular: [0.0; 3],
             shininess: 32.0,
+            uv_transform: None,
         }
     }
 }
@@ -76,10 +95,10 @@ impl ObjMaterial {
     /// colour, `Ns` as the shininess (within the scene format's range). Normal mapping where it
     /// has a normal map, texture mapping otherwise; a scene file picks other techniques by name.
     /// Normal maps are taken as GL convention (green toward the top of the image: what OBJ/MTL
-    /// and glTF tools write), height maps as white = high. An alpha mask (`map_d`) turns on the
-    /// alpha test and double-siding (masked MTL materials are foliage and chains); a mask that is
-    /// the colour map itself is read from the colour map's alpha. `Ks` is not used: the lights'
-    /// specular factors and a `map_Ks` map make the highlight.
+    /// and glTF tools write), height maps as white = high. `alpha_test` and `double_sided` as
+    /// given (the MTL reader sets both for a `map_d` mask: masked MTL materials are foliage and
+    /// chains); a mask that is the colour map itself is read from the colour map's alpha. `Ks` is
+    /// not used: the lights' specular factors and a `map_Ks` map make the highlight.
     pub fn to_material(&self, name: String) -> Material {
         let technique = if self.normal_map.is_some() {
             Technique::Normal
@@ -93,7 +112,7 @@ impl ObjMaterial {
             height: self.height_map.clone(),
             height_kind: HeightKind::Height,
             specular: self.specular_map.clone(),
-            ao: None,
+            ao: self.ao_map.clone(),
             alpha: self
                 .alpha_map
                 .clone()
@@ -106,8 +125,14 @@ impl ObjMaterial {
         } else {
             MaterialParams::default().shininess
         };
-        material.params.alpha_test = self.alpha_map.is_some();
-        material.params.double_sided = self.alpha_map.is_some();
+        material.params.alpha_test = self.alpha_test;
+        material.params.double_sided = self.double_sided;
+        material.params.ao_strength = self.ao_strength.clamp(0.0, 1.0);
+        material.params.normal_scale = if self.normal_scale.is_finite() {
+            self.normal_scale.clamp(0.0, 10.0)
+        } else {
+            1.0
+        };
         material
     }
 }
@@ -460,7 +485,7 @@ fn part(m: &tobj::Mesh, object: &str, warnings: &mut Vec<String>) -> Part {
     }
 }
 
-fn bounds(meshes: &[ObjMesh]) -> ([f32; 3], [f32; 3]) {
+pub(crate) fn bounds(meshes: &[ObjMesh]) -> ([f32; 3], [f32; 3]) {
     let positions = meshes
         .iter()
         .flat_map(|m| &m.mesh.vertices)

@@ -1,11 +1,13 @@
-//! The scene file's `<model>` and `<stress>` elements, and the OBJ files models name: each file
-//! loaded once, its MTL materials turned into scene materials called `FILE/MTLNAME`
-//! (`sponza.obj/Bricks`), which a `<material name="sponza.obj/Bricks" .../>` refines, and
-//! `sponza.obj/*` refines all at once.
+//! The scene file's `<model>` and `<stress>` elements, and the model files they name (OBJ with
+//! `obj="..."`, glTF 2.0 with `gltf="..."`): each file loaded once, its materials (MTL or glTF)
+//! turned into scene materials called `FILE/MATERIAL` (`sponza.obj/Bricks`, `sponza.gltf/Bricks`),
+//! which a `<material name="sponza.obj/Bricks" .../>` refines, and `sponza.obj/*` refines all at
+//! once.
 
 use super::{Reader, SceneError};
 use crate::permutation::Technique;
 use crate::scene::fields;
+use crate::scene::gltf::load_gltf;
 use crate::scene::material::{Material, TextureFiles, TextureSource};
 use crate::scene::obj::{load_obj, ObjScene};
 use crate::scene::shapes::{ShapeDesc, MAX_SUBDIVISIONS};
@@ -89,10 +91,10 @@ impl Reader<'_, '_> {
     pub(super) fn obj_files(&self, placed: &[Node]) -> Result<Vec<ObjFile>, SceneError> {
         let mut files: Vec<ObjFile> = Vec::new();
         for node in placed {
-            let Some(a) = node.attribute_node("obj") else {
+            let Some(a) = model_file_attribute(*node) else {
                 continue;
             };
-            let path = self.obj_path(*node)?.expect("has obj");
+            let path = self.obj_path(*node)?.expect("has obj or gltf");
             if files.iter().any(|f| f.path == path) {
                 continue;
             }
@@ -102,16 +104,22 @@ impl Reader<'_, '_> {
                 .unwrap_or_default();
             if let Some(other) = files.iter().find(|f| f.label == label) {
                 let message = format!(
-                    "<model> obj=\"{}\": another OBJ file has the name {label} ({}); materials are named after the file, so rename one",
+                    "<model> {}=\"{}\": another model file has the name {label} ({}); materials are named after the file, so rename one",
+                    a.name(),
                     a.value(),
                     other.path.display()
                 );
                 return Err(self.at(a.range().start, message));
             }
-            let data = load_obj(&path).map_err(|e| {
+            let loaded = if a.name() == "gltf" {
+                load_gltf(&path).map_err(|e| e.to_string())
+            } else {
+                load_obj(&path).map_err(|e| e.to_string())
+            };
+            let data = loaded.map_err(|e| {
                 self.at(
                     a.range().start,
-                    format!("<model> obj=\"{}\": {e}", a.value()),
+                    format!("<model> {}=\"{}\": {e}", a.name(), a.value()),
                 )
             })?;
             files.push(ObjFile {
@@ -125,9 +133,16 @@ impl Reader<'_, '_> {
         Ok(files)
     }
 
-    /// The OBJ file `node`'s `obj` attribute names, resolved, and checked to exist.
+    /// The model file `node`'s `obj` or `gltf` attribute names, resolved, and checked to exist.
     fn obj_path(&self, node: Node) -> Result<Option<PathBuf>, SceneError> {
-        let Some(a) = node.attribute_node("obj") else {
+        if let (Some(_), Some(g)) = (node.attribute_node("obj"), node.attribute_node("gltf")) {
+            let message = format!(
+                "<model> gltf=\"{}\": a model is one file, obj=\"...\" or gltf=\"...\", not both",
+                g.value()
+            );
+            return Err(self.at(g.range().start, message));
+        }
+        let Some(a) = model_file_attribute(node) else {
             return Ok(None);
         };
         let named = PathBuf::from(a.value().trim());
@@ -136,7 +151,7 @@ impl Reader<'_, '_> {
             let why = shared_data::missing(&named, &path);
             return Err(self.at(
                 a.range().start,
-                format!("<model> obj=\"{}\": {why}", a.value()),
+                format!("<model> {}=\"{}\": {why}", a.name(), a.value()),
             ));
         }
         Ok(Some(path))
@@ -158,11 +173,12 @@ impl Reader<'_, '_> {
         };
         let at_name = |message: String| self.at_attribute(node, "name", message);
         let Some(obj) = objs.iter().position(|o| o.label == file) else {
-            if file.to_ascii_lowercase().ends_with(".obj") {
+            let lower = file.to_ascii_lowercase();
+            if [".obj", ".gltf", ".glb"].iter().any(|e| lower.ends_with(e)) {
                 let labels = objs.iter().map(|o| o.label.as_str());
                 let message = format!(
                     "<material name=\"{name}\">: {}",
-                    fields::unknown("OBJ file", file, labels)
+                    fields::unknown("model file", file, labels)
                 );
                 return Err(at_name(message));
             }
@@ -199,7 +215,7 @@ impl Reader<'_, '_> {
                 for shape_only in ["shape", "tiling", "subdivisions"] {
                     if let Some(a) = node.attribute_node(shape_only) {
                         let message = format!(
-                            "<model> {shape_only}=\"{}\": a model is a shape or an OBJ file (obj=\"...\"), not both",
+                            "<model> {shape_only}=\"{}\": a model is a shape or a model file (obj=\"...\" or gltf=\"...\"), not both",
                             a.value()
                         );
                         return Err(self.at(a.range().start, message));
@@ -216,7 +232,12 @@ impl Reader<'_, '_> {
             }
             None => None,
         };
-        self.fill(node, fields::MODEL, &mut model, &["material", "obj"])?;
+        self.fill(
+            node,
+            fields::MODEL,
+            &mut model,
+            &["material", "obj", "gltf"],
+        )?;
         model.material = match (node.attribute_node("material"), obj) {
             (Some(a), _) => fields::material_index(materials, a.value()).map_err(|e| {
                 self.at(
@@ -371,4 +392,12 @@ fn parse_count(value: &str) -> Result<(u32, u32), String> {
         [Some(x), Some(z)] => Ok((*x, *z)),
         _ => Err("expected COLUMNS,ROWS, each a whole number in [1, 1000]".into()),
     }
+}
+
+/// The attribute naming a model file: `obj` or `gltf`.
+fn model_file_attribute<'a, 'input>(
+    node: Node<'a, 'input>,
+) -> Option<roxmltree::Attribute<'a, 'input>> {
+    node.attribute_node("obj")
+        .or_else(|| node.attribute_node("gltf"))
 }

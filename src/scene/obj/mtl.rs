@@ -137,16 +137,20 @@ fn convert(m: &tobj::Material, mtl: &Path, warnings: &mut Vec<String>) -> ObjMat
         found
     };
     let defaults = ObjMaterial::default();
+    let alpha_map = map("alpha", m.dissolve_texture.clone());
     ObjMaterial {
         name: m.name.clone(),
         colour_map: map("colour", m.diffuse_texture.clone()),
         normal_map: map("normal", param(&["norm"]).or(m.normal_texture.clone())),
         height_map: map("height", param(&["disp", "map_Disp", "map_disp"])),
         specular_map: map("specular", m.specular_texture.clone()),
-        alpha_map: map("alpha", m.dissolve_texture.clone()),
+        alpha_test: alpha_map.is_some(),
+        double_sided: alpha_map.is_some(),
+        alpha_map,
         diffuse: m.diffuse.unwrap_or(defaults.diffuse),
         specular: m.specular.unwrap_or(defaults.specular),
         shininess: m.shininess.unwrap_or(defaults.shininess),
+        ..defaults
     }
 }
 
