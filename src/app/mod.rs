@@ -388,9 +388,11 @@ impl ApplicationHandler for Viewer {
                 self.ui.controller.wheel(notches);
             }
             WindowEvent::DroppedFile(path) => {
-                let is_scene = path
-                    .extension()
-                    .is_some_and(|e| e.eq_ignore_ascii_case("xml"));
+                // Scene files and model files (OBJ, glTF: drawn as a scene of their own).
+                let is_scene = xml::is_model_file(&path)
+                    || path
+                        .extension()
+                        .is_some_and(|e| e.eq_ignore_ascii_case("xml"));
                 if is_scene {
                     self.load_scene(path);
                 } else {

@@ -567,7 +567,7 @@ fn scene_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions
                 actions.load_scene = Some(state.scene_path.clone().into());
             }
         });
-        ui.label("or drop a scene file (.xml) or an image onto the window");
+        ui.label("or drop a scene (.xml), a model (.gltf, .glb, .obj) or an image onto the window");
     });
 }
 

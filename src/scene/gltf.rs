@@ -66,6 +66,7 @@ pub fn load_gltf(path: &Path) -> Result<ObjScene, GltfError> {
 /// The whole load after reading the file; returns the scene and the seconds spent on tangents.
 fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     let base = path.parent().unwrap_or(Path::new("."));
+    check_glb_header(&bytes)?;
     let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| describe(&e))?;
     let document = gltf.document;
     let unknown: Vec<&str> = document
@@ -149,6 +150,9 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     }
     let mut seen = std::collections::HashSet::new();
     warnings.retain(|w| seen.insert(w.clone()));
+    for w in &mut warnings {
+        *w = format!("{}: {w}", path.display());
+    }
     let stats = LoadStats {
         parse_seconds: 0.0,
         tangent_seconds: 0.0,
@@ -165,6 +169,35 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
         },
         tangent_seconds,
     ))
+}
+
+/// A binary glTF's 12-byte header, checked against the file so that a truncated file or a wrong
+/// length field gets a message that says so (the crate says "could not completely read").
+fn check_glb_header(bytes: &[u8]) -> Result<(), String> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok(());
+    }
+    let word = |at: usize| {
+        bytes
+            .get(at..at + 4)
+            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+    };
+    let (Some(version), Some(length)) = (word(4), word(8)) else {
+        return Err(format!(
+            "a GLB header needs 12 bytes, the file has {}",
+            bytes.len()
+        ));
+    };
+    if version != 2 {
+        return Err(format!("GLB version {version} (only 2 is glTF 2.0)"));
+    }
+    if length != bytes.len() {
+        return Err(format!(
+            "the GLB header's length is {length} bytes, the file has {} (truncated or corrupt)",
+            bytes.len()
+        ));
+    }
+    Ok(())
 }
 
 /// The crate's error, with the JSON paths of validation errors.
@@ -432,14 +465,24 @@ fn primitive_mesh(
         ));
     }
     for (semantic, accessor) in primitive.attributes() {
-        check_accessor(
-            &accessor,
-            buffers,
-            &format!("{at}.attributes[\"{}\"]", semantic.to_string()),
-        )?;
+        let name = format!("{at}.attributes[\"{}\"]", semantic.to_string());
+        check_accessor(&accessor, buffers, &name)?;
+        check_type(&semantic, &accessor, &name)?;
     }
     if let Some(indices) = primitive.indices() {
-        check_accessor(&indices, buffers, &format!("{at}.indices"))?;
+        let name = format!("{at}.indices");
+        check_accessor(&indices, buffers, &name)?;
+        use gltf::accessor::{DataType::*, Dimensions};
+        if indices.dimensions() != Dimensions::Scalar
+            || !matches!(indices.data_type(), U8 | U16 | U32)
+        {
+            return Err(format!(
+                "{name} (accessors[{}]): indices must be SCALAR unsigned bytes, shorts or ints, not {:?} {:?}",
+                indices.index(),
+                indices.dimensions(),
+                indices.data_type()
+            ));
+        }
     }
     let reader = primitive.reader(|b| buffers.get(b.index()).copied());
     let positions: Vec<[f32; 3]> = reader
@@ -537,6 +580,38 @@ fn primitive_mesh(
     Ok((mesh, start.elapsed().as_secs_f64()))
 }
 
+/// Checks the component type and dimensions glTF allows for the attributes read here (the
+/// crate's readers would reinterpret other data silently).
+fn check_type(
+    semantic: &gltf::Semantic,
+    accessor: &gltf::Accessor,
+    name: &str,
+) -> Result<(), String> {
+    use gltf::accessor::{DataType::*, Dimensions::*};
+    let (t, d, normalized) = (
+        accessor.data_type(),
+        accessor.dimensions(),
+        accessor.normalized(),
+    );
+    let ok = match semantic {
+        gltf::Semantic::Positions | gltf::Semantic::Normals => t == F32 && d == Vec3,
+        gltf::Semantic::Tangents => t == F32 && d == Vec4,
+        gltf::Semantic::TexCoords(_) => {
+            d == Vec2 && (t == F32 || (normalized && matches!(t, U8 | U16)))
+        }
+        _ => true,
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} (accessors[{}]): componentType {t:?} {d:?}{} is not allowed for this attribute",
+            accessor.index(),
+            if normalized { " normalized" } else { "" }
+        ))
+    }
+}
+
 /// Checks that `accessor` lies inside its buffer view and the view inside its buffer, so the
 /// crate's readers (which slice without checking) cannot go out of bounds.
 fn check_accessor(accessor: &gltf::Accessor, buffers: &[&[u8]], at: &str) -> Result<(), String> {
@@ -628,5 +703,43 @@ fn mikktspace(mesh: &mut Mesh) {
 }
 
 #[cfg(test)]
-#[path = "gltf_tests.rs"]
-mod tests;
+mod tests {
+    use super::*;
+
+    #[test]
+    fn uris_are_percent_decoded() {
+        assert_eq!(decode_uri("my%20textures/a%2Bb.png"), "my textures/a+b.png");
+        assert_eq!(decode_uri("100%"), "100%");
+        assert_eq!(decode_uri("%zz.png"), "%zz.png");
+    }
+
+    #[test]
+    fn the_texture_transform_is_scale_then_rotation_then_offset() {
+        let t = UvTransform {
+            offset: [0.5, 0.25],
+            rotation: std::f32::consts::FRAC_PI_2,
+            scale: [2.0, 3.0],
+        };
+        // (1, 0) scaled to (2, 0), rotated a quarter turn to (0, -2), offset to (0.5, -1.75).
+        let [u, v] = t.apply([1.0, 0.0]);
+        assert!((u - 0.5).abs() < 1e-6 && (v + 1.75).abs() < 1e-6, "{u} {v}");
+    }
+
+    #[test]
+    fn a_glb_header_must_match_the_file() {
+        let mut glb = b"glTF".to_vec();
+        glb.extend(2u32.to_le_bytes());
+        glb.extend(12u32.to_le_bytes());
+        assert_eq!(check_glb_header(&glb), Ok(()));
+        assert!(check_glb_header(&glb[..10])
+            .unwrap_err()
+            .contains("needs 12 bytes"));
+        glb[8] = 200;
+        assert!(check_glb_header(&glb)
+            .unwrap_err()
+            .contains("length is 200 bytes"));
+        glb[4] = 1;
+        assert!(check_glb_header(&glb).unwrap_err().contains("version 1"));
+        assert_eq!(check_glb_header(b"{\"asset\": {}}"), Ok(()));
+    }
+}

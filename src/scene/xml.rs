@@ -19,7 +19,7 @@ use super::camera::Camera;
 use super::fields::{self, Field, FieldError};
 use super::light::{self, Light, LightKind};
 use super::material::{Material, TextureSource};
-use super::{shared_data, Scene, Settings};
+use super::{shared_data, Geometry, Scene, Settings};
 use crate::permutation::Technique;
 use glam::Vec3;
 use roxmltree::{Attribute, Document, Node};
@@ -66,6 +66,9 @@ const FILE_ATTRIBUTES: [&str; 8] = [
 
 /// Reads and parses the scene file at `path`; its relative paths are relative to its folder.
 pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
+    if is_model_file(path) {
+        return model_scene(path);
+    }
     let text = std::fs::read_to_string(path).map_err(|source| SceneError::Io {
         path: path.into(),
         source,
@@ -75,6 +78,69 @@ pub fn load_scene(path: &Path) -> Result<Scene, SceneError> {
         _ => Path::new("."),
     };
     parse_scene(&text, &path.display().to_string(), base_dir)
+}
+
+/// Whether `path` names a model file (`.obj`, `.gltf`, `.glb`) rather than a scene file: such a
+/// file given as a scene (`--scene model.gltf`, or dropped on the viewer) is drawn by
+/// [`model_scene`].
+pub fn is_model_file(path: &Path) -> bool {
+    path.extension().is_some_and(|e| {
+        let e = e.to_string_lossy().to_ascii_lowercase();
+        ["obj", "gltf", "glb"].contains(&e.as_str())
+    })
+}
+
+/// A scene of one model file with its own materials: a sun from above and in front, and a camera
+/// that frames the model's bounds (looking at its centre from the front, slightly above, at a
+/// distance that fits its bounding sphere into the vertical field of view).
+pub fn model_scene(path: &Path) -> Result<Scene, SceneError> {
+    let attribute = match path
+        .extension()
+        .map(|e| e.to_string_lossy().to_ascii_lowercase())
+    {
+        Some(e) if e == "obj" => "obj",
+        _ => "gltf",
+    };
+    let name = path.file_name().map(PathBuf::from).unwrap_or_default();
+    let escaped = name
+        .to_string_lossy()
+        .replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('"', "&quot;");
+    let text = format!(
+        r#"<scene description="{escaped}">
+             <light kind="directional" direction="-0.3,-1,-0.5" ambient="0.25" specular="0.3"/>
+             <model {attribute}="{escaped}"/>
+           </scene>"#
+    );
+    let base_dir = match path.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p,
+        _ => Path::new("."),
+    };
+    // Errors come from the model file, never from the few lines made here: they name the file
+    // alone (the loader's message starts with it), not a place in the made-up text.
+    let mut scene =
+        parse_scene(&text, &path.display().to_string(), base_dir).map_err(|e| match e {
+            SceneError::At { message, .. } => SceneError::Invalid(
+                message
+                    .split_once("\": ")
+                    .map_or(message.clone(), |(_, rest)| rest.to_string()),
+            ),
+            other => other,
+        })?;
+    if let Some(Geometry::Obj(model)) = scene.models.first().map(|m| &m.geometry) {
+        let (lo, hi) = model.data.bounds;
+        let (lo, hi) = (Vec3::from(lo), Vec3::from(hi));
+        let centre = (lo + hi) * 0.5;
+        let radius = ((hi - lo).length() * 0.5).max(1e-3);
+        let fov = scene.camera.fov_y_deg.to_radians();
+        let distance = radius / (fov * 0.5).sin() * 1.05;
+        scene.camera.target = centre;
+        scene.camera.eye = centre + Vec3::new(0.0, 0.35, 1.0).normalize() * distance;
+        scene.camera.near = (distance - radius).max(distance * 1e-3) * 0.5;
+        scene.camera.far = (distance + radius) * 2.0;
+    }
+    Ok(scene)
 }
 
 /// Parses scene XML. `source_name` names it in messages and becomes `Scene::source`; relative paths

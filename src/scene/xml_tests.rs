@@ -330,11 +330,23 @@ fn obj_model_errors_name_the_place() {
         ),
         (
             r#"<model obj="m.obj"/><material name="n.obj/Stone"/>"#,
-            "unknown OBJ file `n.obj`; did you mean `m.obj`",
+            "unknown model file `n.obj`; did you mean `m.obj`",
         ),
         (
             r#"<model obj="m.obj"/><material name="m.obj/Stone" normal="stone.png"/>"#,
             "normal_y",
+        ),
+        (
+            r#"<model obj="m.obj" gltf="m.gltf"/>"#,
+            "obj=\"...\" or gltf=\"...\", not both",
+        ),
+        (
+            r#"<model gltf="nope.gltf"/>"#,
+            "gltf=\"nope.gltf\": no such file",
+        ),
+        (
+            r#"<model obj="m.obj"/><material name="x.glb/Stone"/>"#,
+            "unknown model file `x.glb`",
         ),
     ];
     for (body, needle) in cases {

@@ -1,0 +1,319 @@
+//! glTF 2.0 models end to end: a small file written here (two nodes, one with a child transform,
+//! one textured material and one MASK material, every index width) loads with the expected
+//! geometry, materials and tangent frames, and renders validation-clean with the expected pixels;
+//! a model file given directly as a scene is framed by the camera; and Sponza from its glTF copy
+//! draws what Sponza from its OBJ copy draws (skipped where Sponza is absent).
+
+mod common;
+
+use common::{render, Gpu};
+use serde_json::json;
+use std::path::{Path, PathBuf};
+use tmtechs::bench::metrics::{image_flip, image_rmse};
+use tmtechs::scene::gltf::load_gltf;
+use tmtechs::scene::{shared_data, xml};
+
+/// A folder of its own for each test.
+fn folder(test: &str) -> PathBuf {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("gltf-{test}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+/// A unit quad in the XY plane facing +Z, uv (0,0) at its top-left corner, with `indices` of
+/// the given byte width, appended to `bin`; returns the accessor JSON for positions, uvs, indices.
+fn quad(
+    bin: &mut Vec<u8>,
+    views: &mut Vec<serde_json::Value>,
+    width: u32,
+) -> [serde_json::Value; 3] {
+    let mut view = |bin: &mut Vec<u8>, bytes: Vec<u8>| {
+        while !bin.len().is_multiple_of(4) {
+            bin.push(0);
+        }
+        views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": bytes.len()}));
+        bin.extend(bytes);
+        views.len() - 1
+    };
+    let corners: [[f32; 5]; 4] = [
+        [-0.5, 0.5, 0.0, 0.0, 0.0],
+        [0.5, 0.5, 0.0, 1.0, 0.0],
+        [0.5, -0.5, 0.0, 1.0, 1.0],
+        [-0.5, -0.5, 0.0, 0.0, 1.0],
+    ];
+    let f32s = |range: std::ops::Range<usize>| -> Vec<u8> {
+        corners
+            .iter()
+            .flat_map(|c| c[range.clone()].iter().flat_map(|x| x.to_le_bytes()))
+            .collect()
+    };
+    let p = view(bin, f32s(0..3));
+    let t = view(bin, f32s(3..5));
+    let order = [0u32, 3, 2, 0, 2, 1];
+    let (bytes, component): (Vec<u8>, u32) = match width {
+        1 => (order.iter().map(|&i| i as u8).collect(), 5121),
+        2 => (
+            order
+                .iter()
+                .flat_map(|&i| (i as u16).to_le_bytes())
+                .collect(),
+            5123,
+        ),
+        _ => (order.iter().flat_map(|i| i.to_le_bytes()).collect(), 5125),
+    };
+    let i = view(bin, bytes);
+    [
+        json!({"bufferView": p, "componentType": 5126, "count": 4, "type": "VEC3",
+               "min": [-0.5, -0.5, 0.0], "max": [0.5, 0.5, 0.0]}),
+        json!({"bufferView": t, "componentType": 5126, "count": 4, "type": "VEC2"}),
+        json!({"bufferView": i, "componentType": component, "count": 6, "type": "SCALAR"}),
+    ]
+}
+
+/// Writes `scene.gltf` (with `scene.bin` and two PNGs) into `dir`: node "wall" (a quad, textured
+/// red, translated to z = -1) with a child node "leaf" (a quad with the MASK material, moved right
+/// by 1 and scaled by 0.5 in the wall's space), and a root node "floor" with a quad rotated to face
+/// up. The leaf texture is opaque green on its left half, transparent on its right half.
+fn write_scene(dir: &Path) -> PathBuf {
+    let red = image::RgbaImage::from_pixel(8, 8, image::Rgba([230, 20, 20, 255]));
+    red.save(dir.join("red.png")).unwrap();
+    let leaf = image::RgbaImage::from_fn(8, 8, |x, _| {
+        if x < 4 {
+            image::Rgba([20, 230, 20, 255])
+        } else {
+            image::Rgba([20, 230, 20, 0])
+        }
+    });
+    leaf.save(dir.join("leaf.png")).unwrap();
+    let (mut bin, mut views, mut accessors) = (Vec::new(), Vec::new(), Vec::new());
+    let mut meshes = Vec::new();
+    for (width, material) in [(1, 0), (2, 1), (4, 0)] {
+        let base = accessors.len();
+        accessors.extend(quad(&mut bin, &mut views, width));
+        meshes.push(json!({"primitives": [{
+            "attributes": {"POSITION": base, "TEXCOORD_0": base + 1},
+            "indices": base + 2, "material": material}]}));
+    }
+    let half = std::f32::consts::FRAC_1_SQRT_2;
+    let gltf = json!({
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0, 2]}],
+        "nodes": [
+            {"name": "wall", "mesh": 0, "translation": [0.0, 0.0, -1.0], "children": [1]},
+            {"name": "leaf", "mesh": 1, "translation": [1.0, 0.0, 0.0], "scale": [0.5, 0.5, 0.5]},
+            {"name": "floor", "mesh": 2, "translation": [0.0, -0.5, -0.5],
+             "rotation": [-half, 0.0, 0.0, half]}
+        ],
+        "meshes": meshes,
+        "materials": [
+            {"name": "paint", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+             "roughnessFactor": 0.5}},
+            {"name": "leaves", "pbrMetallicRoughness": {"baseColorTexture": {"index": 1}},
+             "alphaMode": "MASK", "doubleSided": true}
+        ],
+        "textures": [{"source": 0}, {"source": 1}],
+        "images": [{"uri": "red.png"}, {"uri": "leaf.png"}],
+        "buffers": [{"uri": "scene.bin", "byteLength": bin.len()}],
+        "bufferViews": views,
+        "accessors": accessors
+    });
+    std::fs::write(dir.join("scene.bin"), &bin).unwrap();
+    let path = dir.join("scene.gltf");
+    std::fs::write(&path, serde_json::to_string_pretty(&gltf).unwrap()).unwrap();
+    path
+}
+
+#[test]
+fn a_small_gltf_loads_its_hierarchy_materials_and_frames() {
+    let dir = folder("load");
+    let model = load_gltf(&write_scene(&dir)).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(model.meshes.len(), 3);
+    assert_eq!(model.stats.triangles, 6);
+    let by_name = |n: &str| {
+        model
+            .meshes
+            .iter()
+            .find(|m| m.name.contains(n))
+            .unwrap_or_else(|| {
+                panic!(
+                    "no mesh {n}: {:?}",
+                    model.meshes.iter().map(|m| &m.name).collect::<Vec<_>>()
+                )
+            })
+    };
+    // The leaf: the child's translation and scale inside the wall's translation.
+    let leaf = by_name("leaf");
+    let xs: Vec<f32> = leaf.mesh.vertices.iter().map(|v| v.position[0]).collect();
+    let zs: Vec<f32> = leaf.mesh.vertices.iter().map(|v| v.position[2]).collect();
+    assert!(
+        xs.iter()
+            .all(|&x| (x - 0.75).abs() < 1e-5 || (x - 1.25).abs() < 1e-5),
+        "{xs:?}"
+    );
+    assert!(zs.iter().all(|&z| (z + 1.0).abs() < 1e-5), "{zs:?}");
+    // The floor: rotated -90 degrees about X, so it faces +Y.
+    let floor = by_name("floor");
+    for v in &floor.mesh.vertices {
+        assert!((v.normal[1] - 1.0).abs() < 1e-4, "{:?}", v.normal);
+    }
+    // Every frame is orthonormal, and MikkTSpace's frame is ours: T = dP/du = +X on the wall, and
+    // B = w cross(N, T) = dP/dv = -Y (v grows down the quad).
+    for m in &model.meshes {
+        for v in &m.mesh.vertices {
+            assert_eq!(v.frame_problem(), None, "{}", m.name);
+        }
+    }
+    let wall = by_name("wall");
+    for v in &wall.mesh.vertices {
+        assert!((v.tangent[0] - 1.0).abs() < 1e-4, "{:?}", v.tangent);
+        let b = glam::Vec3::from(v.normal).cross(glam::Vec3::from_slice(&v.tangent[..3]))
+            * v.tangent[3];
+        assert!((b.y + 1.0).abs() < 1e-4, "B {b:?}");
+    }
+    // Materials: paint textured, shininess from roughness 0.5 (a = 0.25: 2 / a^2 - 2 = 30);
+    // leaves alpha-tested and double-sided.
+    let paint = model.materials.iter().find(|m| m.name == "paint").unwrap();
+    assert!(paint
+        .colour_map
+        .as_ref()
+        .is_some_and(|p| p.ends_with("red.png")));
+    assert!((paint.shininess - 30.0).abs() < 1e-3, "{}", paint.shininess);
+    assert!(!paint.alpha_test);
+    let leaves = model.materials.iter().find(|m| m.name == "leaves").unwrap();
+    assert!(leaves.alpha_test && leaves.double_sided);
+    assert_eq!(
+        model.materials.len(),
+        2,
+        "no default material: every primitive has one"
+    );
+    assert_eq!(model.warnings, Vec::<String>::new());
+}
+
+#[test]
+fn a_small_gltf_renders_validation_clean_with_the_expected_pixels() {
+    let dir = folder("render");
+    write_scene(&dir);
+    // Seen from straight in front, the wall fills the middle; the leaf sits to the right of it,
+    // its left half green, its right half cut away by the alpha test.
+    let scene_file = dir.join("view.xml");
+    std::fs::write(
+        &scene_file,
+        r#"<scene>
+  <settings background="0,0,1"/>
+  <camera eye="0.5,0,1.5" target="0.5,0,-1" fov_y="40"/>
+  <light kind="directional" direction="0,0,-1" ambient="0.3" specular="0"/>
+  <model gltf="scene.gltf"/>
+  <material name="scene.gltf/*" shininess="8"/>
+</scene>"#,
+    )
+    .unwrap();
+    let scene = xml::load_scene(&scene_file).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.materials.len(), 2);
+    let gpu = Gpu::open();
+    let (w, h) = (160, 120);
+    let frame = render(&gpu, &scene, w, h);
+    assert!(frame.all_finite());
+    let pixel = |x: f32, y: f32| {
+        let (x, y) = ((x * w as f32) as u32, (y * h as f32) as u32);
+        let i = ((y * w + x) * 4) as usize;
+        [frame.hdr[i], frame.hdr[i + 1], frame.hdr[i + 2]]
+    };
+    // Projection: eye 2.5 in front of the wall plane, tan(20 deg) * 2.5 = 0.91 half-height.
+    let to_screen = |x: f32, y: f32| {
+        let half = 2.5 * (20f32).to_radians().tan();
+        let aspect = w as f32 / h as f32;
+        (
+            0.5 + (x - 0.5) / (2.0 * half * aspect),
+            0.5 - y / (2.0 * half),
+        )
+    };
+    let is = |c: [f32; 3], r: bool, g: bool, b: bool| {
+        (c[0] > c[1].max(c[2])) == r && (c[1] > c[0].max(c[2])) == g && (c[2] > c[0].max(c[1])) == b
+    };
+    let (x, y) = to_screen(0.0, 0.2);
+    assert!(
+        is(pixel(x, y), true, false, false),
+        "wall {:?}",
+        pixel(x, y)
+    );
+    let (x, y) = to_screen(0.85, 0.1);
+    assert!(
+        is(pixel(x, y), false, true, false),
+        "leaf {:?}",
+        pixel(x, y)
+    );
+    let (x, y) = to_screen(1.15, 0.1);
+    assert!(
+        is(pixel(x, y), false, false, true),
+        "cut leaf {:?}",
+        pixel(x, y)
+    );
+    drop(frame);
+    gpu.finish();
+}
+
+#[test]
+fn a_model_file_given_as_the_scene_is_framed_by_the_camera() {
+    let dir = folder("direct");
+    let path = write_scene(&dir);
+    let scene = xml::load_scene(&path).unwrap_or_else(|e| panic!("{e}"));
+    assert_eq!(scene.models.len(), 1);
+    assert!(!scene.lights.is_empty());
+    // Bounds: x -0.5..1.25, y -0.5..0.5, z -1..0; the camera looks at the centre from the front.
+    let c = scene.camera.target;
+    assert!(
+        (c - glam::Vec3::new(0.375, 0.0, -0.5)).length() < 1e-4,
+        "{c:?}"
+    );
+    assert!(scene.camera.eye.z > c.z + 1.0);
+    let o = common::tmtechs(&[
+        "render",
+        "--validate",
+        "--scene",
+        path.to_str().unwrap(),
+        "--size",
+        "48x36",
+        "--out",
+        dir.join("direct.png").to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    // A broken model file as the scene: one line naming the file, not a place in made-up XML.
+    std::fs::write(dir.join("scene.bin"), b"short").unwrap();
+    let o = common::tmtechs(&["render", "--scene", path.to_str().unwrap(), "--size", "8x6"]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        stderr.starts_with(&format!("tmtechs: {}: buffers[0]", path.display())),
+        "{stderr}"
+    );
+}
+
+#[test]
+fn sponza_from_gltf_draws_what_sponza_from_obj_draws() {
+    if shared_data::sponza_for_test("sponza_from_gltf_draws_what_sponza_from_obj_draws").is_none() {
+        return;
+    }
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
+    let obj = xml::load_scene(&root.join("sponza.xml")).unwrap_or_else(|e| panic!("{e}"));
+    let gltf = xml::load_scene(&root.join("sponza-gltf.xml")).unwrap_or_else(|e| panic!("{e}"));
+    let gpu = Gpu::open();
+    let (w, h) = (160, 120);
+    let a = render(&gpu, &obj, w, h);
+    let b = render(&gpu, &gltf, w, h);
+    let rmse = image_rmse(&a.output, &b.output);
+    let flip = image_flip(&a.output, &b.output, w, h);
+    eprintln!("sponza OBJ vs glTF at {w}x{h}: RMSE {rmse:.4}, FLIP {flip:.4}");
+    // The files hold the same geometry, UVs and maps; what differs is the tangent frames
+    // (Gram-Schmidt for OBJ, MikkTSpace for glTF) and rounding. Measured here: RMSE 0.0046 and
+    // FLIP 0.0055 (of 1). The same glTF scene with its normal maps declared DX measured RMSE
+    // 0.026 and FLIP 0.041; moved by 0.2 m, 0.149 and 0.220; turned by 2 degrees, 0.189 and
+    // 0.310. The bounds sit between: over twice what was measured, under half of the smallest
+    // real mistake.
+    assert!(rmse < 0.012 && flip < 0.02, "RMSE {rmse}, FLIP {flip}");
+    a.save("sponza-obj");
+    b.save("sponza-gltf");
+    drop((a, b));
+    gpu.finish();
+}
