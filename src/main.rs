@@ -154,7 +154,8 @@ struct ViewArgs {
     /// With --frames: save the last frame, panels included, as a PNG.
     #[arg(long, value_name = "FILE.png", requires = "frames")]
     screenshot: Option<PathBuf>,
-    /// At frame N, apply KEY=VALUE (a --set key) or resize the window (`size=WxH`); repeatable.
+    /// At frame N, apply KEY=VALUE (a --set key), resize the window (`size=WxH`) or load a scene
+    /// or model file as if dropped on the window (`scene=FILE`); repeatable.
     #[arg(long = "at", value_name = "N:KEY=VALUE", value_parser = parse_script_step)]
     script: Vec<(u64, ScriptAction)>,
 }
@@ -166,6 +167,9 @@ fn parse_script_step(s: &str) -> Result<(u64, ScriptAction), String> {
     let frame = frame
         .parse::<u64>()
         .map_err(|_| format!("`{frame}` is not a frame number"))?;
+    if let Some(file) = action.strip_prefix("scene=") {
+        return Ok((frame, ScriptAction::Load(PathBuf::from(file))));
+    }
     let action = match action.strip_prefix("size=") {
         Some(size) => {
             let (w, h) = parse_size(size)?;

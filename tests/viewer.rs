@@ -6,14 +6,19 @@ use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
 
-/// An Xvfb server on a free display, killed on drop.
+/// An Xvfb server on a free display, killed on drop. One at a time: tests run on threads, and two
+/// starting together would pick the same free display number.
 struct Xvfb {
     child: Child,
     display: String,
+    _one_at_a_time: std::sync::MutexGuard<'static, ()>,
 }
+
+static XVFB: std::sync::Mutex<()> = std::sync::Mutex::new(());
 
 impl Xvfb {
     fn start() -> Xvfb {
+        let guard = XVFB.lock().unwrap_or_else(|e| e.into_inner());
         let n = (90..200)
             .find(|n| !Path::new(&format!("/tmp/.X11-unix/X{n}")).exists())
             .expect("a free X display number");
@@ -40,7 +45,11 @@ impl Xvfb {
             );
             std::thread::sleep(Duration::from_millis(50));
         }
-        Xvfb { child, display }
+        Xvfb {
+            child,
+            display,
+            _one_at_a_time: guard,
+        }
     }
 }
 
@@ -106,6 +115,52 @@ fn viewer_runs_changes_and_screenshots_validation_clean() {
     // background and not uniform.
     let lum: Vec<f32> = (350..600)
         .flat_map(|y| (420..800).map(move |x| (x, y)))
+        .map(|(x, y)| {
+            let p = img.get_pixel(x, y);
+            (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0
+        })
+        .collect();
+    let mean = lum.iter().sum::<f32>() / lum.len() as f32;
+    let std = (lum.iter().map(|l| (l - mean).powi(2)).sum::<f32>() / lum.len() as f32).sqrt();
+    assert!(
+        mean > 60.0 && std > 10.0,
+        "scene area mean {mean}, std {std}"
+    );
+}
+
+#[test]
+fn viewer_keeps_its_scene_when_a_loaded_one_does_not_fit_the_device() {
+    let x = Xvfb::start();
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    // Three planes with generated 8192x8192 sets each: over lavapipe's 2 GiB heap.
+    let mut huge = String::from("<scene>");
+    for i in 0..3 {
+        huge += &format!(
+            r#"<material name="m{i}" textures="bricks" texture_size="{}" technique="pom"/><model shape="plane" material="m{i}"/>"#,
+            8192 - i
+        );
+    }
+    let huge_file = dir.join("viewer-huge.xml");
+    std::fs::write(&huge_file, huge + "</scene>").unwrap();
+    let shot = dir.join("viewer-kept.png");
+    let _ = std::fs::remove_file(&shot);
+    let output = Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+        .env("DISPLAY", &x.display)
+        .env_remove("WAYLAND_DISPLAY")
+        .args(["view", "--validate", "--preset", "pom", "--size", "640x480"])
+        .args(["--frames", "12", "--at"])
+        .arg(format!("4:scene={}", huge_file.display()))
+        .arg("--screenshot")
+        .arg(&shot)
+        .output()
+        .expect("run tmtechs view");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert!(!stderr.contains("[vulkan"), "validation messages: {stderr}");
+    // Still the POM plane right of the panel: lit and not uniform.
+    let img = image::open(&shot).expect("the screenshot").to_rgb8();
+    let lum: Vec<f32> = (280..480)
+        .flat_map(|y| (380..640).map(move |x| (x, y)))
         .map(|(x, y)| {
             let p = img.get_pixel(x, y);
             (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0

@@ -32,6 +32,8 @@ pub enum ScriptAction {
     Set(String),
     /// Resize the window to W x H.
     Resize(u32, u32),
+    /// Load a scene or model file, as if it were dropped on the window.
+    Load(PathBuf),
 }
 
 /// How to run the viewer.
@@ -202,26 +204,35 @@ impl Viewer {
                         let _ = window.request_inner_size(winit::dpi::PhysicalSize::new(w, h));
                     }
                 }
+                ScriptAction::Load(path) => self.load_scene(path),
             }
         }
     }
 
-    fn scene_changed(&mut self) {
+    /// Hands the edited scene to the renderer; `false` (and the reason on the panel) when it
+    /// cannot draw it, e.g. a texture that fails to load: the renderer keeps the last good one.
+    fn scene_changed(&mut self) -> bool {
         if let Some(gpu) = &mut self.gpu {
             if let Err(e) = gpu.update_scene(&self.ui.scene) {
-                // An edit the renderer cannot draw (e.g. a texture that fails to load): say so
-                // and keep the last good scene.
                 self.ui.message = Some(e.to_string());
+                return false;
             }
         }
+        true
     }
 
+    /// Loads a scene (or model) file; one the renderer cannot draw (too large for the device,
+    /// a map that fails to load) leaves the previous scene, its panels and camera as they were.
     fn load_scene(&mut self, path: PathBuf) {
         match xml::load_scene(&path) {
             Ok(scene) => {
-                self.ui.controller = camera_controller::CameraController::new(&scene.camera);
-                self.ui.scene = scene;
-                self.scene_changed();
+                let controller = camera_controller::CameraController::new(&scene.camera);
+                let previous = std::mem::replace(&mut self.ui.scene, scene);
+                let previous_controller = std::mem::replace(&mut self.ui.controller, controller);
+                if !self.scene_changed() {
+                    self.ui.scene = previous;
+                    self.ui.controller = previous_controller;
+                }
             }
             Err(e) => self.ui.message = Some(e.to_string()),
         }

@@ -7,8 +7,8 @@
 
 use super::{LoadStats, RenderError};
 use crate::scene::convention::Probe;
-use crate::scene::texture::{MapKind, TexelFormat, TextureData};
-use crate::scene::texture_set::{load_keys, TextureKey};
+use crate::scene::texture::{dimensions, MapKind, TexelFormat, TextureData};
+use crate::scene::texture_set::{load_keys, MapRole, TextureKey};
 use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
 use std::collections::HashMap;
@@ -52,6 +52,71 @@ pub fn upload_texture(
     Ok(image)
 }
 
+/// The device memory a texture of `key` will take, estimated from the file headers or the
+/// generated size before anything is decoded: texel bytes of its upload format, times 4/3 for a
+/// mip chain. `None` where a header cannot be read (loading then reports why).
+pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
+    let (size, texel, mips) = match key {
+        TextureKey::File { path, kind } => (
+            dimensions(path)?,
+            match kind {
+                MapKind::Height | MapKind::Depth => 2,
+                _ => 4,
+            },
+            !matches!(kind, MapKind::Height | MapKind::Depth),
+        ),
+        TextureKey::MaskedColour { colour, mask } => {
+            (dimensions(colour.as_ref().unwrap_or(mask))?, 4, true)
+        }
+        TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
+        TextureKey::Generated { size, role, .. } => {
+            let height = *role == MapRole::Height;
+            ((*size, *size), if height { 2 } else { 4 }, !height)
+        }
+    };
+    let bytes = u64::from(size.0) * u64::from(size.1) * texel;
+    Some(if mips { bytes / 3 * 4 } else { bytes })
+}
+
+/// Fails before any decoding when the textures `missing` (indices into `keys`) cannot fit the
+/// device's largest device-local heap on their own: an error naming the total, the heap and the
+/// largest of them, instead of an allocation failure midway (or a host out of memory while
+/// decoding maps that could never be uploaded).
+fn check_fits(
+    device: &Device,
+    missing: &[usize],
+    keys: &[TextureKey],
+    users: &[String],
+) -> Result<(), RenderError> {
+    let heap = device.physical.device_local_bytes;
+    let estimates: Vec<(usize, u64)> = missing
+        .iter()
+        .map(|&i| (i, estimate_bytes(&keys[i]).unwrap_or(0)))
+        .collect();
+    let total: u64 = estimates.iter().map(|(_, b)| b).sum();
+    if heap == 0 || total <= heap {
+        return Ok(());
+    }
+    let (largest, bytes) = estimates
+        .iter()
+        .max_by_key(|(_, b)| *b)
+        .copied()
+        .unwrap_or((0, 0));
+    let mib = |b: u64| b as f64 / (1024.0 * 1024.0);
+    Err(RenderError::Scene(format!(
+        "out of device memory: the scene's {} textures need about {:.0} MiB, but the largest \
+         device-local heap of `{}` holds {:.0} MiB (the largest texture: {}, {}, {:.0} MiB); use \
+         smaller maps or fewer of them",
+        estimates.len(),
+        mib(total),
+        device.physical.name,
+        mib(heap),
+        users[largest],
+        keys[largest].describe(),
+        mib(bytes)
+    )))
+}
+
 /// Every texture uploaded so far, by key.
 #[derive(Default)]
 pub struct TextureCache {
@@ -74,6 +139,7 @@ impl TextureCache {
             .filter(|&i| !self.entries.contains_key(&keys[i]))
             .collect();
         let wanted: Vec<TextureKey> = missing.iter().map(|&i| keys[i].clone()).collect();
+        check_fits(device, &missing, keys, users)?;
         let max_size = device.physical.limits.max_image_dimension2_d;
         let start = Instant::now();
         let loaded = load_keys(&wanted, max_size);

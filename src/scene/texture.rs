@@ -325,6 +325,16 @@ impl TextureData {
 }
 
 /// Reads and decodes a file.
+/// An image file's size from its header alone (no pixels decoded), for estimates made before
+/// loading; `None` where the header cannot be read (the decoder reports why when it loads).
+pub fn dimensions(path: &Path) -> Option<(u32, u32)> {
+    let mut reader = ImageReader::open(path).ok()?;
+    if let Ok(format) = ImageFormat::from_path(path) {
+        reader.set_format(format);
+    }
+    reader.with_guessed_format().ok()?.into_dimensions().ok()
+}
+
 fn decode(path: &Path, max_size: u32) -> Result<DynamicImage, TextureError> {
     let bytes = std::fs::read(path).map_err(|source| TextureError::Io {
         path: path.into(),

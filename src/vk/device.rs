@@ -23,6 +23,9 @@ pub struct PhysicalDeviceInfo {
     pub features: vk::PhysicalDeviceFeatures,
     /// A queue family with graphics (and so transfer) support.
     pub graphics_queue_family: Option<u32>,
+    /// The size of the largest device-local memory heap, in bytes: what one scene's images and
+    /// buffers must fit (a CPU device's heap is host memory).
+    pub device_local_bytes: u64,
 }
 
 impl PhysicalDeviceInfo {
@@ -87,6 +90,14 @@ pub fn enumerate(instance: &Instance) -> VkResult<Vec<PhysicalDeviceInfo>> {
             let props = props2.properties;
             let features = unsafe { raw.get_physical_device_features(pd) };
             let families = unsafe { raw.get_physical_device_queue_family_properties(pd) };
+            // SAFETY: as above.
+            let memory = unsafe { raw.get_physical_device_memory_properties(pd) };
+            let device_local_bytes = memory.memory_heaps[..memory.memory_heap_count as usize]
+                .iter()
+                .filter(|h| h.flags.contains(vk::MemoryHeapFlags::DEVICE_LOCAL))
+                .map(|h| h.size)
+                .max()
+                .unwrap_or(0);
             let graphics_queue_family = families
                 .iter()
                 .position(|f| f.queue_flags.contains(vk::QueueFlags::GRAPHICS))
@@ -101,6 +112,7 @@ pub fn enumerate(instance: &Instance) -> VkResult<Vec<PhysicalDeviceInfo>> {
                 limits: props.limits,
                 features,
                 graphics_queue_family,
+                device_local_bytes,
             }
         })
         .collect())

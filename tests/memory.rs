@@ -1,0 +1,136 @@
+//! Memory across a session: every shipped scene and preset loaded, drawn and dropped in turn,
+//! twice, in one process leaves nothing allocated on the device and resident memory flat; and a
+//! scene that asks for more device memory than the device has is one clear error, not a crash,
+//! after which the same device still draws.
+
+mod common;
+
+use common::{tmtechs, xml_files, Gpu};
+use std::path::Path;
+use tmtechs::render::headless::Headless;
+use tmtechs::scene::{presets, shared_data, xml, Scene};
+
+/// Resident memory of this process in bytes (Linux `/proc/self/statm`).
+fn resident_bytes() -> u64 {
+    let statm = std::fs::read_to_string("/proc/self/statm").unwrap();
+    let pages: u64 = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
+    pages * 4096
+}
+
+/// Every shipped scene (Sponza's only where it is found) and every preset.
+fn every_scene() -> Vec<Scene> {
+    let sponza = shared_data::sponza_dir().is_ok();
+    let mut scenes: Vec<Scene> = xml_files("scenes")
+        .into_iter()
+        .map(|p| Path::new(env!("CARGO_MANIFEST_DIR")).join(p))
+        .filter(|p| {
+            sponza
+                || !std::fs::read_to_string(p)
+                    .unwrap()
+                    .contains("assets/sponza/")
+        })
+        .map(|p| xml::load_scene(&p).unwrap_or_else(|e| panic!("{e}")))
+        .collect();
+    scenes.extend(
+        presets::list()
+            .iter()
+            .map(|p| presets::by_name(p.name).unwrap_or_else(|| panic!("preset {}", p.name))),
+    );
+    scenes
+}
+
+#[test]
+fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
+    let scenes = every_scene();
+    let gpu = Gpu::open();
+    let baseline = gpu.device.allocated_bytes();
+    let mut resident = Vec::new();
+    for round in 0..2 {
+        for scene in &scenes {
+            let mut headless = Headless::new(&gpu.device, scene, 64, 48, false)
+                .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
+            headless
+                .render(scene)
+                .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
+            assert!(gpu.device.allocated_bytes() > baseline, "{}", scene.source);
+            drop(headless);
+            assert_eq!(
+                gpu.device.allocated_bytes(),
+                baseline,
+                "round {round}: {} left device memory allocated",
+                scene.source
+            );
+        }
+        resident.push(resident_bytes());
+    }
+    let (first, second) = (resident[0] as f64, resident[1] as f64);
+    eprintln!(
+        "{} scenes twice: resident {:.1} MiB after round 1, {:.1} MiB after round 2",
+        scenes.len(),
+        first / 1048576.0,
+        second / 1048576.0
+    );
+    assert!(
+        second <= first * 1.05,
+        "resident memory grew from {first} to {second} bytes"
+    );
+    // The validation layer reports any Vulkan object still alive at teardown.
+    gpu.finish();
+}
+
+/// A scene of `n` planes, each with its own generated 8192x8192 set (about 810 MiB each).
+fn huge_scene(n: usize) -> String {
+    let mut text = String::from("<scene>\n");
+    for i in 0..n {
+        text += &format!(
+            "  <material name=\"m{i}\" technique=\"pom\" textures=\"bricks\" texture_size=\"{}\"/>\n  <model shape=\"plane\" material=\"m{i}\" position=\"{i},0,0\"/>\n",
+            8192 - i
+        );
+    }
+    text + "</scene>\n"
+}
+
+#[test]
+fn a_scene_larger_than_device_memory_is_one_error_and_the_device_still_draws() {
+    let gpu = Gpu::open();
+    let heap = gpu.device.physical.device_local_bytes;
+    // Enough sets to exceed the heap (lavapipe: 2 GiB, so three).
+    let n = (heap / (800 << 20) + 1).clamp(1, 200) as usize;
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let scene = xml::parse_scene(&huge_scene(n), "huge.xml", dir).unwrap_or_else(|e| panic!("{e}"));
+    let start = std::time::Instant::now();
+    let error = match Headless::new(&gpu.device, &scene, 32, 24, false) {
+        Ok(_) => panic!("{n} 8192x8192 sets fit a {heap}-byte heap"),
+        Err(e) => e.to_string(),
+    };
+    assert!(
+        error.contains("out of device memory") && error.contains("MiB") && error.contains("bricks"),
+        "{error}"
+    );
+    // Refused from the headers, before generating gigabytes of texels.
+    assert!(start.elapsed().as_secs() < 20, "{:?}", start.elapsed());
+    // The device is still good for a scene that fits.
+    let small = presets::by_name("default").unwrap();
+    let frame = common::render(&gpu, &small, 32, 24);
+    assert!(frame.all_finite());
+    drop(frame);
+    gpu.finish();
+
+    // Through the command line: one `tmtechs:` line and a non-zero exit.
+    let file = dir.join("huge.xml");
+    std::fs::write(&file, huge_scene(n)).unwrap();
+    let o = tmtechs(&[
+        "render",
+        "--scene",
+        file.to_str().unwrap(),
+        "--size",
+        "16x12",
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(
+        stderr.starts_with("tmtechs: ") && stderr.contains("out of device memory"),
+        "{stderr}"
+    );
+}
