@@ -166,7 +166,7 @@ fn odd_files_upload_at_their_own_sizes() {
         ("palette-colour.png", 5, 3, "R8G8B8A8_SRGB", 3),
         ("flat-normal.png", 4, 4, "R8G8B8A8_UNORM", 3),
         ("ramp16-height.png", 7, 5, "R16_UNORM", 1),
-        ("grey-ao.png", 3, 3, "R8G8B8A8_UNORM", 2),
+        ("grey-ao.png", 3, 3, "R8_UNORM", 2),
     ];
     let expected: Vec<(String, u32, u32, &str, u32)> = expected
         .iter()

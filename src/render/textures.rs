@@ -42,6 +42,7 @@ pub fn upload_texture(
     let (format, mips) = match texture.format {
         TexelFormat::Rgba8Srgb => (vk::Format::R8G8B8A8_SRGB, true),
         TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, true),
+        TexelFormat::R8Unorm => (vk::Format::R8_UNORM, true),
         TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
     };
     let image = Image::new(

@@ -45,9 +45,9 @@ pub struct TextureSet {
     pub normal: TextureData,
     /// `R16Unorm`, white = high.
     pub height: TextureData,
-    /// Ambient occlusion, `Rgba8Unorm` grey; `None` means unoccluded.
+    /// Ambient occlusion, `R8Unorm`; `None` means unoccluded.
     pub ao: Option<TextureData>,
-    /// Specular intensity, `Rgba8Unorm` grey; `None` means the material's default.
+    /// Specular intensity, `R8Unorm`; `None` means the material's default.
     pub specular: Option<TextureData>,
 }
 
@@ -214,8 +214,8 @@ fn build(name: &str, size: u32, ao_spec: bool, pattern: impl Fn(f64, f64) -> Sam
     let (mut heights, mut colour, mut ao, mut specular) = (
         Vec::with_capacity(texels),
         Vec::with_capacity(texels * 4),
-        Vec::with_capacity(texels * 4),
-        Vec::with_capacity(texels * 4),
+        Vec::with_capacity(texels),
+        Vec::with_capacity(texels),
     );
     for j in 0..n {
         for i in 0..n {
@@ -226,10 +226,8 @@ fn build(name: &str, size: u32, ao_spec: bool, pattern: impl Fn(f64, f64) -> Sam
             heights.push(s.height as f32);
             colour.extend(s.colour.map(unorm8));
             colour.push(255);
-            ao.extend([unorm8(s.ao); 3]);
-            ao.push(255);
-            specular.extend([unorm8(s.specular); 3]);
-            specular.push(255);
+            ao.push(unorm8(s.ao));
+            specular.push(unorm8(s.specular));
         }
     }
     let label = |map: &str| format!("{name}/{map}");
@@ -237,7 +235,7 @@ fn build(name: &str, size: u32, ao_spec: bool, pattern: impl Fn(f64, f64) -> Sam
     // From the quantised heights, so that the normals describe exactly the field the GPU samples.
     let quantised = height.heights().expect("an R16Unorm texture has heights");
     let normal = normal_map_from_heights(n, n, &quantised, HEIGHT_SCALE_REF, label("normal"));
-    let grey = |data, map| ao_spec.then(|| TextureData::rgba8(n, n, data, false, label(map)));
+    let grey = |data, map| ao_spec.then(|| TextureData::grey8(n, n, data, label(map)));
     TextureSet {
         name: name.to_string(),
         colour: TextureData::rgba8(n, n, colour, true, label("colour")),
@@ -414,7 +412,7 @@ mod tests {
                 assert_eq!(set.normal.format, TexelFormat::Rgba8Unorm);
                 assert_eq!(set.height.format, TexelFormat::R16Unorm);
                 for map in set.ao.iter().chain(&set.specular) {
-                    assert_eq!(map.format, TexelFormat::Rgba8Unorm);
+                    assert_eq!(map.format, TexelFormat::R8Unorm);
                 }
             }
         }
@@ -483,8 +481,7 @@ mod tests {
         );
 
         let ao = set.ao.as_ref().unwrap();
-        let ao_at =
-            |u: f64, v: f64| ao.data[((v * n as f64) as usize * n + (u * n as f64) as usize) * 4];
+        let ao_at = |u: f64, v: f64| ao.data[(v * n as f64) as usize * n + (u * n as f64) as usize];
         assert!(
             ao_at(0.3, 0.25) < ao_at(0.25, 0.125),
             "AO darker in the grooves"

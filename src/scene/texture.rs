@@ -3,8 +3,9 @@
 //! This module owns the one in-memory texture type the renderer uploads ([`TextureData`]) and the
 //! conversion of whatever a file holds (PNG, JPEG, TGA or BMP; 8 or 16 bits; grey, grey+alpha, RGB,
 //! RGBA or a palette) into the few texel formats the shaders sample. Doing every conversion here, once,
-//! keeps the GPU side simple: colour maps are always `Rgba8Srgb`, data maps `Rgba8Unorm`, heights
-//! `R16Unorm`.
+//! keeps the GPU side simple: colour maps are always `Rgba8Srgb`, normal maps `Rgba8Unorm`, heights
+//! `R16Unorm`, and the other grey data maps (AO, specular) `R8Unorm`: one channel is all the shaders
+//! read of them, so storing four would quadruple their memory for nothing.
 //!
 //! Heights are 16-bit because the parallax searches on the GPU and the exact CPU oracle must see the same
 //! quantised field: both read `u16 / 65535`, and a 16-bit source keeps its full precision.
@@ -22,8 +23,10 @@ use image::{DynamicImage, ImageError, ImageFormat, ImageReader};
 pub enum TexelFormat {
     /// 8-bit RGBA, sRGB encoded colour (the sampler linearises it).
     Rgba8Srgb,
-    /// 8-bit RGBA, linear data (normals, AO, specular, roughness).
+    /// 8-bit RGBA, linear data (normal maps, a packed height in alpha).
     Rgba8Unorm,
+    /// One 8-bit linear channel (AO, specular: grey maps the shaders read `.r` of).
+    R8Unorm,
     /// One 16-bit linear channel, little-endian (heights).
     R16Unorm,
 }
@@ -34,6 +37,7 @@ impl TexelFormat {
         match self {
             TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm => 4,
             TexelFormat::R16Unorm => 2,
+            TexelFormat::R8Unorm => 1,
         }
     }
 }
@@ -99,6 +103,21 @@ impl TextureData {
     /// A 1x1 RGBA8 texture: the stand-in for a map a material does not have.
     pub fn solid_rgba8(rgba: [u8; 4], srgb: bool, label: impl Into<String>) -> Self {
         Self::rgba8(1, 1, rgba.to_vec(), srgb, label)
+    }
+
+    /// An `R8Unorm` grey texture (AO, specular) from one byte per texel.
+    ///
+    /// # Panics
+    /// If `data.len() != width * height` (a programming error, not a property of a file).
+    pub fn grey8(width: u32, height: u32, data: Vec<u8>, label: impl Into<String>) -> Self {
+        assert_eq!(data.len(), texel_count(width, height), "R8 data size");
+        TextureData {
+            width,
+            height,
+            format: TexelFormat::R8Unorm,
+            data,
+            label: label.into(),
+        }
     }
 
     /// An `R16Unorm` height texture from heights in [0, 1] (clamped, rounded to the nearest `u16`).
@@ -168,7 +187,8 @@ pub enum MapKind {
     Height,
     /// Depth, white = deep: `R16Unorm` of `1 - value`, so that it reads as a height.
     Depth,
-    /// Other linear data (AO, specular, roughness): `Rgba8Unorm`, grey replicated.
+    /// Other linear grey data (AO, specular): `R8Unorm` of the first channel (the grey level, or red
+    /// of a colour file: what the shaders read of these maps when they were RGBA).
     Linear,
 }
 
@@ -233,8 +253,9 @@ pub enum TextureError {
 /// Heights from a colour file use Rec. 709 luma (the `image` crate's integer weights 0.2126, 0.7152,
 /// 0.0722 on 16-bit channels, truncated), which is exact for grey stored as RGB and reasonable for a
 /// tinted height map. Grey sources are taken as they are; an alpha channel is ignored. 8-bit values `v`
-/// become `v * 257`, 16-bit values are kept exactly. Colour, normal and linear maps are `Rgba8`; a
-/// 16-bit source is rounded to 8 bits.
+/// become `v * 257`, 16-bit values are kept exactly. Colour and normal maps are `Rgba8`, linear grey
+/// maps `R8`; a 16-bit source is rounded to 8 bits (AO and specular only scale lighting terms, where
+/// 1/255 steps do not show, so they do not earn 16 bits).
 pub fn load_map(path: &Path, kind: MapKind, max_size: u32) -> Result<TextureData, TextureError> {
     let image = decode(path, max_size)?;
     let (width, height) = (image.width(), image.height());
@@ -243,8 +264,15 @@ pub fn load_map(path: &Path, kind: MapKind, max_size: u32) -> Result<TextureData
         MapKind::Colour => {
             TextureData::rgba8(width, height, image.into_rgba8().into_raw(), true, label)
         }
-        MapKind::Normal | MapKind::Linear => {
+        MapKind::Normal => {
             TextureData::rgba8(width, height, image.into_rgba8().into_raw(), false, label)
+        }
+        MapKind::Linear => {
+            let red = match image {
+                DynamicImage::ImageLuma8(grey) => grey.into_raw(),
+                other => other.into_rgba8().pixels().map(|p| p.0[0]).collect(),
+            };
+            TextureData::grey8(width, height, red, label)
         }
         MapKind::Height => {
             let luma = image.into_luma16().into_raw();
@@ -307,9 +335,11 @@ impl TextureData {
     /// # Panics
     /// If the texture is not RGBA8.
     pub fn set_alpha(&mut self, mask: &Mask) {
-        assert_ne!(
-            self.format,
-            TexelFormat::R16Unorm,
+        assert!(
+            matches!(
+                self.format,
+                TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm
+            ),
             "alpha of an RGBA8 texture"
         );
         let (w, h) = (self.width as usize, self.height as usize);
@@ -453,11 +483,16 @@ mod tests {
         );
         assert_eq!(t.byte_len(), 8);
         assert_eq!(t.label, l.display().to_string());
+        // Grey data maps are one channel: the grey level, or red of a colour file (what the shaders
+        // read of the RGBA maps these were), alpha dropped.
         let t = load(&l, MapKind::Linear);
         assert_eq!(
-            (t.format, rgba(&t, 0)),
-            (TexelFormat::Rgba8Unorm, [100, 100, 100, 255])
+            (t.format, t.data.as_slice()),
+            (TexelFormat::R8Unorm, [100u8, 7].as_slice())
         );
+        assert_eq!(load(&la, MapKind::Linear).data, vec![100]);
+        assert_eq!(load(&rgb, MapKind::Linear).data, vec![10, 77]);
+        assert_eq!(load(&rgba8, MapKind::Linear).data, vec![1]);
         let t = load(&l, MapKind::Height);
         assert_eq!(t.format, TexelFormat::R16Unorm);
         assert_eq!(t.heights_u16().unwrap(), vec![100 * 257, 7 * 257]);
@@ -511,6 +546,12 @@ mod tests {
         assert_eq!(
             load(&rgb16, MapKind::Height).heights_u16().unwrap(),
             vec![1234]
+        );
+        // A 16-bit grey data map is rounded to 8 bits, as the RGBA8 one was.
+        let t = load(&l16, MapKind::Linear);
+        assert_eq!(
+            (t.format, t.data),
+            (TexelFormat::R8Unorm, vec![0, 5, 156, 255])
         );
 
         let rgba16 = dir.0.join("rgba16.png");
@@ -916,6 +957,9 @@ mod tests {
         assert_eq!(t.heights(), None);
         assert_eq!(TexelFormat::R16Unorm.bytes_per_texel(), 2);
         assert_eq!(TexelFormat::Rgba8Unorm.bytes_per_texel(), 4);
+        let g = TextureData::grey8(3, 1, vec![0, 128, 255], "g");
+        assert_eq!((g.format, g.byte_len()), (TexelFormat::R8Unorm, 3));
+        assert_eq!(g.heights(), None);
         assert!(!format!("{h:?}").contains("data"));
     }
 }

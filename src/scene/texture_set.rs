@@ -348,9 +348,8 @@ pub fn neutral(role: MapRole) -> TextureData {
         MapRole::Colour => neutral_colour(),
         MapRole::Normal => neutral_normal(),
         MapRole::Height => neutral_height(),
-        MapRole::Specular | MapRole::Ao => {
-            TextureData::solid_rgba8([255, 255, 255, 255], false, "neutral data")
-        }
+        // One channel like the maps it stands in for; `.r` = 1 (full specular, unoccluded).
+        MapRole::Specular | MapRole::Ao => TextureData::grey8(1, 1, vec![255], "neutral data"),
     }
 }
 

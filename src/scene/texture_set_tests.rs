@@ -223,6 +223,14 @@ fn missing_maps_are_neutral() {
     assert_eq!(set.height.heights(), Some(vec![1.0]));
     assert!(set.ao.is_none() && set.specular.is_none());
     assert_eq!(set.name, "files");
+    // The renderer's stand-ins for grey maps are one channel like the maps, reading 1 in `.r`.
+    for role in [MapRole::Specular, MapRole::Ao] {
+        let stand_in = neutral(role);
+        assert_eq!(
+            (stand_in.format, stand_in.data),
+            (TexelFormat::R8Unorm, vec![255])
+        );
+    }
 }
 
 #[test]
