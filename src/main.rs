@@ -470,6 +470,10 @@ fn view(global: &Global, args: ViewArgs) -> Result<()> {
     if let Some(path) = &report.screenshot {
         println!("wrote {} after {} frames", path.display(), report.frames);
     }
+    println!(
+        "{} frames, {} scene updates, {} of them waited for the GPU to go idle",
+        report.frames, report.scene_updates, report.scene_update_waits
+    );
     if report.validation_errors > 0 || report.validation_warnings > 0 {
         bail!(
             "validation reported {} errors and {} warnings",

@@ -130,7 +130,9 @@ fn updating_the_scene_matches_building_it_afresh() {
     let mut headless = Headless::new(&gpu.device, &normal, 64, 48, false).unwrap();
     headless.render(&normal).unwrap();
     assert_eq!(headless.renderer.pipeline_count(), 1);
-    // A new technique: its maps are loaded and its pipeline built.
+    // A new technique: its maps are loaded and its pipeline built (new content: the GPU must be
+    // idle first).
+    assert!(!headless.renderer.updates_in_place(&pom));
     headless.update_scene(&pom).unwrap();
     headless.render(&pom).unwrap();
     assert_eq!(headless.read_hdr().unwrap(), fresh.hdr);
@@ -139,9 +141,17 @@ fn updating_the_scene_matches_building_it_afresh() {
     headless.update_scene(&normal).unwrap();
     headless.render(&normal).unwrap();
     assert_eq!(headless.renderer.pipeline_count(), 2);
-    // A parameter only: rewritten in place, and the picture follows it.
+    // A parameter only: taken in place (frames in flight go on), and the picture follows it.
+    headless.update_scene(&pom).unwrap();
     let mut deeper = pom.clone();
     deeper.materials[0].params.height_scale = 0.02;
+    assert!(headless.renderer.updates_in_place(&deeper));
+    let mut grey = deeper.clone();
+    grey.settings.greyscale = true;
+    assert!(
+        !headless.renderer.updates_in_place(&grey),
+        "a new post chain"
+    );
     headless.update_scene(&deeper).unwrap();
     headless.render(&deeper).unwrap();
     let shallow = headless.read_hdr().unwrap();

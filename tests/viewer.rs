@@ -1,6 +1,7 @@
 //! The viewer end to end, as CI runs it: a real window under Xvfb on lavapipe with validation on.
 //! It opens a preset, runs frames, changes technique and window size mid-run, and writes a
-//! screenshot that must show a lit scene and the panels.
+//! screenshot that must show a lit scene and the panels; the scene must be drawn in the area
+//! beside the panel, and parameter changes must not wait for the GPU.
 
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
@@ -51,17 +52,33 @@ impl Drop for Xvfb {
     }
 }
 
-#[test]
-fn viewer_runs_changes_and_screenshots_validation_clean() {
+/// Runs `tmtechs view --validate ARGS --screenshot NAME.png` in a fresh Xvfb; asserts it succeeded
+/// without validation messages, and returns its standard output and the screenshot.
+fn view_validated(name: &str, args: &[&str]) -> (String, image::RgbImage) {
     let x = Xvfb::start();
-    let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join("viewer-test.png");
+    let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.png"));
     let _ = std::fs::remove_file(&shot);
     let output = Command::new(env!("CARGO_BIN_EXE_tmtechs"))
         .env("DISPLAY", &x.display)
         .env_remove("WAYLAND_DISPLAY")
-        .args([
-            "view",
-            "--validate",
+        .args(["view", "--validate"])
+        .args(args)
+        .arg("--screenshot")
+        .arg(&shot)
+        .output()
+        .expect("run tmtechs view");
+    let stderr = String::from_utf8_lossy(&output.stderr);
+    assert!(output.status.success(), "{stderr}");
+    assert!(!stderr.contains("[vulkan"), "validation messages: {stderr}");
+    let img = image::open(&shot).expect("the screenshot").to_rgb8();
+    (String::from_utf8_lossy(&output.stdout).into_owned(), img)
+}
+
+#[test]
+fn viewer_runs_changes_and_screenshots_validation_clean() {
+    let (stdout, img) = view_validated(
+        "viewer-test",
+        &[
             "--preset",
             "pom",
             "--size",
@@ -78,16 +95,14 @@ fn viewer_runs_changes_and_screenshots_validation_clean() {
             "29:material.self_shadow=false",
             "--at",
             "30:material.technique=normal",
-            "--screenshot",
-        ])
-        .arg(&shot)
-        .output()
-        .expect("run tmtechs view");
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(output.status.success(), "{stderr}");
-    assert!(!stderr.contains("[vulkan"), "validation messages: {stderr}");
+        ],
+    );
 
-    let img = image::open(&shot).expect("the screenshot").to_rgb8();
+    // Each technique or self-shadow switch is new content, which waits for the GPU.
+    assert!(
+        stdout.contains("40 frames, 4 scene updates, 4 of them waited"),
+        "{stdout}"
+    );
     // The resize mid-run took effect.
     assert_eq!(img.dimensions(), (800, 600));
     // The panels: egui's dark panel fills most of the left strip.
@@ -116,6 +131,99 @@ fn viewer_runs_changes_and_screenshots_validation_clean() {
     assert!(
         mean > 60.0 && std > 10.0,
         "scene area mean {mean}, std {std}"
+    );
+}
+
+/// A sphere seen along -Z on a magenta background: it must be drawn round (the camera's aspect is
+/// the area's) and centred in the window area beside the panel, not in the whole window; the
+/// scripted parameter changes must not wait for the GPU, the technique change (new content) once.
+#[test]
+fn viewer_draws_beside_the_panel_and_sliders_keep_frames_in_flight() {
+    let (stdout, img) = view_validated(
+        "viewer-beside-panel",
+        &[
+            "--preset",
+            "normal",
+            "--set",
+            "model.shape=sphere",
+            "--set",
+            "camera.eye=0,0,6",
+            "--set",
+            "camera.target=0,0,0",
+            "--set",
+            "settings.background=0.5,0.05,0.4",
+            "--size",
+            "800x600",
+            "--frames",
+            "14",
+            "--at",
+            "4:material.height_scale=0.06",
+            "--at",
+            "5:material.shininess=40",
+            "--at",
+            "6:material.ao_strength=0.8",
+            "--at",
+            "8:material.technique=texture",
+            "--at",
+            "10:material.shininess=20",
+        ],
+    );
+    assert!(
+        stdout.contains("14 frames, 5 scene updates, 1 of them waited for the GPU to go idle"),
+        "four parameter changes and one technique change: {stdout}"
+    );
+
+    let (w, h) = img.dimensions();
+    let background = *img.get_pixel(w - 2, 2);
+    let is_background = |x: u32, y: u32| {
+        let p = img.get_pixel(x, y);
+        (0..3)
+            .map(|c| p[c].abs_diff(background[c]) as u32)
+            .sum::<u32>()
+            < 24
+    };
+    assert!(
+        background[0] > 120 && background[2] > 120 && background[1] < 90,
+        "magenta background {background:?}"
+    );
+    // The panel's right edge: the first background pixel of the bottom row (the panel has no
+    // widgets there, and the sphere does not reach it).
+    let edge = (0..w)
+        .find(|&x| is_background(x, h - 3))
+        .expect("the scene area");
+    assert!((200..420).contains(&edge), "panel edge at x = {edge}");
+    let under_panel = (0..h)
+        .flat_map(|y| (0..edge).map(move |x| (x, y)))
+        .filter(|&(x, y)| is_background(x, y))
+        .count();
+    assert_eq!(under_panel, 0, "the scene shows under the panel");
+
+    let sphere: Vec<(u32, u32)> = (0..h)
+        .flat_map(|y| (edge..w).map(move |x| (x, y)))
+        .filter(|&(x, y)| !is_background(x, y))
+        .collect();
+    assert!(sphere.len() > 5000, "{} sphere pixels", sphere.len());
+    let n = sphere.len() as f32;
+    let cx = sphere.iter().map(|p| p.0 as f32).sum::<f32>() / n;
+    let cy = sphere.iter().map(|p| p.1 as f32).sum::<f32>() / n;
+    let (x0, x1) = (
+        sphere.iter().map(|p| p.0).min().unwrap(),
+        sphere.iter().map(|p| p.0).max().unwrap(),
+    );
+    let (y0, y1) = (
+        sphere.iter().map(|p| p.1).min().unwrap(),
+        sphere.iter().map(|p| p.1).max().unwrap(),
+    );
+    let area_centre = (edge + w) as f32 / 2.0;
+    assert!(
+        (cx - area_centre).abs() < 4.0 && (cy - h as f32 / 2.0).abs() < 4.0,
+        "sphere centred at ({cx}, {cy}), the area beside the panel at ({area_centre}, {})",
+        h / 2
+    );
+    let (bw, bh) = ((x1 - x0 + 1) as f32, (y1 - y0 + 1) as f32);
+    assert!(
+        (bw / bh - 1.0).abs() < 0.03,
+        "the sphere is {bw} x {bh} pixels: the camera's aspect is not the area's"
     );
 }
 

@@ -13,6 +13,7 @@ use crate::scene::{xml, Scene};
 use crate::vk::debug::MessageCounts;
 use crate::vk::swapchain::{PresentMode, Surface};
 use crate::vk::{Device, DeviceDesc, Instance, InstanceDesc};
+use ash::vk;
 use camera_controller::MoveKeys;
 use std::path::PathBuf;
 use std::sync::Arc;
@@ -69,6 +70,11 @@ pub struct ViewerReport {
     pub validation_errors: u32,
     pub validation_warnings: u32,
     pub screenshot: Option<PathBuf>,
+    /// Scene changes handed to the renderer (panel edits, script actions, dropped files).
+    pub scene_updates: u64,
+    /// Device wait-idle calls those updates made: only changes that replace GPU content wait;
+    /// parameter changes keep the frames in flight.
+    pub scene_update_waits: u64,
 }
 
 /// Opens the window and runs until it is closed (or `frames` have been drawn).
@@ -90,6 +96,8 @@ pub fn run(options: ViewerOptions) -> Result<ViewerReport, ViewerError> {
         error: None,
         screenshots_taken: 0,
         screenshot_key: false,
+        scene_updates: 0,
+        scene_update_waits: 0,
     };
     event_loop
         .run_app(&mut app)
@@ -106,6 +114,8 @@ pub fn run(options: ViewerOptions) -> Result<ViewerReport, ViewerError> {
         validation_errors: counts.as_ref().map_or(0, |c| c.errors()),
         validation_warnings: counts.as_ref().map_or(0, |c| c.warnings()),
         screenshot: app.options.screenshot.clone(),
+        scene_updates: app.scene_updates,
+        scene_update_waits: app.scene_update_waits,
     })
 }
 
@@ -125,6 +135,8 @@ struct Viewer {
     error: Option<ViewerError>,
     screenshots_taken: u32,
     screenshot_key: bool,
+    scene_updates: u64,
+    scene_update_waits: u64,
 }
 
 impl Viewer {
@@ -208,11 +220,14 @@ impl Viewer {
 
     fn scene_changed(&mut self) {
         if let Some(gpu) = &mut self.gpu {
+            let waits_before = gpu.device.wait_idle_calls();
             if let Err(e) = gpu.update_scene(&self.ui.scene) {
                 // An edit the renderer cannot draw (e.g. a texture that fails to load): say so
                 // and keep the last good scene.
                 self.ui.message = Some(e.to_string());
             }
+            self.scene_updates += 1;
+            self.scene_update_waits += gpu.device.wait_idle_calls() - waits_before;
         }
     }
 
@@ -284,10 +299,21 @@ impl Viewer {
             || std::mem::take(&mut self.screenshot_key)
             || (last && self.options.screenshot.is_some());
         let size = window.inner_size();
+        let area = scene_area(
+            actions.scene_area,
+            egui_frame.pixels_per_point,
+            (size.width, size.height),
+        );
         let Some(gpu) = self.gpu.as_mut() else {
             return;
         };
-        match gpu.draw((size.width, size.height), &scene, egui_frame, screenshot) {
+        match gpu.draw(
+            (size.width, size.height),
+            area,
+            &scene,
+            egui_frame,
+            screenshot,
+        ) {
             Ok(drawn) => {
                 self.ui.record_times(drawn.timings, dt * 1000.0);
                 if let Some((w, h, pixels)) = drawn.screenshot {
@@ -336,6 +362,31 @@ impl Viewer {
             KeyCode::F12 if pressed => self.screenshot_key = true,
             _ => {}
         }
+    }
+}
+
+/// The window's pixels beside the panel: egui's `area` (points) scaled and rounded to whole
+/// pixels, the whole window if egui did not say. The renderer keeps it inside the image.
+fn scene_area(area: Option<egui::Rect>, pixels_per_point: f32, size: (u32, u32)) -> vk::Rect2D {
+    let whole = vk::Rect2D::default().extent(vk::Extent2D {
+        width: size.0,
+        height: size.1,
+    });
+    let Some(area) = area else {
+        return whole;
+    };
+    let px = |v: f32| (v * pixels_per_point).round().max(0.0) as u32;
+    let (x0, y0) = (px(area.min.x).min(size.0), px(area.min.y).min(size.1));
+    let (x1, y1) = (px(area.max.x).min(size.0), px(area.max.y).min(size.1));
+    vk::Rect2D {
+        offset: vk::Offset2D {
+            x: x0 as i32,
+            y: y0 as i32,
+        },
+        extent: vk::Extent2D {
+            width: x1.saturating_sub(x0),
+            height: y1.saturating_sub(y0),
+        },
     }
 }
 

@@ -41,6 +41,8 @@ pub struct UiActions {
     pub screenshot: bool,
     /// Load this scene file.
     pub load_scene: Option<std::path::PathBuf>,
+    /// The window area beside the panel, in egui points: where the scene is drawn.
+    pub scene_area: Option<egui::Rect>,
 }
 
 impl UiState {
@@ -132,6 +134,8 @@ pub fn draw(ui: &mut egui::Ui, state: &mut UiState) -> UiActions {
                 scene_section(ui, state, &mut actions);
             });
         });
+    // What the panel leaves of the window.
+    actions.scene_area = Some(ui.available_rect_before_wrap());
     let ctx = ui.ctx().clone();
     egui::Window::new("Help")
         .open(&mut state.show_help)

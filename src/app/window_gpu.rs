@@ -118,9 +118,12 @@ impl WindowGpu {
         })
     }
 
-    /// Makes the renderer draw `scene` from now on (waits for the GPU first).
+    /// Makes the renderer draw `scene` from now on. A change of parameters only (a slider) keeps
+    /// the frames in flight going; one that replaces GPU content waits for the GPU first.
     pub fn update_scene(&mut self, scene: &Scene) -> Result<(), RenderError> {
-        self.device.wait_idle()?;
+        if !self.renderer.updates_in_place(scene) {
+            self.device.wait_idle()?;
+        }
         self.renderer.update_scene(&mut self.upload, scene)
     }
 
@@ -147,11 +150,13 @@ impl WindowGpu {
         Ok(())
     }
 
-    /// Draws one frame: the scene, then egui's `primitives` on top, and presents it. `size` is the
-    /// window's inner size; a zero size (minimised) draws nothing.
+    /// Draws one frame: the scene in `area` (the window beside the panel, in pixels), then
+    /// egui's `primitives` on top, and presents it. `size` is the window's inner size; a zero size
+    /// (minimised) draws nothing.
     pub fn draw(
         &mut self,
         size: (u32, u32),
+        area: vk::Rect2D,
         scene: &Scene,
         egui_output: EguiFrame,
         screenshot: bool,
@@ -215,6 +220,7 @@ impl WindowGpu {
                 image,
                 view,
                 extent,
+                area,
                 before: state::UNDEFINED,
                 after: state::COLOUR_ATTACHMENT,
             },

@@ -2,6 +2,10 @@
 //! parameter block and its descriptor set. Maps the technique does not read are never created;
 //! their bindings point at shared 1x1 neutral textures (`Fallbacks`), so every permutation shares
 //! one set layout.
+//!
+//! The parameter block and the set are per frame in flight: a new value (a viewer slider) is kept
+//! on the CPU and written into a slot's block only when that slot is recorded next, after its
+//! previous frame has finished, so changing a parameter never waits for the GPU.
 
 use super::plan::MapNeeds;
 use super::textures::{upload_texture, GpuTexture};
@@ -44,14 +48,24 @@ impl Fallbacks {
     }
 }
 
-/// Owns a material's uniform buffer and shares its textures; its descriptor set lives in the
-/// scene's pool.
+/// Owns a material's uniform buffers (one per frame slot) and shares its textures; its descriptor
+/// sets (one per frame slot) live in the scene's pool.
 pub struct GpuMaterial {
     /// Per role (`MapRole::ALL` order), the texture bound there; `None`: the neutral fallback.
     pub maps: [Option<Arc<GpuTexture>>; 5],
-    pub uniforms: Buffer,
-    pub set: vk::DescriptorSet,
+    /// Per frame slot: its parameter block and the set that binds it with the maps.
+    slots: Vec<MaterialSlot>,
+    /// The newest parameter values, written into each slot's block before its next frame.
+    values: MaterialUniforms,
     pub needs: MapNeeds,
+}
+
+/// One frame slot's copy of a material's parameter block.
+struct MaterialSlot {
+    uniforms: Buffer,
+    set: vk::DescriptorSet,
+    /// The block holds `GpuMaterial::values`.
+    current: bool,
 }
 
 /// The two samplers a material uses.
@@ -73,24 +87,21 @@ impl Fallbacks {
 }
 
 impl GpuMaterial {
+    /// `frames` is the number of frame slots (frames in flight); `pool` must have room for that
+    /// many sets.
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,
         maps: [Option<Arc<GpuTexture>>; 5],
         needs: MapNeeds,
         uniforms: &MaterialUniforms,
+        frames: usize,
         pool: &DescriptorPool,
         layout: &DescriptorSetLayout,
         fallbacks: &Fallbacks,
         samplers: &MaterialSamplers,
     ) -> VkResult<Self> {
         let size = std::mem::size_of::<MaterialUniforms>() as u64;
-        let buffer = Buffer::with_data(
-            device,
-            &BufferDesc::uniform(size, "material uniforms"),
-            std::slice::from_ref(uniforms),
-        )?;
-        let set = pool.allocate(layout)?;
         let binding = |role: MapRole| {
             let texture = maps[role as usize].as_ref();
             let view = texture.map_or(fallbacks.of(role).view, |t| t.image.view);
@@ -101,19 +112,50 @@ impl GpuMaterial {
             };
             Binding::Texture(view, sampler)
         };
-        let mut bindings = vec![Binding::Uniform(buffer.raw, size)];
-        bindings.extend(MapRole::ALL.map(binding));
-        write_set(device, set, &bindings);
+        let slots = (0..frames.max(1))
+            .map(|_| {
+                let buffer = Buffer::with_data(
+                    device,
+                    &BufferDesc::uniform(size, "material uniforms"),
+                    std::slice::from_ref(uniforms),
+                )?;
+                let set = pool.allocate(layout)?;
+                let mut bindings = vec![Binding::Uniform(buffer.raw, size)];
+                bindings.extend(MapRole::ALL.map(binding));
+                write_set(device, set, &bindings);
+                Ok(MaterialSlot {
+                    uniforms: buffer,
+                    set,
+                    current: true,
+                })
+            })
+            .collect::<VkResult<Vec<_>>>()?;
         Ok(GpuMaterial {
             maps,
-            uniforms: buffer,
-            set,
+            slots,
+            values: *uniforms,
             needs,
         })
     }
 
-    /// Rewrites the parameter block (the viewer's sliders; the GPU must not be using it).
+    /// New parameter values (the viewer's sliders). Nothing the GPU reads is touched here: each
+    /// slot's block is rewritten by [`GpuMaterial::set_for`] when that slot is recorded next.
     pub fn update(&mut self, uniforms: &MaterialUniforms) {
-        self.uniforms.write(0, std::slice::from_ref(uniforms));
+        self.values = *uniforms;
+        for slot in &mut self.slots {
+            slot.current = false;
+        }
+    }
+
+    /// The descriptor set to draw with in frame slot `slot`, its parameter block brought up to
+    /// date first. The caller records that slot, so the GPU has finished the slot's last frame.
+    pub fn set_for(&mut self, slot: usize) -> vk::DescriptorSet {
+        let values = self.values;
+        let slot = &mut self.slots[slot];
+        if !slot.current {
+            slot.uniforms.write(0, std::slice::from_ref(&values));
+            slot.current = true;
+        }
+        slot.set
     }
 }

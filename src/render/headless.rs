@@ -68,6 +68,7 @@ impl Headless {
             image: self.output.raw,
             view: self.output.view,
             extent: self.output.extent(),
+            area: vk::Rect2D::default().extent(self.output.extent()),
             before: if self.frames == 0 {
                 state::UNDEFINED
             } else {

@@ -54,6 +54,10 @@ pub struct RenderTarget {
     pub image: vk::Image,
     pub view: vk::ImageView,
     pub extent: vk::Extent2D,
+    /// The part of the image the scene is drawn in: all of it for a file or a benchmark, the
+    /// window beside the panel in the viewer. The camera's aspect ratio and the split view follow
+    /// it; the rest of the image shows the background.
+    pub area: vk::Rect2D,
     /// The state the image is in before the frame, and the one to leave it in.
     pub before: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
     pub after: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
@@ -146,6 +150,7 @@ impl Renderer {
             commands,
             scene,
             desc.measure,
+            desc.frames_in_flight,
             &layouts,
             &fallbacks,
             &material_samplers,
@@ -213,9 +218,18 @@ impl Renderer {
         Ok(())
     }
 
-    /// Makes the renderer draw `scene` from now on: parameters are rewritten in place; other
-    /// content (models, texture sets, maps a new technique reads) is rebuilt; missing pipelines are
-    /// built once. The GPU must be idle (the caller waits; changes are rare and user-driven).
+    /// Whether [`Renderer::update_scene`] with `scene` would only take new parameter values
+    /// (material parameters, transforms, wireframe): then frames in flight may go on, since the
+    /// next frame of each slot picks the values up. Otherwise content or post passes are replaced
+    /// and the GPU must be idle first.
+    pub fn updates_in_place(&self, scene: &Scene) -> bool {
+        self.content.fits(scene, &self.built_from) && self.post.effects == effects_of(scene)
+    }
+
+    /// Makes the renderer draw `scene` from now on: parameters are taken in place; other content
+    /// (models, texture sets, maps a new technique reads, post effects) is rebuilt; missing
+    /// pipelines are built once. Unless [`Renderer::updates_in_place`] says so, the GPU must be
+    /// idle (the caller waits; such changes are rare and user-driven).
     pub fn update_scene(
         &mut self,
         commands: &mut Commands,
@@ -234,6 +248,7 @@ impl Renderer {
                 commands,
                 scene,
                 self.desc.measure,
+                self.desc.frames_in_flight,
                 &self.layouts,
                 &self.fallbacks,
                 &samplers,
@@ -300,9 +315,9 @@ impl Renderer {
         scene: &Scene,
         target: &RenderTarget,
     ) {
-        let device = &self.device.raw;
         let extent = self.desc.extent;
-        let aspect = extent.width as f32 / extent.height.max(1) as f32;
+        let area = clamp_area(target.area, extent);
+        let aspect = area.extent.width as f32 / area.extent.height as f32;
         let max_tess = self
             .device
             .physical
@@ -312,6 +327,13 @@ impl Renderer {
         self.frames[slot]
             .uniforms
             .write(0, std::slice::from_ref(&frame));
+        let material_sets: Vec<vk::DescriptorSet> = self
+            .content
+            .materials
+            .iter_mut()
+            .map(|m| m.set_for(slot))
+            .collect();
+        let device = &self.device.raw;
         let slot = &self.frames[slot];
 
         if let Some(q) = &slot.fragments {
@@ -344,24 +366,32 @@ impl Renderer {
 
         let bg = scene.settings.background;
         let split = self.content.plan.is_split();
-        let left = vk::Extent2D {
-            width: if split {
-                extent.width / 2
-            } else {
-                extent.width
+        // The split line is the middle of the area the scene is drawn in.
+        let left = vk::Rect2D {
+            offset: area.offset,
+            extent: vk::Extent2D {
+                width: if split {
+                    area.extent.width / 2
+                } else {
+                    area.extent.width
+                },
+                height: area.extent.height,
             },
-            height: extent.height,
         };
         let full = vk::Rect2D {
             offset: vk::Offset2D::default(),
             extent,
         };
+        let sets = DrawSets {
+            frame: slot.set,
+            materials: &material_sets,
+        };
         // SAFETY: cmd is recording; every handle bound below is owned by self and outlives the
         // submission (the caller waits before dropping or re-recording).
         unsafe {
             begin_scene_rendering(device, cmd, t, bg, full, true);
-            set_viewport(device, cmd, extent);
-            self.draw_all(device, cmd, slot.set, false, vk::Offset2D::default(), left);
+            set_viewport(device, cmd, area);
+            self.draw_all(device, cmd, &sets, false, left);
             device.cmd_end_rendering(cmd);
         }
         if let Some(q) = &slot.timestamps {
@@ -372,12 +402,12 @@ impl Renderer {
             // its work on tiling renderers too (which draw a pass only when it ends).
             let right = vk::Rect2D {
                 offset: vk::Offset2D {
-                    x: left.width as i32,
-                    y: 0,
+                    x: area.offset.x + left.extent.width as i32,
+                    y: area.offset.y,
                 },
                 extent: vk::Extent2D {
-                    width: extent.width - left.width,
-                    height: extent.height,
+                    width: area.extent.width - left.extent.width,
+                    height: area.extent.height,
                 },
             };
             // Both halves write the colour attachments; the second pass reads the first's.
@@ -394,8 +424,8 @@ impl Renderer {
             transition(device, cmd, &colour);
             unsafe {
                 begin_scene_rendering(device, cmd, t, bg, right, false);
-                set_viewport(device, cmd, extent);
-                self.draw_all(device, cmd, slot.set, true, right.offset, right.extent);
+                set_viewport(device, cmd, area);
+                self.draw_all(device, cmd, &sets, true, right);
                 device.cmd_end_rendering(cmd);
             }
         }
@@ -440,16 +470,15 @@ impl Renderer {
         &self,
         device: &ash::Device,
         cmd: vk::CommandBuffer,
-        frame_set: vk::DescriptorSet,
+        sets: &DrawSets,
         right_half: bool,
-        offset: vk::Offset2D,
-        extent: vk::Extent2D,
+        scissor: vk::Rect2D,
     ) {
         let plan = &self.content.plan;
         // SAFETY: cmd is recording inside the scene pass; every handle is owned by self and
         // outlives the submission.
         unsafe {
-            device.cmd_set_scissor(cmd, 0, &[vk::Rect2D { offset, extent }]);
+            device.cmd_set_scissor(cmd, 0, &[scissor]);
             // Draws are sorted by pipeline and material: bind each only when it changes.
             let (mut bound_pipeline, mut bound_material) = (None, None);
             for draw in &self.content.draws {
@@ -465,13 +494,12 @@ impl Renderer {
                     bound_material = None;
                 }
                 if bound_material != Some(draw.material) {
-                    let material = &self.content.materials[draw.material];
                     device.cmd_bind_descriptor_sets(
                         cmd,
                         vk::PipelineBindPoint::GRAPHICS,
                         self.layouts.pipeline.raw,
                         0,
-                        &[frame_set, material.set],
+                        &[sets.frame, sets.materials[draw.material]],
                         &[],
                     );
                     bound_material = Some(draw.material);
@@ -504,6 +532,34 @@ impl Renderer {
     /// Number of pipelines built so far (one per distinct permutation and polygon mode).
     pub fn pipeline_count(&self) -> usize {
         self.pipelines.len()
+    }
+}
+
+/// The descriptor sets one frame draws with: its frame slot's, and each material's for that slot.
+struct DrawSets<'a> {
+    frame: vk::DescriptorSet,
+    materials: &'a [vk::DescriptorSet],
+}
+
+/// `area` inside an image of size `extent`, at least one pixel (a window's panel may leave the
+/// scene no room at all; a degenerate viewport is invalid).
+fn clamp_area(area: vk::Rect2D, extent: vk::Extent2D) -> vk::Rect2D {
+    let x = area
+        .offset
+        .x
+        .clamp(0, extent.width.saturating_sub(1) as i32);
+    let y = area
+        .offset
+        .y
+        .clamp(0, extent.height.saturating_sub(1) as i32);
+    let width = area.extent.width.clamp(1, (extent.width - x as u32).max(1));
+    let height = area
+        .extent
+        .height
+        .clamp(1, (extent.height - y as u32).max(1));
+    vk::Rect2D {
+        offset: vk::Offset2D { x, y },
+        extent: vk::Extent2D { width, height },
     }
 }
 
@@ -602,29 +658,18 @@ fn colour_attachment(
         })
 }
 
-/// Full-extent viewport (positive height: the projection flips y) and scissor.
-pub(crate) unsafe fn set_viewport(
-    device: &ash::Device,
-    cmd: vk::CommandBuffer,
-    extent: vk::Extent2D,
-) {
+/// Viewport and scissor over `area` (positive height: the projection flips y).
+pub(crate) unsafe fn set_viewport(device: &ash::Device, cmd: vk::CommandBuffer, area: vk::Rect2D) {
     let viewport = vk::Viewport {
-        x: 0.0,
-        y: 0.0,
-        width: extent.width as f32,
-        height: extent.height as f32,
+        x: area.offset.x as f32,
+        y: area.offset.y as f32,
+        width: area.extent.width as f32,
+        height: area.extent.height as f32,
         min_depth: 0.0,
         max_depth: 1.0,
     };
     unsafe {
         device.cmd_set_viewport(cmd, 0, &[viewport]);
-        device.cmd_set_scissor(
-            cmd,
-            0,
-            &[vk::Rect2D {
-                offset: vk::Offset2D::default(),
-                extent,
-            }],
-        );
+        device.cmd_set_scissor(cmd, 0, &[area]);
     }
 }

@@ -91,7 +91,7 @@ impl FullscreenPass {
         // renderer keeps until the frame has finished.
         unsafe {
             super::begin_colour_pass(device, cmd, view, extent, vk::AttachmentLoadOp::DONT_CARE);
-            super::set_viewport(device, cmd, extent);
+            super::set_viewport(device, cmd, vk::Rect2D::default().extent(extent));
             device.cmd_bind_pipeline(cmd, vk::PipelineBindPoint::GRAPHICS, self.pipeline.raw);
             device.cmd_bind_descriptor_sets(
                 cmd,

@@ -89,6 +89,7 @@ impl SceneGpu {
         commands: &mut Commands,
         scene: &Scene,
         measure: bool,
+        frames: usize,
         layouts: &SurfaceLayouts,
         fallbacks: &Fallbacks,
         samplers: &MaterialSamplers,
@@ -169,7 +170,8 @@ impl SceneGpu {
             })
             .collect();
 
-        let n = scene.materials.len() as u32;
+        // One set per material and frame slot (`GpuMaterial`: parameter blocks per frame in flight).
+        let n = (scene.materials.len() * frames.max(1)) as u32;
         let pool = DescriptorPool::new(
             device,
             n,
@@ -191,6 +193,7 @@ impl SceneGpu {
                 slots.map(|s| s.map(|i| textures[i].clone())),
                 mp.maps,
                 &MaterialUniforms::new(m, *bounds),
+                frames,
                 &pool,
                 &layouts.material,
                 fallbacks,
@@ -230,7 +233,8 @@ impl SceneGpu {
         same_content && Plan::new(scene, self.plan.measure).materials == self.plan.materials
     }
 
-    /// Rewrites the parameter blocks and model transforms (the GPU must be idle).
+    /// Takes the new parameter values and model transforms. Frames in flight are not disturbed:
+    /// each slot's parameter blocks are rewritten when it is recorded next (`GpuMaterial`).
     pub fn update_parameters(&mut self, scene: &Scene) {
         for ((gpu, m), bounds) in self
             .materials

@@ -6,6 +6,7 @@ use super::{VkError, VkResult, VkResultExt};
 use ash::vk;
 use gpu_allocator::vulkan::{Allocation, AllocationCreateDesc, Allocator, AllocatorCreateDesc};
 use std::ffi::CStr;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// What we know about one physical device, for choosing it and for reports.
@@ -188,6 +189,9 @@ pub struct Device {
     /// Shared with the viewer's egui renderer, which must be dropped before the device. `None`
     /// only during drop.
     allocator: Mutex<Option<Arc<Mutex<Allocator>>>>,
+    /// `wait_idle` calls so far: a full stall of the queue, which the viewer counts to show that
+    /// a parameter change keeps its frames in flight.
+    wait_idle_calls: AtomicU64,
 }
 
 impl Device {
@@ -257,6 +261,7 @@ impl Device {
             queue_family,
             features,
             allocator: Mutex::new(Some(Arc::new(Mutex::new(allocator)))),
+            wait_idle_calls: AtomicU64::new(0),
         }))
     }
 
@@ -297,7 +302,13 @@ impl Device {
 
     /// Waits until the queue is idle (used before teardown and for readbacks).
     pub fn wait_idle(&self) -> VkResult<()> {
+        self.wait_idle_calls.fetch_add(1, Ordering::Relaxed);
         unsafe { self.raw.device_wait_idle() }.call("vkDeviceWaitIdle")
+    }
+
+    /// How many times [`Device::wait_idle`] has been called.
+    pub fn wait_idle_calls(&self) -> u64 {
+        self.wait_idle_calls.load(Ordering::Relaxed)
     }
 }
 
