@@ -10,8 +10,20 @@ use std::path::Path;
 use tmtechs::render::headless::Headless;
 use tmtechs::scene::{presets, shared_data, xml, Scene};
 
-/// Resident memory of this process in bytes (Linux `/proc/self/statm`).
+/// The two tests measure the process's memory: one at a time.
+static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
+
+extern "C" {
+    /// glibc: returns freed heap memory to the system, so resident memory shows what is held,
+    /// not what the allocator keeps cached.
+    fn malloc_trim(pad: usize) -> i32;
+}
+
+/// Resident memory of this process in bytes (Linux `/proc/self/statm`), after giving freed heap
+/// memory back.
 fn resident_bytes() -> u64 {
+    // SAFETY: malloc_trim only releases free memory; it has no preconditions.
+    unsafe { malloc_trim(0) };
     let statm = std::fs::read_to_string("/proc/self/statm").unwrap();
     let pages: u64 = statm.split_whitespace().nth(1).unwrap().parse().unwrap();
     pages * 4096
@@ -41,6 +53,7 @@ fn every_scene() -> Vec<Scene> {
 
 #[test]
 fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
+    let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let scenes = every_scene();
     let gpu = Gpu::open();
     let baseline = gpu.device.allocated_bytes();
@@ -78,7 +91,7 @@ fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
     gpu.finish();
 }
 
-/// A scene of `n` planes, each with its own generated 8192x8192 set (about 810 MiB each).
+/// A scene of `n` planes, each with its own generated 8192x8192 set (about 980 MiB each).
 fn huge_scene(n: usize) -> String {
     let mut text = String::from("<scene>\n");
     for i in 0..n {
@@ -92,6 +105,7 @@ fn huge_scene(n: usize) -> String {
 
 #[test]
 fn a_scene_larger_than_device_memory_is_one_error_and_the_device_still_draws() {
+    let _alone = ONE_AT_A_TIME.lock().unwrap_or_else(|e| e.into_inner());
     let gpu = Gpu::open();
     let heap = gpu.device.physical.device_local_bytes;
     // Enough sets to exceed the heap (lavapipe: 2 GiB, so three).

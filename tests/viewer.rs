@@ -128,15 +128,7 @@ fn viewer_runs_changes_and_screenshots_validation_clean() {
     );
     // The scene, right of the panel (at most 360 wide): a lit plane, brighter than the
     // background and not uniform.
-    let lum: Vec<f32> = (350..600)
-        .flat_map(|y| (420..800).map(move |x| (x, y)))
-        .map(|(x, y)| {
-            let p = img.get_pixel(x, y);
-            (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0
-        })
-        .collect();
-    let mean = lum.iter().sum::<f32>() / lum.len() as f32;
-    let std = (lum.iter().map(|l| (l - mean).powi(2)).sum::<f32>() / lum.len() as f32).sqrt();
+    let (mean, std) = grey_stats(&img, 420..800, 350..600);
     assert!(
         mean > 60.0 && std > 10.0,
         "scene area mean {mean}, std {std}"
@@ -236,9 +228,26 @@ fn viewer_draws_beside_the_panel_and_sliders_keep_frames_in_flight() {
     );
 }
 
+/// Mean and standard deviation of the grey level over a rectangle of the screenshot.
+fn grey_stats(
+    img: &image::RgbImage,
+    xs: std::ops::Range<u32>,
+    ys: std::ops::Range<u32>,
+) -> (f32, f32) {
+    let lum: Vec<f32> = ys
+        .flat_map(|y| xs.clone().map(move |x| (x, y)))
+        .map(|(x, y)| {
+            let p = img.get_pixel(x, y);
+            (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0
+        })
+        .collect();
+    let mean = lum.iter().sum::<f32>() / lum.len() as f32;
+    let std = (lum.iter().map(|l| (l - mean).powi(2)).sum::<f32>() / lum.len() as f32).sqrt();
+    (mean, std)
+}
+
 #[test]
 fn viewer_keeps_its_scene_when_a_loaded_one_does_not_fit_the_device() {
-    let x = Xvfb::start();
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
     // Three planes with generated 8192x8192 sets each: over lavapipe's 2 GiB heap.
     let mut huge = String::from("<scene>");
@@ -250,32 +259,15 @@ fn viewer_keeps_its_scene_when_a_loaded_one_does_not_fit_the_device() {
     }
     let huge_file = dir.join("viewer-huge.xml");
     std::fs::write(&huge_file, huge + "</scene>").unwrap();
-    let shot = dir.join("viewer-kept.png");
-    let _ = std::fs::remove_file(&shot);
-    let output = Command::new(env!("CARGO_BIN_EXE_tmtechs"))
-        .env("DISPLAY", &x.display)
-        .env_remove("WAYLAND_DISPLAY")
-        .args(["view", "--validate", "--preset", "pom", "--size", "640x480"])
-        .args(["--frames", "12", "--at"])
-        .arg(format!("4:scene={}", huge_file.display()))
-        .arg("--screenshot")
-        .arg(&shot)
-        .output()
-        .expect("run tmtechs view");
-    let stderr = String::from_utf8_lossy(&output.stderr);
-    assert!(output.status.success(), "{stderr}");
-    assert!(!stderr.contains("[vulkan"), "validation messages: {stderr}");
+    let load = format!("4:scene={}", huge_file.display());
+    let (_, img) = view_validated(
+        "viewer-kept",
+        &[
+            "--preset", "pom", "--size", "640x480", "--frames", "12", "--at", &load,
+        ],
+    );
     // Still the POM plane right of the panel: lit and not uniform.
-    let img = image::open(&shot).expect("the screenshot").to_rgb8();
-    let lum: Vec<f32> = (280..480)
-        .flat_map(|y| (380..640).map(move |x| (x, y)))
-        .map(|(x, y)| {
-            let p = img.get_pixel(x, y);
-            (p[0] as f32 + p[1] as f32 + p[2] as f32) / 3.0
-        })
-        .collect();
-    let mean = lum.iter().sum::<f32>() / lum.len() as f32;
-    let std = (lum.iter().map(|l| (l - mean).powi(2)).sum::<f32>() / lum.len() as f32).sqrt();
+    let (mean, std) = grey_stats(&img, 380..640, 280..480);
     assert!(
         mean > 60.0 && std > 10.0,
         "scene area mean {mean}, std {std}"

@@ -62,7 +62,8 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             dimensions(path)?,
             match kind {
                 MapKind::Height | MapKind::Depth => 2,
-                _ => 4,
+                MapKind::Linear => 1,
+                MapKind::Colour | MapKind::Normal => 4,
             },
             !matches!(kind, MapKind::Height | MapKind::Depth),
         ),
@@ -71,8 +72,12 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
         }
         TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
         TextureKey::Generated { size, role, .. } => {
-            let height = *role == MapRole::Height;
-            ((*size, *size), if height { 2 } else { 4 }, !height)
+            let texel = match role {
+                MapRole::Height => 2,
+                MapRole::Specular | MapRole::Ao => 1,
+                MapRole::Colour | MapRole::Normal => 4,
+            };
+            ((*size, *size), texel, *role != MapRole::Height)
         }
     };
     let bytes = u64::from(size.0) * u64::from(size.1) * texel;
