@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 log=$(mktemp)
 export TMTECHS_SKIP_LOG
 TMTECHS_SKIP_LOG=$(mktemp)
-cargo test "$@" 2>&1 | tee "$log"
+cargo test --no-fail-fast "$@" 2>&1 | tee "$log"
 status=${PIPESTATUS[0]}
 skipped=$(sort -u "$TMTECHS_SKIP_LOG" | grep -c . || true)
 totals=$(awk -v skipped="$skipped" '/^test result:/ {

@@ -154,6 +154,9 @@ struct ViewArgs {
     /// With --frames: save the last frame, panels included, as a PNG.
     #[arg(long, value_name = "FILE.png", requires = "frames")]
     screenshot: Option<PathBuf>,
+    /// Every 100 frames append `FRAME RESIDENT_BYTES GPU_ALLOCATED_BYTES` to FILE (soak tests).
+    #[arg(long, value_name = "FILE")]
+    memory_log: Option<PathBuf>,
     /// At frame N, apply KEY=VALUE (a --set key), resize the window (`size=WxH`) or load a scene
     /// or model file as if dropped on the window (`scene=FILE`); repeatable.
     #[arg(long = "at", value_name = "N:KEY=VALUE", value_parser = parse_script_step)]
@@ -469,6 +472,7 @@ fn view(global: &Global, args: ViewArgs) -> Result<()> {
         size: args.size,
         frames: args.frames,
         screenshot: args.screenshot,
+        memory_log: args.memory_log,
         script: args.script,
     })?;
     if let Some(path) = &report.screenshot {

@@ -1,7 +1,8 @@
 //! Memory across a session: every shipped scene and preset loaded, drawn and dropped in turn,
-//! twice, in one process leaves nothing allocated on the device and resident memory flat; and a
-//! scene that asks for more device memory than the device has is one clear error, not a crash,
-//! after which the same device still draws.
+//! four times, in one process leaves nothing allocated on the device, no Rust heap memory held
+//! (a counting allocator), and resident memory flat once warm; and a scene that asks for more
+//! device memory than the device has is one clear error, not a crash, after which the same device
+//! still draws.
 
 mod common;
 
@@ -9,6 +10,38 @@ use common::{tmtechs, xml_files, Gpu};
 use std::path::Path;
 use tmtechs::render::headless::Headless;
 use tmtechs::scene::{presets, shared_data, xml, Scene};
+
+/// Counts the bytes the Rust code of this process holds on the heap (the driver's and the
+/// validation layer's C allocations are not counted: resident memory covers those).
+struct Counting;
+
+static LIVE_BYTES: std::sync::atomic::AtomicI64 = std::sync::atomic::AtomicI64::new(0);
+
+// SAFETY: forwards every call to the system allocator unchanged; only counts.
+unsafe impl std::alloc::GlobalAlloc for Counting {
+    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
+        LIVE_BYTES.fetch_add(layout.size() as i64, std::sync::atomic::Ordering::Relaxed);
+        std::alloc::System.alloc(layout)
+    }
+    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
+        LIVE_BYTES.fetch_sub(layout.size() as i64, std::sync::atomic::Ordering::Relaxed);
+        std::alloc::System.dealloc(ptr, layout)
+    }
+    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
+        LIVE_BYTES.fetch_add(
+            new as i64 - layout.size() as i64,
+            std::sync::atomic::Ordering::Relaxed,
+        );
+        std::alloc::System.realloc(ptr, layout, new)
+    }
+}
+
+#[global_allocator]
+static ALLOCATOR: Counting = Counting;
+
+fn live_bytes() -> i64 {
+    LIVE_BYTES.load(std::sync::atomic::Ordering::Relaxed)
+}
 
 /// The two tests measure the process's memory: one at a time.
 static ONE_AT_A_TIME: std::sync::Mutex<()> = std::sync::Mutex::new(());
@@ -57,8 +90,8 @@ fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
     let scenes = every_scene();
     let gpu = Gpu::open();
     let baseline = gpu.device.allocated_bytes();
-    let mut resident = Vec::new();
-    for round in 0..2 {
+    let (mut resident, mut live) = (Vec::new(), Vec::new());
+    for round in 0..4 {
         for scene in &scenes {
             let mut headless = Headless::new(&gpu.device, scene, 64, 48, false)
                 .unwrap_or_else(|e| panic!("{}: {e}", scene.source));
@@ -75,17 +108,37 @@ fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
             );
         }
         resident.push(resident_bytes());
+        live.push(live_bytes());
     }
-    let (first, second) = (resident[0] as f64, resident[1] as f64);
+    let mib = |b: u64| b as f64 / 1048576.0;
     eprintln!(
-        "{} scenes twice: resident {:.1} MiB after round 1, {:.1} MiB after round 2",
+        "{} scenes, four rounds: resident {:?} MiB; Rust heap {:?} MiB",
         scenes.len(),
-        first / 1048576.0,
-        second / 1048576.0
+        resident
+            .iter()
+            .map(|&b| (mib(b) * 10.0).round() / 10.0)
+            .collect::<Vec<_>>(),
+        live.iter()
+            .map(|&b| (mib(b as u64) * 100.0).round() / 100.0)
+            .collect::<Vec<_>>()
     );
+    // Our own heap returns to the same size every round (a few KiB of lazily made statics aside).
     assert!(
-        second <= first * 1.05,
-        "resident memory grew from {first} to {second} bytes"
+        (live[3] - live[0]).abs() < 256 << 10,
+        "the Rust heap went from {} to {} bytes",
+        live[0],
+        live[3]
+    );
+    // Resident memory once warm. lavapipe's and the validation layer's caches and the C heap's
+    // arenas fill over the first rounds (measured over 7 rounds without Sponza: 195, 264, 279,
+    // 282, 274, 281, 277 MiB; the Rust heap above stays flat to the byte, so the growth is not
+    // ours), and rounds then differ by a few percent either way: the fourth round is compared
+    // with the third, with room for that noise.
+    assert!(
+        resident[3] as f64 <= resident[2] as f64 * 1.10,
+        "resident memory grew from {} to {} bytes",
+        resident[2],
+        resident[3]
     );
     // The validation layer reports any Vulkan object still alive at teardown.
     gpu.finish();

@@ -274,6 +274,220 @@ fn viewer_keeps_its_scene_when_a_loaded_one_does_not_fit_the_device() {
     );
 }
 
+/// The soak's script for `frames` frames. Up to `settle`, a sweep that builds every pipeline the
+/// walk can ask for (each technique with self-shadow, alpha test and double-siding on and off, split
+/// view on), so the renderer's pipeline cache (kept by design: a change back is free) is full
+/// before memory is judged. Then a deterministic random walk over the viewer's parameters:
+/// technique changes, every slider and toggle of the material and light panels within its range,
+/// the model's shape, tiling and position, split view on and off, FXAA and greyscale, resizes (1x1
+/// included). Two frames before every memory sample the preset is reloaded and the window sized
+/// back to 640x480 (a scene reload every 100 frames), so every sample sees the same content.
+/// Tessellation factors and subdivisions stay moderate: the walk is about leaks, not the triangle
+/// budget (the stability suite's part).
+fn soak_script(frames: u64, settle: u64) -> Vec<String> {
+    use tmtechs::app::params::{LIGHT_PARAMS, MATERIAL_PARAMS};
+    use tmtechs::permutation::Technique;
+    let preset = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/presets/pom.xml");
+    let mut steps = Vec::new();
+    let mut frame = 5;
+    for t in Technique::COMPILED {
+        let mut at = |s: &str| {
+            steps.push(format!("{frame}:{s}"));
+            frame += 2;
+        };
+        at(&format!("material.technique={}", t.name()));
+        at("settings.split=normal");
+        at("settings.split=none");
+        for (key, applies) in [
+            ("self_shadow", t.supports_self_shadow()),
+            ("alpha_test", t.supports_alpha_test()),
+            ("double_sided", true),
+        ] {
+            if applies {
+                at(&format!("material.{key}=true"));
+                at(&format!("material.{key}=false"));
+            }
+        }
+    }
+    assert!(frame < settle, "the sweep needs {frame} frames");
+    let mut state = 0x2545_f491_4f6c_dd1du64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    frame = settle.max(frame) - settle.max(frame) % 100 + 5;
+    while frame < frames {
+        let at = |s: String| format!("{frame}:{s}");
+        let unit = |r: u64| (r % 1000) as f32 / 999.0;
+        match next() % 100 {
+            0..=11 => {
+                let t = Technique::COMPILED[(next() % Technique::COMPILED.len() as u64) as usize];
+                steps.push(at(format!("material.technique={}", t.name())));
+            }
+            12..=49 => {
+                let p = &MATERIAL_PARAMS[(next() % MATERIAL_PARAMS.len() as u64) as usize];
+                // Pairs that must stay ordered, and the costly tessellation numbers, are set apart.
+                if [
+                    "min_layers",
+                    "max_layers",
+                    "tess_dist_min",
+                    "tess_dist_max",
+                    "tess_factor",
+                ]
+                .contains(&p.key)
+                {
+                    let layers = 2 + next() % 60;
+                    steps.push(at("material.min_layers=1".into()));
+                    steps.push(at(format!("material.max_layers={layers}")));
+                    steps.push(at(format!("material.min_layers={}", 1 + next() % layers)));
+                    steps.push(at(format!("material.tess_factor={}", 1 + next() % 16)));
+                } else {
+                    let value = random_value(p.kind, &mut next);
+                    steps.push(at(format!("material.{}={value}", p.key)));
+                }
+            }
+            50..=64 => {
+                let p = &LIGHT_PARAMS[(next() % LIGHT_PARAMS.len() as u64) as usize];
+                let value = random_value(p.kind, &mut next);
+                steps.push(at(format!("light0.{}={value}", p.key)));
+            }
+            65..=74 => {
+                let shapes = [
+                    "plane",
+                    "cube",
+                    "sphere",
+                    "cylinder",
+                    "torus",
+                    "disk",
+                    "icosahedron",
+                ];
+                steps.push(at(match next() % 3 {
+                    0 => format!(
+                        "model.shape={}",
+                        shapes[(next() % shapes.len() as u64) as usize]
+                    ),
+                    1 => format!("model.tiling={}", 1 + next() % 8),
+                    _ => format!("model.position=0,{},0", unit(next()) - 0.5),
+                }));
+            }
+            75..=84 => {
+                let key = ["settings.fxaa", "settings.greyscale"][(next() % 2) as usize];
+                steps.push(at(format!("{key}={}", next() % 2 == 0)));
+            }
+            85..=92 => {
+                let split = if next() % 2 == 0 { "none" } else { "normal" };
+                steps.push(at(format!("settings.split={split}")));
+            }
+            _ => {
+                let sizes = ["640x480", "1x1", "320x200", "800x600", "17x400"];
+                steps.push(at(format!(
+                    "size={}",
+                    sizes[(next() % sizes.len() as u64) as usize]
+                )));
+            }
+        }
+        frame += 3 + next() % 5;
+        // The reset before the sample at the next multiple of 100.
+        let sample = frame - frame % 100 + 100;
+        if frame + 6 >= sample {
+            steps.push(format!("{}:scene={}", sample - 3, preset.display()));
+            steps.push(format!("{}:size=640x480", sample - 3));
+            frame = sample + 3;
+        }
+    }
+    steps
+}
+
+/// A random value for a panel widget, within its range.
+fn random_value(kind: tmtechs::app::params::Kind, next: &mut impl FnMut() -> u64) -> String {
+    use tmtechs::app::params::Kind;
+    match kind {
+        Kind::Slider { min, max } => {
+            format!("{}", min + (max - min) * (next() % 1000) as f32 / 999.0)
+        }
+        Kind::Whole { min, max } => format!("{}", min + (next() % u64::from(max - min + 1)) as u32),
+        Kind::Toggle => format!("{}", next() % 2 == 0),
+    }
+}
+
+/// Runs the soak for `frames` frames and checks its memory log: after the first `settle` frames
+/// the GPU allocator's bytes grow by no more than 5%, and resident memory by no more than
+/// `resident_growth` (a fraction).
+fn soak(frames: u64, settle: u64, resident_growth: f64) {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let log = dir.join(format!("soak-{frames}.log"));
+    let _ = std::fs::remove_file(&log);
+    let mut args: Vec<String> = ["--preset", "pom", "--size", "640x480", "--frames"]
+        .map(String::from)
+        .to_vec();
+    args.push(frames.to_string());
+    args.push("--memory-log".into());
+    args.push(log.display().to_string());
+    for step in soak_script(frames, settle) {
+        args.push("--at".into());
+        args.push(step);
+    }
+    let refs: Vec<&str> = args.iter().map(String::as_str).collect();
+    let (_, img) = view_validated(&format!("soak-{frames}"), &refs);
+    assert!(img.width() > 0);
+    let samples: Vec<(u64, u64, u64)> = std::fs::read_to_string(&log)
+        .expect("the memory log")
+        .lines()
+        .map(|l| {
+            let v: Vec<u64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
+            (v[0], v[1], v[2])
+        })
+        .collect();
+    assert_eq!(samples.len() as u64, frames / 100, "{samples:?}");
+    eprintln!("soak of {frames} frames: frame, resident MiB, GPU MiB");
+    for (f, r, g) in &samples {
+        eprintln!(
+            "  {f} {:.1} {:.1}",
+            *r as f64 / 1048576.0,
+            *g as f64 / 1048576.0
+        );
+    }
+    let after: Vec<&(u64, u64, u64)> = samples.iter().filter(|s| s.0 >= settle).collect();
+    let (first, rest) = after
+        .split_first()
+        .expect("samples after the settling frames");
+    for s in rest {
+        assert!(
+            s.1 as f64 <= first.1 as f64 * (1.0 + resident_growth),
+            "resident memory grew from {} to {} bytes by frame {}",
+            first.1,
+            s.1,
+            s.0
+        );
+        assert!(
+            s.2 as f64 <= first.2 as f64 * 1.05,
+            "GPU memory grew from {} to {} bytes by frame {}",
+            first.2,
+            s.2,
+            s.0
+        );
+    }
+}
+
+#[test]
+fn viewer_soak_shows_no_memory_growth() {
+    // `make test` runs a short soak; scripts/soak.sh runs the long one (TMTECHS_SOAK_FRAMES=3000).
+    let frames = std::env::var("TMTECHS_SOAK_FRAMES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(500);
+    if frames >= 1000 {
+        soak(frames, 500, 0.05);
+    } else {
+        // The short run ends while lavapipe's and the validation layer's own memory still warms
+        // up (measured: 214.7, 222.0, 228.1 MiB at frames 300, 400, 500, while the GPU bytes
+        // stayed at 6.8 MiB), so it allows 15%; the long run holds the 5%.
+        soak(frames, 300, 0.15);
+    }
+}
+
 #[test]
 fn viewer_rejects_a_bad_script_before_opening() {
     let output = Command::new(env!("CARGO_BIN_EXE_tmtechs"))

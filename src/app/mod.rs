@@ -37,6 +37,17 @@ pub enum ScriptAction {
     Load(PathBuf),
 }
 
+/// How often the memory log (`ViewerOptions::memory_log`) gets a line, in frames.
+pub const MEMORY_LOG_EVERY: u64 = 100;
+
+/// Resident memory of this process in bytes (Linux `/proc/self/statm`; 0 elsewhere).
+fn resident_bytes() -> u64 {
+    std::fs::read_to_string("/proc/self/statm")
+        .ok()
+        .and_then(|s| s.split_whitespace().nth(1)?.parse::<u64>().ok())
+        .map_or(0, |pages| pages * 4096)
+}
+
 /// How to run the viewer.
 #[derive(Clone, Debug)]
 pub struct ViewerOptions {
@@ -48,6 +59,9 @@ pub struct ViewerOptions {
     pub frames: Option<u64>,
     /// Save the last frame (with the panels) here.
     pub screenshot: Option<PathBuf>,
+    /// Every [`MEMORY_LOG_EVERY`] frames, append `frame resident_bytes gpu_allocated_bytes` here
+    /// (for soak tests: memory that grows over a long session is a leak).
+    pub memory_log: Option<PathBuf>,
     pub script: Vec<(u64, ScriptAction)>,
 }
 
@@ -353,6 +367,25 @@ impl Viewer {
             Err(e) => return self.fail(event_loop, e.into()),
         }
         self.frames += 1;
+        if self.frames.is_multiple_of(MEMORY_LOG_EVERY) {
+            if let (Some(log), Some(gpu)) = (&self.options.memory_log, &self.gpu) {
+                let line = format!(
+                    "{} {} {}\n",
+                    self.frames,
+                    resident_bytes(),
+                    gpu.device.allocated_bytes()
+                );
+                let written = std::fs::OpenOptions::new()
+                    .create(true)
+                    .append(true)
+                    .open(log)
+                    .and_then(|mut f| std::io::Write::write_all(&mut f, line.as_bytes()));
+                if let Err(e) = written {
+                    let e = ViewerError::Window(format!("cannot write {}: {e}", log.display()));
+                    return self.fail(event_loop, e);
+                }
+            }
+        }
         if self.options.frames.is_some_and(|n| self.frames >= n) {
             event_loop.exit();
         }
