@@ -374,10 +374,14 @@ fn soak_script(frames: u64, settle: u64) -> Vec<String> {
             }
             75..=84 => {
                 let key = ["settings.fxaa", "settings.greyscale"][(next() % 2) as usize];
-                steps.push(at(format!("{key}={}", next() % 2 == 0)));
+                steps.push(at(format!("{key}={}", next().is_multiple_of(2))));
             }
             85..=92 => {
-                let split = if next() % 2 == 0 { "none" } else { "normal" };
+                let split = if next().is_multiple_of(2) {
+                    "none"
+                } else {
+                    "normal"
+                };
                 steps.push(at(format!("settings.split={split}")));
             }
             _ => {
@@ -408,7 +412,7 @@ fn random_value(kind: tmtechs::app::params::Kind, next: &mut impl FnMut() -> u64
             format!("{}", min + (max - min) * (next() % 1000) as f32 / 999.0)
         }
         Kind::Whole { min, max } => format!("{}", min + (next() % u64::from(max - min + 1)) as u32),
-        Kind::Toggle => format!("{}", next() % 2 == 0),
+        Kind::Toggle => format!("{}", next().is_multiple_of(2)),
     }
 }
 
