@@ -183,12 +183,20 @@ struct BenchArgs {
     /// Image size (default 320x240; 128x96 with --quick).
     #[arg(long, value_parser = parse_size)]
     size: Option<(u32, u32)>,
-    /// Measured frames per technique and view (default 60; 5 with --quick).
+    /// Measured frames each technique and view needs at least; rounds go on until the medians'
+    /// intervals converge (default 60; 6 with --quick).
     #[arg(long)]
     frames: Option<u32>,
-    /// Discarded warm-up frames before them (default 10; 2 with --quick).
+    /// Discarded warm-up frames per technique and view before the rounds (default 10; 2 with
+    /// --quick).
     #[arg(long)]
     warmup: Option<u32>,
+    /// Measured frames per technique and view in each round (default 5; 3 with --quick).
+    #[arg(long, value_name = "N")]
+    frames_per_round: Option<u32>,
+    /// No timing round starts after this many seconds of rounds (default 90; 5 with --quick).
+    #[arg(long, value_name = "SECONDS")]
+    max_seconds: Option<f64>,
     /// Output folder.
     #[arg(long, default_value = "target/tmtechs-bench")]
     out: PathBuf,
@@ -520,11 +528,24 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     if let Some(w) = args.warmup {
         config.warmup = w;
     }
+    if let Some(f) = args.frames_per_round {
+        if f == 0 {
+            bail!("--frames-per-round must be at least 1");
+        }
+        config.frames_per_visit = f;
+    }
+    if let Some(s) = args.max_seconds {
+        if !(s.is_finite() && s >= 0.0) {
+            bail!("--max-seconds must be a number of seconds, at least 0 (got {s})");
+        }
+        config.max_seconds = s;
+    }
     let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let report = tmtechs::bench::run::run(&device, &config)?;
     drop(device);
     print!("{}", report.table());
+    println!("{}", report.rounds_text());
     println!(
         "wrote {} (results.json, results.csv, report.md, error_vs_time.png/.svg, images/) in {:.1} s",
         config.out_dir.display(),

@@ -24,6 +24,8 @@ fn small(name: &str, techniques: &[Technique], views: &[f64]) -> BenchConfig {
         height: 72,
         frames: 1,
         warmup: 0,
+        // Correctness needs one round of timing, not converged medians.
+        max_seconds: 0.0,
         ..BenchConfig::quick(out_dir(name))
     }
 }
@@ -49,6 +51,8 @@ fn quick_run_writes_every_output_and_the_schema() {
     let config = BenchConfig {
         frames: 2,
         warmup: 1,
+        frames_per_visit: 1,
+        max_seconds: 0.0,
         ..BenchConfig::quick(dir.clone())
     };
     let report = run(&gpu.device, &config).unwrap();
@@ -56,6 +60,7 @@ fn quick_run_writes_every_output_and_the_schema() {
         "results.json",
         "results.csv",
         "report.md",
+        "report.html",
         "error_vs_time.png",
         "error_vs_time.svg",
     ] {
@@ -97,6 +102,31 @@ fn quick_run_writes_every_output_and_the_schema() {
     }
     let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + report.results.len());
+    // A time cap of 0 s stops after one round of 1 frame per row: under the 2 frames every row
+    // needs, so every row is marked not converged, and the report says why it stopped.
+    assert_eq!(json["rounds"]["rounds"], 1);
+    assert_eq!(json["rounds"]["stop"], "time_cap");
+    for r in results {
+        assert_eq!(r["converged"], false);
+        assert_eq!(r["gpu_ms"]["samples"], 1);
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("1 interleaved rounds") && md.contains("not converged"));
+    // report.html: well-formed, every image it names exists, every table row has every column.
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    let (images, rows) = tmtechs::bench::html::page_contents(&html).unwrap();
+    assert_eq!(images.len(), 1 + 2 * report.results.len());
+    for image in &images {
+        assert!(
+            dir.join(image).is_file(),
+            "report.html names {image}, which is missing"
+        );
+    }
+    assert_eq!(rows.len(), 1 + report.results.len());
+    assert!(
+        rows.iter().all(|n| *n == BenchReport::TABLE_COLUMNS.len()),
+        "{rows:?}"
+    );
     gpu.finish();
 }
 

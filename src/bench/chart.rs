@@ -1,6 +1,11 @@
 //! `error_vs_time.png` / `.svg`: mean texel error against GPU time, log-log, one panel per view
-//! angle, one point per technique and setting, the Pareto front (no other point is both faster and
-//! more accurate) drawn as a line.
+//! angle, one point per technique and setting with the median's 95% interval as a horizontal error
+//! bar (a hollow point where the interval did not converge), the Pareto front (no other point is
+//! both faster and more accurate) drawn as a black line. In a sweep each technique's points are
+//! joined in the order of the swept parameter, with its first and last values written at the ends.
+//!
+//! The ticks are chosen here, not by plotters: its log axis puts ticks only at round numbers, so a
+//! panel whose times fall within a narrow range had no labels at all.
 
 use super::report::BenchResult;
 use plotters::coord::Shift;
@@ -73,26 +78,36 @@ where
     views.sort_by(f64::total_cmp);
     views.dedup();
     let titled = root.titled(
-        "mean texel error against GPU time (scene pass, median)",
+        "mean texel error against GPU time (scene pass, median and its 95% interval)",
         ("sans-serif", 24),
     )?;
     // The legend gets a strip of its own on the right, so it never hides a point.
-    let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 160);
+    let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
     for (i, name) in techniques.iter().enumerate() {
         let colour = PALETTE[i % PALETTE.len()];
         let y = 40 + 22 * i as i32;
         legend.draw(&Circle::new((16, y), 5, colour.filled()))?;
         legend.draw(&Text::new(name.clone(), (28, y - 7), ("sans-serif", 14)))?;
     }
+    let y = 50 + 22 * techniques.len() as i32;
+    legend.draw(&Circle::new((16, y), 5, BLACK.stroke_width(1)))?;
+    legend.draw(&Text::new("not converged", (28, y - 7), ("sans-serif", 14)))?;
+    legend.draw(&PathElement::new(
+        vec![(8, y + 22), (24, y + 22)],
+        BLACK.stroke_width(1),
+    ))?;
+    legend.draw(&Text::new("Pareto front", (28, y + 15), ("sans-serif", 14)))?;
+
     let columns = views.len().clamp(1, 3);
     let rows = views.len().div_ceil(columns).max(1);
     let panels = plots.split_evenly((rows, columns));
-    let (tmin, tmax) = bounds(results.iter().map(|r| r.gpu_ms.median));
-    let (emin, emax) = bounds(
-        results
-            .iter()
-            .map(|r| r.uv_error_texels.mean.max(ERROR_FLOOR)),
-    );
+    let (tmin, tmax) = bounds(results.iter().flat_map(|r| {
+        let [lo, hi] = r.gpu_ms.median_ci95.unwrap_or([r.gpu_ms.median; 2]);
+        [lo, r.gpu_ms.median, hi]
+    }));
+    let (emin, emax) = bounds(results.iter().map(error_of));
+    let (x_ticks, x_decimals) = log_ticks(tmin, tmax);
+    let (y_ticks, y_decimals) = log_ticks(emin, emax);
     for (panel, view) in panels.iter().zip(&views) {
         let mut chart = ChartBuilder::on(panel)
             .caption(
@@ -102,35 +117,110 @@ where
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(56)
-            .build_cartesian_2d((tmin..tmax).log_scale(), (emin..emax).log_scale())?;
+            .build_cartesian_2d(
+                (tmin..tmax).log_scale().with_key_points(x_ticks.clone()),
+                (emin..emax).log_scale().with_key_points(y_ticks.clone()),
+            )?;
         chart
             .configure_mesh()
             .x_desc("GPU ms")
             .y_desc("mean texel error")
-            .x_labels(6)
-            .y_labels(6)
-            .x_label_formatter(&|v| format!("{v:.3}"))
-            .y_label_formatter(&|v| format!("{v:.3}"))
+            .x_label_formatter(&|v| format!("{v:.x_decimals$}"))
+            .y_label_formatter(&|v| format!("{v:.y_decimals$}"))
             .light_line_style(WHITE.mix(0.0))
             .label_style(("sans-serif", 12))
             .draw()?;
         let here: Vec<&BenchResult> = results.iter().filter(|r| r.view_deg == *view).collect();
-        let point = |r: &BenchResult| (r.gpu_ms.median, r.uv_error_texels.mean.max(ERROR_FLOOR));
+        let point = |r: &BenchResult| (r.gpu_ms.median, error_of(r));
         chart.draw_series(LineSeries::new(
             pareto_front(&here, |r| point(r)),
             BLACK.stroke_width(1),
         ))?;
         for (i, name) in techniques.iter().enumerate() {
             let colour = PALETTE[i % PALETTE.len()];
-            let points: Vec<_> = here
+            let mine: Vec<&BenchResult> = here
                 .iter()
+                .copied()
                 .filter(|r| &r.technique == name)
-                .map(|r| point(r))
                 .collect();
-            chart.draw_series(points.iter().map(|p| Circle::new(*p, 4, colour.filled())))?;
+            for series in sweep_series(&mine) {
+                let line: Vec<(f64, f64)> = series.points.iter().map(|r| point(r)).collect();
+                chart.draw_series(LineSeries::new(line.clone(), colour.stroke_width(1)))?;
+                let label = |text: String, at: (f64, f64)| {
+                    Text::new(text, at, ("sans-serif", 11).into_font().color(&colour))
+                };
+                if let (Some(first), Some(last)) = (line.first(), line.last()) {
+                    chart.draw_series([
+                        label(series.first_label.clone(), *first),
+                        label(series.last_label.clone(), *last),
+                    ])?;
+                }
+            }
+            chart.draw_series(mine.iter().filter_map(|r| {
+                let [lo, hi] = r.gpu_ms.median_ci95?;
+                let (x, y) = point(r);
+                Some(ErrorBar::new_horizontal(
+                    y,
+                    lo,
+                    x,
+                    hi,
+                    colour.stroke_width(1),
+                    6,
+                ))
+            }))?;
+            chart.draw_series(mine.iter().map(|r| {
+                let style = match r.converged {
+                    true => colour.filled(),
+                    false => colour.stroke_width(1),
+                };
+                Circle::new(point(r), 4, style)
+            }))?;
         }
     }
     Ok(())
+}
+
+/// The chart's error value of a row (a log axis has no zero).
+fn error_of(r: &BenchResult) -> f64 {
+    r.uv_error_texels.mean.max(ERROR_FLOOR)
+}
+
+/// One technique's sweep of one parameter, in its order, with the labels of its two ends.
+struct Series<'a> {
+    points: Vec<&'a BenchResult>,
+    first_label: String,
+    last_label: String,
+}
+
+/// A technique's rows grouped by the parameter they sweep, each sorted by its value; rows outside
+/// a sweep (and sweeps of one point) make no series.
+fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
+    let mut parameters: Vec<&str> = rows.iter().filter_map(|r| r.swept.as_deref()).collect();
+    parameters.sort();
+    parameters.dedup();
+    parameters
+        .into_iter()
+        .filter_map(|parameter| {
+            let value = |r: &BenchResult| r.settings.get(parameter).copied().unwrap_or(0.0);
+            let mut points: Vec<&BenchResult> = rows
+                .iter()
+                .copied()
+                .filter(|r| r.swept.as_deref() == Some(parameter))
+                .collect();
+            points.sort_by(|a, b| value(a).total_cmp(&value(b)));
+            let unit = match parameter {
+                "max_layers" => "layers",
+                "binary_steps" => "binary steps",
+                "tess_factor" => "tess factor",
+                other => other,
+            };
+            (points.len() > 1).then(|| Series {
+                first_label: format!("{}", value(points[0])),
+                last_label: format!("{} {unit}", value(points[points.len() - 1])),
+                points,
+            })
+        })
+        .collect()
 }
 
 /// Log-axis bounds with a margin; never empty.
@@ -142,6 +232,51 @@ fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
         return (0.1, 10.0);
     }
     (lo / 1.5, (hi * 1.5).max(lo * 2.0))
+}
+
+/// Ticks for a log axis over `[lo, hi]` (`0 < lo < hi`): at least three, at 1-2-5 steps per decade
+/// when the range spans enough decades, at every integer mantissa when it spans less, and evenly
+/// spaced round values when it is narrower still; with the number of decimals that tells them
+/// apart.
+pub fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
+    let decade_ticks = |mantissas: &[f64]| -> Vec<f64> {
+        let (first, last) = (lo.log10().floor() as i32, hi.log10().ceil() as i32);
+        (first..=last)
+            .flat_map(|e| mantissas.iter().map(move |m| m * 10f64.powi(e)))
+            .filter(|v| (lo..=hi).contains(v))
+            .collect()
+    };
+    let mut ticks = decade_ticks(&[1.0, 2.0, 5.0]);
+    if ticks.len() < 3 {
+        ticks = decade_ticks(&[1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0]);
+    }
+    if ticks.len() < 3 {
+        let step = nice_step((hi - lo) / 4.0);
+        let first = (lo / step).ceil() as i64;
+        let last = (hi / step).floor() as i64;
+        ticks = (first..=last).map(|i| i as f64 * step).collect();
+    }
+    // Enough decimals that neighbours print differently, and the smallest tick shows a digit.
+    let decimals = (0..=9)
+        .find(|d| {
+            let text: Vec<String> = ticks.iter().map(|v| format!("{v:.d$}")).collect();
+            text.windows(2).all(|p| p[0] != p[1])
+                && ticks
+                    .first()
+                    .is_none_or(|v| format!("{v:.d$}").parse::<f64>().is_ok_and(|p| p > 0.0))
+        })
+        .unwrap_or(9);
+    (ticks, decimals)
+}
+
+/// The round step (1, 2 or 5 times a power of ten) nearest above `raw`.
+fn nice_step(raw: f64) -> f64 {
+    let power = 10f64.powf(raw.log10().floor());
+    [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|s| *s >= raw)
+        .unwrap_or(10.0 * power)
 }
 
 /// The points no other point beats in both time and error, by increasing time.
@@ -173,5 +308,26 @@ mod tests {
         ];
         let front = pareto_front(&pts, |p| *p);
         assert_eq!(front, vec![(0.5, 9.0), (1.0, 5.0), (2.0, 2.5), (4.0, 1.0)]);
+    }
+
+    /// Every axis gets at least three labelled ticks inside its range, whether it spans decades
+    /// or a few percent (the sweep at 160x120 had times within 0.5 to 0.55 ms and no labels).
+    #[test]
+    fn log_axes_always_have_distinct_labelled_ticks() {
+        for (lo, hi) in [
+            (0.001, 100.0),
+            (0.3, 4.0),
+            (0.33, 0.83),
+            (0.50, 0.55),
+            (1.234, 1.236),
+            (2000.0, 2600.0),
+        ] {
+            let (ticks, decimals) = log_ticks(lo, hi);
+            assert!(ticks.len() >= 3, "{lo}..{hi}: {ticks:?}");
+            assert!(ticks.len() <= 20, "{lo}..{hi}: {ticks:?}");
+            assert!(ticks.iter().all(|t| (lo..=hi).contains(t)), "{ticks:?}");
+            let labels: Vec<String> = ticks.iter().map(|v| format!("{v:.decimals$}")).collect();
+            assert!(labels.windows(2).all(|p| p[0] != p[1]), "{labels:?}");
+        }
     }
 }

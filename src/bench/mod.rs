@@ -3,9 +3,11 @@
 
 pub mod chart;
 pub mod ground_truth;
+pub mod html;
 pub mod metrics;
 pub mod oracle;
 pub mod outputs;
 pub mod report;
+pub mod rounds;
 pub mod run;
 pub mod stats;

@@ -2,6 +2,7 @@
 //! `results.csv` and `report.md`.
 
 use super::metrics::TexelError;
+use super::rounds::RoundsSummary;
 use super::stats::TimeStats;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -15,8 +16,13 @@ pub struct BenchResult {
     pub view_deg: f64,
     /// The parameters that define this point (layer counts, binary steps, tessellation factor).
     pub settings: BTreeMap<String, f64>,
+    /// In a sweep, the parameter this row's series varies; `None` outside sweeps.
+    pub swept: Option<String>,
     /// Scene pass GPU time per frame, ms.
     pub gpu_ms: TimeStats,
+    /// Whether `gpu_ms`'s median interval reached the target half-width (with enough frames);
+    /// a row that did not is marked in every output.
+    pub converged: bool,
     /// Post pass (tone map) GPU time per frame, ms.
     pub post_ms: TimeStats,
     /// Fragment shader invocations of the scene pass (pipeline statistics), if counted.
@@ -52,6 +58,8 @@ pub struct BenchReport {
     pub texture_size: [u32; 2],
     pub height_scale: f64,
     pub wall_seconds: f64,
+    /// How the timing rounds ran and why they stopped.
+    pub rounds: RoundsSummary,
     pub results: Vec<BenchResult>,
 }
 
@@ -63,6 +71,16 @@ fn settings_text(settings: &BTreeMap<String, f64>) -> String {
         .join(" ")
 }
 
+/// `"1.23%"`, or `"-"` without an interval.
+fn half_width_text(t: &TimeStats) -> String {
+    t.ci_half_width()
+        .map(|h| format!("{:.2}%", 100.0 * h))
+        .unwrap_or_else(|| "-".into())
+}
+
+/// The mark of a row whose interval did not reach the target, in the table and report.
+pub const NOT_CONVERGED: &str = "not converged";
+
 impl BenchReport {
     pub fn write_json(&self, path: &Path) -> Result<(), String> {
         let text = serde_json::to_string_pretty(self).map_err(|e| e.to_string())?;
@@ -70,14 +88,21 @@ impl BenchReport {
     }
 
     pub fn write_csv(&self, path: &Path) -> Result<(), String> {
+        std::fs::write(path, self.csv())
+            .map_err(|e| format!("cannot write {}: {e}", path.display()))
+    }
+
+    /// The text of `results.csv`.
+    pub fn csv(&self) -> String {
         let mut out = String::from(
-            "technique,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
+            "technique,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
+            let ci = r.gpu_ms.median_ci95;
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.view_deg,
                 settings_text(&r.settings),
@@ -85,6 +110,10 @@ impl BenchReport {
                 r.gpu_ms.min,
                 r.gpu_ms.p90,
                 r.gpu_ms.max,
+                opt(ci.map(|c| c[0])),
+                opt(ci.map(|c| c[1])),
+                r.gpu_ms.samples,
+                r.converged,
                 r.post_ms.median,
                 r.fragments.map(|f| f.to_string()).unwrap_or_default(),
                 opt(r.ns_per_fragment),
@@ -98,40 +127,96 @@ impl BenchReport {
             )
             .unwrap();
         }
-        std::fs::write(path, out).map_err(|e| format!("cannot write {}: {e}", path.display()))
+        out
+    }
+
+    /// The column names of `table`, also the columns of report.html's table.
+    pub const TABLE_COLUMNS: [&'static str; 14] = [
+        "technique",
+        "view",
+        "settings",
+        "GPU ms (median)",
+        "95% interval",
+        "p90",
+        "spread",
+        "ns/fragment",
+        "texel error mean",
+        "p95",
+        "> 1 texel",
+        "coverage mismatch",
+        "image RMSE",
+        "FLIP",
+    ];
+
+    /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
+    pub fn table_cells(&self) -> Vec<[String; 14]> {
+        let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
+        self.results
+            .iter()
+            .map(|r| {
+                let interval = match r.converged {
+                    true => format!("±{}", half_width_text(&r.gpu_ms)),
+                    false => format!("±{} {NOT_CONVERGED}", half_width_text(&r.gpu_ms)),
+                };
+                [
+                    r.technique.clone(),
+                    r.view_deg.to_string(),
+                    settings_text(&r.settings),
+                    format!("{:.3}", r.gpu_ms.median),
+                    interval,
+                    format!("{:.3}", r.gpu_ms.p90),
+                    format!("{:.1}%", 100.0 * r.gpu_ms.spread),
+                    dash(r.ns_per_fragment.map(|v| format!("{v:.1}"))),
+                    format!("{:.3}", r.uv_error_texels.mean),
+                    format!("{:.3}", r.uv_error_texels.p95),
+                    format!("{:.1}%", 100.0 * r.over_1_texel),
+                    format!("{:.2}%", 100.0 * r.coverage_mismatch),
+                    dash(r.image_rmse.map(|v| format!("{v:.4}"))),
+                    dash(r.image_flip.map(|v| format!("{v:.4}"))),
+                ]
+            })
+            .collect()
     }
 
     /// The table of `report.md`, also printed at the end of a run.
     pub fn table(&self) -> String {
-        let mut out = String::from(
-            "| technique | view | settings | GPU ms (median) | p90 | ns/fragment | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE | FLIP |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        let mut out = format!(
+            "| {} |\n|{}\n",
+            Self::TABLE_COLUMNS.join(" | "),
+            "---|".repeat(Self::TABLE_COLUMNS.len())
         );
-        for r in &self.results {
-            writeln!(
-                out,
-                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.3} | {:.1}% | {:.2}% | {} | {} |",
-                r.technique,
-                r.view_deg,
-                settings_text(&r.settings),
-                r.gpu_ms.median,
-                r.gpu_ms.p90,
-                r.ns_per_fragment
-                    .map(|v| format!("{v:.1}"))
-                    .unwrap_or_else(|| "-".into()),
-                r.uv_error_texels.mean,
-                r.uv_error_texels.p95,
-                100.0 * r.over_1_texel,
-                100.0 * r.coverage_mismatch,
-                r.image_rmse
-                    .map(|v| format!("{v:.4}"))
-                    .unwrap_or_else(|| "-".into()),
-                r.image_flip
-                    .map(|v| format!("{v:.4}"))
-                    .unwrap_or_else(|| "-".into()),
-            )
-            .unwrap();
+        for cells in self.table_cells() {
+            writeln!(out, "| {} |", cells.join(" | ")).unwrap();
         }
         out
+    }
+
+    /// What the rounds did, one paragraph: how many ran, why they stopped, which rows converged.
+    pub fn rounds_text(&self) -> String {
+        let r = &self.rounds;
+        let mut text = format!(
+            "Timing: {} interleaved rounds in {:.1} s ({} frames per row per round, order shuffled \
+             with seed {}), after {} warm-up frames per row; stopped because {}. {} of {} rows \
+             converged (95% interval of the median within ±{}% of it, with at least {} frames; \
+             time cap {} s).",
+            r.rounds,
+            r.seconds,
+            r.frames_per_visit,
+            r.seed,
+            self.warmup,
+            r.stop.describe(),
+            r.converged_rows,
+            r.rows,
+            100.0 * r.target_half_width,
+            r.min_frames,
+            r.max_seconds,
+        );
+        if r.converged_rows < r.rows {
+            text.push_str(&format!(
+                " Rows marked *{NOT_CONVERGED}* have a median known less well than that."
+            ));
+        }
+        text
     }
 
     pub fn write_markdown(&self, path: &Path) -> Result<(), String> {
@@ -139,15 +224,13 @@ impl BenchReport {
         writeln!(out, "# tmtechs benchmark\n").unwrap();
         writeln!(
             out,
-            "Device **{}**, driver {}, Vulkan {}. {}x{} pixels, {} frames after {} warm-up frames. \
-             Scene: {}, texture {} ({}x{}), height scale {}. Wall time {:.1} s.\n",
+            "Device **{}**, driver {}, Vulkan {}. {}x{} pixels. Scene: {}, texture {} ({}x{}), \
+             height scale {}. Wall time {:.1} s.\n",
             self.device,
             self.driver,
             self.api,
             self.size[0],
             self.size[1],
-            self.frames,
-            self.warmup,
             self.scene,
             self.texture,
             self.texture_size[0],
@@ -156,18 +239,116 @@ impl BenchReport {
             self.wall_seconds
         )
         .unwrap();
+        writeln!(out, "{}\n", self.rounds_text()).unwrap();
         writeln!(
             out,
-            "GPU ms is the scene pass (timestamp queries), the median over the measured frames. \
-             Texel error is `|uv - uv_exact| * texture size` against the exact ray/bilinear \
-             height-field intersection, over the pixels both cover; `> 1 texel` is the share of \
-             those pixels more than one texel off. Image RMSE is against the `reference` \
-             technique's picture (tone-mapped, [0, 1]); FLIP is NVIDIA's perceptual difference (mean, \
-             [0, 1]) against the same picture.\n"
+            "GPU ms is the scene pass (timestamp queries), the median over the measured frames; \
+             the 95% interval is the distribution-free order-statistics interval of that median \
+             (the true median of this row's frame times lies in it with 95% probability, if the \
+             frames are independent), given as its half-width relative to the median; spread is \
+             (p90 - min) / median. Texel error is `|uv - uv_exact| * texture size` against the \
+             exact ray/bilinear height-field intersection, over the pixels both cover; `> 1 texel` \
+             is the share of those pixels more than one texel off. Image RMSE is against the \
+             `reference` technique's picture (tone-mapped, [0, 1]); FLIP is NVIDIA's perceptual \
+             difference (mean, [0, 1]) against the same picture.\n"
         )
         .unwrap();
         writeln!(out, "![error against time](error_vs_time.png)\n").unwrap();
         out.push_str(&self.table());
         std::fs::write(path, out).map_err(|e| format!("cannot write {}: {e}", path.display()))
+    }
+}
+
+#[cfg(test)]
+pub(crate) mod tests {
+    use super::*;
+    use crate::bench::rounds::StopReason;
+
+    /// A report of two rows, the second not converged, with synthetic numbers.
+    pub(crate) fn synthetic_report() -> BenchReport {
+        let row = |technique: &str, samples: &[f64], converged: bool| BenchResult {
+            technique: technique.into(),
+            view_deg: 45.0,
+            settings: BTreeMap::from([("max_layers".to_string(), 32.0)]),
+            swept: None,
+            gpu_ms: TimeStats::of(samples).unwrap(),
+            converged,
+            post_ms: TimeStats::of(&[0.1]).unwrap(),
+            fragments: Some(1000),
+            ns_per_fragment: Some(1.0),
+            uv_error_texels: TexelError::default(),
+            over_1_texel: 0.0,
+            coverage_mismatch: 0.0,
+            image_rmse: Some(0.01),
+            image_flip: None,
+            compared_pixels: 10,
+            picture: format!("images/{technique}-45deg.png"),
+            error_map: format!("images/{technique}-45deg-error.png"),
+        };
+        BenchReport {
+            tool: "tmtechs test".into(),
+            device: "none".into(),
+            driver: "none".into(),
+            api: "1.3".into(),
+            size: [8, 6],
+            frames: 6,
+            warmup: 0,
+            scene: "synthetic".into(),
+            texture: "none".into(),
+            texture_size: [1, 1],
+            height_scale: 0.1,
+            wall_seconds: 1.0,
+            rounds: RoundsSummary {
+                rounds: 3,
+                stop: StopReason::TimeCap,
+                seconds: 0.5,
+                frames_per_visit: 2,
+                min_frames: 6,
+                target_half_width: 0.02,
+                max_seconds: 0.5,
+                seed: 1,
+                converged_rows: 1,
+                rows: 2,
+            },
+            results: vec![
+                row("pom", &[1.0; 6], true),
+                row("relief", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], false),
+            ],
+        }
+    }
+
+    #[test]
+    fn a_non_converged_row_is_marked_in_every_output() {
+        let report = synthetic_report();
+        let table = report.table();
+        let lines: Vec<&str> = table.lines().collect();
+        assert!(!lines[2].contains(NOT_CONVERGED), "{}", lines[2]);
+        assert!(lines[3].contains(NOT_CONVERGED), "{}", lines[3]);
+        // Every table line has one cell per column.
+        for line in &lines {
+            assert_eq!(
+                line.matches('|').count(),
+                BenchReport::TABLE_COLUMNS.len() + 1
+            );
+        }
+        let csv = report.csv();
+        let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
+        let column = header.iter().position(|c| *c == "converged").unwrap();
+        let cell = |row: usize| {
+            csv.lines()
+                .nth(row)
+                .unwrap()
+                .split(',')
+                .nth(column)
+                .unwrap()
+        };
+        assert_eq!((cell(1), cell(2)), ("true", "false"));
+        let json = serde_json::to_value(&report).unwrap();
+        assert_eq!(json["results"][1]["converged"], false);
+        assert_eq!(json["rounds"]["stop"], "time_cap");
+        assert!(json["results"][1]["gpu_ms"]["median_ci95"].is_array());
+        let text = report.rounds_text();
+        assert!(text.contains("3 interleaved rounds") && text.contains("time cap was reached"));
+        assert!(text.contains("1 of 2 rows converged"), "{text}");
     }
 }

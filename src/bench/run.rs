@@ -1,12 +1,15 @@
-//! The benchmark run: for every technique and setting, at every view, time the frames with GPU
-//! timestamps, then draw one measuring frame and compare its texture coordinates with the exact
-//! oracle and its picture with the reference technique's (DESIGN section 9).
+//! The benchmark run (DESIGN section 9), in two phases. First, for every technique and setting at
+//! every view, one measuring frame: its texture coordinates against the exact oracle, its picture
+//! against the reference technique's. Then the timing: a renderer per setting, all alive at once,
+//! timed in interleaved rounds over every setting and view until the medians are known well
+//! enough (`rounds.rs`), so a slow stretch of the machine spreads over all rows alike.
 
 use super::chart::write_chart;
 use super::ground_truth::MeasuredPlane;
 use super::metrics::{image_flip, image_rmse, uv_errors};
 use super::outputs::write_error_map;
 use super::report::{BenchReport, BenchResult};
+use super::rounds::{run_rounds, RoundPlan, RoundsSummary};
 use super::stats::TimeStats;
 use crate::permutation::Technique;
 use crate::render::headless::Headless;
@@ -24,6 +27,9 @@ use std::time::Instant;
 /// Views of the full run, degrees from the plane's normal.
 pub const VIEWS_DEG: [f64; 5] = [0.0, 45.0, 70.0, 80.0, 85.0];
 
+/// The default cap on the timing rounds, seconds.
+pub const DEFAULT_MAX_SECONDS: f64 = 90.0;
+
 /// What to run.
 #[derive(Clone, Debug)]
 pub struct BenchConfig {
@@ -32,8 +38,22 @@ pub struct BenchConfig {
     pub views_deg: Vec<f64>,
     pub width: u32,
     pub height: u32,
+    /// Measured frames each row needs at least (more rounds run until the intervals converge).
     pub frames: u32,
+    /// Discarded frames per row before the first round.
     pub warmup: u32,
+    /// Measured frames per row in each round.
+    pub frames_per_visit: u32,
+    /// Discarded frames at the start of each visit: on lavapipe the first frame after another
+    /// renderer ran is several times slower (its threads and caches are cold).
+    pub settle_frames: u32,
+    /// No round starts after this many seconds of timing rounds.
+    pub max_seconds: f64,
+    /// A row has converged when its median's 95% interval has a half-width of at most this share
+    /// of the median.
+    pub target_half_width: f64,
+    /// Seed of the order within the rounds.
+    pub seed: u64,
     /// Sweep layer counts, binary steps and tessellation factors instead of one default setting.
     pub sweep: bool,
     pub out_dir: PathBuf,
@@ -52,6 +72,11 @@ impl BenchConfig {
             height: 240,
             frames: 60,
             warmup: 10,
+            frames_per_visit: 5,
+            settle_frames: 1,
+            max_seconds: DEFAULT_MAX_SECONDS,
+            target_half_width: 0.02,
+            seed: 1,
             sweep: false,
             out_dir,
         }
@@ -63,8 +88,10 @@ impl BenchConfig {
             views_deg: vec![0.0, 70.0],
             width: 128,
             height: 96,
-            frames: 5,
+            frames: 6,
             warmup: 2,
+            frames_per_visit: 3,
+            max_seconds: 5.0,
             ..BenchConfig::full(out_dir)
         }
     }
@@ -83,19 +110,25 @@ pub fn default_scene() -> Scene {
 struct Setting {
     technique: Technique,
     values: BTreeMap<String, f64>,
+    /// In a sweep, the parameter this point's series varies (`max_layers`, `binary_steps`,
+    /// `tess_factor`): the chart joins a series' points in its order.
+    swept: Option<&'static str>,
 }
 
 fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
-    let one = |values: &[(&str, f64)]| Setting {
+    let point = |swept: Option<&'static str>, values: &[(&str, f64)]| Setting {
         technique,
         values: values.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
+        swept,
     };
+    let one = |values: &[(&str, f64)]| point(None, values);
+    let of_layers = |values: &[(&str, f64)]| point(Some("max_layers"), values);
     let layers = |l: f64| [("min_layers", (l / 4.0).max(1.0)), ("max_layers", l)];
     match technique {
         Technique::SteepParallax | Technique::Pom if sweep => {
             [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
                 .into_iter()
-                .map(|l| one(&layers(l)))
+                .map(|l| of_layers(&layers(l)))
                 .collect()
         }
         Technique::Relief if sweep => {
@@ -103,18 +136,21 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                 .into_iter()
                 .map(|l| {
                     let [a, b] = layers(l);
-                    one(&[a, b, ("binary_steps", 5.0)])
+                    of_layers(&[a, b, ("binary_steps", 5.0)])
                 })
                 .collect();
             for steps in [0.0, 1.0, 2.0, 4.0, 6.0, 8.0] {
                 let [a, b] = layers(16.0);
-                s.push(one(&[a, b, ("binary_steps", steps)]));
+                s.push(point(
+                    Some("binary_steps"),
+                    &[a, b, ("binary_steps", steps)],
+                ));
             }
             s
         }
         Technique::Tessellation if sweep => [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
             .into_iter()
-            .map(|f| one(&[("tess_factor", f)]))
+            .map(|f| point(Some("tess_factor"), &[("tess_factor", f)]))
             .collect(),
         Technique::SteepParallax | Technique::Pom => vec![one(&layers(32.0))],
         Technique::Relief => {
@@ -182,7 +218,6 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     let base = &config.scene;
     let max_size = device.physical.limits.max_image_dimension2_d;
     let plane = MeasuredPlane::of_scene(base, max_size).map_err(setup)?;
-    let texture_size = plane.texture_size;
     std::fs::create_dir_all(config.out_dir.join("images"))
         .map_err(|e| setup(format!("cannot create {}: {e}", config.out_dir.display())))?;
 
@@ -193,41 +228,85 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         .iter()
         .flat_map(|t| settings_of(*t, config.sweep))
         .collect();
-    let (w, h) = (config.width, config.height);
-    let progress = indicatif::ProgressBar::new((settings.len() * config.views_deg.len()) as u64);
+    let scenes = settings
+        .iter()
+        .map(|s| scene_for(base, s))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(setup)?;
+
+    let mut results = measure_errors(device, config, &plane, &settings, &scenes)?;
+    let rounds = time_rows(device, config, &scenes, &mut results)?;
+
+    let physical = &device.physical;
+    let report = BenchReport {
+        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
+        device: physical.name.clone(),
+        driver: format!("{} ({})", physical.driver_name, physical.driver_info),
+        api: physical.api_version_string(),
+        size: [config.width, config.height],
+        frames: config.frames,
+        warmup: config.warmup,
+        scene: base.source.clone(),
+        texture: plane.texture_label.clone(),
+        texture_size: plane.texture_size,
+        height_scale: plane.height_scale,
+        wall_seconds: start.elapsed().as_secs_f64(),
+        rounds,
+        results,
+    };
+    let out = &config.out_dir;
+    report
+        .write_json(&out.join("results.json"))
+        .map_err(setup)?;
+    report.write_csv(&out.join("results.csv")).map_err(setup)?;
+    report
+        .write_markdown(&out.join("report.md"))
+        .map_err(setup)?;
+    report.write_html(&out.join("report.html")).map_err(setup)?;
+    let names: Vec<String> = techniques.iter().map(|t| t.name().to_string()).collect();
+    write_chart(&out.join("error_vs_time"), &report.results, &names).map_err(setup)?;
+    Ok(report)
+}
+
+fn progress_bar(len: usize) -> indicatif::ProgressBar {
+    let progress = indicatif::ProgressBar::new(len as u64);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg} [{elapsed}]")
             .expect("valid template"),
     );
+    progress
+}
 
+/// The error phase: one measuring frame per setting and view, its pictures written, its errors
+/// against the oracle and the reference. Returns the rows, setting-major, without times yet.
+fn measure_errors(
+    device: &Arc<Device>,
+    config: &BenchConfig,
+    plane: &MeasuredPlane,
+    settings: &[Setting],
+    scenes: &[Scene],
+) -> Result<Vec<BenchResult>, BenchError> {
+    let setup = BenchError::Setup;
+    let (w, h) = (config.width, config.height);
+    let texture_size = plane.texture_size;
+    let progress = progress_bar(settings.len() * config.views_deg.len());
     // The exact uv of every pixel, per view, shared by all techniques.
     let exact: Vec<_> = config
         .views_deg
         .iter()
-        .map(|v| plane.exact(&view_camera(&base.camera, *v), w, h))
+        .map(|v| plane.exact(&view_camera(&config.scene.camera, *v), w, h))
         .collect();
-
     let mut reference_pictures: BTreeMap<u64, Vec<u8>> = BTreeMap::new();
     let mut results = Vec::new();
-    for setting in &settings {
-        let mut scene = scene_for(base, setting).map_err(setup)?;
-        let mut timing = Headless::new(device, &scene, w, h, false)?;
+    for (setting, scene) in settings.iter().zip(scenes) {
+        let mut scene = scene.clone();
         let mut measuring = Headless::new(device, &scene, w, h, true)?;
         for (view_index, view_deg) in config.views_deg.iter().enumerate() {
             progress.set_message(format!(
-                "{} at {view_deg} degrees",
+                "error of {} at {view_deg} degrees",
                 setting.technique.name()
             ));
-            scene.camera = view_camera(&base.camera, *view_deg);
-            let (mut scene_ms, mut post_ms, mut fragments) = (Vec::new(), Vec::new(), None);
-            for frame in 0..config.warmup + config.frames {
-                let t = timing.render(&scene)?;
-                if let (Some(t), true) = (t, frame >= config.warmup) {
-                    scene_ms.push(t.scene_ms);
-                    post_ms.push(t.post_ms);
-                    fragments = t.fragments;
-                }
-            }
+            scene.camera = view_camera(&config.scene.camera, *view_deg);
             measuring.render(&scene)?;
             let uv = measuring
                 .read_uv()?
@@ -281,17 +360,16 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
             let image_flip = reference_pictures
                 .get(&key)
                 .map(|r| image_flip(r, &picture, w, h));
-            let gpu_ms = TimeStats::of(&scene_ms).unwrap_or_default();
             results.push(BenchResult {
                 technique: setting.technique.name().into(),
                 view_deg: *view_deg,
                 settings: setting.values.clone(),
-                gpu_ms,
-                post_ms: TimeStats::of(&post_ms).unwrap_or_default(),
-                fragments,
-                ns_per_fragment: fragments
-                    .filter(|f| *f > 0)
-                    .map(|f| gpu_ms.median * 1e6 / f as f64),
+                swept: setting.swept.map(str::to_string),
+                gpu_ms: TimeStats::default(),
+                post_ms: TimeStats::default(),
+                converged: false,
+                fragments: None,
+                ns_per_fragment: None,
                 uv_error_texels: errors.texels,
                 over_1_texel: errors.over_1_texel,
                 coverage_mismatch: errors.coverage_mismatch,
@@ -305,32 +383,84 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         }
     }
     progress.finish_and_clear();
+    Ok(results)
+}
 
-    let physical = &device.physical;
-    let report = BenchReport {
-        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
-        device: physical.name.clone(),
-        driver: format!("{} ({})", physical.driver_name, physical.driver_info),
-        api: physical.api_version_string(),
-        size: [w, h],
-        frames: config.frames,
-        warmup: config.warmup,
-        scene: base.source.clone(),
-        texture: plane.texture_label.clone(),
-        texture_size,
-        height_scale: plane.height_scale,
-        wall_seconds: start.elapsed().as_secs_f64(),
-        results,
+/// The timing phase: a timing renderer per setting, the warm-up frames of every row, then the
+/// rounds. Fills in the times of `results` (setting-major, as `measure_errors` made them).
+fn time_rows(
+    device: &Arc<Device>,
+    config: &BenchConfig,
+    scenes: &[Scene],
+    results: &mut [BenchResult],
+) -> Result<RoundsSummary, BenchError> {
+    let (w, h) = (config.width, config.height);
+    let views = &config.views_deg;
+    let mut timers = scenes
+        .iter()
+        .map(|scene| Headless::new(device, scene, w, h, false))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut scenes = scenes.to_vec();
+    let rows = results.len();
+    debug_assert_eq!(rows, scenes.len() * views.len());
+    let mut post_ms: Vec<Vec<f64>> = vec![Vec::new(); rows];
+    let mut fragments: Vec<Option<u64>> = vec![None; rows];
+    // One row's frames: its setting's renderer, its view's camera; warm-up frames are not kept.
+    let mut frames = |row: usize, count: u32, keep: bool| -> Result<Vec<f64>, BenchError> {
+        let (s, v) = (row / views.len(), row % views.len());
+        scenes[s].camera = view_camera(&config.scene.camera, views[v]);
+        let mut scene_ms = Vec::new();
+        for _ in 0..count {
+            if let (Some(t), true) = (timers[s].render(&scenes[s])?, keep) {
+                scene_ms.push(t.scene_ms);
+                post_ms[row].push(t.post_ms);
+                fragments[row] = t.fragments;
+            }
+        }
+        Ok(scene_ms)
     };
-    let out = &config.out_dir;
-    report
-        .write_json(&out.join("results.json"))
-        .map_err(setup)?;
-    report.write_csv(&out.join("results.csv")).map_err(setup)?;
-    report
-        .write_markdown(&out.join("report.md"))
-        .map_err(setup)?;
-    let names: Vec<String> = techniques.iter().map(|t| t.name().to_string()).collect();
-    write_chart(&out.join("error_vs_time"), &report.results, &names).map_err(setup)?;
-    Ok(report)
+    for row in 0..rows {
+        frames(row, config.warmup, false)?;
+    }
+
+    let plan = RoundPlan {
+        frames_per_visit: config.frames_per_visit.max(1),
+        min_frames: config.frames as usize,
+        target_half_width: config.target_half_width,
+        max_seconds: config.max_seconds,
+        seed: config.seed,
+    };
+    let progress = indicatif::ProgressBar::new_spinner();
+    progress.set_style(
+        indicatif::ProgressStyle::with_template("{spinner} timing: {msg} [{elapsed}]")
+            .expect("valid template"),
+    );
+    progress.set_message(format!("round 1, {rows} rows"));
+    let start = Instant::now();
+    let (samples, summary) = run_rounds(
+        rows,
+        &plan,
+        |row, count| {
+            frames(row, config.settle_frames, false)?;
+            frames(row, count, true)
+        },
+        || start.elapsed().as_secs_f64(),
+        |round, converged| {
+            progress.set_message(format!(
+                "round {round}: {converged} of {rows} rows converged"
+            ));
+            progress.tick();
+        },
+    )?;
+    progress.finish_and_clear();
+    for (row, r) in results.iter_mut().enumerate() {
+        r.gpu_ms = TimeStats::of(&samples[row]).unwrap_or_default();
+        r.post_ms = TimeStats::of(&post_ms[row]).unwrap_or_default();
+        r.converged = plan.converged(&samples[row]);
+        r.fragments = fragments[row];
+        r.ns_per_fragment = fragments[row]
+            .filter(|f| *f > 0)
+            .map(|f| r.gpu_ms.median * 1e6 / f as f64);
+    }
+    Ok(summary)
 }
