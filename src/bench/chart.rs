@@ -125,8 +125,8 @@ where
             .configure_mesh()
             .x_desc("GPU ms")
             .y_desc("mean texel error")
-            .x_label_formatter(&|v| format!("{v:.x_decimals$}"))
-            .y_label_formatter(&|v| format!("{v:.y_decimals$}"))
+            .x_label_formatter(&|v| tick_label(*v, x_decimals))
+            .y_label_formatter(&|v| tick_label(*v, y_decimals))
             .light_line_style(WHITE.mix(0.0))
             .label_style(("sans-serif", 12))
             .draw()?;
@@ -146,8 +146,14 @@ where
             for series in sweep_series(&mine) {
                 let line: Vec<(f64, f64)> = series.points.iter().map(|r| point(r)).collect();
                 chart.draw_series(LineSeries::new(line.clone(), colour.stroke_width(1)))?;
+                // Beside the point (pixels), not on it: the circle would hide the first digit.
                 let label = |text: String, at: (f64, f64)| {
-                    Text::new(text, at, ("sans-serif", 11).into_font().color(&colour))
+                    EmptyElement::at(at)
+                        + Text::new(
+                            text,
+                            (7, -12),
+                            ("sans-serif", 12).into_font().color(&colour),
+                        )
                 };
                 if let (Some(first), Some(last)) = (line.first(), line.last()) {
                     chart.draw_series([
@@ -269,6 +275,16 @@ pub fn log_ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
     (ticks, decimals)
 }
 
+/// A tick's text: at most `decimals` decimals (enough to tell the axis' ticks apart), without
+/// trailing zeros, so 50 reads "50" on an axis that also has 0.001.
+pub fn tick_label(value: f64, decimals: usize) -> String {
+    let text = format!("{value:.decimals$}");
+    match text.contains('.') {
+        true => text.trim_end_matches('0').trim_end_matches('.').to_string(),
+        false => text,
+    }
+}
+
 /// The round step (1, 2 or 5 times a power of ten) nearest above `raw`.
 fn nice_step(raw: f64) -> f64 {
     let power = 10f64.powf(raw.log10().floor());
@@ -313,6 +329,14 @@ mod tests {
     /// Every axis gets at least three labelled ticks inside its range, whether it spans decades
     /// or a few percent (the sweep at 160x120 had times within 0.5 to 0.55 ms and no labels).
     #[test]
+    fn tick_labels_drop_trailing_zeros() {
+        assert_eq!(tick_label(50.0, 3), "50");
+        assert_eq!(tick_label(0.001, 3), "0.001");
+        assert_eq!(tick_label(0.30000000000000004, 2), "0.3");
+        assert_eq!(tick_label(2000.0, 0), "2000");
+    }
+
+    #[test]
     fn log_axes_always_have_distinct_labelled_ticks() {
         for (lo, hi) in [
             (0.001, 100.0),
@@ -326,7 +350,7 @@ mod tests {
             assert!(ticks.len() >= 3, "{lo}..{hi}: {ticks:?}");
             assert!(ticks.len() <= 20, "{lo}..{hi}: {ticks:?}");
             assert!(ticks.iter().all(|t| (lo..=hi).contains(t)), "{ticks:?}");
-            let labels: Vec<String> = ticks.iter().map(|v| format!("{v:.decimals$}")).collect();
+            let labels: Vec<String> = ticks.iter().map(|v| tick_label(*v, decimals)).collect();
             assert!(labels.windows(2).all(|p| p[0] != p[1]), "{labels:?}");
         }
     }
