@@ -196,9 +196,9 @@ impl BenchReport {
         let r = &self.rounds;
         let mut text = format!(
             "Timing: {} interleaved rounds in {:.1} s ({} frames per row per round, order shuffled \
-             with seed {}), after {} warm-up frames per row; stopped because {}. {} of {} rows \
-             converged (95% interval of the median within ±{}% of it, with at least {} frames; \
-             time cap {} s).",
+             with seed {}; a row leaves the rounds once converged), after {} warm-up frames per \
+             row; stopped because {}. {} of {} rows converged (95% interval of the median within \
+             ±{}% of it, with at least {} frames; time cap {} s).",
             r.rounds,
             r.seconds,
             r.frames_per_visit,
@@ -213,7 +213,7 @@ impl BenchReport {
         );
         if r.converged_rows < r.rows {
             text.push_str(&format!(
-                " Rows marked *{NOT_CONVERGED}* have a median known less well than that."
+                " Rows marked \"{NOT_CONVERGED}\" have a median known less well than that."
             ));
         }
         text

@@ -2,11 +2,13 @@
 //!
 //! A row (a technique at one setting and one view) is not timed in one block: a slow minute of a
 //! shared machine would then land on whichever row ran in it. Instead every round visits every
-//! row once, in an order shuffled with a fixed seed, and times a few frames there; drift spreads
-//! over all rows alike. Rounds are added until every row's 95% interval of the median is narrow
-//! enough (`RoundPlan::target_half_width`) with at least `min_frames` frames, or the time cap is
-//! reached. This module knows nothing of Vulkan: a visit is a closure, so the rule is tested on
-//! synthetic samples.
+//! row that has not converged yet once, in an order shuffled with a fixed seed, and times a few
+//! frames there; drift spreads over all rows alike. A row has converged when its 95% interval of
+//! the median is narrow enough (`RoundPlan::target_half_width`) with at least `min_frames` frames;
+//! it then leaves the rounds, so the time left goes to the rows that still need it (the slowest
+//! rows, which cost most per frame, are usually the steadiest). Rounds are added until every row
+//! has converged or the time cap is reached. This module knows nothing of Vulkan: a visit is a
+//! closure, so the rule is tested on synthetic samples.
 
 use super::stats::{SplitMix64, TimeStats};
 use serde::Serialize;
@@ -88,14 +90,18 @@ pub fn run_rounds<E>(
     let mut rng = SplitMix64(plan.seed);
     let mut samples: Vec<Vec<f64>> = vec![Vec::new(); rows];
     let mut order: Vec<usize> = (0..rows).collect();
+    let mut done = vec![false; rows];
     let mut rounds = 0;
     let stop = loop {
         rng.shuffle(&mut order);
-        for &row in &order {
+        for &row in order.iter().filter(|row| !done[**row]) {
             samples[row].extend(visit(row, plan.frames_per_visit)?);
         }
         rounds += 1;
-        let converged = samples.iter().filter(|s| plan.converged(s)).count();
+        for (row, done) in done.iter_mut().enumerate() {
+            *done = *done || plan.converged(&samples[row]);
+        }
+        let converged = done.iter().filter(|d| **d).count();
         after_round(rounds, converged);
         if converged == rows {
             break StopReason::Converged;
@@ -107,7 +113,7 @@ pub fn run_rounds<E>(
             break StopReason::TimeCap;
         }
     };
-    let converged_rows = samples.iter().filter(|s| plan.converged(s)).count();
+    let converged_rows = done.iter().filter(|d| **d).count();
     let summary = RoundsSummary {
         rounds,
         stop,
@@ -168,12 +174,20 @@ mod tests {
         let (samples, summary, visits) = run_synthetic(&[0.01, 0.05, 0.1], 1e9);
         assert_eq!(summary.stop, StopReason::Converged);
         assert_eq!(summary.converged_rows, 3);
-        // Every round visits every row once: all rows have the same number of frames.
-        assert!(samples.iter().all(|s| s.len() == samples[0].len()));
-        assert!(samples[0].len() >= 20);
-        assert_eq!(visits.len(), 3 * summary.rounds as usize);
-        // The order within rounds is shuffled, not always 0, 1, 2.
-        assert!(visits.chunks(3).any(|round| round != [0, 1, 2]));
+        let p = plan(1e9);
+        assert!(samples.iter().all(|s| p.converged(s)));
+        // The quietest row converges at the minimum of frames and leaves the rounds; the
+        // noisiest needs more.
+        assert_eq!(samples[0].len(), 20);
+        assert!(samples[2].len() > samples[0].len());
+        // The first rounds visit every row once, in shuffled order (not always 0, 1, 2).
+        let first_rounds = &visits[..3 * 5];
+        for round in first_rounds.chunks(3) {
+            let mut sorted = round.to_vec();
+            sorted.sort();
+            assert_eq!(sorted, [0, 1, 2]);
+        }
+        assert!(first_rounds.chunks(3).any(|round| round != [0, 1, 2]));
     }
 
     #[test]
