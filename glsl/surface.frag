@@ -8,9 +8,12 @@
 #include "tangent_space.glsl"
 #include "lighting.glsl"
 #if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
-    || defined(TECH_REFERENCE)
+    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP)
 #define PARALLAX_FAMILY 1
 #include "parallax.glsl"
+#endif
+#ifdef TECH_MAXMIP
+#include "maxmip.glsl"
 #endif
 #if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
 #define LAYERED_SEARCH 1
@@ -42,6 +45,10 @@ void main() {
 
 #if defined(TECH_PARALLAX)
     uv = parallax_uv(v_uv, view_ts);
+#elif defined(TECH_MAXMIP)
+    MaxMipHit traced = maxmip_trace(v_uv, view_ts);
+    uv = traced.uv;
+    hit_depth = traced.layer;
 #elif defined(TECH_REFERENCE)
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit.uv;

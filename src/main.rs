@@ -174,6 +174,10 @@ struct BenchArgs {
     /// Change one scene attribute, as for `render`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
+    /// Comma-separated generated texture sets to run on in turn (e.g. bricks,spikes,terraces,noise);
+    /// each set's run goes to OUT/SET/, the merged report to OUT.
+    #[arg(long, value_delimiter = ',', value_name = "SET,SET,...")]
+    textures: Vec<String>,
     /// Sweep layer counts (4 to 256), binary steps (0 to 8) and tessellation factors (1 to 64).
     #[arg(long, conflicts_with = "quick")]
     sweep: bool,
@@ -508,6 +512,7 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
             })
             .collect::<Result<_>>()?;
     }
+    tmtechs::bench::sets::check_sets(&args.textures).map_err(|e| anyhow!(e))?;
     if let Some((w, h)) = args.size {
         (config.width, config.height) = (w, h);
     }
@@ -522,7 +527,11 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     }
     let device = tmtechs::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
-    let report = tmtechs::bench::run::run(&device, &config)?;
+    let report = if args.textures.is_empty() {
+        tmtechs::bench::run::run(&device, &config)?
+    } else {
+        tmtechs::bench::sets::run_sets(&device, &config, &args.textures)?
+    };
     drop(device);
     print!("{}", report.table());
     println!(

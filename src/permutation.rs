@@ -28,6 +28,9 @@ pub enum Technique {
     Displacement,
     /// Distance-adaptive tessellation, displaced in the evaluation shader.
     Tessellation,
+    /// Conservative traversal of a max-height mip hierarchy, exact ray/bilinear-patch hit at the
+    /// finest level (issue 9). Not one of the thesis' techniques, so not in `ALL`.
+    MaxMip,
     /// The benchmark's GPU reference: a very fine linear search and a long binary refinement. Not
     /// one of the thesis' techniques, so not in `ALL`.
     Reference,
@@ -45,13 +48,22 @@ impl Technique {
         Technique::Tessellation,
     ];
 
-    /// Every technique that has shaders: the thesis' eight and the benchmark's reference.
-    pub const COMPILED: [Technique; 9] = {
-        let mut all = [Technique::Reference; 9];
+    /// Techniques beyond the thesis' eight (issue 9), offered wherever techniques are listed.
+    pub const NEW: [Technique; 1] = [Technique::MaxMip];
+
+    /// Every technique that has shaders: the thesis' eight, the new ones and the benchmark's
+    /// reference (last).
+    pub const COMPILED: [Technique; 10] = {
+        let mut all = [Technique::Reference; 10];
         let mut i = 0;
         while i < Technique::ALL.len() {
             all[i] = Technique::ALL[i];
             i += 1;
+        }
+        let mut j = 0;
+        while j < Technique::NEW.len() {
+            all[i + j] = Technique::NEW[j];
+            j += 1;
         }
         all
     };
@@ -67,6 +79,7 @@ impl Technique {
             Technique::Pom => "pom",
             Technique::Displacement => "displacement",
             Technique::Tessellation => "tessellation",
+            Technique::MaxMip => "maxmip",
             Technique::Reference => "reference",
         }
     }
@@ -85,6 +98,9 @@ impl Technique {
             Technique::Displacement => "moves the vertices of a dense grid along the normal",
             Technique::Tessellation => {
                 "distance-adaptive tessellation, displaced per generated vertex"
+            }
+            Technique::MaxMip => {
+                "conservative max-height mip traversal, exact bilinear hit at the finest level"
             }
             Technique::Reference => "benchmark reference: 2048-layer search, 24 binary steps",
         }
@@ -105,6 +121,7 @@ impl Technique {
             Technique::Pom => "TECH_POM",
             Technique::Displacement => "TECH_DISPLACEMENT",
             Technique::Tessellation => "TECH_TESSELLATION",
+            Technique::MaxMip => "TECH_MAXMIP",
             Technique::Reference => "TECH_REFERENCE",
         }
     }
@@ -125,6 +142,12 @@ impl Technique {
     /// Whether the technique reads the height map (and so the plan must load one).
     pub fn reads_height(self) -> bool {
         !matches!(self, Technique::Texture | Technique::Normal)
+    }
+
+    /// Whether the technique reads the max-height mip hierarchy of the height map (built on load,
+    /// only for such materials).
+    pub fn reads_height_bounds(self) -> bool {
+        self == Technique::MaxMip
     }
 
     /// Whether the technique reads the normal map.

@@ -62,8 +62,8 @@ fn quick_run_writes_every_output_and_the_schema() {
         let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
         assert!(meta.len() > 100, "{file} is nearly empty");
     }
-    // Every technique (and the reference) at both quick views, each with its picture and heat map.
-    assert_eq!(report.results.len(), 9 * 2);
+    // Every technique (the new ones and the reference too) at both quick views, each with its picture and heat map.
+    assert_eq!(report.results.len(), 10 * 2);
     for r in &report.results {
         assert!(dir.join(&r.picture).exists() && dir.join(&r.error_map).exists());
     }

@@ -38,6 +38,9 @@ layout(set = 1, binding = 2) uniform sampler2D normal_map;
 layout(set = 1, binding = 3) uniform sampler2D height_map;
 layout(set = 1, binding = 4) uniform sampler2D specular_map;
 layout(set = 1, binding = 5) uniform sampler2D ao_map;
+// The max-height hierarchy of the height map (src/scene/maxmip.rs), read with texelFetch only;
+// a 1x1 stand-in for techniques that do not read it.
+layout(set = 1, binding = 6) uniform sampler2D height_bounds;
 
 bool material_flag(uint bit) {
     return (material.flags.x & bit) != 0u;

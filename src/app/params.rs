@@ -33,7 +33,11 @@ fn always(_: Technique) -> bool {
 fn parallax_family(t: Technique) -> bool {
     matches!(
         t,
-        Technique::Parallax | Technique::SteepParallax | Technique::Relief | Technique::Pom
+        Technique::Parallax
+            | Technique::SteepParallax
+            | Technique::Relief
+            | Technique::Pom
+            | Technique::MaxMip
     )
 }
 fn reads_height(t: Technique) -> bool {
@@ -374,5 +378,8 @@ mod tests {
         assert!(shown(Technique::Relief).contains(&"binary_steps"));
         assert!(!shown(Technique::Pom).contains(&"binary_steps"));
         assert!(shown(Technique::Tessellation).contains(&"tess_factor"));
+        assert!(shown(Technique::MaxMip).contains(&"height_scale"));
+        assert!(shown(Technique::MaxMip).contains(&"edge_discard"));
+        assert!(!shown(Technique::MaxMip).contains(&"max_layers"));
     }
 }

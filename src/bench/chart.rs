@@ -1,5 +1,5 @@
 //! `error_vs_time.png` / `.svg`: mean texel error against GPU time, log-log, one panel per view
-//! angle, one point per technique and setting, the Pareto front (no other point is both faster and
+//! angle (per texture set and view when a run measures several sets), one point per technique and setting, the Pareto front (no other point is both faster and
 //! more accurate) drawn as a line.
 
 use super::report::BenchResult;
@@ -84,21 +84,21 @@ where
         legend.draw(&Circle::new((16, y), 5, colour.filled()))?;
         legend.draw(&Text::new(name.clone(), (28, y - 7), ("sans-serif", 14)))?;
     }
-    let columns = views.len().clamp(1, 3);
-    let rows = views.len().div_ceil(columns).max(1);
-    let panels = plots.split_evenly((rows, columns));
+    let panels_of = panel_keys(results, &views);
+    let panels = split_panels(&plots, &panels_of, views.len());
     let (tmin, tmax) = bounds(results.iter().map(|r| r.gpu_ms.median));
     let (emin, emax) = bounds(
         results
             .iter()
             .map(|r| r.uv_error_texels.mean.max(ERROR_FLOOR)),
     );
-    for (panel, view) in panels.iter().zip(&views) {
+    for (panel, (set, view)) in panels.iter().zip(&panels_of) {
+        let caption = match set {
+            Some(set) => format!("{set}, {view} degrees"),
+            None => format!("{view} degrees from the normal"),
+        };
         let mut chart = ChartBuilder::on(panel)
-            .caption(
-                format!("{view} degrees from the normal"),
-                ("sans-serif", 18),
-            )
+            .caption(caption, ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(56)
@@ -114,7 +114,10 @@ where
             .light_line_style(WHITE.mix(0.0))
             .label_style(("sans-serif", 12))
             .draw()?;
-        let here: Vec<&BenchResult> = results.iter().filter(|r| r.view_deg == *view).collect();
+        let here: Vec<&BenchResult> = results
+            .iter()
+            .filter(|r| r.view_deg == *view && set.as_ref().is_none_or(|s| &r.textures == s))
+            .collect();
         let point = |r: &BenchResult| (r.gpu_ms.median, r.uv_error_texels.mean.max(ERROR_FLOOR));
         chart.draw_series(LineSeries::new(
             pareto_front(&here, |r| point(r)),
@@ -131,6 +134,38 @@ where
         }
     }
     Ok(())
+}
+
+/// The panels: one per view, or with several texture sets one per set and view (the set named).
+fn panel_keys(results: &[BenchResult], views: &[f64]) -> Vec<(Option<String>, f64)> {
+    let mut sets: Vec<&String> = Vec::new();
+    for r in results {
+        if !sets.contains(&&r.textures) {
+            sets.push(&r.textures);
+        }
+    }
+    if sets.len() <= 1 {
+        return views.iter().map(|v| (None, *v)).collect();
+    }
+    sets.iter()
+        .flat_map(|s| views.iter().map(move |v| (Some(s.to_string()), *v)))
+        .collect()
+}
+
+/// A grid of `keys.len()` panels: up to 3 columns for one set, a row per set (a column per view)
+/// for several.
+fn split_panels<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    keys: &[(Option<String>, f64)],
+    views: usize,
+) -> Vec<DrawingArea<DB, Shift>> {
+    let columns = if keys.first().is_some_and(|k| k.0.is_some()) {
+        views.max(1)
+    } else {
+        keys.len().clamp(1, 3)
+    };
+    let rows = keys.len().div_ceil(columns).max(1);
+    area.split_evenly((rows, columns))
 }
 
 /// Log-axis bounds with a margin; never empty.

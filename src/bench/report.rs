@@ -12,6 +12,8 @@ use std::path::Path;
 #[derive(Clone, Debug, Serialize)]
 pub struct BenchResult {
     pub technique: String,
+    /// The texture set measured: a generated set's name or a file set's folder.
+    pub textures: String,
     pub view_deg: f64,
     /// The parameters that define this point (layer counts, binary steps, tessellation factor).
     pub settings: BTreeMap<String, f64>,
@@ -71,14 +73,15 @@ impl BenchReport {
 
     pub fn write_csv(&self, path: &Path) -> Result<(), String> {
         let mut out = String::from(
-            "technique,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
+                r.textures,
                 r.view_deg,
                 settings_text(&r.settings),
                 r.gpu_ms.median,
@@ -104,13 +107,14 @@ impl BenchReport {
     /// The table of `report.md`, also printed at the end of a run.
     pub fn table(&self) -> String {
         let mut out = String::from(
-            "| technique | view | settings | GPU ms (median) | p90 | ns/fragment | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE | FLIP |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+            "| technique | textures | view | settings | GPU ms (median) | p90 | ns/fragment | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE | FLIP |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for r in &self.results {
             writeln!(
                 out,
-                "| {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.3} | {:.1}% | {:.2}% | {} | {} |",
+                "| {} | {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.3} | {:.1}% | {:.2}% | {} | {} |",
                 r.technique,
+                r.textures,
                 r.view_deg,
                 settings_text(&r.settings),
                 r.gpu_ms.median,

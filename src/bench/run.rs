@@ -43,6 +43,7 @@ impl BenchConfig {
     /// The built-in default run: every technique (and the reference) at every view.
     pub fn full(out_dir: PathBuf) -> BenchConfig {
         let mut techniques = Technique::ALL.to_vec();
+        techniques.extend(Technique::NEW);
         techniques.push(Technique::Reference);
         BenchConfig {
             scene: default_scene(),
@@ -284,6 +285,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
             let gpu_ms = TimeStats::of(&scene_ms).unwrap_or_default();
             results.push(BenchResult {
                 technique: setting.technique.name().into(),
+                textures: super::sets::textures_of(base),
                 view_deg: *view_deg,
                 settings: setting.values.clone(),
                 gpu_ms,

@@ -13,13 +13,14 @@ use ash::vk;
 use std::sync::Arc;
 
 /// The material set's bindings, in order (glsl/include/material.glsl).
-pub const MATERIAL_BINDINGS: [vk::DescriptorType; 6] = [
+pub const MATERIAL_BINDINGS: [vk::DescriptorType; 7] = [
     vk::DescriptorType::UNIFORM_BUFFER,
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // colour
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // normal
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // specular
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // ambient occlusion
+    vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height bounds (max-height mips)
 ];
 
 /// 1x1 neutral maps bound where a material has no map of that kind.
@@ -48,7 +49,7 @@ impl Fallbacks {
 /// scene's pool.
 pub struct GpuMaterial {
     /// Per role (`MapRole::ALL` order), the texture bound there; `None`: the neutral fallback.
-    pub maps: [Option<Arc<GpuTexture>>; 5],
+    pub maps: [Option<Arc<GpuTexture>>; 6],
     pub uniforms: Buffer,
     pub set: vk::DescriptorSet,
     pub needs: MapNeeds,
@@ -66,7 +67,8 @@ impl Fallbacks {
         match role {
             MapRole::Colour => &self.white_srgb,
             MapRole::Normal => &self.flat_normal,
-            MapRole::Height => &self.height_top,
+            // One level at the top: the hierarchy of the neutral height map.
+            MapRole::Height | MapRole::HeightBounds => &self.height_top,
             MapRole::Specular | MapRole::Ao => &self.white_linear,
         }
     }
@@ -76,7 +78,7 @@ impl GpuMaterial {
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,
-        maps: [Option<Arc<GpuTexture>>; 5],
+        maps: [Option<Arc<GpuTexture>>; 6],
         needs: MapNeeds,
         uniforms: &MaterialUniforms,
         pool: &DescriptorPool,
@@ -94,7 +96,7 @@ impl GpuMaterial {
         let binding = |role: MapRole| {
             let texture = maps[role as usize].as_ref();
             let view = texture.map_or(fallbacks.of(role).view, |t| t.image.view);
-            let sampler = if role == MapRole::Height {
+            let sampler = if matches!(role, MapRole::Height | MapRole::HeightBounds) {
                 samplers.height
             } else {
                 samplers.maps

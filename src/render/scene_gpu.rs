@@ -152,7 +152,7 @@ impl SceneGpu {
             n,
             &[
                 (vk::DescriptorType::UNIFORM_BUFFER, n),
-                (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 5 * n),
+                (vk::DescriptorType::COMBINED_IMAGE_SAMPLER, 6 * n),
             ],
         )?;
         let mut materials = Vec::new();

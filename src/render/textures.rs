@@ -28,7 +28,8 @@ impl GpuTexture {
 }
 
 /// Uploads a CPU texture. Colour-like maps get a mip chain; the height map gets exactly one level
-/// (DESIGN section 5 reads it at mip 0, and the searches' implicit-LOD samples then agree).
+/// (DESIGN section 5 reads it at mip 0, and the searches' implicit-LOD samples then agree); a
+/// height-bounds hierarchy brings its own levels.
 pub fn upload_texture(
     device: &Arc<Device>,
     commands: &mut Commands,
@@ -38,6 +39,19 @@ pub fn upload_texture(
         TexelFormat::Rgba8Srgb => (vk::Format::R8G8B8A8_SRGB, true),
         TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, true),
         TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
+        TexelFormat::R16UnormChain { .. } => {
+            // A full chain computed on the CPU (the max-height hierarchy): uploaded, not blitted.
+            let desc = ImageDesc::texture(
+                texture.width,
+                texture.height,
+                vk::Format::R16_UNORM,
+                true,
+                &texture.label,
+            );
+            let image = Image::new(device, &desc)?;
+            image.upload_levels(commands, &texture.data, 2)?;
+            return Ok(image);
+        }
     };
     let image = Image::new(
         device,

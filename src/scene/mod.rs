@@ -6,6 +6,7 @@ pub mod camera;
 pub mod fields;
 pub mod light;
 pub mod material;
+pub mod maxmip;
 pub mod mesh;
 pub mod obj;
 pub mod overrides;

@@ -25,7 +25,7 @@ macro_rules! preset {
 }
 
 /// Every preset: name and file contents, in the order `list` gives them.
-const PRESETS: [(&str, &str); 14] = [
+const PRESETS: [(&str, &str); 15] = [
     preset!("default"),
     preset!("texture"),
     preset!("normal"),
@@ -35,6 +35,7 @@ const PRESETS: [(&str, &str); 14] = [
     preset!("pom"),
     preset!("displacement"),
     preset!("tessellation"),
+    preset!("maxmip"),
     preset!("texture-map"),
     preset!("normal-map"),
     preset!("relief-map"),
@@ -89,7 +90,7 @@ mod tests {
 
     #[test]
     fn one_preset_per_technique_named_as_it() {
-        for t in Technique::ALL {
+        for t in Technique::ALL.into_iter().chain(Technique::NEW) {
             let scene = by_name(t.name()).unwrap_or_else(|| panic!("no preset {}", t.name()));
             assert!(scene.materials.iter().all(|m| m.technique == t));
         }

@@ -8,6 +8,8 @@
 //! coordinates (Vulkan convention: v = 0 is the top row) and are periodic with period 1 in u and v, so
 //! every set tiles seamlessly with repeat wrap at any size.
 //!
+//! The stiff fields of the benchmark (`spikes`, `terraces`, `noise`) are in `texgen_stiff.rs`.
+//!
 //! Each normal map is derived from its own quantised height field ([`normal_map_from_heights`]) with
 //! the project's surface convention, so normal mapping and the parallax family describe one surface.
 
@@ -15,13 +17,18 @@ use std::f64::consts::PI;
 
 use super::texture::TextureData;
 
+#[path = "texgen_stiff.rs"]
+mod stiff;
+
 /// The depth scale, in uv units, that the generated normal maps are built for: the surface is
 /// `z(u, v) = HEIGHT_SCALE_REF * h(u, v)`. Rendering with this `height_scale` makes the normal map and the
 /// height field agree exactly.
 pub const HEIGHT_SCALE_REF: f32 = 0.05;
 
 /// The names [`by_name`] knows, in a stable order.
-pub const NAMES: [&str; 4] = ["bricks", "tiles", "sine", "flat"];
+pub const NAMES: [&str; 7] = [
+    "bricks", "tiles", "sine", "flat", "spikes", "terraces", "noise",
+];
 
 /// Whether generated set `name` has AO and specular maps (known without generating it, so the plan
 /// can pick a permutation before anything is loaded).
@@ -58,6 +65,9 @@ pub fn by_name(name: &str, size: u32) -> Option<TextureSet> {
         "tiles" => Some(tiles(size)),
         "sine" => Some(sine_test(size)),
         "flat" => Some(flat(size)),
+        "spikes" => Some(stiff::spikes(size)),
+        "terraces" => Some(stiff::terraces(size)),
+        "noise" => Some(stiff::noise(size)),
         _ => None,
     }
 }

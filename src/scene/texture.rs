@@ -26,6 +26,9 @@ pub enum TexelFormat {
     Rgba8Unorm,
     /// One 16-bit linear channel, little-endian (heights).
     R16Unorm,
+    /// One 16-bit linear channel with a full mip chain of `levels` levels, level 0 first, each
+    /// `max(1, size >> k)` per axis (the max-height hierarchy, `scene::maxmip`).
+    R16UnormChain { levels: u32 },
 }
 
 impl TexelFormat {
@@ -33,7 +36,7 @@ impl TexelFormat {
     pub fn bytes_per_texel(self) -> usize {
         match self {
             TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm => 4,
-            TexelFormat::R16Unorm => 2,
+            TexelFormat::R16Unorm | TexelFormat::R16UnormChain { .. } => 2,
         }
     }
 }

@@ -13,6 +13,7 @@
 //! texture sets beside the repository, for tests and scenes that use them.
 
 use super::material::{HeightKind, Material, TextureFiles, TextureSource};
+use super::maxmip::MaxMip;
 use super::texgen::{self, TextureSet};
 use super::texture::{load_height_from_alpha, load_map, load_mask, MapKind, TextureData};
 use std::collections::BTreeMap;
@@ -26,16 +27,19 @@ pub struct MapNeeds {
     pub height: bool,
     pub specular: bool,
     pub ao: bool,
+    /// The max-height hierarchy of the height map (`scene::maxmip`), built on load.
+    pub height_bounds: bool,
 }
 
 impl MapNeeds {
-    /// Every map (a whole set).
+    /// Every map of a whole set (the height bounds are derived, not one of its maps).
     pub const ALL: MapNeeds = MapNeeds {
         colour: true,
         normal: true,
         height: true,
         specular: true,
         ao: true,
+        height_bounds: false,
     };
 
     /// What `material`'s technique and switches read of what its texture set offers: texture
@@ -51,6 +55,7 @@ impl MapNeeds {
             height: t.reads_height(),
             specular: has_specular && p.use_specular_map,
             ao: has_ao && p.use_ao_map,
+            height_bounds: t.reads_height_bounds(),
         }
     }
 
@@ -62,6 +67,7 @@ impl MapNeeds {
             height: self.height || other.height,
             specular: self.specular || other.specular,
             ao: self.ao || other.ao,
+            height_bounds: self.height_bounds || other.height_bounds,
         }
     }
 
@@ -73,6 +79,7 @@ impl MapNeeds {
             MapRole::Height => self.height,
             MapRole::Specular => self.specular,
             MapRole::Ao => self.ao,
+            MapRole::HeightBounds => self.height_bounds,
         }
     }
 }
@@ -86,15 +93,19 @@ pub enum MapRole {
     Height,
     Specular,
     Ao,
+    /// Derived from the height map: its max-height hierarchy.
+    #[serde(rename = "height_bounds")]
+    HeightBounds,
 }
 
 impl MapRole {
-    pub const ALL: [MapRole; 5] = [
+    pub const ALL: [MapRole; 6] = [
         MapRole::Colour,
         MapRole::Normal,
         MapRole::Height,
         MapRole::Specular,
         MapRole::Ao,
+        MapRole::HeightBounds,
     ];
 
     pub fn name(self) -> &'static str {
@@ -104,6 +115,7 @@ impl MapRole {
             MapRole::Height => "height",
             MapRole::Specular => "specular",
             MapRole::Ao => "ao",
+            MapRole::HeightBounds => "height bounds",
         }
     }
 }
@@ -126,6 +138,8 @@ pub enum TextureKey {
         size: u32,
         role: MapRole,
     },
+    /// The max-height hierarchy built from the height map `height` (shared like it).
+    HeightBounds { height: Box<TextureKey> },
 }
 
 impl TextureKey {
@@ -144,13 +158,16 @@ impl TextureKey {
             TextureKey::Generated { set, size, role } => {
                 format!("generated {set} {size}x{size} {}", role.name())
             }
+            TextureKey::HeightBounds { height } => {
+                format!("max-height mips of {}", height.describe())
+            }
         }
     }
 }
 
 /// Per role, the key of the map `source` has for it among those `needs` asks for; `None` where the
 /// source has no such map or it is not needed (the renderer binds the neutral stand-in).
-pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 5] {
+pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 6] {
     MapRole::ALL.map(|role| {
         let key = if needs.reads(role) {
             key_of(source, role)
@@ -161,16 +178,22 @@ pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<Textu
     })
 }
 
-/// The maps `source` has that `needs` does not ask for: what the plan leaves unloaded.
+/// The maps `source` has that `needs` does not ask for: what the plan leaves unloaded (the derived
+/// height bounds are not a map a source has, so never listed).
 pub fn unread(source: &TextureSource, needs: &MapNeeds) -> Vec<(MapRole, TextureKey)> {
     MapRole::ALL
         .into_iter()
-        .filter(|role| !needs.reads(*role))
+        .filter(|role| !needs.reads(*role) && *role != MapRole::HeightBounds)
         .filter_map(|role| key_of(source, role).map(|key| (role, key)))
         .collect()
 }
 
 fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
+    if role == MapRole::HeightBounds {
+        return key_of(source, MapRole::Height).map(|height| TextureKey::HeightBounds {
+            height: Box::new(height),
+        });
+    }
     let files = match source {
         TextureSource::Generated { name, size } => {
             let optional = matches!(role, MapRole::Specular | MapRole::Ao);
@@ -203,6 +226,7 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
         },
         MapRole::Specular => file(&files.specular, MapKind::Linear),
         MapRole::Ao => file(&files.ao, MapKind::Linear),
+        MapRole::HeightBounds => unreachable!("derived above"),
     }
 }
 
@@ -213,11 +237,13 @@ pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, 
     // Generated sets make all their maps at once: one job per set, the files one job each.
     let mut sets: BTreeMap<(&str, u32), Vec<usize>> = BTreeMap::new();
     let mut files = Vec::new();
+    let mut bounds = Vec::new();
     for (i, key) in keys.iter().enumerate() {
         match key {
             TextureKey::Generated { set, size, .. } => {
                 sets.entry((set, *size)).or_default().push(i)
             }
+            TextureKey::HeightBounds { .. } => bounds.push(i),
             _ => files.push(i),
         }
     }
@@ -253,6 +279,9 @@ pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, 
     for (i, result) in decoded.into_inner().expect("no loader panics") {
         results[i] = Some(result);
     }
+    for i in bounds {
+        results[i] = Some(load_height_bounds(keys, &results, i, max_size));
+    }
     results
         .into_iter()
         .map(|r| r.expect("every key was loaded"))
@@ -273,6 +302,32 @@ fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> 
     })
 }
 
+/// The hierarchy of `keys[i]`, a `HeightBounds` key, from its height map: the one loaded beside it
+/// when `keys` has it, else loaded now.
+fn load_height_bounds(
+    keys: &[TextureKey],
+    loaded: &[Option<Result<TextureData, String>>],
+    i: usize,
+    max_size: u32,
+) -> Result<TextureData, String> {
+    let TextureKey::HeightBounds { height } = &keys[i] else {
+        unreachable!("grouped as height bounds")
+    };
+    let beside = keys.iter().position(|k| k == height.as_ref());
+    let own;
+    let map = match beside.and_then(|at| loaded[at].as_ref()) {
+        Some(map) => map.as_ref().map_err(String::clone)?,
+        None => {
+            own = load_keys(std::slice::from_ref(height.as_ref()), max_size)
+                .pop()
+                .expect("one result per key")?;
+            &own
+        }
+    };
+    let mip = MaxMip::of_texture(map).ok_or("the height map is not 16-bit")?;
+    Ok(mip.to_texture(format!("{} max-height mips", map.label)))
+}
+
 /// Takes map `role` out of a generated set (each role is taken at most once: keys are distinct).
 fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureData, String> {
     let placeholder = || neutral(role);
@@ -282,6 +337,7 @@ fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureDa
         MapRole::Height => Some(std::mem::replace(&mut set.height, placeholder())),
         MapRole::Specular => set.specular.take(),
         MapRole::Ao => set.ao.take(),
+        MapRole::HeightBounds => None,
     };
     map.ok_or_else(|| format!("generated set `{name}` has no {} map", role.name()))
 }
@@ -308,7 +364,9 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
         }
         TextureKey::PackedHeight { path } => load_height_from_alpha(path, max_size)
             .map_err(|e| format!("the normal map's alpha: {e}")),
-        TextureKey::Generated { .. } => unreachable!("generated keys are not files"),
+        TextureKey::Generated { .. } | TextureKey::HeightBounds { .. } => {
+            unreachable!("generated and derived keys are not files")
+        }
     }
 }
 
@@ -333,7 +391,7 @@ pub fn load(source: &TextureSource, max_size: u32) -> Result<TextureSet, String>
     }
     let mut take = |role| maps.remove(&role);
     Ok(TextureSet {
-        name: set_name(source),
+        name: source_name(source),
         colour: take(MapRole::Colour).unwrap_or_else(neutral_colour),
         normal: take(MapRole::Normal).unwrap_or_else(neutral_normal),
         height: take(MapRole::Height).unwrap_or_else(neutral_height),
@@ -351,6 +409,10 @@ pub fn neutral(role: MapRole) -> TextureData {
         MapRole::Specular | MapRole::Ao => {
             TextureData::solid_rgba8([255, 255, 255, 255], false, "neutral data")
         }
+        // The hierarchy of the neutral height map: one level, at the top.
+        MapRole::HeightBounds => MaxMip::of_texture(&neutral_height())
+            .expect("the neutral height map is 16-bit")
+            .to_texture("neutral height bounds"),
     }
 }
 
@@ -371,7 +433,7 @@ pub fn neutral_height() -> TextureData {
 
 /// A short name for messages: the generated set's name, or the folder of the first map file, e.g.
 /// `godot-bricks`.
-fn set_name(source: &TextureSource) -> String {
+pub fn source_name(source: &TextureSource) -> String {
     match source {
         TextureSource::Generated { name, .. } => name.clone(),
         TextureSource::Files(files) => files_name(files),

@@ -167,6 +167,15 @@ impl Image {
         self.allocation.as_ref().map_or(0, |a| a.size())
     }
 
+    /// A host buffer holding `texels`, to copy into this image.
+    fn staging(&self, texels: &[u8]) -> VkResult<Buffer> {
+        Buffer::with_data(
+            &self.device,
+            &BufferDesc::staging(texels.len() as u64, &format!("{} staging", self.desc.name)),
+            texels,
+        )
+    }
+
     /// Uploads mip 0 from `texels` (tightly packed), generates the other mips by linear blits, and
     /// leaves the image in SHADER_READ_ONLY_OPTIMAL.
     pub fn upload(&self, commands: &mut Commands, texels: &[u8]) -> VkResult<()> {
@@ -188,11 +197,7 @@ impl Image {
                 )));
             }
         }
-        let staging = Buffer::with_data(
-            device,
-            &BufferDesc::staging(texels.len() as u64, &format!("{} staging", self.desc.name)),
-            texels,
-        )?;
+        let staging = self.staging(texels)?;
         let raw = &device.raw;
         let (w, h, mips) = (self.desc.width, self.desc.height, self.desc.mip_levels);
         commands.run_once(|cmd| {
@@ -260,6 +265,62 @@ impl Image {
             } else {
                 transition(raw, cmd, &[last]);
             }
+        })
+    }
+
+    /// Uploads every mip level from `texels`: the levels one after another, level 0 first, each
+    /// tightly packed at `texel_bytes` per texel (a chain computed on the CPU, such as the
+    /// max-height hierarchy, which blits cannot make). Leaves the image in SHADER_READ_ONLY_OPTIMAL.
+    pub fn upload_levels(
+        &self,
+        commands: &mut Commands,
+        texels: &[u8],
+        texel_bytes: u64,
+    ) -> VkResult<()> {
+        let device = &self.device;
+        let (w, h, mips) = (self.desc.width, self.desc.height, self.desc.mip_levels);
+        let mut regions = Vec::new();
+        let mut offset = 0u64;
+        for level in 0..mips {
+            let e = mip_extent(w, h, level);
+            let extent = vk::Extent3D {
+                width: e.x as u32,
+                height: e.y as u32,
+                depth: 1,
+            };
+            regions.push(
+                vk::BufferImageCopy::default()
+                    .buffer_offset(offset)
+                    .image_subresource(colour_layers(level))
+                    .image_extent(extent),
+            );
+            offset += u64::from(extent.width) * u64::from(extent.height) * texel_bytes;
+        }
+        if offset != texels.len() as u64 {
+            return Err(VkError::Unsupported(format!(
+                "`{}`: {} bytes for a {mips}-level chain of {w}x{h} needing {offset}",
+                self.desc.name,
+                texels.len()
+            )));
+        }
+        let staging = self.staging(texels)?;
+        let raw = &device.raw;
+        commands.run_once(|cmd| {
+            // `colour` transitions cover every level.
+            let to_dst = ImageTransition::colour(self.raw, state::UNDEFINED, state::TRANSFER_DST);
+            transition(raw, cmd, &[to_dst]);
+            unsafe {
+                raw.cmd_copy_buffer_to_image(
+                    cmd,
+                    staging.raw,
+                    self.raw,
+                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+                    &regions,
+                )
+            };
+            let to_read =
+                ImageTransition::colour(self.raw, state::TRANSFER_DST, state::SHADER_READ);
+            transition(raw, cmd, &[to_read]);
         })
     }
 

@@ -1,0 +1,194 @@
+// Maximum-mipmap (quadtree) tracing: a walk over the max-height hierarchy of the height map
+// (src/scene/maxmip.rs) that can never step over the bilinear surface of DESIGN section 5, with the
+// exact ray/bilinear-patch hit at the finest level (Tevs, Ihrke and Seidel, I3D 2008). Requires
+// material.glsl and parallax.glsl (MIN_VIEW_Z).
+//
+// The ray is walked in grid coordinates p = uv * size - 0.5, where hierarchy level 0 node (i, j) is
+// the bilinear cell between texel centres i..i+1, j..j+1 and a level-k node covers 2^k x 2^k cells,
+// clipped at the tile's edge (the tile's edge is a boundary of every level). The ray's parameter t is
+// the depth in layer units, depth / height_scale in [0, 1]; a node's bound is its least depth
+// 1 - max height. Nodes are tracked as integer indices and stepped explicitly (a position that lies
+// on a boundary is never floored back into the node just left), and which side of a boundary the
+// ray is on is always decided by comparing t with the crossing's t, the same formula the exits use.
+//
+// Rule per node: if the ray leaves the node before it gets as deep as the node's bound, skip it, and
+// climb one level when the crossed boundary is also the parent's; otherwise advance t to the bound
+// and descend (at level 0: solve the patch exactly, and on a miss step to the next cell without
+// climbing). Each bound read counts 1 sample, each patch solve 4 (its texelFetches).
+
+// Iterations one ray may take. The CPU prototype's worst pixel took 213 reads on thin spikes at 85
+// degrees; rays that reach the cap return where they are and are counted.
+const int MAXMIP_MAX_ITERATIONS = 2048;
+const float MAXMIP_NEVER = 1e30;
+
+struct MaxMipHit {
+    vec2 uv;       // the hit's texture coordinate (not wrapped)
+    float layer;   // its depth in layer units, [0, 1]
+    uint samples;  // height-map reads
+    bool capped;   // stopped by MAXMIP_MAX_ITERATIONS
+};
+
+// The smallest root in [0, 1] of q(s) = a s^2 + b s + c, given c < 0; -1 if none. Split at the
+// vertex so that q is monotone on each piece, as the oracle (src/bench/oracle.rs) does.
+float maxmip_first_root(float a, float b, float c) {
+    float vertex = a != 0.0 ? -b / (2.0 * a) : -1.0;
+    bool split = vertex > 0.0 && vertex < 1.0;
+    float lo = 0.0;
+    for (int piece = 0; piece < 2; piece++) {
+        float hi = (piece == 0 && split) ? vertex : 1.0;
+        if ((a * hi + b) * hi + c >= 0.0) {
+            float root;
+            if (a == 0.0) {
+                root = -c / b;  // b > 0: q rises across the bracket
+            } else {
+                float sq = sqrt(max(b * b - 4.0 * a * c, 0.0));
+                float qq = -0.5 * (b + (b >= 0.0 ? sq : -sq));
+                float r1 = qq / a;
+                float r2 = qq != 0.0 ? c / qq : r1;
+                float d1 = max(max(lo - r1, r1 - hi), 0.0);
+                float d2 = max(max(lo - r2, r2 - hi), 0.0);
+                root = d1 <= d2 ? r1 : r2;
+            }
+            return clamp(root, lo, hi);
+        }
+        if (!split) {
+            break;
+        }
+        lo = hi;
+        split = false;
+    }
+    return -1.0;
+}
+
+// The first t in [t0, t1] where the ray meets the bilinear patch of cell `cell` (texels cell and
+// cell + 1, wrapped); -1 if it does not. `local` is the ray's cell-local position at t0, `dp` its
+// grid step per unit t. The cell is parametrised from t0 to t1 so the coefficients stay of order
+// one at any speed.
+float maxmip_patch(ivec2 cell, ivec2 size, vec2 local, vec2 dp, float t0, float t1) {
+    ivec2 c1 = (cell + 1) % size;
+    float h00 = texelFetch(height_map, cell, 0).r;
+    float h10 = texelFetch(height_map, ivec2(c1.x, cell.y), 0).r;
+    float h01 = texelFetch(height_map, ivec2(cell.x, c1.y), 0).r;
+    float h11 = texelFetch(height_map, c1, 0).r;
+    float b = h10 - h00;
+    float c = h01 - h00;
+    float e = h11 - h10 - h01 + h00;
+    float len = t1 - t0;
+    float s = local.x;
+    float r = local.y;
+    vec2 d = dp * len;
+    // f(t) = t - (1 - h): the ray is at or below the surface where f >= 0.
+    float qc = t0 - 1.0 + (h00 + b * s + (c + e * s) * r);
+    if (qc >= 0.0) {
+        return t0;
+    }
+    float qb = len + b * d.x + c * d.y + e * (s * d.y + r * d.x);
+    float qa = e * d.x * d.y;
+    float sigma = maxmip_first_root(qa, qb, qc);
+    return sigma < 0.0 ? -1.0 : t0 + sigma * len;
+}
+
+// The t at which the ray p0 + t dp crosses the grid line x = line (per axis); MAXMIP_NEVER if it
+// runs parallel.
+vec2 maxmip_crossing(vec2 line, vec2 p0, vec2 dp) {
+    return vec2(dp.x != 0.0 ? (line.x - p0.x) / dp.x : MAXMIP_NEVER,
+                dp.y != 0.0 ? (line.y - p0.y) / dp.y : MAXMIP_NEVER);
+}
+
+// Steps one node index along one axis in the ray's direction `dir` (+1 or -1) at `level`, wrapping
+// at the tile's edge (`origin` moves by a tile). Returns whether the crossed boundary is also the
+// parent's.
+bool maxmip_step(inout int node, inout int origin, int dir, int level, int size) {
+    if (dir > 0) {
+        node += 1;
+        if ((node << level) >= size) {
+            node = 0;
+            origin += size;
+            return true;
+        }
+        return (node & 1) == 0;
+    }
+    if (node == 0) {
+        node = (size - 1) >> level;
+        origin -= size;
+        return true;
+    }
+    node -= 1;
+    return (node & 1) == 1;
+}
+
+// Which child (0 or 1) along one axis the ray is in at t, for a node whose children meet at grid
+// line `mid` (the tile's coordinates plus origin); `exists` is false when the far child lies past
+// the tile's edge.
+int maxmip_child(float t, float mid, float origin, float p0, float dp, bool exists) {
+    if (!exists) {
+        return 0;
+    }
+    if (dp == 0.0) {
+        return p0 >= origin + mid ? 1 : 0;
+    }
+    bool past = t >= (origin + mid - p0) / dp;
+    return (past == (dp > 0.0)) ? 1 : 0;
+}
+
+MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
+    MaxMipHit hit;
+    hit.samples = 0u;
+    hit.capped = true;
+    ivec2 size = textureSize(height_map, 0);
+    int top = textureQueryLevels(height_bounds) - 1;
+    vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;
+    vec2 dp = duv * vec2(size);
+    ivec2 dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);
+    // The start in the first tile's cells, [0, size): the cell left of the first texel centre is
+    // the last column's (the wrap cell).
+    vec2 p0 = fract(uv0) * vec2(size) - 0.5;
+    p0 += vec2(lessThan(p0, vec2(0.0))) * vec2(size);
+    ivec2 origin = ivec2(0);
+    ivec2 node = ivec2(0);
+    int level = top;
+    float t = 0.0;
+    for (int i = 0; i < MAXMIP_MAX_ITERATIONS; i++) {
+        ivec2 lo = node << level;
+        ivec2 hi = min((node + 1) << level, size);
+        vec2 far_side = vec2(origin) + vec2(dir.x > 0 ? hi.x : lo.x, dir.y > 0 ? hi.y : lo.y);
+        vec2 exits = maxmip_crossing(far_side, p0, dp);
+        float t_exit = min(exits.x, exits.y);
+        float bound = 1.0 - texelFetch(height_bounds, node, level).r;
+        hit.samples += 1u;
+        bool skip = bound >= t_exit;
+        if (!skip) {
+            t = max(t, bound);
+            if (level > 0) {
+                ivec2 mid = (2 * node + 1) << (level - 1);
+                node = 2 * node + ivec2(
+                    maxmip_child(t, float(mid.x), float(origin.x), p0.x, dp.x, mid.x < size.x),
+                    maxmip_child(t, float(mid.y), float(origin.y), p0.y, dp.y, mid.y < size.y));
+                level -= 1;
+                continue;
+            }
+            float t_end = min(t_exit, 1.0);
+            vec2 local = p0 + dp * t - vec2(origin + node);
+            float t_hit = maxmip_patch(node, size, local, dp, t, t_end);
+            hit.samples += 4u;
+            if (t_hit >= 0.0 || t_exit >= 1.0) {
+                t = t_hit >= 0.0 ? t_hit : t_end;
+                hit.capped = false;
+                break;
+            }
+        }
+        // Leave the node through the boundary crossed first (x on a tie: the cell between is
+        // empty and only evaluated at that corner).
+        t = t_exit;
+        bool parent = exits.x <= exits.y
+            ? maxmip_step(node.x, origin.x, dir.x, level, size.x)
+            : maxmip_step(node.y, origin.y, dir.y, level, size.y);
+        if (skip && parent && level < top) {
+            level += 1;
+            node >>= 1;
+        }
+    }
+    hit.layer = clamp(t, 0.0, 1.0);
+    hit.uv = uv0 + duv * hit.layer;
+    return hit;
+}

@@ -1,0 +1,102 @@
+//! `bench --textures LIST`: the benchmark on several texture sets in one run.
+//!
+//! Each set is an ordinary run ([`super::run::run`]) of the same scene with `material.textures`
+//! switched to that set, into its own sub-folder `OUT/SET/` (so its pictures and per-set reports
+//! never collide with another set's); the rows are then merged into one report at `OUT/` whose
+//! table, CSV and JSON name the set in every row and whose chart has a row of panels per set.
+//! Kept apart from the timing loop so that changes to either stay small.
+
+use super::chart::write_chart;
+use super::report::BenchReport;
+use super::run::{run, BenchConfig, BenchError};
+use crate::scene::texture_set::source_name;
+use crate::scene::{overrides, texgen, Scene};
+use crate::vk::Device;
+use std::sync::Arc;
+
+/// The name of the texture set a benchmark scene measures (its first material's), as rows name it.
+pub fn textures_of(scene: &Scene) -> String {
+    scene
+        .materials
+        .first()
+        .map_or_else(|| "none".into(), |m| source_name(&m.textures))
+}
+
+/// Checks a `--textures` list: every name a generated set, no repeats.
+pub fn check_sets(sets: &[String]) -> Result<(), String> {
+    for (i, set) in sets.iter().enumerate() {
+        if !texgen::NAMES.contains(&set.as_str()) {
+            return Err(format!(
+                "--textures: unknown generated set `{set}`; sets: {}",
+                texgen::NAMES.join(", ")
+            ));
+        }
+        if sets[..i].contains(set) {
+            return Err(format!("--textures: `{set}` is named twice"));
+        }
+    }
+    Ok(())
+}
+
+/// Runs `config` once per set and writes the merged report into `config.out_dir`.
+pub fn run_sets(
+    device: &Arc<Device>,
+    config: &BenchConfig,
+    sets: &[String],
+) -> Result<BenchReport, BenchError> {
+    check_sets(sets).map_err(BenchError::Setup)?;
+    let mut merged: Option<BenchReport> = None;
+    for set in sets {
+        let mut one = config.clone();
+        overrides::apply(&mut one.scene, &format!("material.textures={set}"))
+            .map_err(BenchError::Setup)?;
+        one.out_dir = config.out_dir.join(set);
+        let mut report = run(device, &one)?;
+        for r in &mut report.results {
+            r.picture = format!("{set}/{}", r.picture);
+            r.error_map = format!("{set}/{}", r.error_map);
+        }
+        merged = Some(match merged {
+            None => report,
+            Some(mut all) => {
+                all.texture = format!("{}, {}", all.texture, report.texture);
+                all.wall_seconds += report.wall_seconds;
+                all.results.extend(report.results);
+                all
+            }
+        });
+    }
+    let report = merged.ok_or_else(|| BenchError::Setup("--textures: no set named".into()))?;
+    write_merged(&report, config).map_err(BenchError::Setup)?;
+    Ok(report)
+}
+
+fn write_merged(report: &BenchReport, config: &BenchConfig) -> Result<(), String> {
+    let out = &config.out_dir;
+    report.write_json(&out.join("results.json"))?;
+    report.write_csv(&out.join("results.csv"))?;
+    report.write_markdown(&out.join("report.md"))?;
+    let mut names: Vec<String> = Vec::new();
+    for r in &report.results {
+        if !names.contains(&r.technique) {
+            names.push(r.technique.clone());
+        }
+    }
+    write_chart(&out.join("error_vs_time"), &report.results, &names)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn set_lists_are_checked() {
+        let list = |s: &[&str]| s.iter().map(|x| x.to_string()).collect::<Vec<_>>();
+        assert!(check_sets(&list(&["bricks", "spikes", "terraces", "noise"])).is_ok());
+        let e = check_sets(&list(&["bricks", "marble"])).unwrap_err();
+        assert!(e.contains("marble") && e.contains("spikes"), "{e}");
+        assert!(check_sets(&list(&["noise", "noise"]))
+            .unwrap_err()
+            .contains("twice"));
+    }
+}

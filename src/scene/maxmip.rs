@@ -1,0 +1,223 @@
+//! The max-height mip hierarchy of a height map, read by the `maxmip` technique
+//! (`glsl/include/maxmip.glsl`): built on the CPU when a material whose technique reads it is loaded,
+//! shared by every material that reads the same height map (its `TextureKey::HeightBounds`).
+//!
+//! It is conservative for the bilinear field of DESIGN section 5, the one the oracle intersects. In
+//! grid coordinates `x = u * W - 0.5`, `y = v * H - 0.5`, level 0 node `(i, j)` is the cell between
+//! the four texel centres `(i, j)`, `(i + 1, j)`, `(i, j + 1)`, `(i + 1, j + 1)` (indices modulo the
+//! size: the last column's cell wraps onto the first), where the field is one bilinear patch and
+//! so never above the largest of those four texels. That maximum is its bound. Node `(a, b)` of
+//! level `k` covers the cells `[a * 2^k, (a + 1) * 2^k) x [b * 2^k, (b + 1) * 2^k)` and its bound is
+//! the maximum of its four children. A non-power-of-two map's cell grid is padded up to the next
+//! power of two per axis with the field's lowest height, which never raises a bound; the traversal
+//! clips every node at the tile's edge (`x = W`, `y = H`), so it never walks into the padding.
+//!
+//! Stored as `R16Unorm` (the bounds are texel values, so exactly representable), a full mip chain of
+//! `next_pow2(W) x next_pow2(H)`, level `k` being `max(1, P >> k)` per axis as Vulkan sizes mips.
+
+use super::texture::{TexelFormat, TextureData};
+
+/// A max-height hierarchy: `levels[k]` is row-major, `level_size(k)` texels.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct MaxMip {
+    /// The height map's size (the tile, in cells).
+    pub field: [u32; 2],
+    /// Level 0's size: the field's size padded to powers of two.
+    pub padded: [u32; 2],
+    /// Bounds as raw `u16` heights, per level.
+    pub levels: Vec<Vec<u16>>,
+}
+
+impl MaxMip {
+    /// Builds the hierarchy of a `width` x `height` map of raw `u16` heights (row-major, row 0 first).
+    ///
+    /// # Panics
+    /// If the size is zero or `texels.len() != width * height`.
+    pub fn build(width: u32, height: u32, texels: &[u16]) -> MaxMip {
+        assert!(width > 0 && height > 0, "empty height map");
+        let (w, h) = (width as usize, height as usize);
+        assert_eq!(texels.len(), w * h, "texel count");
+        let padded = [width.next_power_of_two(), height.next_power_of_two()];
+        let (pw, ph) = (padded[0] as usize, padded[1] as usize);
+        let lowest = texels.iter().copied().min().unwrap_or(0);
+        let at = |i: usize, j: usize| texels[(j % h) * w + i % w];
+        let mut level0 = vec![lowest; pw * ph];
+        for j in 0..h {
+            for i in 0..w {
+                level0[j * pw + i] = at(i, j)
+                    .max(at(i + 1, j))
+                    .max(at(i, j + 1))
+                    .max(at(i + 1, j + 1));
+            }
+        }
+        let mut levels = vec![level0];
+        let count = 32 - padded[0].max(padded[1]).leading_zeros();
+        for k in 1..count {
+            let [cw, ch] = level_size(padded, k - 1);
+            let [nw, nh] = level_size(padded, k);
+            let child = &levels[k as usize - 1];
+            let get = |i: u32, j: u32| {
+                if i < cw && j < ch {
+                    child[(j * cw + i) as usize]
+                } else {
+                    lowest
+                }
+            };
+            let mut next = Vec::with_capacity((nw * nh) as usize);
+            for b in 0..nh {
+                for a in 0..nw {
+                    next.push(
+                        get(2 * a, 2 * b)
+                            .max(get(2 * a + 1, 2 * b))
+                            .max(get(2 * a, 2 * b + 1))
+                            .max(get(2 * a + 1, 2 * b + 1)),
+                    );
+                }
+            }
+            levels.push(next);
+        }
+        MaxMip {
+            field: [width, height],
+            padded,
+            levels,
+        }
+    }
+
+    /// The hierarchy of an `R16Unorm` height texture; `None` for other formats.
+    pub fn of_texture(texture: &TextureData) -> Option<MaxMip> {
+        let texels = texture.heights_u16()?;
+        Some(MaxMip::build(texture.width, texture.height, &texels))
+    }
+
+    /// Texels of level `k`.
+    pub fn level_size(&self, k: u32) -> [u32; 2] {
+        level_size(self.padded, k)
+    }
+
+    /// The bound of node `(a, b)` at level `k`, as a height in [0, 1].
+    pub fn bound(&self, k: u32, a: u32, b: u32) -> f64 {
+        let [w, _] = self.level_size(k);
+        f64::from(self.levels[k as usize][(b * w + a) as usize]) / 65535.0
+    }
+
+    /// As an `R16UnormChain` texture (every level, level 0 first), for upload.
+    pub fn to_texture(&self, label: impl Into<String>) -> TextureData {
+        TextureData {
+            width: self.padded[0],
+            height: self.padded[1],
+            format: TexelFormat::R16UnormChain {
+                levels: self.levels.len() as u32,
+            },
+            data: self
+                .levels
+                .iter()
+                .flatten()
+                .flat_map(|t| t.to_le_bytes())
+                .collect(),
+            label: label.into(),
+        }
+    }
+}
+
+fn level_size(padded: [u32; 2], k: u32) -> [u32; 2] {
+    [(padded[0] >> k).max(1), (padded[1] >> k).max(1)]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::bench::oracle::HeightField;
+
+    /// xorshift64*: deterministic test fields.
+    fn random_texels(seed: u64, n: usize) -> Vec<u16> {
+        let mut s = seed;
+        (0..n)
+            .map(|_| {
+                s ^= s >> 12;
+                s ^= s << 25;
+                s ^= s >> 27;
+                (s.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 48) as u16
+            })
+            .collect()
+    }
+
+    /// Every node's bound is at least the bilinear field at every sample of its footprint (clipped
+    /// at the tile), sampled 8 times per cell and on the far edges, wrap-around cells included.
+    fn assert_conservative(width: u32, height: u32, seed: u64) {
+        let texels = random_texels(seed, (width * height) as usize);
+        let mip = MaxMip::build(width, height, &texels);
+        let field = HeightField::new(
+            width as usize,
+            height as usize,
+            texels.iter().map(|&t| f32::from(t) / 65535.0).collect(),
+        );
+        let (w, h) = (f64::from(width), f64::from(height));
+        let per_cell = 8u32;
+        for k in 0..mip.levels.len() as u32 {
+            let [lw, lh] = mip.level_size(k);
+            for b in 0..lh {
+                for a in 0..lw {
+                    let (x0, y0) = (a << k, b << k);
+                    if x0 >= width || y0 >= height {
+                        continue; // padding only: the traversal never enters it
+                    }
+                    let x1 = ((a + 1) << k).min(width);
+                    let y1 = ((b + 1) << k).min(height);
+                    let bound = mip.bound(k, a, b);
+                    for sy in 0..=(y1 - y0) * per_cell {
+                        for sx in 0..=(x1 - x0) * per_cell {
+                            let x = f64::from(x0) + f64::from(sx) / f64::from(per_cell);
+                            let y = f64::from(y0) + f64::from(sy) / f64::from(per_cell);
+                            let hf = field.sample((x + 0.5) / w, (y + 0.5) / h);
+                            assert!(
+                                bound >= hf - 1e-7, // f32 texels against f64 bounds
+                                "{width}x{height} level {k} node ({a}, {b}): bound {bound} < field {hf} at ({x}, {y})"
+                            );
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn bounds_hold_over_every_footprint_on_random_fields() {
+        assert_conservative(16, 16, 1);
+        assert_conservative(32, 8, 2);
+    }
+
+    #[test]
+    fn bounds_hold_on_non_power_of_two_fields() {
+        assert_conservative(12, 10, 3);
+        assert_conservative(7, 5, 4);
+        assert_conservative(1, 3, 5);
+    }
+
+    #[test]
+    fn the_wrap_cell_reads_the_first_column_and_row() {
+        // Only texel (0, 0) is high: the cells touching it include the last column's and row's.
+        let mut texels = vec![0u16; 16];
+        texels[0] = 65535;
+        let mip = MaxMip::build(4, 4, &texels);
+        let high: Vec<(u32, u32)> = (0..4)
+            .flat_map(|j| (0..4).map(move |i| (i, j)))
+            .filter(|&(i, j)| mip.bound(0, i, j) == 1.0)
+            .collect();
+        assert_eq!(high, vec![(0, 0), (3, 0), (0, 3), (3, 3)]);
+        assert_eq!(mip.bound(2, 0, 0), 1.0);
+    }
+
+    #[test]
+    fn padding_never_raises_a_bound() {
+        let texels: Vec<u16> = (0..6 * 3).map(|k| 1000 + k as u16).collect();
+        let mip = MaxMip::build(6, 3, &texels);
+        assert_eq!(mip.padded, [8, 4]);
+        assert_eq!(mip.levels.len(), 4);
+        assert_eq!(mip.level_size(3), [1, 1]);
+        // Padded cells hold the lowest height; the top is the highest texel.
+        assert_eq!(mip.levels[0][7], 1000);
+        assert_eq!(mip.bound(3, 0, 0), f64::from(1000 + 17) / 65535.0);
+        let t = mip.to_texture("test");
+        assert_eq!(t.data.len(), 2 * (32 + 8 + 2 + 1));
+    }
+}

@@ -1,0 +1,171 @@
+//! The `maxmip` technique against the exact oracle on fields whose surface is known in closed form
+//! (constant, tilted plane, a single one-texel spike, a step): it must find the same first hit as
+//! the oracle on every pixel, at views from the normal to nearly edge-on (issue 9). Validation on.
+
+mod common;
+
+use common::Gpu;
+use tmtechs::bench::ground_truth::MeasuredPlane;
+use tmtechs::bench::run::view_camera;
+use tmtechs::permutation::Technique;
+use tmtechs::render::headless::Headless;
+use tmtechs::scene::material::{HeightKind, TextureFiles, TextureSource};
+use tmtechs::scene::{presets, Scene};
+
+const VIEWS_DEG: [f64; 4] = [0.0, 60.0, 85.0, 89.0];
+const N: u32 = 16;
+const TOLERANCE_TEXELS: f64 = 0.01;
+
+/// Writes a 16-bit grey N x N height map `name.png` from `h(i, j)` in [0, 1].
+fn height_file(name: &str, h: impl Fn(u32, u32) -> f64) -> std::path::PathBuf {
+    sized_height_file(name, N, N, h)
+}
+
+fn sized_height_file(
+    name: &str,
+    w: u32,
+    h: u32,
+    f: impl Fn(u32, u32) -> f64,
+) -> std::path::PathBuf {
+    let dir = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("maxmip-fields");
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join(format!("{name}.png"));
+    let data: Vec<u16> = (0..w * h)
+        .map(|k| (f(k % w, k / w).clamp(0.0, 1.0) * 65535.0).round() as u16)
+        .collect();
+    image::ImageBuffer::<image::Luma<u16>, _>::from_raw(w, h, data)
+        .unwrap()
+        .save(&path)
+        .unwrap();
+    path
+}
+
+fn scene_on(technique: Technique, height: std::path::PathBuf) -> Scene {
+    let mut scene = presets::by_name("default").unwrap();
+    scene.set_technique(technique);
+    let m = &mut scene.materials[0];
+    m.textures = TextureSource::Files(TextureFiles {
+        height: Some(height),
+        height_kind: HeightKind::Height,
+        ..TextureFiles::default()
+    });
+    m.params.height_scale = 0.1;
+    scene
+}
+
+/// Per view: the largest texel error over the pixels both cover, and how many pixels only one covers.
+/// Asserts that enough pixels are compared for the answer to mean something.
+fn compare_with_oracle(gpu: &Gpu, scene: &Scene, name: &str) -> Vec<(f64, f64, usize)> {
+    let (w, h) = (80, 60);
+    let max_size = gpu.device.physical.limits.max_image_dimension2_d;
+    let plane = MeasuredPlane::of_scene(scene, max_size).unwrap();
+    let mut headless = Headless::new(&gpu.device, scene, w, h, true).unwrap();
+    let mut out = Vec::new();
+    for view in VIEWS_DEG {
+        let mut scene = scene.clone();
+        scene.camera = view_camera(&scene.camera, view);
+        let exact = plane.exact(&scene.camera, w, h);
+        headless.render(&scene).unwrap();
+        let uv = headless.read_uv().unwrap().unwrap();
+        let (mut worst, mut mismatched, mut compared) = (0.0f64, 0usize, 0usize);
+        for (got, want) in uv.iter().zip(&exact) {
+            assert!(
+                got[0].is_nan() || (got[0].is_finite() && got[1].is_finite()),
+                "{name} at {view}: uv {got:?}"
+            );
+            match (got[0].is_finite(), want) {
+                (true, Some(want)) => {
+                    let du = (f64::from(got[0]) - want[0]) * f64::from(plane.texture_size[0]);
+                    let dv = (f64::from(got[1]) - want[1]) * f64::from(plane.texture_size[1]);
+                    worst = worst.max(du.hypot(dv));
+                    compared += 1;
+                }
+                (false, None) => {}
+                _ => mismatched += 1,
+            }
+        }
+        eprintln!(
+            "{name} at {view}: {compared} pixels, worst {worst} texels, {mismatched} mismatched"
+        );
+        // At 89 degrees the plane is a strip one row high.
+        assert!(
+            compared >= 40,
+            "{name} at {view}: {compared} pixels compared"
+        );
+        out.push((view, worst, mismatched));
+    }
+    out
+}
+
+fn assert_agrees(name: &str, h: impl Fn(u32, u32) -> f64) {
+    assert_agrees_on(name, height_file(name, h));
+}
+
+fn assert_agrees_on(name: &str, path: std::path::PathBuf) {
+    let gpu = Gpu::open();
+    let scene = scene_on(Technique::MaxMip, path);
+    for (view, worst, mismatched) in compare_with_oracle(&gpu, &scene, name) {
+        assert!(
+            worst <= TOLERANCE_TEXELS,
+            "{name} at {view} degrees: {worst} texels from the oracle"
+        );
+        // Only the polygon's outline may differ (rasteriser coverage against the exact edge).
+        assert!(
+            mismatched <= 2 * 80,
+            "{name} at {view}: {mismatched} pixels"
+        );
+    }
+    gpu.finish();
+}
+
+#[test]
+fn maxmip_matches_the_oracle_on_a_constant_field() {
+    assert_agrees("constant", |_, _| 0.4);
+}
+
+#[test]
+fn maxmip_matches_the_oracle_on_a_tilted_plane() {
+    // A ramp across u (it wraps back down in the last cell, as the repeat says).
+    assert_agrees("tilted", |i, _| f64::from(i) / f64::from(N - 1));
+}
+
+#[test]
+fn maxmip_matches_the_oracle_on_a_single_spike() {
+    assert_agrees("spike", |i, j| if (i, j) == (5, 9) { 1.0 } else { 0.0 });
+}
+
+#[test]
+fn maxmip_matches_the_oracle_on_a_step() {
+    assert_agrees("step", |i, _| if i < N / 2 { 0.2 } else { 0.9 });
+}
+
+/// A small integer hash in [0, 1).
+fn hash(i: u32, j: u32) -> f64 {
+    let mut h = i.wrapping_mul(0x8da6_b343) ^ j.wrapping_mul(0xd816_3841);
+    h ^= h >> 15;
+    h = h.wrapping_mul(0x2c1b_3c6d);
+    h ^= h >> 12;
+    f64::from(h) / 4_294_967_296.0
+}
+
+#[test]
+fn maxmip_matches_the_oracle_on_non_power_of_two_white_noise() {
+    // 12 x 10 texels pad to 16 x 16; the rays cross the tile's edges (tiling 2) at every view.
+    assert_agrees_on(
+        "noise-12x10",
+        sized_height_file("noise-12x10", 12, 10, hash),
+    );
+}
+
+#[test]
+fn the_check_can_fail_pom_misses_the_spike() {
+    let gpu = Gpu::open();
+    let path = height_file("spike-pom", |i, j| if (i, j) == (5, 9) { 1.0 } else { 0.0 });
+    let scene = scene_on(Technique::Pom, path);
+    let worst = compare_with_oracle(&gpu, &scene, "spike-pom")
+        .into_iter()
+        .map(|(_, w, _)| w)
+        .fold(0.0, f64::max);
+    assert!(worst > 0.1, "pom: {worst} texels");
+    gpu.finish();
+}
