@@ -205,3 +205,37 @@ fn switching_technique_loads_only_the_new_maps_and_matches_a_fresh_build() {
     drop(headless);
     gpu.finish();
 }
+
+#[test]
+fn the_height_bounds_are_built_only_for_maxmip_and_shared() {
+    let gpu = Gpu::open();
+    let s = scene(&format!(
+        "{}{}{}<model shape='plane' material='a'/><model shape='sphere' material='b'/>\
+         <model shape='cube' material='c'/>",
+        files_material("a", "maxmip"),
+        files_material("b", "maxmip"),
+        files_material("c", "pom")
+    ));
+    let info = info_of(&gpu, &s);
+    let bounds: Vec<_> = info
+        .textures
+        .iter()
+        .filter(|t| t.source.starts_with("max-height mips of"))
+        .collect();
+    // One hierarchy for the one height file, bound by both maxmip materials, not by pom.
+    assert_eq!(bounds.len(), 1, "{:?}", info.textures);
+    let b = bounds[0];
+    assert!(b.source.contains("ramp-height"), "{b:?}");
+    assert_eq!(b.format, "R16_UNORM");
+    assert!(b.mips > 1, "{b:?}");
+    let mut users = b.used_as.clone();
+    users.sort();
+    assert_eq!(users, ["a:height bounds", "b:height bounds"]);
+    // And nothing says a pom material left its (derived) bounds unloaded.
+    assert!(
+        info.not_loaded.iter().all(|n| n.role != "height bounds"),
+        "{:?}",
+        info.not_loaded
+    );
+    gpu.finish();
+}
