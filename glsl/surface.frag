@@ -7,6 +7,7 @@
 #include "material.glsl"
 #include "tangent_space.glsl"
 #include "lighting.glsl"
+#include "cost.glsl"
 #if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
     || defined(TECH_REFERENCE) || defined(TECH_MAXMIP)
 #define PARALLAX_FAMILY 1
@@ -27,8 +28,9 @@ layout(location = 4) in float v_uv_length;
 
 layout(location = 0) out vec4 out_colour;
 #ifdef MEASURE
-// The final texture coordinate, compared with the exact oracle by the benchmark.
-layout(location = 1) out vec2 out_uv;
+// The final texture coordinate (xy), compared with the exact oracle by the benchmark, and the
+// pixel's cost: height-map reads (z) and loop-cap hits (w) (cost.glsl).
+layout(location = 1) out vec4 out_measure;
 #endif
 
 // Masked materials keep the fragments whose colour-map alpha reaches this (the glTF default).
@@ -49,6 +51,8 @@ void main() {
     MaxMipHit traced = maxmip_trace(v_uv, view_ts);
     uv = traced.uv;
     hit_depth = traced.layer;
+    height_samples += traced.samples;
+    loop_caps += traced.capped ? 1u : 0u;
 #elif defined(TECH_REFERENCE)
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit.uv;
@@ -132,6 +136,6 @@ void main() {
 #endif
     out_colour = vec4(colour, 1.0);
 #ifdef MEASURE
-    out_uv = uv;
+    out_measure = vec4(uv, float(height_samples), float(loop_caps));
 #endif
 }

@@ -1,7 +1,7 @@
 // Maximum-mipmap (quadtree) tracing: a walk over the max-height hierarchy of the height map
 // (src/scene/maxmip.rs) that can never step over the bilinear surface of DESIGN section 5, with the
 // exact ray/bilinear-patch hit at the finest level (Tevs, Ihrke and Seidel, I3D 2008). Requires
-// material.glsl and parallax.glsl (MIN_VIEW_Z).
+// material.glsl and parallax.glsl (MIN_VIEW_Z); the caller adds `samples` to cost.glsl's count.
 //
 // The ray is walked in grid coordinates p = uv * size - 0.5, where hierarchy level 0 node (i, j) is
 // the bilinear cell between texel centres i..i+1, j..j+1 and a level-k node covers 2^k x 2^k cells,

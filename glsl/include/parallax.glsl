@@ -1,7 +1,7 @@
 // The parallax family, as the thesis wrote them (after LearnOpenGL's "Parallax Mapping"), on the one
 // surface of DESIGN section 5: depth(uv) = height_scale * (1 - h(uv)) below the polygon, and a view ray
 // that travels uv(d) = uv0 - d * V.xy / V.z. Depths here are in layer units, depth / height_scale in
-// [0, 1]. Requires material.glsl.
+// [0, 1]. Requires material.glsl and cost.glsl (every depth_at counts one sample).
 //
 // The searches sample with implicit LOD exactly as the thesis did; the height map has a single mip
 // level, so this is the same bilinear field the oracle intersects and is well-defined in loops.
@@ -11,6 +11,7 @@
 const float MIN_VIEW_Z = 1e-3;
 
 float depth_at(vec2 uv) {
+    height_samples += 1u;
     return 1.0 - texture(height_map, uv).r;
 }
 
@@ -56,6 +57,7 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
         hit.surface = depth_at(hit.uv);
         hit.layer += hit.step_depth;
     }
+    loop_caps += hit.layer < hit.surface ? 1u : 0u;
     return hit;
 }
 

@@ -2,6 +2,7 @@
 //! metrics, timing statistics, and the benchmark that runs them and writes its reports.
 
 pub mod chart;
+pub mod cost;
 pub mod ground_truth;
 pub mod metrics;
 pub mod oracle;

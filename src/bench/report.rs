@@ -1,6 +1,7 @@
 //! The benchmark's results and their files: `results.json` (schema in docs/bench-format.md),
 //! `results.csv` and `report.md`.
 
+use super::cost::SampleCost;
 use super::metrics::TexelError;
 use super::stats::TimeStats;
 use serde::Serialize;
@@ -25,6 +26,9 @@ pub struct BenchResult {
     pub fragments: Option<u64>,
     /// Median scene time divided by the fragment count.
     pub ns_per_fragment: Option<f64>,
+    /// Height-map reads per covered pixel (mean, p95, max) and the share of covered pixels where a
+    /// loop hit its iteration cap: the device-independent cost.
+    pub samples_per_pixel: SampleCost,
     pub uv_error_texels: TexelError,
     pub over_1_texel: f64,
     pub coverage_mismatch: f64,
@@ -73,13 +77,13 @@ impl BenchReport {
 
     pub fn write_csv(&self, path: &Path) -> Result<(), String> {
         let mut out = String::from(
-            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.textures,
                 r.view_deg,
@@ -91,6 +95,10 @@ impl BenchReport {
                 r.post_ms.median,
                 r.fragments.map(|f| f.to_string()).unwrap_or_default(),
                 opt(r.ns_per_fragment),
+                r.samples_per_pixel.mean,
+                r.samples_per_pixel.p95,
+                r.samples_per_pixel.max,
+                r.samples_per_pixel.cap_hits,
                 r.uv_error_texels.mean,
                 r.uv_error_texels.p95,
                 r.uv_error_texels.max,
@@ -107,12 +115,12 @@ impl BenchReport {
     /// The table of `report.md`, also printed at the end of a run.
     pub fn table(&self) -> String {
         let mut out = String::from(
-            "| technique | textures | view | settings | GPU ms (median) | p90 | ns/fragment | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE | FLIP |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+            "| technique | textures | view | settings | GPU ms (median) | p90 | ns/fragment | samples/pixel mean | p95 | max | cap hits | texel error mean | p95 | > 1 texel | coverage mismatch | image RMSE | FLIP |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         );
         for r in &self.results {
             writeln!(
                 out,
-                "| {} | {} | {} | {} | {:.3} | {:.3} | {} | {:.3} | {:.3} | {:.1}% | {:.2}% | {} | {} |",
+                "| {} | {} | {} | {} | {:.3} | {:.3} | {} | {:.1} | {:.0} | {:.0} | {:.2}% | {:.3} | {:.3} | {:.1}% | {:.2}% | {} | {} |",
                 r.technique,
                 r.textures,
                 r.view_deg,
@@ -122,6 +130,10 @@ impl BenchReport {
                 r.ns_per_fragment
                     .map(|v| format!("{v:.1}"))
                     .unwrap_or_else(|| "-".into()),
+                r.samples_per_pixel.mean,
+                r.samples_per_pixel.p95,
+                r.samples_per_pixel.max,
+                100.0 * r.samples_per_pixel.cap_hits,
                 r.uv_error_texels.mean,
                 r.uv_error_texels.p95,
                 100.0 * r.over_1_texel,

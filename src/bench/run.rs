@@ -230,9 +230,10 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
                 }
             }
             measuring.render(&scene)?;
-            let uv = measuring
-                .read_uv()?
+            let measured = measuring
+                .read_measure()?
                 .expect("measuring renderer has a uv target");
+            let uv: Vec<[f32; 2]> = measured.iter().map(|m| m.uv).collect();
             let picture = measuring.read_output()?;
             let (per_pixel, errors) = uv_errors(&uv, &exact[view_index], texture_size);
 
@@ -294,6 +295,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
                 ns_per_fragment: fragments
                     .filter(|f| *f > 0)
                     .map(|f| gpu_ms.median * 1e6 / f as f64),
+                samples_per_pixel: super::cost::sample_cost(&measured),
                 uv_error_texels: errors.texels,
                 over_1_texel: errors.over_1_texel,
                 coverage_mismatch: errors.coverage_mismatch,

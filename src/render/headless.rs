@@ -12,6 +12,17 @@ use std::sync::Arc;
 /// The output image's format: the post pass writes linear colour, the hardware encodes sRGB.
 pub const OUTPUT_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
 
+/// One pixel of the measurement attachment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured {
+    /// The final texture coordinate; NaN where the pixel shows no surface.
+    pub uv: [f32; 2],
+    /// Height-map reads the pixel's fragment made (0 where no surface).
+    pub samples: f32,
+    /// How many of its loops stopped at their iteration cap.
+    pub loop_caps: f32,
+}
+
 /// Owns a renderer, its output image and the command buffer that drives both.
 pub struct Headless {
     // Drop order: the renderer and image before the commands that waited for them.
@@ -114,20 +125,27 @@ impl Headless {
 
     /// The measured texture coordinates per pixel (NaN where no surface), if measuring.
     pub fn read_uv(&mut self) -> Result<Option<Vec<[f32; 2]>>, RenderError> {
+        Ok(self
+            .read_measure()?
+            .map(|m| m.into_iter().map(|p| p.uv).collect()))
+    }
+
+    /// What the measurement attachment holds per pixel, if measuring.
+    pub fn read_measure(&mut self) -> Result<Option<Vec<Measured>>, RenderError> {
         self.assert_rendered();
-        debug_assert_eq!(UV_FORMAT, vk::Format::R32G32_SFLOAT);
+        debug_assert_eq!(UV_FORMAT, vk::Format::R32G32B32A32_SFLOAT);
         let Some(uv) = &self.renderer.targets.uv else {
             return Ok(None);
         };
-        let bytes = uv.read_back(&mut self.commands, state::COLOUR_ATTACHMENT, 8)?;
+        let bytes = uv.read_back(&mut self.commands, state::COLOUR_ATTACHMENT, 16)?;
+        let f = |b: &[u8]| f32::from_le_bytes([b[0], b[1], b[2], b[3]]);
         Ok(Some(
             bytes
-                .chunks_exact(8)
-                .map(|b| {
-                    [
-                        f32::from_le_bytes([b[0], b[1], b[2], b[3]]),
-                        f32::from_le_bytes([b[4], b[5], b[6], b[7]]),
-                    ]
+                .chunks_exact(16)
+                .map(|b| Measured {
+                    uv: [f(&b[0..4]), f(&b[4..8])],
+                    samples: f(&b[8..12]),
+                    loop_caps: f(&b[12..16]),
                 })
                 .collect(),
         ))

@@ -194,7 +194,7 @@ impl SceneInfo {
             format!("depth {DEPTH_FORMAT:?}"),
         ];
         if plan.measure {
-            scene_attachments.push(format!("measured uv {UV_FORMAT:?}"));
+            scene_attachments.push(format!("measured uv and cost {UV_FORMAT:?}"));
         }
         let tone_map = if scene.settings.aces { "aces" } else { "clamp" };
         SceneInfo {

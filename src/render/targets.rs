@@ -1,5 +1,5 @@
 //! The scene pass's attachments: HDR colour, depth and (when measuring) the final texture
-//! coordinate per pixel.
+//! coordinate and the cost per pixel.
 
 use crate::vk::{Device, Image, ImageDesc, VkResult};
 use ash::vk;
@@ -7,7 +7,9 @@ use std::sync::Arc;
 
 pub const HDR_FORMAT: vk::Format = vk::Format::R16G16B16A16_SFLOAT;
 pub const DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
-pub const UV_FORMAT: vk::Format = vk::Format::R32G32_SFLOAT;
+/// The measurement attachment: final uv (xy, NaN where no surface), height-map reads (z) and
+/// loop-cap hits (w) per pixel (glsl/include/cost.glsl).
+pub const UV_FORMAT: vk::Format = vk::Format::R32G32B32A32_SFLOAT;
 
 /// Owns the scene pass's images.
 pub struct SceneTargets {

@@ -1,0 +1,60 @@
+//! Per-pixel cost, device-independent: how many height-map reads each covered pixel took and how
+//! often a loop stopped at its cap, from the measurement attachment (glsl/include/cost.glsl).
+//! Timings on a software renderer are noisy; this count is exact and the same on every device.
+
+use super::stats::percentile_sorted;
+use crate::render::headless::Measured;
+use serde::Serialize;
+
+/// Height-map reads per covered pixel, and the share of covered pixels that hit a loop cap.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize)]
+pub struct SampleCost {
+    pub mean: f64,
+    pub p95: f64,
+    pub max: f64,
+    pub cap_hits: f64,
+}
+
+/// The cost over the pixels that show the surface (finite uv).
+pub fn sample_cost(measured: &[Measured]) -> SampleCost {
+    let covered: Vec<&Measured> = measured
+        .iter()
+        .filter(|m| m.uv[0].is_finite() && m.uv[1].is_finite())
+        .collect();
+    if covered.is_empty() {
+        return SampleCost::default();
+    }
+    let mut samples: Vec<f64> = covered.iter().map(|m| f64::from(m.samples)).collect();
+    samples.sort_by(f64::total_cmp);
+    let n = samples.len() as f64;
+    SampleCost {
+        mean: samples.iter().sum::<f64>() / n,
+        p95: percentile_sorted(&samples, 0.95),
+        max: samples[samples.len() - 1],
+        cap_hits: covered.iter().filter(|m| m.loop_caps > 0.0).count() as f64 / n,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn cost_is_over_covered_pixels() {
+        let px = |u: f32, samples: f32, caps: f32| Measured {
+            uv: [u, 0.5],
+            samples,
+            loop_caps: caps,
+        };
+        let m = [
+            px(f32::NAN, 0.0, 0.0),
+            px(0.1, 2.0, 0.0),
+            px(0.2, 4.0, 1.0),
+            px(0.3, 6.0, 0.0),
+        ];
+        let c = sample_cost(&m);
+        assert_eq!((c.mean, c.max), (4.0, 6.0));
+        assert!((c.cap_hits - 1.0 / 3.0).abs() < 1e-12);
+        assert_eq!(sample_cost(&m[..1]), SampleCost::default());
+    }
+}

@@ -1,0 +1,105 @@
+//! The per-pixel cost the measurement permutation writes (glsl/include/cost.glsl): height-map reads
+//! per pixel are smallest on a flat field, grow with the layer count where a layered search takes
+//! them all, and are the same on every run. Validation on.
+
+mod common;
+
+use common::Gpu;
+use tmtechs::bench::cost::{sample_cost, SampleCost};
+use tmtechs::bench::run::view_camera;
+use tmtechs::permutation::Technique;
+use tmtechs::render::headless::{Headless, Measured};
+use tmtechs::scene::material::TextureSource;
+use tmtechs::scene::{presets, Scene};
+
+fn scene_with(technique: Technique, set: &str, view_deg: f64) -> Scene {
+    let mut scene = presets::by_name("default").unwrap();
+    scene.set_technique(technique);
+    scene.materials[0].textures = TextureSource::Generated {
+        name: set.into(),
+        size: 128,
+    };
+    scene.materials[0].params.height_scale = 0.08;
+    scene.camera = view_camera(&scene.camera, view_deg);
+    scene
+}
+
+fn measure(gpu: &Gpu, scene: &Scene) -> Vec<Measured> {
+    let mut headless = Headless::new(&gpu.device, scene, 96, 72, true).unwrap();
+    headless.render(scene).unwrap();
+    headless.read_measure().unwrap().unwrap()
+}
+
+fn cost(gpu: &Gpu, scene: &Scene) -> SampleCost {
+    let c = sample_cost(&measure(gpu, scene));
+    assert!(c.mean.is_finite() && c.max.is_finite());
+    c
+}
+
+#[test]
+fn a_flat_field_costs_the_fewest_samples() {
+    let gpu = Gpu::open();
+    for t in [
+        Technique::SteepParallax,
+        Technique::Relief,
+        Technique::Pom,
+        Technique::MaxMip,
+    ] {
+        let flat = cost(&gpu, &scene_with(t, "flat", 70.0));
+        for set in ["bricks", "noise"] {
+            let other = cost(&gpu, &scene_with(t, set, 70.0));
+            assert!(
+                flat.mean < other.mean,
+                "{}: flat {} samples per pixel, {set} {}",
+                t.name(),
+                flat.mean,
+                other.mean
+            );
+        }
+        if t == Technique::SteepParallax {
+            // The first sample is already at the surface.
+            assert_eq!((flat.mean, flat.max), (1.0, 1.0), "{flat:?}");
+        }
+    }
+    // Normal mapping reads no height at all.
+    assert_eq!(
+        cost(&gpu, &scene_with(Technique::Normal, "bricks", 70.0)).max,
+        0.0
+    );
+    gpu.finish();
+}
+
+#[test]
+fn steep_parallax_cost_grows_with_max_layers_at_grazing_views() {
+    let gpu = Gpu::open();
+    let at = |layers: f32| {
+        let mut scene = scene_with(Technique::SteepParallax, "noise", 85.0);
+        scene.materials[0].params.min_layers = 4.0;
+        scene.materials[0].params.max_layers = layers;
+        cost(&gpu, &scene).mean
+    };
+    let (few, some, many) = (at(16.0), at(32.0), at(64.0));
+    // At 85 degrees n is nearly max_layers. Finer layers also find noise's first crossing a little
+    // shallower, so 4x the layers measured 2.4x the reads (7.0 and 17.0 per pixel).
+    assert!(
+        few < some && some < many && many > 2.0 * few,
+        "16 layers: {few}, 32: {some}, 64: {many}"
+    );
+    gpu.finish();
+}
+
+#[test]
+fn counts_are_the_same_on_two_runs() {
+    let gpu = Gpu::open();
+    for t in [Technique::Pom, Technique::MaxMip] {
+        let scene = scene_with(t, "spikes", 80.0);
+        let (a, b) = (measure(&gpu, &scene), measure(&gpu, &scene));
+        assert!(a.iter().any(|m| m.samples > 0.0), "{}", t.name());
+        let same = a
+            .iter()
+            .zip(&b)
+            .all(|(x, y)| x.samples == y.samples && x.loop_caps == y.loop_caps);
+        assert!(same, "{}: counts differ between runs", t.name());
+    }
+    gpu.finish();
+}
