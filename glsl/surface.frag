@@ -123,7 +123,10 @@ void main() {
         light_incidence(light, v_world_pos, to_light, falloff);
         vec3 to_light_ts = transpose(tbn) * to_light;
         float shadow = 1.0;
-#ifdef SELF_SHADOW
+#if defined(SELF_SHADOW) && defined(TECH_MAXMIP)
+        shadow = mix(1.0, maxmip_shadow(uv, hit_depth, to_light_ts, height_samples),
+                     clamp(material.shadow_strength, 0.0, 1.0));
+#elif defined(SELF_SHADOW)
         shadow = self_shadow(uv, hit_depth, to_light_ts);
 #endif
         shadow_sum += shadow;

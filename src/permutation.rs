@@ -126,11 +126,12 @@ impl Technique {
         }
     }
 
-    /// Techniques whose search can march toward the light afterwards.
+    /// Techniques whose search can march toward the light afterwards (maxmip walks its hierarchy
+    /// toward the light: hard, exact shadows).
     pub fn supports_self_shadow(self) -> bool {
         matches!(
             self,
-            Technique::SteepParallax | Technique::Relief | Technique::Pom
+            Technique::SteepParallax | Technique::Relief | Technique::Pom | Technique::MaxMip
         )
     }
 
@@ -204,7 +205,7 @@ impl VertexVariant {
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub struct PermutationKey {
     pub technique: Technique,
-    /// March toward each light after the search (steep, relief, POM only).
+    /// March toward each light after the search (steep, relief, POM, maxmip only).
     pub self_shadow: bool,
     /// A specular map modulates the specular term.
     pub specular_map: bool,

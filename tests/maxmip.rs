@@ -169,3 +169,71 @@ fn the_check_can_fail_pom_misses_the_spike() {
     assert!(worst > 0.1, "pom: {worst} texels");
     gpu.finish();
 }
+
+/// Hard self-shadows against the oracle: a hit is in shadow exactly when the ray from it toward the
+/// light meets the surface, i.e. when the oracle's first hit of the reversed ray (cast down from
+/// where the light ray leaves the field's top) is shallower than the hit.
+#[test]
+fn maxmip_shadows_agree_with_the_oracle() {
+    use tmtechs::bench::oracle;
+    use tmtechs::scene::light::Light;
+    let gpu = Gpu::open();
+    let mut scene = presets::by_name("default").unwrap();
+    scene.set_technique(Technique::MaxMip);
+    let m = &mut scene.materials[0];
+    m.textures = TextureSource::Generated {
+        name: "bricks".into(),
+        size: 64,
+    };
+    m.params.height_scale = 0.08;
+    m.params.self_shadow = true;
+    m.params.show_shadow_only = true;
+    let travel = glam::Vec3::new(-1.0, -0.45, 0.3).normalize();
+    scene.lights = vec![Light::directional(travel)];
+    scene.camera = view_camera(&scene.camera, 50.0);
+    let (w, h) = (96, 72);
+    let max_size = gpu.device.physical.limits.max_image_dimension2_d;
+    let plane = MeasuredPlane::of_scene(&scene, max_size).unwrap();
+    let exact = plane.exact(&scene.camera, w, h);
+    let mut headless = Headless::new(&gpu.device, &scene, w, h, true).unwrap();
+    headless.render(&scene).unwrap();
+    let hdr = headless.read_hdr().unwrap();
+    let measured = headless.read_measure().unwrap().unwrap();
+    // Tangent space of the plane: T = +X, B = -Z, N = +Y; l points to the light.
+    let l = [-travel.x as f64, travel.z as f64, -travel.y as f64];
+    let (du, dv) = (l[0] / l[2], l[1] / l[2]);
+    let (mut compared, mut shadowed, mut disagree) = (0usize, 0usize, 0usize);
+    for (i, (m, e)) in measured.iter().zip(&exact).enumerate() {
+        let Some(hit) = e else { continue };
+        if !m.uv[0].is_finite() {
+            continue;
+        }
+        // The exact hit's depth, from its uv offset along the view ray (uv units).
+        let d = plane.height_scale * (1.0 - plane.field.sample(hit[0], hit[1]));
+        let top = [hit[0] + d * du, hit[1] + d * dv];
+        let first = oracle::intersect(&plane.field, plane.height_scale, top, l, None)
+            .map_or(f64::INFINITY, |o| o.depth);
+        let gpu_shadowed = hdr[i * 4] < 0.5;
+        // Lit: the reversed ray's first hit is the hit itself. Occluders within a thousandth of
+        // the field's depth of it are grazing contacts that f32 may decide either way.
+        let gap = d - first;
+        let tolerance = 1e-3 * plane.height_scale;
+        if gap > 0.1 * tolerance && gap < tolerance {
+            continue;
+        }
+        compared += 1;
+        let cpu_shadowed = gap >= tolerance;
+        shadowed += usize::from(cpu_shadowed);
+        disagree += usize::from(cpu_shadowed != gpu_shadowed);
+    }
+    eprintln!("{compared} pixels, {shadowed} in shadow, {disagree} disagree");
+    assert!(
+        compared > 3000 && shadowed > 200,
+        "{compared} pixels, {shadowed} shadowed"
+    );
+    assert!(
+        disagree * 1000 <= compared,
+        "{disagree} of {compared} pixels disagree with the oracle"
+    );
+    gpu.finish();
+}

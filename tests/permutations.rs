@@ -17,14 +17,17 @@ fn table_holds_exactly_the_valid_keys() {
     // Counted independently of `all_valid`: 10 techniques (the thesis' 8, maxmip and the
     // reference) x spec x AO x measure, an alpha-test variant of each for all but the reference,
     // and a self-shadow variant (with and without the alpha test) only for the three layered
-    // searches.
-    assert_eq!(table.len(), (10 + 9) * 8 + 3 * 2 * 8);
+    // searches and maxmip.
+    assert_eq!(table.len(), (10 + 9) * 8 + 4 * 2 * 8);
     for key in &table {
         assert!(
             !key.self_shadow
                 || matches!(
                     key.technique,
-                    Technique::SteepParallax | Technique::Relief | Technique::Pom
+                    Technique::SteepParallax
+                        | Technique::Relief
+                        | Technique::Pom
+                        | Technique::MaxMip
                 ),
             "invalid key {key:?} compiled"
         );

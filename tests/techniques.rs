@@ -112,7 +112,12 @@ fn flat_normal_map_makes_normal_mapping_texture_mapping() {
 #[test]
 fn self_shadowing_never_brightens() {
     let gpu = Gpu::open();
-    for t in [Technique::SteepParallax, Technique::Relief, Technique::Pom] {
+    for t in [
+        Technique::SteepParallax,
+        Technique::Relief,
+        Technique::Pom,
+        Technique::MaxMip,
+    ] {
         let mut lit = scene_with(t, "bricks");
         // A low light makes long shadows.
         lit.lights = vec![Light::directional(Vec3::new(1.0, -0.35, 0.2))];
@@ -140,7 +145,7 @@ fn self_shadowing_never_brightens() {
 #[test]
 fn only_geometry_techniques_move_the_silhouette() {
     let gpu = Gpu::open();
-    for t in Technique::ALL {
+    for t in Technique::ALL.into_iter().chain(Technique::NEW) {
         let mut low = scene_with(t, "bricks");
         // A grazing view of the near edge, where displacement lowers the surface.
         low.camera.eye = Vec3::new(0.0, 0.35, 1.9);
@@ -169,7 +174,7 @@ fn only_geometry_techniques_move_the_silhouette() {
 #[test]
 fn degenerate_inputs_stay_finite() {
     let gpu = Gpu::open();
-    for t in Technique::ALL {
+    for t in Technique::ALL.into_iter().chain(Technique::NEW) {
         let mut scene = scene_with(t, "bricks");
         let p = &mut scene.materials[0].params;
         p.shininess = 0.0;
@@ -199,7 +204,7 @@ fn degenerate_inputs_stay_finite() {
 fn every_technique_on_every_shape() {
     let gpu = Gpu::open();
     for shape in Shape::ALL {
-        for t in Technique::ALL {
+        for t in Technique::ALL.into_iter().chain(Technique::NEW) {
             let mut scene = scene_with(t, "bricks");
             let desc = scene.models[0].shape_mut().unwrap();
             desc.shape = shape;

@@ -60,30 +60,33 @@ float maxmip_first_root(float a, float b, float c) {
     return -1.0;
 }
 
-// The first t in [t0, t1] where the ray meets the bilinear patch of cell `cell` (texels cell and
-// cell + 1, wrapped); -1 if it does not. `local` is the ray's cell-local position at t0, `dp` its
-// grid step per unit t. The cell is parametrised from t0 to t1 so the coefficients stay of order
-// one at any speed.
-float maxmip_patch(ivec2 cell, ivec2 size, vec2 local, vec2 dp, float t0, float t1) {
+vec4 maxmip_patch_coefficients(ivec2 cell, ivec2 size) {
     ivec2 c1 = (cell + 1) % size;
     float h00 = texelFetch(height_map, cell, 0).r;
     float h10 = texelFetch(height_map, ivec2(c1.x, cell.y), 0).r;
     float h01 = texelFetch(height_map, ivec2(cell.x, c1.y), 0).r;
     float h11 = texelFetch(height_map, c1, 0).r;
-    float b = h10 - h00;
-    float c = h01 - h00;
-    float e = h11 - h10 - h01 + h00;
+    return vec4(h00, h10 - h00, h01 - h00, h11 - h10 - h01 + h00);
+}
+
+// The first t in [t0, t1] where the ray meets the bilinear patch of cell `cell`; -1 if it does not. `local` is the ray's cell-local position at t0, `dp` its
+// grid step per unit t. The cell is parametrised from t0 to t1 so the coefficients stay of order
+// one at any speed.
+// The bilinear patch of cell `cell` (texels cell and cell + 1, wrapped) as h = x + y s + z r + w s r
+// in cell-local coordinates (s, r): four texelFetches.
+float maxmip_patch(ivec2 cell, ivec2 size, vec2 local, vec2 dp, float t0, float t1) {
+    vec4 k = maxmip_patch_coefficients(cell, size);
     float len = t1 - t0;
     float s = local.x;
     float r = local.y;
     vec2 d = dp * len;
     // f(t) = t - (1 - h): the ray is at or below the surface where f >= 0.
-    float qc = t0 - 1.0 + (h00 + b * s + (c + e * s) * r);
+    float qc = t0 - 1.0 + (k.x + k.y * s + (k.z + k.w * s) * r);
     if (qc >= 0.0) {
         return t0;
     }
-    float qb = len + b * d.x + c * d.y + e * (s * d.y + r * d.x);
-    float qa = e * d.x * d.y;
+    float qb = len + k.y * d.x + k.z * d.y + k.w * (s * d.y + r * d.x);
+    float qa = k.w * d.x * d.y;
     float sigma = maxmip_first_root(qa, qb, qc);
     return sigma < 0.0 ? -1.0 : t0 + sigma * len;
 }
@@ -131,45 +134,96 @@ int maxmip_child(float t, float mid, float origin, float p0, float dp, bool exis
     return (past == (dp > 0.0)) ? 1 : 0;
 }
 
+// Where a walk is: the ray p0 + t dp in grid coordinates, and the node it is in.
+struct MaxMipWalk {
+    vec2 p0;       // the start, in the first tile's cells [0, size)
+    vec2 dp;       // grid step per unit of the ray's parameter
+    ivec2 dir;     // the sign of dp per axis (+1 where 0)
+    ivec2 size;    // the height map's size: the tile, in cells
+    int top;       // the hierarchy's top level (one node covering the tile)
+    ivec2 origin;  // the repeat of the tile the node is in, in cells
+    ivec2 node;
+    int level;
+};
+
+// A walk from `uv` along `dp`, at the top node. The cell left of the first texel centre is the
+// last column's (the wrap cell).
+MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
+    MaxMipWalk w;
+    w.size = textureSize(height_map, 0);
+    w.top = textureQueryLevels(height_bounds) - 1;
+    w.dp = dp;
+    w.dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);
+    w.p0 = fract(uv) * vec2(w.size) - 0.5;
+    w.p0 += vec2(lessThan(w.p0, vec2(0.0))) * vec2(w.size);
+    w.origin = ivec2(0);
+    w.node = ivec2(0);
+    w.level = w.top;
+    return w;
+}
+
+// The parameter at which the ray leaves the current node, per axis (clipped at the tile's edge).
+vec2 maxmip_exits(MaxMipWalk w) {
+    ivec2 lo = w.node << w.level;
+    ivec2 hi = min((w.node + 1) << w.level, w.size);
+    vec2 far_side = vec2(w.origin) + vec2(w.dir.x > 0 ? hi.x : lo.x, w.dir.y > 0 ? hi.y : lo.y);
+    return maxmip_crossing(far_side, w.p0, w.dp);
+}
+
+// The current node's bound: its least depth, 1 - its greatest height.
+float maxmip_bound(MaxMipWalk w) {
+    return 1.0 - texelFetch(height_bounds, w.node, w.level).r;
+}
+
+// Into the child the ray is in at parameter t.
+void maxmip_descend(inout MaxMipWalk w, float t) {
+    ivec2 mid = (2 * w.node + 1) << (w.level - 1);
+    w.node = 2 * w.node + ivec2(
+        maxmip_child(t, float(mid.x), float(w.origin.x), w.p0.x, w.dp.x, mid.x < w.size.x),
+        maxmip_child(t, float(mid.y), float(w.origin.y), w.p0.y, w.dp.y, mid.y < w.size.y));
+    w.level -= 1;
+}
+
+// Out of the current node through the boundary crossed first (x on a tie: the node between is empty
+// and only evaluated at that corner); after a skipped node, up a level when that boundary is also
+// the parent's.
+void maxmip_leave(inout MaxMipWalk w, vec2 exits, bool skipped) {
+    bool parent = exits.x <= exits.y
+        ? maxmip_step(w.node.x, w.origin.x, w.dir.x, w.level, w.size.x)
+        : maxmip_step(w.node.y, w.origin.y, w.dir.y, w.level, w.size.y);
+    if (skipped && parent && w.level < w.top) {
+        w.level += 1;
+        w.node >>= 1;
+    }
+}
+
+// The ray's position in the current level-0 cell at parameter t.
+vec2 maxmip_local(MaxMipWalk w, float t) {
+    return w.p0 + w.dp * t - vec2(w.origin + w.node);
+}
+
 MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
     MaxMipHit hit;
     hit.samples = 0u;
     hit.capped = true;
-    ivec2 size = textureSize(height_map, 0);
-    int top = textureQueryLevels(height_bounds) - 1;
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;
-    vec2 dp = duv * vec2(size);
-    ivec2 dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);
-    // The start in the first tile's cells, [0, size): the cell left of the first texel centre is
-    // the last column's (the wrap cell).
-    vec2 p0 = fract(uv0) * vec2(size) - 0.5;
-    p0 += vec2(lessThan(p0, vec2(0.0))) * vec2(size);
-    ivec2 origin = ivec2(0);
-    ivec2 node = ivec2(0);
-    int level = top;
+    MaxMipWalk w = maxmip_start(uv0, duv * vec2(textureSize(height_map, 0)));
     float t = 0.0;
     for (int i = 0; i < MAXMIP_MAX_ITERATIONS; i++) {
-        ivec2 lo = node << level;
-        ivec2 hi = min((node + 1) << level, size);
-        vec2 far_side = vec2(origin) + vec2(dir.x > 0 ? hi.x : lo.x, dir.y > 0 ? hi.y : lo.y);
-        vec2 exits = maxmip_crossing(far_side, p0, dp);
+        vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
-        float bound = 1.0 - texelFetch(height_bounds, node, level).r;
+        float bound = maxmip_bound(w);
         hit.samples += 1u;
+        // The ray leaves the node before it gets as deep as the node's bound: skip it.
         bool skip = bound >= t_exit;
         if (!skip) {
             t = max(t, bound);
-            if (level > 0) {
-                ivec2 mid = (2 * node + 1) << (level - 1);
-                node = 2 * node + ivec2(
-                    maxmip_child(t, float(mid.x), float(origin.x), p0.x, dp.x, mid.x < size.x),
-                    maxmip_child(t, float(mid.y), float(origin.y), p0.y, dp.y, mid.y < size.y));
-                level -= 1;
+            if (w.level > 0) {
+                maxmip_descend(w, t);
                 continue;
             }
             float t_end = min(t_exit, 1.0);
-            vec2 local = p0 + dp * t - vec2(origin + node);
-            float t_hit = maxmip_patch(node, size, local, dp, t, t_end);
+            float t_hit = maxmip_patch(w.node, w.size, maxmip_local(w, t), w.dp, t, t_end);
             hit.samples += 4u;
             if (t_hit >= 0.0 || t_exit >= 1.0) {
                 t = t_hit >= 0.0 ? t_hit : t_end;
@@ -177,18 +231,60 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
                 break;
             }
         }
-        // Leave the node through the boundary crossed first (x on a tie: the cell between is
-        // empty and only evaluated at that corner).
         t = t_exit;
-        bool parent = exits.x <= exits.y
-            ? maxmip_step(node.x, origin.x, dir.x, level, size.x)
-            : maxmip_step(node.y, origin.y, dir.y, level, size.y);
-        if (skip && parent && level < top) {
-            level += 1;
-            node >>= 1;
-        }
+        maxmip_leave(w, exits, skip);
     }
     hit.layer = clamp(t, 0.0, 1.0);
     hit.uv = uv0 + duv * hit.layer;
     return hit;
+}
+
+// Depth (layer units) by which the surface must rise above a shadow ray to occlude it: the ray
+// starts on the surface, which must not shadow itself through rounding.
+const float MAXMIP_SHADOW_EPSILON = 1e-4;
+
+// Hard self-shadow with the same walk: 1 = lit, 0 = occluded. From the hit (`uv`, depth `t0` in
+// layer units) toward the light `l` (tangent space) the ray rises, depth(s) = t0 - s for s in
+// [0, t0], so its deepest point in a node is where it enters: a node whose highest point is not
+// above the ray there is skipped; otherwise it descends, and at level 0 the patch is tested
+// exactly (the largest of g = h - (1 - depth) at both ends and at the quadratic's vertex).
+float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
+    if (l.z <= 0.0 || t0 <= 0.0) {
+        return 1.0;
+    }
+    vec2 duv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale;
+    MaxMipWalk w = maxmip_start(uv, duv * vec2(textureSize(height_map, 0)));
+    float s = 0.0;
+    for (int i = 0; i < MAXMIP_MAX_ITERATIONS && s < t0; i++) {
+        vec2 exits = maxmip_exits(w);
+        float s_exit = min(exits.x, exits.y);
+        samples += 1u;
+        bool skip = maxmip_bound(w) >= t0 - s - MAXMIP_SHADOW_EPSILON;
+        if (!skip) {
+            if (w.level > 0) {
+                maxmip_descend(w, s);
+                continue;
+            }
+            vec4 k = maxmip_patch_coefficients(w.node, w.size);
+            samples += 4u;
+            float len = min(s_exit, t0) - s;
+            vec2 local = maxmip_local(w, s);
+            vec2 d = w.dp * len;
+            // g(sigma) = h - 1 + t0 - s - len * sigma: the surface's height above the ray.
+            float qc = k.x + k.y * local.x + (k.z + k.w * local.x) * local.y - 1.0 + t0 - s;
+            float qb = k.y * d.x + k.z * d.y + k.w * (local.x * d.y + local.y * d.x) - len;
+            float qa = k.w * d.x * d.y;
+            float highest = max(qc, qa + qb + qc);
+            float vertex = qa < 0.0 ? -qb / (2.0 * qa) : -1.0;
+            if (vertex > 0.0 && vertex < 1.0) {
+                highest = max(highest, (qa * vertex + qb) * vertex + qc);
+            }
+            if (highest > MAXMIP_SHADOW_EPSILON) {
+                return 0.0;
+            }
+        }
+        s = s_exit;
+        maxmip_leave(w, exits, skip);
+    }
+    return 1.0;
 }

@@ -47,6 +47,12 @@ fn only_parallax(t: Technique) -> bool {
     t == Technique::Parallax
 }
 fn layered(t: Technique) -> bool {
+    matches!(
+        t,
+        Technique::SteepParallax | Technique::Relief | Technique::Pom
+    )
+}
+fn shadowed(t: Technique) -> bool {
     t.supports_self_shadow()
 }
 fn only_relief(t: Technique) -> bool {
@@ -205,7 +211,7 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         "self-shadow",
         "self_shadow",
         |m| b(m.params.self_shadow),
-        layered,
+        shadowed,
     ),
     slider(
         "shadow strength",
@@ -213,13 +219,13 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         0.0,
         1.0,
         |m| m.params.shadow_strength,
-        layered,
+        shadowed,
     ),
     toggle(
         "shadow only",
         "show_shadow_only",
         |m| b(m.params.show_shadow_only),
-        layered,
+        shadowed,
     ),
     slider(
         "tess. factor",
@@ -381,5 +387,6 @@ mod tests {
         assert!(shown(Technique::MaxMip).contains(&"height_scale"));
         assert!(shown(Technique::MaxMip).contains(&"edge_discard"));
         assert!(!shown(Technique::MaxMip).contains(&"max_layers"));
+        assert!(shown(Technique::MaxMip).contains(&"self_shadow"));
     }
 }

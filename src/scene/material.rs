@@ -312,7 +312,7 @@ impl Material {
             return Err(FieldError::new(
                 "self_shadow",
                 format!(
-                    "self_shadow needs steep-parallax, relief or pom, not {}",
+                    "self_shadow needs steep-parallax, relief, pom or maxmip, not {}",
                     self.technique.name()
                 ),
             ));
