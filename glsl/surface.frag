@@ -61,7 +61,7 @@ void main() {
 #if defined(TECH_RELIEF)
     hit = relief_refine(hit, int(material.binary_steps));
 #elif defined(TECH_POM)
-    hit = pom_refine(hit);
+    hit = pom_refine(hit, int(material.secant_steps));
 #endif
     uv = hit.uv;
     hit_depth = hit.layer;

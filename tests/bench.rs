@@ -195,3 +195,27 @@ fn refinement_beats_steep_and_more_layers_never_hurt() {
     }
     gpu.finish();
 }
+
+#[test]
+fn secant_steps_refine_pom() {
+    let gpu = Gpu::open();
+    let views = [70.0, 85.0];
+    let error_with = |steps: u32| {
+        let mut config = small(&format!("bench-secant{steps}"), &[Technique::Pom], &views);
+        config.scene.materials[0].params.secant_steps = steps;
+        let report = run(&gpu.device, &config).unwrap();
+        views.map(|v| mean_error(&report, "pom", v, None))
+    };
+    let (plain, refined) = (error_with(0), error_with(3));
+    eprintln!("pom 8-32 mean texel error at {views:?}: {plain:?}, with 3 secant steps {refined:?}");
+    for i in 0..views.len() {
+        assert!(
+            refined[i] < plain[i],
+            "at {} degrees: {} with 3 secant steps, {} without",
+            views[i],
+            refined[i],
+            plain[i]
+        );
+    }
+    gpu.finish();
+}

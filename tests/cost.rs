@@ -103,3 +103,19 @@ fn counts_are_the_same_on_two_runs() {
     }
     gpu.finish();
 }
+
+#[test]
+fn refinements_cost_exactly_their_fetches_on_a_flat_field() {
+    // On the flat field every search stops at its first sample, so the refinements' own fetches
+    // are all that is added: binary_steps for relief (the linear search's layer is not read twice),
+    // one for POM's line intersection plus secant_steps.
+    let gpu = Gpu::open();
+    let mut relief = scene_with(Technique::Relief, "flat", 60.0);
+    relief.materials[0].params.binary_steps = 5;
+    assert_eq!(cost(&gpu, &relief).max, 6.0);
+    let mut pom = scene_with(Technique::Pom, "flat", 60.0);
+    assert_eq!(cost(&gpu, &pom).max, 2.0);
+    pom.materials[0].params.secant_steps = 3;
+    assert_eq!(cost(&gpu, &pom).max, 5.0);
+    gpu.finish();
+}

@@ -24,7 +24,7 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float displacement_offset; // the thesis' position modifier, in uv units along -N
     float ao_strength;
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
-    float _pad0;
+    float secant_steps;        // POM's secant refinement steps, 0 = the thesis' POM
     float _pad1;
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)

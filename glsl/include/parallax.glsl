@@ -61,14 +61,18 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
     return hit;
 }
 
-// Relief mapping: binary search between the last two layers.
+// Relief mapping: binary search between the last two layers, starting at their midpoint as the
+// thesis' Algorithm 2 does. Each of the `steps` rounds halves the step, moves toward the surface
+// (back toward the eye while below it, on while above) and samples there; a last halving and move
+// after the last sample uses it too. So `steps` fetches give steps + 1 halvings: the linear
+// search's last layer is never sampled twice. (Before issue 9 the first round re-sampled that
+// layer: the old binary_steps = N + 1 landed where this N lands, one fetch later.)
 LayerHit relief_refine(LayerHit hit, int steps) {
     vec2 step_uv = hit.step_uv;
     float step_depth = hit.step_depth;
-    for (int i = 0; i < steps; i++) {
+    for (int i = 0; i <= steps; i++) {
         step_uv *= 0.5;
         step_depth *= 0.5;
-        hit.surface = depth_at(hit.uv);
         if (hit.layer > hit.surface) {
             hit.uv += step_uv;      // below the surface: back toward the eye
             hit.layer -= step_depth;
@@ -76,21 +80,45 @@ LayerHit relief_refine(LayerHit hit, int steps) {
             hit.uv -= step_uv;
             hit.layer += step_depth;
         }
+        if (i < steps) {
+            hit.surface = depth_at(hit.uv);
+        }
     }
     return hit;
 }
 
 // Parallax occlusion mapping: intersect the segment between the last two layers with the surface,
-// taken as linear between its two samples.
-LayerHit pom_refine(LayerHit hit) {
-    vec2 prev_uv = hit.uv + hit.step_uv;
-    float after = hit.surface - hit.layer;                                  // <= 0
-    float before = depth_at(prev_uv) - (hit.layer - hit.step_depth);        // >= 0
-    float denom = after - before;
-    // Both samples on the surface (a flat field hit at the first layer): keep the current layer.
-    float weight = abs(denom) > 1e-7 ? after / denom : 0.0;
-    hit.uv = mix(hit.uv, prev_uv, weight);
-    hit.layer = mix(hit.layer, hit.layer - hit.step_depth, weight);
+// taken as linear between its two samples. With `secant_steps` > 0 the crossing is refined by that
+// many secant (false-position) steps: sample the surface at the crossing, keep the half of the
+// bracket where the ray passes from above the surface to below it, and intersect again. 0 is the
+// thesis' POM exactly.
+LayerHit pom_refine(LayerHit hit, int secant_steps) {
+    vec2 above_uv = hit.uv + hit.step_uv;
+    float above_layer = hit.layer - hit.step_depth;
+    float above = depth_at(above_uv) - above_layer;           // >= 0: the ray above the surface
+    vec2 below_uv = hit.uv;
+    float below_layer = hit.layer;
+    float below = hit.surface - hit.layer;                    // <= 0: at or below it
+    for (int i = 0; ; i++) {
+        float denom = below - above;
+        // Both samples on the surface (a flat field hit at the first layer): keep the layer below.
+        float weight = abs(denom) > 1e-7 ? below / denom : 0.0;
+        hit.uv = mix(below_uv, above_uv, weight);
+        hit.layer = mix(below_layer, above_layer, weight);
+        if (i >= secant_steps) {
+            break;
+        }
+        float f = depth_at(hit.uv) - hit.layer;
+        if (f > 0.0) {
+            above_uv = hit.uv;
+            above_layer = hit.layer;
+            above = f;
+        } else {
+            below_uv = hit.uv;
+            below_layer = hit.layer;
+            below = f;
+        }
+    }
     return hit;
 }
 

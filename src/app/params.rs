@@ -58,11 +58,30 @@ fn shadowed(t: Technique) -> bool {
 fn only_relief(t: Technique) -> bool {
     t == Technique::Relief
 }
+fn only_pom(t: Technique) -> bool {
+    t == Technique::Pom
+}
 fn geometric(t: Technique) -> bool {
     matches!(t, Technique::Displacement | Technique::Tessellation)
 }
 fn only_tessellation(t: Technique) -> bool {
     t == Technique::Tessellation
+}
+
+const fn param<T>(
+    label: &'static str,
+    key: &'static str,
+    kind: Kind,
+    get: fn(&T) -> f32,
+    shown: fn(Technique) -> bool,
+) -> Param<T> {
+    Param {
+        label,
+        key,
+        kind,
+        get,
+        shown,
+    }
 }
 
 const fn slider<T>(
@@ -73,13 +92,18 @@ const fn slider<T>(
     get: fn(&T) -> f32,
     shown: fn(Technique) -> bool,
 ) -> Param<T> {
-    Param {
-        label,
-        key,
-        kind: Kind::Slider { min, max },
-        get,
-        shown,
-    }
+    param(label, key, Kind::Slider { min, max }, get, shown)
+}
+
+/// A whole number from 0 to `max`.
+const fn whole<T>(
+    label: &'static str,
+    key: &'static str,
+    max: u32,
+    get: fn(&T) -> f32,
+    shown: fn(Technique) -> bool,
+) -> Param<T> {
+    param(label, key, Kind::Whole { min: 0, max }, get, shown)
 }
 
 const fn toggle<T>(
@@ -88,13 +112,7 @@ const fn toggle<T>(
     get: fn(&T) -> f32,
     shown: fn(Technique) -> bool,
 ) -> Param<T> {
-    Param {
-        label,
-        key,
-        kind: Kind::Toggle,
-        get,
-        shown,
-    }
+    param(label, key, Kind::Toggle, get, shown)
 }
 
 fn b(v: bool) -> f32 {
@@ -194,13 +212,20 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| m.params.max_layers,
         layered,
     ),
-    Param {
-        label: "binary steps",
-        key: "binary_steps",
-        kind: Kind::Whole { min: 0, max: 16 },
-        get: |m| m.params.binary_steps as f32,
-        shown: only_relief,
-    },
+    whole(
+        "binary steps",
+        "binary_steps",
+        16,
+        |m| m.params.binary_steps as f32,
+        only_relief,
+    ),
+    whole(
+        "secant steps",
+        "secant_steps",
+        16,
+        |m| m.params.secant_steps as f32,
+        only_pom,
+    ),
     toggle(
         "edge discard",
         "edge_discard",
@@ -383,6 +408,7 @@ mod tests {
         assert!(shown(Technique::Pom).contains(&"self_shadow"));
         assert!(shown(Technique::Relief).contains(&"binary_steps"));
         assert!(!shown(Technique::Pom).contains(&"binary_steps"));
+        assert!(shown(Technique::Pom).contains(&"secant_steps"));
         assert!(shown(Technique::Tessellation).contains(&"tess_factor"));
         assert!(shown(Technique::MaxMip).contains(&"height_scale"));
         assert!(shown(Technique::MaxMip).contains(&"edge_discard"));

@@ -393,6 +393,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("binary_steps", |m, v| {
         parse_u32(v).map(|x| m.params.binary_steps = x)
     }),
+    field("secant_steps", |m, v| {
+        parse_u32(v).map(|x| m.params.secant_steps = x)
+    }),
     field("self_shadow", |m, v| {
         parse_bool(v).map(|x| m.params.self_shadow = x)
     }),

@@ -159,8 +159,10 @@ pub struct MaterialParams {
     pub min_layers: f32,
     /// ... and at a grazing view; linear in |V.z| between.
     pub max_layers: f32,
-    /// Relief mapping's binary search steps.
+    /// Relief mapping's binary search steps (fetches; see `glsl/include/parallax.glsl`).
     pub binary_steps: u32,
+    /// POM's secant refinement steps after its line intersection; 0 = the thesis' POM.
+    pub secant_steps: u32,
     pub self_shadow: bool,
     /// 0 = no shadow, 1 = full shadow.
     pub shadow_strength: f32,
@@ -196,6 +198,7 @@ impl Default for MaterialParams {
             min_layers: 8.0,
             max_layers: 32.0,
             binary_steps: 5,
+            secant_steps: 0,
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
@@ -248,11 +251,16 @@ impl MaterialParams {
                 ),
             ));
         }
-        if self.binary_steps > 32 {
-            return Err(FieldError::new(
-                "binary_steps",
-                format!("binary_steps = {} is outside [0, 32]", self.binary_steps),
-            ));
+        for (name, steps) in [
+            ("binary_steps", self.binary_steps),
+            ("secant_steps", self.secant_steps),
+        ] {
+            if steps > 32 {
+                return Err(FieldError::new(
+                    name,
+                    format!("{name} = {steps} is outside [0, 32]"),
+                ));
+            }
         }
         if self.min_layers > self.max_layers {
             return Err(FieldError::new(
