@@ -535,7 +535,7 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     drop(device);
     print!("{}", report.table());
     println!(
-        "wrote {} (results.json, results.csv, report.md, error_vs_time.png/.svg, images/) in {:.1} s",
+        "wrote {} (results.json, results.csv, report.md, error_vs_time.png/.svg, error_vs_samples.png/.svg, images/) in {:.1} s",
         config.out_dir.display(),
         report.wall_seconds
     );

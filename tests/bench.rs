@@ -58,6 +58,8 @@ fn quick_run_writes_every_output_and_the_schema() {
         "report.md",
         "error_vs_time.png",
         "error_vs_time.svg",
+        "error_vs_samples.png",
+        "error_vs_samples.svg",
     ] {
         let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
         assert!(meta.len() > 100, "{file} is nearly empty");

@@ -1,6 +1,7 @@
 //! `error_vs_time.png` / `.svg`: mean texel error against GPU time, log-log, one panel per view
 //! angle (per texture set and view when a run measures several sets), one point per technique and setting, the Pareto front (no other point is both faster and
-//! more accurate) drawn as a line.
+//! more accurate) drawn as a line. `error_vs_samples.png` / `.svg`: the same against height-map
+//! reads per pixel, the cost that does not depend on the device.
 
 use super::report::BenchResult;
 use plotters::coord::Shift;
@@ -36,11 +37,51 @@ const PALETTE: [RGBColor; 9] = [
     RGBColor(0, 0, 0),
 ];
 
-/// Writes the chart as PNG and SVG next to each other (`stem.png`, `stem.svg`).
+/// What the horizontal axis shows: GPU time, or the device-independent cost.
+#[derive(Clone, Copy)]
+pub struct XAxis {
+    title: &'static str,
+    label: &'static str,
+    value: fn(&BenchResult) -> f64,
+}
+
+/// Median scene-pass GPU time.
+pub const GPU_TIME: XAxis = XAxis {
+    title: "mean texel error against GPU time (scene pass, median)",
+    label: "GPU ms",
+    value: |r| r.gpu_ms.median,
+};
+
+/// Mean height-map reads per pixel; techniques that read none are drawn at half a read (a log axis
+/// has no zero).
+pub const SAMPLES: XAxis = XAxis {
+    title: "mean texel error against height-map reads per pixel (mean)",
+    label: "samples per pixel",
+    value: |r| r.samples_per_pixel.mean.max(0.5),
+};
+
+/// Writes the charts: error against time (`stem.png`, `stem.svg`) and error against samples per
+/// pixel (`error_vs_samples.png`, `.svg` beside it).
 pub fn write_chart(
     stem: &Path,
     results: &[BenchResult],
     techniques: &[String],
+) -> Result<(), String> {
+    write_chart_of(stem, results, techniques, GPU_TIME)?;
+    write_chart_of(
+        &stem.with_file_name("error_vs_samples"),
+        results,
+        techniques,
+        SAMPLES,
+    )
+}
+
+/// Writes one chart as PNG and SVG next to each other (`stem.png`, `stem.svg`).
+pub fn write_chart_of(
+    stem: &Path,
+    results: &[BenchResult],
+    techniques: &[String],
+    x: XAxis,
 ) -> Result<(), String> {
     register_font();
     let size = (1400u32, 900u32);
@@ -48,14 +89,14 @@ pub fn write_chart(
     let mut buffer = vec![255u8; (size.0 * size.1 * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buffer, size).into_drawing_area();
-        draw(&root, results, techniques).map_err(|e| format!("chart: {e}"))?;
+        draw(&root, results, techniques, x).map_err(|e| format!("chart: {e}"))?;
         root.present().map_err(|e| format!("chart: {e}"))?;
     }
     image::save_buffer(&png, &buffer, size.0, size.1, image::ColorType::Rgb8)
         .map_err(|e| format!("cannot write {}: {e}", png.display()))?;
     let svg = stem.with_extension("svg");
     let root = SVGBackend::new(&svg, size).into_drawing_area();
-    draw(&root, results, techniques).map_err(|e| format!("chart: {e}"))?;
+    draw(&root, results, techniques, x).map_err(|e| format!("chart: {e}"))?;
     root.present()
         .map_err(|e| format!("cannot write {}: {e}", svg.display()))
 }
@@ -64,6 +105,7 @@ fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     results: &[BenchResult],
     techniques: &[String],
+    x: XAxis,
 ) -> Result<(), Box<dyn std::error::Error + 'static>>
 where
     DB::ErrorType: 'static,
@@ -72,10 +114,7 @@ where
     let mut views: Vec<f64> = results.iter().map(|r| r.view_deg).collect();
     views.sort_by(f64::total_cmp);
     views.dedup();
-    let titled = root.titled(
-        "mean texel error against GPU time (scene pass, median)",
-        ("sans-serif", 24),
-    )?;
+    let titled = root.titled(x.title, ("sans-serif", 24))?;
     // The legend gets a strip of its own on the right, so it never hides a point.
     let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 160);
     for (i, name) in techniques.iter().enumerate() {
@@ -86,7 +125,7 @@ where
     }
     let panels_of = panel_keys(results, &views);
     let panels = split_panels(&plots, &panels_of, views.len());
-    let (tmin, tmax) = bounds(results.iter().map(|r| r.gpu_ms.median));
+    let (tmin, tmax) = bounds(results.iter().map(x.value));
     let (emin, emax) = bounds(
         results
             .iter()
@@ -105,7 +144,7 @@ where
             .build_cartesian_2d((tmin..tmax).log_scale(), (emin..emax).log_scale())?;
         chart
             .configure_mesh()
-            .x_desc("GPU ms")
+            .x_desc(x.label)
             .y_desc("mean texel error")
             .x_labels(6)
             .y_labels(6)
@@ -118,7 +157,7 @@ where
             .iter()
             .filter(|r| r.view_deg == *view && set.as_ref().is_none_or(|s| &r.textures == s))
             .collect();
-        let point = |r: &BenchResult| (r.gpu_ms.median, r.uv_error_texels.mean.max(ERROR_FLOOR));
+        let point = |r: &BenchResult| ((x.value)(r), r.uv_error_texels.mean.max(ERROR_FLOOR));
         chart.draw_series(LineSeries::new(
             pareto_front(&here, |r| point(r)),
             BLACK.stroke_width(1),

@@ -183,6 +183,11 @@ impl BenchReport {
         )
         .unwrap();
         writeln!(out, "![error against time](error_vs_time.png)\n").unwrap();
+        writeln!(
+            out,
+            "![error against height-map reads per pixel](error_vs_samples.png)\n"
+        )
+        .unwrap();
         out.push_str(&self.table());
         std::fs::write(path, out).map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
