@@ -94,10 +94,14 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
     let layers = |l: f64| [("min_layers", (l / 4.0).max(1.0)), ("max_layers", l)];
     match technique {
         Technique::SteepParallax | Technique::Pom if sweep => {
-            [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
+            let mut s: Vec<_> = [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
                 .into_iter()
                 .map(|l| one(&layers(l)))
-                .collect()
+                .collect();
+            if technique == Technique::Pom {
+                s.extend(secant_sweep());
+            }
+            s
         }
         Technique::Relief if sweep => {
             let mut s: Vec<_> = [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
@@ -125,6 +129,24 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
         Technique::Tessellation => vec![one(&[("tess_factor", 16.0)])],
         _ => vec![one(&[])],
     }
+}
+
+/// POM at 16 layers with 1 to 8 secant steps (0 is its layer sweep's 16-layer point).
+fn secant_sweep() -> Vec<Setting> {
+    [1.0, 2.0, 4.0, 8.0]
+        .into_iter()
+        .map(|steps| Setting {
+            technique: Technique::Pom,
+            values: [
+                ("min_layers", 4.0),
+                ("max_layers", 16.0),
+                ("secant_steps", steps),
+            ]
+            .iter()
+            .map(|(k, v)| (k.to_string(), *v))
+            .collect(),
+        })
+        .collect()
 }
 
 /// The scene a setting is drawn in: the base scene with the technique, its parameters, and the
