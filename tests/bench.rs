@@ -68,6 +68,7 @@ fn quick_run_writes_every_output_and_the_schema() {
     assert_eq!(report.results.len(), 10 * 2);
     for r in &report.results {
         assert!(dir.join(&r.picture).exists() && dir.join(&r.error_map).exists());
+        assert!(dir.join(&r.cost_map).exists(), "{}", r.cost_map);
     }
     // The schema of docs/bench-format.md.
     let json: serde_json::Value =

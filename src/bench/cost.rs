@@ -2,6 +2,7 @@
 //! often a loop stopped at its cap, from the measurement attachment (glsl/include/cost.glsl).
 //! Timings on a software renderer are noisy; this count is exact and the same on every device.
 
+use super::outputs::{write_heat_map, HeatScale};
 use super::stats::percentile_sorted;
 use crate::render::headless::Measured;
 use serde::Serialize;
@@ -33,6 +34,38 @@ pub fn sample_cost(measured: &[Measured]) -> SampleCost {
         max: samples[samples.len() - 1],
         cap_hits: covered.iter().filter(|m| m.loop_caps > 0.0).count() as f64 / n,
     }
+}
+
+/// Reads per pixel at which the cost map saturates.
+pub const COST_MAP_MAX_SAMPLES: f64 = 128.0;
+
+/// Writes `images/NAME-cost.png`, the heat map of height-map reads per pixel (black where no
+/// surface) in `out_dir`, and returns its path relative to `out_dir`.
+pub fn write_cost_map(
+    out_dir: &std::path::Path,
+    name: &str,
+    measured: &[Measured],
+    width: u32,
+    height: u32,
+) -> Result<String, String> {
+    let relative = format!("images/{name}-cost.png");
+    let samples: Vec<f64> = measured
+        .iter()
+        .map(|m| {
+            if m.uv[0].is_finite() {
+                f64::from(m.samples)
+            } else {
+                f64::NAN
+            }
+        })
+        .collect();
+    let scale = HeatScale {
+        max: COST_MAP_MAX_SAMPLES,
+        unit: "reads",
+        mismatch: None,
+    };
+    write_heat_map(&out_dir.join(&relative), &samples, &scale, width, height)?;
+    Ok(relative)
 }
 
 #[cfg(test)]

@@ -1,5 +1,5 @@
 //! Per-pixel outputs: the measured texture coordinates as a two-channel float EXR, and the texel
-//! error as a heat map PNG with a colour bar.
+//! error and the cost (height-map reads) as heat map PNGs with a colour bar.
 
 use super::chart::register_font;
 use plotters::prelude::*;
@@ -57,6 +57,30 @@ pub fn write_error_map(
     width: u32,
     height: u32,
 ) -> Result<(), String> {
+    let scale = HeatScale {
+        max: HEAT_MAP_MAX_TEXELS,
+        unit: "texels",
+        mismatch: Some(mismatch),
+    };
+    write_heat_map(path, per_pixel, &scale, width, height)
+}
+
+/// What a heat map shows: values from 0 to `max` (saturating), their unit for the bar's label, and
+/// optionally the pixels to draw in magenta (only one of technique and oracle covers them).
+pub struct HeatScale<'a> {
+    pub max: f64,
+    pub unit: &'static str,
+    pub mismatch: Option<&'a [bool]>,
+}
+
+/// Writes a heat map of `per_pixel` (NaN = black) with a labelled colour bar to its right.
+pub fn write_heat_map(
+    path: &Path,
+    per_pixel: &[f64],
+    scale: &HeatScale<'_>,
+    width: u32,
+    height: u32,
+) -> Result<(), String> {
     register_font();
     let bar = 100u32;
     let (w, h) = (width + bar, height.max(96));
@@ -64,12 +88,12 @@ pub fn write_error_map(
     for y in 0..height {
         for x in 0..width {
             let i = (y * width + x) as usize;
-            let c = if mismatch[i] {
+            let c = if scale.mismatch.is_some_and(|m| m[i]) {
                 MISMATCH
             } else if per_pixel[i].is_nan() {
                 [0, 0, 0]
             } else {
-                heat(per_pixel[i] / HEAT_MAP_MAX_TEXELS)
+                heat(per_pixel[i] / scale.max)
             };
             let o = ((y * w + x) * 3) as usize;
             buffer[o..o + 3].copy_from_slice(&c);
@@ -92,20 +116,20 @@ pub fn write_error_map(
             root.draw(&Text::new(text, ((x0 + 20) as i32, y), style.clone()))
                 .map_err(|e| e.to_string())
         };
-        label(format!("{HEAT_MAP_MAX_TEXELS}+ texels"), y0 as i32)?;
-        label(
-            format!("{}", HEAT_MAP_MAX_TEXELS / 2.0),
-            ((y0 + y1) / 2) as i32 - 6,
-        )?;
+        label(format!("{}+ {}", scale.max, scale.unit), y0 as i32)?;
+        label(format!("{}", scale.max / 2.0), ((y0 + y1) / 2) as i32 - 6)?;
         label("0".into(), y1 as i32 - 12)?;
-        let legend = TextStyle::from(("sans-serif", 11).into_font()).color(&RGBColor(255, 0, 255));
-        for (i, text) in ["magenta: only one", "covers the pixel"].iter().enumerate() {
-            root.draw(&Text::new(
-                *text,
-                ((width + 4) as i32, (h - 34 + 13 * i as u32) as i32),
-                legend.clone(),
-            ))
-            .map_err(|e| e.to_string())?;
+        if scale.mismatch.is_some() {
+            let legend =
+                TextStyle::from(("sans-serif", 11).into_font()).color(&RGBColor(255, 0, 255));
+            for (i, text) in ["magenta: only one", "covers the pixel"].iter().enumerate() {
+                root.draw(&Text::new(
+                    *text,
+                    ((width + 4) as i32, (h - 34 + 13 * i as u32) as i32),
+                    legend.clone(),
+                ))
+                .map_err(|e| e.to_string())?;
+            }
         }
         root.present().map_err(|e| e.to_string())?;
     }

@@ -41,6 +41,8 @@ pub struct BenchResult {
     /// The picture and the error heat map, relative to the output folder.
     pub picture: String,
     pub error_map: String,
+    /// The heat map of height-map reads per pixel, relative to the output folder.
+    pub cost_map: String,
 }
 
 /// The whole run.

@@ -292,6 +292,8 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
                 h,
             )
             .map_err(setup)?;
+            let cost_map = super::cost::write_cost_map(&config.out_dir, &name, &measured, w, h)
+                .map_err(setup)?;
 
             let key = view_deg.to_bits();
             if setting.technique == Technique::Reference {
@@ -326,6 +328,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
                 compared_pixels: errors.compared,
                 picture: picture_path,
                 error_map: error_path,
+                cost_map,
             });
             progress.inc(1);
         }

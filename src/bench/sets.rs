@@ -55,6 +55,7 @@ pub fn run_sets(
         for r in &mut report.results {
             r.picture = format!("{set}/{}", r.picture);
             r.error_map = format!("{set}/{}", r.error_map);
+            r.cost_map = format!("{set}/{}", r.cost_map);
         }
         merged = Some(match merged {
             None => report,
