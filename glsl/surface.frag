@@ -137,6 +137,9 @@ void main() {
         colour = vec3(light_count > 0 ? shadow_sum / float(light_count) : 1.0);
     }
 #endif
+    if (material_flag(FLAG_SHOW_COST)) {
+        colour = cost_heat(float(height_samples));
+    }
     out_colour = vec4(colour, 1.0);
 #ifdef MEASURE
     out_measure = vec4(uv, float(height_samples), float(loop_caps));

@@ -119,3 +119,30 @@ fn refinements_cost_exactly_their_fetches_on_a_flat_field() {
     assert_eq!(cost(&gpu, &pom).max, 5.0);
     gpu.finish();
 }
+
+#[test]
+fn the_cost_view_shows_the_reads() {
+    let gpu = Gpu::open();
+    let view = |set: &str| {
+        let mut scene = scene_with(Technique::SteepParallax, set, 70.0);
+        scene.materials[0].params.show_cost = true;
+        let frame = common::render(&gpu, &scene, 64, 48);
+        assert!(frame.all_finite());
+        let covered = frame.coverage(scene.settings.background);
+        let mut colours: Vec<[u32; 3]> = frame
+            .hdr
+            .chunks_exact(4)
+            .zip(&covered)
+            .filter(|(_, c)| **c)
+            .map(|(p, _)| [p[0].to_bits(), p[1].to_bits(), p[2].to_bits()])
+            .collect();
+        assert!(colours.len() > 200, "{set}: {} pixels", colours.len());
+        colours.sort_unstable();
+        colours.dedup();
+        colours.len()
+    };
+    // One read everywhere on the flat field: one colour. Noise: as many as the counts vary.
+    assert_eq!(view("flat"), 1);
+    assert!(view("noise") > 5);
+    gpu.finish();
+}

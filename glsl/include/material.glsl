@@ -8,6 +8,7 @@ const uint FLAG_SHOW_SHADOW_ONLY = 4u;
 const uint FLAG_USE_COLOUR_MAP = 8u;
 const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
+const uint FLAG_SHOW_COST = 64u;
 
 layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float height_scale;        // depth of the field in texture-coordinate units

@@ -252,6 +252,12 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| b(m.params.show_shadow_only),
         shadowed,
     ),
+    toggle(
+        "cost view (reads: blue 0 .. red 128+)",
+        "show_cost",
+        |m| b(m.params.show_cost),
+        reads_height,
+    ),
     slider(
         "tess. factor",
         "tess_factor",

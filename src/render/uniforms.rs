@@ -88,6 +88,7 @@ pub const FLAG_SHOW_SHADOW_ONLY: u32 = 4;
 pub const FLAG_USE_COLOUR_MAP: u32 = 8;
 pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
 pub const FLAG_USE_AO_MAP: u32 = 32;
+pub const FLAG_SHOW_COST: u32 = 64;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -125,6 +126,7 @@ impl MaterialUniforms {
             (p.use_colour_map, FLAG_USE_COLOUR_MAP),
             (p.use_specular_map, FLAG_USE_SPECULAR_MAP),
             (p.use_ao_map, FLAG_USE_AO_MAP),
+            (p.show_cost, FLAG_SHOW_COST),
         ] {
             if on {
                 flags |= bit;

@@ -405,6 +405,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("show_shadow_only", |m, v| {
         parse_bool(v).map(|x| m.params.show_shadow_only = x)
     }),
+    field("show_cost", |m, v| {
+        parse_bool(v).map(|x| m.params.show_cost = x)
+    }),
     field("edge_discard", |m, v| {
         parse_bool(v).map(|x| m.params.edge_discard = x)
     }),

@@ -168,6 +168,8 @@ pub struct MaterialParams {
     pub shadow_strength: f32,
     /// Show the self-shadow factor instead of the lit colour.
     pub show_shadow_only: bool,
+    /// Show the pixel's cost (height-map reads, a heat map from 0 to 128+) instead of its colour.
+    pub show_cost: bool,
     /// Discard pixels whose final uv leaves the model's uv range (plane only, as in the thesis).
     pub edge_discard: bool,
     /// Tessellation factor at `tess_dist_min` and closer; 1 at `tess_dist_max` and farther.
@@ -202,6 +204,7 @@ impl Default for MaterialParams {
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
+            show_cost: false,
             edge_discard: false,
             tess_factor: 16.0,
             tess_dist_min: 1.0,
