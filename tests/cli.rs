@@ -109,6 +109,7 @@ fn list_and_devices() {
             "pom",
             "displacement",
             "tessellation",
+            "maxmip",
             "reference"
         ]
     );
