@@ -325,6 +325,12 @@ fn load_height_bounds(
         }
     };
     let mip = MaxMip::of_texture(map).ok_or("the height map is not 16-bit")?;
+    if mip.padded[0].max(mip.padded[1]) > max_size {
+        return Err(format!(
+            "{}: its max-height hierarchy is padded to {}x{}, beyond this device's limit {max_size}",
+            map.label, mip.padded[0], mip.padded[1]
+        ));
+    }
     Ok(mip.to_texture(format!("{} max-height mips", map.label)))
 }
 

@@ -289,3 +289,35 @@ fn generated_size_limits() {
     assert!(e.contains("texture_size 64"), "{e}");
     assert!(load(&source, 64).is_ok());
 }
+
+#[test]
+fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_limit() {
+    let source = TextureSource::Generated {
+        name: "noise".into(),
+        size: 48,
+    };
+    let needs = MapNeeds {
+        height: true,
+        height_bounds: true,
+        ..MapNeeds::default()
+    };
+    let keys: Vec<TextureKey> = keys(&source, &needs)
+        .into_iter()
+        .filter_map(|(_, k)| k)
+        .collect();
+    assert_eq!(keys.len(), 2, "{keys:?}");
+    let loaded = load_keys(&keys, 4096);
+    let bounds = loaded[1].as_ref().unwrap();
+    // 48 pads to 64: 7 levels, 64x64 down to 1x1.
+    assert_eq!((bounds.width, bounds.height), (64, 64));
+    assert_eq!(bounds.format, TexelFormat::R16UnormChain { levels: 7 });
+    // Alone (its height map not loaded beside it) it loads the map itself; padded past the
+    // device's limit it is an error that says so.
+    assert!(load_keys(&keys[1..], 4096)[0].is_ok());
+    let e = load_keys(&keys[1..], 60)[0].clone().unwrap_err();
+    assert!(e.contains("beyond this device's limit"), "{e}");
+    // Not a map a set has: never listed as unread.
+    assert!(unread(&source, &MapNeeds::default())
+        .iter()
+        .all(|(role, _)| *role != MapRole::HeightBounds));
+}
