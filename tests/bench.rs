@@ -222,3 +222,51 @@ fn secant_steps_refine_pom() {
     }
     gpu.finish();
 }
+
+#[test]
+fn several_texture_sets_in_one_run() {
+    let gpu = Gpu::open();
+    let dir = out_dir("bench-sets");
+    let mut config = small("bench-sets", &[Technique::Pom, Technique::MaxMip], &[70.0]);
+    config.out_dir = dir.clone();
+    let sets = ["spikes".to_string(), "noise".to_string()];
+    let report = tmtechs::bench::sets::run_sets(&gpu.device, &config, &sets).unwrap();
+    assert_eq!(report.results.len(), 2 * 2);
+    for set in &sets {
+        let rows: Vec<_> = report
+            .results
+            .iter()
+            .filter(|r| &r.textures == set)
+            .collect();
+        assert_eq!(rows.len(), 2, "{set}");
+        for r in rows {
+            assert!(r.picture.starts_with(&format!("{set}/")), "{}", r.picture);
+            assert!(dir.join(&r.picture).exists() && dir.join(&r.cost_map).exists());
+        }
+        assert!(dir.join(set).join("results.json").exists());
+    }
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert!(csv.starts_with("technique,textures,"));
+    assert!(csv
+        .lines()
+        .skip(1)
+        .all(|l| l.contains(",spikes,") || l.contains(",noise,")));
+    assert!(dir.join("error_vs_time.png").exists() && dir.join("report.md").exists());
+    // maxmip is exact on both stiff fields; POM is not.
+    let error = |t: &str, set: &str| {
+        report
+            .results
+            .iter()
+            .find(|r| r.technique == t && r.textures == set)
+            .unwrap()
+            .uv_error_texels
+            .mean
+    };
+    for set in &sets {
+        assert!(
+            error("maxmip", set) < 0.02 && error("pom", set) > 0.1,
+            "{set}"
+        );
+    }
+    gpu.finish();
+}
