@@ -146,8 +146,11 @@ struct MaxMipWalk {
     int level;
 };
 
-// A walk from `uv` along `dp`, at the top node. The cell left of the first texel centre is the
-// last column's (the wrap cell).
+// A walk from `uv` along `dp`. The cell left of the first texel centre is the last column's (the
+// wrap cell). It starts in the node, at the smallest level whose nodes are as wide as the ray's
+// whole travel (|dp| cells over a unit of its parameter) rather than at the top: the nodes above
+// would only be descended through (the CPU prototype measured 3-5 reads saved), and a start at any
+// level is correct, since the walk climbs again as it leaves nodes.
 MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     MaxMipWalk w;
     w.size = textureSize(height_map, 0);
@@ -157,8 +160,10 @@ MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     w.p0 = fract(uv) * vec2(w.size) - 0.5;
     w.p0 += vec2(lessThan(w.p0, vec2(0.0))) * vec2(w.size);
     w.origin = ivec2(0);
-    w.node = ivec2(0);
-    w.level = w.top;
+    float travel = max(max(abs(dp.x), abs(dp.y)), 1.0);
+    w.level = clamp(int(ceil(log2(travel))), 0, w.top);
+    // p0 is a start, not a crossing: flooring it is safe (and within the tile: p0 < size).
+    w.node = min(ivec2(w.p0), w.size - 1) >> w.level;
     return w;
 }
 
