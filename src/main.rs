@@ -174,8 +174,9 @@ struct BenchArgs {
     /// Change one scene attribute, as for `render`.
     #[arg(long = "set", value_name = "KEY=VALUE")]
     sets: Vec<String>,
-    /// Comma-separated generated texture sets to run on in turn (e.g. bricks,spikes,terraces,noise);
-    /// each set's run goes to OUT/SET/, the merged report to OUT.
+    /// Comma-separated texture sets to run on in turn: generated sets (bricks,spikes,terraces,noise)
+    /// or scene files (FILE.xml: its first material's maps); each set's run goes to OUT/SET/, the
+    /// merged report to OUT.
     #[arg(long, value_delimiter = ',', value_name = "SET,SET,...")]
     textures: Vec<String>,
     /// Sweep layer counts (4 to 256), binary steps (0 to 8), secant steps (1 to 8) and tessellation

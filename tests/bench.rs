@@ -270,3 +270,20 @@ fn several_texture_sets_in_one_run() {
     }
     gpu.finish();
 }
+
+#[test]
+fn a_scene_file_names_a_file_set() {
+    let gpu = Gpu::open();
+    let dir = out_dir("bench-file-set");
+    let mut config = small("bench-file-set", &[Technique::MaxMip], &[45.0]);
+    config.out_dir = dir.clone();
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/good/files.xml").to_string();
+    let sets = ["terraces".to_string(), file];
+    let report = tmtechs::bench::sets::run_sets(&gpu.device, &config, &sets).unwrap();
+    let names: Vec<&str> = report.results.iter().map(|r| r.textures.as_str()).collect();
+    // The file set is named by its maps' folder, and measured as its scene states it (a depth map).
+    assert_eq!(names, ["terraces", "good"]);
+    assert!(report.results[1].uv_error_texels.mean < 0.02);
+    assert!(dir.join("good").join("results.json").exists());
+    gpu.finish();
+}

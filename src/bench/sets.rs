@@ -1,7 +1,9 @@
 //! `bench --textures LIST`: the benchmark on several texture sets in one run.
 //!
-//! Each set is an ordinary run ([`super::run::run`]) of the same scene with `material.textures`
-//! switched to that set, into its own sub-folder `OUT/SET/` (so its pictures and per-set reports
+//! An entry is a generated set's name (`spikes`) or a scene file (`FILE.xml`) whose first
+//! material's maps, with their conventions, are the set (so a real file set is measured as a scene
+//! states it). Each set is an ordinary run ([`super::run::run`]) of the same scene with its
+//! materials' textures switched to that set, into its own sub-folder `OUT/SET/` (so its pictures and per-set reports
 //! never collide with another set's); the rows are then merged into one report at `OUT/` whose
 //! table, CSV and JSON name the set in every row and whose chart has a row of panels per set.
 //! Kept apart from the timing loop so that changes to either stay small.
@@ -22,12 +24,17 @@ pub fn textures_of(scene: &Scene) -> String {
         .map_or_else(|| "none".into(), |m| source_name(&m.textures))
 }
 
-/// Checks a `--textures` list: every name a generated set, no repeats.
+/// Whether a `--textures` entry names a scene file rather than a generated set.
+fn is_scene_file(entry: &str) -> bool {
+    entry.ends_with(".xml")
+}
+
+/// Checks a `--textures` list: every entry a generated set or a scene file, no repeats.
 pub fn check_sets(sets: &[String]) -> Result<(), String> {
     for (i, set) in sets.iter().enumerate() {
-        if !texgen::NAMES.contains(&set.as_str()) {
+        if !is_scene_file(set) && !texgen::NAMES.contains(&set.as_str()) {
             return Err(format!(
-                "--textures: unknown generated set `{set}`; sets: {}",
+                "--textures: unknown generated set `{set}` (and not a scene FILE.xml); sets: {}",
                 texgen::NAMES.join(", ")
             ));
         }
@@ -38,6 +45,26 @@ pub fn check_sets(sets: &[String]) -> Result<(), String> {
     Ok(())
 }
 
+/// Switches every material of `scene` to the set `entry` names; returns the set's name for the
+/// rows and its folder.
+fn apply_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
+    if !is_scene_file(entry) {
+        overrides::apply(scene, &format!("material.textures={entry}"))?;
+        return Ok(entry.to_string());
+    }
+    let source = crate::scene::xml::load_scene(std::path::Path::new(entry))
+        .map_err(|e| format!("--textures {entry}: {e}"))?;
+    let from = source
+        .materials
+        .first()
+        .ok_or_else(|| format!("--textures {entry}: the scene has no material"))?;
+    for m in &mut scene.materials {
+        m.textures = from.textures.clone();
+        m.normal_y = from.normal_y;
+    }
+    Ok(source_name(&from.textures))
+}
+
 /// Runs `config` once per set and writes the merged report into `config.out_dir`.
 pub fn run_sets(
     device: &Arc<Device>,
@@ -46,11 +73,16 @@ pub fn run_sets(
 ) -> Result<BenchReport, BenchError> {
     check_sets(sets).map_err(BenchError::Setup)?;
     let mut merged: Option<BenchReport> = None;
-    for set in sets {
+    let mut names = std::collections::BTreeSet::new();
+    for entry in sets {
         let mut one = config.clone();
-        overrides::apply(&mut one.scene, &format!("material.textures={set}"))
-            .map_err(BenchError::Setup)?;
-        one.out_dir = config.out_dir.join(set);
+        let set = apply_set(&mut one.scene, entry).map_err(BenchError::Setup)?;
+        if !names.insert(set.clone()) {
+            return Err(BenchError::Setup(format!(
+                "--textures: two sets are named `{set}` (their folder); measure them in two runs"
+            )));
+        }
+        one.out_dir = config.out_dir.join(&set);
         let mut report = run(device, &one)?;
         for r in &mut report.results {
             r.picture = format!("{set}/{}", r.picture);
@@ -99,5 +131,6 @@ mod tests {
         assert!(check_sets(&list(&["noise", "noise"]))
             .unwrap_err()
             .contains("twice"));
+        assert!(check_sets(&list(&["bricks", "scenes/real.xml"])).is_ok());
     }
 }
