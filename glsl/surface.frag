@@ -7,10 +7,14 @@
 #include "material.glsl"
 #include "tangent_space.glsl"
 #include "lighting.glsl"
+#include "cost.glsl"
 #if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
-    || defined(TECH_REFERENCE)
+    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP)
 #define PARALLAX_FAMILY 1
 #include "parallax.glsl"
+#endif
+#ifdef TECH_MAXMIP
+#include "maxmip.glsl"
 #endif
 #if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
 #define LAYERED_SEARCH 1
@@ -24,8 +28,9 @@ layout(location = 4) in float v_uv_length;
 
 layout(location = 0) out vec4 out_colour;
 #ifdef MEASURE
-// The final texture coordinate, compared with the exact oracle by the benchmark.
-layout(location = 1) out vec2 out_uv;
+// The final texture coordinate (xy), compared with the exact oracle by the benchmark, and the
+// pixel's cost: height-map reads (z) and loop-cap hits (w) (cost.glsl).
+layout(location = 1) out vec4 out_measure;
 #endif
 
 // Masked materials keep the fragments whose colour-map alpha reaches this (the glTF default).
@@ -42,6 +47,12 @@ void main() {
 
 #if defined(TECH_PARALLAX)
     uv = parallax_uv(v_uv, view_ts);
+#elif defined(TECH_MAXMIP)
+    MaxMipHit traced = maxmip_trace(v_uv, view_ts);
+    uv = traced.uv;
+    hit_depth = traced.layer;
+    height_samples += traced.samples;
+    loop_caps += traced.capped ? 1u : 0u;
 #elif defined(TECH_REFERENCE)
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit.uv;
@@ -50,7 +61,7 @@ void main() {
 #if defined(TECH_RELIEF)
     hit = relief_refine(hit, int(material.binary_steps));
 #elif defined(TECH_POM)
-    hit = pom_refine(hit);
+    hit = pom_refine(hit, int(material.secant_steps));
 #endif
     uv = hit.uv;
     hit_depth = hit.layer;
@@ -112,7 +123,10 @@ void main() {
         light_incidence(light, v_world_pos, to_light, falloff);
         vec3 to_light_ts = transpose(tbn) * to_light;
         float shadow = 1.0;
-#ifdef SELF_SHADOW
+#if defined(SELF_SHADOW) && defined(TECH_MAXMIP)
+        shadow = mix(1.0, maxmip_shadow(uv, hit_depth, to_light_ts, height_samples),
+                     clamp(material.shadow_strength, 0.0, 1.0));
+#elif defined(SELF_SHADOW)
         shadow = self_shadow(uv, hit_depth, to_light_ts);
 #endif
         shadow_sum += shadow;
@@ -123,8 +137,11 @@ void main() {
         colour = vec3(light_count > 0 ? shadow_sum / float(light_count) : 1.0);
     }
 #endif
+    if (material_flag(FLAG_SHOW_COST)) {
+        colour = cost_heat(float(height_samples));
+    }
     out_colour = vec4(colour, 1.0);
 #ifdef MEASURE
-    out_uv = uv;
+    out_measure = vec4(uv, float(height_samples), float(loop_caps));
 #endif
 }

@@ -63,14 +63,17 @@ fn quick_run_writes_every_output_and_the_schema() {
         "report.html",
         "error_vs_time.png",
         "error_vs_time.svg",
+        "error_vs_samples.png",
+        "error_vs_samples.svg",
     ] {
         let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
         assert!(meta.len() > 100, "{file} is nearly empty");
     }
-    // Every technique (and the reference) at both quick views, each with its picture and heat map.
-    assert_eq!(report.results.len(), 9 * 2);
+    // Every technique (the new ones and the reference too) at both quick views, each with its picture and heat map.
+    assert_eq!(report.results.len(), 10 * 2);
     for r in &report.results {
         assert!(dir.join(&r.picture).exists() && dir.join(&r.error_map).exists());
+        assert!(dir.join(&r.cost_map).exists(), "{}", r.cost_map);
     }
     // The schema of docs/bench-format.md.
     let json: serde_json::Value =
@@ -115,7 +118,7 @@ fn quick_run_writes_every_output_and_the_schema() {
     // report.html: well-formed, every image it names exists, every table row has every column.
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     let (images, rows) = tmtechs::bench::html::page_contents(&html).unwrap();
-    assert_eq!(images.len(), 1 + 2 * report.results.len());
+    assert_eq!(images.len(), 1 + 3 * report.results.len());
     for image in &images {
         assert!(
             dir.join(image).is_file(),
@@ -221,5 +224,94 @@ fn refinement_beats_steep_and_more_layers_never_hurt() {
             }
         }
     }
+    gpu.finish();
+}
+
+#[test]
+fn secant_steps_refine_pom() {
+    let gpu = Gpu::open();
+    let views = [70.0, 85.0];
+    let error_with = |steps: u32| {
+        let mut config = small(&format!("bench-secant{steps}"), &[Technique::Pom], &views);
+        config.scene.materials[0].params.secant_steps = steps;
+        let report = run(&gpu.device, &config).unwrap();
+        views.map(|v| mean_error(&report, "pom", v, None))
+    };
+    let (plain, refined) = (error_with(0), error_with(3));
+    eprintln!("pom 8-32 mean texel error at {views:?}: {plain:?}, with 3 secant steps {refined:?}");
+    for i in 0..views.len() {
+        assert!(
+            refined[i] < plain[i],
+            "at {} degrees: {} with 3 secant steps, {} without",
+            views[i],
+            refined[i],
+            plain[i]
+        );
+    }
+    gpu.finish();
+}
+
+#[test]
+fn several_texture_sets_in_one_run() {
+    let gpu = Gpu::open();
+    let dir = out_dir("bench-sets");
+    let mut config = small("bench-sets", &[Technique::Pom, Technique::MaxMip], &[70.0]);
+    config.out_dir = dir.clone();
+    let sets = ["spikes".to_string(), "noise".to_string()];
+    let report = tmtechs::bench::sets::run_sets(&gpu.device, &config, &sets).unwrap();
+    assert_eq!(report.results.len(), 2 * 2);
+    for set in &sets {
+        let rows: Vec<_> = report
+            .results
+            .iter()
+            .filter(|r| &r.textures == set)
+            .collect();
+        assert_eq!(rows.len(), 2, "{set}");
+        for r in rows {
+            assert!(r.picture.starts_with(&format!("{set}/")), "{}", r.picture);
+            assert!(dir.join(&r.picture).exists() && dir.join(&r.cost_map).exists());
+        }
+        assert!(dir.join(set).join("results.json").exists());
+    }
+    let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
+    assert!(csv.starts_with("technique,textures,"));
+    assert!(csv
+        .lines()
+        .skip(1)
+        .all(|l| l.contains(",spikes,") || l.contains(",noise,")));
+    assert!(dir.join("error_vs_time.png").exists() && dir.join("report.md").exists());
+    // maxmip is exact on both stiff fields; POM is not.
+    let error = |t: &str, set: &str| {
+        report
+            .results
+            .iter()
+            .find(|r| r.technique == t && r.textures == set)
+            .unwrap()
+            .uv_error_texels
+            .mean
+    };
+    for set in &sets {
+        assert!(
+            error("maxmip", set) < 0.02 && error("pom", set) > 0.1,
+            "{set}"
+        );
+    }
+    gpu.finish();
+}
+
+#[test]
+fn a_scene_file_names_a_file_set() {
+    let gpu = Gpu::open();
+    let dir = out_dir("bench-file-set");
+    let mut config = small("bench-file-set", &[Technique::MaxMip], &[45.0]);
+    config.out_dir = dir.clone();
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/tests/scenes/good/files.xml").to_string();
+    let sets = ["terraces".to_string(), file];
+    let report = tmtechs::bench::sets::run_sets(&gpu.device, &config, &sets).unwrap();
+    let names: Vec<&str> = report.results.iter().map(|r| r.textures.as_str()).collect();
+    // The file set is named by its maps' folder, and measured as its scene states it (a depth map).
+    assert_eq!(names, ["terraces", "good"]);
+    assert!(report.results[1].uv_error_texels.mean < 0.02);
+    assert!(dir.join("good").join("results.json").exists());
     gpu.finish();
 }

@@ -8,6 +8,7 @@ const uint FLAG_SHOW_SHADOW_ONLY = 4u;
 const uint FLAG_USE_COLOUR_MAP = 8u;
 const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
+const uint FLAG_SHOW_COST = 64u;
 
 layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float height_scale;        // depth of the field in texture-coordinate units
@@ -25,7 +26,7 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float ao_strength;
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
     float normal_scale;        // scales the normal map's x and y (glTF's normalTexture.scale)
-    float _pad1;
+    float secant_steps;        // POM's secant refinement steps, 0 = the thesis' POM
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits
@@ -38,6 +39,9 @@ layout(set = 1, binding = 2) uniform sampler2D normal_map;
 layout(set = 1, binding = 3) uniform sampler2D height_map;
 layout(set = 1, binding = 4) uniform sampler2D specular_map;
 layout(set = 1, binding = 5) uniform sampler2D ao_map;
+// The max-height hierarchy of the height map (src/scene/maxmip.rs), read with texelFetch only;
+// a 1x1 stand-in for techniques that do not read it.
+layout(set = 1, binding = 6) uniform sampler2D height_bounds;
 
 bool material_flag(uint bit) {
     return (material.flags.x & bit) != 0u;

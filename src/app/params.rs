@@ -33,7 +33,11 @@ fn always(_: Technique) -> bool {
 fn parallax_family(t: Technique) -> bool {
     matches!(
         t,
-        Technique::Parallax | Technique::SteepParallax | Technique::Relief | Technique::Pom
+        Technique::Parallax
+            | Technique::SteepParallax
+            | Technique::Relief
+            | Technique::Pom
+            | Technique::MaxMip
     )
 }
 fn reads_height(t: Technique) -> bool {
@@ -43,16 +47,41 @@ fn only_parallax(t: Technique) -> bool {
     t == Technique::Parallax
 }
 fn layered(t: Technique) -> bool {
+    matches!(
+        t,
+        Technique::SteepParallax | Technique::Relief | Technique::Pom
+    )
+}
+fn shadowed(t: Technique) -> bool {
     t.supports_self_shadow()
 }
 fn only_relief(t: Technique) -> bool {
     t == Technique::Relief
+}
+fn only_pom(t: Technique) -> bool {
+    t == Technique::Pom
 }
 fn geometric(t: Technique) -> bool {
     matches!(t, Technique::Displacement | Technique::Tessellation)
 }
 fn only_tessellation(t: Technique) -> bool {
     t == Technique::Tessellation
+}
+
+const fn param<T>(
+    label: &'static str,
+    key: &'static str,
+    kind: Kind,
+    get: fn(&T) -> f32,
+    shown: fn(Technique) -> bool,
+) -> Param<T> {
+    Param {
+        label,
+        key,
+        kind,
+        get,
+        shown,
+    }
 }
 
 const fn slider<T>(
@@ -63,13 +92,18 @@ const fn slider<T>(
     get: fn(&T) -> f32,
     shown: fn(Technique) -> bool,
 ) -> Param<T> {
-    Param {
-        label,
-        key,
-        kind: Kind::Slider { min, max },
-        get,
-        shown,
-    }
+    param(label, key, Kind::Slider { min, max }, get, shown)
+}
+
+/// A whole number from 0 to `max`.
+const fn whole<T>(
+    label: &'static str,
+    key: &'static str,
+    max: u32,
+    get: fn(&T) -> f32,
+    shown: fn(Technique) -> bool,
+) -> Param<T> {
+    param(label, key, Kind::Whole { min: 0, max }, get, shown)
 }
 
 const fn toggle<T>(
@@ -78,13 +112,7 @@ const fn toggle<T>(
     get: fn(&T) -> f32,
     shown: fn(Technique) -> bool,
 ) -> Param<T> {
-    Param {
-        label,
-        key,
-        kind: Kind::Toggle,
-        get,
-        shown,
-    }
+    param(label, key, Kind::Toggle, get, shown)
 }
 
 fn b(v: bool) -> f32 {
@@ -192,13 +220,20 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| m.params.max_layers,
         layered,
     ),
-    Param {
-        label: "binary steps",
-        key: "binary_steps",
-        kind: Kind::Whole { min: 0, max: 16 },
-        get: |m| m.params.binary_steps as f32,
-        shown: only_relief,
-    },
+    whole(
+        "binary steps",
+        "binary_steps",
+        16,
+        |m| m.params.binary_steps as f32,
+        only_relief,
+    ),
+    whole(
+        "secant steps",
+        "secant_steps",
+        16,
+        |m| m.params.secant_steps as f32,
+        only_pom,
+    ),
     toggle(
         "edge discard",
         "edge_discard",
@@ -209,7 +244,7 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         "self-shadow",
         "self_shadow",
         |m| b(m.params.self_shadow),
-        layered,
+        shadowed,
     ),
     slider(
         "shadow strength",
@@ -217,13 +252,19 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         0.0,
         1.0,
         |m| m.params.shadow_strength,
-        layered,
+        shadowed,
     ),
     toggle(
         "shadow only",
         "show_shadow_only",
         |m| b(m.params.show_shadow_only),
-        layered,
+        shadowed,
+    ),
+    toggle(
+        "cost view (reads: blue 0 .. red 128+)",
+        "show_cost",
+        |m| b(m.params.show_cost),
+        reads_height,
     ),
     slider(
         "tess. factor",
@@ -381,6 +422,11 @@ mod tests {
         assert!(shown(Technique::Pom).contains(&"self_shadow"));
         assert!(shown(Technique::Relief).contains(&"binary_steps"));
         assert!(!shown(Technique::Pom).contains(&"binary_steps"));
+        assert!(shown(Technique::Pom).contains(&"secant_steps"));
         assert!(shown(Technique::Tessellation).contains(&"tess_factor"));
+        assert!(shown(Technique::MaxMip).contains(&"height_scale"));
+        assert!(shown(Technique::MaxMip).contains(&"edge_discard"));
+        assert!(!shown(Technique::MaxMip).contains(&"max_layers"));
+        assert!(shown(Technique::MaxMip).contains(&"self_shadow"));
     }
 }

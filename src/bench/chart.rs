@@ -1,8 +1,10 @@
 //! `error_vs_time.png` / `.svg`: mean texel error against GPU time, log-log, one panel per view
-//! angle, one point per technique and setting with the median's 95% interval as a horizontal error
-//! bar (a hollow point where the interval did not converge), the Pareto front (no other point is
-//! both faster and more accurate) drawn as a black line. In a sweep each technique's points are
-//! joined in the order of the swept parameter, with its first and last values written at the ends.
+//! angle (per texture set and view when a run measures several sets), one point per technique and
+//! setting with the median's 95% interval as a horizontal error bar (a hollow point where the
+//! interval did not converge), the Pareto front (no other point is both faster and more accurate)
+//! drawn as a black line. In a sweep each technique's points are joined in the order of the swept
+//! parameter, with its first and last values written at the ends. `error_vs_samples.png` / `.svg`:
+//! the same against height-map reads per pixel, the cost that does not depend on the device.
 //!
 //! The ticks are chosen here, not by plotters: its log axis puts ticks only at round numbers, so a
 //! panel whose times fall within a narrow range had no labels at all.
@@ -41,11 +43,55 @@ const PALETTE: [RGBColor; 9] = [
     RGBColor(0, 0, 0),
 ];
 
-/// Writes the chart as PNG and SVG next to each other (`stem.png`, `stem.svg`).
+/// What the horizontal axis shows: GPU time, or the device-independent cost.
+#[derive(Clone, Copy)]
+pub struct XAxis {
+    title: &'static str,
+    label: &'static str,
+    value: fn(&BenchResult) -> f64,
+    /// The value's 95% interval, drawn as an error bar, where it has one.
+    interval: fn(&BenchResult) -> Option<[f64; 2]>,
+}
+
+/// Median scene-pass GPU time.
+pub const GPU_TIME: XAxis = XAxis {
+    title: "mean texel error against GPU time (scene pass, median and its 95% interval)",
+    label: "GPU ms",
+    value: |r| r.gpu_ms.median,
+    interval: |r| r.gpu_ms.median_ci95,
+};
+
+/// Mean height-map reads per pixel; techniques that read none are drawn at half a read (a log axis
+/// has no zero).
+pub const SAMPLES: XAxis = XAxis {
+    title: "mean texel error against height-map reads per pixel (mean)",
+    label: "samples per pixel",
+    value: |r| r.samples_per_pixel.mean.max(0.5),
+    interval: |_| None,
+};
+
+/// Writes the charts: error against time (`stem.png`, `stem.svg`) and error against samples per
+/// pixel (`error_vs_samples.png`, `.svg` beside it).
 pub fn write_chart(
     stem: &Path,
     results: &[BenchResult],
     techniques: &[String],
+) -> Result<(), String> {
+    write_chart_of(stem, results, techniques, GPU_TIME)?;
+    write_chart_of(
+        &stem.with_file_name("error_vs_samples"),
+        results,
+        techniques,
+        SAMPLES,
+    )
+}
+
+/// Writes one chart as PNG and SVG next to each other (`stem.png`, `stem.svg`).
+pub fn write_chart_of(
+    stem: &Path,
+    results: &[BenchResult],
+    techniques: &[String],
+    x: XAxis,
 ) -> Result<(), String> {
     register_font();
     let size = (1400u32, 900u32);
@@ -53,14 +99,14 @@ pub fn write_chart(
     let mut buffer = vec![255u8; (size.0 * size.1 * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buffer, size).into_drawing_area();
-        draw(&root, results, techniques).map_err(|e| format!("chart: {e}"))?;
+        draw(&root, results, techniques, x).map_err(|e| format!("chart: {e}"))?;
         root.present().map_err(|e| format!("chart: {e}"))?;
     }
     image::save_buffer(&png, &buffer, size.0, size.1, image::ColorType::Rgb8)
         .map_err(|e| format!("cannot write {}: {e}", png.display()))?;
     let svg = stem.with_extension("svg");
     let root = SVGBackend::new(&svg, size).into_drawing_area();
-    draw(&root, results, techniques).map_err(|e| format!("chart: {e}"))?;
+    draw(&root, results, techniques, x).map_err(|e| format!("chart: {e}"))?;
     root.present()
         .map_err(|e| format!("cannot write {}: {e}", svg.display()))
 }
@@ -69,6 +115,7 @@ fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     results: &[BenchResult],
     techniques: &[String],
+    x: XAxis,
 ) -> Result<(), Box<dyn std::error::Error + 'static>>
 where
     DB::ErrorType: 'static,
@@ -77,10 +124,7 @@ where
     let mut views: Vec<f64> = results.iter().map(|r| r.view_deg).collect();
     views.sort_by(f64::total_cmp);
     views.dedup();
-    let titled = root.titled(
-        "mean texel error against GPU time (scene pass, median and its 95% interval)",
-        ("sans-serif", 24),
-    )?;
+    let titled = root.titled(x.title, ("sans-serif", 24))?;
     // The legend gets a strip of its own on the right, so it never hides a point.
     let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
     for (i, name) in techniques.iter().enumerate() {
@@ -98,22 +142,23 @@ where
     ))?;
     legend.draw(&Text::new("Pareto front", (28, y + 15), ("sans-serif", 14)))?;
 
-    let columns = views.len().clamp(1, 3);
-    let rows = views.len().div_ceil(columns).max(1);
-    let panels = plots.split_evenly((rows, columns));
+    let panels_of = panel_keys(results, &views);
+    let panels = split_panels(&plots, &panels_of, views.len());
     let (tmin, tmax) = bounds(results.iter().flat_map(|r| {
-        let [lo, hi] = r.gpu_ms.median_ci95.unwrap_or([r.gpu_ms.median; 2]);
-        [lo, r.gpu_ms.median, hi]
+        let v = (x.value)(r);
+        let [lo, hi] = (x.interval)(r).unwrap_or([v; 2]);
+        [lo, v, hi]
     }));
     let (emin, emax) = bounds(results.iter().map(error_of));
     let (x_ticks, x_decimals) = log_ticks(tmin, tmax);
     let (y_ticks, y_decimals) = log_ticks(emin, emax);
-    for (panel, view) in panels.iter().zip(&views) {
+    for (panel, (set, view)) in panels.iter().zip(&panels_of) {
+        let caption = match set {
+            Some(set) => format!("{set}, {view} degrees"),
+            None => format!("{view} degrees from the normal"),
+        };
         let mut chart = ChartBuilder::on(panel)
-            .caption(
-                format!("{view} degrees from the normal"),
-                ("sans-serif", 18),
-            )
+            .caption(caption, ("sans-serif", 18))
             .margin(10)
             .x_label_area_size(36)
             .y_label_area_size(56)
@@ -123,15 +168,18 @@ where
             )?;
         chart
             .configure_mesh()
-            .x_desc("GPU ms")
+            .x_desc(x.label)
             .y_desc("mean texel error")
             .x_label_formatter(&|v| tick_label(*v, x_decimals))
             .y_label_formatter(&|v| tick_label(*v, y_decimals))
             .light_line_style(WHITE.mix(0.0))
             .label_style(("sans-serif", 12))
             .draw()?;
-        let here: Vec<&BenchResult> = results.iter().filter(|r| r.view_deg == *view).collect();
-        let point = |r: &BenchResult| (r.gpu_ms.median, error_of(r));
+        let here: Vec<&BenchResult> = results
+            .iter()
+            .filter(|r| r.view_deg == *view && set.as_ref().is_none_or(|s| &r.textures == s))
+            .collect();
+        let point = |r: &BenchResult| ((x.value)(r), error_of(r));
         chart.draw_series(LineSeries::new(
             pareto_front(&here, |r| point(r)),
             BLACK.stroke_width(1),
@@ -163,7 +211,7 @@ where
                 }
             }
             chart.draw_series(mine.iter().filter_map(|r| {
-                let [lo, hi] = r.gpu_ms.median_ci95?;
+                let [lo, hi] = (x.interval)(r)?;
                 let (x, y) = point(r);
                 Some(ErrorBar::new_horizontal(
                     y,
@@ -227,6 +275,38 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
             })
         })
         .collect()
+}
+
+/// The panels: one per view, or with several texture sets one per set and view (the set named).
+fn panel_keys(results: &[BenchResult], views: &[f64]) -> Vec<(Option<String>, f64)> {
+    let mut sets: Vec<&String> = Vec::new();
+    for r in results {
+        if !sets.contains(&&r.textures) {
+            sets.push(&r.textures);
+        }
+    }
+    if sets.len() <= 1 {
+        return views.iter().map(|v| (None, *v)).collect();
+    }
+    sets.iter()
+        .flat_map(|s| views.iter().map(move |v| (Some(s.to_string()), *v)))
+        .collect()
+}
+
+/// A grid of `keys.len()` panels: up to 3 columns for one set, a row per set (a column per view)
+/// for several.
+fn split_panels<DB: DrawingBackend>(
+    area: &DrawingArea<DB, Shift>,
+    keys: &[(Option<String>, f64)],
+    views: usize,
+) -> Vec<DrawingArea<DB, Shift>> {
+    let columns = if keys.first().is_some_and(|k| k.0.is_some()) {
+        views.max(1)
+    } else {
+        keys.len().clamp(1, 3)
+    };
+    let rows = keys.len().div_ceil(columns).max(1);
+    area.split_evenly((rows, columns))
 }
 
 /// Log-axis bounds with a margin; never empty.

@@ -100,11 +100,12 @@ impl BenchReport {
             w,
             "<p>Rows on an orange background are {NOT_CONVERGED}. Error maps: texel error from 0 \
              (dark blue) to 4 or more texels (red); magenta where only one of the technique and \
-             the exact surface covers the pixel.</p>"
+             the exact surface covers the pixel. Cost maps: height-map reads per pixel from 0 to \
+             128 or more.</p>"
         )
         .unwrap();
 
-        // The gallery: per view, every technique's picture and error map side by side.
+        // The gallery: per view, every technique's picture, error map and cost map side by side.
         let mut views: Vec<f64> = self.results.iter().map(|r| r.view_deg).collect();
         views.sort_by(f64::total_cmp);
         views.dedup();
@@ -119,10 +120,13 @@ impl BenchReport {
                 writeln!(
                     w,
                     "<figure><img src=\"{}\" alt=\"{name}\"/><img src=\"{}\" alt=\"{name}: error \
-                     map\"/><figcaption>{name}: {:.3} ms, mean texel error {:.3}</figcaption></figure>",
+                     map\"/><img src=\"{}\" alt=\"{name}: cost map\"/><figcaption>{name}: {:.3} ms, \
+                     {:.1} height reads per pixel, mean texel error {:.3}</figcaption></figure>",
                     escape(&r.picture),
                     escape(&r.error_map),
+                    escape(&r.cost_map),
                     r.gpu_ms.median,
+                    r.samples_per_pixel.mean,
                     r.uv_error_texels.mean
                 )
                 .unwrap();
@@ -180,8 +184,9 @@ mod tests {
         assert_eq!(images[0], "error_vs_time.png");
         for r in &report.results {
             assert!(images.contains(&r.picture) && images.contains(&r.error_map));
+            assert!(images.contains(&r.cost_map));
         }
-        assert_eq!(images.len(), 1 + 2 * report.results.len());
+        assert_eq!(images.len(), 1 + 3 * report.results.len());
         assert_eq!(rows.len(), 1 + report.results.len());
         assert!(rows.iter().all(|n| *n == BenchReport::TABLE_COLUMNS.len()));
         assert!(report.html().contains("class=\"not-converged\""));

@@ -2,6 +2,7 @@
 //! metrics, timing statistics, and the benchmark that runs them and writes its reports.
 
 pub mod chart;
+pub mod cost;
 pub mod ground_truth;
 pub mod html;
 pub mod metrics;
@@ -10,4 +11,5 @@ pub mod outputs;
 pub mod report;
 pub mod rounds;
 pub mod run;
+pub mod sets;
 pub mod stats;

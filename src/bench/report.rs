@@ -1,6 +1,7 @@
 //! The benchmark's results and their files: `results.json` (schema in docs/bench-format.md),
 //! `results.csv` and `report.md`.
 
+use super::cost::SampleCost;
 use super::metrics::TexelError;
 use super::rounds::RoundsSummary;
 use super::stats::TimeStats;
@@ -13,6 +14,8 @@ use std::path::Path;
 #[derive(Clone, Debug, Serialize)]
 pub struct BenchResult {
     pub technique: String,
+    /// The texture set measured: a generated set's name or a file set's folder.
+    pub textures: String,
     pub view_deg: f64,
     /// The parameters that define this point (layer counts, binary steps, tessellation factor).
     pub settings: BTreeMap<String, f64>,
@@ -29,6 +32,9 @@ pub struct BenchResult {
     pub fragments: Option<u64>,
     /// Median scene time divided by the fragment count.
     pub ns_per_fragment: Option<f64>,
+    /// Height-map reads per covered pixel (mean, p95, max) and the share of covered pixels where a
+    /// loop hit its iteration cap: the device-independent cost.
+    pub samples_per_pixel: SampleCost,
     pub uv_error_texels: TexelError,
     pub over_1_texel: f64,
     pub coverage_mismatch: f64,
@@ -41,6 +47,8 @@ pub struct BenchResult {
     /// The picture and the error heat map, relative to the output folder.
     pub picture: String,
     pub error_map: String,
+    /// The heat map of height-map reads per pixel, relative to the output folder.
+    pub cost_map: String,
 }
 
 /// The whole run.
@@ -95,15 +103,16 @@ impl BenchReport {
     /// The text of `results.csv`.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "technique,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             let ci = r.gpu_ms.median_ci95;
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
+                r.textures,
                 r.view_deg,
                 settings_text(&r.settings),
                 r.gpu_ms.median,
@@ -117,6 +126,10 @@ impl BenchReport {
                 r.post_ms.median,
                 r.fragments.map(|f| f.to_string()).unwrap_or_default(),
                 opt(r.ns_per_fragment),
+                r.samples_per_pixel.mean,
+                r.samples_per_pixel.p95,
+                r.samples_per_pixel.max,
+                r.samples_per_pixel.cap_hits,
                 r.uv_error_texels.mean,
                 r.uv_error_texels.p95,
                 r.uv_error_texels.max,
@@ -131,8 +144,9 @@ impl BenchReport {
     }
 
     /// The column names of `table`, also the columns of report.html's table.
-    pub const TABLE_COLUMNS: [&'static str; 14] = [
+    pub const TABLE_COLUMNS: [&'static str; 19] = [
         "technique",
+        "textures",
         "view",
         "settings",
         "GPU ms (median)",
@@ -140,6 +154,10 @@ impl BenchReport {
         "p90",
         "spread",
         "ns/fragment",
+        "samples/pixel mean",
+        "p95",
+        "max",
+        "cap hits",
         "texel error mean",
         "p95",
         "> 1 texel",
@@ -149,7 +167,7 @@ impl BenchReport {
     ];
 
     /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
-    pub fn table_cells(&self) -> Vec<[String; 14]> {
+    pub fn table_cells(&self) -> Vec<[String; 19]> {
         let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         self.results
             .iter()
@@ -160,6 +178,7 @@ impl BenchReport {
                 };
                 [
                     r.technique.clone(),
+                    r.textures.clone(),
                     r.view_deg.to_string(),
                     settings_text(&r.settings),
                     format!("{:.3}", r.gpu_ms.median),
@@ -167,6 +186,10 @@ impl BenchReport {
                     format!("{:.3}", r.gpu_ms.p90),
                     format!("{:.1}%", 100.0 * r.gpu_ms.spread),
                     dash(r.ns_per_fragment.map(|v| format!("{v:.1}"))),
+                    format!("{:.1}", r.samples_per_pixel.mean),
+                    format!("{:.0}", r.samples_per_pixel.p95),
+                    format!("{:.0}", r.samples_per_pixel.max),
+                    format!("{:.2}%", 100.0 * r.samples_per_pixel.cap_hits),
                     format!("{:.3}", r.uv_error_texels.mean),
                     format!("{:.3}", r.uv_error_texels.p95),
                     format!("{:.1}%", 100.0 * r.over_1_texel),
@@ -254,6 +277,11 @@ impl BenchReport {
         )
         .unwrap();
         writeln!(out, "![error against time](error_vs_time.png)\n").unwrap();
+        writeln!(
+            out,
+            "![error against height-map reads per pixel](error_vs_samples.png)\n"
+        )
+        .unwrap();
         out.push_str(&self.table());
         std::fs::write(path, out).map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
@@ -268,6 +296,9 @@ pub(crate) mod tests {
     pub(crate) fn synthetic_report() -> BenchReport {
         let row = |technique: &str, samples: &[f64], converged: bool| BenchResult {
             technique: technique.into(),
+            textures: "bricks".into(),
+            samples_per_pixel: crate::bench::cost::SampleCost::default(),
+            cost_map: format!("images/{technique}-45deg-cost.png"),
             view_deg: 45.0,
             settings: BTreeMap::from([("max_layers".to_string(), 32.0)]),
             swept: None,

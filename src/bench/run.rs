@@ -63,6 +63,7 @@ impl BenchConfig {
     /// The built-in default run: every technique (and the reference) at every view.
     pub fn full(out_dir: PathBuf) -> BenchConfig {
         let mut techniques = Technique::ALL.to_vec();
+        techniques.extend(Technique::NEW);
         techniques.push(Technique::Reference);
         BenchConfig {
             scene: default_scene(),
@@ -126,10 +127,14 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
     let layers = |l: f64| [("min_layers", (l / 4.0).max(1.0)), ("max_layers", l)];
     match technique {
         Technique::SteepParallax | Technique::Pom if sweep => {
-            [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
+            let mut s: Vec<_> = [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
                 .into_iter()
                 .map(|l| of_layers(&layers(l)))
-                .collect()
+                .collect();
+            if technique == Technique::Pom {
+                s.extend(secant_sweep());
+            }
+            s
         }
         Technique::Relief if sweep => {
             let mut s: Vec<_> = [4.0, 8.0, 16.0, 32.0, 64.0, 128.0, 256.0]
@@ -160,6 +165,25 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
         Technique::Tessellation => vec![one(&[("tess_factor", 16.0)])],
         _ => vec![one(&[])],
     }
+}
+
+/// POM at 16 layers with 1 to 8 secant steps (0 is its layer sweep's 16-layer point).
+fn secant_sweep() -> Vec<Setting> {
+    [1.0, 2.0, 4.0, 8.0]
+        .into_iter()
+        .map(|steps| Setting {
+            technique: Technique::Pom,
+            swept: Some("secant_steps"),
+            values: [
+                ("min_layers", 4.0),
+                ("max_layers", 16.0),
+                ("secant_steps", steps),
+            ]
+            .iter()
+            .map(|(k, v)| (k.to_string(), *v))
+            .collect(),
+        })
+        .collect()
 }
 
 /// The scene a setting is drawn in: the base scene with the technique, its parameters, and the
@@ -308,9 +332,10 @@ fn measure_errors(
             ));
             scene.camera = view_camera(&config.scene.camera, *view_deg);
             measuring.render(&scene)?;
-            let uv = measuring
-                .read_uv()?
+            let measured = measuring
+                .read_measure()?
                 .expect("measuring renderer has a uv target");
+            let uv: Vec<[f32; 2]> = measured.iter().map(|m| m.uv).collect();
             let picture = measuring.read_output()?;
             let (per_pixel, errors) = uv_errors(&uv, &exact[view_index], texture_size);
 
@@ -347,6 +372,8 @@ fn measure_errors(
                 h,
             )
             .map_err(setup)?;
+            let cost_map = super::cost::write_cost_map(&config.out_dir, &name, &measured, w, h)
+                .map_err(setup)?;
 
             let key = view_deg.to_bits();
             if setting.technique == Technique::Reference {
@@ -362,6 +389,7 @@ fn measure_errors(
                 .map(|r| image_flip(r, &picture, w, h));
             results.push(BenchResult {
                 technique: setting.technique.name().into(),
+                textures: super::sets::textures_of(&config.scene),
                 view_deg: *view_deg,
                 settings: setting.values.clone(),
                 swept: setting.swept.map(str::to_string),
@@ -370,6 +398,7 @@ fn measure_errors(
                 converged: false,
                 fragments: None,
                 ns_per_fragment: None,
+                samples_per_pixel: super::cost::sample_cost(&measured),
                 uv_error_texels: errors.texels,
                 over_1_texel: errors.over_1_texel,
                 coverage_mismatch: errors.coverage_mismatch,
@@ -378,6 +407,7 @@ fn measure_errors(
                 compared_pixels: errors.compared,
                 picture: picture_path,
                 error_map: error_path,
+                cost_map,
             });
             progress.inc(1);
         }

@@ -33,7 +33,8 @@ impl GpuTexture {
 }
 
 /// Uploads a CPU texture. Colour-like maps get a mip chain; the height map gets exactly one level
-/// (DESIGN section 5 reads it at mip 0, and the searches' implicit-LOD samples then agree).
+/// (DESIGN section 5 reads it at mip 0, and the searches' implicit-LOD samples then agree); a
+/// height-bounds hierarchy brings its own levels.
 pub fn upload_texture(
     device: &Arc<Device>,
     commands: &mut Commands,
@@ -44,6 +45,19 @@ pub fn upload_texture(
         TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, true),
         TexelFormat::R8Unorm => (vk::Format::R8_UNORM, true),
         TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
+        TexelFormat::R16UnormChain { .. } => {
+            // A full chain computed on the CPU (the max-height hierarchy): uploaded, not blitted.
+            let desc = ImageDesc::texture(
+                texture.width,
+                texture.height,
+                vk::Format::R16_UNORM,
+                true,
+                &texture.label,
+            );
+            let image = Image::new(device, &desc)?;
+            image.upload_levels(commands, &texture.data, 2)?;
+            return Ok(image);
+        }
     };
     let image = Image::new(
         device,
@@ -71,9 +85,16 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             (dimensions(colour.as_ref().unwrap_or(mask))?, 4, true)
         }
         TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
+        // The max-height mips of a height map padded to powers of two, 16-bit.
+        TextureKey::HeightBounds { height } => {
+            let texels = estimate_bytes(height)? / 2;
+            let side = (texels as f64).sqrt().ceil() as u32;
+            let padded = side.next_power_of_two();
+            ((padded, padded), 2, true)
+        }
         TextureKey::Generated { size, role, .. } => {
             let texel = match role {
-                MapRole::Height => 2,
+                MapRole::Height | MapRole::HeightBounds => 2,
                 MapRole::Specular | MapRole::Ao => 1,
                 MapRole::Colour | MapRole::Normal => 4,
             };

@@ -88,6 +88,7 @@ pub const FLAG_SHOW_SHADOW_ONLY: u32 = 4;
 pub const FLAG_USE_COLOUR_MAP: u32 = 8;
 pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
 pub const FLAG_USE_AO_MAP: u32 = 32;
+pub const FLAG_SHOW_COST: u32 = 64;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -107,7 +108,7 @@ pub struct MaterialUniforms {
     pub ao_strength: f32,
     pub normal_y_sign: f32,
     pub normal_scale: f32,
-    pub _pad: f32,
+    pub secant_steps: f32,
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
@@ -125,6 +126,7 @@ impl MaterialUniforms {
             (p.use_colour_map, FLAG_USE_COLOUR_MAP),
             (p.use_specular_map, FLAG_USE_SPECULAR_MAP),
             (p.use_ao_map, FLAG_USE_AO_MAP),
+            (p.show_cost, FLAG_SHOW_COST),
         ] {
             if on {
                 flags |= bit;
@@ -150,7 +152,7 @@ impl MaterialUniforms {
                 NormalY::Gl => -1.0,
             },
             normal_scale: p.normal_scale,
-            _pad: 0.0,
+            secant_steps: p.secant_steps as f32,
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],

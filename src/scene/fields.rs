@@ -393,6 +393,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("binary_steps", |m, v| {
         parse_u32(v).map(|x| m.params.binary_steps = x)
     }),
+    field("secant_steps", |m, v| {
+        parse_u32(v).map(|x| m.params.secant_steps = x)
+    }),
     field("self_shadow", |m, v| {
         parse_bool(v).map(|x| m.params.self_shadow = x)
     }),
@@ -401,6 +404,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     }),
     field("show_shadow_only", |m, v| {
         parse_bool(v).map(|x| m.params.show_shadow_only = x)
+    }),
+    field("show_cost", |m, v| {
+        parse_bool(v).map(|x| m.params.show_cost = x)
     }),
     field("edge_discard", |m, v| {
         parse_bool(v).map(|x| m.params.edge_discard = x)

@@ -159,13 +159,17 @@ pub struct MaterialParams {
     pub min_layers: f32,
     /// ... and at a grazing view; linear in |V.z| between.
     pub max_layers: f32,
-    /// Relief mapping's binary search steps.
+    /// Relief mapping's binary search steps (fetches; see `glsl/include/parallax.glsl`).
     pub binary_steps: u32,
+    /// POM's secant refinement steps after its line intersection; 0 = the thesis' POM.
+    pub secant_steps: u32,
     pub self_shadow: bool,
     /// 0 = no shadow, 1 = full shadow.
     pub shadow_strength: f32,
     /// Show the self-shadow factor instead of the lit colour.
     pub show_shadow_only: bool,
+    /// Show the pixel's cost (height-map reads, a heat map from 0 to 128+) instead of its colour.
+    pub show_cost: bool,
     /// Discard pixels whose final uv leaves the model's uv range (plane only, as in the thesis).
     pub edge_discard: bool,
     /// Tessellation factor at `tess_dist_min` and closer; 1 at `tess_dist_max` and farther.
@@ -198,9 +202,11 @@ impl Default for MaterialParams {
             min_layers: 8.0,
             max_layers: 32.0,
             binary_steps: 5,
+            secant_steps: 0,
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
+            show_cost: false,
             edge_discard: false,
             tess_factor: 16.0,
             tess_dist_min: 1.0,
@@ -252,11 +258,16 @@ impl MaterialParams {
                 ),
             ));
         }
-        if self.binary_steps > 32 {
-            return Err(FieldError::new(
-                "binary_steps",
-                format!("binary_steps = {} is outside [0, 32]", self.binary_steps),
-            ));
+        for (name, steps) in [
+            ("binary_steps", self.binary_steps),
+            ("secant_steps", self.secant_steps),
+        ] {
+            if steps > 32 {
+                return Err(FieldError::new(
+                    name,
+                    format!("{name} = {steps} is outside [0, 32]"),
+                ));
+            }
         }
         if self.min_layers > self.max_layers {
             return Err(FieldError::new(
@@ -316,7 +327,7 @@ impl Material {
             return Err(FieldError::new(
                 "self_shadow",
                 format!(
-                    "self_shadow needs steep-parallax, relief or pom, not {}",
+                    "self_shadow needs steep-parallax, relief, pom or maxmip, not {}",
                     self.technique.name()
                 ),
             ));

@@ -9,6 +9,7 @@ pub mod fields;
 pub mod gltf;
 pub mod light;
 pub mod material;
+pub mod maxmip;
 pub mod mesh;
 pub mod obj;
 pub mod overrides;
