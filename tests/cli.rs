@@ -34,6 +34,23 @@ fn render_writes_the_png_with_validation_clean() {
 }
 
 #[test]
+fn forcing_the_layer_through_the_loader_is_not_a_validation_warning() {
+    // VK_INSTANCE_LAYERS is the usual way to force the layer on; the loader then says the variable is
+    // defined, through the same messenger. That notice must not fail a `--validate` run.
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+    let out = dir.join("cli-render-env-layer.png");
+    let o = Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+        .args(["render", "--validate", "--size", "32x24", "--out"])
+        .arg(&out)
+        .env("VK_INSTANCE_LAYERS", "VK_LAYER_KHRONOS_validation")
+        .output()
+        .expect("run tmtechs");
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("[vulkan warning]"), "{}", stderr(&o));
+    assert!(!stderr(&o).contains("[vulkan error]"), "{}", stderr(&o));
+}
+
+#[test]
 fn bad_input_is_one_line_and_non_zero() {
     let cases: &[(&[&str], &str)] = &[
         (
