@@ -1,7 +1,9 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Tessellation evaluation: interpolate the patch and displace along -N by the height field, the same
-// surface as the parallax family builds (DESIGN section 5).
+// surface as the parallax family builds (DESIGN section 5). Corners displace by their position's
+// welded attributes, and points on an edge between two seam vertices by the two corners'
+// displacements interpolated, so the patches on either side of a UV seam meet (src/scene/weld.rs).
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"
@@ -15,12 +17,36 @@ layout(location = 1) in vec3 c_normal[];
 layout(location = 2) in vec4 c_tangent[];
 layout(location = 3) in vec2 c_uv[];
 layout(location = 4) in float c_uv_length[];
+layout(location = 5) in vec3 c_weld_dir[];
+layout(location = 6) in vec2 c_weld_uv[];
+layout(location = 7) in float c_seam[];
 
 layout(location = 0) out vec3 v_world_pos;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) out vec4 v_tangent;
 layout(location = 3) out vec2 v_uv;
 layout(location = 4) out float v_uv_length;
+
+// A barycentric coordinate this close to 0 is on the patch's edge (the tessellator makes the third
+// coordinate as 1 - u - v, which may miss 0 by a rounding error; interior points are >= 1/64 away).
+const float ON_EDGE = 1e-5;
+
+float depth_below(vec2 uv) {
+    return material.height_scale * (1.0 - textureLod(height_map, uv, 0.0).r)
+        + material.displacement_offset;
+}
+
+// The welded displacement of corner i.
+vec3 corner_displacement(int i) {
+    return c_weld_dir[i] * depth_below(c_weld_uv[i]);
+}
+
+// Whether the point lies on the edge opposite corner i and that edge joins two seam vertices.
+bool on_seam_edge(vec3 w, int i) {
+    int j = (i + 1) % 3;
+    int k = (i + 2) % 3;
+    return w[i] < ON_EDGE && c_seam[j] > 0.5 && c_seam[k] > 0.5;
+}
 
 void main() {
     vec3 w = gl_TessCoord;
@@ -30,8 +56,18 @@ void main() {
     vec2 uv = w.x * c_uv[0] + w.y * c_uv[1] + w.z * c_uv[2];
     float uv_length = w.x * c_uv_length[0] + w.y * c_uv_length[1] + w.z * c_uv_length[2];
     // No derivatives in this stage: explicit LOD 0, the height map's only level.
-    float h = textureLod(height_map, uv, 0.0).r;
-    pos -= n * (material.height_scale * (1.0 - h) + material.displacement_offset) * uv_length;
+    vec3 displacement = n * uv_length * depth_below(uv);
+    for (int i = 0; i < 3; i++) {
+        if (w[i] > 1.0 - ON_EDGE) {
+            displacement = corner_displacement(i);
+        } else if (on_seam_edge(w, i)) {
+            int j = (i + 1) % 3;
+            int k = (i + 2) % 3;
+            displacement = (w[j] * corner_displacement(j) + w[k] * corner_displacement(k))
+                / max(w[j] + w[k], ON_EDGE);
+        }
+    }
+    pos -= displacement;
     v_world_pos = pos;
     v_normal = n;
     v_tangent = vec4(normalize_or(t, perpendicular(n)), c_tangent[0].w);

@@ -448,8 +448,12 @@ fn render(global: &Global, args: RenderArgs) -> Result<()> {
     }
     let gpu = timings
         .map(|t| {
+            let triangles = t
+                .primitives
+                .map(|n| format!(", {n} triangles"))
+                .unwrap_or_default();
             format!(
-                ", GPU scene {:.3} ms + post {:.3} ms",
+                ", GPU scene {:.3} ms + post {:.3} ms{triangles}",
                 t.scene_ms, t.post_ms
             )
         })

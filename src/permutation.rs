@@ -26,7 +26,7 @@ pub enum Technique {
     Pom,
     /// Vertex displacement of a dense grid or mesh.
     Displacement,
-    /// Distance-adaptive tessellation, displaced in the evaluation shader.
+    /// Screen- or distance-adaptive tessellation, displaced in the evaluation shader.
     Tessellation,
     /// The benchmark's GPU reference: a very fine linear search and a long binary refinement. Not
     /// one of the thesis' techniques, so not in `ALL`.
@@ -84,7 +84,7 @@ impl Technique {
             Technique::Pom => "steep search, then line intersection between the last two layers",
             Technique::Displacement => "moves the vertices of a dense grid along the normal",
             Technique::Tessellation => {
-                "distance-adaptive tessellation, displaced per generated vertex"
+                "screen- or distance-adaptive tessellation, displaced per generated vertex"
             }
             Technique::Reference => "benchmark reference: 2048-layer search, 24 binary steps",
         }

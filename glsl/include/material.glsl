@@ -9,6 +9,9 @@ const uint FLAG_USE_COLOUR_MAP = 8u;
 const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 
+const float TESS_MODE_SCREEN = 0.0;
+const float TESS_MODE_DISTANCE = 1.0;
+
 layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float height_scale;        // depth of the field in texture-coordinate units
     float height_bias;         // the thesis' height sample bias (parallax only)
@@ -24,8 +27,8 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float displacement_offset; // the thesis' position modifier, in uv units along -N
     float ao_strength;
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
-    float _pad0;
-    float _pad1;
+    float tess_mode;           // TESS_MODE_SCREEN or TESS_MODE_DISTANCE
+    float tess_edge_px;        // screen mode: the edge length on screen to aim for, pixels
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits

@@ -6,6 +6,6 @@
   <camera eye="0,0.6,1.8" target="0,0,-0.2"/>
   <light kind="directional" direction="-0.5,-1,-0.5"/>
   <material name="bricks" technique="tessellation" textures="bricks" height_scale="0.08"
-            tess_factor="16" tess_dist_min="1" tess_dist_max="4"/>
+            tess_mode="distance" tess_factor="16" tess_dist_min="1" tess_dist_max="4"/>
   <model shape="grid" material="bricks" tiling="2" subdivisions="16"/>
 </scene>

@@ -4,7 +4,7 @@
 use super::uniforms::FrameUniforms;
 use super::{PassTimings, SurfaceLayouts};
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool};
-use crate::vk::query::{FragmentInvocations, TimestampQueries};
+use crate::vk::query::{PipelineStatistics, TimestampQueries};
 use crate::vk::{Buffer, BufferDesc, Device, VkError, VkResult};
 use ash::vk;
 use std::sync::Arc;
@@ -14,7 +14,7 @@ pub struct FrameSlot {
     pub uniforms: Buffer,
     pub set: vk::DescriptorSet,
     pub timestamps: Option<TimestampQueries>,
-    pub fragments: Option<FragmentInvocations>,
+    pub statistics: Option<PipelineStatistics>,
     _pool: DescriptorPool,
 }
 
@@ -32,7 +32,7 @@ impl FrameSlot {
             // same as 2, 2: after the scene pass, 3: after the post passes. All four are written
             // every frame, so reading them never waits on an unwritten query.
             timestamps: TimestampQueries::new(device, 4).ok(),
-            fragments: FragmentInvocations::new(device)?,
+            statistics: PipelineStatistics::new(device)?,
             _pool: pool,
         })
     }
@@ -43,11 +43,12 @@ impl FrameSlot {
             return Ok(None);
         };
         let ns = q.read_ns()?;
-        let fragments = self.fragments.as_ref().map(|f| f.read()).transpose()?;
+        let counts = self.statistics.as_ref().map(|f| f.read()).transpose()?;
         Ok(Some(PassTimings {
             scene_ms: (ns[2] - ns[0]) * 1e-6,
             post_ms: (ns[3] - ns[2]) * 1e-6,
-            fragments,
+            fragments: counts.map(|c| c.fragments),
+            primitives: counts.map(|c| c.primitives),
             halves_ms: [(ns[1] - ns[0]) * 1e-6, (ns[2] - ns[1]) * 1e-6],
         }))
     }

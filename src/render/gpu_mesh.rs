@@ -1,6 +1,9 @@
-//! A mesh in device memory: vertex and index buffers filled through a staging copy.
+//! A mesh in device memory: vertex and index buffers filled through a staging copy. Each vertex
+//! carries its position's displacement attributes beside its own (`scene::weld`), so that the
+//! displacement techniques move split copies of a position alike.
 
 use crate::scene::mesh::{Mesh, Vertex};
+use crate::scene::weld::{weld, Weld};
 use crate::vk::pipeline::VertexLayout;
 use crate::vk::{Buffer, BufferDesc, Commands, Device, VkResult};
 use ash::vk;
@@ -13,17 +16,38 @@ pub struct GpuMesh {
     pub index_count: u32,
 }
 
+/// One vertex as the surface pass reads it.
+#[repr(C)]
+#[derive(Clone, Copy, Debug, Default)]
+pub struct GpuVertex {
+    pub vertex: Vertex,
+    pub weld: Weld,
+}
+
 impl GpuMesh {
+    /// `welded`: find each position's displacement attributes (the scene displaces this mesh);
+    /// otherwise every vertex gets its own (cheaper for meshes that are never displaced).
     pub fn upload(
         device: &Arc<Device>,
         commands: &mut Commands,
         mesh: &Mesh,
+        welded: bool,
         name: &str,
     ) -> VkResult<Self> {
+        let welds = match welded {
+            true => weld(mesh),
+            false => mesh.vertices.iter().map(Weld::own).collect(),
+        };
+        let gpu_vertices: Vec<GpuVertex> = mesh
+            .vertices
+            .iter()
+            .zip(welds)
+            .map(|(&vertex, weld)| GpuVertex { vertex, weld })
+            .collect();
         let vertices = upload_buffer(
             device,
             commands,
-            &mesh.vertices,
+            &gpu_vertices,
             vk::BufferUsageFlags::VERTEX_BUFFER,
             &format!("{name} vertices"),
         )?;
@@ -67,11 +91,12 @@ fn upload_buffer<T: Copy>(
     Ok(buffer)
 }
 
-/// The vertex input of `Vertex`, matching `glsl/surface.vert`'s locations.
+/// The vertex input of `GpuVertex`, matching `glsl/surface.vert`'s locations.
 pub fn vertex_layout() -> VertexLayout {
     let offset = |f: usize| f as u32;
+    let weld = |f: usize| (std::mem::offset_of!(GpuVertex, weld) + f) as u32;
     VertexLayout {
-        stride: std::mem::size_of::<Vertex>() as u32,
+        stride: std::mem::size_of::<GpuVertex>() as u32,
         attributes: vec![
             (
                 0,
@@ -97,6 +122,21 @@ pub fn vertex_layout() -> VertexLayout {
                 4,
                 vk::Format::R32_SFLOAT,
                 offset(std::mem::offset_of!(Vertex, uv_length)),
+            ),
+            (
+                5,
+                vk::Format::R32G32B32_SFLOAT,
+                weld(std::mem::offset_of!(Weld, normal)),
+            ),
+            (
+                6,
+                vk::Format::R32G32_SFLOAT,
+                weld(std::mem::offset_of!(Weld, uv)),
+            ),
+            (
+                7,
+                vk::Format::R32G32_SFLOAT,
+                weld(std::mem::offset_of!(Weld, uv_length)),
             ),
         ],
     }

@@ -14,6 +14,7 @@ pub mod plan;
 pub mod post;
 pub mod scene_gpu;
 pub mod targets;
+pub mod tess_budget;
 pub mod textures;
 pub mod uniforms;
 
@@ -35,7 +36,7 @@ use std::sync::Arc;
 use std::time::Instant;
 use targets::SceneTargets;
 use textures::TextureCache;
-use uniforms::{FrameUniforms, PostPush};
+use uniforms::{FrameUniforms, PostPush, TessLimits};
 
 /// Why a renderer could not be built or a frame not drawn.
 #[derive(thiserror::Error, Debug)]
@@ -66,6 +67,8 @@ pub struct PassTimings {
     pub post_ms: f64,
     /// Fragment shader invocations of the scene pass, where the device counts them.
     pub fragments: Option<u64>,
+    /// Primitives of the scene pass that reached the clipper (triangles after tessellation).
+    pub primitives: Option<u64>,
     /// With a split view, the scene pass's left and right halves (the right is 0 without one).
     pub halves_ms: [f64; 2],
 }
@@ -115,6 +118,8 @@ pub struct Renderer {
     desc: RendererDesc,
     /// The scene the content was built or last updated from.
     built_from: Scene,
+    /// The triangle budget of tessellation: the last frame's fit.
+    tess_budget: tess_budget::BudgetState,
     device: Arc<Device>,
 }
 
@@ -173,6 +178,7 @@ impl Renderer {
             samplers,
             desc: *desc,
             built_from: scene.clone(),
+            tess_budget: Default::default(),
             device: device.clone(),
         };
         renderer.build_pipelines()?;
@@ -219,6 +225,8 @@ impl Renderer {
                 &mut self.textures,
             )?;
             self.content = content;
+            // New meshes: the cached fit no longer describes them (the warning stays given).
+            self.tess_budget.forget();
             self.textures.prune();
             self.stats = self.content.stats;
         }
@@ -281,25 +289,37 @@ impl Renderer {
         let device = &self.device.raw;
         let extent = self.desc.extent;
         let aspect = extent.width as f32 / extent.height.max(1) as f32;
-        let max_tess = self
-            .device
-            .physical
-            .limits
-            .max_tessellation_generation_level as f32;
-        let frame = FrameUniforms::new(scene, aspect, max_tess);
+        let view = tess_budget::TessView {
+            eye: scene.camera.eye,
+            proj_y: scene.camera.projection(aspect).y_axis.y,
+            viewport_height: extent.height as f32,
+            max_level: self
+                .device
+                .physical
+                .limits
+                .max_tessellation_generation_level as f32,
+        };
+        let budget = tess_budget::budget(scene, &self.device);
+        let fit = self.tess_budget.frame(&self.content, scene, view, budget);
+        let tess = TessLimits {
+            max_level: view.max_level,
+            budget_scale: fit.map_or(1.0, |f| f.scale),
+            viewport_height: view.viewport_height,
+        };
+        let frame = FrameUniforms::new(scene, aspect, tess);
         self.frames[slot]
             .uniforms
             .write(0, std::slice::from_ref(&frame));
         let slot = &self.frames[slot];
 
-        if let Some(q) = &slot.fragments {
+        if let Some(q) = &slot.statistics {
             q.reset(cmd);
         }
         if let Some(q) = &slot.timestamps {
             q.reset(cmd);
             q.write(cmd, vk::PipelineStageFlags2::TOP_OF_PIPE, 0);
         }
-        if let Some(q) = &slot.fragments {
+        if let Some(q) = &slot.statistics {
             q.begin(cmd);
         }
 
@@ -377,7 +397,7 @@ impl Renderer {
                 device.cmd_end_rendering(cmd);
             }
         }
-        if let Some(q) = &slot.fragments {
+        if let Some(q) = &slot.statistics {
             q.end(cmd);
         }
         if let Some(q) = &slot.timestamps {
@@ -472,6 +492,11 @@ impl Renderer {
     /// GPU times of the frame last recorded with `slot`; call after its submission has completed.
     pub fn timings(&self, slot: usize) -> Result<Option<PassTimings>, VkError> {
         self.frames[slot].timings()
+    }
+
+    /// The triangle budget's fit of the last frame recorded, if it tessellated anything.
+    pub fn tess_budget(&self) -> Option<tess_budget::BudgetFit> {
+        self.tess_budget.last()
     }
 
     /// The number of post passes recorded per frame (tone map plus the effects that are on).

@@ -9,11 +9,13 @@
 use super::gpu_material::{Fallbacks, GpuMaterial, MaterialSamplers};
 use super::gpu_mesh::GpuMesh;
 use super::plan::{PipelineKey, Plan};
+use super::tess_budget::{self, tessellates, Patches};
 use super::textures::{GpuTexture, TextureCache};
 use super::uniforms::{DrawPush, MaterialUniforms};
 use super::{LoadStats, RenderError, SurfaceLayouts};
+use crate::permutation::Technique;
 use crate::scene::mesh::Mesh;
-use crate::scene::shapes::{self, Shape};
+use crate::scene::shapes::{self, Shape, ShapeDesc};
 use crate::scene::texture_set::{self, MapRole, TextureKey};
 use crate::scene::{Geometry, Scene};
 use crate::vk::descriptors::DescriptorPool;
@@ -41,6 +43,8 @@ pub struct SceneMesh {
     pub triangles: usize,
     /// The uv range of its vertices (umin, vmin, umax, vmax).
     pub uv_bounds: [f32; 4],
+    /// Its triangles on the CPU, for the triangle budget, when the scene tessellates anything.
+    pub patches: Option<Patches>,
 }
 
 /// A map the plan did not load because no technique reads it.
@@ -99,7 +103,7 @@ impl SceneGpu {
         }
         let mut stats = LoadStats::default();
 
-        let (meshes, mut draws) = build_meshes(device, commands, scene, &mut stats)?;
+        let (meshes, mut draws) = build_meshes(device, commands, scene, &plan, &mut stats)?;
         draws.sort_by_key(|d| (plan.pipeline_of(d.material), d.material));
         let mut uv_bounds = vec![EMPTY_BOUNDS; scene.materials.len()];
         for d in &draws {
@@ -233,19 +237,30 @@ fn build_meshes(
     device: &Arc<Device>,
     commands: &mut Commands,
     scene: &Scene,
+    plan: &Plan,
     stats: &mut LoadStats,
 ) -> Result<(Vec<SceneMesh>, Vec<DrawItem>), RenderError> {
+    // Displaced meshes weld their seams (scene::weld); tessellated ones keep their triangles on
+    // the CPU for the triangle budget.
+    let keep_patches = plan.tessellation;
+    let displaced = |t: Technique| matches!(t, Technique::Displacement | Technique::Tessellation);
+    let welded = scene.materials.iter().any(|m| displaced(m.technique))
+        || scene.settings.split.is_some_and(displaced);
     let mut meshes: Vec<SceneMesh> = Vec::new();
     let mut index: HashMap<MeshKey, usize> = HashMap::new();
     let mut upload = |label: String, mesh: &Mesh, stats: &mut LoadStats| {
         let start = Instant::now();
-        let gpu = GpuMesh::upload(device, commands, mesh, &label)?;
+        let gpu = GpuMesh::upload(device, commands, mesh, welded, &label)?;
         stats.upload_seconds += start.elapsed().as_secs_f64();
         meshes.push(SceneMesh {
             gpu,
             label,
             triangles: mesh.triangle_count(),
             uv_bounds: uv_bounds(mesh),
+            patches: keep_patches.then(|| Patches {
+                positions: mesh.vertices.iter().map(|v| v.position.into()).collect(),
+                indices: mesh.indices.clone(),
+            }),
         });
         Ok::<usize, RenderError>(meshes.len() - 1)
     };
@@ -265,7 +280,10 @@ fn build_meshes(
                     Some(&at) => at,
                     None => {
                         let start = Instant::now();
-                        let mesh = shapes::build(desc);
+                        let mesh = match tessellates(scene, model.material) {
+                            true => within_budget(desc, tess_budget::budget(scene, device)),
+                            false => shapes::build(desc),
+                        };
                         stats.mesh_seconds += start.elapsed().as_secs_f64();
                         let label = format!(
                             "{} tiling {} subdivisions {}",
@@ -299,6 +317,33 @@ fn build_meshes(
         }
     }
     Ok((meshes, draws))
+}
+
+/// The shape of `desc` for a tessellated model: with fewer subdivisions if its patches alone
+/// would exceed the triangle budget (tessellation at factor 1 draws each patch as one triangle, so
+/// no scale of the factors could bring such a mesh within it). Triangles grow as the square of the
+/// subdivisions for every shape.
+fn within_budget(desc: &ShapeDesc, budget: u32) -> Mesh {
+    let mut mesh = shapes::build(desc);
+    let mut reduced = *desc;
+    while mesh.triangle_count() > budget as usize && shapes::subdivisions(&reduced) > 1 {
+        let n = shapes::subdivisions(&reduced) as f64;
+        let ratio = (f64::from(budget) / mesh.triangle_count() as f64).sqrt();
+        reduced.subdivisions = ((n * ratio * 0.95).floor() as u32).clamp(1, n as u32 - 1);
+        mesh = shapes::build(&reduced);
+    }
+    if reduced.subdivisions != desc.subdivisions {
+        eprintln!(
+            "warning: a tessellated {} of {} subdivisions would exceed the triangle budget of {} \
+             (settings.triangle_budget) before tessellating: built with {} subdivisions ({} triangles)",
+            desc.shape.name(),
+            shapes::subdivisions(desc),
+            budget,
+            reduced.subdivisions,
+            mesh.triangle_count()
+        );
+    }
+    mesh
 }
 
 fn uv_bounds(mesh: &Mesh) -> [f32; 4] {

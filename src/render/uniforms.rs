@@ -3,7 +3,7 @@
 //! a mat4 or a run of four scalars, so `#[repr(C)]` matches).
 
 use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
-use crate::scene::material::{Material, NormalY};
+use crate::scene::material::{Material, NormalY, TessMode};
 use crate::scene::Scene;
 use glam::{Mat4, Vec4};
 
@@ -54,8 +54,19 @@ pub struct FrameUniforms {
     pub lights: [LightUniform; MAX_LIGHTS],
 }
 
+/// What the tessellation stages need to know of the device and the frame.
+#[derive(Clone, Copy, Debug)]
+pub struct TessLimits {
+    /// The device's `maxTessellationGenerationLevel`.
+    pub max_level: f32,
+    /// The triangle budget's scale of every factor (1 = the frame fits the budget).
+    pub budget_scale: f32,
+    /// The viewport's height in pixels (screen mode measures edges in pixels).
+    pub viewport_height: f32,
+}
+
 impl FrameUniforms {
-    pub fn new(scene: &Scene, aspect: f32, max_tess_level: f32) -> Self {
+    pub fn new(scene: &Scene, aspect: f32, tess: TessLimits) -> Self {
         let view = scene.camera.view();
         let proj = scene.camera.projection(aspect);
         let mut lights = [LightUniform::default(); MAX_LIGHTS];
@@ -76,7 +87,7 @@ impl FrameUniforms {
                 on(s.specular),
                 scene.lights.len().min(MAX_LIGHTS) as f32,
             ],
-            limits: [max_tess_level, 0.0, 0.0, 0.0],
+            limits: [tess.max_level, tess.budget_scale, tess.viewport_height, 0.0],
             lights,
         }
     }
@@ -106,7 +117,9 @@ pub struct MaterialUniforms {
     pub displacement_offset: f32,
     pub ao_strength: f32,
     pub normal_y_sign: f32,
-    pub _pad: [f32; 2],
+    /// 0 = screen, 1 = distance (`TESS_MODE_*` in material.glsl).
+    pub tess_mode: f32,
+    pub tess_edge_px: f32,
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
@@ -148,7 +161,11 @@ impl MaterialUniforms {
                 NormalY::Dx => 1.0,
                 NormalY::Gl => -1.0,
             },
-            _pad: [0.0; 2],
+            tess_mode: match p.tess_mode {
+                TessMode::Screen => 0.0,
+                TessMode::Distance => 1.0,
+            },
+            tess_edge_px: p.tess_edge_px,
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],

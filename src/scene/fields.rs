@@ -10,7 +10,9 @@
 
 use super::camera::Camera;
 use super::light::{Light, LightKind};
-use super::material::{HeightKind, Material, NormalY, TextureFiles, TextureSource, GENERATED_SIZE};
+use super::material::{
+    HeightKind, Material, NormalY, TessMode, TextureFiles, TextureSource, GENERATED_SIZE,
+};
 use super::shapes::{Shape, ShapeDesc};
 use super::texgen;
 use super::{Geometry, Model, Settings};
@@ -197,6 +199,13 @@ pub const SETTINGS: &[Field<Settings>] = &[
     }),
     field("fxaa", |s, v| parse_bool(v).map(|x| s.fxaa = x)),
     field("greyscale", |s, v| parse_bool(v).map(|x| s.greyscale = x)),
+    field("triangle_budget", |s, v| {
+        if v.trim() == "auto" {
+            s.triangle_budget = None;
+            return Ok(());
+        }
+        parse_u32(v).map(|x| s.triangle_budget = Some(x))
+    }),
     field("split", |s, v| {
         if v == "none" {
             s.split = None;
@@ -404,6 +413,12 @@ pub const MATERIAL: &[Field<Material>] = &[
     }),
     field("edge_discard", |m, v| {
         parse_bool(v).map(|x| m.params.edge_discard = x)
+    }),
+    field("tess_mode", |m, v| {
+        choice(v, &named!(TessMode::Screen, TessMode::Distance)).map(|x| m.params.tess_mode = x)
+    }),
+    field("tess_edge_px", |m, v| {
+        parse_f32(v).map(|x| m.params.tess_edge_px = x)
     }),
     field("tess_factor", |m, v| {
         parse_f32(v).map(|x| m.params.tess_factor = x)

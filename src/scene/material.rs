@@ -143,6 +143,25 @@ impl NormalY {
     }
 }
 
+/// How the tessellation control shader picks each edge's factor. Both depend on the edge's own end
+/// points only, so patches that share an edge agree on it and no cracks open.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum TessMode {
+    /// Edge length on screen over `tess_edge_px`, capped at `tess_factor`: bounded by the screen.
+    Screen,
+    /// `tess_factor` near the camera, falling to 1 between `tess_dist_min` and `tess_dist_max`.
+    Distance,
+}
+
+impl TessMode {
+    pub fn name(self) -> &'static str {
+        match self {
+            TessMode::Screen => "screen",
+            TessMode::Distance => "distance",
+        }
+    }
+}
+
 /// The technique's numbers, named as in the thesis. Defaults in `Default`; ranges in
 /// `MaterialParams::check`.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -168,10 +187,16 @@ pub struct MaterialParams {
     pub show_shadow_only: bool,
     /// Discard pixels whose final uv leaves the model's uv range (plane only, as in the thesis).
     pub edge_discard: bool,
-    /// Tessellation factor at `tess_dist_min` and closer; 1 at `tess_dist_max` and farther.
+    /// How tessellation picks its factors: from each edge's size on screen (the default) or from
+    /// the camera distance (the thesis' way).
+    pub tess_mode: TessMode,
+    /// The largest tessellation factor. In distance mode the factor at `tess_dist_min` and closer
+    /// (1 at `tess_dist_max` and farther); in screen mode the cap on the screen-space factor.
     pub tess_factor: f32,
     pub tess_dist_min: f32,
     pub tess_dist_max: f32,
+    /// Screen mode: the edge length, in pixels, that tessellation aims for. Smaller is finer.
+    pub tess_edge_px: f32,
     /// The thesis' position modifier: extra displacement along -N, uv units.
     pub displacement_offset: f32,
     pub shininess: f32,
@@ -200,9 +225,11 @@ impl Default for MaterialParams {
             shadow_strength: 1.0,
             show_shadow_only: false,
             edge_discard: false,
+            tess_mode: TessMode::Screen,
             tess_factor: 16.0,
             tess_dist_min: 1.0,
             tess_dist_max: 10.0,
+            tess_edge_px: 4.0,
             displacement_offset: 0.0,
             shininess: 32.0,
             ao_strength: 1.0,
@@ -218,7 +245,7 @@ impl Default for MaterialParams {
 impl MaterialParams {
     /// Rejects values that make no sense, naming the field.
     pub fn check(&self) -> Result<(), FieldError> {
-        let ranges: [(&str, f32, f32, f32); 11] = [
+        let ranges: [(&str, f32, f32, f32); 12] = [
             ("height_scale", self.height_scale, 0.0, 1.0),
             ("height_bias", self.height_bias, -1.0, 1.0),
             ("effect_clamp", self.effect_clamp, 0.0, 10.0),
@@ -228,6 +255,7 @@ impl MaterialParams {
             ("tess_factor", self.tess_factor, 1.0, 64.0),
             ("tess_dist_min", self.tess_dist_min, 0.0, 1e6),
             ("tess_dist_max", self.tess_dist_max, 0.0, 1e6),
+            ("tess_edge_px", self.tess_edge_px, 0.5, 1000.0),
             ("shininess", self.shininess, 0.0, 10000.0),
             ("ao_strength", self.ao_strength, 0.0, 1.0),
         ];

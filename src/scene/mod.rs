@@ -19,6 +19,7 @@ pub(crate) mod test_dir;
 pub mod texgen;
 pub mod texture;
 pub mod texture_set;
+pub mod weld;
 pub mod xml;
 
 use crate::permutation::Technique;
@@ -54,6 +55,10 @@ pub struct Settings {
     /// A split view: the right half of the image drawn with this technique, the left half with
     /// the materials' own, each timed on its own.
     pub split: Option<Technique>,
+    /// The most triangles tessellation may make in one frame: estimated on the CPU before each
+    /// frame, the factors are scaled down to fit (with one warning naming this field). `None`
+    /// (`auto`): the device's default, `render::tess_budget::device_default`.
+    pub triangle_budget: Option<u32>,
 }
 
 impl Settings {
@@ -74,9 +79,18 @@ impl Settings {
                 format!("exposure = {} is outside [0, 1000]", self.exposure),
             ));
         }
+        if let Some(budget) = self.triangle_budget.filter(|b| *b < MIN_TRIANGLE_BUDGET) {
+            return Err(FieldError::new(
+                "triangle_budget",
+                format!("triangle_budget = {budget} is below {MIN_TRIANGLE_BUDGET}"),
+            ));
+        }
         Ok(())
     }
 }
+
+/// Below this a budget would make factor 1 on the smallest shapes impossible anyway.
+pub const MIN_TRIANGLE_BUDGET: u32 = 1000;
 
 impl Default for Settings {
     fn default() -> Self {
@@ -91,6 +105,7 @@ impl Default for Settings {
             fxaa: false,
             greyscale: false,
             split: None,
+            triangle_budget: None,
         }
     }
 }

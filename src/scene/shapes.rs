@@ -144,7 +144,7 @@ pub fn build(desc: &ShapeDesc) -> Mesh {
 }
 
 /// `desc.subdivisions` with 0 replaced by the shape's default and clamped to [`MAX_SUBDIVISIONS`].
-fn subdivisions(desc: &ShapeDesc) -> u32 {
+pub fn subdivisions(desc: &ShapeDesc) -> u32 {
     match desc.subdivisions {
         0 => desc.shape.default_subdivisions(),
         n => n.min(MAX_SUBDIVISIONS),

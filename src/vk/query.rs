@@ -1,4 +1,5 @@
-//! GPU timestamp queries: 64-bit, converted with the device's `timestampPeriod`, reset before each use.
+//! GPU queries: timestamps (64-bit, converted with the device's `timestampPeriod`, reset before each
+//! use) and pipeline statistics (primitives clipped and fragments shaded).
 
 use super::device::Device;
 use super::{VkError, VkResult, VkResultExt};
@@ -76,13 +77,22 @@ impl Drop for TimestampQueries {
     }
 }
 
-/// Owns a one-query pipeline-statistics pool counting fragment shader invocations.
-pub struct FragmentInvocations {
+/// What one pipeline-statistics query counted.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct PipelineCounts {
+    /// Primitives that reached the clipper: the triangles drawn, after tessellation.
+    pub primitives: u64,
+    /// Fragment shader invocations.
+    pub fragments: u64,
+}
+
+/// Owns a one-query pipeline-statistics pool counting clipping and fragment shader invocations.
+pub struct PipelineStatistics {
     device: Arc<Device>,
     pool: vk::QueryPool,
 }
 
-impl FragmentInvocations {
+impl PipelineStatistics {
     /// `None` when the device lacks `pipelineStatisticsQuery`.
     pub fn new(device: &Arc<Device>) -> VkResult<Option<Self>> {
         if !device.features.pipeline_statistics {
@@ -91,10 +101,13 @@ impl FragmentInvocations {
         let info = vk::QueryPoolCreateInfo::default()
             .query_type(vk::QueryType::PIPELINE_STATISTICS)
             .query_count(1)
-            .pipeline_statistics(vk::QueryPipelineStatisticFlags::FRAGMENT_SHADER_INVOCATIONS);
+            .pipeline_statistics(
+                vk::QueryPipelineStatisticFlags::CLIPPING_INVOCATIONS
+                    | vk::QueryPipelineStatisticFlags::FRAGMENT_SHADER_INVOCATIONS,
+            );
         let pool =
             unsafe { device.raw.create_query_pool(&info, None) }.call("vkCreateQueryPool")?;
-        Ok(Some(FragmentInvocations {
+        Ok(Some(PipelineStatistics {
             device: device.clone(),
             pool,
         }))
@@ -117,9 +130,12 @@ impl FragmentInvocations {
         unsafe { self.device.raw.cmd_end_query(cmd, self.pool, 0) };
     }
 
-    /// The count of the last frame (waits for it). Call after the frame's fence.
-    pub fn read(&self) -> VkResult<u64> {
-        let mut value = [0u64];
+    /// The counts of the last frame (waits for them). Call after the frame's fence.
+    pub fn read(&self) -> VkResult<PipelineCounts> {
+        // One query of two counters, in the order of the flags' bits: clipping (bit 5) before
+        // fragments (bit 7). ash takes the query count from the slice's length, the stride from
+        // its element: one element of both counters.
+        let mut value = [[0u64; 2]; 1];
         unsafe {
             self.device.raw.get_query_pool_results(
                 self.pool,
@@ -129,11 +145,15 @@ impl FragmentInvocations {
             )
         }
         .call("vkGetQueryPoolResults")?;
-        Ok(value[0])
+        let [primitives, fragments] = value[0];
+        Ok(PipelineCounts {
+            primitives,
+            fragments,
+        })
     }
 }
 
-impl Drop for FragmentInvocations {
+impl Drop for PipelineStatistics {
     fn drop(&mut self) {
         unsafe { self.device.raw.destroy_query_pool(self.pool, None) };
     }
