@@ -44,7 +44,7 @@ void main() {
     uv = parallax_uv(v_uv, view_ts);
 #elif defined(TECH_REFERENCE)
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
-    uv = hit.uv;
+    uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
     LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
 #if defined(TECH_RELIEF)
@@ -52,7 +52,7 @@ void main() {
 #elif defined(TECH_POM)
     hit = pom_refine(hit);
 #endif
-    uv = hit.uv;
+    uv = hit_uv(hit);
     hit_depth = hit.layer;
 #endif
 

@@ -5,10 +5,24 @@
 //
 // The searches sample with implicit LOD exactly as the thesis did; the height map has a single mip
 // level, so this is the same bilinear field the oracle intersects and is well-defined in loops.
+//
+// Precision: at a tiling of 1000 a float texture coordinate keeps about 1/16000 of a unit, an
+// eighth of a texel of a 2048 map, and a search that adds a small step to it many times loses that
+// much at every step. So the searches run in the frame of the tile: the integer part of the
+// coordinate is taken out before (exactly: subtracting floor(uv) rounds nothing) and put back
+// after (one rounding, the least a float result can lose). The repeat wrap makes the tile-local
+// coordinate read the same texel; only the height map, a single mip level, is read in that frame,
+// so the jump of the local coordinate at a tile's edge never reaches a derivative that matters.
 
 // Tangent-space V.z below this is treated as this: a grazing (or back-facing interpolated) view would
 // otherwise divide by zero. The offset stays finite; the picture at such angles is wrong either way.
 const float MIN_VIEW_Z = 1e-3;
+
+// Loop caps, whatever the uniforms say (the scene reader already rejects more than 1024 layers
+// and 32 binary steps): the reference's 2048 layers plus the rounding guard, and 32 halvings,
+// past which a float step no longer moves the uv.
+const int MAX_LAYER_STEPS = 2049;
+const int MAX_BINARY_STEPS = 32;
 
 float depth_at(vec2 uv) {
     return 1.0 - texture(height_map, uv).r;
@@ -29,12 +43,18 @@ vec2 parallax_uv(vec2 uv, vec3 v) {
 
 // Result of a layered search: the first layer below the surface and the one before it.
 struct LayerHit {
-    vec2 uv;          // texture coordinate at the first layer at or below the surface
+    vec2 tile;        // the integer part taken out of the starting uv; hit_uv adds it back
+    vec2 uv;          // tile-local texture coordinate at the first layer at or below the surface
     float layer;      // that layer's depth (layer units)
     float surface;    // the surface's depth there
     vec2 step_uv;     // uv step per layer
     float step_depth; // depth step per layer
 };
+
+// The texture coordinate a search found, in the surface's own frame again.
+vec2 hit_uv(LayerHit hit) {
+    return hit.tile + hit.uv;
+}
 
 // The thesis' layer count: more layers at grazing angles.
 float layer_count(vec3 v) {
@@ -46,11 +66,12 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
     LayerHit hit;
     hit.step_depth = 1.0 / n;
     hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale / n;
-    hit.uv = uv0;
+    hit.tile = floor(uv0);
+    hit.uv = uv0 - hit.tile;
     hit.layer = 0.0;
-    hit.surface = depth_at(uv0);
+    hit.surface = depth_at(hit.uv);
     // The ray reaches depth 1 (the field's bottom) after n layers; the cap only guards rounding.
-    int max_steps = int(ceil(n)) + 1;
+    int max_steps = min(int(ceil(n)) + 1, MAX_LAYER_STEPS);
     for (int i = 0; i < max_steps && hit.layer < hit.surface; i++) {
         hit.uv -= hit.step_uv;
         hit.surface = depth_at(hit.uv);
@@ -63,7 +84,7 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
 LayerHit relief_refine(LayerHit hit, int steps) {
     vec2 step_uv = hit.step_uv;
     float step_depth = hit.step_depth;
-    for (int i = 0; i < steps; i++) {
+    for (int i = 0; i < min(steps, MAX_BINARY_STEPS); i++) {
         step_uv *= 0.5;
         step_depth *= 0.5;
         hit.surface = depth_at(hit.uv);
@@ -104,8 +125,8 @@ float self_shadow(vec2 uv, float depth, vec3 l) {
     vec2 step_uv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale * step_depth;
     float occlusion = 0.0;
     float layer = depth - step_depth;
-    vec2 p = uv + step_uv;
-    int max_steps = int(ceil(n));
+    vec2 p = (uv - floor(uv)) + step_uv;  // tile-local, as the searches (see the top)
+    int max_steps = min(int(ceil(n)), MAX_LAYER_STEPS);
     for (int i = 1; i <= max_steps && layer > 0.0; i++) {
         float surface = depth_at(p);
         if (surface < layer) {
