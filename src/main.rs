@@ -51,6 +51,9 @@ enum Command {
     /// Build a scene file's plan on the device and print it: permutations, pipelines, textures
     /// (and the maps left out), passes, GPU memory and the load-time breakdown.
     SceneInfo(SceneInfoArgs),
+    /// Draw the extreme cases (grazing views, huge tilings, layer counts, budgets) with validation
+    /// on, and judge each: NaN or Inf, empty pictures, errors, frames over budget (docs/stability.md).
+    Stability(StabilityArgs),
     /// List techniques, presets or the scene files in scenes/.
     List {
         #[arg(value_enum)]
@@ -161,6 +164,19 @@ fn parse_script_step(s: &str) -> Result<(u64, ScriptAction), String> {
 }
 
 #[derive(Args)]
+struct StabilityArgs {
+    /// A representative subset that runs in seconds.
+    #[arg(long)]
+    quick: bool,
+    /// Image size of every case.
+    #[arg(long, value_parser = parse_size, default_value = "128x96")]
+    size: (u32, u32),
+    /// Output folder.
+    #[arg(long, default_value = "target/tmtechs-stability")]
+    out: PathBuf,
+}
+
+#[derive(Args)]
 struct BenchArgs {
     /// A scene file instead of the built-in benchmark scene (docs/scene-format.md).
     #[arg(long, value_name = "FILE", conflicts_with = "preset")]
@@ -231,6 +247,7 @@ fn run(cli: Cli) -> Result<()> {
         Command::Bench(args) => bench(&cli.global, args),
         Command::View(args) => view(&cli.global, args),
         Command::SceneInfo(args) => scene_info(&cli.global, args),
+        Command::Stability(args) => stability(&cli.global, args),
     }
 }
 
@@ -479,6 +496,25 @@ fn check_validation(counts: Option<std::sync::Arc<MessageCounts>>) -> Result<()>
                 c.warnings()
             );
         }
+    }
+    Ok(())
+}
+
+/// Validation is always on: a validation message fails its case.
+fn stability(global: &Global, args: StabilityArgs) -> Result<()> {
+    let start = Instant::now();
+    let device = tmtechs::gpu::open(true, global.device.as_deref())?;
+    let (w, h) = args.size;
+    let results = tmtechs::bench::stability::run(&device, args.quick, w, h, &args.out)
+        .map_err(|e| anyhow!(e))?;
+    println!(
+        "{} (wrote {}/stability.json, stability.md in {:.1} s)",
+        tmtechs::bench::stability::summary(&results),
+        args.out.display(),
+        start.elapsed().as_secs_f64()
+    );
+    if results.iter().any(|r| !r.pass) {
+        bail!("some stability cases fail (see stability.md)");
     }
     Ok(())
 }

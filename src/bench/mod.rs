@@ -8,4 +8,5 @@ pub mod oracle;
 pub mod outputs;
 pub mod report;
 pub mod run;
+pub mod stability;
 pub mod stats;

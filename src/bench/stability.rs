@@ -1,0 +1,473 @@
+//! The stability suite (`tmtechs stability`): named extreme cases, each drawn headless once, each
+//! with a verdict and the rule that gave it, so that anyone can see where a technique breaks.
+//!
+//! Cases are data: a technique, a view (degrees from the plane's normal) and `--set` assignments on
+//! the benchmark's scene. The full suite runs every technique at every view on every generated
+//! height field at the base height scale, then varies one factor at a time around a base case (POM
+//! on the bricks at 60 degrees); `--quick` keeps a representative subset that runs in seconds.
+
+use super::ground_truth::MeasuredPlane;
+use super::metrics::uv_errors;
+use super::run::{default_scene, view_camera};
+use super::stats::percentile_sorted;
+use crate::permutation::Technique;
+use crate::render::headless::Headless;
+use crate::render::tess_budget;
+use crate::scene::{overrides, texgen, Scene};
+use crate::vk::debug::MessageCounts;
+use crate::vk::Device;
+use serde::Serialize;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Views of the full suite, degrees from the normal.
+pub const VIEWS_DEG: [f64; 6] = [0.0, 60.0, 85.0, 88.0, 89.0, 89.9];
+
+/// One case: what is drawn.
+#[derive(Clone, Debug, Serialize)]
+pub struct Case {
+    pub name: String,
+    pub technique: &'static str,
+    pub view_deg: f64,
+    /// `--set` assignments on the benchmark's scene.
+    pub set: Vec<String>,
+}
+
+/// What a case measured, and its verdict.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseResult {
+    pub case: Case,
+    /// NaN and Inf components in the HDR colour.
+    pub hdr_nan: usize,
+    pub hdr_inf: usize,
+    /// Texture coordinates that are neither finite nor the "no surface" marker (NaN in both).
+    pub uv_bad: usize,
+    /// Pixels that show the surface.
+    pub covered: usize,
+    /// Texel error against the exact oracle (plane scenes): mean, p99, max.
+    pub error: Option<[f64; 3]>,
+    pub gpu_ms: Option<f64>,
+    pub triangles: Option<u64>,
+    /// The tessellation triangle budget, where the case tessellates.
+    pub budget: Option<u64>,
+    /// Validation errors and warnings while the case ran.
+    pub validation_messages: u32,
+    pub wall_s: f64,
+    pub pass: bool,
+    /// The rule that failed the case, or "ok".
+    pub rule: String,
+}
+
+fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Case {
+    let mut set = set.to_vec();
+    match technique {
+        Technique::Displacement => set.insert(0, "model.shape=grid".into()),
+        Technique::Tessellation => {
+            set.splice(
+                0..0,
+                ["model.shape=grid".into(), "model.subdivisions=8".into()],
+            );
+        }
+        _ => {}
+    }
+    Case {
+        name,
+        technique: technique.name(),
+        view_deg,
+        set,
+    }
+}
+
+/// The cases of the full suite, or of the quick one.
+pub fn cases(quick: bool) -> Vec<Case> {
+    let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
+    let (views, fields): (&[f64], &[&str]) = match quick {
+        true => (&[0.0, 89.9], &["bricks"]),
+        false => (&VIEWS_DEG, &texgen::NAMES),
+    };
+    let mut all = Vec::new();
+    for &t in &Technique::ALL {
+        for &field in fields {
+            for &view in views {
+                let name = format!("{} {field} {view} deg", t.name());
+                all.push(case(
+                    name,
+                    t,
+                    view,
+                    &s(&[&format!("material.textures={field}")]),
+                ));
+            }
+        }
+    }
+    // One factor at a time around POM on the bricks at 60 degrees.
+    let mut single: Vec<(&str, Technique, Vec<String>)> = vec![
+        (
+            "layers 1",
+            Technique::Pom,
+            s(&["material.min_layers=1", "material.max_layers=1"]),
+        ),
+        (
+            "layers 1024",
+            Technique::Pom,
+            s(&["material.max_layers=1024", "material.min_layers=1024"]),
+        ),
+        (
+            "tiling 1000, 2048 map",
+            Technique::Pom,
+            s(&["model.tiling=1000", "material.texture_size=2048"]),
+        ),
+        (
+            "tess. factor 64, most subdivisions",
+            Technique::Tessellation,
+            s(&[
+                "material.tess_factor=64",
+                "material.tess_mode=distance",
+                "model.subdivisions=2048",
+            ]),
+        ),
+    ];
+    if !quick {
+        for scale in ["0", "0.0001", "0.3", "1"] {
+            single.push((
+                "height scale",
+                Technique::Pom,
+                s(&[&format!("material.height_scale={scale}")]),
+            ));
+        }
+        for steps in ["0", "32"] {
+            single.push((
+                "binary steps",
+                Technique::Relief,
+                s(&[&format!("material.binary_steps={steps}")]),
+            ));
+        }
+        for (t, k) in [
+            (Technique::Relief, "1000"),
+            (Technique::Pom, "100"),
+            (Technique::Texture, "1000"),
+        ] {
+            single.push((
+                "tiling, 2048 map",
+                t,
+                s(&[&format!("model.tiling={k}"), "material.texture_size=2048"]),
+            ));
+        }
+        single.push((
+            "tess. factor 1",
+            Technique::Tessellation,
+            s(&["material.tess_factor=1"]),
+        ));
+        single.push(("shininess 0", Technique::Pom, s(&["material.shininess=0"])));
+        single.push((
+            "shininess 10000",
+            Technique::Pom,
+            s(&["material.shininess=10000"]),
+        ));
+    }
+    for (label, t, set) in single {
+        let name = format!("{} {label} ({})", t.name(), set.join(" "));
+        all.push(case(name, t, 60.0, &set));
+    }
+    all
+}
+
+/// Every case's plane is 40 units across (20 repeats, the texel density of the benchmark's 2-unit
+/// plane), so that from 2 units away even a view at 89.9 degrees has the plane under the eye and
+/// fills part of the picture; a case's own assignments come after these.
+const BASE: [&str; 2] = ["model.scale=20,20,20", "model.tiling=20"];
+
+fn scene_of(case: &Case) -> Result<Scene, String> {
+    let mut scene = default_scene();
+    let technique = Technique::COMPILED
+        .into_iter()
+        .find(|t| t.name() == case.technique)
+        .ok_or_else(|| format!("no technique `{}`", case.technique))?;
+    scene.set_technique(technique);
+    for a in BASE
+        .iter()
+        .copied()
+        .chain(case.set.iter().map(String::as_str))
+    {
+        overrides::apply(&mut scene, a).map_err(|e| format!("{}: {a}: {e}", case.name))?;
+    }
+    scene.camera = view_camera(&scene.camera, case.view_deg);
+    Ok(scene)
+}
+
+/// Draws `case` once at `width` x `height` and judges it; a failing case's picture goes into
+/// `images` when given.
+pub fn run_case(
+    device: &Arc<Device>,
+    case: &Case,
+    width: u32,
+    height: u32,
+    images: Option<&Path>,
+) -> Result<CaseResult, String> {
+    let start = Instant::now();
+    let counts = device.instance.validation_counts();
+    let messages =
+        |c: &Option<Arc<MessageCounts>>| c.as_ref().map_or(0, |c| c.errors() + c.warnings());
+    let before = messages(&counts);
+    let scene = scene_of(case)?;
+    let mut headless =
+        Headless::new(device, &scene, width, height, true).map_err(|e| e.to_string())?;
+    let timings = headless.render(&scene).map_err(|e| e.to_string())?;
+    let hdr = headless.read_hdr().map_err(|e| e.to_string())?;
+    let uv = headless
+        .read_uv()
+        .map_err(|e| e.to_string())?
+        .unwrap_or_default();
+    let budget = headless.renderer.tess_budget().map(|f| f.budget);
+    let bg = scene.settings.background;
+    let covered = hdr
+        .chunks_exact(4)
+        .filter(|p| (0..3).any(|c| (p[c] - bg[c]).abs() > 1e-3))
+        .count();
+    let uv_bad = uv.iter().filter(|p| is_bad_uv(p)).count();
+    let max_size = device.physical.limits.max_image_dimension2_d;
+    let error = MeasuredPlane::of_scene(&scene, max_size).ok().map(|plane| {
+        let exact = plane.exact(&scene.camera, width, height);
+        let (per_pixel, summary) = uv_errors(&uv, &exact, plane.texture_size);
+        let mut e: Vec<f64> = per_pixel.into_iter().filter(|e| !e.is_nan()).collect();
+        e.sort_by(f64::total_cmp);
+        let p99 = if e.is_empty() {
+            0.0
+        } else {
+            percentile_sorted(&e, 0.99)
+        };
+        [summary.texels.mean, p99, summary.texels.max]
+    });
+    let mut result = CaseResult {
+        case: case.clone(),
+        hdr_nan: hdr.iter().filter(|v| v.is_nan()).count(),
+        hdr_inf: hdr.iter().filter(|v| v.is_infinite()).count(),
+        uv_bad,
+        covered,
+        error,
+        gpu_ms: timings.map(|t| t.scene_ms),
+        triangles: timings.and_then(|t| t.primitives),
+        budget: budget.or(scene
+            .materials
+            .iter()
+            .any(|m| m.technique == Technique::Tessellation)
+            .then(|| u64::from(tess_budget::budget(&scene, device)))),
+        validation_messages: 0,
+        wall_s: 0.0,
+        pass: true,
+        rule: "ok".into(),
+    };
+    result.validation_messages = messages(&counts) - before;
+    result.rule = verdict(&result).unwrap_or("ok").into();
+    result.pass = result.rule == "ok";
+    if let (false, Some(dir)) = (result.pass, images) {
+        let pixels = headless.read_output().map_err(|e| e.to_string())?;
+        let path = dir.join(format!("{}.png", file_name(&case.name)));
+        image::save_buffer(&path, &pixels, width, height, image::ColorType::Rgba8)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+    }
+    result.wall_s = start.elapsed().as_secs_f64();
+    Ok(result)
+}
+
+/// A texture coordinate that is neither finite nor the "no surface" marker (NaN in both).
+fn is_bad_uv(uv: &[f32; 2]) -> bool {
+    let finite = uv[0].is_finite() && uv[1].is_finite();
+    let no_surface = uv[0].is_nan() && uv[1].is_nan();
+    !(finite || no_surface)
+}
+
+/// The first rule `r` breaks, by name (docs/stability.md explains each).
+pub fn verdict(r: &CaseResult) -> Option<&'static str> {
+    if r.validation_messages > 0 {
+        Some("validation messages")
+    } else if r.hdr_nan + r.hdr_inf + r.uv_bad > 0 {
+        Some("NaN or Inf pixels")
+    } else if r.covered == 0 {
+        Some("empty picture")
+    } else if r.error.is_some_and(|e| e.iter().any(|v| !v.is_finite())) {
+        Some("error not finite")
+    } else if matches!((r.triangles, r.budget), (Some(t), Some(b)) if t > b) {
+        Some("frame over budget")
+    } else {
+        None
+    }
+}
+
+/// The results as one markdown table, failing cases first.
+pub fn table(results: &[CaseResult]) -> String {
+    let mut sorted: Vec<&CaseResult> = results.iter().collect();
+    sorted.sort_by_key(|r| r.pass);
+    let mut md = String::from(
+        "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | GPU ms | triangles | wall s |\n\
+         |---|---|---|---|---|---|---|\n",
+    );
+    for r in sorted {
+        let error = r
+            .error
+            .map(|e| format!("{:.3} / {:.3} / {:.3}", e[0], e[1], e[2]))
+            .unwrap_or_else(|| "-".into());
+        let opt = |v: Option<String>| v.unwrap_or_else(|| "-".into());
+        let name = match r.pass {
+            true => r.case.name.clone(),
+            false => format!(
+                "{} ![](images/{}.png)",
+                r.case.name,
+                file_name(&r.case.name)
+            ),
+        };
+        md += &format!(
+            "| {name} | {} | {}, {} | {error} | {} | {} | {:.2} |\n",
+            if r.pass {
+                "pass".into()
+            } else {
+                format!("**fail: {}**", r.rule)
+            },
+            r.hdr_nan + r.hdr_inf,
+            r.uv_bad,
+            opt(r.gpu_ms.map(|m| format!("{m:.2}"))),
+            opt(r.triangles.map(|t| t.to_string())),
+            r.wall_s
+        );
+    }
+    md
+}
+
+/// A case's name as a file name: letters, digits and dashes.
+fn file_name(name: &str) -> String {
+    let mut out = String::new();
+    for c in name.chars() {
+        match c.is_ascii_alphanumeric() {
+            true => out.push(c),
+            false if !out.ends_with('-') => out.push('-'),
+            false => {}
+        }
+    }
+    out.trim_end_matches('-').to_string()
+}
+
+/// Runs every case of the suite (`quick`: the subset) at `width` x `height`, with a progress line
+/// per case on stderr, and writes `stability.json`, `stability.md` and the failing cases' pictures
+/// (`images/`) into `out_dir`.
+pub fn run(
+    device: &Arc<Device>,
+    quick: bool,
+    width: u32,
+    height: u32,
+    out_dir: &Path,
+) -> Result<Vec<CaseResult>, String> {
+    let images = out_dir.join("images");
+    std::fs::create_dir_all(&images).map_err(|e| format!("{}: {e}", images.display()))?;
+    let all = cases(quick);
+    let mut results = Vec::new();
+    for (i, case) in all.iter().enumerate() {
+        let r = run_case(device, case, width, height, Some(&images))?;
+        eprintln!(
+            "[{}/{}] {}: {}",
+            i + 1,
+            all.len(),
+            case.name,
+            if r.pass { "pass" } else { &r.rule }
+        );
+        results.push(r);
+    }
+    let write = |name: &str, text: String| {
+        let path = out_dir.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+    };
+    let json = serde_json::json!({
+        "device": device.physical.name,
+        "size": [width, height],
+        "quick": quick,
+        "cases": results,
+    });
+    write(
+        "stability.json",
+        serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
+    )?;
+    let md = format!(
+        "# Stability suite\n\nDevice: {}, {width}x{height}{}.\n\n{}\n{}\n",
+        device.physical.name,
+        if quick { ", quick" } else { "" },
+        summary(&results),
+        table(&results)
+    );
+    write("stability.md", md)?;
+    Ok(results)
+}
+
+/// One line: how many cases passed, and which failed.
+pub fn summary(results: &[CaseResult]) -> String {
+    let failed: Vec<&str> = results
+        .iter()
+        .filter(|r| !r.pass)
+        .map(|r| r.case.name.as_str())
+        .collect();
+    match failed.is_empty() {
+        true => format!("stability: all {} cases pass", results.len()),
+        false => format!(
+            "stability: {} of {} cases fail: {}",
+            failed.len(),
+            results.len(),
+            failed.join("; ")
+        ),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(change: impl Fn(&mut CaseResult)) -> CaseResult {
+        let mut r = CaseResult {
+            case: cases(true)[0].clone(),
+            hdr_nan: 0,
+            hdr_inf: 0,
+            uv_bad: 0,
+            covered: 100,
+            error: Some([0.1, 0.5, 2.0]),
+            gpu_ms: Some(1.0),
+            triangles: Some(2),
+            budget: None,
+            validation_messages: 0,
+            wall_s: 0.1,
+            pass: true,
+            rule: "ok".into(),
+        };
+        change(&mut r);
+        r
+    }
+
+    #[test]
+    fn each_rule_can_fail_a_case() {
+        assert_eq!(verdict(&result(|_| {})), None);
+        assert_eq!(
+            verdict(&result(|r| r.validation_messages = 1)),
+            Some("validation messages")
+        );
+        assert_eq!(
+            verdict(&result(|r| r.hdr_nan = 1)),
+            Some("NaN or Inf pixels")
+        );
+        assert_eq!(
+            verdict(&result(|r| r.uv_bad = 3)),
+            Some("NaN or Inf pixels")
+        );
+        assert_eq!(verdict(&result(|r| r.covered = 0)), Some("empty picture"));
+        assert_eq!(
+            verdict(&result(|r| r.error = Some([f64::NAN; 3]))),
+            Some("error not finite")
+        );
+        assert_eq!(
+            verdict(&result(|r| (r.triangles, r.budget) = (Some(10), Some(5)))),
+            Some("frame over budget")
+        );
+    }
+
+    #[test]
+    fn every_case_reads_as_a_scene() {
+        for c in cases(false) {
+            scene_of(&c).unwrap_or_else(|e| panic!("{e}"));
+        }
+    }
+}
