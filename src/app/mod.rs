@@ -290,6 +290,7 @@ impl Viewer {
         match gpu.draw((size.width, size.height), &scene, egui_frame, screenshot) {
             Ok(drawn) => {
                 self.ui.record_times(drawn.timings, dt * 1000.0);
+                self.ui.tess_budget = drawn.tess_budget;
                 if let Some((w, h, pixels)) = drawn.screenshot {
                     let path = match (&self.options.screenshot, last) {
                         (Some(p), true) => p.clone(),

@@ -226,6 +226,14 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         only_tessellation,
     ),
     slider(
+        "tess. edge px",
+        "tess_edge_px",
+        1.0,
+        64.0,
+        |m| m.params.tess_edge_px,
+        only_tessellation,
+    ),
+    slider(
         "tess. dist. min",
         "tess_dist_min",
         0.0,

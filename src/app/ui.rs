@@ -5,6 +5,7 @@
 use super::camera_controller::CameraController;
 use super::params::{self, Kind, Param, LIGHT_PARAMS, MATERIAL_PARAMS};
 use crate::permutation::Technique;
+use crate::render::tess_budget::BudgetFit;
 use crate::render::PassTimings;
 use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
 use crate::scene::shapes::Shape;
@@ -30,6 +31,8 @@ pub struct UiState {
     /// Exponentially smoothed GPU times.
     pub gpu: PassTimings,
     pub frame_ms: VecDeque<f32>,
+    /// The tessellation triangle budget's fit of the last frame, if it tessellated.
+    pub tess_budget: Option<BudgetFit>,
 }
 
 /// What the panels asked for this frame.
@@ -55,6 +58,7 @@ impl UiState {
             map_paths: Vec::new(),
             gpu: PassTimings::default(),
             frame_ms: VecDeque::new(),
+            tess_budget: None,
         }
     }
 
@@ -68,6 +72,7 @@ impl UiState {
                 *smooth += (now - *smooth) * k;
             }
             self.gpu.fragments = t.fragments;
+            self.gpu.primitives = t.primitives;
         }
         self.frame_ms.push_back(frame_ms);
         while self.frame_ms.len() > GRAPH_FRAMES {
@@ -191,6 +196,21 @@ fn timing_section(ui: &mut egui::Ui, state: &mut UiState) {
                     "{f} fragments, {:.1} ns per fragment",
                     g.scene_ms * 1e6 / f.max(1) as f64
                 ));
+            }
+            if let Some(t) = g.primitives {
+                ui.label(format!("{t} triangles"));
+            }
+            if let Some(fit) = state.tess_budget.filter(|f| f.over_budget()) {
+                // The settings ask for more than the budget: say so, and what to lower.
+                ui.colored_label(
+                    egui::Color32::from_rgb(255, 170, 60),
+                    format!(
+                        "tessellation wants {} triangles, over the budget of {} \
+                         (settings.triangle_budget): factors scaled by {:.3}; lower tess. factor \
+                         or raise tess. edge px",
+                        fit.requested, fit.budget, fit.scale
+                    ),
+                );
             }
             let last = state.frame_ms.back().copied().unwrap_or(0.0);
             ui.label(format!("frame {last:.1} ms (CPU clock)"));

@@ -2,6 +2,7 @@
 //! buffer with its fence and an "image acquired" semaphore each), the renderer drawing into the
 //! swapchain image, and egui's renderer drawing the panels on top.
 
+use crate::render::tess_budget::BudgetFit;
 use crate::render::{PassTimings, RenderError, RenderTarget, Renderer, RendererDesc};
 use crate::scene::Scene;
 use crate::vk::barrier::{state, transition, ImageTransition};
@@ -51,6 +52,8 @@ struct FrameInFlight {
 pub struct DrawnFrame {
     /// GPU times of the frame that last used this slot, now finished.
     pub timings: Option<PassTimings>,
+    /// The tessellation triangle budget's fit of the frame just recorded, if it tessellates.
+    pub tess_budget: Option<BudgetFit>,
     /// RGBA8 pixels of the window, when a screenshot was asked for.
     pub screenshot: Option<(u32, u32, Vec<u8>)>,
 }
@@ -171,6 +174,7 @@ impl WindowGpu {
             .extend(egui_output.textures_delta.free.drain());
         let mut drawn = DrawnFrame {
             timings: None,
+            tess_budget: None,
             screenshot: None,
         };
         if size.0 == 0 || size.1 == 0 {
@@ -186,6 +190,7 @@ impl WindowGpu {
         if self.frames[slot].used {
             drawn.timings = self.renderer.timings(slot)?;
         }
+        drawn.tess_budget = self.renderer.tess_budget();
         let index = match self.swapchain.acquire(self.frames[slot].acquired.raw)? {
             Acquired::Image(i) => i,
             Acquired::OutOfDate => {
