@@ -158,6 +158,44 @@ pub fn cases(quick: bool) -> Vec<Case> {
             Technique::Tessellation,
             s(&["material.tess_factor=1"]),
         ));
+        single.push((
+            "8192 map, tiling 1000",
+            Technique::Pom,
+            s(&["model.tiling=1000", "material.texture_size=8192"]),
+        ));
+        // The eye inside the relief volume: below the polygon, above the floor (0.16 units down).
+        single.push((
+            "eye in the relief",
+            Technique::Pom,
+            s(&["camera.eye=0,-0.05,1", "camera.target=0,-0.06,0"]),
+        ));
+        single.push((
+            "point light on the surface",
+            Technique::Pom,
+            s(&["light0.kind=point", "light0.position=0,0,0"]),
+        ));
+        single.push((
+            "no attenuation",
+            Technique::Pom,
+            s(&[
+                "light0.kind=point",
+                "light0.position=0,1,0",
+                "light0.constant=0",
+                "light0.linear=0",
+                "light0.quadratic=0",
+            ]),
+        ));
+        single.push((
+            "spot inner = outer",
+            Technique::Pom,
+            s(&[
+                "light0.kind=spot",
+                "light0.position=0,1,0",
+                "light0.direction=0,-1,0",
+                "light0.inner=20",
+                "light0.outer=20",
+            ]),
+        ));
         single.push(("shininess 0", Technique::Pom, s(&["material.shininess=0"])));
         single.push((
             "shininess 10000",
@@ -184,14 +222,15 @@ fn scene_of(case: &Case) -> Result<Scene, String> {
         .find(|t| t.name() == case.technique)
         .ok_or_else(|| format!("no technique `{}`", case.technique))?;
     scene.set_technique(technique);
-    for a in BASE
+    // The view first, so that a case may place the camera itself.
+    scene.camera = view_camera(&scene.camera, case.view_deg);
+    let assignments = BASE
         .iter()
         .copied()
-        .chain(case.set.iter().map(String::as_str))
-    {
+        .chain(case.set.iter().map(String::as_str));
+    for a in assignments {
         overrides::apply(&mut scene, a).map_err(|e| format!("{}: {a}: {e}", case.name))?;
     }
-    scene.camera = view_camera(&scene.camera, case.view_deg);
     Ok(scene)
 }
 
