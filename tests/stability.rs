@@ -21,3 +21,36 @@ fn the_quick_stability_suite_passes() {
     assert!(out.join("stability.json").exists() && out.join("stability.md").exists());
     gpu.finish();
 }
+
+#[test]
+fn more_layers_never_make_the_error_larger_at_any_view() {
+    // Within 10% + 0.02 texel, as tests/techniques.rs allows at the benchmark's views.
+    let gpu = Gpu::open();
+    for technique in ["relief", "pom"] {
+        for view_deg in [0.0, 60.0, 85.0, 89.9] {
+            let mut previous: Option<(u32, f64)> = None;
+            for layers in [8, 32, 128] {
+                let case = stability::Case {
+                    name: format!("{technique} {layers} layers {view_deg} deg"),
+                    technique,
+                    view_deg,
+                    set: vec![
+                        format!("material.min_layers={layers}"),
+                        format!("material.max_layers={layers}"),
+                    ],
+                };
+                let r = stability::run_case(&gpu.device, &case, 128, 96, None).unwrap();
+                let mean = r.error.expect("a plane case")[0];
+                eprintln!("{}: {mean:.3}", case.name);
+                if let Some((fewer, before)) = previous {
+                    assert!(
+                        mean <= before * 1.1 + 0.02,
+                        "{technique} at {view_deg} deg: {layers} layers {mean:.3} texels, {fewer} layers {before:.3}"
+                    );
+                }
+                previous = Some((layers, mean));
+            }
+        }
+    }
+    gpu.finish();
+}
