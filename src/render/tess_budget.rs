@@ -68,6 +68,11 @@ impl BudgetFit {
     }
 }
 
+/// Above this many patches a frame is not counted patch by patch (a GPU's budget of millions would
+/// cost a CPU tenths of a second per camera move): the bound of every patch at its largest factor
+/// is scaled instead.
+const MAX_COUNTED_PATCHES: u64 = 1_000_000;
+
 /// Below this distance from the eye an edge counts as at this distance (surface.tesc's guard).
 const MIN_EDGE_DISTANCE: f32 = 1e-6;
 
@@ -141,6 +146,28 @@ pub fn fit(draws: &[TessDraw], view: &TessView, budget: u64) -> BudgetFit {
     }
     if patches >= budget {
         return fits(bound, 0.0, patches);
+    }
+    if patches > MAX_COUNTED_PATCHES {
+        // Too many to count every frame: scale as if every patch were at its largest factor,
+        // which bounds the real count from above (and so may scale more than needed).
+        let at = |scale: f32| -> u64 {
+            draws
+                .iter()
+                .map(|d| {
+                    let n = level(d.params.tess_factor, scale, view.max_level);
+                    d.patches.count() as u64 * patch_triangles([n; 3], n)
+                })
+                .sum()
+        };
+        let (mut lo, mut hi) = (0.0, 1.0);
+        for _ in 0..16 {
+            let mid = 0.5 * (lo + hi);
+            match at(mid) <= budget {
+                true => lo = mid,
+                false => hi = mid,
+            }
+        }
+        return fits(bound, lo, at(lo));
     }
     let mut factors = Vec::with_capacity(patches as usize);
     for d in draws {
@@ -349,6 +376,18 @@ mod tests {
             fit.triangles > 500_000,
             "scaled far more than needed: {fit:?}"
         );
+        // Beyond MAX_COUNTED_PATCHES the bound is scaled: still within the budget.
+        let dense = grid(1024);
+        let draws_dense = [TessDraw {
+            patches: &dense,
+            ..draws[0]
+        }];
+        let fit_dense = super::fit(&draws_dense, &view, 20_000_000);
+        assert!(
+            fit_dense.over_budget() && fit_dense.triangles <= 20_000_000,
+            "{fit_dense:?}"
+        );
+        assert!(fit_dense.triangles > 10_000_000, "{fit_dense:?}");
         // Within budget: untouched.
         let fit = super::fit(&draws, &view, 100_000_000);
         assert_eq!((fit.scale, fit.triangles), (1.0, 8192 * 6144));
