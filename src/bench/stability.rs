@@ -48,6 +48,9 @@ pub struct CaseResult {
     /// Texel error against the exact oracle (plane scenes): mean, p99, max.
     pub error: Option<[f64; 3]>,
     pub gpu_ms: Option<f64>,
+    /// GPU time over normal mapping's at the same view on the same height field (reported, not
+    /// judged: one frame's time on a shared CPU is too noisy for a rule).
+    pub cost_vs_normal: Option<f64>,
     pub triangles: Option<u64>,
     /// The tessellation triangle budget, where the case tessellates.
     pub budget: Option<u64>,
@@ -251,6 +254,8 @@ pub fn run_case(
     let scene = scene_of(case)?;
     let mut headless =
         Headless::new(device, &scene, width, height, true).map_err(|e| e.to_string())?;
+    // The second frame's time: the first pays for cold caches and lazily compiled shaders.
+    headless.render(&scene).map_err(|e| e.to_string())?;
     let timings = headless.render(&scene).map_err(|e| e.to_string())?;
     let hdr = headless.read_hdr().map_err(|e| e.to_string())?;
     let uv = headless
@@ -285,6 +290,7 @@ pub fn run_case(
         covered,
         error,
         gpu_ms: timings.map(|t| t.scene_ms),
+        cost_vs_normal: None,
         triangles: timings.and_then(|t| t.primitives),
         budget: budget.or(scene
             .materials
@@ -338,8 +344,8 @@ pub fn table(results: &[CaseResult]) -> String {
     let mut sorted: Vec<&CaseResult> = results.iter().collect();
     sorted.sort_by_key(|r| r.pass);
     let mut md = String::from(
-        "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | GPU ms | triangles | wall s |\n\
-         |---|---|---|---|---|---|---|\n",
+        "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | GPU ms | x normal | triangles | wall s |\n\
+         |---|---|---|---|---|---|---|---|\n",
     );
     for r in sorted {
         let error = r
@@ -356,7 +362,7 @@ pub fn table(results: &[CaseResult]) -> String {
             ),
         };
         md += &format!(
-            "| {name} | {} | {}, {} | {error} | {} | {} | {:.2} |\n",
+            "| {name} | {} | {}, {} | {error} | {} | {} | {} | {:.2} |\n",
             if r.pass {
                 "pass".into()
             } else {
@@ -365,11 +371,38 @@ pub fn table(results: &[CaseResult]) -> String {
             r.hdr_nan + r.hdr_inf,
             r.uv_bad,
             opt(r.gpu_ms.map(|m| format!("{m:.2}"))),
+            opt(r.cost_vs_normal.map(|c| format!("{c:.1}"))),
             opt(r.triangles.map(|t| t.to_string())),
             r.wall_s
         );
     }
     md
+}
+
+/// The height field a case draws (`material.textures=...`, the bricks unless it says otherwise).
+fn field_of(case: &Case) -> &str {
+    case.set
+        .iter()
+        .find_map(|a| a.strip_prefix("material.textures="))
+        .unwrap_or("bricks")
+}
+
+/// Fills `cost_vs_normal`: each case's GPU time over that of normal mapping at its view and field.
+fn relate_costs(results: &mut [CaseResult]) {
+    let baselines: Vec<(f64, String, f64)> = results
+        .iter()
+        .filter(|r| r.case.technique == Technique::Normal.name())
+        .filter_map(|r| Some((r.case.view_deg, field_of(&r.case).to_string(), r.gpu_ms?)))
+        .collect();
+    for r in results.iter_mut() {
+        let base = baselines
+            .iter()
+            .find(|(view, field, _)| *view == r.case.view_deg && field == field_of(&r.case));
+        r.cost_vs_normal = match (r.gpu_ms, base) {
+            (Some(ms), Some((_, _, base))) if *base > 0.0 => Some(ms / base),
+            _ => None,
+        };
+    }
 }
 
 /// A case's name as a file name: letters, digits and dashes.
@@ -410,6 +443,7 @@ pub fn run(
         );
         results.push(r);
     }
+    relate_costs(&mut results);
     let write = |name: &str, text: String| {
         let path = out_dir.join(name);
         std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
@@ -466,6 +500,7 @@ mod tests {
             covered: 100,
             error: Some([0.1, 0.5, 2.0]),
             gpu_ms: Some(1.0),
+            cost_vs_normal: None,
             triangles: Some(2),
             budget: None,
             validation_messages: 0,
