@@ -55,7 +55,7 @@ void main() {
     loop_caps += traced.capped ? 1u : 0u;
 #elif defined(TECH_REFERENCE)
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
-    uv = hit.uv;
+    uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
     LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
 #if defined(TECH_RELIEF)
@@ -63,7 +63,7 @@ void main() {
 #elif defined(TECH_POM)
     hit = pom_refine(hit, int(material.secant_steps));
 #endif
-    uv = hit.uv;
+    uv = hit_uv(hit);
     hit_depth = hit.layer;
 #endif
 

@@ -26,7 +26,7 @@ pub enum Technique {
     Pom,
     /// Vertex displacement of a dense grid or mesh.
     Displacement,
-    /// Distance-adaptive tessellation, displaced in the evaluation shader.
+    /// Screen- or distance-adaptive tessellation, displaced in the evaluation shader.
     Tessellation,
     /// Conservative traversal of a max-height mip hierarchy, exact ray/bilinear-patch hit at the
     /// finest level (issue 9). Not one of the thesis' techniques, so not in `ALL`.
@@ -97,7 +97,7 @@ impl Technique {
             Technique::Pom => "steep search, then line intersection between the last two layers",
             Technique::Displacement => "moves the vertices of a dense grid along the normal",
             Technique::Tessellation => {
-                "distance-adaptive tessellation, displaced per generated vertex"
+                "screen- or distance-adaptive tessellation, displaced per generated vertex"
             }
             Technique::MaxMip => {
                 "conservative max-height mip traversal, exact bilinear hit at the finest level"

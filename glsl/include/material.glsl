@@ -10,6 +10,9 @@ const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
 
+const float TESS_MODE_SCREEN = 0.0;
+const float TESS_MODE_DISTANCE = 1.0;
+
 layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float height_scale;        // depth of the field in texture-coordinate units
     float height_bias;         // the thesis' height sample bias (parallax only)
@@ -27,6 +30,10 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
     float normal_scale;        // scales the normal map's x and y (glTF's normalTexture.scale)
     float secant_steps;        // POM's secant refinement steps, 0 = the thesis' POM
+    float tess_mode;           // TESS_MODE_SCREEN or TESS_MODE_DISTANCE
+    float tess_edge_px;        // screen mode: the edge length on screen to aim for, pixels
+    float _pad0;               // std140: the vec4 below starts on 16 bytes
+    float _pad1;
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits

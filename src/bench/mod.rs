@@ -12,4 +12,5 @@ pub mod report;
 pub mod rounds;
 pub mod run;
 pub mod sets;
+pub mod stability;
 pub mod stats;

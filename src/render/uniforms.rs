@@ -3,7 +3,7 @@
 //! a mat4 or a run of four scalars, so `#[repr(C)]` matches).
 
 use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
-use crate::scene::material::{Material, NormalY};
+use crate::scene::material::{Material, NormalY, TessMode};
 use crate::scene::Scene;
 use glam::{Mat4, Vec4};
 
@@ -54,8 +54,19 @@ pub struct FrameUniforms {
     pub lights: [LightUniform; MAX_LIGHTS],
 }
 
+/// What the tessellation stages need to know of the device and the frame.
+#[derive(Clone, Copy, Debug)]
+pub struct TessLimits {
+    /// The device's `maxTessellationGenerationLevel`.
+    pub max_level: f32,
+    /// The triangle budget's scale of every factor (1 = the frame fits the budget).
+    pub budget_scale: f32,
+    /// The viewport's height in pixels (screen mode measures edges in pixels).
+    pub viewport_height: f32,
+}
+
 impl FrameUniforms {
-    pub fn new(scene: &Scene, aspect: f32, max_tess_level: f32) -> Self {
+    pub fn new(scene: &Scene, aspect: f32, tess: TessLimits) -> Self {
         let view = scene.camera.view();
         let proj = scene.camera.projection(aspect);
         let mut lights = [LightUniform::default(); MAX_LIGHTS];
@@ -76,7 +87,7 @@ impl FrameUniforms {
                 on(s.specular),
                 scene.lights.len().min(MAX_LIGHTS) as f32,
             ],
-            limits: [max_tess_level, 0.0, 0.0, 0.0],
+            limits: [tess.max_level, tess.budget_scale, tess.viewport_height, 0.0],
             lights,
         }
     }
@@ -109,6 +120,11 @@ pub struct MaterialUniforms {
     pub normal_y_sign: f32,
     pub normal_scale: f32,
     pub secant_steps: f32,
+    /// 0 = screen, 1 = distance (`TESS_MODE_*` in material.glsl).
+    pub tess_mode: f32,
+    pub tess_edge_px: f32,
+    /// std140: `uv_bounds` starts on 16 bytes.
+    pub _pad: [f32; 2],
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
@@ -153,6 +169,12 @@ impl MaterialUniforms {
             },
             normal_scale: p.normal_scale,
             secant_steps: p.secant_steps as f32,
+            tess_mode: match p.tess_mode {
+                TessMode::Screen => 0.0,
+                TessMode::Distance => 1.0,
+            },
+            tess_edge_px: p.tess_edge_px,
+            _pad: [0.0; 2],
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
@@ -204,7 +226,7 @@ mod tests {
             std::mem::size_of::<FrameUniforms>(),
             3 * 64 + 3 * 16 + 8 * 96
         );
-        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 16 * 4 + 3 * 16);
+        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 3 * 16);
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }
 }
