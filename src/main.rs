@@ -157,7 +157,8 @@ struct ViewArgs {
     /// With --frames: save the last frame, panels included, as a PNG.
     #[arg(long, value_name = "FILE.png", requires = "frames")]
     screenshot: Option<PathBuf>,
-    /// Every 100 frames append `FRAME RESIDENT_BYTES GPU_ALLOCATED_BYTES` to FILE (soak tests).
+    /// Every 100 frames append `FRAME RESIDENT_BYTES GPU_ALLOCATED_BYTES PIPELINES` to FILE (soak
+    /// tests).
     #[arg(long, value_name = "FILE")]
     memory_log: Option<PathBuf>,
     /// At frame N, apply KEY=VALUE (a --set key), resize the window (`size=WxH`) or load a scene

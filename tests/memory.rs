@@ -129,15 +129,15 @@ fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
         live[0],
         live[3]
     );
-    // Resident memory once warm. lavapipe's and the validation layer's caches and the C heap's
-    // arenas fill over the first rounds (measured over 7 rounds without Sponza: 195, 264, 279,
-    // 282, 274, 281, 277 MiB; the Rust heap above stays flat to the byte, so the growth is not
-    // ours), and rounds then differ by a few percent either way: the fourth round is compared
-    // with the third, with room for that noise.
+    // Resident memory does not keep growing. It is noisy here: lavapipe's and the validation
+    // layer's caches and the C heap's arenas fill and shrink from round to round (measured, four
+    // rounds: 195.9, 281.4, 289.6, 276.7 MiB without Sponza; 329.9, 321.2, 238.6, 290.6 MiB with it,
+    // while the Rust heap above stayed flat to the byte), so the last round is compared with the
+    // highest of the rounds before it: a leak grows past every earlier peak.
+    let peak = resident[..3].iter().copied().max().unwrap();
     assert!(
-        resident[3] as f64 <= resident[2] as f64 * 1.10,
-        "resident memory grew from {} to {} bytes",
-        resident[2],
+        resident[3] as f64 <= peak as f64 * 1.05,
+        "resident memory grew to {} bytes, above every earlier round (at most {peak})",
         resident[3]
     );
     // The validation layer reports any Vulkan object still alive at teardown.

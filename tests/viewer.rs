@@ -6,6 +6,7 @@
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
+use tmtechs::permutation::Technique;
 
 /// An Xvfb server on a free display, killed on drop. One at a time: tests run on threads, and two
 /// starting together would pick the same free display number.
@@ -274,40 +275,63 @@ fn viewer_keeps_its_scene_when_a_loaded_one_does_not_fit_the_device() {
     );
 }
 
-/// The soak's script for `frames` frames. Up to `settle`, a sweep that builds every pipeline the
-/// walk can ask for (each technique with self-shadow, alpha test and double-siding on and off, split
-/// view on), so the renderer's pipeline cache (kept by design: a change back is free) is full
-/// before memory is judged. Then a deterministic random walk over the viewer's parameters:
-/// technique changes, every slider and toggle of the material and light panels within its range,
-/// the model's shape, tiling and position, split view on and off, FXAA and greyscale, resizes (1x1
-/// included). Two frames before every memory sample the preset is reloaded and the window sized
-/// back to 640x480 (a scene reload every 100 frames), so every sample sees the same content.
-/// Tessellation factors and subdivisions stay moderate: the walk is about leaks, not the triangle
-/// budget (the stability suite's part).
-fn soak_script(frames: u64, settle: u64) -> Vec<String> {
+/// The soak's script for `frames` frames over `techniques`. Up to `settle`, a sweep that builds
+/// every pipeline the walk can ask for (each technique with every combination of the switches that
+/// pick a permutation or pipeline state: self-shadow, alpha test, double-siding, specular and AO
+/// maps), so the renderer's pipeline cache (bounded: `render::PIPELINE_CACHE`) is full and
+/// rotating before memory is judged. Then a deterministic random walk over the viewer's parameters: technique
+/// changes, every slider and toggle of the material and light panels within its range, the model's
+/// shape, tiling and position, split view on and off, FXAA and greyscale, resizes (1x1 included).
+/// Three frames before every memory sample the preset is reloaded and the window sized back to
+/// 640x480 (a scene reload every 100 frames), so every sample sees the same content. Tessellation
+/// factors and subdivisions stay moderate: the walk is about leaks, not the triangle budget (the
+/// stability suite's part).
+fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String> {
     use tmtechs::app::params::{LIGHT_PARAMS, MATERIAL_PARAMS};
-    use tmtechs::permutation::Technique;
     let preset = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/presets/pom.xml");
     let mut steps = Vec::new();
     let mut frame = 5;
-    for t in Technique::COMPILED {
-        let mut at = |s: &str| {
-            steps.push(format!("{frame}:{s}"));
-            frame += 2;
+    let switches = [
+        "self_shadow",
+        "alpha_test",
+        "double_sided",
+        "use_specular_map",
+        "use_ao_map",
+    ];
+    for t in techniques {
+        let usable = |key: &str| match key {
+            "self_shadow" => t.supports_self_shadow(),
+            "alpha_test" => t.supports_alpha_test(),
+            _ => true,
         };
-        at(&format!("material.technique={}", t.name()));
-        at("settings.split=normal");
-        at("settings.split=none");
-        for (key, applies) in [
-            ("self_shadow", t.supports_self_shadow()),
-            ("alpha_test", t.supports_alpha_test()),
-            ("double_sided", true),
-        ] {
-            if applies {
-                at(&format!("material.{key}=true"));
-                at(&format!("material.{key}=false"));
+        steps.push(format!("{frame}:material.technique={}", t.name()));
+        for combination in 0..1u32 << switches.len() {
+            if switches
+                .iter()
+                .enumerate()
+                .any(|(i, key)| combination & (1 << i) != 0 && !usable(key))
+            {
+                continue;
             }
+            for (i, key) in switches.iter().enumerate() {
+                let on = combination & (1 << i) != 0;
+                if usable(key) {
+                    steps.push(format!("{frame}:material.{key}={on}"));
+                }
+            }
+            steps.push(format!(
+                "{frame}:settings.split={}",
+                if combination % 2 == 0 {
+                    "none"
+                } else {
+                    "normal"
+                }
+            ));
+            frame += 2;
         }
+    }
+    for key in switches {
+        steps.push(format!("{frame}:material.{key}=false"));
     }
     assert!(frame < settle, "the sweep needs {frame} frames");
     let mut state = 0x2545_f491_4f6c_dd1du64;
@@ -323,7 +347,7 @@ fn soak_script(frames: u64, settle: u64) -> Vec<String> {
         let unit = |r: u64| (r % 1000) as f32 / 999.0;
         match next() % 100 {
             0..=11 => {
-                let t = Technique::COMPILED[(next() % Technique::COMPILED.len() as u64) as usize];
+                let t = techniques[(next() % techniques.len() as u64) as usize];
                 steps.push(at(format!("material.technique={}", t.name())));
             }
             12..=49 => {
@@ -416,10 +440,11 @@ fn random_value(kind: tmtechs::app::params::Kind, next: &mut impl FnMut() -> u64
     }
 }
 
-/// Runs the soak for `frames` frames and checks its memory log: after the first `settle` frames
-/// the GPU allocator's bytes grow by no more than 5%, and resident memory by no more than
-/// `resident_growth` (a fraction).
-fn soak(frames: u64, settle: u64, resident_growth: f64) {
+/// Runs the soak for `frames` frames over `techniques` and checks its memory log: after the first
+/// `settle` frames the pipeline cache stays within its bound, the GPU allocator's bytes grow by no
+/// more than 5%, and resident memory by no more than `resident_growth` (a fraction) past its peak
+/// in the first half.
+fn soak(frames: u64, settle: u64, techniques: &[Technique], resident_growth: f64) {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let log = dir.join(format!("soak-{frames}.log"));
     let _ = std::fs::remove_file(&log);
@@ -429,66 +454,70 @@ fn soak(frames: u64, settle: u64, resident_growth: f64) {
     args.push(frames.to_string());
     args.push("--memory-log".into());
     args.push(log.display().to_string());
-    for step in soak_script(frames, settle) {
+    for step in soak_script(frames, settle, techniques) {
         args.push("--at".into());
         args.push(step);
     }
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let (_, img) = view_validated(&format!("soak-{frames}"), &refs);
     assert!(img.width() > 0);
-    let samples: Vec<(u64, u64, u64)> = std::fs::read_to_string(&log)
+    // frame, resident bytes, GPU allocator bytes, pipelines
+    let samples: Vec<[u64; 4]> = std::fs::read_to_string(&log)
         .expect("the memory log")
         .lines()
         .map(|l| {
             let v: Vec<u64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
-            (v[0], v[1], v[2])
+            [v[0], v[1], v[2], v[3]]
         })
         .collect();
     assert_eq!(samples.len() as u64, frames / 100, "{samples:?}");
-    eprintln!("soak of {frames} frames: frame, resident MiB, GPU MiB");
-    for (f, r, g) in &samples {
-        eprintln!(
-            "  {f} {:.1} {:.1}",
-            *r as f64 / 1048576.0,
-            *g as f64 / 1048576.0
+    eprintln!("soak of {frames} frames: frame, resident MiB, GPU MiB, pipelines");
+    for [f, r, g, p] in &samples {
+        let mib = |b: u64| b as f64 / 1048576.0;
+        eprintln!("  {f} {:.1} {:.1} {p}", mib(*r), mib(*g));
+    }
+    let after: Vec<&[u64; 4]> = samples.iter().filter(|s| s[0] >= settle).collect();
+    assert!(after.len() >= 3, "too few samples after frame {settle}");
+    for s in &after {
+        // The pipeline cache is bounded (the plan's own pipelines come on top: a few).
+        let bound = (tmtechs::render::PIPELINE_CACHE + 4) as u64;
+        assert!(s[3] <= bound, "{} pipelines cached by frame {}", s[3], s[0]);
+        assert!(
+            s[2] as f64 <= after[0][2] as f64 * 1.05,
+            "GPU memory grew from {} to {} bytes by frame {}",
+            after[0][2],
+            s[2],
+            s[0]
         );
     }
-    let after: Vec<&(u64, u64, u64)> = samples.iter().filter(|s| s.0 >= settle).collect();
-    let (first, rest) = after
-        .split_first()
-        .expect("samples after the settling frames");
-    for s in rest {
+    // Resident memory is noisy (the driver's and the layer's C heaps fill and shrink), so the
+    // second half of the samples is compared with the peak of the first half: a leak grows past
+    // every earlier peak.
+    let (early, late) = after.split_at(after.len() / 2);
+    let peak = early.iter().map(|s| s[1]).max().unwrap();
+    for s in late {
         assert!(
-            s.1 as f64 <= first.1 as f64 * (1.0 + resident_growth),
-            "resident memory grew from {} to {} bytes by frame {}",
-            first.1,
-            s.1,
-            s.0
-        );
-        assert!(
-            s.2 as f64 <= first.2 as f64 * 1.05,
-            "GPU memory grew from {} to {} bytes by frame {}",
-            first.2,
-            s.2,
-            s.0
+            s[1] as f64 <= peak as f64 * (1.0 + resident_growth),
+            "resident memory grew to {} bytes by frame {}, above the earlier peak {peak}",
+            s[1],
+            s[0]
         );
     }
 }
 
 #[test]
 fn viewer_soak_shows_no_memory_growth() {
-    // `make test` runs a short soak; scripts/soak.sh runs the long one (TMTECHS_SOAK_FRAMES=3000).
+    // `make test` runs a short soak over three techniques; scripts/soak.sh runs the long one over
+    // all of them (TMTECHS_SOAK_FRAMES=3000).
     let frames = std::env::var("TMTECHS_SOAK_FRAMES")
         .ok()
         .and_then(|v| v.parse().ok())
-        .unwrap_or(500);
+        .unwrap_or(600);
     if frames >= 1000 {
-        soak(frames, 500, 0.05);
+        soak(frames, 1000, &Technique::COMPILED, 0.05);
     } else {
-        // The short run ends while lavapipe's and the validation layer's own memory still warms
-        // up (measured: 214.7, 222.0, 228.1 MiB at frames 300, 400, 500, while the GPU bytes
-        // stayed at 6.8 MiB), so it allows 15%; the long run holds the 5%.
-        soak(frames, 300, 0.15);
+        let some = [Technique::Normal, Technique::Pom, Technique::Relief];
+        soak(frames, 300, &some, 0.05);
     }
 }
 

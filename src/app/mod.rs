@@ -59,8 +59,9 @@ pub struct ViewerOptions {
     pub frames: Option<u64>,
     /// Save the last frame (with the panels) here.
     pub screenshot: Option<PathBuf>,
-    /// Every [`MEMORY_LOG_EVERY`] frames, append `frame resident_bytes gpu_allocated_bytes` here
-    /// (for soak tests: memory that grows over a long session is a leak).
+    /// Every [`MEMORY_LOG_EVERY`] frames, append `frame resident_bytes gpu_allocated_bytes
+    /// pipelines` here (for soak tests: memory that grows over a long session is a leak, unless
+    /// it is the pipeline cache filling, which the last column shows).
     pub memory_log: Option<PathBuf>,
     pub script: Vec<(u64, ScriptAction)>,
 }
@@ -371,10 +372,11 @@ impl Viewer {
         if self.frames.is_multiple_of(MEMORY_LOG_EVERY) {
             if let (Some(log), Some(gpu)) = (&self.options.memory_log, &self.gpu) {
                 let line = format!(
-                    "{} {} {}\n",
+                    "{} {} {} {}\n",
                     self.frames,
                     resident_bytes(),
-                    gpu.device.allocated_bytes()
+                    gpu.device.allocated_bytes(),
+                    gpu.renderer.pipeline_count()
                 );
                 let written = std::fs::OpenOptions::new()
                     .create(true)

@@ -104,13 +104,22 @@ pub struct RendererDesc {
     pub frames_in_flight: usize,
 }
 
+/// How many surface pipelines the renderer keeps (besides the current plan's) so that switching
+/// back is free. Bounded because a pipeline is not small everywhere: on lavapipe each holds its
+/// JIT-compiled code, about 3.5 MiB (the viewer soak measured 676 MiB resident with 176 pipelines
+/// cached, before this bound), and a session that visits every permutation would keep them all.
+pub const PIPELINE_CACHE: usize = 32;
+
 pub struct Renderer {
     // Field order is drop order: everything that uses a layout, pool or sampler goes first.
     content: SceneGpu,
     /// Every texture loaded so far that some material still binds (or may again).
     textures: TextureCache,
-    /// Every pipeline built so far: a change back is free.
+    /// The pipelines built so far, up to [`PIPELINE_CACHE`] beyond the current plan's: a change
+    /// back to a recent permutation is free.
     pipelines: BTreeMap<PipelineKey, Pipeline>,
+    /// The cached pipelines' keys, least recently used first.
+    pipeline_use: Vec<PipelineKey>,
     /// The load times of the current content.
     stats: LoadStats,
     frames: Vec<FrameSlot>,
@@ -178,6 +187,7 @@ impl Renderer {
             content,
             textures,
             pipelines: BTreeMap::new(),
+            pipeline_use: Vec::new(),
             frames,
             post,
             targets,
@@ -211,14 +221,30 @@ impl Renderer {
         &self.content.convention_warnings
     }
 
-    /// Builds the pipelines of the current plan that the cache lacks.
+    /// Builds the pipelines of the current plan that the cache lacks, then lets go of the least
+    /// recently used ones beyond [`PIPELINE_CACHE`] that the plan does not use. Only a rebuild of
+    /// the content builds pipelines, and the GPU is idle then (`update_scene`), so a dropped
+    /// pipeline is not in use.
     fn build_pipelines(&mut self) -> Result<(), RenderError> {
         let start = Instant::now();
-        for key in self.content.plan.pipelines() {
-            if !self.pipelines.contains_key(&key) {
-                let pipeline = surface_pipeline(&self.device, &self.layouts, &key)?;
-                self.pipelines.insert(key, pipeline);
+        let wanted = self.content.plan.pipelines();
+        let mut built = false;
+        for key in &wanted {
+            if !self.pipelines.contains_key(key) {
+                let pipeline = surface_pipeline(&self.device, &self.layouts, key)?;
+                self.pipelines.insert(*key, pipeline);
+                built = true;
             }
+            self.pipeline_use.retain(|k| k != key);
+            self.pipeline_use.push(*key);
+        }
+        let limit = PIPELINE_CACHE.max(wanted.len());
+        while built && self.pipelines.len() > limit {
+            let Some(at) = self.pipeline_use.iter().position(|k| !wanted.contains(k)) else {
+                break;
+            };
+            let key = self.pipeline_use.remove(at);
+            self.pipelines.remove(&key);
         }
         self.stats.pipeline_seconds += start.elapsed().as_secs_f64();
         Ok(())
