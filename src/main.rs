@@ -158,7 +158,7 @@ struct ViewArgs {
     #[arg(long, value_name = "FILE.png", requires = "frames")]
     screenshot: Option<PathBuf>,
     /// Every 100 frames append `FRAME RESIDENT_BYTES GPU_ALLOCATED_BYTES PIPELINES` to FILE (soak
-    /// tests).
+    /// tests; resident: anonymous memory, RssAnon).
     #[arg(long, value_name = "FILE")]
     memory_log: Option<PathBuf>,
     /// At frame N, apply KEY=VALUE (a --set key), resize the window (`size=WxH`) or load a scene

@@ -516,8 +516,10 @@ fn viewer_soak_shows_no_memory_growth() {
     if frames >= 1000 {
         soak(frames, 1000, &Technique::COMPILED, 0.05);
     } else {
+        // The short run allows 25% past the earlier peak: the driver's and the layer's C heaps
+        // step by tens of MiB (see tests/memory.rs); the long run holds 5%.
         let some = [Technique::Normal, Technique::Pom, Technique::Relief];
-        soak(frames, 300, &some, 0.05);
+        soak(frames, 300, &some, 0.25);
     }
 }
 

@@ -40,12 +40,18 @@ pub enum ScriptAction {
 /// How often the memory log (`ViewerOptions::memory_log`) gets a line, in frames.
 pub const MEMORY_LOG_EVERY: u64 = 100;
 
-/// Resident memory of this process in bytes (Linux `/proc/self/statm`; 0 elsewhere).
-fn resident_bytes() -> u64 {
-    std::fs::read_to_string("/proc/self/statm")
+/// Anonymous resident memory of this process in bytes (`RssAnon` of Linux's
+/// `/proc/self/status`; 0 elsewhere): the heaps and anonymous mappings, which a leak grows. Not the
+/// pages of mapped files: lavapipe's LLVM library alone is over 100 MB of them, and they come and
+/// go with the machine's memory pressure, whatever this process does.
+pub fn resident_bytes() -> u64 {
+    std::fs::read_to_string("/proc/self/status")
         .ok()
-        .and_then(|s| s.split_whitespace().nth(1)?.parse::<u64>().ok())
-        .map_or(0, |pages| pages * 4096)
+        .and_then(|s| {
+            let line = s.lines().find(|l| l.starts_with("RssAnon:"))?;
+            line.split_whitespace().nth(1)?.parse::<u64>().ok()
+        })
+        .map_or(0, |kib| kib * 1024)
 }
 
 /// How to run the viewer.
@@ -60,7 +66,7 @@ pub struct ViewerOptions {
     /// Save the last frame (with the panels) here.
     pub screenshot: Option<PathBuf>,
     /// Every [`MEMORY_LOG_EVERY`] frames, append `frame resident_bytes gpu_allocated_bytes
-    /// pipelines` here (for soak tests: memory that grows over a long session is a leak, unless
+    /// pipelines` here (resident: anonymous, [`resident_bytes`]) (for soak tests: memory that grows over a long session is a leak, unless
     /// it is the pipeline cache filling, which the last column shows).
     pub memory_log: Option<PathBuf>,
     pub script: Vec<(u64, ScriptAction)>,
