@@ -3,6 +3,7 @@
 
 pub mod app;
 pub mod bench;
+pub mod fuzz_entry;
 pub mod gpu;
 pub mod permutation;
 pub mod render;

@@ -1,0 +1,113 @@
+//! The loaders as fuzz targets see them: one function per loader that takes any bytes, runs the
+//! loader the way the command line does (up to building the plan, without a device), and returns.
+//! A loader must answer every input with a value or an error; a panic, a hang or an allocation
+//! beyond the limits is a bug. The `cargo fuzz` targets in `fuzz/` call these, and
+//! `tests/fuzz_regressions.rs` replays every input kept in `tests/fuzz/TARGET/` through them on
+//! stable Rust, so CI guards what the fuzzer found without nightly.
+
+use crate::render::plan::Plan;
+use crate::scene::texture::{load_height_from_alpha, load_map, MapKind};
+use crate::scene::{gltf, obj, overrides, presets, xml};
+use std::path::{Path, PathBuf};
+
+/// A loader as a fuzz target sees it: any bytes in, nothing out.
+pub type Entry = fn(&[u8]);
+
+/// The fuzz targets, by name (`fuzz/fuzz_targets/NAME.rs`, `tests/fuzz/NAME/`).
+pub const TARGETS: [(&str, Entry); 5] = [
+    ("scene_xml", scene_xml),
+    ("obj", obj_mtl),
+    ("texture", texture),
+    ("set_assignment", set_assignment),
+    ("gltf", gltf_file),
+];
+
+/// The largest image side the texture target accepts (a real device's limit is of this order).
+const MAX_SIZE: u32 = 16384;
+
+/// A folder of this process's own for the files a target writes.
+fn scratch() -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("tmtechs-fuzz-{}", std::process::id()));
+    let _ = std::fs::create_dir_all(&dir);
+    dir
+}
+
+/// Scene XML, read as `render --scene` reads it (relative paths from `tests/scenes/good`, whose
+/// real map and OBJ files they may name), then planned.
+pub fn scene_xml(data: &[u8]) {
+    let text = String::from_utf8_lossy(data);
+    let base = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/good");
+    if let Ok(scene) = xml::parse_scene(&text, "fuzz.xml", &base) {
+        if scene.check().is_ok() {
+            let _ = Plan::new(&scene, false);
+        }
+    }
+}
+
+/// An OBJ file and the MTL file it may name (`mtllib m.mtl`): the first byte splits the input.
+pub fn obj_mtl(data: &[u8]) {
+    let Some((&split, rest)) = data.split_first() else {
+        return;
+    };
+    let at = (split as usize * rest.len()) / 255;
+    let (obj_text, mtl_text) = rest.split_at(at.min(rest.len()));
+    let dir = scratch();
+    let obj_path = dir.join("m.obj");
+    if std::fs::write(&obj_path, obj_text).is_err()
+        || std::fs::write(dir.join("m.mtl"), mtl_text).is_err()
+    {
+        return;
+    }
+    let _ = obj::load_obj(&obj_path);
+}
+
+/// Any bytes as an image file: the first byte picks the extension (PNG, JPEG, TGA, BMP, EXR) and
+/// how it is read (colour, normal, height, depth, grey data, or the height in a packed map's alpha).
+pub fn texture(data: &[u8]) {
+    let Some((&pick, bytes)) = data.split_first() else {
+        return;
+    };
+    let ext = ["png", "jpg", "tga", "bmp", "exr"][pick as usize % 5];
+    let path = scratch().join(format!("t.{ext}"));
+    if std::fs::write(&path, bytes).is_err() {
+        return;
+    }
+    match (pick / 5) % 6 {
+        0 => drop(load_map(&path, MapKind::Colour, MAX_SIZE)),
+        1 => drop(load_map(&path, MapKind::Normal, MAX_SIZE)),
+        2 => drop(load_map(&path, MapKind::Height, MAX_SIZE)),
+        3 => drop(load_map(&path, MapKind::Depth, MAX_SIZE)),
+        4 => drop(load_map(&path, MapKind::Linear, MAX_SIZE)),
+        _ => drop(load_height_from_alpha(&path, MAX_SIZE)),
+    }
+}
+
+/// `--set KEY=VALUE` assignments, one per line, applied in order to the default preset as the
+/// command line does, then the scene checked and planned.
+pub fn set_assignment(data: &[u8]) {
+    let text = String::from_utf8_lossy(data);
+    let Some(mut scene) = presets::by_name("default") else {
+        return;
+    };
+    for line in text.lines().take(64) {
+        if overrides::apply(&mut scene, line).is_err() {
+            return;
+        }
+    }
+    if scene.check().is_ok() {
+        let _ = Plan::new(&scene, false);
+    }
+}
+
+/// Any bytes as a glTF file: `.glb` when they start with the binary magic, else `.gltf`.
+pub fn gltf_file(data: &[u8]) {
+    let ext = if data.starts_with(b"glTF") {
+        "glb"
+    } else {
+        "gltf"
+    };
+    let path = scratch().join(format!("g.{ext}"));
+    if std::fs::write(&path, data).is_ok() {
+        let _ = gltf::load_gltf(&path);
+    }
+}
