@@ -31,7 +31,8 @@ pub fn register_font() {
 /// Errors below this are drawn at it (a log axis has no zero).
 const ERROR_FLOOR: f64 = 1e-3;
 
-const PALETTE: [RGBColor; 9] = [
+/// One colour per technique (ten with maxmip): a repeated colour would make two techniques one.
+const PALETTE: [RGBColor; 11] = [
     RGBColor(120, 120, 120),
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -41,6 +42,8 @@ const PALETTE: [RGBColor; 9] = [
     RGBColor(140, 86, 75),
     RGBColor(227, 119, 194),
     RGBColor(0, 0, 0),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
 ];
 
 /// What the horizontal axis shows: GPU time, or the device-independent cost.
