@@ -20,7 +20,12 @@ seed() {
     local name=$1 dir=fuzz/corpus/$1
     mkdir -p "$dir"
     case $name in
-        scene_xml) cp tests/scenes/*/*.xml scenes/*.xml scenes/presets/*.xml "$dir"/ ;;
+        # Not the scenes that draw Sponza: loading 92 MB of real data is work, not a hang, and
+        # takes longer than the 1 s an input may.
+        scene_xml) for f in tests/scenes/*/*.xml scenes/*.xml scenes/presets/*.xml; do
+                       grep -q "assets/sponza/" "$f" || cp "$f" "$dir"/
+                   done
+                   rm -f "$dir"/sponza*.xml ;;
         obj) for f in tests/scenes/*/models/*.obj tests/scenes/good/*.obj; do
                  # The target's first byte splits OBJ from MTL: 255 = all OBJ.
                  { printf '\377'; cat "$f"; } > "$dir/$(basename "$f").seed"
