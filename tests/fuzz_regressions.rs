@@ -1,6 +1,8 @@
 //! Every input the fuzzers found (kept in `tests/fuzz/TARGET/`, see scripts/fuzz.sh) and the seed
 //! corpus they start from, replayed through the same entry points (`tmtechs::fuzz_entry`) on
-//! stable Rust: each must return, without a panic, within a second.
+//! stable Rust: each must return in time and without a panic, not even one that a loader's
+//! catch-all turns into an error (libFuzzer counts those as crashes, and a user would see the
+//! panic message).
 
 use std::path::Path;
 use std::time::{Duration, Instant};
@@ -10,8 +12,14 @@ use tmtechs::fuzz_entry::TARGETS;
 /// replay on a loaded machine gets more room).
 const LIMIT: Duration = Duration::from_secs(5);
 
+static PANICS: std::sync::atomic::AtomicUsize = std::sync::atomic::AtomicUsize::new(0);
+
 #[test]
 fn kept_fuzz_inputs_replay_without_a_panic_or_a_hang() {
+    std::panic::set_hook(Box::new(|info| {
+        PANICS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
+        eprintln!("panic: {info}");
+    }));
     let root = Path::new(env!("CARGO_MANIFEST_DIR"));
     let mut replayed = 0;
     for (name, entry) in TARGETS {
@@ -37,6 +45,12 @@ fn kept_fuzz_inputs_replay_without_a_panic_or_a_hang() {
         for input in &inputs {
             let start = Instant::now();
             entry(input);
+            assert_eq!(
+                PANICS.load(std::sync::atomic::Ordering::SeqCst),
+                0,
+                "{name}: an input of {} bytes panicked",
+                input.len()
+            );
             assert!(
                 start.elapsed() < LIMIT,
                 "{name}: an input of {} bytes took {:?}",

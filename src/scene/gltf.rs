@@ -67,6 +67,7 @@ pub fn load_gltf(path: &Path) -> Result<ObjScene, GltfError> {
 fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     let base = path.parent().unwrap_or(Path::new("."));
     check_glb_header(&bytes)?;
+    check_primitive_accessors(&bytes)?;
     let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| describe(&e))?;
     let document = gltf.document;
     let unknown: Vec<&str> = document
@@ -196,6 +197,63 @@ fn check_glb_header(bytes: &[u8]) -> Result<(), String> {
             "the GLB header's length is {length} bytes, the file has {} (truncated or corrupt)",
             bytes.len()
         ));
+    }
+    Ok(())
+}
+
+/// Checks that every accessor a primitive names exists, before the crate validates the file: its
+/// validation indexes the POSITION accessor without checking (gltf-json 1.4.1, `mesh.rs`), so a
+/// file naming a missing one panicked (found by the `gltf` fuzz target). JSON the crate cannot
+/// parse is left for its own message.
+fn check_primitive_accessors(bytes: &[u8]) -> Result<(), String> {
+    let json = if bytes.starts_with(b"glTF") {
+        let word = |at: usize| {
+            bytes
+                .get(at..at + 4)
+                .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+        };
+        match (word(12), bytes.get(16..20)) {
+            (Some(len), Some(b"JSON")) => bytes.get(20..20usize.saturating_add(len)).unwrap_or(&[]),
+            _ => return Ok(()),
+        }
+    } else {
+        bytes
+    };
+    // Lossy: the crate accepts invalid UTF-8 inside strings (a key it then ignores), so must this.
+    let Ok(root) = serde_json::from_str::<serde_json::Value>(&String::from_utf8_lossy(json)) else {
+        return Ok(());
+    };
+    let count = root["accessors"].as_array().map_or(0, Vec::len);
+    let meshes = root["meshes"].as_array().map(Vec::as_slice).unwrap_or(&[]);
+    for (m, mesh) in meshes.iter().enumerate() {
+        let primitives = mesh["primitives"]
+            .as_array()
+            .map(Vec::as_slice)
+            .unwrap_or(&[]);
+        for (p, primitive) in primitives.iter().enumerate() {
+            let at = format!("meshes[{m}].primitives[{p}]");
+            let mut named: Vec<(String, &serde_json::Value)> = Vec::new();
+            if let Some(attributes) = primitive["attributes"].as_object() {
+                named.extend(
+                    attributes
+                        .iter()
+                        .map(|(k, v)| (format!("attributes[\"{k}\"]"), v)),
+                );
+            }
+            if !primitive["indices"].is_null() {
+                named.push(("indices".into(), &primitive["indices"]));
+            }
+            for (what, index) in named {
+                let Some(index) = index.as_u64() else {
+                    return Err(format!("{at}.{what}: not an accessor index"));
+                };
+                if index as usize >= count {
+                    return Err(format!(
+                        "{at}.{what}: accessor {index} does not exist ({count} accessors)"
+                    ));
+                }
+            }
+        }
     }
     Ok(())
 }
