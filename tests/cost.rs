@@ -39,12 +39,11 @@ fn cost(gpu: &Gpu, scene: &Scene) -> SampleCost {
 #[test]
 fn a_flat_field_costs_the_fewest_samples() {
     let gpu = Gpu::open();
-    for t in [
-        Technique::SteepParallax,
-        Technique::Relief,
-        Technique::Pom,
-        Technique::MaxMip,
-    ] {
+    // The layered searches and maxmip: the techniques that march toward a light too.
+    for t in Technique::COMPILED
+        .into_iter()
+        .filter(|t| t.supports_self_shadow())
+    {
         let flat = cost(&gpu, &scene_with(t, "flat", 70.0));
         for set in ["bricks", "noise"] {
             let other = cost(&gpu, &scene_with(t, set, 70.0));

@@ -112,12 +112,11 @@ fn flat_normal_map_makes_normal_mapping_texture_mapping() {
 #[test]
 fn self_shadowing_never_brightens() {
     let gpu = Gpu::open();
-    for t in [
-        Technique::SteepParallax,
-        Technique::Relief,
-        Technique::Pom,
-        Technique::MaxMip,
-    ] {
+    // The layered searches and maxmip: the techniques that march toward a light too.
+    for t in Technique::COMPILED
+        .into_iter()
+        .filter(|t| t.supports_self_shadow())
+    {
         let mut lit = scene_with(t, "bricks");
         // A low light makes long shadows.
         lit.lights = vec![Light::directional(Vec3::new(1.0, -0.35, 0.2))];

@@ -216,11 +216,6 @@ impl Renderer {
         }
     }
 
-    /// Every texture-convention warning of this renderer's content so far.
-    pub fn convention_warnings(&self) -> &[String] {
-        &self.content.convention_warnings
-    }
-
     /// Builds the pipelines of the current plan that the cache lacks, then lets go of the least
     /// recently used ones beyond [`PIPELINE_CACHE`] that the plan does not use. Only a rebuild of
     /// the content builds pipelines, and the GPU is idle then (`update_scene`), so a dropped

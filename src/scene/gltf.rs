@@ -172,18 +172,20 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     ))
 }
 
+/// The little-endian 32-bit word at byte `at` of a binary glTF, if the file is that long.
+fn le_word(bytes: &[u8], at: usize) -> Option<usize> {
+    bytes
+        .get(at..at.checked_add(4)?)
+        .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+}
+
 /// A binary glTF's 12-byte header, checked against the file so that a truncated file or a wrong
 /// length field gets a message that says so (the crate says "could not completely read").
 fn check_glb_header(bytes: &[u8]) -> Result<(), String> {
     if !bytes.starts_with(b"glTF") {
         return Ok(());
     }
-    let word = |at: usize| {
-        bytes
-            .get(at..at + 4)
-            .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
-    };
-    let (Some(version), Some(length)) = (word(4), word(8)) else {
+    let (Some(version), Some(length)) = (le_word(bytes, 4), le_word(bytes, 8)) else {
         return Err(format!(
             "a GLB header needs 12 bytes, the file has {}",
             bytes.len()
@@ -207,12 +209,7 @@ fn check_glb_header(bytes: &[u8]) -> Result<(), String> {
 /// parse is left for its own message.
 fn check_primitive_accessors(bytes: &[u8]) -> Result<(), String> {
     let json = if bytes.starts_with(b"glTF") {
-        let word = |at: usize| {
-            bytes
-                .get(at..at + 4)
-                .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
-        };
-        match (word(12), bytes.get(16..20)) {
+        match (le_word(bytes, 12), bytes.get(16..20)) {
             (Some(len), Some(b"JSON")) => bytes.get(20..20usize.saturating_add(len)).unwrap_or(&[]),
             _ => return Ok(()),
         }

@@ -217,15 +217,7 @@ impl Image {
                     height: h,
                     depth: 1,
                 });
-            unsafe {
-                raw.cmd_copy_buffer_to_image(
-                    cmd,
-                    staging.raw,
-                    self.raw,
-                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    &[region],
-                )
-            };
+            copy_from_buffer(raw, cmd, staging.raw, self.raw, &[region]);
             // Each level is blitted from the one above, which moves to TRANSFER_SRC first.
             for level in 1..mips {
                 let mut to_src =
@@ -309,15 +301,7 @@ impl Image {
             // `colour` transitions cover every level.
             let to_dst = ImageTransition::colour(self.raw, state::UNDEFINED, state::TRANSFER_DST);
             transition(raw, cmd, &[to_dst]);
-            unsafe {
-                raw.cmd_copy_buffer_to_image(
-                    cmd,
-                    staging.raw,
-                    self.raw,
-                    vk::ImageLayout::TRANSFER_DST_OPTIMAL,
-                    &regions,
-                )
-            };
+            copy_from_buffer(raw, cmd, staging.raw, self.raw, &regions);
             let to_read =
                 ImageTransition::colour(self.raw, state::TRANSFER_DST, state::SHADER_READ);
             transition(raw, cmd, &[to_read]);
@@ -380,6 +364,28 @@ impl Drop for Image {
             self.device.free(a);
         }
     }
+}
+
+/// Records the copy of `regions` of `buffer` into `image` (in TRANSFER_DST_OPTIMAL): the one
+/// upload copy of every texture, mip chains included.
+fn copy_from_buffer(
+    device: &ash::Device,
+    cmd: vk::CommandBuffer,
+    buffer: vk::Buffer,
+    image: vk::Image,
+    regions: &[vk::BufferImageCopy],
+) {
+    // SAFETY: the callers' contract: cmd is recording, image is in TRANSFER_DST_OPTIMAL and the
+    // regions lie inside both buffer and image.
+    unsafe {
+        device.cmd_copy_buffer_to_image(
+            cmd,
+            buffer,
+            image,
+            vk::ImageLayout::TRANSFER_DST_OPTIMAL,
+            regions,
+        )
+    };
 }
 
 /// Records a copy of mip 0 of `image` (in TRANSFER_SRC_OPTIMAL) into `buffer`, rows tightly packed.
