@@ -5,6 +5,7 @@ pub mod app;
 pub mod bench;
 pub mod fuzz_entry;
 pub mod gpu;
+pub mod heap;
 pub mod permutation;
 pub mod render;
 pub mod scene;

@@ -16,6 +16,10 @@ use tmtechs::scene::{overrides, presets, xml, Scene};
 use tmtechs::vk::debug::MessageCounts;
 use tmtechs::vk::{device, Instance, InstanceDesc};
 
+/// Counts the Rust heap's bytes for the viewer's memory log (`view --memory-log`).
+#[global_allocator]
+static ALLOCATOR: tmtechs::heap::CountingAllocator = tmtechs::heap::CountingAllocator;
+
 #[derive(Parser)]
 #[command(
     name = "tmtechs",

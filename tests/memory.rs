@@ -13,34 +13,11 @@ use tmtechs::scene::{presets, shared_data, xml, Scene};
 
 /// Counts the bytes the Rust code of this process holds on the heap (the driver's and the
 /// validation layer's C allocations are not counted: resident memory covers those).
-struct Counting;
-
-static LIVE_BYTES: std::sync::atomic::AtomicI64 = std::sync::atomic::AtomicI64::new(0);
-
-// SAFETY: forwards every call to the system allocator unchanged; only counts.
-unsafe impl std::alloc::GlobalAlloc for Counting {
-    unsafe fn alloc(&self, layout: std::alloc::Layout) -> *mut u8 {
-        LIVE_BYTES.fetch_add(layout.size() as i64, std::sync::atomic::Ordering::Relaxed);
-        std::alloc::System.alloc(layout)
-    }
-    unsafe fn dealloc(&self, ptr: *mut u8, layout: std::alloc::Layout) {
-        LIVE_BYTES.fetch_sub(layout.size() as i64, std::sync::atomic::Ordering::Relaxed);
-        std::alloc::System.dealloc(ptr, layout)
-    }
-    unsafe fn realloc(&self, ptr: *mut u8, layout: std::alloc::Layout, new: usize) -> *mut u8 {
-        LIVE_BYTES.fetch_add(
-            new as i64 - layout.size() as i64,
-            std::sync::atomic::Ordering::Relaxed,
-        );
-        std::alloc::System.realloc(ptr, layout, new)
-    }
-}
-
 #[global_allocator]
-static ALLOCATOR: Counting = Counting;
+static ALLOCATOR: tmtechs::heap::CountingAllocator = tmtechs::heap::CountingAllocator;
 
 fn live_bytes() -> i64 {
-    LIVE_BYTES.load(std::sync::atomic::Ordering::Relaxed)
+    tmtechs::heap::live_bytes()
 }
 
 /// The two tests measure the process's memory: one at a time.

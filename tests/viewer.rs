@@ -275,6 +275,18 @@ fn viewer_keeps_its_scene_when_a_loaded_one_does_not_fit_the_device() {
     );
 }
 
+/// The model shapes and window sizes the soak visits.
+const SOAK_SHAPES: [&str; 7] = [
+    "plane",
+    "cube",
+    "sphere",
+    "cylinder",
+    "torus",
+    "disk",
+    "icosahedron",
+];
+const SOAK_SIZES: [&str; 5] = ["640x480", "1x1", "320x200", "800x600", "17x400"];
+
 /// The soak's script for `frames` frames over `techniques`. Up to `settle`, a sweep that builds
 /// every pipeline the walk can ask for (each technique with every combination of the switches that
 /// pick a permutation or pipeline state: self-shadow, alpha test, double-siding, specular and AO
@@ -327,12 +339,29 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
                     "normal"
                 }
             ));
-            frame += 2;
+            frame += 1;
         }
     }
     for key in switches {
         steps.push(format!("{frame}:material.{key}=false"));
     }
+    // Every shape, size and post switch once, so the heaps reach the sizes the walk needs
+    // (a sphere's mesh, an 800x600 swapchain) before memory is judged.
+    for shape in SOAK_SHAPES {
+        steps.push(format!("{frame}:model.shape={shape}"));
+        steps.push(format!("{frame}:model.tiling=8"));
+        frame += 2;
+    }
+    for size in SOAK_SIZES {
+        steps.push(format!("{frame}:size={size}"));
+        steps.push(format!("{frame}:settings.split=normal"));
+        steps.push(format!("{frame}:settings.fxaa=true"));
+        steps.push(format!("{frame}:settings.greyscale=true"));
+        frame += 2;
+    }
+    steps.push(format!("{frame}:scene={}", preset.display()));
+    steps.push(format!("{frame}:size=640x480"));
+    frame += 1;
     assert!(frame < settle, "the sweep needs {frame} frames");
     let mut state = 0x2545_f491_4f6c_dd1du64;
     let mut next = move || {
@@ -378,19 +407,10 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
                 steps.push(at(format!("light0.{}={value}", p.key)));
             }
             65..=74 => {
-                let shapes = [
-                    "plane",
-                    "cube",
-                    "sphere",
-                    "cylinder",
-                    "torus",
-                    "disk",
-                    "icosahedron",
-                ];
                 steps.push(at(match next() % 3 {
                     0 => format!(
                         "model.shape={}",
-                        shapes[(next() % shapes.len() as u64) as usize]
+                        SOAK_SHAPES[(next() % SOAK_SHAPES.len() as u64) as usize]
                     ),
                     1 => format!("model.tiling={}", 1 + next() % 8),
                     _ => format!("model.position=0,{},0", unit(next()) - 0.5),
@@ -409,10 +429,9 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
                 steps.push(at(format!("settings.split={split}")));
             }
             _ => {
-                let sizes = ["640x480", "1x1", "320x200", "800x600", "17x400"];
                 steps.push(at(format!(
                     "size={}",
-                    sizes[(next() % sizes.len() as u64) as usize]
+                    SOAK_SIZES[(next() % SOAK_SIZES.len() as u64) as usize]
                 )));
             }
         }
@@ -442,8 +461,8 @@ fn random_value(kind: tmtechs::app::params::Kind, next: &mut impl FnMut() -> u64
 
 /// Runs the soak for `frames` frames over `techniques` and checks its memory log: after the first
 /// `settle` frames the pipeline cache stays within its bound, the GPU allocator's bytes grow by no
-/// more than 5%, and resident memory by no more than `resident_growth` (a fraction) past its peak
-/// in the first half.
+/// more than 5%, and resident memory by no more than `resident_growth` (a fraction), both against
+/// their values at `settle`.
 fn soak(frames: u64, settle: u64, techniques: &[Technique], resident_growth: f64) {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR"));
     let log = dir.join(format!("soak-{frames}.log"));
@@ -451,7 +470,9 @@ fn soak(frames: u64, settle: u64, techniques: &[Technique], resident_growth: f64
     let mut args: Vec<String> = ["--preset", "pom", "--size", "640x480", "--frames"]
         .map(String::from)
         .to_vec();
-    args.push(frames.to_string());
+    // One frame past the last sample: the screenshot on the last frame (its readback and PNG
+    // encoding) comes after the memory log's last line, not in it.
+    args.push((frames + 1).to_string());
     args.push("--memory-log".into());
     args.push(log.display().to_string());
     for step in soak_script(frames, settle, techniques) {
@@ -461,47 +482,44 @@ fn soak(frames: u64, settle: u64, techniques: &[Technique], resident_growth: f64
     let refs: Vec<&str> = args.iter().map(String::as_str).collect();
     let (_, img) = view_validated(&format!("soak-{frames}"), &refs);
     assert!(img.width() > 0);
-    // frame, resident bytes, GPU allocator bytes, pipelines
-    let samples: Vec<[u64; 4]> = std::fs::read_to_string(&log)
+    // frame, resident bytes, GPU allocator bytes, pipelines, Rust heap bytes
+    let samples: Vec<[u64; 5]> = std::fs::read_to_string(&log)
         .expect("the memory log")
         .lines()
         .map(|l| {
             let v: Vec<u64> = l.split_whitespace().map(|x| x.parse().unwrap()).collect();
-            [v[0], v[1], v[2], v[3]]
+            [v[0], v[1], v[2], v[3], v[4]]
         })
         .collect();
     assert_eq!(samples.len() as u64, frames / 100, "{samples:?}");
-    eprintln!("soak of {frames} frames: frame, resident MiB, GPU MiB, pipelines");
-    for [f, r, g, p] in &samples {
+    eprintln!("soak of {frames} frames: frame, resident MiB, GPU MiB, pipelines, Rust heap MiB");
+    for [f, r, g, p, h] in &samples {
         let mib = |b: u64| b as f64 / 1048576.0;
-        eprintln!("  {f} {:.1} {:.1} {p}", mib(*r), mib(*g));
+        eprintln!("  {f} {:.1} {:.1} {p} {:.2}", mib(*r), mib(*g), mib(*h));
     }
-    let after: Vec<&[u64; 4]> = samples.iter().filter(|s| s[0] >= settle).collect();
+    let after: Vec<&[u64; 5]> = samples.iter().filter(|s| s[0] >= settle).collect();
     assert!(after.len() >= 3, "too few samples after frame {settle}");
+    // After the settling frames each figure stays within its growth of its value then: the GPU
+    // allocator's bytes and our own heap (no driver noise in either) 5%, resident memory
+    // `resident_growth` (the rule: 5% in the long run).
+    let columns = [
+        (2, "GPU memory", 0.05),
+        (4, "the Rust heap", 0.05),
+        (1, "resident memory", resident_growth),
+    ];
     for s in &after {
         // The pipeline cache is bounded (the plan's own pipelines come on top: a few).
         let bound = (tmtechs::render::PIPELINE_CACHE + 4) as u64;
         assert!(s[3] <= bound, "{} pipelines cached by frame {}", s[3], s[0]);
-        assert!(
-            s[2] as f64 <= after[0][2] as f64 * 1.05,
-            "GPU memory grew from {} to {} bytes by frame {}",
-            after[0][2],
-            s[2],
-            s[0]
-        );
-    }
-    // Resident memory is noisy (the driver's and the layer's C heaps fill and shrink), so the
-    // second half of the samples is compared with the peak of the first half: a leak grows past
-    // every earlier peak.
-    let (early, late) = after.split_at(after.len() / 2);
-    let peak = early.iter().map(|s| s[1]).max().unwrap();
-    for s in late {
-        assert!(
-            s[1] as f64 <= peak as f64 * (1.0 + resident_growth),
-            "resident memory grew to {} bytes by frame {}, above the earlier peak {peak}",
-            s[1],
-            s[0]
-        );
+        for (column, what, growth) in columns {
+            assert!(
+                s[column] as f64 <= after[0][column] as f64 * (1.0 + growth),
+                "{what} grew from {} to {} bytes by frame {}",
+                after[0][column],
+                s[column],
+                s[0]
+            );
+        }
     }
 }
 
@@ -514,9 +532,9 @@ fn viewer_soak_shows_no_memory_growth() {
         .and_then(|v| v.parse().ok())
         .unwrap_or(600);
     if frames >= 1000 {
-        soak(frames, 1000, &Technique::COMPILED, 0.05);
+        soak(frames, 500, &Technique::COMPILED, 0.05);
     } else {
-        // The short run allows 25% past the earlier peak: the driver's and the layer's C heaps
+        // The short run allows 25%: the driver's and the layer's C heaps
         // step by tens of MiB (see tests/memory.rs); the long run holds 5%.
         let some = [Technique::Normal, Technique::Pom, Technique::Relief];
         soak(frames, 300, &some, 0.25);

@@ -66,8 +66,10 @@ pub struct ViewerOptions {
     /// Save the last frame (with the panels) here.
     pub screenshot: Option<PathBuf>,
     /// Every [`MEMORY_LOG_EVERY`] frames, append `frame resident_bytes gpu_allocated_bytes
-    /// pipelines` here (resident: anonymous, [`resident_bytes`]) (for soak tests: memory that grows over a long session is a leak, unless
-    /// it is the pipeline cache filling, which the last column shows).
+    /// pipelines rust_heap_bytes` here (resident: anonymous, [`resident_bytes`]; the Rust heap:
+    /// [`crate::heap::live_bytes`]), for soak tests: memory that grows over a long session is a
+    /// leak, unless it is the pipeline cache filling (the pipelines column), and the Rust heap
+    /// column tells our own allocations from the driver's and the layer's.
     pub memory_log: Option<PathBuf>,
     pub script: Vec<(u64, ScriptAction)>,
 }
@@ -378,11 +380,12 @@ impl Viewer {
         if self.frames.is_multiple_of(MEMORY_LOG_EVERY) {
             if let (Some(log), Some(gpu)) = (&self.options.memory_log, &self.gpu) {
                 let line = format!(
-                    "{} {} {} {}\n",
+                    "{} {} {} {} {}\n",
                     self.frames,
                     resident_bytes(),
                     gpu.device.allocated_bytes(),
-                    gpu.renderer.pipeline_count()
+                    gpu.renderer.pipeline_count(),
+                    crate::heap::live_bytes()
                 );
                 let written = std::fs::OpenOptions::new()
                     .create(true)

@@ -108,6 +108,7 @@ fn read(path: &Path) -> Result<Vec<tobj::Material>, String> {
             return Err(format!("{}:{line}: not UTF-8 text", path.display()));
         }
     };
+    let text = &colours_with_three_numbers(text).map_err(|e| format!("{}:{e}", path.display()))?;
     let parse = |text: &str| tobj::load_mtl_buf(&mut text.as_bytes());
     match parse(text) {
         Ok((materials, _)) => Ok(materials),
@@ -117,6 +118,35 @@ fn read(path: &Path) -> Result<Vec<tobj::Material>, String> {
             Err(format!("{}{at}: {e}", path.display()))
         }
     }
+}
+
+/// The MTL colour statements (`Ka`, `Kd`, `Ks`, `Ke`) with three numbers each, as tobj needs
+/// (it panics on fewer). One number is a grey, as the MTL specification has it (`Kd 0.8` is
+/// `Kd 0.8 0.8 0.8`); none or two is an error naming the line.
+fn colours_with_three_numbers(text: &str) -> Result<String, String> {
+    let mut out = String::with_capacity(text.len() + 16);
+    for (i, line) in text.split_inclusive('\n').enumerate() {
+        let mut words = line.split_whitespace();
+        let key = words.next();
+        if !matches!(key, Some("Ka" | "Kd" | "Ks" | "Ke")) {
+            out.push_str(line);
+            continue;
+        }
+        let key = key.unwrap_or_default();
+        let values: Vec<&str> = words.take(3).collect();
+        match values[..] {
+            [grey] => out.push_str(&format!("{key} {grey} {grey} {grey}\n")),
+            [_, _, _] => out.push_str(line),
+            _ => {
+                return Err(format!(
+                    "{}: `{key}` has {} numbers; it takes three (r g b) or one (a grey)",
+                    i + 1,
+                    values.len()
+                ))
+            }
+        }
+    }
+    Ok(out)
 }
 
 fn convert(m: &tobj::Material, mtl: &Path, warnings: &mut Vec<String>) -> ObjMaterial {

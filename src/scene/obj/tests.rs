@@ -376,3 +376,35 @@ fn sponza_loads_with_its_materials() {
     );
     assert_frames(&scene);
 }
+
+#[test]
+fn mtl_colours_take_one_number_as_a_grey_and_reject_two() {
+    // tobj panics on a colour with fewer than three numbers (the OBJ fuzz target found `Ke`
+    // alone); one number is a grey in the MTL specification.
+    let dir = TempDir::new("obj", "mtl-colours");
+    let obj = "mtllib m.mtl\nusemtl A\nv 0 0 0\nv 1 0 0\nv 0 0 -1\nf 1 2 3\n";
+    dir.file("m.mtl", "newmtl A\nKd 0.25\nKe\n");
+    let scene = load(&dir.file("m.obj", obj));
+    assert!(scene.materials.is_empty(), "{:?}", scene.materials.len());
+    assert!(
+        scene
+            .warnings
+            .iter()
+            .any(|w| w.contains("m.mtl:3: `Ke` has 0 numbers")),
+        "{:?}",
+        scene.warnings
+    );
+    dir.file("m.mtl", "newmtl A\nKd 0.25\nKs 1 2\n");
+    let scene = load(&dir.file("m.obj", obj));
+    assert!(
+        scene
+            .warnings
+            .iter()
+            .any(|w| w.contains("m.mtl:3: `Ks` has 2 numbers")),
+        "{:?}",
+        scene.warnings
+    );
+    dir.file("m.mtl", "newmtl A\nKd 0.25\n");
+    let scene = load(&dir.file("m.obj", obj));
+    assert_eq!(scene.materials[0].diffuse, [0.25; 3]);
+}
