@@ -18,6 +18,16 @@ fn the_quick_stability_suite_passes() {
     for r in results.iter().filter(|r| r.case.view_deg == 89.9) {
         assert!(r.covered > 0, "{}", r.case.name);
     }
+    // Loop caps are a guard, not a limit normal cases reach: at most 1% of any case's pixels.
+    for r in &results {
+        let caps = r.samples.map_or(0.0, |c| c.cap_hits);
+        assert!(
+            caps <= 0.01,
+            "{}: {:.1}% of pixels hit a loop cap",
+            r.case.name,
+            100.0 * caps
+        );
+    }
     assert!(out.join("stability.json").exists() && out.join("stability.md").exists());
     gpu.finish();
 }
@@ -38,6 +48,7 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
                         format!("material.min_layers={layers}"),
                         format!("material.max_layers={layers}"),
                     ],
+                    scene: None,
                 };
                 let r = stability::run_case(&gpu.device, &case, 128, 96, None).unwrap();
                 let mean = r.error.expect("a plane case")[0];

@@ -13,4 +13,5 @@ pub mod rounds;
 pub mod run;
 pub mod sets;
 pub mod stability;
+pub mod stability_inputs;
 pub mod stats;

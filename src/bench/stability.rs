@@ -6,14 +6,16 @@
 //! height field at the base height scale, then varies one factor at a time around a base case (POM
 //! on the bricks at 60 degrees); `--quick` keeps a representative subset that runs in seconds.
 
+use super::cost::{sample_cost, SampleCost};
 use super::ground_truth::MeasuredPlane;
 use super::metrics::uv_errors;
 use super::run::{default_scene, view_camera};
+use super::stability_inputs;
 use super::stats::percentile_sorted;
 use crate::permutation::Technique;
 use crate::render::headless::Headless;
 use crate::render::tess_budget;
-use crate::scene::{overrides, texgen, Scene};
+use crate::scene::{overrides, shared_data, texgen, xml, Scene};
 use crate::vk::debug::MessageCounts;
 use crate::vk::Device;
 use serde::Serialize;
@@ -30,8 +32,12 @@ pub struct Case {
     pub name: String,
     pub technique: &'static str,
     pub view_deg: f64,
-    /// `--set` assignments on the benchmark's scene.
+    /// `--set` assignments on the benchmark's scene (or on `scene`'s).
     pub set: Vec<String>,
+    /// A scene file drawn instead of the benchmark's plane (the OBJ inputs of
+    /// `stability_inputs`), from its own camera: the view and the plane's base assignments do not
+    /// apply, nor does the oracle.
+    pub scene: Option<String>,
 }
 
 /// What a case measured, and its verdict.
@@ -52,6 +58,9 @@ pub struct CaseResult {
     /// judged: one frame's time on a shared CPU is too noisy for a rule).
     pub cost_vs_normal: Option<f64>,
     pub triangles: Option<u64>,
+    /// Height-map reads per covered pixel and the share of covered pixels whose loop stopped at
+    /// its cap (the cost counters), reported, not judged.
+    pub samples: Option<SampleCost>,
     /// The tessellation triangle budget, where the case tessellates.
     pub budget: Option<u64>,
     /// Validation errors and warnings while the case ran.
@@ -79,7 +88,66 @@ fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Ca
         technique: technique.name(),
         view_deg,
         set,
+        scene: None,
     }
+}
+
+/// The height fields of the full product beyond the generated sets: a 1x1 map, the 16-bit ramp
+/// and a real set whose side is no power of two (490), as (label, assignments).
+fn extra_fields() -> Vec<(&'static str, Vec<String>)> {
+    let inputs = stability_inputs::dir();
+    let cheese = shared_data::assets_dir().join("godot-cheese");
+    let file = |dir: &Path, name: &str| dir.join(name).display().to_string();
+    vec![
+        (
+            "1x1 map",
+            vec![
+                "material.textures=bricks".into(),
+                "material.texture_size=1".into(),
+            ],
+        ),
+        (
+            "16-bit ramp",
+            vec![format!(
+                "material.height={}",
+                file(&inputs, stability_inputs::RAMP16)
+            )],
+        ),
+        (
+            "490x490 real set",
+            vec![
+                format!(
+                    "material.colour={}",
+                    file(&cheese, "texture_cheese_albedo.png")
+                ),
+                format!(
+                    "material.normal={}",
+                    file(&cheese, "texture_cheese_normal.png")
+                ),
+                "material.normal_y=gl".into(),
+                format!(
+                    "material.height={}",
+                    file(&cheese, "texture_cheese_depth.png")
+                ),
+                "material.height_kind=depth".into(),
+            ],
+        ),
+    ]
+}
+
+/// The OBJ cases: each input model drawn by the techniques that read its tangent frames or
+/// normals in different ways.
+fn obj_cases(techniques: &[Technique]) -> Vec<Case> {
+    let mut all = Vec::new();
+    for (file, what) in stability_inputs::OBJ_SCENES {
+        for &t in techniques {
+            let mut c = case(format!("{} {what}", t.name()), t, 0.0, &[]);
+            c.set.clear();
+            c.scene = Some(stability_inputs::dir().join(file).display().to_string());
+            all.push(c);
+        }
+    }
+    all
 }
 
 /// The cases of the full suite, or of the quick one.
@@ -89,17 +157,19 @@ pub fn cases(quick: bool) -> Vec<Case> {
         true => (&[0.0, 89.9], &["bricks"]),
         false => (&VIEWS_DEG, &texgen::NAMES),
     };
+    let mut fields: Vec<(&str, Vec<String>)> = fields
+        .iter()
+        .map(|f| (*f, vec![format!("material.textures={f}")]))
+        .collect();
+    if !quick {
+        fields.extend(extra_fields());
+    }
     let mut all = Vec::new();
     for &t in &Technique::ALL {
-        for &field in fields {
+        for (field, set) in &fields {
             for &view in views {
                 let name = format!("{} {field} {view} deg", t.name());
-                all.push(case(
-                    name,
-                    t,
-                    view,
-                    &s(&[&format!("material.textures={field}")]),
-                ));
+                all.push(case(name, t, view, set));
             }
         }
     }
@@ -166,6 +236,22 @@ pub fn cases(quick: bool) -> Vec<Case> {
             Technique::Pom,
             s(&["model.tiling=1000", "material.texture_size=8192"]),
         ));
+        single.push((
+            "16384-wide map",
+            Technique::Pom,
+            vec![format!(
+                "material.height={}",
+                stability_inputs::dir()
+                    .join(stability_inputs::WIDE)
+                    .display()
+            )],
+        ));
+        // The eye exactly on the polygon, looking down through it.
+        single.push((
+            "eye on the polygon",
+            Technique::Pom,
+            s(&["camera.eye=0,0,1", "camera.target=0,-1,0"]),
+        ));
         // The eye inside the relief volume: below the polygon, above the floor (0.16 units down).
         single.push((
             "eye in the relief",
@@ -210,6 +296,17 @@ pub fn cases(quick: bool) -> Vec<Case> {
         let name = format!("{} {label} ({})", t.name(), set.join(" "));
         all.push(case(name, t, 60.0, &set));
     }
+    all.extend(match quick {
+        true => obj_cases(&[Technique::Tessellation]),
+        false => obj_cases(&[
+            Technique::Normal,
+            Technique::Pom,
+            Technique::Relief,
+            Technique::MaxMip,
+            Technique::Displacement,
+            Technique::Tessellation,
+        ]),
+    });
     all
 }
 
@@ -219,15 +316,24 @@ pub fn cases(quick: bool) -> Vec<Case> {
 const BASE: [&str; 2] = ["model.scale=20,20,20", "model.tiling=20"];
 
 fn scene_of(case: &Case) -> Result<Scene, String> {
-    let mut scene = default_scene();
     let technique = Technique::COMPILED
         .into_iter()
         .find(|t| t.name() == case.technique)
         .ok_or_else(|| format!("no technique `{}`", case.technique))?;
+    let (mut scene, base): (Scene, &[&str]) = match &case.scene {
+        Some(path) => (
+            xml::load_scene(Path::new(path)).map_err(|e| format!("{}: {e}", case.name))?,
+            &[],
+        ),
+        None => {
+            let mut scene = default_scene();
+            // The view first, so that a case may place the camera itself.
+            scene.camera = view_camera(&scene.camera, case.view_deg);
+            (scene, &BASE)
+        }
+    };
     scene.set_technique(technique);
-    // The view first, so that a case may place the camera itself.
-    scene.camera = view_camera(&scene.camera, case.view_deg);
-    let assignments = BASE
+    let assignments = base
         .iter()
         .copied()
         .chain(case.set.iter().map(String::as_str));
@@ -258,10 +364,11 @@ pub fn run_case(
     headless.render(&scene).map_err(|e| e.to_string())?;
     let timings = headless.render(&scene).map_err(|e| e.to_string())?;
     let hdr = headless.read_hdr().map_err(|e| e.to_string())?;
-    let uv = headless
-        .read_uv()
+    let measured = headless
+        .read_measure()
         .map_err(|e| e.to_string())?
         .unwrap_or_default();
+    let uv: Vec<[f32; 2]> = measured.iter().map(|m| m.uv).collect();
     let budget = headless.renderer.tess_budget().map(|f| f.budget);
     let bg = scene.settings.background;
     let covered = hdr
@@ -292,6 +399,7 @@ pub fn run_case(
         gpu_ms: timings.map(|t| t.scene_ms),
         cost_vs_normal: None,
         triangles: timings.and_then(|t| t.primitives),
+        samples: (!measured.is_empty()).then(|| sample_cost(&measured)),
         budget: budget.or(scene
             .materials
             .iter()
@@ -344,8 +452,8 @@ pub fn table(results: &[CaseResult]) -> String {
     let mut sorted: Vec<&CaseResult> = results.iter().collect();
     sorted.sort_by_key(|r| r.pass);
     let mut md = String::from(
-        "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | GPU ms | x normal | triangles | wall s |\n\
-         |---|---|---|---|---|---|---|---|\n",
+        "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | samples/px mean / max | loop caps | GPU ms | x normal | triangles | wall s |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
     );
     for r in sorted {
         let error = r
@@ -361,8 +469,15 @@ pub fn table(results: &[CaseResult]) -> String {
                 file_name(&r.case.name)
             ),
         };
+        let (samples, caps) = match r.samples {
+            Some(c) => (
+                format!("{:.1} / {:.0}", c.mean, c.max),
+                format!("{:.2}%", 100.0 * c.cap_hits),
+            ),
+            None => ("-".into(), "-".into()),
+        };
         md += &format!(
-            "| {name} | {} | {}, {} | {error} | {} | {} | {} | {:.2} |\n",
+            "| {name} | {} | {}, {} | {error} | {samples} | {caps} | {} | {} | {} | {:.2} |\n",
             if r.pass {
                 "pass".into()
             } else {
@@ -379,12 +494,24 @@ pub fn table(results: &[CaseResult]) -> String {
     md
 }
 
-/// The height field a case draws (`material.textures=...`, the bricks unless it says otherwise).
-fn field_of(case: &Case) -> &str {
-    case.set
+/// The height field a case draws: its assignments that pick maps (the bricks when it has none),
+/// and its scene file if it has one.
+fn field_of(case: &Case) -> String {
+    let maps: Vec<&str> = case
+        .set
         .iter()
-        .find_map(|a| a.strip_prefix("material.textures="))
-        .unwrap_or("bricks")
+        .filter(|a| {
+            ["textures=", "texture_size=", "height="]
+                .iter()
+                .any(|k| a.starts_with(&format!("material.{k}")))
+        })
+        .map(String::as_str)
+        .collect();
+    match (&case.scene, maps.is_empty()) {
+        (Some(scene), _) => scene.clone(),
+        (None, true) => "material.textures=bricks".into(),
+        (None, false) => maps.join(" "),
+    }
 }
 
 /// Fills `cost_vs_normal`: each case's GPU time over that of normal mapping at its view and field.
@@ -392,12 +519,12 @@ fn relate_costs(results: &mut [CaseResult]) {
     let baselines: Vec<(f64, String, f64)> = results
         .iter()
         .filter(|r| r.case.technique == Technique::Normal.name())
-        .filter_map(|r| Some((r.case.view_deg, field_of(&r.case).to_string(), r.gpu_ms?)))
+        .filter_map(|r| Some((r.case.view_deg, field_of(&r.case), r.gpu_ms?)))
         .collect();
     for r in results.iter_mut() {
         let base = baselines
             .iter()
-            .find(|(view, field, _)| *view == r.case.view_deg && field == field_of(&r.case));
+            .find(|(view, field, _)| *view == r.case.view_deg && *field == field_of(&r.case));
         r.cost_vs_normal = match (r.gpu_ms, base) {
             (Some(ms), Some((_, _, base))) if *base > 0.0 => Some(ms / base),
             _ => None,
@@ -430,6 +557,7 @@ pub fn run(
 ) -> Result<Vec<CaseResult>, String> {
     let images = out_dir.join("images");
     std::fs::create_dir_all(&images).map_err(|e| format!("{}: {e}", images.display()))?;
+    stability_inputs::write()?;
     let all = cases(quick);
     let mut results = Vec::new();
     for (i, case) in all.iter().enumerate() {
@@ -502,6 +630,7 @@ mod tests {
             gpu_ms: Some(1.0),
             cost_vs_normal: None,
             triangles: Some(2),
+            samples: None,
             budget: None,
             validation_messages: 0,
             wall_s: 0.1,
@@ -540,6 +669,7 @@ mod tests {
 
     #[test]
     fn every_case_reads_as_a_scene() {
+        stability_inputs::write().unwrap();
         for c in cases(false) {
             scene_of(&c).unwrap_or_else(|e| panic!("{e}"));
         }
