@@ -31,6 +31,8 @@ layout(location = 0) out vec4 out_colour;
 // The final texture coordinate (xy), compared with the exact oracle by the benchmark, and the
 // pixel's cost: height-map reads (z) and loop-cap hits (w) (cost.glsl).
 layout(location = 1) out vec4 out_measure;
+// The scene material index of the surface, attributing each pixel's error to its material.
+layout(location = 2) out uint out_material;
 #endif
 
 // Masked materials keep the fragments whose colour-map alpha reaches this (the glTF default).
@@ -143,5 +145,6 @@ void main() {
     out_colour = vec4(colour, 1.0);
 #ifdef MEASURE
     out_measure = vec4(uv, float(height_samples), float(loop_caps));
+    out_material = uint(draw.normal_matrix[3].x);
 #endif
 }

@@ -28,5 +28,6 @@ layout(std140, set = 0, binding = 0) uniform FrameBlock {
 
 layout(push_constant) uniform DrawBlock {
     mat4 model;
-    mat4 normal_matrix;  // inverse transpose of the model matrix (upper 3x3 used)
+    mat4 normal_matrix;  // inverse transpose of the model matrix (upper 3x3 used); column 3's x
+                         // is the draw's material index (DrawPush::new)
 } draw;

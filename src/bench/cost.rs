@@ -78,6 +78,7 @@ mod tests {
             uv: [u, 0.5],
             samples,
             loop_caps: caps,
+            material: 0,
         };
         let m = [
             px(f32::NAN, 0.0, 0.0),

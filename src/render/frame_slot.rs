@@ -1,6 +1,7 @@
 //! What each frame in flight owns: its frame uniforms and their descriptor set, and its queries.
 //! A slot may be rewritten only after the GPU has finished the frame that last used it.
 
+use super::material_times::MaterialTimes;
 use super::uniforms::FrameUniforms;
 use super::{PassTimings, SurfaceLayouts};
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool};
@@ -15,6 +16,8 @@ pub struct FrameSlot {
     pub set: vk::DescriptorSet,
     pub timestamps: Option<TimestampQueries>,
     pub statistics: Option<PipelineStatistics>,
+    /// The timestamps of each material's draws, while the renderer times materials.
+    pub materials: Option<MaterialTimes>,
     _pool: DescriptorPool,
 }
 
@@ -33,6 +36,7 @@ impl FrameSlot {
             // every frame, so reading them never waits on an unwritten query.
             timestamps: TimestampQueries::new(device, 4).ok(),
             statistics: PipelineStatistics::new(device)?,
+            materials: None,
             _pool: pool,
         })
     }

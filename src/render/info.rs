@@ -5,7 +5,7 @@
 //! on it.
 
 use super::scene_gpu::SceneGpu;
-use super::targets::{DEPTH_FORMAT, HDR_FORMAT, UV_FORMAT};
+use super::targets::{DEPTH_FORMAT, HDR_FORMAT, MATERIAL_FORMAT, UV_FORMAT};
 use super::Renderer;
 use crate::permutation::Technique;
 use crate::scene::Scene;
@@ -195,6 +195,7 @@ impl SceneInfo {
         ];
         if plan.measure {
             scene_attachments.push(format!("measured uv and cost {UV_FORMAT:?}"));
+            scene_attachments.push(format!("material id {MATERIAL_FORMAT:?}"));
         }
         let tone_map = if scene.settings.aces { "aces" } else { "clamp" };
         SceneInfo {
@@ -222,7 +223,7 @@ impl SceneInfo {
                     .sum(),
                 targets: targets.hdr.memory_bytes()
                     + targets.depth.memory_bytes()
-                    + targets.uv.as_ref().map_or(0, |uv| uv.memory_bytes()),
+                    + targets.measurement().map(|m| m.memory_bytes()).sum::<u64>(),
             },
             textures,
             not_loaded: content

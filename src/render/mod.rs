@@ -9,6 +9,7 @@ pub mod gpu_material;
 pub mod gpu_mesh;
 pub mod headless;
 pub mod info;
+pub mod material_times;
 pub mod pipelines;
 pub mod plan;
 pub mod post;
@@ -136,6 +137,8 @@ pub struct Renderer {
     warned: HashSet<String>,
     /// The triangle budget of tessellation: the last frame's fit.
     tess_budget: tess_budget::BudgetState,
+    /// Whether frames write each material's timestamps (`time_materials`).
+    time_materials: bool,
     device: Arc<Device>,
 }
 
@@ -198,6 +201,7 @@ impl Renderer {
             built_from: scene.clone(),
             warned: HashSet::new(),
             tess_budget: Default::default(),
+            time_materials: false,
             device: device.clone(),
         };
         renderer.warn_conventions();
@@ -374,10 +378,15 @@ impl Renderer {
             .iter_mut()
             .map(|m| m.set_for(slot))
             .collect();
+        let split = self.content.plan.is_split();
+        self.prepare_material_times(slot, split);
         let device = &self.device.raw;
         let slot = &self.frames[slot];
 
         if let Some(q) = &slot.statistics {
+            q.reset(cmd);
+        }
+        if let Some(q) = &slot.materials {
             q.reset(cmd);
         }
         if let Some(q) = &slot.timestamps {
@@ -396,9 +405,9 @@ impl Renderer {
                 ..ImageTransition::colour(t.depth.raw, state::UNDEFINED, state::DEPTH_ATTACHMENT)
             },
         ];
-        if let Some(uv) = &t.uv {
+        for image in t.measurement() {
             to_attachment.push(ImageTransition::colour(
-                uv.raw,
+                image.raw,
                 state::UNDEFINED,
                 state::COLOUR_ATTACHMENT,
             ));
@@ -406,7 +415,6 @@ impl Renderer {
         transition(device, cmd, &to_attachment);
 
         let bg = scene.settings.background;
-        let split = self.content.plan.is_split();
         // The split line is the middle of the area the scene is drawn in.
         let left = vk::Rect2D {
             offset: area.offset,
@@ -426,6 +434,7 @@ impl Renderer {
         let sets = DrawSets {
             frame: slot.set,
             materials: &material_sets,
+            times: slot.materials.as_ref(),
         };
         // SAFETY: cmd is recording; every handle bound below is owned by self and outlives the
         // submission (the caller waits before dropping or re-recording).
@@ -453,7 +462,7 @@ impl Renderer {
             };
             // Both halves write the colour attachments; the second pass reads the first's.
             let colour: Vec<_> = std::iter::once(&t.hdr)
-                .chain(&t.uv)
+                .chain(t.measurement())
                 .map(|image| {
                     ImageTransition::colour(
                         image.raw,
@@ -522,7 +531,13 @@ impl Renderer {
             device.cmd_set_scissor(cmd, 0, &[scissor]);
             // Draws are sorted by pipeline and material: bind each only when it changes.
             let (mut bound_pipeline, mut bound_material) = (None, None);
-            for draw in &self.content.draws {
+            let times = sets.times.filter(|_| !right_half);
+            if let Some(t) = times {
+                t.start(cmd);
+            }
+            let mut span = 0;
+            let draws = &self.content.draws;
+            for (index, draw) in draws.iter().enumerate() {
                 let key = match right_half {
                     true => plan.split_pipeline_of(draw.material),
                     false => None,
@@ -556,8 +571,49 @@ impl Renderer {
                 device.cmd_bind_vertex_buffers(cmd, 0, &[mesh.vertices.raw], &[0]);
                 device.cmd_bind_index_buffer(cmd, mesh.indices.raw, 0, vk::IndexType::UINT32);
                 device.cmd_draw_indexed(cmd, mesh.index_count, 1, 0, 0, 0);
+                if let (Some(t), true) = (times, material_times::ends_span(draws, index)) {
+                    t.end_span(cmd, span);
+                    span += 1;
+                }
             }
         }
+    }
+
+    /// Makes frames write each material's timestamps (the benchmark's time per material), or
+    /// stops them. A split view is not timed per material.
+    pub fn time_materials(&mut self, on: bool) {
+        self.time_materials = on;
+    }
+
+    /// GPU milliseconds per scene material of the frame last recorded with `slot`, when timing
+    /// materials; call after its submission has completed.
+    pub fn material_timings(&self, slot: usize) -> Result<Option<Vec<f64>>, VkError> {
+        self.frames[slot]
+            .materials
+            .as_ref()
+            .map(|m| m.read_ms())
+            .transpose()
+    }
+
+    /// Gives `slot` the material timestamps the current draws need (or none when not timing).
+    fn prepare_material_times(&mut self, slot: usize, split: bool) {
+        let frame = &mut self.frames[slot];
+        if !self.time_materials || split || frame.timestamps.is_none() {
+            frame.materials = None;
+            return;
+        }
+        let spans = material_times::spans(&self.content.draws);
+        let materials = self.content.materials.len();
+        if frame
+            .materials
+            .as_ref()
+            .is_some_and(|m| m.fits(&spans, materials))
+        {
+            return;
+        }
+        // A device with timestamps has them for this pool too; if creating it fails anyway, the
+        // frame goes untimed per material rather than failing.
+        frame.materials = material_times::MaterialTimes::new(&self.device, spans, materials).ok();
     }
 
     /// GPU times of the frame last recorded with `slot`; call after its submission has completed.
@@ -585,6 +641,8 @@ impl Renderer {
 struct DrawSets<'a> {
     frame: vk::DescriptorSet,
     materials: &'a [vk::DescriptorSet],
+    /// The material timestamps to write, when timing materials.
+    times: Option<&'a material_times::MaterialTimes>,
 }
 
 /// `area` inside an image of size `extent`, at least one pixel (a window's panel may leave the
@@ -620,7 +678,11 @@ pub unsafe fn begin_colour_pass(
     extent: vk::Extent2D,
     load: vk::AttachmentLoadOp,
 ) {
-    let attachment = [colour_attachment(view, load, [0.0; 4])];
+    let attachment = [colour_attachment(
+        view,
+        load,
+        vk::ClearColorValue { float32: [0.0; 4] },
+    )];
     let rendering = vk::RenderingInfo::default()
         .render_area(vk::Rect2D {
             offset: vk::Offset2D::default(),
@@ -656,17 +718,27 @@ unsafe fn begin_scene_rendering(
         vk::AttachmentLoadOp::LOAD
     };
     let bg = background;
+    let float = |c: [f32; 4]| vk::ClearColorValue { float32: c };
     let mut colour_attachments = vec![colour_attachment(
         targets.hdr.view,
         load,
-        [bg[0], bg[1], bg[2], 1.0],
+        float([bg[0], bg[1], bg[2], 1.0]),
     )];
     if let Some(uv) = &targets.uv {
         // NaN marks pixels that show no surface.
         colour_attachments.push(colour_attachment(
             uv.view,
             load,
-            [f32::NAN, f32::NAN, 0.0, 0.0],
+            float([f32::NAN, f32::NAN, 0.0, 0.0]),
+        ));
+    }
+    if let Some(material) = &targets.material {
+        colour_attachments.push(colour_attachment(
+            material.view,
+            load,
+            vk::ClearColorValue {
+                uint32: [targets::NO_MATERIAL; 4],
+            },
         ));
     }
     let depth_attachment = vk::RenderingAttachmentInfo::default()
@@ -692,16 +764,14 @@ unsafe fn begin_scene_rendering(
 fn colour_attachment(
     view: vk::ImageView,
     load: vk::AttachmentLoadOp,
-    clear: [f32; 4],
+    clear: vk::ClearColorValue,
 ) -> vk::RenderingAttachmentInfo<'static> {
     vk::RenderingAttachmentInfo::default()
         .image_view(view)
         .image_layout(vk::ImageLayout::COLOR_ATTACHMENT_OPTIMAL)
         .load_op(load)
         .store_op(vk::AttachmentStoreOp::STORE)
-        .clear_value(vk::ClearValue {
-            color: vk::ClearColorValue { float32: clear },
-        })
+        .clear_value(vk::ClearValue { color: clear })
 }
 
 /// Viewport and scissor over `area` (positive height: the projection flips y).

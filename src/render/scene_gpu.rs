@@ -249,7 +249,7 @@ impl SceneGpu {
             gpu.update(&MaterialUniforms::new(m, *bounds));
         }
         for draw in &mut self.draws {
-            draw.push = DrawPush::new(scene.models[draw.model].transform());
+            draw.push = DrawPush::new(scene.models[draw.model].transform(), draw.material);
         }
         self.plan.wireframe = scene.settings.wireframe;
     }
@@ -294,12 +294,12 @@ fn build_meshes(
     };
     let mut draws = Vec::new();
     for (i, model) in scene.models.iter().enumerate() {
-        let push = DrawPush::new(model.transform());
+        let transform = model.transform();
         let draw = |mesh, material| DrawItem {
             mesh,
             material,
             model: i,
-            push,
+            push: DrawPush::new(transform, material),
         };
         match &model.geometry {
             Geometry::Shape(desc) => {

@@ -1,5 +1,5 @@
 //! The scene pass's attachments: HDR colour, depth and (when measuring) the final texture
-//! coordinate and the cost per pixel.
+//! coordinate and the cost per pixel, and the index of the material each pixel shows.
 
 use crate::vk::{Device, Image, ImageDesc, VkResult};
 use ash::vk;
@@ -10,6 +10,11 @@ pub const DEPTH_FORMAT: vk::Format = vk::Format::D32_SFLOAT;
 /// The measurement attachment: final uv (xy, NaN where no surface), height-map reads (z) and
 /// loop-cap hits (w) per pixel (glsl/include/cost.glsl).
 pub const UV_FORMAT: vk::Format = vk::Format::R32G32B32A32_SFLOAT;
+/// The material-id attachment: the scene material index of the pixel's surface, `NO_MATERIAL`
+/// where none (the benchmark attributes pixels to materials with it).
+pub const MATERIAL_FORMAT: vk::Format = vk::Format::R32_UINT;
+/// The material id of a pixel that shows no surface (the attachment's clear value).
+pub const NO_MATERIAL: u32 = u32::MAX;
 
 /// Owns the scene pass's images.
 pub struct SceneTargets {
@@ -17,6 +22,8 @@ pub struct SceneTargets {
     pub depth: Image,
     /// Present only when measuring.
     pub uv: Option<Image>,
+    /// Present only when measuring.
+    pub material: Option<Image>,
 }
 
 impl SceneTargets {
@@ -39,15 +46,30 @@ impl SceneTargets {
             } else {
                 None
             },
+            material: if measure {
+                Some(Image::new(
+                    device,
+                    &ImageDesc::colour_target(w, h, MATERIAL_FORMAT, "material id"),
+                )?)
+            } else {
+                None
+            },
         })
     }
 
     /// Colour formats of the surface pipelines, in attachment order.
     pub fn colour_formats(measure: bool) -> &'static [vk::Format] {
         if measure {
-            &[HDR_FORMAT, UV_FORMAT]
+            &[HDR_FORMAT, UV_FORMAT, MATERIAL_FORMAT]
         } else {
             &[HDR_FORMAT]
         }
+    }
+}
+
+impl SceneTargets {
+    /// The measurement attachments, when measuring: measured uv, material id.
+    pub fn measurement(&self) -> impl Iterator<Item = &Image> {
+        self.uv.iter().chain(&self.material)
     }
 }

@@ -191,14 +191,17 @@ pub struct DrawPush {
 }
 
 impl DrawPush {
-    pub fn new(model: Mat4) -> Self {
+    /// The push constants of a draw of `model`'s transform with scene material `material`.
+    pub fn new(model: Mat4, material: usize) -> Self {
         let normal = model.inverse().transpose();
-        // Only the upper 3x3 is used; clear the translation row so the matrix is clean.
+        // Only the upper 3x3 is the normal matrix. The fourth column carries the draw's material
+        // index in x (exact as a float below 2^24), for the measurement permutation's material-id
+        // output: the block is already 128 bytes, the most push-constant space every device has.
         let normal = Mat4::from_cols(
             normal.x_axis.truncate().extend(0.0),
             normal.y_axis.truncate().extend(0.0),
             normal.z_axis.truncate().extend(0.0),
-            Vec4::W,
+            Vec4::new(material as f32, 0.0, 0.0, 1.0),
         );
         DrawPush {
             model: model.to_cols_array_2d(),
