@@ -4,6 +4,17 @@
 use super::fields::FieldError;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3};
 
+/// A named camera of a scene file (`<view name=... eye=... target=...>`): the benchmark measures
+/// a scene at its camera and at each of these.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedView {
+    pub name: String,
+    pub camera: Camera,
+}
+
+/// The name of the view from the scene's own `<camera>`.
+pub const SCENE_CAMERA_VIEW: &str = "camera";
+
 /// A look-at camera.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Camera {

@@ -247,6 +247,8 @@ pub struct Scene {
     pub source: String,
     pub settings: Settings,
     pub camera: Camera,
+    /// Further named cameras (`<view>` elements), for the benchmark; drawing uses `camera`.
+    pub views: Vec<camera::NamedView>,
     pub lights: Vec<Light>,
     pub materials: Vec<Material>,
     pub models: Vec<Model>,

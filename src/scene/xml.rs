@@ -15,7 +15,7 @@
 //! scene materials that the file's `<material>` elements may refine by name; what is missing inside
 //! an OBJ file (its MTL, a texture) is a warning in `Scene::warnings`, not an error.
 
-use super::camera::Camera;
+use super::camera::{Camera, NamedView, SCENE_CAMERA_VIEW};
 use super::fields::{self, Field, FieldError};
 use super::light::{self, Light, LightKind};
 use super::material::{Material, TextureSource};
@@ -50,7 +50,9 @@ pub enum SceneError {
 }
 
 /// The child elements of `<scene>`.
-const ELEMENTS: [&str; 6] = ["settings", "camera", "light", "material", "model", "stress"];
+const ELEMENTS: [&str; 7] = [
+    "settings", "camera", "view", "light", "material", "model", "stress",
+];
 
 /// The `<material>` attributes that make its textures a file set.
 const FILE_ATTRIBUTES: [&str; 8] = [
@@ -206,6 +208,7 @@ impl Reader<'_, '_> {
             source: self.file.into(),
             settings: Settings::default(),
             camera: Camera::default(),
+            views: Vec::new(),
             lights: Vec::new(),
             materials: Vec::new(),
             models: Vec::new(),
@@ -216,6 +219,8 @@ impl Reader<'_, '_> {
         // Materials and models are read after the rest, so that a model may come before its
         // material and a material may refine one that an OBJ file brings.
         let (mut material_nodes, mut placed) = (Vec::new(), Vec::new());
+        // Views after the camera, whose lens (field of view, near, far) they start from.
+        let mut view_nodes = Vec::new();
         for node in self.children(root)? {
             match node.tag_name().name() {
                 "settings" => {
@@ -238,6 +243,7 @@ impl Reader<'_, '_> {
                     }
                     scene.lights.push(self.light(node)?);
                 }
+                "view" => view_nodes.push(node),
                 "material" => material_nodes.push(node),
                 "model" | "stress" => placed.push(node),
                 other => {
@@ -250,6 +256,10 @@ impl Reader<'_, '_> {
                 let message = format!("unknown element `{name}`: <{parent}> has no child elements");
                 return Err(self.at_node(child, message));
             }
+        }
+        for node in view_nodes {
+            let view = self.view(node, &scene)?;
+            scene.views.push(view);
         }
         let mut objs = self.obj_files(&placed)?;
         // The file's own materials first, then those of its OBJ files, then refinements of those.
@@ -393,6 +403,29 @@ impl Reader<'_, '_> {
             Some(n) => format!("<{name} name=\"{n}\">"),
             None => format!("<{name}>"),
         }
+    }
+
+    /// A `<view>`: a name and the camera attributes that differ from the scene's `<camera>`.
+    fn view(&self, node: Node, scene: &Scene) -> Result<NamedView, SceneError> {
+        let Some(name) = node.attribute("name").map(str::trim) else {
+            let message = "a <view> needs a name=\"...\" (reports and --views name it)".into();
+            return Err(self.at_node(node, message));
+        };
+        let taken = name == SCENE_CAMERA_VIEW || scene.views.iter().any(|v| v.name == name);
+        if name.is_empty() || taken || name.contains([';', '=', '/']) {
+            let message = match taken {
+                true => format!("view name `{name}` is used twice (`camera` is the <camera>'s)"),
+                false => format!("view name `{name}` must be non-empty, without `;`, `=` or `/`"),
+            };
+            return Err(self.at_attribute(node, "name", message));
+        }
+        let mut camera = scene.camera;
+        self.fill(node, fields::CAMERA, &mut camera, &["name"])?;
+        self.checked(node, camera.check())?;
+        Ok(NamedView {
+            name: name.to_string(),
+            camera,
+        })
     }
 
     fn light(&self, node: Node) -> Result<Light, SceneError> {

@@ -396,3 +396,26 @@ fn stress_elements_make_grids_and_dense_meshes() {
         assert!(message.contains(needle), "`{message}` lacks `{needle}`");
     }
 }
+
+#[test]
+fn views_start_from_the_camera_whatever_the_order() {
+    let scene = parse(
+        r#"<scene>
+             <view name="low" eye="0,0.2,3"/>
+             <camera eye="0,1,2" target="0,0,0" fov_y="45"/>
+             <view name="wide" eye="1,1,1" target="0,0.5,0" fov_y="90"/>
+             <material name="m"/>
+             <model shape="plane"/>
+           </scene>"#,
+    )
+    .unwrap();
+    let names: Vec<&str> = scene.views.iter().map(|v| v.name.as_str()).collect();
+    assert_eq!(names, ["low", "wide"]);
+    let (low, wide) = (&scene.views[0].camera, &scene.views[1].camera);
+    assert_eq!((low.eye, low.target, low.fov_y_deg), (Vec3::new(0.0, 0.2, 3.0), Vec3::ZERO, 45.0));
+    assert_eq!((wide.target.y, wide.fov_y_deg), (0.5, 90.0));
+    // The drawn camera is the <camera>'s.
+    assert_eq!(scene.camera.eye, Vec3::new(0.0, 1.0, 2.0));
+    let reserved = parse(r#"<scene><view name="camera" eye="0,1,1"/></scene>"#).unwrap_err();
+    assert!(reserved.to_string().contains("used twice"), "{reserved}");
+}
