@@ -104,15 +104,10 @@ pub fn image_rmse(a: &[u8], b: &[u8]) -> f64 {
 /// Mean FLIP error (NVIDIA's perceptual metric, 0 = identical, 1 = maximal) of two RGBA8 sRGB
 /// images at the default viewing conditions (67 pixels per degree).
 pub fn image_flip(reference: &[u8], test: &[u8], width: u32, height: u32) -> f64 {
-    let rgb = |rgba: &[u8]| -> Vec<u8> {
-        rgba.chunks_exact(4)
-            .flat_map(|p| [p[0], p[1], p[2]])
-            .collect()
-    };
-    let reference = nv_flip::FlipImageRgb8::with_data(width, height, &rgb(reference));
-    let test = nv_flip::FlipImageRgb8::with_data(width, height, &rgb(test));
-    let error = nv_flip::flip(reference, test, nv_flip::DEFAULT_PIXELS_PER_DEGREE);
-    nv_flip::FlipPool::from_image(&error).mean() as f64
+    super::flip::mean_where(
+        &super::flip::flip_map(reference, test, width, height),
+        |_| true,
+    )
 }
 
 #[cfg(test)]

@@ -3,6 +3,7 @@
 
 pub mod chart;
 pub mod cost;
+pub mod flip;
 pub mod ground_truth;
 pub mod html;
 pub mod metrics;

@@ -412,7 +412,10 @@ fn views_start_from_the_camera_whatever_the_order() {
     let names: Vec<&str> = scene.views.iter().map(|v| v.name.as_str()).collect();
     assert_eq!(names, ["low", "wide"]);
     let (low, wide) = (&scene.views[0].camera, &scene.views[1].camera);
-    assert_eq!((low.eye, low.target, low.fov_y_deg), (Vec3::new(0.0, 0.2, 3.0), Vec3::ZERO, 45.0));
+    assert_eq!(
+        (low.eye, low.target, low.fov_y_deg),
+        (Vec3::new(0.0, 0.2, 3.0), Vec3::ZERO, 45.0)
+    );
     assert_eq!((wide.target.y, wide.fov_y_deg), (0.5, 90.0));
     // The drawn camera is the <camera>'s.
     assert_eq!(scene.camera.eye, Vec3::new(0.0, 1.0, 2.0));
