@@ -227,6 +227,11 @@ struct BenchArgs {
     /// A smoke run that finishes in seconds (two views, small image, few frames).
     #[arg(long)]
     quick: bool,
+    /// Views of a scene to measure, separated by `;`: `camera` (the scene's), a `<view>`'s name,
+    /// or NAME=EYE/TARGET (a new one, e.g. `low=-10,1,-4/0,1,-4`). Default: the camera and
+    /// every `<view>`. A scene run measures image error against the reference technique.
+    #[arg(long, value_delimiter = ';', value_name = "VIEW;VIEW;...")]
+    views: Vec<String>,
     /// Image size (default 320x240; 128x96 with --quick).
     #[arg(long, value_parser = parse_size)]
     size: Option<(u32, u32)>,
@@ -629,6 +634,7 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
         BenchConfig::full(out)
     };
     config.sweep = args.sweep;
+    config.views = args.views.clone();
     if args.scene.is_some() || args.preset.is_some() {
         config.scene = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
     }

@@ -9,7 +9,7 @@
 //! The ticks are chosen here, not by plotters: its log axis puts ticks only at round numbers, so a
 //! panel whose times fall within a narrow range had no labels at all.
 
-use super::report::BenchResult;
+use super::report::{BenchResult, ErrorKind};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -124,9 +124,14 @@ where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE)?;
-    let mut views: Vec<f64> = results.iter().map(|r| r.view_deg).collect();
-    views.sort_by(f64::total_cmp);
-    views.dedup();
+    // Views in the order the rows name them (the plane's angles come in order).
+    let mut views: Vec<&str> = Vec::new();
+    for r in results {
+        if !views.contains(&r.view.as_str()) {
+            views.push(&r.view);
+        }
+    }
+    let image_error = results.iter().any(|r| r.error == ErrorKind::ImageVsReference);
     let titled = root.titled(x.title, ("sans-serif", 24))?;
     // The legend gets a strip of its own on the right, so it never hides a point.
     let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
@@ -157,8 +162,11 @@ where
     let (y_ticks, y_decimals) = log_ticks(emin, emax);
     for (panel, (set, view)) in panels.iter().zip(&panels_of) {
         let caption = match set {
-            Some(set) => format!("{set}, {view} degrees"),
-            None => format!("{view} degrees from the normal"),
+            Some(set) => format!("{set}, {view}"),
+            None => match results.iter().find(|r| r.view == *view).map(|r| r.view_deg) {
+                Some(deg) if deg.is_finite() => format!("{deg} degrees from the normal"),
+                _ => format!("view {view}"),
+            },
         };
         let mut chart = ChartBuilder::on(panel)
             .caption(caption, ("sans-serif", 18))
@@ -172,7 +180,10 @@ where
         chart
             .configure_mesh()
             .x_desc(x.label)
-            .y_desc("mean texel error")
+            .y_desc(match image_error {
+                true => "mean FLIP against the reference",
+                false => "mean texel error",
+            })
             .x_label_formatter(&|v| tick_label(*v, x_decimals))
             .y_label_formatter(&|v| tick_label(*v, y_decimals))
             .light_line_style(WHITE.mix(0.0))
@@ -180,7 +191,7 @@ where
             .draw()?;
         let here: Vec<&BenchResult> = results
             .iter()
-            .filter(|r| r.view_deg == *view && set.as_ref().is_none_or(|s| &r.textures == s))
+            .filter(|r| r.view == *view && set.as_ref().is_none_or(|s| &r.textures == s))
             .collect();
         let point = |r: &BenchResult| ((x.value)(r), error_of(r));
         chart.draw_series(LineSeries::new(
@@ -239,7 +250,11 @@ where
 
 /// The chart's error value of a row (a log axis has no zero).
 fn error_of(r: &BenchResult) -> f64 {
-    r.uv_error_texels.mean.max(ERROR_FLOOR)
+    match r.error {
+        ErrorKind::UvOracle => r.uv_error_texels.mean,
+        ErrorKind::ImageVsReference => r.image_flip.unwrap_or(0.0),
+    }
+    .max(ERROR_FLOOR)
 }
 
 /// One technique's sweep of one parameter, in its order, with the labels of its two ends.
@@ -281,7 +296,7 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
 }
 
 /// The panels: one per view, or with several texture sets one per set and view (the set named).
-fn panel_keys(results: &[BenchResult], views: &[f64]) -> Vec<(Option<String>, f64)> {
+fn panel_keys<'a>(results: &[BenchResult], views: &[&'a str]) -> Vec<(Option<String>, &'a str)> {
     let mut sets: Vec<&String> = Vec::new();
     for r in results {
         if !sets.contains(&&r.textures) {
@@ -300,7 +315,7 @@ fn panel_keys(results: &[BenchResult], views: &[f64]) -> Vec<(Option<String>, f6
 /// for several.
 fn split_panels<DB: DrawingBackend>(
     area: &DrawingArea<DB, Shift>,
-    keys: &[(Option<String>, f64)],
+    keys: &[(Option<String>, &str)],
     views: usize,
 ) -> Vec<DrawingArea<DB, Shift>> {
     let columns = if keys.first().is_some_and(|k| k.0.is_some()) {

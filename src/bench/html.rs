@@ -5,7 +5,7 @@
 //! The page is written as well-formed XHTML (every element closed, only XML's five entities), so
 //! the tests read it back with an XML parser and check what it names.
 
-use super::report::{BenchReport, BenchResult, NOT_CONVERGED};
+use super::report::{BenchReport, BenchResult, ErrorKind, NOT_CONVERGED};
 use std::fmt::Write as _;
 use std::path::Path;
 
@@ -53,23 +53,7 @@ impl BenchReport {
         )
         .unwrap();
         writeln!(w, "<body>\n<h1>tmtechs benchmark</h1>").unwrap();
-        writeln!(
-            w,
-            "<p>Device <b>{}</b>, driver {}, Vulkan {}. {}x{} pixels. Scene: {}, texture {} \
-             ({}x{}), height scale {}. Wall time {:.1} s.</p>",
-            escape(&self.device),
-            escape(&self.driver),
-            escape(&self.api),
-            self.size[0],
-            self.size[1],
-            escape(&self.scene),
-            escape(&self.texture),
-            self.texture_size[0],
-            self.texture_size[1],
-            self.height_scale,
-            self.wall_seconds
-        )
-        .unwrap();
+        writeln!(w, "<p>{}</p>", escape(&self.header())).unwrap();
         writeln!(w, "<p>{}</p>", escape(&self.rounds_text())).unwrap();
         writeln!(
             w,
@@ -100,34 +84,63 @@ impl BenchReport {
             w,
             "<p>Rows on an orange background are {NOT_CONVERGED}. Error maps: texel error from 0 \
              (dark blue) to 4 or more texels (red); magenta where only one of the technique and \
-             the exact surface covers the pixel. Cost maps: height-map reads per pixel from 0 to \
-             128 or more.</p>"
+             the exact surface covers the pixel; on a scene (error against the reference) the \
+             error map is the FLIP map: FLIP per pixel from 0 (black) to 1 (light yellow). Cost \
+             maps: height-map reads per pixel from 0 to 128 or more.</p>"
         )
         .unwrap();
 
-        // The gallery: per view, every technique's picture, error map and cost map side by side.
-        let mut views: Vec<f64> = self.results.iter().map(|r| r.view_deg).collect();
-        views.sort_by(f64::total_cmp);
-        views.dedup();
-        for view in views {
-            writeln!(
-                w,
-                "<h2>{view} degrees from the normal</h2>\n<div class=\"view\">"
-            )
-            .unwrap();
-            for r in self.results.iter().filter(|r| r.view_deg == view) {
+        if self.results.iter().any(|r| !r.materials.is_empty()) {
+            writeln!(w, "<h2>Per material</h2>\n<table>").unwrap();
+            let header: Vec<String> = Self::MATERIAL_COLUMNS
+                .iter()
+                .map(|c| format!("<th>{}</th>", escape(c)))
+                .collect();
+            writeln!(w, "<tr>{}</tr>", header.concat()).unwrap();
+            for cells in self.material_cells() {
+                let cells: Vec<String> = cells
+                    .iter()
+                    .map(|c| format!("<td>{}</td>", escape(c)))
+                    .collect();
+                writeln!(w, "<tr>{}</tr>", cells.concat()).unwrap();
+            }
+            writeln!(w, "</table>").unwrap();
+        }
+
+        // The gallery: per view, every technique's picture, error map, FLIP map (when it is not
+        // the error map already) and cost map side by side.
+        for view in self.views() {
+            let first = self.results.iter().find(|r| r.view == view);
+            let title = match first.map(|r| r.view_deg).filter(|d| d.is_finite()) {
+                Some(deg) => format!("{deg} degrees from the normal"),
+                None => format!("view {view}"),
+            };
+            writeln!(w, "<h2>{}</h2>\n<div class=\"view\">", escape(&title)).unwrap();
+            for r in self.results.iter().filter(|r| r.view == view) {
                 let name = escape(&caption(r));
+                let error = match r.error {
+                    ErrorKind::UvOracle => format!("mean texel error {:.3}", r.uv_error_texels.mean),
+                    ErrorKind::ImageVsReference => format!(
+                        "mean FLIP {:.4} against the reference",
+                        r.image_flip.unwrap_or(0.0)
+                    ),
+                };
+                let flip = match &r.flip_map {
+                    Some(f) if *f != r.error_map => {
+                        format!("<img src=\"{}\" alt=\"{name}: FLIP map\"/>", escape(f))
+                    }
+                    _ => String::new(),
+                };
                 writeln!(
                     w,
                     "<figure><img src=\"{}\" alt=\"{name}\"/><img src=\"{}\" alt=\"{name}: error \
-                     map\"/><img src=\"{}\" alt=\"{name}: cost map\"/><figcaption>{name}: {:.3} ms, \
-                     {:.1} height reads per pixel, mean texel error {:.3}</figcaption></figure>",
+                     map\"/>{flip}<img src=\"{}\" alt=\"{name}: cost map\"/><figcaption>{name}: {:.3} \
+                     ms, {:.1} height reads per pixel, {error}</figcaption></figure>",
                     escape(&r.picture),
                     escape(&r.error_map),
                     escape(&r.cost_map),
                     r.gpu_ms.median,
                     r.samples_per_pixel.mean,
-                    r.uv_error_texels.mean
                 )
                 .unwrap();
             }
@@ -186,7 +199,10 @@ mod tests {
             assert!(images.contains(&r.picture) && images.contains(&r.error_map));
             assert!(images.contains(&r.cost_map));
         }
-        assert_eq!(images.len(), 1 + 3 * report.results.len());
+        for r in &report.results {
+            assert!(images.contains(r.flip_map.as_ref().unwrap()));
+        }
+        assert_eq!(images.len(), 1 + 4 * report.results.len());
         assert_eq!(rows.len(), 1 + report.results.len());
         assert!(rows.iter().all(|n| *n == BenchReport::TABLE_COLUMNS.len()));
         assert!(report.html().contains("class=\"not-converged\""));

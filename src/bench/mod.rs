@@ -12,6 +12,7 @@ pub mod outputs;
 pub mod report;
 pub mod rounds;
 pub mod run;
+pub mod scene_bench;
 pub mod sets;
 pub mod stability;
 pub mod stats;

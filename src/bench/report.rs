@@ -10,13 +10,59 @@ use std::collections::BTreeMap;
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// Which error a row has.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ErrorKind {
+    /// A plane: texture coordinates against the exact oracle (and the picture against the
+    /// reference technique's).
+    #[default]
+    UvOracle,
+    /// Any other scene: the picture against the same scene and view drawn with the reference
+    /// technique (RMSE, FLIP); no texel error.
+    ImageVsReference,
+}
+
+impl ErrorKind {
+    /// How the tables name it.
+    pub fn label(self) -> &'static str {
+        match self {
+            ErrorKind::UvOracle => "uv oracle",
+            ErrorKind::ImageVsReference => "image vs reference",
+        }
+    }
+}
+
+/// One material's share of a row (scene benchmark): the pixels that show it in the reference
+/// picture, the image error over them, and the GPU time of its draws.
+#[derive(Clone, Debug, Serialize)]
+pub struct MaterialResult {
+    /// The scene material's name, or `(others)` for every material without a height map.
+    pub material: String,
+    /// Pixels the reference picture shows it on (its material-id output).
+    pub pixels: usize,
+    /// RMSE over those pixels, in [0, 1].
+    pub image_rmse: Option<f64>,
+    /// Mean FLIP over those pixels.
+    pub image_flip: Option<f64>,
+    /// Height-map reads per pixel of this material in the technique's own picture.
+    pub samples_mean: f64,
+    /// GPU time of its draws per frame (timestamps around them), ms; `None` without timestamps.
+    pub gpu_ms: Option<TimeStats>,
+}
+
 /// One technique, at one setting, at one view.
 #[derive(Clone, Debug, Serialize)]
 pub struct BenchResult {
     pub technique: String,
     /// The texture set measured: a generated set's name or a file set's folder.
     pub textures: String,
+    /// The view's name: `45deg` for the plane's angles, a `<view>`'s name or `camera`.
+    pub view: String,
+    /// Degrees from the plane's normal; `null` (NaN) for a named view of a scene.
     pub view_deg: f64,
+    /// Which error this row has.
+    pub error: ErrorKind,
     /// The parameters that define this point (layer counts, binary steps, tessellation factor).
     pub settings: BTreeMap<String, f64>,
     /// In a sweep, the parameter this row's series varies; `None` outside sweeps.
@@ -49,6 +95,10 @@ pub struct BenchResult {
     pub error_map: String,
     /// The heat map of height-map reads per pixel, relative to the output folder.
     pub cost_map: String,
+    /// The FLIP heat map against the reference's picture, when there is one.
+    pub flip_map: Option<String>,
+    /// Per material (scene benchmark): each height-mapped material, then `(others)`.
+    pub materials: Vec<MaterialResult>,
 }
 
 /// The whole run.
@@ -103,14 +153,14 @@ impl BenchReport {
     /// The text of `results.csv`.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             let ci = r.gpu_ms.median_ci95;
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.textures,
                 r.view_deg,
@@ -137,6 +187,8 @@ impl BenchReport {
                 r.coverage_mismatch,
                 opt(r.image_rmse),
                 opt(r.image_flip),
+                r.view,
+                r.error.label(),
             )
             .unwrap();
         }
@@ -144,10 +196,11 @@ impl BenchReport {
     }
 
     /// The column names of `table`, also the columns of report.html's table.
-    pub const TABLE_COLUMNS: [&'static str; 19] = [
+    pub const TABLE_COLUMNS: [&'static str; 20] = [
         "technique",
         "textures",
         "view",
+        "error against",
         "settings",
         "GPU ms (median)",
         "95% interval",
@@ -167,7 +220,7 @@ impl BenchReport {
     ];
 
     /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
-    pub fn table_cells(&self) -> Vec<[String; 19]> {
+    pub fn table_cells(&self) -> Vec<[String; 20]> {
         let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         self.results
             .iter()
@@ -176,10 +229,16 @@ impl BenchReport {
                     true => format!("±{}", half_width_text(&r.gpu_ms)),
                     false => format!("±{} {NOT_CONVERGED}", half_width_text(&r.gpu_ms)),
                 };
+                // An image-error row has no texel error: its cells say so rather than 0.
+                let texels = |text: String| match r.error {
+                    ErrorKind::UvOracle => text,
+                    ErrorKind::ImageVsReference => "-".to_string(),
+                };
                 [
                     r.technique.clone(),
                     r.textures.clone(),
-                    r.view_deg.to_string(),
+                    r.view.clone(),
+                    r.error.label().into(),
                     settings_text(&r.settings),
                     format!("{:.3}", r.gpu_ms.median),
                     interval,
@@ -190,15 +249,99 @@ impl BenchReport {
                     format!("{:.0}", r.samples_per_pixel.p95),
                     format!("{:.0}", r.samples_per_pixel.max),
                     format!("{:.2}%", 100.0 * r.samples_per_pixel.cap_hits),
-                    format!("{:.3}", r.uv_error_texels.mean),
-                    format!("{:.3}", r.uv_error_texels.p95),
-                    format!("{:.1}%", 100.0 * r.over_1_texel),
-                    format!("{:.2}%", 100.0 * r.coverage_mismatch),
+                    texels(format!("{:.3}", r.uv_error_texels.mean)),
+                    texels(format!("{:.3}", r.uv_error_texels.p95)),
+                    texels(format!("{:.1}%", 100.0 * r.over_1_texel)),
+                    texels(format!("{:.2}%", 100.0 * r.coverage_mismatch)),
                     dash(r.image_rmse.map(|v| format!("{v:.4}"))),
                     dash(r.image_flip.map(|v| format!("{v:.4}"))),
                 ]
             })
             .collect()
+    }
+
+    /// The run in one sentence: device, size, scene and what was measured, wall time.
+    pub fn header(&self) -> String {
+        let subject = match self.texture_size {
+            [0, 0] => format!("Scene: {}, {}", self.scene, self.texture),
+            [tw, th] => format!(
+                "Scene: {}, texture {} ({tw}x{th}), height scale {}",
+                self.scene, self.texture, self.height_scale
+            ),
+        };
+        format!(
+            "Device {}, driver {}, Vulkan {}. {}x{} pixels. {subject}. Wall time {:.1} s.",
+            self.device, self.driver, self.api, self.size[0], self.size[1], self.wall_seconds
+        )
+    }
+
+    /// The views of the rows, in the order they first appear.
+    pub fn views(&self) -> Vec<String> {
+        let mut views: Vec<String> = Vec::new();
+        for r in &self.results {
+            if !views.contains(&r.view) {
+                views.push(r.view.clone());
+            }
+        }
+        views
+    }
+
+    /// The columns of the per-material table (scene runs), in report.md and report.html.
+    pub const MATERIAL_COLUMNS: [&'static str; 10] = [
+        "technique",
+        "view",
+        "settings",
+        "material",
+        "pixels",
+        "GPU ms (median)",
+        "share of pass",
+        "samples/pixel mean",
+        "image RMSE",
+        "FLIP",
+    ];
+
+    /// Each row's materials as the per-material table's cells, in `MATERIAL_COLUMNS` order.
+    pub fn material_cells(&self) -> Vec<[String; 10]> {
+        let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
+        let mut rows = Vec::new();
+        for r in &self.results {
+            for m in &r.materials {
+                let ms = m.gpu_ms.as_ref().map(|t| t.median);
+                let share = ms
+                    .filter(|_| r.gpu_ms.median > 0.0)
+                    .map(|ms| format!("{:.0}%", 100.0 * ms / r.gpu_ms.median));
+                rows.push([
+                    r.technique.clone(),
+                    r.view.clone(),
+                    settings_text(&r.settings),
+                    m.material.clone(),
+                    m.pixels.to_string(),
+                    dash(ms.map(|v| format!("{v:.3}"))),
+                    dash(share),
+                    format!("{:.1}", m.samples_mean),
+                    dash(m.image_rmse.map(|v| format!("{v:.4}"))),
+                    dash(m.image_flip.map(|v| format!("{v:.4}"))),
+                ]);
+            }
+        }
+        rows
+    }
+
+    /// The per-material table of `report.md` (empty when no row has materials).
+    pub fn material_table(&self) -> String {
+        let cells = self.material_cells();
+        if cells.is_empty() {
+            return String::new();
+        }
+        let mut out = format!(
+            "| {} |\n|{}\n",
+            Self::MATERIAL_COLUMNS.join(" | "),
+            "---|".repeat(Self::MATERIAL_COLUMNS.len())
+        );
+        for row in cells {
+            writeln!(out, "| {} |", row.join(" | ")).unwrap();
+        }
+        out
     }
 
     /// The table of `report.md`, also printed at the end of a run.
@@ -245,23 +388,7 @@ impl BenchReport {
     pub fn write_markdown(&self, path: &Path) -> Result<(), String> {
         let mut out = String::new();
         writeln!(out, "# tmtechs benchmark\n").unwrap();
-        writeln!(
-            out,
-            "Device **{}**, driver {}, Vulkan {}. {}x{} pixels. Scene: {}, texture {} ({}x{}), \
-             height scale {}. Wall time {:.1} s.\n",
-            self.device,
-            self.driver,
-            self.api,
-            self.size[0],
-            self.size[1],
-            self.scene,
-            self.texture,
-            self.texture_size[0],
-            self.texture_size[1],
-            self.height_scale,
-            self.wall_seconds
-        )
-        .unwrap();
+        writeln!(out, "{}\n", self.header()).unwrap();
         writeln!(out, "{}\n", self.rounds_text()).unwrap();
         writeln!(
             out,
@@ -283,6 +410,35 @@ impl BenchReport {
         )
         .unwrap();
         out.push_str(&self.table());
+        let materials = self.material_table();
+        if !materials.is_empty() {
+            writeln!(
+                out,
+                "\n## Per material\n\nPixels are those the reference picture shows the material \
+                 on (the measuring pass's material-id output); RMSE and FLIP are over them; GPU ms \
+                 is the time between timestamps around the material's draws, per frame, and its \
+                 share of the scene pass.\n"
+            )
+            .unwrap();
+            out.push_str(&materials);
+        }
+        writeln!(out, "\n## Pictures\n").unwrap();
+        for r in &self.results {
+            let flip = match &r.flip_map {
+                Some(f) if *f != r.error_map => format!(" ![FLIP map]({f})"),
+                _ => String::new(),
+            };
+            writeln!(
+                out,
+                "- {} {} {}: ![picture]({}) ![error map]({}){flip}",
+                r.technique,
+                settings_text(&r.settings),
+                r.view,
+                r.picture,
+                r.error_map
+            )
+            .unwrap();
+        }
         std::fs::write(path, out).map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
 }
@@ -299,7 +455,11 @@ pub(crate) mod tests {
             textures: "bricks".into(),
             samples_per_pixel: crate::bench::cost::SampleCost::default(),
             cost_map: format!("images/{technique}-45deg-cost.png"),
+            view: "45deg".into(),
             view_deg: 45.0,
+            error: ErrorKind::UvOracle,
+            flip_map: Some(format!("images/{technique}-45deg-flip.png")),
+            materials: Vec::new(),
             settings: BTreeMap::from([("max_layers".to_string(), 32.0)]),
             swept: None,
             gpu_ms: TimeStats::of(samples).unwrap(),

@@ -6,9 +6,10 @@
 
 use super::chart::write_chart;
 use super::ground_truth::MeasuredPlane;
-use super::metrics::{image_flip, image_rmse, uv_errors};
+use super::flip::{flip_map, mean_where, write_flip_map};
+use super::metrics::{image_rmse, uv_errors};
 use super::outputs::write_error_map;
-use super::report::{BenchReport, BenchResult};
+use super::report::{BenchReport, BenchResult, ErrorKind};
 use super::rounds::{run_rounds, RoundPlan, RoundsSummary};
 use super::stats::TimeStats;
 use crate::permutation::Technique;
@@ -56,6 +57,9 @@ pub struct BenchConfig {
     pub seed: u64,
     /// Sweep layer counts, binary steps and tessellation factors instead of one default setting.
     pub sweep: bool,
+    /// `--views`: the scene's views to measure (`camera`, a `<view>`'s name) or new ones
+    /// (`NAME=EYE/TARGET`); empty: the camera and every `<view>` (scene_bench.rs).
+    pub views: Vec<String>,
     pub out_dir: PathBuf,
 }
 
@@ -79,6 +83,7 @@ impl BenchConfig {
             target_half_width: 0.02,
             seed: 1,
             sweep: false,
+            views: Vec::new(),
             out_dir,
         }
     }
@@ -108,15 +113,15 @@ pub fn default_scene() -> Scene {
 
 /// One point of the chart: a technique with the parameters that differ from its defaults.
 #[derive(Clone, Debug)]
-struct Setting {
-    technique: Technique,
-    values: BTreeMap<String, f64>,
+pub(super) struct Setting {
+    pub(super) technique: Technique,
+    pub(super) values: BTreeMap<String, f64>,
     /// In a sweep, the parameter this point's series varies (`max_layers`, `binary_steps`,
     /// `tess_factor`): the chart joins a series' points in its order.
-    swept: Option<&'static str>,
+    pub(super) swept: Option<&'static str>,
 }
 
-fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
+pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
     let point = |swept: Option<&'static str>, values: &[(&str, f64)]| Setting {
         technique,
         values: values.iter().map(|(k, v)| (k.to_string(), *v)).collect(),
@@ -237,6 +242,9 @@ impl From<crate::vk::VkError> for BenchError {
 
 /// Runs the benchmark and writes every output into `config.out_dir`.
 pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, BenchError> {
+    if super::scene_bench::is_scene_run(config) {
+        return super::scene_bench::run(device, config);
+    }
     let start = Instant::now();
     let setup = BenchError::Setup;
     let base = &config.scene;
@@ -259,7 +267,12 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         .map_err(setup)?;
 
     let mut results = measure_errors(device, config, &plane, &settings, &scenes)?;
-    let rounds = time_rows(device, config, &scenes, &mut results)?;
+    let cameras: Vec<Camera> = config
+        .views_deg
+        .iter()
+        .map(|v| view_camera(&base.camera, *v))
+        .collect();
+    let (rounds, _) = time_rows(device, config, &scenes, &cameras, &mut results, false)?;
 
     let physical = &device.physical;
     let report = BenchReport {
@@ -278,6 +291,17 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         rounds,
         results,
     };
+    write_outputs(&report, config, &techniques)?;
+    Ok(report)
+}
+
+/// Writes a run's files into `config.out_dir`: JSON, CSV, report.md, report.html, the charts.
+pub(super) fn write_outputs(
+    report: &BenchReport,
+    config: &BenchConfig,
+    techniques: &[Technique],
+) -> Result<(), BenchError> {
+    let setup = BenchError::Setup;
     let out = &config.out_dir;
     report
         .write_json(&out.join("results.json"))
@@ -288,11 +312,10 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         .map_err(setup)?;
     report.write_html(&out.join("report.html")).map_err(setup)?;
     let names: Vec<String> = techniques.iter().map(|t| t.name().to_string()).collect();
-    write_chart(&out.join("error_vs_time"), &report.results, &names).map_err(setup)?;
-    Ok(report)
+    write_chart(&out.join("error_vs_time"), &report.results, &names).map_err(setup)
 }
 
-fn progress_bar(len: usize) -> indicatif::ProgressBar {
+pub(super) fn progress_bar(len: usize) -> indicatif::ProgressBar {
     let progress = indicatif::ProgressBar::new(len as u64);
     progress.set_style(
         indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg} [{elapsed}]")
@@ -384,13 +407,26 @@ fn measure_errors(
             let image_rmse = reference_pictures
                 .get(&key)
                 .map(|r| image_rmse(r, &picture));
-            let image_flip = reference_pictures
+            let flip = reference_pictures
                 .get(&key)
-                .map(|r| image_flip(r, &picture, w, h));
+                .map(|r| flip_map(r, &picture, w, h));
+            let image_flip = flip.as_ref().map(|f| mean_where(f, |_| true));
+            let flip_path = match &flip {
+                Some(f) => {
+                    let path = format!("images/{name}-flip.png");
+                    write_flip_map(&config.out_dir.join(&path), f, w, h).map_err(setup)?;
+                    Some(path)
+                }
+                None => None,
+            };
             results.push(BenchResult {
                 technique: setting.technique.name().into(),
                 textures: super::sets::textures_of(&config.scene),
+                view: format!("{view_deg}deg"),
                 view_deg: *view_deg,
+                error: ErrorKind::UvOracle,
+                flip_map: flip_path,
+                materials: Vec::new(),
                 settings: setting.values.clone(),
                 swept: setting.swept.map(str::to_string),
                 gpu_ms: TimeStats::default(),
@@ -416,35 +452,54 @@ fn measure_errors(
     Ok(results)
 }
 
+/// Per row, per scene material, the GPU milliseconds of each kept frame (`time_rows` with
+/// `per_material`; empty otherwise).
+pub(super) type MaterialSamples = Vec<Vec<Vec<f64>>>;
+
 /// The timing phase: a timing renderer per setting, the warm-up frames of every row, then the
-/// rounds. Fills in the times of `results` (setting-major, as `measure_errors` made them).
-fn time_rows(
+/// rounds. Fills in the times of `results` (setting-major, as `measure_errors` made them: row
+/// `s * cameras.len() + v` is setting `s` seen by camera `v`). With `per_material` the renderers
+/// also time each material's draws, returned per row.
+pub(super) fn time_rows(
     device: &Arc<Device>,
     config: &BenchConfig,
     scenes: &[Scene],
+    cameras: &[Camera],
     results: &mut [BenchResult],
-) -> Result<RoundsSummary, BenchError> {
+    per_material: bool,
+) -> Result<(RoundsSummary, MaterialSamples), BenchError> {
     let (w, h) = (config.width, config.height);
-    let views = &config.views_deg;
+    let views = cameras.len();
     let mut timers = scenes
         .iter()
         .map(|scene| Headless::new(device, scene, w, h, false))
         .collect::<Result<Vec<_>, _>>()?;
+    for timer in &mut timers {
+        timer.renderer.time_materials(per_material);
+    }
     let mut scenes = scenes.to_vec();
     let rows = results.len();
-    debug_assert_eq!(rows, scenes.len() * views.len());
+    debug_assert_eq!(rows, scenes.len() * views);
     let mut post_ms: Vec<Vec<f64>> = vec![Vec::new(); rows];
     let mut fragments: Vec<Option<u64>> = vec![None; rows];
+    let mut material_ms: MaterialSamples = vec![Vec::new(); rows];
     // One row's frames: its setting's renderer, its view's camera; warm-up frames are not kept.
     let mut frames = |row: usize, count: u32, keep: bool| -> Result<Vec<f64>, BenchError> {
-        let (s, v) = (row / views.len(), row % views.len());
-        scenes[s].camera = view_camera(&config.scene.camera, views[v]);
+        let (s, v) = (row / views, row % views);
+        scenes[s].camera = cameras[v];
         let mut scene_ms = Vec::new();
         for _ in 0..count {
             if let (Some(t), true) = (timers[s].render(&scenes[s])?, keep) {
                 scene_ms.push(t.scene_ms);
                 post_ms[row].push(t.post_ms);
                 fragments[row] = t.fragments;
+                if let Some(ms) = timers[s].renderer.material_timings(0)? {
+                    let row_ms = &mut material_ms[row];
+                    row_ms.resize(ms.len(), Vec::new());
+                    for (samples, m) in row_ms.iter_mut().zip(ms) {
+                        samples.push(m);
+                    }
+                }
             }
         }
         Ok(scene_ms)
@@ -492,5 +547,5 @@ fn time_rows(
             .filter(|f| *f > 0)
             .map(|f| r.gpu_ms.median * 1e6 / f as f64);
     }
-    Ok(summary)
+    Ok((summary, material_ms))
 }

@@ -1,0 +1,377 @@
+//! The benchmark on any scene (issue 12): Sponza, the gallery, a glTF file. There is no exact
+//! oracle for a whole scene, so the error is the picture's against the same scene and view drawn
+//! with the `reference` technique: image RMSE and mean FLIP over the whole picture and per
+//! material, the pixels attributed to materials through the measuring permutation's material-id
+//! output (of the reference picture: where the true surface is). Each technique is applied to
+//! the materials that have a height map; the others keep their own technique. Views are the
+//! scene's camera, its `<view>` elements, or `--views`. Timing is the plane benchmark's rounds,
+//! with timestamps around each material's draws besides the pass's.
+
+use super::cost::{sample_cost, write_cost_map};
+use super::flip::{flip_map, mean_where, write_flip_map};
+use super::ground_truth::PlaneSurface;
+use super::metrics::image_rmse;
+use super::report::{BenchReport, BenchResult, ErrorKind, MaterialResult};
+use super::run::{
+    progress_bar, settings_of, time_rows, write_outputs, BenchConfig, BenchError, Setting,
+};
+use super::stats::TimeStats;
+use crate::permutation::Technique;
+use crate::render::headless::{Headless, Measured};
+use crate::render::targets::NO_MATERIAL;
+use crate::scene::camera::{NamedView, SCENE_CAMERA_VIEW};
+use crate::scene::material::{Material, TextureSource};
+use crate::scene::shapes::Shape;
+use crate::scene::{fields, Scene};
+use crate::vk::Device;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// The name of the per-material row of every material without a height map.
+pub const OTHERS: &str = "(others)";
+
+/// Whether `config` is a scene run rather than the plane's: the scene is not one plane model,
+/// or it names views (the plane benchmark's views are angles from the normal).
+pub fn is_scene_run(config: &BenchConfig) -> bool {
+    let scene = &config.scene;
+    let one_plane = scene.models.len() == 1 && PlaneSurface::check(&scene.models[0]).is_ok();
+    !one_plane || !config.views.is_empty() || !scene.views.is_empty()
+}
+
+/// Whether the material has a height field for the parallax family (a generated set always has).
+pub fn has_height_map(material: &Material) -> bool {
+    use crate::scene::material::HeightKind;
+    match &material.textures {
+        TextureSource::Generated { .. } => true,
+        TextureSource::Files(f) => f.height.is_some() || f.height_kind == HeightKind::NormalAlpha,
+    }
+}
+
+/// The views a run measures. `spec` empty: the scene's camera (`camera`) and every `<view>`.
+/// Otherwise each entry is `NAME` (`camera` or a `<view>`'s name) or `NAME=EYE/TARGET` (a new
+/// view with the camera's lens, e.g. `low=0,1,0/5,1,0`).
+pub fn views_of(scene: &Scene, spec: &[String]) -> Result<Vec<NamedView>, String> {
+    let mut known = vec![NamedView {
+        name: SCENE_CAMERA_VIEW.into(),
+        camera: scene.camera,
+    }];
+    known.extend(scene.views.iter().cloned());
+    if spec.is_empty() {
+        return Ok(known);
+    }
+    let mut views: Vec<NamedView> = Vec::new();
+    for entry in spec {
+        let entry = entry.trim();
+        let view = match entry.split_once('=') {
+            None => known
+                .iter()
+                .find(|v| v.name == entry)
+                .cloned()
+                .ok_or_else(|| {
+                    let names: Vec<&str> = known.iter().map(|v| v.name.as_str()).collect();
+                    format!(
+                        "--views: `{entry}` is not a view of {}; its views: {}",
+                        scene.source,
+                        names.join(", ")
+                    )
+                })?,
+            Some((name, place)) => {
+                let name = name.trim();
+                let (eye, target) = place.split_once('/').ok_or_else(|| {
+                    format!("--views {entry}: expected NAME=EYE/TARGET, e.g. low=0,1,0/5,1,0")
+                })?;
+                let mut camera = scene.camera;
+                camera.eye = fields::parse_vec3(eye).map_err(|e| format!("--views {entry}: eye {e}"))?;
+                camera.target =
+                    fields::parse_vec3(target).map_err(|e| format!("--views {entry}: target {e}"))?;
+                camera
+                    .check()
+                    .map_err(|e| format!("--views {entry}: {e}"))?;
+                if name.is_empty() || name.contains(['/', ';']) {
+                    return Err(format!("--views {entry}: a view needs a name without `/` or `;`"));
+                }
+                NamedView {
+                    name: name.into(),
+                    camera,
+                }
+            }
+        };
+        if views.iter().any(|v| v.name == view.name) {
+            return Err(format!("--views: view `{}` is named twice", view.name));
+        }
+        views.push(view);
+    }
+    Ok(views)
+}
+
+/// The scene a setting is drawn in: its technique and parameters on every height-mapped material
+/// (`mapped`), the others as they are; shapes of displaced materials become grids, as on the plane.
+fn scene_for(base: &Scene, setting: &Setting, mapped: &[usize]) -> Result<Scene, String> {
+    let mut scene = base.clone();
+    let technique = setting.technique;
+    for &m in mapped {
+        let material = &mut scene.materials[m];
+        material.technique = technique;
+        if !technique.supports_self_shadow() {
+            material.params.self_shadow = false;
+        }
+        if !technique.supports_alpha_test() {
+            material.params.alpha_test = false;
+        }
+        for (key, value) in &setting.values {
+            crate::scene::overrides::apply(&mut scene, &format!("material{m}.{key}={value}"))?;
+        }
+    }
+    let geometry = matches!(technique, Technique::Displacement | Technique::Tessellation);
+    for model in &mut scene.models {
+        let displaced = geometry && mapped.contains(&model.material);
+        if let (Some(shape), true) = (model.shape_mut(), displaced) {
+            if matches!(shape.shape, Shape::Plane) {
+                shape.shape = Shape::Grid;
+            }
+        }
+    }
+    Ok(scene)
+}
+
+/// One measured picture of the reference: what the others are compared with at its view.
+struct Reference {
+    picture: Vec<u8>,
+    materials: Vec<u32>,
+}
+
+/// Runs the benchmark on a scene and writes every output into `config.out_dir`.
+pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, BenchError> {
+    let start = Instant::now();
+    let setup = BenchError::Setup;
+    let base = &config.scene;
+    let views = views_of(base, &config.views).map_err(setup)?;
+    let mapped: Vec<usize> = (0..base.materials.len())
+        .filter(|m| has_height_map(&base.materials[*m]))
+        .collect();
+    if mapped.is_empty() {
+        return Err(setup(format!(
+            "{}: no material has a height map, so no technique has anything to change",
+            base.source
+        )));
+    }
+    std::fs::create_dir_all(config.out_dir.join("images"))
+        .map_err(|e| setup(format!("cannot create {}: {e}", config.out_dir.display())))?;
+    // The reference first (added when not asked for): every other picture is compared with it.
+    let mut techniques = config.techniques.clone();
+    if !techniques.contains(&Technique::Reference) {
+        techniques.push(Technique::Reference);
+    }
+    techniques.sort_by_key(|t| *t != Technique::Reference);
+    let settings: Vec<Setting> = techniques
+        .iter()
+        .flat_map(|t| settings_of(*t, config.sweep))
+        .collect();
+    let scenes = settings
+        .iter()
+        .map(|s| scene_for(base, s, &mapped))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(setup)?;
+
+    let mut results = measure(device, config, &views, &mapped, &settings, &scenes)?;
+    let cameras: Vec<_> = views.iter().map(|v| v.camera).collect();
+    let (rounds, material_ms) =
+        time_rows(device, config, &scenes, &cameras, &mut results, true)?;
+    for (r, ms) in results.iter_mut().zip(&material_ms) {
+        let time = |m: usize| ms.get(m).and_then(|s| TimeStats::of(s));
+        for (row, m) in r.materials.iter_mut().zip(&mapped) {
+            row.gpu_ms = time(*m);
+        }
+        // The others' time: the per-frame sum over every material without a height map.
+        let others: Vec<f64> = (0..ms.first().map_or(0, Vec::len))
+            .map(|frame| {
+                (0..ms.len())
+                    .filter(|m| !mapped.contains(m))
+                    .map(|m| ms[m][frame])
+                    .sum()
+            })
+            .collect();
+        if let Some(row) = r.materials.last_mut() {
+            row.gpu_ms = TimeStats::of(&others);
+        }
+    }
+
+    let physical = &device.physical;
+    let names: Vec<&str> = mapped.iter().map(|m| base.materials[*m].name.as_str()).collect();
+    let report = BenchReport {
+        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
+        device: physical.name.clone(),
+        driver: format!("{} ({})", physical.driver_name, physical.driver_info),
+        api: physical.api_version_string(),
+        size: [config.width, config.height],
+        frames: config.frames,
+        warmup: config.warmup,
+        scene: base.source.clone(),
+        texture: format!("height-mapped materials: {}", names.join(", ")),
+        texture_size: [0, 0],
+        height_scale: 0.0,
+        wall_seconds: start.elapsed().as_secs_f64(),
+        rounds,
+        results,
+    };
+    write_outputs(&report, config, &techniques)?;
+    Ok(report)
+}
+
+/// The error phase: one measuring frame per setting and view, its pictures and FLIP map written,
+/// its errors against the reference's picture of that view. Rows setting-major, without times.
+fn measure(
+    device: &Arc<Device>,
+    config: &BenchConfig,
+    views: &[NamedView],
+    mapped: &[usize],
+    settings: &[Setting],
+    scenes: &[Scene],
+) -> Result<Vec<BenchResult>, BenchError> {
+    let setup = BenchError::Setup;
+    let (w, h) = (config.width, config.height);
+    let out = &config.out_dir;
+    let progress = progress_bar(settings.len() * views.len());
+    let mut references: Vec<Reference> = Vec::new();
+    let mut results = Vec::new();
+    for (setting, scene) in settings.iter().zip(scenes) {
+        let mut scene = scene.clone();
+        let mut measuring = Headless::new(device, &scene, w, h, true)?;
+        for (v, view) in views.iter().enumerate() {
+            let technique = setting.technique.name();
+            progress.set_message(format!("error of {technique} at view {}", view.name));
+            scene.camera = view.camera;
+            measuring.render(&scene)?;
+            let measured = measuring
+                .read_measure()?
+                .expect("measuring renderer has a measurement target");
+            let picture = measuring.read_output()?;
+            let values: String = setting
+                .values
+                .iter()
+                .map(|(k, v)| format!("-{k}{v}"))
+                .collect();
+            let name = format!("{technique}{values}-{}", view.name);
+            let picture_path = format!("images/{name}.png");
+            image::save_buffer(out.join(&picture_path), &picture, w, h, image::ColorType::Rgba8)
+                .map_err(|e| setup(format!("cannot write {picture_path}: {e}")))?;
+            let cost_map = write_cost_map(out, &name, &measured, w, h).map_err(setup)?;
+            if setting.technique == Technique::Reference && references.len() == v {
+                references.push(Reference {
+                    picture: picture.clone(),
+                    materials: measured.iter().map(|m| m.material).collect(),
+                });
+            }
+            let reference = &references[v];
+            let flip = flip_map(&reference.picture, &picture, w, h);
+            let flip_path = format!("images/{name}-flip.png");
+            write_flip_map(&out.join(&flip_path), &flip, w, h).map_err(setup)?;
+            let materials =
+                material_rows(&config.scene, mapped, reference, &picture, &flip, &measured);
+            results.push(BenchResult {
+                technique: technique.into(),
+                textures: super::sets::textures_of(&config.scene),
+                view: view.name.clone(),
+                view_deg: f64::NAN,
+                error: ErrorKind::ImageVsReference,
+                settings: setting.values.clone(),
+                swept: setting.swept.map(str::to_string),
+                gpu_ms: TimeStats::default(),
+                post_ms: TimeStats::default(),
+                converged: false,
+                fragments: None,
+                ns_per_fragment: None,
+                samples_per_pixel: sample_cost(&measured),
+                uv_error_texels: Default::default(),
+                over_1_texel: 0.0,
+                coverage_mismatch: 0.0,
+                image_rmse: Some(image_rmse(&reference.picture, &picture)),
+                image_flip: Some(mean_where(&flip, |_| true)),
+                compared_pixels: 0,
+                picture: picture_path,
+                error_map: flip_path.clone(),
+                cost_map,
+                flip_map: Some(flip_path),
+                materials,
+            });
+            progress.inc(1);
+        }
+    }
+    progress.finish_and_clear();
+    Ok(results)
+}
+
+/// Per height-mapped material, then the others together: the pixels the reference shows it on
+/// and the errors over them, and the technique's own reads per pixel of it.
+fn material_rows(
+    scene: &Scene,
+    mapped: &[usize],
+    reference: &Reference,
+    picture: &[u8],
+    flip: &[f32],
+    measured: &[Measured],
+) -> Vec<MaterialResult> {
+    let ids = &reference.materials;
+    let is_mapped = |id: u32| mapped.iter().any(|m| *m as u32 == id);
+    let row = |name: &str, of: &dyn Fn(u32) -> bool| {
+        let pixels: Vec<usize> = (0..ids.len()).filter(|i| of(ids[*i])).collect();
+        let rgba = |image: &[u8]| -> Vec<u8> {
+            pixels
+                .iter()
+                .flat_map(|i| image[4 * i..4 * i + 4].to_vec())
+                .collect()
+        };
+        let own: Vec<Measured> = measured.iter().filter(|m| of(m.material)).copied().collect();
+        let some = !pixels.is_empty();
+        MaterialResult {
+            material: name.to_string(),
+            pixels: pixels.len(),
+            image_rmse: some.then(|| image_rmse(&rgba(&reference.picture), &rgba(picture))),
+            image_flip: some.then(|| mean_where(flip, |i| of(ids[i]))),
+            samples_mean: sample_cost(&own).mean,
+            gpu_ms: None,
+        }
+    };
+    let mut rows: Vec<MaterialResult> = mapped
+        .iter()
+        .map(|m| row(&scene.materials[*m].name, &|id| id == *m as u32))
+        .collect();
+    rows.push(row(OTHERS, &|id| id != NO_MATERIAL && !is_mapped(id)));
+    rows
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn scene() -> Scene {
+        let mut scene = crate::scene::presets::by_name("default").unwrap();
+        scene.views.push(NamedView {
+            name: "low".into(),
+            camera: scene.camera,
+        });
+        scene
+    }
+
+    #[test]
+    fn views_come_from_the_scene_or_the_command_line() {
+        let scene = scene();
+        let names = |v: Vec<NamedView>| v.into_iter().map(|v| v.name).collect::<Vec<_>>();
+        assert_eq!(names(views_of(&scene, &[]).unwrap()), ["camera", "low"]);
+        let spec = ["low".to_string(), "side=3,1,0/0,0,0".to_string()];
+        let views = views_of(&scene, &spec).unwrap();
+        assert_eq!(views[1].camera.eye, glam::Vec3::new(3.0, 1.0, 0.0));
+        assert_eq!(views[1].camera.fov_y_deg, scene.camera.fov_y_deg);
+        for (bad, says) in [
+            ("nowhere", "not a view of"),
+            ("x=1,2,3", "NAME=EYE/TARGET"),
+            ("x=1,2/0,0,0", "eye"),
+            ("x=0,0,0/0,0,0", "eye equals target"),
+        ] {
+            let e = views_of(&scene, &[bad.to_string()]).unwrap_err();
+            assert!(e.contains(says), "{bad}: {e}");
+        }
+        let twice = views_of(&scene, &["low".into(), "low".into()]).unwrap_err();
+        assert!(twice.contains("named twice"), "{twice}");
+    }
+}
