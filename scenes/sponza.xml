@@ -8,6 +8,11 @@
 <scene description="Crytek Sponza: POM and relief where it has height maps, masked plants, a sun and three lights">
   <settings tone_map="aces" exposure="1.4" background="0.35,0.45,0.6"/>
   <camera eye="-13,6,-0.7" target="10,7.5,-0.7" fov_y="65" near="0.05" far="100"/>
+  <!-- The benchmark's views (tmtechs bench with this scene): the height-mapped materials frontal and at
+       grazing angles. -->
+  <view name="lion-frontal" eye="9,4,-0.7" target="14,4.6,-0.7"/>
+  <view name="vases-frontal" eye="-9,3,-0.7" target="-14,3.5,-0.7"/>
+  <view name="gallery-grazing" eye="-12,9,-3" target="12,9,-5.5"/>
   <light kind="directional" direction="0.35,-1,0.25" colour="1,0.95,0.85" ambient="0.25"
          diffuse="0.8" specular="0.15"/>
   <light kind="point" position="-8,6,-0.7" colour="1,0.75,0.45" ambient="0" specular="0.2"

@@ -118,7 +118,8 @@ fn quick_run_writes_every_output_and_the_schema() {
     // report.html: well-formed, every image it names exists, every table row has every column.
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
     let (images, rows) = tmtechs::bench::html::page_contents(&html).unwrap();
-    assert_eq!(images.len(), 1 + 3 * report.results.len());
+    // Picture, error map, FLIP map (the reference ran) and cost map per row.
+    assert_eq!(images.len(), 1 + 4 * report.results.len());
     for image in &images {
         assert!(
             dir.join(image).is_file(),

@@ -131,7 +131,9 @@ where
             views.push(&r.view);
         }
     }
-    let image_error = results.iter().any(|r| r.error == ErrorKind::ImageVsReference);
+    let image_error = results
+        .iter()
+        .any(|r| r.error == ErrorKind::ImageVsReference);
     let titled = root.titled(x.title, ("sans-serif", 24))?;
     // The legend gets a strip of its own on the right, so it never hides a point.
     let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);

@@ -119,7 +119,9 @@ impl BenchReport {
             for r in self.results.iter().filter(|r| r.view == view) {
                 let name = escape(&caption(r));
                 let error = match r.error {
-                    ErrorKind::UvOracle => format!("mean texel error {:.3}", r.uv_error_texels.mean),
+                    ErrorKind::UvOracle => {
+                        format!("mean texel error {:.3}", r.uv_error_texels.mean)
+                    }
                     ErrorKind::ImageVsReference => format!(
                         "mean FLIP {:.4} against the reference",
                         r.image_flip.unwrap_or(0.0)

@@ -5,8 +5,8 @@
 //! enough (`rounds.rs`), so a slow stretch of the machine spreads over all rows alike.
 
 use super::chart::write_chart;
-use super::ground_truth::MeasuredPlane;
 use super::flip::{flip_map, mean_where, write_flip_map};
+use super::ground_truth::MeasuredPlane;
 use super::metrics::{image_rmse, uv_errors};
 use super::outputs::write_error_map;
 use super::report::{BenchReport, BenchResult, ErrorKind};

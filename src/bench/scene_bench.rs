@@ -81,14 +81,17 @@ pub fn views_of(scene: &Scene, spec: &[String]) -> Result<Vec<NamedView>, String
                     format!("--views {entry}: expected NAME=EYE/TARGET, e.g. low=0,1,0/5,1,0")
                 })?;
                 let mut camera = scene.camera;
-                camera.eye = fields::parse_vec3(eye).map_err(|e| format!("--views {entry}: eye {e}"))?;
-                camera.target =
-                    fields::parse_vec3(target).map_err(|e| format!("--views {entry}: target {e}"))?;
+                camera.eye =
+                    fields::parse_vec3(eye).map_err(|e| format!("--views {entry}: eye {e}"))?;
+                camera.target = fields::parse_vec3(target)
+                    .map_err(|e| format!("--views {entry}: target {e}"))?;
                 camera
                     .check()
                     .map_err(|e| format!("--views {entry}: {e}"))?;
                 if name.is_empty() || name.contains(['/', ';']) {
-                    return Err(format!("--views {entry}: a view needs a name without `/` or `;`"));
+                    return Err(format!(
+                        "--views {entry}: a view needs a name without `/` or `;`"
+                    ));
                 }
                 NamedView {
                     name: name.into(),
@@ -134,6 +137,13 @@ fn scene_for(base: &Scene, setting: &Setting, mapped: &[usize]) -> Result<Scene,
     Ok(scene)
 }
 
+/// What a scene row's `textures` column says: the scene file's name (each material has its own).
+fn scene_label(scene: &Scene) -> String {
+    let path = std::path::Path::new(&scene.source);
+    path.file_stem()
+        .map_or(scene.source.clone(), |s| s.to_string_lossy().into_owned())
+}
+
 /// One measured picture of the reference: what the others are compared with at its view.
 struct Reference {
     picture: Vec<u8>,
@@ -175,8 +185,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
 
     let mut results = measure(device, config, &views, &mapped, &settings, &scenes)?;
     let cameras: Vec<_> = views.iter().map(|v| v.camera).collect();
-    let (rounds, material_ms) =
-        time_rows(device, config, &scenes, &cameras, &mut results, true)?;
+    let (rounds, material_ms) = time_rows(device, config, &scenes, &cameras, &mut results, true)?;
     for (r, ms) in results.iter_mut().zip(&material_ms) {
         let time = |m: usize| ms.get(m).and_then(|s| TimeStats::of(s));
         for (row, m) in r.materials.iter_mut().zip(&mapped) {
@@ -197,7 +206,10 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     }
 
     let physical = &device.physical;
-    let names: Vec<&str> = mapped.iter().map(|m| base.materials[*m].name.as_str()).collect();
+    let names: Vec<&str> = mapped
+        .iter()
+        .map(|m| base.materials[*m].name.as_str())
+        .collect();
     let report = BenchReport {
         tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
         device: physical.name.clone(),
@@ -253,8 +265,14 @@ fn measure(
                 .collect();
             let name = format!("{technique}{values}-{}", view.name);
             let picture_path = format!("images/{name}.png");
-            image::save_buffer(out.join(&picture_path), &picture, w, h, image::ColorType::Rgba8)
-                .map_err(|e| setup(format!("cannot write {picture_path}: {e}")))?;
+            image::save_buffer(
+                out.join(&picture_path),
+                &picture,
+                w,
+                h,
+                image::ColorType::Rgba8,
+            )
+            .map_err(|e| setup(format!("cannot write {picture_path}: {e}")))?;
             let cost_map = write_cost_map(out, &name, &measured, w, h).map_err(setup)?;
             if setting.technique == Technique::Reference && references.len() == v {
                 references.push(Reference {
@@ -270,7 +288,7 @@ fn measure(
                 material_rows(&config.scene, mapped, reference, &picture, &flip, &measured);
             results.push(BenchResult {
                 technique: technique.into(),
-                textures: super::sets::textures_of(&config.scene),
+                textures: scene_label(&config.scene),
                 view: view.name.clone(),
                 view_deg: f64::NAN,
                 error: ErrorKind::ImageVsReference,
@@ -321,7 +339,11 @@ fn material_rows(
                 .flat_map(|i| image[4 * i..4 * i + 4].to_vec())
                 .collect()
         };
-        let own: Vec<Measured> = measured.iter().filter(|m| of(m.material)).copied().collect();
+        let own: Vec<Measured> = measured
+            .iter()
+            .filter(|m| of(m.material))
+            .copied()
+            .collect();
         let some = !pixels.is_empty();
         MaterialResult {
             material: name.to_string(),

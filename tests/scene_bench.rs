@@ -1,0 +1,164 @@
+//! The benchmark on whole scenes (`bench --scene`, src/bench/scene_bench.rs): every output
+//! written, per-material rows through the material-id output, the reference's zero error against
+//! itself. No test here asserts a time.
+
+mod common;
+
+use common::Gpu;
+use std::path::{Path, PathBuf};
+use tmtechs::bench::report::{BenchReport, ErrorKind};
+use tmtechs::bench::run::{run, BenchConfig};
+use tmtechs::bench::scene_bench::OTHERS;
+use tmtechs::permutation::Technique;
+use tmtechs::scene::{shared_data, xml};
+
+fn out_dir(name: &str) -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let _ = std::fs::remove_dir_all(&dir);
+    dir
+}
+
+/// `bench --quick --scene FILE` at a small size, one frame per row: correctness, not times.
+fn quick(scene: &str, name: &str, techniques: Option<&[Technique]>) -> BenchConfig {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join(scene);
+    let mut config = BenchConfig::quick(out_dir(name));
+    config.scene = xml::load_scene(&path).unwrap();
+    if let Some(t) = techniques {
+        config.techniques = t.to_vec();
+    }
+    BenchConfig {
+        width: 64,
+        height: 48,
+        frames: 1,
+        warmup: 0,
+        frames_per_visit: 1,
+        max_seconds: 0.0,
+        ..config
+    }
+}
+
+/// What every scene run must have: its files, image-error rows with FLIP maps, per-material rows
+/// (each height-mapped material, then the others), zero error of the reference against itself.
+fn check_outputs(report: &BenchReport, dir: &Path, mapped: &[&str], views: usize) {
+    for file in [
+        "results.json",
+        "results.csv",
+        "report.md",
+        "report.html",
+        "error_vs_time.png",
+        "error_vs_time.svg",
+        "error_vs_samples.png",
+        "error_vs_samples.svg",
+    ] {
+        let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
+        assert!(meta.len() > 100, "{file} is nearly empty");
+    }
+    assert_eq!(report.views().len(), views);
+    let pixels = (report.size[0] * report.size[1]) as usize;
+    for r in &report.results {
+        assert_eq!(r.error, ErrorKind::ImageVsReference);
+        let flip = r.flip_map.as_ref().expect("a FLIP map");
+        for image in [&r.picture, flip, &r.cost_map] {
+            assert!(dir.join(image).is_file(), "{image} missing");
+        }
+        let names: Vec<&str> = r.materials.iter().map(|m| m.material.as_str()).collect();
+        assert_eq!(names[..names.len() - 1], *mapped);
+        assert_eq!(names.last(), Some(&OTHERS));
+        assert!(r.materials.iter().map(|m| m.pixels).sum::<usize>() <= pixels);
+        // Timestamps around each material's draws, on a device with timestamps.
+        assert!(r.materials.iter().all(|m| m.gpu_ms.is_some()), "{names:?}");
+        let (rmse, flip) = (r.image_rmse.unwrap(), r.image_flip.unwrap());
+        assert!((0.0..=1.0).contains(&rmse) && (0.0..=1.0).contains(&flip));
+        if r.technique == "reference" {
+            assert_eq!((rmse, flip), (0.0, 0.0), "reference at {}", r.view);
+            for m in r.materials.iter().filter(|m| m.pixels > 0) {
+                assert_eq!((m.image_rmse, m.image_flip), (Some(0.0), Some(0.0)));
+            }
+        }
+    }
+    // Some height-mapped material is on screen in every view.
+    for view in report.views() {
+        let reference = report
+            .results
+            .iter()
+            .find(|r| r.technique == "reference" && r.view == view)
+            .unwrap();
+        let on_screen: usize = reference
+            .materials
+            .iter()
+            .rev()
+            .skip(1)
+            .map(|m| m.pixels)
+            .sum();
+        assert!(on_screen > 0, "no height-mapped material in view {view}");
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("results.json")).unwrap()).unwrap();
+    for r in json["results"].as_array().unwrap() {
+        assert_eq!(r["error"], "image_vs_reference");
+        assert!(r["view"].is_string() && r["view_deg"].is_null());
+        assert!(r["materials"][0]["gpu_ms"]["median"].is_number());
+    }
+    let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
+    assert!(md.contains("## Per material") && md.contains(mapped[0]));
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    let (images, rows) = tmtechs::bench::html::page_contents(&html).unwrap();
+    for image in &images {
+        assert!(
+            dir.join(image).is_file(),
+            "report.html names {image}, which is missing"
+        );
+    }
+    let materials: usize = report.results.iter().map(|r| r.materials.len()).sum();
+    assert_eq!(rows.len(), 2 + report.results.len() + materials);
+}
+
+#[test]
+fn quick_sponza_run_has_per_material_rows() {
+    if shared_data::sponza_for_test("quick_sponza_run_has_per_material_rows").is_none() {
+        return;
+    }
+    let gpu = Gpu::open();
+    let config = quick("scenes/sponza.xml", "scene-bench-sponza", None);
+    let report = run(&gpu.device, &config).unwrap();
+    let mapped =
+        ["Bricks", "Arches", "ColumnA", "Lion", "VaseRound"].map(|m| format!("sponza.obj/{m}"));
+    let mapped: Vec<&str> = mapped.iter().map(String::as_str).collect();
+    // The camera and Sponza's three <view>s; every technique, the reference first.
+    check_outputs(&report, &config.out_dir, &mapped, 4);
+    assert_eq!(report.results.len(), config.techniques.len() * 4);
+    assert_eq!(report.results[0].technique, "reference");
+    gpu.finish();
+}
+
+#[test]
+fn a_scene_of_shapes_with_command_line_views() {
+    let gpu = Gpu::open();
+    let mut config = quick(
+        "scenes/geometry-pack.xml",
+        "scene-bench-shapes",
+        Some(&[Technique::Pom, Technique::Normal]),
+    );
+    config.views = vec!["camera".into(), "above=0,6,1/0,0,0".into()];
+    let report = run(&gpu.device, &config).unwrap();
+    let mapped: Vec<&str> = config
+        .scene
+        .materials
+        .iter()
+        .filter(|m| tmtechs::bench::scene_bench::has_height_map(m))
+        .map(|m| m.name.as_str())
+        .collect();
+    check_outputs(&report, &config.out_dir, &mapped, 2);
+    // The reference was added, first; normal mapping differs from it somewhere.
+    let techniques: Vec<&str> = report
+        .results
+        .iter()
+        .map(|r| r.technique.as_str())
+        .collect();
+    assert_eq!(
+        techniques,
+        ["reference", "reference", "pom", "pom", "normal", "normal"]
+    );
+    assert!(report.results[4].image_flip.unwrap() > 0.0);
+    gpu.finish();
+}
