@@ -134,7 +134,14 @@ where
     let image_error = results
         .iter()
         .any(|r| r.error == ErrorKind::ImageVsReference);
-    let titled = root.titled(x.title, ("sans-serif", 24))?;
+    // A scene run's error is FLIP against the reference, not texel error: the title says so.
+    let title = match image_error {
+        true => x
+            .title
+            .replace("mean texel error", "mean FLIP against the reference"),
+        false => x.title.to_string(),
+    };
+    let titled = root.titled(&title, ("sans-serif", 24))?;
     // The legend gets a strip of its own on the right, so it never hides a point.
     let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
     for (i, name) in techniques.iter().enumerate() {
