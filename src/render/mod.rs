@@ -1,8 +1,9 @@
 //! The renderer: builds the GPU resources of a scene's plan and records a frame into an image it is
 //! given. It does not know whether a window, a file or a benchmark asked (DESIGN section 2).
 //!
-//! A frame is the scene pass (HDR colour + depth [+ measured uv]) and the post pass (tone map into
-//! the target), with a timestamp before, between and after.
+//! A frame is the scene pass (HDR colour + depth [+ measured uv and material id]) and the post
+//! pass (tone map into the target), with a timestamp before, between and after (and, when timing
+//! materials, around each material's draws).
 
 pub mod frame_slot;
 pub mod gpu_material;
@@ -99,7 +100,7 @@ pub struct RendererDesc {
     pub extent: vk::Extent2D,
     /// The target's format; an sRGB format makes the hardware encode the tone-mapped colour.
     pub output_format: vk::Format,
-    /// Add the measured-uv attachment (benchmark, tests).
+    /// Add the measurement attachments: measured uv and cost, material id (benchmark, tests).
     pub measure: bool,
     /// Frame slots (uniforms, queries) for frames the GPU may still be drawing.
     pub frames_in_flight: usize,

@@ -57,6 +57,11 @@ impl SceneTargets {
         })
     }
 
+    /// The measurement attachments, when measuring: measured uv, material id.
+    pub fn measurement(&self) -> impl Iterator<Item = &Image> {
+        self.uv.iter().chain(&self.material)
+    }
+
     /// Colour formats of the surface pipelines, in attachment order.
     pub fn colour_formats(measure: bool) -> &'static [vk::Format] {
         if measure {
@@ -64,12 +69,5 @@ impl SceneTargets {
         } else {
             &[HDR_FORMAT]
         }
-    }
-}
-
-impl SceneTargets {
-    /// The measurement attachments, when measuring: measured uv, material id.
-    pub fn measurement(&self) -> impl Iterator<Item = &Image> {
-        self.uv.iter().chain(&self.material)
     }
 }
