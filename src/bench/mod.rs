@@ -3,6 +3,7 @@
 
 pub mod chart;
 pub mod cost;
+pub mod flip;
 pub mod ground_truth;
 pub mod html;
 pub mod metrics;
@@ -11,6 +12,7 @@ pub mod outputs;
 pub mod report;
 pub mod rounds;
 pub mod run;
+pub mod scene_bench;
 pub mod sets;
 pub mod stability;
 pub mod stability_inputs;
