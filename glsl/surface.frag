@@ -9,12 +9,15 @@
 #include "lighting.glsl"
 #include "cost.glsl"
 #if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
-    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP)
+    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP) || defined(TECH_CONE)
 #define PARALLAX_FAMILY 1
 #include "parallax.glsl"
 #endif
 #ifdef TECH_MAXMIP
 #include "maxmip.glsl"
+#endif
+#ifdef TECH_CONE
+#include "cone.glsl"
 #endif
 #if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
 #define LAYERED_SEARCH 1
@@ -53,6 +56,8 @@ void main() {
     hit_depth = traced.layer;
     height_samples += traced.samples;
     loop_caps += traced.capped ? 1u : 0u;
+#elif defined(TECH_CONE)
+    uv = hit_uv(cone_trace(v_uv, view_ts));
 #elif defined(TECH_REFERENCE)
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit_uv(hit);

@@ -31,6 +31,9 @@ pub enum Technique {
     /// Conservative traversal of a max-height mip hierarchy, exact ray/bilinear-patch hit at the
     /// finest level (issue 9). Not one of the thesis' techniques, so not in `ALL`.
     MaxMip,
+    /// Relaxed cone step mapping with a binary refinement (Policarpo and Oliveira, GPU Gems 3
+    /// ch. 18; issue 9), its cone map built on load. Not one of the thesis' techniques.
+    Cone,
     /// The benchmark's GPU reference: a very fine linear search and a long binary refinement. Not
     /// one of the thesis' techniques, so not in `ALL`.
     Reference,
@@ -49,12 +52,12 @@ impl Technique {
     ];
 
     /// Techniques beyond the thesis' eight (issue 9), offered wherever techniques are listed.
-    pub const NEW: [Technique; 1] = [Technique::MaxMip];
+    pub const NEW: [Technique; 2] = [Technique::MaxMip, Technique::Cone];
 
     /// Every technique that has shaders: the thesis' eight, the new ones and the benchmark's
     /// reference (last).
-    pub const COMPILED: [Technique; 10] = {
-        let mut all = [Technique::Reference; 10];
+    pub const COMPILED: [Technique; 11] = {
+        let mut all = [Technique::Reference; 11];
         let mut i = 0;
         while i < Technique::ALL.len() {
             all[i] = Technique::ALL[i];
@@ -80,6 +83,7 @@ impl Technique {
             Technique::Displacement => "displacement",
             Technique::Tessellation => "tessellation",
             Technique::MaxMip => "maxmip",
+            Technique::Cone => "cone",
             Technique::Reference => "reference",
         }
     }
@@ -102,6 +106,7 @@ impl Technique {
             Technique::MaxMip => {
                 "conservative max-height mip traversal, exact bilinear hit at the finest level"
             }
+            Technique::Cone => "relaxed cone stepping over a cone map, then a binary search",
             Technique::Reference => "benchmark reference: 2048-layer search, 24 binary steps",
         }
     }
@@ -122,6 +127,7 @@ impl Technique {
             Technique::Displacement => "TECH_DISPLACEMENT",
             Technique::Tessellation => "TECH_TESSELLATION",
             Technique::MaxMip => "TECH_MAXMIP",
+            Technique::Cone => "TECH_CONE",
             Technique::Reference => "TECH_REFERENCE",
         }
     }
@@ -149,6 +155,12 @@ impl Technique {
     /// only for such materials).
     pub fn reads_height_bounds(self) -> bool {
         self == Technique::MaxMip
+    }
+
+    /// Whether the technique reads the relaxed cone map of the height map (built on load, only
+    /// for such materials, in the binding the height bounds use: a material runs one technique).
+    pub fn reads_cone_map(self) -> bool {
+        self == Technique::Cone
     }
 
     /// Whether the technique reads the normal map.

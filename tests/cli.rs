@@ -127,6 +127,7 @@ fn list_and_devices() {
             "displacement",
             "tessellation",
             "maxmip",
+            "cone",
             "reference"
         ]
     );

@@ -14,11 +14,11 @@ use tmtechs::shaders::SURFACE_PERMUTATIONS;
 fn table_holds_exactly_the_valid_keys() {
     let table: BTreeSet<PermutationKey> = SURFACE_PERMUTATIONS.iter().map(|(k, _)| *k).collect();
     assert_eq!(table.len(), SURFACE_PERMUTATIONS.len(), "duplicate keys");
-    // Counted independently of `all_valid`: 10 techniques (the thesis' 8, maxmip and the
+    // Counted independently of `all_valid`: 11 techniques (the thesis' 8, maxmip, cone and the
     // reference) x spec x AO x measure, an alpha-test variant of each for all but the reference,
     // and a self-shadow variant (with and without the alpha test) only for the three layered
     // searches and maxmip.
-    assert_eq!(table.len(), (10 + 9) * 8 + 4 * 2 * 8);
+    assert_eq!(table.len(), (11 + 10) * 8 + 4 * 2 * 8);
     for key in &table {
         assert!(
             !key.self_shadow

@@ -239,3 +239,68 @@ fn the_height_bounds_are_built_only_for_maxmip_and_shared() {
     );
     gpu.finish();
 }
+
+#[test]
+fn the_cone_map_is_built_only_for_cone_and_shared() {
+    let gpu = Gpu::open();
+    let s = scene(&format!(
+        "{}{}{}<model shape='plane' material='a'/><model shape='sphere' material='b'/>\
+         <model shape='cube' material='c'/>",
+        files_material("a", "cone"),
+        files_material("b", "cone"),
+        files_material("c", "maxmip")
+    ));
+    let info = info_of(&gpu, &s);
+    let cones: Vec<_> = info
+        .textures
+        .iter()
+        .filter(|t| t.source.starts_with("cone map of"))
+        .collect();
+    assert_eq!(cones.len(), 1, "{:?}", info.textures);
+    let c = cones[0];
+    assert!(c.source.contains("ramp-height"), "{c:?}");
+    assert_eq!((c.format.as_str(), c.mips), ("R16_UNORM", 1), "{c:?}");
+    let mut users = c.used_as.clone();
+    users.sort();
+    assert_eq!(users, ["a:height bounds", "b:height bounds"]);
+    // maxmip keeps its hierarchy in the same binding.
+    assert!(info
+        .textures
+        .iter()
+        .any(|t| t.source.starts_with("max-height mips of") && t.used_as == ["c:height bounds"]));
+    let l = &info.load_seconds;
+    assert_eq!(l.cone_maps_built + l.cone_maps_cached, 1, "{l:?}");
+    gpu.finish();
+}
+
+#[test]
+fn scene_info_reports_the_cone_map_built_then_read_from_the_cache() {
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("cone-cache-scene-info");
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("cone.xml");
+    std::fs::write(
+        &file,
+        "<scene><material name='m' technique='cone' textures='noise' texture_size='64'/>\
+         <model shape='plane' material='m'/></scene>",
+    )
+    .unwrap();
+    let cache = dir.join("cache");
+    let run = || {
+        let o = std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+            .args(["scene-info", "--validate", file.to_str().unwrap()])
+            .env(tmtechs::scene::cone_cache::ENV, &cache)
+            .output()
+            .expect("the tmtechs binary runs");
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        String::from_utf8_lossy(&o.stdout).into_owned()
+    };
+    let first = run();
+    assert!(first.contains("1 built, 0 from the cache"), "{first}");
+    assert_eq!(std::fs::read_dir(&cache).unwrap().count(), 1);
+    let second = run();
+    assert!(second.contains("0 built, 1 from the cache"), "{second}");
+    // The cache is safe to delete: the next load builds the map again.
+    std::fs::remove_dir_all(&cache).unwrap();
+    assert!(run().contains("1 built, 0 from the cache"));
+}

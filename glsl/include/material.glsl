@@ -32,8 +32,8 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float secant_steps;        // POM's secant refinement steps, 0 = the thesis' POM
     float tess_mode;           // TESS_MODE_SCREEN or TESS_MODE_DISTANCE
     float tess_edge_px;        // screen mode: the edge length on screen to aim for, pixels
-    float _pad0;               // std140: the vec4 below starts on 16 bytes
-    float _pad1;
+    float cone_steps;          // the cone technique's cone steps before its binary search
+    float _pad1;               // std140: the vec4 below starts on 16 bytes
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits
@@ -46,8 +46,9 @@ layout(set = 1, binding = 2) uniform sampler2D normal_map;
 layout(set = 1, binding = 3) uniform sampler2D height_map;
 layout(set = 1, binding = 4) uniform sampler2D specular_map;
 layout(set = 1, binding = 5) uniform sampler2D ao_map;
-// The max-height hierarchy of the height map (src/scene/maxmip.rs), read with texelFetch only;
-// a 1x1 stand-in for techniques that do not read it.
+// The max-height hierarchy of the height map (src/scene/maxmip.rs), read with texelFetch only, for
+// maxmip; the relaxed cone map (src/scene/cone.rs), read bilinearly, for cone; a 1x1 stand-in for
+// techniques that read neither.
 layout(set = 1, binding = 6) uniform sampler2D height_bounds;
 
 bool material_flag(uint bit) {

@@ -38,6 +38,7 @@ fn parallax_family(t: Technique) -> bool {
             | Technique::Relief
             | Technique::Pom
             | Technique::MaxMip
+            | Technique::Cone
     )
 }
 fn reads_height(t: Technique) -> bool {
@@ -55,8 +56,11 @@ fn layered(t: Technique) -> bool {
 fn shadowed(t: Technique) -> bool {
     t.supports_self_shadow()
 }
-fn only_relief(t: Technique) -> bool {
-    t == Technique::Relief
+fn binary_refined(t: Technique) -> bool {
+    matches!(t, Technique::Relief | Technique::Cone)
+}
+fn only_cone(t: Technique) -> bool {
+    t == Technique::Cone
 }
 fn only_pom(t: Technique) -> bool {
     t == Technique::Pom
@@ -225,7 +229,14 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         "binary_steps",
         16,
         |m| m.params.binary_steps as f32,
-        only_relief,
+        binary_refined,
+    ),
+    whole(
+        "cone steps",
+        "cone_steps",
+        64,
+        |m| m.params.cone_steps as f32,
+        only_cone,
     ),
     whole(
         "secant steps",
@@ -436,5 +447,9 @@ mod tests {
         assert!(shown(Technique::MaxMip).contains(&"edge_discard"));
         assert!(!shown(Technique::MaxMip).contains(&"max_layers"));
         assert!(shown(Technique::MaxMip).contains(&"self_shadow"));
+        assert!(shown(Technique::Cone).contains(&"cone_steps"));
+        assert!(shown(Technique::Cone).contains(&"binary_steps"));
+        assert!(!shown(Technique::Cone).contains(&"self_shadow"));
+        assert!(!shown(Technique::Relief).contains(&"cone_steps"));
     }
 }

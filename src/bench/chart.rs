@@ -31,8 +31,9 @@ pub fn register_font() {
 /// Errors below this are drawn at it (a log axis has no zero).
 const ERROR_FLOOR: f64 = 1e-3;
 
-/// One colour per technique (ten with maxmip): a repeated colour would make two techniques one.
-const PALETTE: [RGBColor; 11] = [
+/// One colour per technique (eleven with maxmip and cone): a repeated colour would make two
+/// techniques one.
+const PALETTE: [RGBColor; 12] = [
     RGBColor(120, 120, 120),
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -44,6 +45,7 @@ const PALETTE: [RGBColor; 11] = [
     RGBColor(0, 0, 0),
     RGBColor(188, 189, 34),
     RGBColor(23, 190, 207),
+    RGBColor(0, 90, 50),
 ];
 
 /// What the horizontal axis shows: GPU time, or the device-independent cost.
@@ -268,6 +270,7 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
             let unit = match parameter {
                 "max_layers" => "layers",
                 "binary_steps" => "binary steps",
+                "cone_steps" => "cone steps",
                 "tess_factor" => "tess factor",
                 other => other,
             };

@@ -112,7 +112,7 @@ struct Setting {
     technique: Technique,
     values: BTreeMap<String, f64>,
     /// In a sweep, the parameter this point's series varies (`max_layers`, `binary_steps`,
-    /// `tess_factor`): the chart joins a series' points in its order.
+    /// `secant_steps`, `cone_steps`, `tess_factor`): the chart joins a series' points in its order.
     swept: Option<&'static str>,
 }
 
@@ -149,6 +149,20 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                 s.push(point(
                     Some("binary_steps"),
                     &[a, b, ("binary_steps", steps)],
+                ));
+            }
+            s
+        }
+        // The cone steps at the default 5 binary steps, then the binary steps at 8 cone steps.
+        Technique::Cone if sweep => {
+            let mut s: Vec<_> = [2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
+                .into_iter()
+                .map(|n| point(Some("cone_steps"), &[("cone_steps", n)]))
+                .collect();
+            for steps in [0.0, 2.0, 8.0] {
+                s.push(point(
+                    Some("binary_steps"),
+                    &[("cone_steps", 8.0), ("binary_steps", steps)],
                 ));
             }
             s

@@ -115,6 +115,11 @@ pub struct LoadTimes {
     pub decode: f64,
     /// Buffers, images and mipmaps to the GPU.
     pub upload: f64,
+    /// Building the cone maps (or reading them from the cache, `scene::cone_cache`).
+    pub cone_maps: f64,
+    /// How many cone maps were built, and how many read from the cache.
+    pub cone_maps_built: u32,
+    pub cone_maps_cached: u32,
     /// Surface pipeline creation.
     pub pipelines: f64,
     pub total: f64,
@@ -181,11 +186,15 @@ impl SceneInfo {
             meshes: stats.mesh_seconds,
             decode: stats.decode_seconds,
             upload: stats.upload_seconds,
+            cone_maps: stats.cone_seconds,
+            cone_maps_built: stats.cones_built,
+            cone_maps_cached: stats.cones_cached,
             pipelines: stats.pipeline_seconds,
             total: scene_load_seconds
                 + stats.mesh_seconds
                 + stats.decode_seconds
                 + stats.upload_seconds
+                + stats.cone_seconds
                 + stats.pipeline_seconds,
         };
         let targets = &renderer.targets;
@@ -347,6 +356,17 @@ impl SceneInfo {
             "load time {:.3} s: parse {:.3}, tangents {:.3}, meshes {:.3}, decode {:.3}, upload {:.3}, pipelines {:.3}",
             l.total, l.parse, l.tangents, l.meshes, l.decode, l.upload, l.pipelines
         );
+        if l.cone_maps_built + l.cone_maps_cached > 0 {
+            let _ = writeln!(
+                out,
+                "cone maps {:.3} s: {} built, {} from the cache ({})",
+                l.cone_maps,
+                l.cone_maps_built,
+                l.cone_maps_cached,
+                crate::scene::cone_cache::dir()
+                    .map_or("off".to_string(), |d| d.display().to_string())
+            );
+        }
         if !self.warnings.is_empty() {
             let _ = writeln!(out, "\nwarnings ({}):", self.warnings.len());
             for w in &self.warnings {

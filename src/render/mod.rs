@@ -88,6 +88,11 @@ pub struct LoadStats {
     pub decode_seconds: f64,
     /// Creating and filling vertex, index and image memory, mipmaps included.
     pub upload_seconds: f64,
+    /// Building cone maps or reading them from their cache (`scene::cone_cache`).
+    pub cone_seconds: f64,
+    /// Cone maps built, and read from the cache.
+    pub cones_built: u32,
+    pub cones_cached: u32,
     /// Creating surface pipelines (the ones this content needed that were not built yet).
     pub pipeline_seconds: f64,
 }

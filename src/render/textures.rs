@@ -8,7 +8,7 @@
 use super::{LoadStats, RenderError};
 use crate::scene::convention::Probe;
 use crate::scene::texture::{dimensions, MapKind, TexelFormat, TextureData};
-use crate::scene::texture_set::{load_keys, MapRole, TextureKey};
+use crate::scene::texture_set::{load_keys_counted, MapRole, TextureKey};
 use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
 use std::collections::HashMap;
@@ -85,6 +85,12 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             (dimensions(colour.as_ref().unwrap_or(mask))?, 4, true)
         }
         TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
+        // One 16-bit ratio per height texel, one level.
+        TextureKey::ConeMap { height } => {
+            let texels = estimate_bytes(height)? / 2;
+            let side = (texels as f64).sqrt().ceil() as u32;
+            ((side, side), 2, false)
+        }
         // The max-height mips of a height map padded to powers of two, 16-bit.
         TextureKey::HeightBounds { height } => {
             let texels = estimate_bytes(height)? / 2;
@@ -169,8 +175,11 @@ impl TextureCache {
         check_fits(device, &missing, keys, users)?;
         let max_size = device.physical.limits.max_image_dimension2_d;
         let start = Instant::now();
-        let loaded = load_keys(&wanted, max_size);
-        stats.decode_seconds += start.elapsed().as_secs_f64();
+        let (loaded, cones) = load_keys_counted(&wanted, max_size);
+        stats.decode_seconds += start.elapsed().as_secs_f64() - cones.seconds;
+        stats.cone_seconds += cones.seconds;
+        stats.cones_built += cones.built;
+        stats.cones_cached += cones.cached;
         let start = Instant::now();
         for (i, data) in missing.into_iter().zip(loaded) {
             let data = data.map_err(|e| RenderError::Scene(format!("{}: {e}", users[i])))?;

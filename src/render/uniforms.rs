@@ -123,8 +123,9 @@ pub struct MaterialUniforms {
     /// 0 = screen, 1 = distance (`TESS_MODE_*` in material.glsl).
     pub tess_mode: f32,
     pub tess_edge_px: f32,
+    pub cone_steps: f32,
     /// std140: `uv_bounds` starts on 16 bytes.
-    pub _pad: [f32; 2],
+    pub _pad1: f32,
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
@@ -174,7 +175,8 @@ impl MaterialUniforms {
                 TessMode::Distance => 1.0,
             },
             tess_edge_px: p.tess_edge_px,
-            _pad: [0.0; 2],
+            cone_steps: p.cone_steps as f32,
+            _pad1: 0.0,
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],

@@ -402,6 +402,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("binary_steps", |m, v| {
         parse_u32(v).map(|x| m.params.binary_steps = x)
     }),
+    field("cone_steps", |m, v| {
+        parse_u32(v).map(|x| m.params.cone_steps = x)
+    }),
     field("secant_steps", |m, v| {
         parse_u32(v).map(|x| m.params.secant_steps = x)
     }),

@@ -8,6 +8,9 @@ use super::fields::FieldError;
 use crate::permutation::Technique;
 use std::path::{Path, PathBuf};
 
+/// The most cone steps a material may ask for (the shader's loop cap, `glsl/include/cone.glsl`).
+pub const MAX_CONE_STEPS: u32 = 256;
+
 /// Side of a generated set when the scene does not say (`texture_size`).
 pub const GENERATED_SIZE: u32 = 256;
 
@@ -182,6 +185,8 @@ pub struct MaterialParams {
     pub binary_steps: u32,
     /// POM's secant refinement steps after its line intersection; 0 = the thesis' POM.
     pub secant_steps: u32,
+    /// The cone technique's cone steps before its binary search (`binary_steps` of them).
+    pub cone_steps: u32,
     pub self_shadow: bool,
     /// 0 = no shadow, 1 = full shadow.
     pub shadow_strength: f32,
@@ -228,6 +233,7 @@ impl Default for MaterialParams {
             max_layers: 32.0,
             binary_steps: 5,
             secant_steps: 0,
+            cone_steps: 16,
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
@@ -296,6 +302,15 @@ impl MaterialParams {
                     format!("{name} = {steps} is outside [0, 32]"),
                 ));
             }
+        }
+        if self.cone_steps > MAX_CONE_STEPS {
+            return Err(FieldError::new(
+                "cone_steps",
+                format!(
+                    "cone_steps = {} is outside [0, {MAX_CONE_STEPS}]",
+                    self.cone_steps
+                ),
+            ));
         }
         if self.min_layers > self.max_layers {
             return Err(FieldError::new(

@@ -50,32 +50,7 @@ impl MaxMip {
                     .max(at(i + 1, j + 1));
             }
         }
-        let mut levels = vec![level0];
-        let count = 32 - padded[0].max(padded[1]).leading_zeros();
-        for k in 1..count {
-            let [cw, ch] = level_size(padded, k - 1);
-            let [nw, nh] = level_size(padded, k);
-            let child = &levels[k as usize - 1];
-            let get = |i: u32, j: u32| {
-                if i < cw && j < ch {
-                    child[(j * cw + i) as usize]
-                } else {
-                    lowest
-                }
-            };
-            let mut next = Vec::with_capacity((nw * nh) as usize);
-            for b in 0..nh {
-                for a in 0..nw {
-                    next.push(
-                        get(2 * a, 2 * b)
-                            .max(get(2 * a + 1, 2 * b))
-                            .max(get(2 * a, 2 * b + 1))
-                            .max(get(2 * a + 1, 2 * b + 1)),
-                    );
-                }
-            }
-            levels.push(next);
-        }
+        let levels = reduce_levels(padded, level0, lowest, u16::max);
         MaxMip {
             field: [width, height],
             padded,
@@ -119,17 +94,51 @@ impl MaxMip {
     }
 }
 
-fn level_size(padded: [u32; 2], k: u32) -> [u32; 2] {
+pub(crate) fn level_size(padded: [u32; 2], k: u32) -> [u32; 2] {
     [(padded[0] >> k).max(1), (padded[1] >> k).max(1)]
 }
 
+/// The full chain of a quadtree over a `padded` (powers of two) level 0: each node of a level
+/// combines its four children, with `outside` standing in for children beyond a smaller axis.
+pub(crate) fn reduce_levels<T: Copy>(
+    padded: [u32; 2],
+    level0: Vec<T>,
+    outside: T,
+    combine: fn(T, T) -> T,
+) -> Vec<Vec<T>> {
+    let mut levels = vec![level0];
+    let count = 32 - padded[0].max(padded[1]).leading_zeros();
+    for k in 1..count {
+        let [cw, ch] = level_size(padded, k - 1);
+        let [nw, nh] = level_size(padded, k);
+        let child = &levels[k as usize - 1];
+        let get = |i: u32, j: u32| {
+            if i < cw && j < ch {
+                child[(j * cw + i) as usize]
+            } else {
+                outside
+            }
+        };
+        let mut next = Vec::with_capacity((nw * nh) as usize);
+        for b in 0..nh {
+            for a in 0..nw {
+                let pair = combine(get(2 * a, 2 * b), get(2 * a + 1, 2 * b));
+                let lower = combine(get(2 * a, 2 * b + 1), get(2 * a + 1, 2 * b + 1));
+                next.push(combine(pair, lower));
+            }
+        }
+        levels.push(next);
+    }
+    levels
+}
+
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use crate::bench::oracle::HeightField;
 
     /// xorshift64*: deterministic test fields.
-    fn random_texels(seed: u64, n: usize) -> Vec<u16> {
+    pub(crate) fn random_texels(seed: u64, n: usize) -> Vec<u16> {
         let mut s = seed;
         (0..n)
             .map(|_| {

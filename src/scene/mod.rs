@@ -4,6 +4,8 @@
 
 pub mod camera;
 pub mod check_textures;
+pub mod cone;
+pub mod cone_cache;
 pub mod convention;
 pub mod fields;
 pub mod gltf;

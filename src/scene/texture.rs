@@ -162,7 +162,12 @@ impl TextureData {
         self.data.len()
     }
 
-    fn from_u16(width: u32, height: u32, texels: impl Iterator<Item = u16>, label: String) -> Self {
+    pub(crate) fn from_u16(
+        width: u32,
+        height: u32,
+        texels: impl Iterator<Item = u16>,
+        label: String,
+    ) -> Self {
         TextureData {
             width,
             height,

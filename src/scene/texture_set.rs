@@ -12,6 +12,7 @@
 //! oracle and the tests. Also here: [`real_sets_dir`], the one place that finds the real
 //! texture sets in the repository's `assets/`, for tests and scenes that use them.
 
+use super::cone_cache;
 use super::material::{HeightKind, Material, TextureFiles, TextureSource};
 use super::maxmip::MaxMip;
 use super::texgen::{self, TextureSet};
@@ -29,6 +30,9 @@ pub struct MapNeeds {
     pub ao: bool,
     /// The max-height hierarchy of the height map (`scene::maxmip`), built on load.
     pub height_bounds: bool,
+    /// The relaxed cone map of the height map (`scene::cone`), built on load or read from its
+    /// cache, bound where the height bounds are (`MapRole::HeightBounds`).
+    pub cone_map: bool,
 }
 
 impl MapNeeds {
@@ -40,6 +44,7 @@ impl MapNeeds {
         specular: true,
         ao: true,
         height_bounds: false,
+        cone_map: false,
     };
 
     /// What `material`'s technique and switches read of what its texture set offers: texture
@@ -56,6 +61,7 @@ impl MapNeeds {
             specular: has_specular && p.use_specular_map,
             ao: has_ao && p.use_ao_map,
             height_bounds: t.reads_height_bounds(),
+            cone_map: t.reads_cone_map(),
         }
     }
 
@@ -68,6 +74,7 @@ impl MapNeeds {
             specular: self.specular || other.specular,
             ao: self.ao || other.ao,
             height_bounds: self.height_bounds || other.height_bounds,
+            cone_map: self.cone_map || other.cone_map,
         }
     }
 
@@ -79,7 +86,7 @@ impl MapNeeds {
             MapRole::Height => self.height,
             MapRole::Specular => self.specular,
             MapRole::Ao => self.ao,
-            MapRole::HeightBounds => self.height_bounds,
+            MapRole::HeightBounds => self.height_bounds || self.cone_map,
         }
     }
 }
@@ -93,7 +100,8 @@ pub enum MapRole {
     Height,
     Specular,
     Ao,
-    /// Derived from the height map: its max-height hierarchy.
+    /// Derived from the height map: its max-height hierarchy, or its cone map (the auxiliary
+    /// height data of the one technique a material runs).
     #[serde(rename = "height_bounds")]
     HeightBounds,
 }
@@ -140,6 +148,8 @@ pub enum TextureKey {
     },
     /// The max-height hierarchy built from the height map `height` (shared like it).
     HeightBounds { height: Box<TextureKey> },
+    /// The relaxed cone map built from the height map `height` (shared like it).
+    ConeMap { height: Box<TextureKey> },
 }
 
 impl TextureKey {
@@ -161,6 +171,7 @@ impl TextureKey {
             TextureKey::HeightBounds { height } => {
                 format!("max-height mips of {}", height.describe())
             }
+            TextureKey::ConeMap { height } => format!("cone map of {}", height.describe()),
         }
     }
 }
@@ -170,7 +181,14 @@ impl TextureKey {
 pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 6] {
     MapRole::ALL.map(|role| {
         let key = if needs.reads(role) {
-            key_of(source, role)
+            let key = key_of(source, role);
+            match key {
+                // A split view of maxmip and cone binds the hierarchy (maxmip's answer is exact).
+                Some(TextureKey::HeightBounds { height }) if !needs.height_bounds => {
+                    Some(TextureKey::ConeMap { height })
+                }
+                key => key,
+            }
         } else {
             None
         };
@@ -230,10 +248,27 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
     }
 }
 
+/// What building the cone maps of one [`load_keys_counted`] took.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct ConeStats {
+    /// Building them or reading them from the cache (wall time).
+    pub seconds: f64,
+    pub built: u32,
+    pub cached: u32,
+}
+
 /// Loads every key: each file decoded once, each generated set generated once, on all cores.
 /// `max_size` is the device's largest image side. Results are in the order of `keys`; an error
 /// names the file (the caller knows which material and map asked for it).
 pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, String>> {
+    load_keys_counted(keys, max_size).0
+}
+
+/// [`load_keys`], and what its cone maps took.
+pub fn load_keys_counted(
+    keys: &[TextureKey],
+    max_size: u32,
+) -> (Vec<Result<TextureData, String>>, ConeStats) {
     // Generated sets make all their maps at once: one job per set, the files one job each.
     let mut sets: BTreeMap<(&str, u32), Vec<usize>> = BTreeMap::new();
     let mut files = Vec::new();
@@ -243,7 +278,7 @@ pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, 
             TextureKey::Generated { set, size, .. } => {
                 sets.entry((set, *size)).or_default().push(i)
             }
-            TextureKey::HeightBounds { .. } => bounds.push(i),
+            TextureKey::HeightBounds { .. } | TextureKey::ConeMap { .. } => bounds.push(i),
             _ => files.push(i),
         }
     }
@@ -279,13 +314,15 @@ pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, 
     for (i, result) in decoded.into_inner().expect("no loader panics") {
         results[i] = Some(result);
     }
+    let mut cones = ConeStats::default();
     for i in bounds {
-        results[i] = Some(load_height_bounds(keys, &results, i, max_size));
+        results[i] = Some(load_derived(keys, &results, i, max_size, &mut cones));
     }
-    results
+    let results = results
         .into_iter()
         .map(|r| r.expect("every key was loaded"))
-        .collect()
+        .collect();
+    (results, cones)
 }
 
 fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> {
@@ -302,16 +339,17 @@ fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> 
     })
 }
 
-/// The hierarchy of `keys[i]`, a `HeightBounds` key, from its height map: the one loaded beside it
-/// when `keys` has it, else loaded now.
-fn load_height_bounds(
+/// The hierarchy or cone map of `keys[i]`, a derived key, from its height map: the one loaded
+/// beside it when `keys` has it, else loaded now.
+fn load_derived(
     keys: &[TextureKey],
     loaded: &[Option<Result<TextureData, String>>],
     i: usize,
     max_size: u32,
+    cones: &mut ConeStats,
 ) -> Result<TextureData, String> {
-    let TextureKey::HeightBounds { height } = &keys[i] else {
-        unreachable!("grouped as height bounds")
+    let (TextureKey::HeightBounds { height } | TextureKey::ConeMap { height }) = &keys[i] else {
+        unreachable!("grouped as derived")
     };
     let beside = keys.iter().position(|k| k == height.as_ref());
     let own;
@@ -324,6 +362,17 @@ fn load_height_bounds(
             &own
         }
     };
+    if let TextureKey::ConeMap { .. } = &keys[i] {
+        let texels = map.heights_u16().ok_or("the height map is not 16-bit")?;
+        let start = std::time::Instant::now();
+        let (cone, origin) = cone_cache::cone_map(map.width, map.height, &texels);
+        cones.seconds += start.elapsed().as_secs_f64();
+        match origin {
+            cone_cache::Origin::Built => cones.built += 1,
+            cone_cache::Origin::Cached => cones.cached += 1,
+        }
+        return Ok(cone.to_texture(format!("{} cone map", map.label)));
+    }
     let mip = MaxMip::of_texture(map).ok_or("the height map is not 16-bit")?;
     if mip.padded[0].max(mip.padded[1]) > max_size {
         return Err(format!(
@@ -370,7 +419,9 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
         }
         TextureKey::PackedHeight { path } => load_height_from_alpha(path, max_size)
             .map_err(|e| format!("the normal map's alpha: {e}")),
-        TextureKey::Generated { .. } | TextureKey::HeightBounds { .. } => {
+        TextureKey::Generated { .. }
+        | TextureKey::HeightBounds { .. }
+        | TextureKey::ConeMap { .. } => {
             unreachable!("generated and derived keys are not files")
         }
     }

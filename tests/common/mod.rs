@@ -16,6 +16,7 @@ pub struct Gpu {
 
 impl Gpu {
     pub fn open() -> Gpu {
+        cold_cone_cache();
         let device =
             tmtechs::gpu::open(true, None).expect("a Vulkan device (lavapipe) with validation");
         let counts = device
@@ -46,7 +47,21 @@ pub struct Frame {
 }
 
 /// Runs the `tmtechs` binary with `args` in the crate's folder (so `tests/...` paths work).
+/// Points the cone-map cache (`scene::cone_cache`) of this test process, and of the binaries it
+/// runs, at a folder of its own, empty at the start: no test depends on (or fills) a user's cache.
+pub fn cold_cone_cache() {
+    static ONCE: std::sync::Once = std::sync::Once::new();
+    ONCE.call_once(|| {
+        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join("cone-cache")
+            .join(std::process::id().to_string());
+        let _ = std::fs::remove_dir_all(&dir);
+        std::env::set_var(tmtechs::scene::cone_cache::ENV, dir);
+    });
+}
+
 pub fn tmtechs(args: &[&str]) -> std::process::Output {
+    cold_cone_cache();
     std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
         .args(args)
         .current_dir(env!("CARGO_MANIFEST_DIR"))
