@@ -13,7 +13,7 @@
 // reaching the surface is counted as a cap hit and ends where it is.
 
 // Must match scene::cone::MAX_RATIO.
-const float CONE_MAX_RATIO = 16.0;
+const float CONE_MAX_RATIO = 128.0;
 // Must match scene::material::MAX_CONE_STEPS.
 const int CONE_MAX_STEPS = 256;
 

@@ -54,7 +54,8 @@ pub struct BenchConfig {
     pub target_half_width: f64,
     /// Seed of the order within the rounds.
     pub seed: u64,
-    /// Sweep layer counts, binary steps and tessellation factors instead of one default setting.
+    /// Sweep layer counts, binary, secant and cone steps and tessellation factors instead of one
+    /// default setting.
     pub sweep: bool,
     pub out_dir: PathBuf,
 }

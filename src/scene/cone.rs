@@ -29,10 +29,12 @@
 use super::maxmip::{level_size, reduce_levels};
 use super::texture::TextureData;
 
-/// The widest cone stored, texels per layer unit: beyond it a step would barely grow at the views
-/// that need cones (a ray at 85 degrees on a 256 map at height scale 0.05 travels 146 texels per
-/// layer), and it bounds the search's reach.
-pub const MAX_RATIO: f64 = 16.0;
+/// The widest cone stored, texels per layer unit. Wide cones matter at grazing views (a ray at 85
+/// degrees on a 256 map at height scale 0.08 travels 234 texels per layer: a cone of ratio `c`
+/// takes it `c / (234 + c)` of the way to the surface per step: with a cap of 16 instead, the bench
+/// measured cone's mean error on bricks at 45 and 85 degrees 0.078 and 2.67 texels, against 0.024
+/// and 0.128 at 128), and the cap bounds the search's reach, so the build time.
+pub const MAX_RATIO: f64 = 128.0;
 
 /// Bumped whenever the ratios a map gets change: part of the cache key.
 pub const ALGORITHM_VERSION: u32 = 1;
