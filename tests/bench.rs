@@ -70,7 +70,7 @@ fn quick_run_writes_every_output_and_the_schema() {
         assert!(meta.len() > 100, "{file} is nearly empty");
     }
     // Every technique (the new ones and the reference too) at both quick views, each with its picture and heat map.
-    assert_eq!(report.results.len(), 10 * 2);
+    assert_eq!(report.results.len(), Technique::COMPILED.len() * 2);
     for r in &report.results {
         assert!(dir.join(&r.picture).exists() && dir.join(&r.error_map).exists());
         assert!(dir.join(&r.cost_map).exists(), "{}", r.cost_map);

@@ -38,7 +38,8 @@ pub struct BenchResult {
     pub uv_error_texels: TexelError,
     pub over_1_texel: f64,
     pub coverage_mismatch: f64,
-    /// RMSE of the tone-mapped picture against the `reference` technique's, in [0, 1].
+    /// RMSE of the tone-mapped picture against the image reference's (`run::image_reference`:
+    /// `maxmip`, else `reference`), in [0, 1].
     pub image_rmse: Option<f64>,
     /// Mean FLIP error of the picture against the reference's, in [0, 1].
     pub image_flip: Option<f64>,
@@ -272,7 +273,8 @@ impl BenchReport {
              (p90 - min) / median. Texel error is `|uv - uv_exact| * texture size` against the \
              exact ray/bilinear height-field intersection, over the pixels both cover; `> 1 texel` \
              is the share of those pixels more than one texel off. Image RMSE is against the \
-             `reference` technique's picture (tone-mapped, [0, 1]); FLIP is NVIDIA's perceptual \
+             picture of `maxmip` (the exact traversal), or of `reference` (the 2048-layer search) \
+             in runs without maxmip (tone-mapped, [0, 1]); FLIP is NVIDIA's perceptual \
              difference (mean, [0, 1]) against the same picture.\n"
         )
         .unwrap();

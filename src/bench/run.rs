@@ -1,6 +1,6 @@
 //! The benchmark run (DESIGN section 9), in two phases. First, for every technique and setting at
 //! every view, one measuring frame: its texture coordinates against the exact oracle, its picture
-//! against the reference technique's. Then the timing: a renderer per setting, all alive at once,
+//! against the image reference's (`image_reference`). Then the timing: a renderer per setting, all alive at once,
 //! timed in interleaved rounds over every setting and view until the medians are known well
 //! enough (`rounds.rs`), so a slow stretch of the machine spreads over all rows alike.
 
@@ -97,6 +97,15 @@ impl BenchConfig {
             ..BenchConfig::full(out_dir)
         }
     }
+}
+
+/// The technique whose pictures the image metrics (RMSE, FLIP) are measured against, of those run:
+/// `maxmip`, the exact traversal (it matched the oracle more closely than the 2048-layer search on
+/// every set of issue 9's measurement, `docs/techniques.md`), else that dense search, `reference`.
+pub fn image_reference(techniques: &[Technique]) -> Option<Technique> {
+    [Technique::MaxMip, Technique::Reference]
+        .into_iter()
+        .find(|t| techniques.contains(t))
 }
 
 /// The built-in default scene: the plane with the project's bricks, a strong relief.
@@ -260,9 +269,10 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     std::fs::create_dir_all(config.out_dir.join("images"))
         .map_err(|e| setup(format!("cannot create {}: {e}", config.out_dir.display())))?;
 
-    // Reference first: its pictures are what the others' image error is measured against.
+    // The image reference first: its pictures are what the others' image error is measured against.
     let mut techniques = config.techniques.clone();
-    techniques.sort_by_key(|t| *t != Technique::Reference);
+    let picture_reference = image_reference(&techniques);
+    techniques.sort_by_key(|t| Some(*t) != picture_reference);
     let settings: Vec<Setting> = techniques
         .iter()
         .flat_map(|t| settings_of(*t, config.sweep))
@@ -336,6 +346,7 @@ fn measure_errors(
         .map(|v| plane.exact(&view_camera(&config.scene.camera, *v), w, h))
         .collect();
     let mut reference_pictures: BTreeMap<u64, Vec<u8>> = BTreeMap::new();
+    let picture_reference = image_reference(&config.techniques);
     let mut results = Vec::new();
     for (setting, scene) in settings.iter().zip(scenes) {
         let mut scene = scene.clone();
@@ -391,7 +402,7 @@ fn measure_errors(
                 .map_err(setup)?;
 
             let key = view_deg.to_bits();
-            if setting.technique == Technique::Reference {
+            if Some(setting.technique) == picture_reference {
                 reference_pictures
                     .entry(key)
                     .or_insert_with(|| picture.clone());
