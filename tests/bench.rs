@@ -315,3 +315,30 @@ fn a_scene_file_names_a_file_set() {
     assert!(dir.join("good").join("results.json").exists());
     gpu.finish();
 }
+
+#[test]
+fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
+    let gpu = Gpu::open();
+    let views = [45.0, 80.0];
+    let error_with = |steps: u32| {
+        let mut config = small(
+            &format!("bench-cone{steps}"),
+            &[Technique::Cone, Technique::Pom],
+            &views,
+        );
+        config.scene.materials[0].params.cone_steps = steps;
+        let report = run(&gpu.device, &config).unwrap();
+        let cone = views.map(|v| mean_error(&report, "cone", v, None));
+        let pom = views.map(|v| mean_error(&report, "pom", v, None));
+        (cone, pom)
+    };
+    let ((few, _), (many, pom)) = (error_with(4), error_with(48));
+    eprintln!(
+        "cone mean texel error at {views:?}: 4 steps {few:?}, 48 steps {many:?}, pom {pom:?}"
+    );
+    for i in 0..views.len() {
+        assert!(many[i] < few[i], "at {} degrees", views[i]);
+        assert!(many[i] < pom[i], "at {} degrees", views[i]);
+    }
+    gpu.finish();
+}
