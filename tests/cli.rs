@@ -1,8 +1,11 @@
 //! The command line as a user meets it: exit codes, one-line errors that name the field, outputs.
 
+mod common;
+
 use std::process::Command;
 
 fn tmtechs(args: &[&str]) -> std::process::Output {
+    common::cold_cone_cache();
     Command::new(env!("CARGO_BIN_EXE_tmtechs"))
         .args(args)
         .output()

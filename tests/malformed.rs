@@ -25,6 +25,7 @@ struct Run {
 
 fn render(scene: &Path) -> Run {
     let out = Path::new(env!("CARGO_TARGET_TMPDIR")).join("malformed.png");
+    common::cold_cone_cache();
     let mut child = Command::new(env!("CARGO_BIN_EXE_tmtechs"))
         .args(["render", "--size", "16x12", "--out"])
         .arg(&out)

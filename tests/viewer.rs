@@ -3,6 +3,8 @@
 //! screenshot that must show a lit scene and the panels; the scene must be drawn in the area
 //! beside the panel, and parameter changes must not wait for the GPU.
 
+mod common;
+
 use std::path::Path;
 use std::process::{Child, Command, Stdio};
 use std::time::{Duration, Instant};
@@ -68,6 +70,7 @@ fn view_validated(name: &str, args: &[&str]) -> (String, image::RgbImage) {
     let x = Xvfb::start();
     let shot = Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("{name}.png"));
     let _ = std::fs::remove_file(&shot);
+    common::cold_cone_cache();
     let output = Command::new(env!("CARGO_BIN_EXE_tmtechs"))
         .env("DISPLAY", &x.display)
         .env_remove("WAYLAND_DISPLAY")
