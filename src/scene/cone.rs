@@ -285,11 +285,17 @@ fn rect(tree: &Tree, v: Visit) -> Option<[f64; 4]> {
     ])
 }
 
+/// `sqrt(x^2 + y^2)`: `f64::hypot` guards against overflow these small numbers never reach, and it
+/// was a third of the build time.
+fn length(x: f64, y: f64) -> f64 {
+    (x * x + y * y).sqrt()
+}
+
 /// The distance from the apex (the origin) to the nearest point of `r`.
 fn nearest(r: &[f64; 4]) -> f64 {
     let dx = r[0].max(0.0) + (-r[1]).max(0.0);
     let dy = r[2].max(0.0) + (-r[3]).max(0.0);
-    dx.hypot(dy)
+    length(dx, dy)
 }
 
 /// A lower bound of `rho(E) / (d_A - d(E))` over the exit points `E` a node may hold, or `None`
@@ -312,7 +318,7 @@ fn node_bound(tree: &Tree, v: Visit, apex_depth: f64, best: f64) -> Option<f64> 
     }
     let far = [r[0].abs().max(r[1].abs()), r[2].abs().max(r[3].abs())];
     let from = near.max(least / slope);
-    if from > far[0].hypot(far[1]) {
+    if from > length(far[0], far[1]) {
         return None;
     }
     Some(from / rise)
@@ -328,7 +334,10 @@ fn radial_slope(r: &[f64; 4], node: &Node) -> f64 {
         [f64::from(node.gx[1]), f64::from(node.gy[1])],
     ];
     let Some([lo, hi]) = direction_arc(r) else {
-        return corners.iter().map(|g| g[0].hypot(g[1])).fold(0.0, f64::max);
+        return corners
+            .iter()
+            .map(|g| length(g[0], g[1]))
+            .fold(0.0, f64::max);
     };
     let cross = |a: [f64; 2], b: [f64; 2]| a[0] * b[1] - a[1] * b[0];
     let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
@@ -336,7 +345,7 @@ fn radial_slope(r: &[f64; 4], node: &Node) -> f64 {
         .iter()
         .map(|&g| {
             if cross(lo, g) >= 0.0 && cross(g, hi) >= 0.0 {
-                g[0].hypot(g[1]) // the gradient points into the arc
+                length(g[0], g[1]) // the gradient points into the arc
             } else {
                 dot(g, lo).max(dot(g, hi))
             }
@@ -381,7 +390,7 @@ fn direction_arc(r: &[f64; 4]) -> Option<[[f64; 2]; 2]> {
         .iter()
         .find(|&&p| corners.iter().all(|&q| cross(q, p) >= 0.0))?;
     let unit = |p: &[f64; 2]| {
-        let n = p[0].hypot(p[1]);
+        let n = length(p[0], p[1]);
         [p[0] / n, p[1] / n]
     };
     Some([unit(lo), unit(hi)])
