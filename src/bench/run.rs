@@ -1,6 +1,6 @@
 //! The benchmark run (DESIGN section 9), in two phases. First, for every technique and setting at
 //! every view, one measuring frame: its texture coordinates against the exact oracle, its picture
-//! against the reference technique's. Then the timing: a renderer per setting, all alive at once,
+//! against the image reference's (`image_reference`). Then the timing: a renderer per setting, all alive at once,
 //! timed in interleaved rounds over every setting and view until the medians are known well
 //! enough (`rounds.rs`), so a slow stretch of the machine spreads over all rows alike.
 
@@ -55,7 +55,8 @@ pub struct BenchConfig {
     pub target_half_width: f64,
     /// Seed of the order within the rounds.
     pub seed: u64,
-    /// Sweep layer counts, binary steps and tessellation factors instead of one default setting.
+    /// Sweep layer counts, binary, secant and cone steps and tessellation factors instead of one
+    /// default setting.
     pub sweep: bool,
     /// `--views`: the scene's views to measure (`camera`, a `<view>`'s name) or new ones
     /// (`NAME=EYE/TARGET`); empty: the camera and every `<view>` (scene_bench.rs).
@@ -103,6 +104,15 @@ impl BenchConfig {
     }
 }
 
+/// The technique whose pictures the image metrics (RMSE, FLIP) are measured against, of those run:
+/// `maxmip`, the exact traversal (it matched the oracle more closely than the 2048-layer search on
+/// every set of issue 9's measurement, `docs/techniques.md`), else that dense search, `reference`.
+pub fn image_reference(techniques: &[Technique]) -> Option<Technique> {
+    [Technique::MaxMip, Technique::Reference]
+        .into_iter()
+        .find(|t| techniques.contains(t))
+}
+
 /// The built-in default scene: the plane with the project's bricks, a strong relief.
 pub fn default_scene() -> Scene {
     let mut scene = presets::by_name("default").expect("the default preset exists");
@@ -117,7 +127,7 @@ pub(super) struct Setting {
     pub(super) technique: Technique,
     pub(super) values: BTreeMap<String, f64>,
     /// In a sweep, the parameter this point's series varies (`max_layers`, `binary_steps`,
-    /// `tess_factor`): the chart joins a series' points in its order.
+    /// `secant_steps`, `cone_steps`, `tess_factor`): the chart joins a series' points in its order.
     pub(super) swept: Option<&'static str>,
 }
 
@@ -154,6 +164,20 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                 s.push(point(
                     Some("binary_steps"),
                     &[a, b, ("binary_steps", steps)],
+                ));
+            }
+            s
+        }
+        // The cone steps at the default 5 binary steps, then the binary steps at 8 cone steps.
+        Technique::Cone if sweep => {
+            let mut s: Vec<_> = [2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
+                .into_iter()
+                .map(|n| point(Some("cone_steps"), &[("cone_steps", n)]))
+                .collect();
+            for steps in [0.0, 2.0, 8.0] {
+                s.push(point(
+                    Some("binary_steps"),
+                    &[("cone_steps", 8.0), ("binary_steps", steps)],
                 ));
             }
             s
@@ -253,9 +277,10 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     std::fs::create_dir_all(config.out_dir.join("images"))
         .map_err(|e| setup(format!("cannot create {}: {e}", config.out_dir.display())))?;
 
-    // Reference first: its pictures are what the others' image error is measured against.
+    // The image reference first: its pictures are what the others' image error is measured against.
     let mut techniques = config.techniques.clone();
-    techniques.sort_by_key(|t| *t != Technique::Reference);
+    let picture_reference = image_reference(&techniques);
+    techniques.sort_by_key(|t| Some(*t) != picture_reference);
     let settings: Vec<Setting> = techniques
         .iter()
         .flat_map(|t| settings_of(*t, config.sweep))
@@ -344,6 +369,7 @@ fn measure_errors(
         .map(|v| plane.exact(&view_camera(&config.scene.camera, *v), w, h))
         .collect();
     let mut reference_pictures: BTreeMap<u64, Vec<u8>> = BTreeMap::new();
+    let picture_reference = image_reference(&config.techniques);
     let mut results = Vec::new();
     for (setting, scene) in settings.iter().zip(scenes) {
         let mut scene = scene.clone();
@@ -399,7 +425,7 @@ fn measure_errors(
                 .map_err(setup)?;
 
             let key = view_deg.to_bits();
-            if setting.technique == Technique::Reference {
+            if Some(setting.technique) == picture_reference {
                 reference_pictures
                     .entry(key)
                     .or_insert_with(|| picture.clone());
