@@ -84,13 +84,14 @@ fn main() {
         let tessellated = key.technique == Technique::Tessellation;
         writeln!(
             table,
-            "    (PermutationKey {{ technique: Technique::{:?}, self_shadow: {}, specular_map: {}, ao_map: {}, alpha_test: {}, measure: {} }},\n     SurfaceModules {{ vertex: VERT_{}, tess_control: {}, tess_eval: {}, fragment: {} }}),",
+            "    (PermutationKey {{ technique: Technique::{:?}, self_shadow: {}, specular_map: {}, ao_map: {}, alpha_test: {}, measure: {}, depth_offset: {} }},\n     SurfaceModules {{ vertex: VERT_{}, tess_control: {}, tess_eval: {}, fragment: {} }}),",
             key.technique,
             key.self_shadow,
             key.specular_map,
             key.ao_map,
             key.alpha_test,
             key.measure,
+            key.depth_offset,
             key.technique.vertex_variant().name().to_uppercase(),
             if tessellated { "Some(TESC)" } else { "None" },
             if tessellated { "Some(TESE)" } else { "None" },

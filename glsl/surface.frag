@@ -1,7 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
-// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST and MEASURE are options
+// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE and DEPTH_OFFSET are options
 // (src/permutation.rs).
 #include "frame.glsl"
 #include "material.glsl"
@@ -18,6 +18,9 @@
 #endif
 #if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
 #define LAYERED_SEARCH 1
+#endif
+#ifdef DEPTH_OFFSET
+#include "depth_offset.glsl"
 #endif
 
 layout(location = 0) in vec3 v_world_pos;
@@ -43,10 +46,12 @@ void main() {
     mat3 tbn = tangent_frame(normal, v_tangent);
     vec3 view_ts = normalize_or(transpose(tbn) * (frame.eye.xyz - v_world_pos), vec3(0.0, 0.0, 1.0));
     vec2 uv = v_uv;
-    float hit_depth = 0.0;  // layer units, for the self-shadow march
+    float hit_depth = 0.0;  // layer units, for the self-shadow march and the depth offset
 
 #if defined(TECH_PARALLAX)
-    uv = parallax_uv(v_uv, view_ts);
+    float ray_depth;
+    uv = parallax_uv(v_uv, view_ts, ray_depth);
+    hit_depth = material.height_scale > 0.0 ? ray_depth / material.height_scale : 0.0;
 #elif defined(TECH_MAXMIP)
     MaxMipHit traced = maxmip_trace(v_uv, view_ts);
     uv = traced.uv;
@@ -65,6 +70,9 @@ void main() {
 #endif
     uv = hit_uv(hit);
     hit_depth = hit.layer;
+#endif
+#ifdef DEPTH_OFFSET
+    write_hit_depth(v_world_pos, view_ts, hit_depth * material.height_scale, v_uv_length);
 #endif
 
 #ifdef PARALLAX_FAMILY

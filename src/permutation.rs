@@ -135,6 +135,19 @@ impl Technique {
         )
     }
 
+    /// Techniques whose hit is a point of the relief surface, so that they can write its depth
+    /// (`depth_offset`): the parallax family and maxmip (not the reference, a picture of the field).
+    pub fn supports_depth_offset(self) -> bool {
+        matches!(
+            self,
+            Technique::Parallax
+                | Technique::SteepParallax
+                | Technique::Relief
+                | Technique::Pom
+                | Technique::MaxMip
+        )
+    }
+
     /// Techniques that can discard masked fragments: all but the benchmark's reference.
     pub fn supports_alpha_test(self) -> bool {
         self != Technique::Reference
@@ -216,6 +229,10 @@ pub struct PermutationKey {
     pub alpha_test: bool,
     /// Write the final texture coordinate to a second colour attachment (benchmark and tests only).
     pub measure: bool,
+    /// Write the hit's depth (`gl_FragDepth`) instead of the polygon's (`depth_offset`). An axis,
+    /// not a uniform flag: a shader that writes gl_FragDepth at all loses early depth testing, so
+    /// the default pipelines must not contain the write.
+    pub depth_offset: bool,
 }
 
 impl PermutationKey {
@@ -228,14 +245,19 @@ impl PermutationKey {
             ao_map: false,
             alpha_test: false,
             measure: false,
+            depth_offset: false,
         }
     }
 
     /// Invalid combinations are never compiled: self-shadow needs a layered search, and the
-    /// reference (the benchmark's picture of the bare height field) has no alpha test.
+    /// reference (the benchmark's picture of the bare height field) has no alpha test. Depth
+    /// offset needs a technique whose hit is on the relief, and is not measured: it changes
+    /// neither the uv nor the reads, so the measuring pipelines leave it out (half the new
+    /// variants).
     pub fn is_valid(&self) -> bool {
         (!self.self_shadow || self.technique.supports_self_shadow())
             && (!self.alpha_test || self.technique.supports_alpha_test())
+            && (!self.depth_offset || (self.technique.supports_depth_offset() && !self.measure))
     }
 
     /// Every valid key, in a stable order (the order of the generated table).
@@ -247,16 +269,19 @@ impl PermutationKey {
                     for ao_map in [false, true] {
                         for alpha_test in [false, true] {
                             for measure in [false, true] {
-                                let key = PermutationKey {
-                                    technique,
-                                    self_shadow,
-                                    specular_map,
-                                    ao_map,
-                                    alpha_test,
-                                    measure,
-                                };
-                                if key.is_valid() {
-                                    keys.push(key);
+                                for depth_offset in [false, true] {
+                                    let key = PermutationKey {
+                                        technique,
+                                        self_shadow,
+                                        specular_map,
+                                        ao_map,
+                                        alpha_test,
+                                        measure,
+                                        depth_offset,
+                                    };
+                                    if key.is_valid() {
+                                        keys.push(key);
+                                    }
                                 }
                             }
                         }
@@ -285,6 +310,9 @@ impl PermutationKey {
         if self.measure {
             defines.push("MEASURE");
         }
+        if self.depth_offset {
+            defines.push("DEPTH_OFFSET");
+        }
         defines
     }
 
@@ -297,6 +325,7 @@ impl PermutationKey {
             (self.ao_map, "+ao"),
             (self.alpha_test, "+alpha"),
             (self.measure, "+measure"),
+            (self.depth_offset, "+depth"),
         ] {
             if on {
                 label.push_str(part);

@@ -17,8 +17,12 @@ fn table_holds_exactly_the_valid_keys() {
     // Counted independently of `all_valid`: 10 techniques (the thesis' 8, maxmip and the
     // reference) x spec x AO x measure, an alpha-test variant of each for all but the reference,
     // and a self-shadow variant (with and without the alpha test) only for the three layered
-    // searches and maxmip.
-    assert_eq!(table.len(), (10 + 9) * 8 + 4 * 2 * 8);
+    // searches and maxmip; then a depth-offset variant of every unmeasured key of parallax, the
+    // three layered searches and maxmip (5 x 2 x 4, and their 4 x 2 x 4 self-shadowed ones).
+    assert_eq!(
+        table.len(),
+        (10 + 9) * 8 + 4 * 2 * 8 + 5 * 2 * 4 + 4 * 2 * 4
+    );
     for key in &table {
         assert!(
             !key.self_shadow
@@ -33,6 +37,10 @@ fn table_holds_exactly_the_valid_keys() {
         );
         assert!(
             !key.alpha_test || key.technique != Technique::Reference,
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.depth_offset || (key.technique.supports_depth_offset() && !key.measure),
             "invalid key {key:?} compiled"
         );
     }

@@ -30,14 +30,17 @@ float depth_at(vec2 uv) {
 }
 
 // Parallax mapping: one height sample. Offset limiting drops the division by V.z (Welsh 2004).
-vec2 parallax_uv(vec2 uv, vec3 v) {
+// `ray_depth` is how deep below the polygon (uv units) the view ray is at the returned uv: the
+// point the offset stands for, whose depth `depth_offset` writes.
+vec2 parallax_uv(vec2 uv, vec3 v, out float ray_depth) {
     float depth = depth_at(uv) * material.height_scale + material.height_bias;
-    vec2 offset = material_flag(FLAG_OFFSET_LIMITING)
-        ? v.xy * depth
-        : v.xy / max(v.z, MIN_VIEW_Z) * depth;
+    bool limited = material_flag(FLAG_OFFSET_LIMITING);
+    vec2 offset = limited ? v.xy * depth : v.xy / max(v.z, MIN_VIEW_Z) * depth;
+    ray_depth = limited ? depth * v.z : depth;
     float len = length(offset);
     if (material.effect_clamp > 0.0 && len > material.effect_clamp) {
         offset *= material.effect_clamp / len;
+        ray_depth *= material.effect_clamp / len;
     }
     return uv - offset;
 }

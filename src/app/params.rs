@@ -241,6 +241,12 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         parallax_family,
     ),
     toggle(
+        "depth offset (writes the hit's depth)",
+        "depth_offset",
+        |m| b(m.params.depth_offset),
+        |t| t.supports_depth_offset(),
+    ),
+    toggle(
         "self-shadow",
         "self_shadow",
         |m| b(m.params.self_shadow),

@@ -1,7 +1,7 @@
 //! The offscreen driver: a renderer drawing into an image of its own, for `tmtechs render`, the
 //! benchmark and the tests. It submits each frame and waits for it, so results can be read back.
 
-use super::targets::{HDR_FORMAT, UV_FORMAT};
+use super::targets::{DEPTH_FORMAT, HDR_FORMAT, UV_FORMAT};
 use super::{PassTimings, RenderError, RenderTarget, Renderer, RendererDesc};
 use crate::scene::Scene;
 use crate::vk::barrier::state;
@@ -121,6 +121,22 @@ impl Headless {
         Ok(bytes
             .chunks_exact(2)
             .map(|b| half::f16::from_le_bytes([b[0], b[1]]).to_f32())
+            .collect())
+    }
+
+    /// The scene pass's depth buffer (D32 floats, 1 = the far plane or no surface), rows top to
+    /// bottom.
+    pub fn read_depth(&mut self) -> Result<Vec<f32>, RenderError> {
+        self.assert_rendered();
+        debug_assert_eq!(DEPTH_FORMAT, vk::Format::D32_SFLOAT);
+        let bytes = self.renderer.targets.depth.read_back(
+            &mut self.commands,
+            state::DEPTH_ATTACHMENT,
+            4,
+        )?;
+        Ok(bytes
+            .chunks_exact(4)
+            .map(|b| f32::from_le_bytes([b[0], b[1], b[2], b[3]]))
             .collect())
     }
 

@@ -62,6 +62,9 @@ pub struct PipelineInfo {
     pub stages: Vec<&'static str>,
     /// How many materials draw with it.
     pub materials: usize,
+    /// Whether depth can be tested before the fragment shader runs: false where the shader writes
+    /// the fragment's depth (`depth_offset`), which the device can only test after it.
+    pub early_depth_test: bool,
 }
 
 #[derive(Clone, Debug, Serialize)]
@@ -165,6 +168,7 @@ impl SceneInfo {
                     materials: (0..plan.materials.len())
                         .filter(|&i| plan.materials[i].used && plan.pipeline_of(i) == key)
                         .count(),
+                    early_depth_test: !key.permutation.depth_offset,
                 }
             })
             .collect::<Vec<_>>();
@@ -290,10 +294,15 @@ impl SceneInfo {
         for p in &self.pipelines {
             let _ = writeln!(
                 out,
-                "  {:<32} {} ({} materials)",
+                "  {:<32} {} ({} materials){}",
                 p.label,
                 p.stages.join(" + "),
-                p.materials
+                p.materials,
+                if p.early_depth_test {
+                    ""
+                } else {
+                    ", writes depth: no early depth test"
+                }
             );
         }
         let _ = writeln!(

@@ -673,7 +673,9 @@ unsafe fn begin_scene_rendering(
         .image_view(targets.depth.view)
         .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
         .load_op(vk::AttachmentLoadOp::CLEAR)
-        .store_op(vk::AttachmentStoreOp::DONT_CARE)
+        // Stored: the tests read back the depth that depth_offset writes (a split view's second
+        // half loads nothing of it, it clears its own area).
+        .store_op(vk::AttachmentStoreOp::STORE)
         .clear_value(vk::ClearValue {
             depth_stencil: vk::ClearDepthStencilValue {
                 depth: 1.0,

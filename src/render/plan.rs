@@ -20,6 +20,8 @@ pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> Pe
         ao_map: maps.ao,
         alpha_test: material.params.alpha_test && t.supports_alpha_test(),
         measure,
+        // Measuring leaves it out: it changes neither the uv nor the reads (permutation.rs).
+        depth_offset: material.params.depth_offset && t.supports_depth_offset() && !measure,
     }
 }
 

@@ -420,6 +420,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("edge_discard", |m, v| {
         parse_bool(v).map(|x| m.params.edge_discard = x)
     }),
+    field("depth_offset", |m, v| {
+        parse_bool(v).map(|x| m.params.depth_offset = x)
+    }),
     field("tess_mode", |m, v| {
         choice(v, &named!(TessMode::Screen, TessMode::Distance)).map(|x| m.params.tess_mode = x)
     }),

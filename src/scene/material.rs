@@ -191,6 +191,12 @@ pub struct MaterialParams {
     pub show_cost: bool,
     /// Discard pixels whose final uv leaves the model's uv range (plane only, as in the thesis).
     pub edge_discard: bool,
+    /// Write the depth of the hit on the relief surface instead of the polygon's (pixel depth
+    /// offset), so other geometry intersects the relief. A permutation: the pipeline loses early
+    /// depth testing. Accepted with every technique and a no-op where there is no search hit:
+    /// displacement and tessellation draw the relief as geometry (its depth already), texture and
+    /// normal mapping have no relief; so a scene can switch a material's technique freely.
+    pub depth_offset: bool,
     /// How tessellation picks its factors: from each edge's size on screen (the default) or from
     /// the camera distance (the thesis' way).
     pub tess_mode: TessMode,
@@ -233,6 +239,7 @@ impl Default for MaterialParams {
             show_shadow_only: false,
             show_cost: false,
             edge_discard: false,
+            depth_offset: false,
             tess_mode: TessMode::Screen,
             tess_factor: 16.0,
             tess_dist_min: 1.0,

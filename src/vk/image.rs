@@ -64,7 +64,9 @@ impl ImageDesc {
             width,
             height,
             format,
-            usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT,
+            // TRANSFER_SRC: the tests read the depth a technique wrote back (depth_offset).
+            usage: vk::ImageUsageFlags::DEPTH_STENCIL_ATTACHMENT
+                | vk::ImageUsageFlags::TRANSFER_SRC,
             mip_levels: 1,
             aspect: vk::ImageAspectFlags::DEPTH,
             name: name.into(),
@@ -327,23 +329,28 @@ impl Image {
                 transition(
                     raw,
                     cmd,
-                    &[ImageTransition::colour(
-                        self.raw,
-                        layout,
-                        state::TRANSFER_SRC,
-                    )],
+                    &[ImageTransition {
+                        aspect: self.desc.aspect,
+                        ..ImageTransition::colour(self.raw, layout, state::TRANSFER_SRC)
+                    }],
                 );
             }
-            copy_to_buffer(raw, cmd, self.raw, self.extent(), buffer.raw);
+            copy_aspect_to_buffer(
+                raw,
+                cmd,
+                self.raw,
+                self.desc.aspect,
+                self.extent(),
+                buffer.raw,
+            );
             if layout.2 != vk::ImageLayout::TRANSFER_SRC_OPTIMAL {
                 transition(
                     raw,
                     cmd,
-                    &[ImageTransition::colour(
-                        self.raw,
-                        state::TRANSFER_SRC,
-                        layout,
-                    )],
+                    &[ImageTransition {
+                        aspect: self.desc.aspect,
+                        ..ImageTransition::colour(self.raw, state::TRANSFER_SRC, layout)
+                    }],
                 );
             }
         })?;
@@ -396,8 +403,30 @@ pub fn copy_to_buffer(
     extent: vk::Extent2D,
     buffer: vk::Buffer,
 ) {
+    copy_aspect_to_buffer(
+        device,
+        cmd,
+        image,
+        vk::ImageAspectFlags::COLOR,
+        extent,
+        buffer,
+    );
+}
+
+/// As [`copy_to_buffer`], of one aspect (a depth image's depth).
+fn copy_aspect_to_buffer(
+    device: &ash::Device,
+    cmd: vk::CommandBuffer,
+    image: vk::Image,
+    aspect: vk::ImageAspectFlags,
+    extent: vk::Extent2D,
+    buffer: vk::Buffer,
+) {
     let region = vk::BufferImageCopy::default()
-        .image_subresource(colour_layers(0))
+        .image_subresource(vk::ImageSubresourceLayers {
+            aspect_mask: aspect,
+            ..colour_layers(0)
+        })
         .image_extent(vk::Extent3D {
             width: extent.width,
             height: extent.height,
