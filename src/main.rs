@@ -220,8 +220,8 @@ struct BenchArgs {
     /// merged report to OUT.
     #[arg(long, value_delimiter = ',', value_name = "SET,SET,...")]
     textures: Vec<String>,
-    /// Sweep layer counts (4 to 256), binary steps (0 to 8), secant steps (1 to 8) and tessellation
-    /// factors (1 to 64).
+    /// Sweep layer counts (4 to 256; and by texels crossed, 4 to 1/4 texels per layer), binary
+    /// steps (0 to 8), secant steps (1 to 8) and tessellation factors (1 to 64).
     #[arg(long, conflicts_with = "quick")]
     sweep: bool,
     /// A smoke run that finishes in seconds (two views, small image, few frames).

@@ -37,6 +37,8 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits
+    vec4 sizing;               // x: layer_texels (texels per layer, 0 = the view-angle rule),
+                               // y: fade_start, z: fade_end (world distances; issue 13)
 } material;
 
 layout(set = 1, binding = 1) uniform sampler2D colour_map;

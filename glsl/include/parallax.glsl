@@ -60,8 +60,19 @@ vec2 hit_uv(LayerHit hit) {
     return hit.tile + hit.uv;
 }
 
-// The thesis' layer count: more layers at grazing angles.
+// The layer count. The thesis' rule: more layers at grazing angles, from the view angle alone.
+// With `layer_texels` > 0 (issue 13): one layer per that many texels the ray crosses between the
+// polygon and the field's bottom (the cells a segment crosses: its texel extent in u plus in v),
+// so a larger map or a deeper field gets more layers and a steep view few; whole, clamped to
+// min_layers..max_layers.
 float layer_count(vec3 v) {
+    float texels_per_layer = material.sizing.x;
+    if (texels_per_layer > 0.0) {
+        vec2 travel = abs(v.xy) / max(v.z, MIN_VIEW_Z) * material.height_scale
+            * vec2(textureSize(height_map, 0));
+        float n = ceil((travel.x + travel.y) / texels_per_layer);
+        return clamp(n, max(material.min_layers, 1.0), max(material.max_layers, 1.0));
+    }
     return max(mix(material.max_layers, material.min_layers, abs(v.z)), 1.0);
 }
 

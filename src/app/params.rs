@@ -220,6 +220,14 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| m.params.max_layers,
         layered,
     ),
+    slider(
+        "texels per layer (0 = by view angle)",
+        "layer_texels",
+        0.0,
+        8.0,
+        |m| m.params.layer_texels,
+        layered,
+    ),
     whole(
         "binary steps",
         "binary_steps",

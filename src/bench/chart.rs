@@ -269,6 +269,7 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
                 "max_layers" => "layers",
                 "binary_steps" => "binary steps",
                 "tess_factor" => "tess factor",
+                "layer_texels" => "texels per layer",
                 other => other,
             };
             (points.len() > 1).then(|| Series {

@@ -134,6 +134,7 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
             if technique == Technique::Pom {
                 s.extend(secant_sweep());
             }
+            s.extend(texel_layer_sweep(technique));
             s
         }
         Technique::Relief if sweep => {
@@ -151,6 +152,7 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     &[a, b, ("binary_steps", steps)],
                 ));
             }
+            s.extend(texel_layer_sweep(technique));
             s
         }
         Technique::Tessellation if sweep => [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
@@ -165,6 +167,32 @@ fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
         Technique::Tessellation => vec![one(&[("tess_factor", 16.0)])],
         _ => vec![one(&[])],
     }
+}
+
+/// The texel layer rule (issue 13) beside the view rule's layer sweep: 4 to 1/4 texels per layer,
+/// between 1 and 1024 layers (relief with its default 5 binary steps).
+fn texel_layer_sweep(technique: Technique) -> Vec<Setting> {
+    [4.0, 2.0, 1.0, 0.5, 0.25]
+        .into_iter()
+        .map(|texels| {
+            let mut values: BTreeMap<String, f64> = [
+                ("layer_texels", texels),
+                ("min_layers", 1.0),
+                ("max_layers", 1024.0),
+            ]
+            .iter()
+            .map(|(k, v)| (k.to_string(), *v))
+            .collect();
+            if technique == Technique::Relief {
+                values.insert("binary_steps".into(), 5.0);
+            }
+            Setting {
+                technique,
+                swept: Some("layer_texels"),
+                values,
+            }
+        })
+        .collect()
 }
 
 /// POM at 16 layers with 1 to 8 secant steps (0 is its layer sweep's 16-layer point).

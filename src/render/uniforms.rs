@@ -128,6 +128,9 @@ pub struct MaterialUniforms {
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
+    /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
+    /// units), w unused (issue 13).
+    pub sizing: [f32; 4],
 }
 
 impl MaterialUniforms {
@@ -178,6 +181,7 @@ impl MaterialUniforms {
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
+            sizing: [p.layer_texels, 0.0, 0.0, 0.0],
         }
     }
 }
@@ -226,7 +230,7 @@ mod tests {
             std::mem::size_of::<FrameUniforms>(),
             3 * 64 + 3 * 16 + 8 * 96
         );
-        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 3 * 16);
+        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 4 * 16);
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }
 }

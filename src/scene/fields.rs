@@ -399,6 +399,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("max_layers", |m, v| {
         parse_f32(v).map(|x| m.params.max_layers = x)
     }),
+    field("layer_texels", |m, v| {
+        parse_f32(v).map(|x| m.params.layer_texels = x)
+    }),
     field("binary_steps", |m, v| {
         parse_u32(v).map(|x| m.params.binary_steps = x)
     }),

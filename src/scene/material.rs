@@ -178,6 +178,9 @@ pub struct MaterialParams {
     pub min_layers: f32,
     /// ... and at a grazing view; linear in |V.z| between.
     pub max_layers: f32,
+    /// The layer rule: 0 = the thesis' (from the view angle, above); > 0 = one layer per this
+    /// many texels the ray crosses inside the height range, clamped to `min_layers..max_layers`.
+    pub layer_texels: f32,
     /// Relief mapping's binary search steps (fetches; see `glsl/include/parallax.glsl`).
     pub binary_steps: u32,
     /// POM's secant refinement steps after its line intersection; 0 = the thesis' POM.
@@ -232,6 +235,7 @@ impl Default for MaterialParams {
             offset_limiting: false,
             min_layers: 8.0,
             max_layers: 32.0,
+            layer_texels: 0.0,
             binary_steps: 5,
             secant_steps: 0,
             self_shadow: false,
@@ -261,12 +265,13 @@ impl Default for MaterialParams {
 impl MaterialParams {
     /// Rejects values that make no sense, naming the field.
     pub fn check(&self) -> Result<(), FieldError> {
-        let ranges: [(&str, f32, f32, f32); 13] = [
+        let ranges: [(&str, f32, f32, f32); 14] = [
             ("height_scale", self.height_scale, 0.0, 1.0),
             ("height_bias", self.height_bias, -1.0, 1.0),
             ("effect_clamp", self.effect_clamp, 0.0, 10.0),
             ("min_layers", self.min_layers, 1.0, 1024.0),
             ("max_layers", self.max_layers, 1.0, 1024.0),
+            ("layer_texels", self.layer_texels, 0.0, 64.0),
             ("shadow_strength", self.shadow_strength, 0.0, 1.0),
             ("tess_factor", self.tess_factor, 1.0, 64.0),
             ("tess_dist_min", self.tess_dist_min, 0.0, 1e6),
