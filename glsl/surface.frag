@@ -19,6 +19,12 @@
 #if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
 #define LAYERED_SEARCH 1
 #endif
+// Which techniques take mip_lod and the distance fade (Technique::supports_lod_fade).
+#if defined(TECH_PARALLAX) || defined(LAYERED_SEARCH)
+#define LOD_FADE_OPTIONS true
+#else
+#define LOD_FADE_OPTIONS false
+#endif
 #ifdef DEPTH_OFFSET
 #include "depth_offset.glsl"
 #endif
@@ -46,12 +52,14 @@ void main() {
     mat3 tbn = tangent_frame(normal, v_tangent);
     vec3 view_ts = normalize_or(transpose(tbn) * (frame.eye.xyz - v_world_pos), vec3(0.0, 0.0, 1.0));
     vec2 uv = v_uv;
-    float hit_depth = 0.0;  // layer units, for the self-shadow march and the depth offset
+    float hit_depth = 0.0;     // layer units, for the self-shadow march
+    float hit_depth_uv = 0.0;  // uv units below the polygon, for the depth offset
 
+#ifdef PARALLAX_FAMILY
+    begin_search(v_uv, v_world_pos, LOD_FADE_OPTIONS);
+#endif
 #if defined(TECH_PARALLAX)
-    float ray_depth;
-    uv = parallax_uv(v_uv, view_ts, ray_depth);
-    hit_depth = material.height_scale > 0.0 ? ray_depth / material.height_scale : 0.0;
+    uv = parallax_uv(v_uv, view_ts, hit_depth_uv);
 #elif defined(TECH_MAXMIP)
     MaxMipHit traced = maxmip_trace(v_uv, view_ts);
     uv = traced.uv;
@@ -62,17 +70,23 @@ void main() {
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
-    LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
+    // Past the distance fade's end the pixel is normal mapping's: no search (lod_fade.glsl).
+    if (search_fade > 0.0) {
+        LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
 #if defined(TECH_RELIEF)
-    hit = relief_refine(hit, int(material.binary_steps));
+        hit = relief_refine(hit, int(material.binary_steps));
 #elif defined(TECH_POM)
-    hit = pom_refine(hit, int(material.secant_steps));
+        hit = pom_refine(hit, int(material.secant_steps));
 #endif
-    uv = hit_uv(hit);
-    hit_depth = hit.layer;
+        uv = hit_uv(hit);
+        hit_depth = hit.layer;
+    }
+#endif
+#if defined(TECH_MAXMIP) || defined(LAYERED_SEARCH)
+    hit_depth_uv = hit_depth * search_height_scale;
 #endif
 #ifdef DEPTH_OFFSET
-    write_hit_depth(v_world_pos, view_ts, hit_depth * material.height_scale, v_uv_length);
+    write_hit_depth(v_world_pos, view_ts, hit_depth_uv, v_uv_length);
 #endif
 
 #ifdef PARALLAX_FAMILY

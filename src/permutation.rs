@@ -148,6 +148,17 @@ impl Technique {
         )
     }
 
+    /// Techniques whose searches read the height map through `depth_at` (glsl/include/parallax.glsl)
+    /// and so can sample it at one level of detail per pixel (`mip_lod`) and fade to normal mapping
+    /// with distance (`fade_start`, `fade_end`). Not maxmip (exact on mip 0, texel fetches) nor the
+    /// reference.
+    pub fn supports_lod_fade(self) -> bool {
+        matches!(
+            self,
+            Technique::Parallax | Technique::SteepParallax | Technique::Relief | Technique::Pom
+        )
+    }
+
     /// Techniques that can discard masked fragments: all but the benchmark's reference.
     pub fn supports_alpha_test(self) -> bool {
         self != Technique::Reference

@@ -9,6 +9,7 @@ const uint FLAG_USE_COLOUR_MAP = 8u;
 const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
+const uint FLAG_MIP_LOD = 128u;
 
 const float TESS_MODE_SCREEN = 0.0;
 const float TESS_MODE_DISTANCE = 1.0;
@@ -51,6 +52,9 @@ layout(set = 1, binding = 5) uniform sampler2D ao_map;
 // The max-height hierarchy of the height map (src/scene/maxmip.rs), read with texelFetch only;
 // a 1x1 stand-in for techniques that do not read it.
 layout(set = 1, binding = 6) uniform sampler2D height_bounds;
+// The averaged mip chain of the height map (src/scene/height_mips.rs), read with textureLod by
+// materials with mip_lod only; a 1x1 stand-in otherwise. The oracle's field stays height_map.
+layout(set = 1, binding = 7) uniform sampler2D height_mips;
 
 bool material_flag(uint bit) {
     return (material.flags.x & bit) != 0u;

@@ -14,6 +14,8 @@
 // coordinate read the same texel; only the height map, a single mip level, is read in that frame,
 // so the jump of the local coordinate at a tile's edge never reaches a derivative that matters.
 
+#include "lod_fade.glsl"
+
 // Tangent-space V.z below this is treated as this: a grazing (or back-facing interpolated) view would
 // otherwise divide by zero. The offset stays finite; the picture at such angles is wrong either way.
 const float MIN_VIEW_Z = 1e-3;
@@ -26,14 +28,17 @@ const int MAX_BINARY_STEPS = 32;
 
 float depth_at(vec2 uv) {
     height_samples += 1u;
-    return 1.0 - texture(height_map, uv).r;
+    // The LOD was picked per pixel by begin_search (lod_fade.glsl); a uniform branch.
+    float h = search_lod < 0.0 ? texture(height_map, uv).r : textureLod(height_mips, uv, search_lod).r;
+    return 1.0 - h;
 }
 
 // Parallax mapping: one height sample. Offset limiting drops the division by V.z (Welsh 2004).
 // `ray_depth` is how deep below the polygon (uv units) the view ray is at the returned uv: the
 // point the offset stands for, whose depth `depth_offset` writes.
 vec2 parallax_uv(vec2 uv, vec3 v, out float ray_depth) {
-    float depth = depth_at(uv) * material.height_scale + material.height_bias;
+    // The fade scales the whole offset, bias included (lod_fade.glsl).
+    float depth = (depth_at(uv) * material.height_scale + material.height_bias) * search_fade;
     bool limited = material_flag(FLAG_OFFSET_LIMITING);
     vec2 offset = limited ? v.xy * depth : v.xy / max(v.z, MIN_VIEW_Z) * depth;
     ray_depth = limited ? depth * v.z : depth;
@@ -64,23 +69,27 @@ vec2 hit_uv(LayerHit hit) {
 // With `layer_texels` > 0 (issue 13): one layer per that many texels the ray crosses between the
 // polygon and the field's bottom (the cells a segment crosses: its texel extent in u plus in v),
 // so a larger map or a deeper field gets more layers and a steep view few; whole, clamped to
-// min_layers..max_layers.
+// min_layers..max_layers. The texels are those of the level the search reads (mip_lod), and the
+// distance fade scales either rule's count (at least 1).
 float layer_count(vec3 v) {
     float texels_per_layer = material.sizing.x;
+    float n;
     if (texels_per_layer > 0.0) {
         vec2 travel = abs(v.xy) / max(v.z, MIN_VIEW_Z) * material.height_scale
-            * vec2(textureSize(height_map, 0));
-        float n = ceil((travel.x + travel.y) / texels_per_layer);
-        return clamp(n, max(material.min_layers, 1.0), max(material.max_layers, 1.0));
+            * vec2(textureSize(height_map, 0)) * exp2(-max(search_lod, 0.0));
+        n = ceil((travel.x + travel.y) / texels_per_layer);
+        n = clamp(n, max(material.min_layers, 1.0), max(material.max_layers, 1.0));
+    } else {
+        n = max(mix(material.max_layers, material.min_layers, abs(v.z)), 1.0);
     }
-    return max(mix(material.max_layers, material.min_layers, abs(v.z)), 1.0);
+    return search_fade < 1.0 ? max(ceil(n * search_fade), 1.0) : n;
 }
 
 // Steep parallax: march layer by layer until the ray is below the surface.
 LayerHit steep_search(vec2 uv0, vec3 v, float n) {
     LayerHit hit;
     hit.step_depth = 1.0 / n;
-    hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale / n;
+    hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale / n;
     hit.tile = floor(uv0);
     hit.uv = uv0 - hit.tile;
     hit.layer = 0.0;
@@ -167,7 +176,7 @@ float self_shadow(vec2 uv, float depth, vec3 l) {
     }
     float n = max(mix(material.max_layers, material.min_layers, abs(l.z)), 1.0);
     float step_depth = depth / n;
-    vec2 step_uv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale * step_depth;
+    vec2 step_uv = l.xy / max(l.z, MIN_VIEW_Z) * search_height_scale * step_depth;
     float occlusion = 0.0;
     float layer = depth - step_depth;
     vec2 p = (uv - floor(uv)) + step_uv;  // tile-local, as the searches (see the top)

@@ -228,6 +228,28 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| m.params.layer_texels,
         layered,
     ),
+    toggle(
+        "mip-aware sampling (one LOD per pixel)",
+        "mip_lod",
+        |m| b(m.params.mip_lod),
+        |t| t.supports_lod_fade(),
+    ),
+    slider(
+        "fade start (distance)",
+        "fade_start",
+        0.0,
+        50.0,
+        |m| m.params.fade_start,
+        |t| t.supports_lod_fade(),
+    ),
+    slider(
+        "fade end (0 = no fade)",
+        "fade_end",
+        0.0,
+        50.0,
+        |m| m.params.fade_end,
+        |t| t.supports_lod_fade(),
+    ),
     whole(
         "binary steps",
         "binary_steps",

@@ -17,7 +17,7 @@ use ash::vk;
 use std::sync::Arc;
 
 /// The material set's bindings, in order (glsl/include/material.glsl).
-pub const MATERIAL_BINDINGS: [vk::DescriptorType; 7] = [
+pub const MATERIAL_BINDINGS: [vk::DescriptorType; 8] = [
     vk::DescriptorType::UNIFORM_BUFFER,
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // colour
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // normal
@@ -25,6 +25,7 @@ pub const MATERIAL_BINDINGS: [vk::DescriptorType; 7] = [
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // specular
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // ambient occlusion
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height bounds (max-height mips)
+    vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height mips (averaged, for mip_lod)
 ];
 
 /// 1x1 neutral maps bound where a material has no map of that kind.
@@ -53,7 +54,7 @@ impl Fallbacks {
 /// sets (one per frame slot) live in the scene's pool.
 pub struct GpuMaterial {
     /// Per role (`MapRole::ALL` order), the texture bound there; `None`: the neutral fallback.
-    pub maps: [Option<Arc<GpuTexture>>; 6],
+    pub maps: [Option<Arc<GpuTexture>>; 7],
     /// Per frame slot: its parameter block and the set that binds it with the maps.
     slots: Vec<MaterialSlot>,
     /// The newest parameter values, written into each slot's block before its next frame.
@@ -69,10 +70,11 @@ struct MaterialSlot {
     current: bool,
 }
 
-/// The two samplers a material uses.
+/// The samplers a material uses.
 pub struct MaterialSamplers {
     pub maps: vk::Sampler,
     pub height: vk::Sampler,
+    pub height_mips: vk::Sampler,
 }
 
 impl Fallbacks {
@@ -81,8 +83,8 @@ impl Fallbacks {
         match role {
             MapRole::Colour => &self.white_srgb,
             MapRole::Normal => &self.flat_normal,
-            // One level at the top: the hierarchy of the neutral height map.
-            MapRole::Height | MapRole::HeightBounds => &self.height_top,
+            // One level at the top: the hierarchy (and the chain) of the neutral height map.
+            MapRole::Height | MapRole::HeightBounds | MapRole::HeightMips => &self.height_top,
             MapRole::Specular | MapRole::Ao => &self.white_linear,
         }
     }
@@ -94,7 +96,7 @@ impl GpuMaterial {
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,
-        maps: [Option<Arc<GpuTexture>>; 6],
+        maps: [Option<Arc<GpuTexture>>; 7],
         needs: MapNeeds,
         uniforms: &MaterialUniforms,
         frames: usize,
@@ -107,10 +109,10 @@ impl GpuMaterial {
         let binding = |role: MapRole| {
             let texture = maps[role as usize].as_ref();
             let view = texture.map_or(fallbacks.of(role).view, |t| t.image.view);
-            let sampler = if matches!(role, MapRole::Height | MapRole::HeightBounds) {
-                samplers.height
-            } else {
-                samplers.maps
+            let sampler = match role {
+                MapRole::Height | MapRole::HeightBounds => samplers.height,
+                MapRole::HeightMips => samplers.height_mips,
+                _ => samplers.maps,
             };
             Binding::Texture(view, sampler)
         };

@@ -127,7 +127,8 @@ pub struct Renderer {
     pub targets: SceneTargets,
     layouts: SurfaceLayouts,
     fallbacks: Fallbacks,
-    samplers: [Sampler; 3],
+    /// Material maps, height, post, height mips (`SamplerDesc`'s of those names).
+    samplers: [Sampler; 4],
     desc: RendererDesc,
     /// The scene the content was built or last updated from.
     built_from: Scene,
@@ -151,12 +152,14 @@ impl Renderer {
             Sampler::new(device, &SamplerDesc::MATERIAL)?,
             Sampler::new(device, &SamplerDesc::HEIGHT)?,
             Sampler::new(device, &SamplerDesc::POST)?,
+            Sampler::new(device, &SamplerDesc::HEIGHT_MIPS)?,
         ];
         let fallbacks = Fallbacks::new(device, commands)?;
         let layouts = SurfaceLayouts::new(device)?;
         let material_samplers = MaterialSamplers {
             maps: samplers[0].raw,
             height: samplers[1].raw,
+            height_mips: samplers[3].raw,
         };
         let mut textures = TextureCache::default();
         let content = SceneGpu::new(
@@ -269,6 +272,7 @@ impl Renderer {
             let samplers = MaterialSamplers {
                 maps: self.samplers[0].raw,
                 height: self.samplers[1].raw,
+                height_mips: self.samplers[3].raw,
             };
             let content = SceneGpu::new(
                 &self.device,

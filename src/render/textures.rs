@@ -86,6 +86,12 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
         }
         TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
         // The max-height mips of a height map padded to powers of two, 16-bit.
+        // The averaged chain of a height map: its size, 16-bit, with mips.
+        TextureKey::HeightMips { height } => {
+            let texels = estimate_bytes(height)? / 2;
+            let side = (texels as f64).sqrt().ceil() as u32;
+            ((side, side), 2, true)
+        }
         TextureKey::HeightBounds { height } => {
             let texels = estimate_bytes(height)? / 2;
             let side = (texels as f64).sqrt().ceil() as u32;
@@ -94,7 +100,7 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
         }
         TextureKey::Generated { size, role, .. } => {
             let texel = match role {
-                MapRole::Height | MapRole::HeightBounds => 2,
+                MapRole::Height | MapRole::HeightBounds | MapRole::HeightMips => 2,
                 MapRole::Specular | MapRole::Ao => 1,
                 MapRole::Colour | MapRole::Normal => 4,
             };

@@ -100,6 +100,7 @@ pub const FLAG_USE_COLOUR_MAP: u32 = 8;
 pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
 pub const FLAG_USE_AO_MAP: u32 = 32;
 pub const FLAG_SHOW_COST: u32 = 64;
+pub const FLAG_MIP_LOD: u32 = 128;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -146,6 +147,7 @@ impl MaterialUniforms {
             (p.use_specular_map, FLAG_USE_SPECULAR_MAP),
             (p.use_ao_map, FLAG_USE_AO_MAP),
             (p.show_cost, FLAG_SHOW_COST),
+            (p.mip_lod, FLAG_MIP_LOD),
         ] {
             if on {
                 flags |= bit;
@@ -181,7 +183,7 @@ impl MaterialUniforms {
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
-            sizing: [p.layer_texels, 0.0, 0.0, 0.0],
+            sizing: [p.layer_texels, p.fade_start, p.fade_end, 0.0],
         }
     }
 }

@@ -402,6 +402,15 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("layer_texels", |m, v| {
         parse_f32(v).map(|x| m.params.layer_texels = x)
     }),
+    field("mip_lod", |m, v| {
+        parse_bool(v).map(|x| m.params.mip_lod = x)
+    }),
+    field("fade_start", |m, v| {
+        parse_f32(v).map(|x| m.params.fade_start = x)
+    }),
+    field("fade_end", |m, v| {
+        parse_f32(v).map(|x| m.params.fade_end = x)
+    }),
     field("binary_steps", |m, v| {
         parse_u32(v).map(|x| m.params.binary_steps = x)
     }),

@@ -181,6 +181,15 @@ pub struct MaterialParams {
     /// The layer rule: 0 = the thesis' (from the view angle, above); > 0 = one layer per this
     /// many texels the ray crosses inside the height range, clamped to `min_layers..max_layers`.
     pub layer_texels: f32,
+    /// Sample the height map at one level of detail per pixel, picked from the uv derivatives
+    /// before the search, from an averaged mip chain beside the height map (parallax, steep,
+    /// relief, pom).
+    pub mip_lod: bool,
+    /// Distance fade to normal mapping: the height effect (and the layer count) is whole nearer
+    /// than `fade_start` and gone beyond `fade_end` (world distances from the eye), linear
+    /// between. `fade_end = 0` (the default) is no fade.
+    pub fade_start: f32,
+    pub fade_end: f32,
     /// Relief mapping's binary search steps (fetches; see `glsl/include/parallax.glsl`).
     pub binary_steps: u32,
     /// POM's secant refinement steps after its line intersection; 0 = the thesis' POM.
@@ -236,6 +245,9 @@ impl Default for MaterialParams {
             min_layers: 8.0,
             max_layers: 32.0,
             layer_texels: 0.0,
+            mip_lod: false,
+            fade_start: 0.0,
+            fade_end: 0.0,
             binary_steps: 5,
             secant_steps: 0,
             self_shadow: false,
@@ -265,13 +277,15 @@ impl Default for MaterialParams {
 impl MaterialParams {
     /// Rejects values that make no sense, naming the field.
     pub fn check(&self) -> Result<(), FieldError> {
-        let ranges: [(&str, f32, f32, f32); 14] = [
+        let ranges: [(&str, f32, f32, f32); 16] = [
             ("height_scale", self.height_scale, 0.0, 1.0),
             ("height_bias", self.height_bias, -1.0, 1.0),
             ("effect_clamp", self.effect_clamp, 0.0, 10.0),
             ("min_layers", self.min_layers, 1.0, 1024.0),
             ("max_layers", self.max_layers, 1.0, 1024.0),
             ("layer_texels", self.layer_texels, 0.0, 64.0),
+            ("fade_start", self.fade_start, 0.0, 1e6),
+            ("fade_end", self.fade_end, 0.0, 1e6),
             ("shadow_strength", self.shadow_strength, 0.0, 1.0),
             ("tess_factor", self.tess_factor, 1.0, 64.0),
             ("tess_dist_min", self.tess_dist_min, 0.0, 1e6),
@@ -315,6 +329,15 @@ impl MaterialParams {
                 format!(
                     "min_layers = {} is larger than max_layers = {}",
                     self.min_layers, self.max_layers
+                ),
+            ));
+        }
+        if self.fade_end > 0.0 && self.fade_start > self.fade_end {
+            return Err(FieldError::new(
+                "fade_start",
+                format!(
+                    "fade_start = {} is beyond fade_end = {}",
+                    self.fade_start, self.fade_end
                 ),
             ));
         }

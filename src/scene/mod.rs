@@ -7,6 +7,7 @@ pub mod check_textures;
 pub mod convention;
 pub mod fields;
 pub mod gltf;
+pub mod height_mips;
 pub mod light;
 pub mod material;
 pub mod maxmip;

@@ -29,6 +29,8 @@ pub struct MapNeeds {
     pub ao: bool,
     /// The max-height hierarchy of the height map (`scene::maxmip`), built on load.
     pub height_bounds: bool,
+    /// The averaged mip chain of the height map (`scene::height_mips`), for `mip_lod`.
+    pub height_mips: bool,
 }
 
 impl MapNeeds {
@@ -40,6 +42,7 @@ impl MapNeeds {
         specular: true,
         ao: true,
         height_bounds: false,
+        height_mips: false,
     };
 
     /// What `material`'s technique and switches read of what its texture set offers: texture
@@ -56,6 +59,7 @@ impl MapNeeds {
             specular: has_specular && p.use_specular_map,
             ao: has_ao && p.use_ao_map,
             height_bounds: t.reads_height_bounds(),
+            height_mips: p.mip_lod && t.supports_lod_fade(),
         }
     }
 
@@ -68,6 +72,7 @@ impl MapNeeds {
             specular: self.specular || other.specular,
             ao: self.ao || other.ao,
             height_bounds: self.height_bounds || other.height_bounds,
+            height_mips: self.height_mips || other.height_mips,
         }
     }
 
@@ -80,6 +85,7 @@ impl MapNeeds {
             MapRole::Specular => self.specular,
             MapRole::Ao => self.ao,
             MapRole::HeightBounds => self.height_bounds,
+            MapRole::HeightMips => self.height_mips,
         }
     }
 }
@@ -96,17 +102,26 @@ pub enum MapRole {
     /// Derived from the height map: its max-height hierarchy.
     #[serde(rename = "height_bounds")]
     HeightBounds,
+    /// Derived from the height map: its averaged mip chain (`mip_lod`).
+    #[serde(rename = "height_mips")]
+    HeightMips,
 }
 
 impl MapRole {
-    pub const ALL: [MapRole; 6] = [
+    pub const ALL: [MapRole; 7] = [
         MapRole::Colour,
         MapRole::Normal,
         MapRole::Height,
         MapRole::Specular,
         MapRole::Ao,
         MapRole::HeightBounds,
+        MapRole::HeightMips,
     ];
+
+    /// Whether the role is made from the height map rather than being a map a set has.
+    pub fn is_derived(self) -> bool {
+        matches!(self, MapRole::HeightBounds | MapRole::HeightMips)
+    }
 
     pub fn name(self) -> &'static str {
         match self {
@@ -116,6 +131,7 @@ impl MapRole {
             MapRole::Specular => "specular",
             MapRole::Ao => "ao",
             MapRole::HeightBounds => "height bounds",
+            MapRole::HeightMips => "height mips",
         }
     }
 }
@@ -140,6 +156,8 @@ pub enum TextureKey {
     },
     /// The max-height hierarchy built from the height map `height` (shared like it).
     HeightBounds { height: Box<TextureKey> },
+    /// The averaged mip chain built from the height map `height` (shared like it).
+    HeightMips { height: Box<TextureKey> },
 }
 
 impl TextureKey {
@@ -161,13 +179,16 @@ impl TextureKey {
             TextureKey::HeightBounds { height } => {
                 format!("max-height mips of {}", height.describe())
             }
+            TextureKey::HeightMips { height } => {
+                format!("averaged mips of {}", height.describe())
+            }
         }
     }
 }
 
 /// Per role, the key of the map `source` has for it among those `needs` asks for; `None` where the
 /// source has no such map or it is not needed (the renderer binds the neutral stand-in).
-pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 6] {
+pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 7] {
     MapRole::ALL.map(|role| {
         let key = if needs.reads(role) {
             key_of(source, role)
@@ -183,15 +204,20 @@ pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<Textu
 pub fn unread(source: &TextureSource, needs: &MapNeeds) -> Vec<(MapRole, TextureKey)> {
     MapRole::ALL
         .into_iter()
-        .filter(|role| !needs.reads(*role) && *role != MapRole::HeightBounds)
+        .filter(|role| !needs.reads(*role) && !role.is_derived())
         .filter_map(|role| key_of(source, role).map(|key| (role, key)))
         .collect()
 }
 
 fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
-    if role == MapRole::HeightBounds {
-        return key_of(source, MapRole::Height).map(|height| TextureKey::HeightBounds {
-            height: Box::new(height),
+    if role.is_derived() {
+        return key_of(source, MapRole::Height).map(|height| {
+            let height = Box::new(height);
+            if role == MapRole::HeightBounds {
+                TextureKey::HeightBounds { height }
+            } else {
+                TextureKey::HeightMips { height }
+            }
         });
     }
     let files = match source {
@@ -226,7 +252,7 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
         },
         MapRole::Specular => file(&files.specular, MapKind::Linear),
         MapRole::Ao => file(&files.ao, MapKind::Linear),
-        MapRole::HeightBounds => unreachable!("derived above"),
+        MapRole::HeightBounds | MapRole::HeightMips => unreachable!("derived above"),
     }
 }
 
@@ -243,7 +269,7 @@ pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, 
             TextureKey::Generated { set, size, .. } => {
                 sets.entry((set, *size)).or_default().push(i)
             }
-            TextureKey::HeightBounds { .. } => bounds.push(i),
+            TextureKey::HeightBounds { .. } | TextureKey::HeightMips { .. } => bounds.push(i),
             _ => files.push(i),
         }
     }
@@ -280,7 +306,7 @@ pub fn load_keys(keys: &[TextureKey], max_size: u32) -> Vec<Result<TextureData, 
         results[i] = Some(result);
     }
     for i in bounds {
-        results[i] = Some(load_height_bounds(keys, &results, i, max_size));
+        results[i] = Some(load_derived(keys, &results, i, max_size));
     }
     results
         .into_iter()
@@ -302,16 +328,16 @@ fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> 
     })
 }
 
-/// The hierarchy of `keys[i]`, a `HeightBounds` key, from its height map: the one loaded beside it
-/// when `keys` has it, else loaded now.
-fn load_height_bounds(
+/// The texture of `keys[i]`, a `HeightBounds` or `HeightMips` key, from its height map: the one
+/// loaded beside it when `keys` has it, else loaded now.
+fn load_derived(
     keys: &[TextureKey],
     loaded: &[Option<Result<TextureData, String>>],
     i: usize,
     max_size: u32,
 ) -> Result<TextureData, String> {
-    let TextureKey::HeightBounds { height } = &keys[i] else {
-        unreachable!("grouped as height bounds")
+    let (TextureKey::HeightBounds { height } | TextureKey::HeightMips { height }) = &keys[i] else {
+        unreachable!("grouped as derived")
     };
     let beside = keys.iter().position(|k| k == height.as_ref());
     let own;
@@ -324,6 +350,10 @@ fn load_height_bounds(
             &own
         }
     };
+    if let TextureKey::HeightMips { .. } = &keys[i] {
+        return super::height_mips::averaged(map)
+            .ok_or_else(|| "the height map is not 16-bit".into());
+    }
     let mip = MaxMip::of_texture(map).ok_or("the height map is not 16-bit")?;
     if mip.padded[0].max(mip.padded[1]) > max_size {
         return Err(format!(
@@ -343,7 +373,7 @@ fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureDa
         MapRole::Height => Some(std::mem::replace(&mut set.height, placeholder())),
         MapRole::Specular => set.specular.take(),
         MapRole::Ao => set.ao.take(),
-        MapRole::HeightBounds => None,
+        MapRole::HeightBounds | MapRole::HeightMips => None,
     };
     map.ok_or_else(|| format!("generated set `{name}` has no {} map", role.name()))
 }
@@ -370,7 +400,9 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
         }
         TextureKey::PackedHeight { path } => load_height_from_alpha(path, max_size)
             .map_err(|e| format!("the normal map's alpha: {e}")),
-        TextureKey::Generated { .. } | TextureKey::HeightBounds { .. } => {
+        TextureKey::Generated { .. }
+        | TextureKey::HeightBounds { .. }
+        | TextureKey::HeightMips { .. } => {
             unreachable!("generated and derived keys are not files")
         }
     }
@@ -418,6 +450,8 @@ pub fn neutral(role: MapRole) -> TextureData {
         MapRole::HeightBounds => MaxMip::of_texture(&neutral_height())
             .expect("the neutral height map is 16-bit")
             .to_texture("neutral height bounds"),
+        MapRole::HeightMips => super::height_mips::averaged(&neutral_height())
+            .expect("the neutral height map is 16-bit"),
     }
 }
 

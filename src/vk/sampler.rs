@@ -30,6 +30,14 @@ impl SamplerDesc {
         address: vk::SamplerAddressMode::REPEAT,
         anisotropy: None,
     };
+    /// The averaged mips of a height map (`mip_lod`), read at an explicit level: trilinear,
+    /// repeat, no anisotropy (at level 0 exactly the bilinear field of `HEIGHT`).
+    pub const HEIGHT_MIPS: SamplerDesc = SamplerDesc {
+        filter: vk::Filter::LINEAR,
+        mipmaps: true,
+        address: vk::SamplerAddressMode::REPEAT,
+        anisotropy: None,
+    };
     /// Full-screen passes reading a same-sized image.
     pub const POST: SamplerDesc = SamplerDesc {
         filter: vk::Filter::LINEAR,
