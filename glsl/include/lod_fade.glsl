@@ -21,13 +21,15 @@ float search_lod = -1.0;
 // searches run as the thesis wrote them. Call it at the top of main: it takes derivatives.
 void begin_search(vec2 uv, vec3 world_pos, bool options) {
     vec2 texels = uv * vec2(textureSize(height_map, 0));
-    float footprint = max(length(dFdx(texels)), length(dFdy(texels)));
+    float footprint = min(length(dFdx(texels)), length(dFdy(texels)));
     search_height_scale = material.height_scale;
     if (!options) {
         return;
     }
     if (material_flag(FLAG_MIP_LOD)) {
-        // The level whose texel is as wide as the pixel; mip 0 where the map is magnified.
+        // The level whose texel is as wide as the pixel's footprint's smaller side (`footprint`
+        // above); mip 0 where the map is magnified. The larger side, the usual isotropic rule,
+        // blurs the field along the view at grazing angles: measured worse in docs/techniques.md.
         search_lod = max(log2(max(footprint, 1e-8)), 0.0);
     }
     float fade_start = material.sizing.y;
