@@ -18,6 +18,7 @@
 #endif
 #if defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM)
 #define LAYERED_SEARCH 1
+#include "silhouette.glsl"
 #endif
 // Which techniques take mip_lod and the distance fade (Technique::supports_lod_fade).
 #if defined(TECH_PARALLAX) || defined(LAYERED_SEARCH)
@@ -70,9 +71,19 @@ void main() {
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
+    mat2 curvature = shape_operator(v_world_pos, normal, tbn, v_uv_length);
     // Past the distance fade's end the pixel is normal mapping's: no search (lod_fade.glsl).
     if (search_fade > 0.0) {
-        LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
+        LayerHit hit;
+        if (material_flag(FLAG_SILHOUETTE)) {
+            bool left;
+            hit = silhouette_search(v_uv, view_ts, layer_count(view_ts), curvature, left);
+            if (left) {
+                discard;
+            }
+        } else {
+            hit = steep_search(v_uv, view_ts, layer_count(view_ts));
+        }
 #if defined(TECH_RELIEF)
         hit = relief_refine(hit, int(material.binary_steps));
 #elif defined(TECH_POM)

@@ -10,6 +10,7 @@ const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
 const uint FLAG_MIP_LOD = 128u;
+const uint FLAG_SILHOUETTE = 256u;
 
 const float TESS_MODE_SCREEN = 0.0;
 const float TESS_MODE_DISTANCE = 1.0;

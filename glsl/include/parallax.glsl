@@ -85,8 +85,9 @@ float layer_count(vec3 v) {
     return search_fade < 1.0 ? max(ceil(n * search_fade), 1.0) : n;
 }
 
-// Steep parallax: march layer by layer until the ray is below the surface.
-LayerHit steep_search(vec2 uv0, vec3 v, float n) {
+// A layered search's start: at the polygon (layer 0), in the frame of the tile, with the steps of
+// `n` layers down to the field's bottom and the surface's depth there read.
+LayerHit search_start(vec2 uv0, vec3 v, float n) {
     LayerHit hit;
     hit.step_depth = 1.0 / n;
     hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale / n;
@@ -94,6 +95,12 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
     hit.uv = uv0 - hit.tile;
     hit.layer = 0.0;
     hit.surface = depth_at(hit.uv);
+    return hit;
+}
+
+// Steep parallax: march layer by layer until the ray is below the surface.
+LayerHit steep_search(vec2 uv0, vec3 v, float n) {
+    LayerHit hit = search_start(uv0, v, n);
     // The ray reaches depth 1 (the field's bottom) after n layers; the cap only guards rounding.
     int max_steps = min(int(ceil(n)) + 1, MAX_LAYER_STEPS);
     for (int i = 0; i < max_steps && hit.layer < hit.surface; i++) {
@@ -144,10 +151,15 @@ LayerHit pom_refine(LayerHit hit, int secant_steps) {
     vec2 below_uv = hit.uv;
     float below_layer = hit.layer;
     float below = hit.surface - hit.layer;                    // <= 0: at or below it
-    for (int i = 0; ; i++) {
+    // Bounded by the cap as well as by the break below: llvmpipe ran an unbounded loop here up to
+    // its own iteration guard when the search before it had diverged (the silhouette search).
+    secant_steps = min(secant_steps, MAX_BINARY_STEPS);
+    for (int i = 0; i <= secant_steps; i++) {
         float denom = below - above;
         // Both samples on the surface (a flat field hit at the first layer): keep the layer below.
-        float weight = abs(denom) > 1e-7 ? below / denom : 0.0;
+        // Within the bracket: mathematically so in the thesis' search (above >= 0 >= below); the
+        // silhouette search's curved bracket can break that, and far outside it the uv explodes.
+        float weight = abs(denom) > 1e-7 ? clamp(below / denom, 0.0, 1.0) : 0.0;
         hit.uv = mix(below_uv, above_uv, weight);
         hit.layer = mix(below_layer, above_layer, weight);
         if (i >= secant_steps) {

@@ -229,6 +229,12 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         layered,
     ),
     toggle(
+        "silhouette (curved meshes)",
+        "silhouette",
+        |m| b(m.params.silhouette),
+        layered,
+    ),
+    toggle(
         "mip-aware sampling (one LOD per pixel)",
         "mip_lod",
         |m| b(m.params.mip_lod),

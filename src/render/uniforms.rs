@@ -101,6 +101,7 @@ pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
 pub const FLAG_USE_AO_MAP: u32 = 32;
 pub const FLAG_SHOW_COST: u32 = 64;
 pub const FLAG_MIP_LOD: u32 = 128;
+pub const FLAG_SILHOUETTE: u32 = 256;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -148,6 +149,7 @@ impl MaterialUniforms {
             (p.use_ao_map, FLAG_USE_AO_MAP),
             (p.show_cost, FLAG_SHOW_COST),
             (p.mip_lod, FLAG_MIP_LOD),
+            (p.silhouette, FLAG_SILHOUETTE),
         ] {
             if on {
                 flags |= bit;

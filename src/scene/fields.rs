@@ -402,6 +402,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("layer_texels", |m, v| {
         parse_f32(v).map(|x| m.params.layer_texels = x)
     }),
+    field("silhouette", |m, v| {
+        parse_bool(v).map(|x| m.params.silhouette = x)
+    }),
     field("mip_lod", |m, v| {
         parse_bool(v).map(|x| m.params.mip_lod = x)
     }),

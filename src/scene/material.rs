@@ -185,6 +185,10 @@ pub struct MaterialParams {
     /// before the search, from an averaged mip chain beside the height map (parallax, steep,
     /// relief, pom).
     pub mip_lod: bool,
+    /// Discard where the view ray leaves the curved base surface before it meets the relief
+    /// (steep, relief, pom; the surface's curvature from the normal's screen derivatives): the
+    /// relief gets a silhouette on curved meshes.
+    pub silhouette: bool,
     /// Distance fade to normal mapping: the height effect (and the layer count) is whole nearer
     /// than `fade_start` and gone beyond `fade_end` (world distances from the eye), linear
     /// between. `fade_end = 0` (the default) is no fade.
@@ -246,6 +250,7 @@ impl Default for MaterialParams {
             max_layers: 32.0,
             layer_texels: 0.0,
             mip_lod: false,
+            silhouette: false,
             fade_start: 0.0,
             fade_end: 0.0,
             binary_steps: 5,

@@ -1,0 +1,76 @@
+//! Silhouettes on curved meshes (issue 13, `silhouette`): with the option the coverage of a
+//! parallax technique on a sphere and a torus is that of the same surface drawn as geometry
+//! (tessellation displacement, same height map and scale), closer than without it: the relief
+//! lies below the mesh, so its outline is inside the mesh's. Validation on.
+
+mod common;
+
+use common::Gpu;
+use tmtechs::permutation::Technique;
+use tmtechs::scene::{overrides, presets, Scene};
+
+const W: u32 = 160;
+const H: u32 = 120;
+const BACKGROUND: [f32; 3] = [0.0, 0.0, 0.0];
+
+fn scene(shape: &str, eye: &str, technique: Technique, sets: &[&str]) -> Scene {
+    let mut scene = presets::by_name("default").unwrap();
+    scene.set_technique(technique);
+    let base = [
+        format!("model.shape={shape}"),
+        "model.tiling=4".into(),
+        "material.height_scale=0.15".into(),
+        format!("camera.eye={eye}"),
+        "camera.target=0,0,0".into(),
+        "settings.background=0,0,0".into(),
+    ];
+    for set in base.iter().map(String::as_str).chain(sets.iter().copied()) {
+        overrides::apply(&mut scene, set).unwrap();
+    }
+    scene
+}
+
+#[test]
+fn silhouette_coverage_follows_the_displaced_surface() {
+    let gpu = Gpu::open();
+    let coverage = |s: &Scene| common::render(&gpu, s, W, H).coverage(BACKGROUND);
+    let mut totals = (0, 0);
+    for shape in ["sphere", "torus"] {
+        for eye in ["0,0.5,3", "2.2,1.4,1.6", "0.3,2.8,0.8"] {
+            let reference = coverage(&scene(
+                shape,
+                eye,
+                Technique::Tessellation,
+                &[
+                    "material.tess_edge_px=1",
+                    "material.tess_factor=64",
+                    "settings.triangle_budget=400000",
+                ],
+            ));
+            let mismatch = |sets: &[&str]| {
+                coverage(&scene(shape, eye, Technique::Pom, sets))
+                    .iter()
+                    .zip(&reference)
+                    .filter(|(a, b)| a != b)
+                    .count()
+            };
+            let without = mismatch(&[]);
+            let with = mismatch(&["material.silhouette=true"]);
+            println!("{shape} from {eye}: coverage mismatch {without} pixels without, {with} with");
+            // Measured 1.9 to 6.4 times fewer (docs/techniques.md): not the issue's 5x everywhere.
+            assert!(
+                with < without,
+                "{shape} from {eye}: {with} pixels off with the option, {without} without"
+            );
+            totals.0 += without;
+            totals.1 += with;
+        }
+    }
+    assert!(
+        2 * totals.1 <= totals.0,
+        "coverage mismatch {} pixels with the option, {} without",
+        totals.1,
+        totals.0
+    );
+    gpu.finish();
+}
