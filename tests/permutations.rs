@@ -17,8 +17,12 @@ fn table_holds_exactly_the_valid_keys() {
     // Counted independently of `all_valid`: 11 techniques (the thesis' 8, maxmip, cone and the
     // reference) x spec x AO x measure, an alpha-test variant of each for all but the reference,
     // and a self-shadow variant (with and without the alpha test) only for the three layered
-    // searches and maxmip.
-    assert_eq!(table.len(), (11 + 10) * 8 + 4 * 2 * 8);
+    // searches, maxmip and cone; then a depth-offset variant of every unmeasured key of parallax,
+    // the three layered searches, maxmip and cone (6 x 2 x 4, and the 4 x 2 x 4 self-shadowed ones).
+    assert_eq!(
+        table.len(),
+        (11 + 10) * 8 + 4 * 2 * 8 + 6 * 2 * 4 + 4 * 2 * 4
+    );
     for key in &table {
         assert!(
             !key.self_shadow
@@ -33,6 +37,10 @@ fn table_holds_exactly_the_valid_keys() {
         );
         assert!(
             !key.alpha_test || key.technique != Technique::Reference,
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.depth_offset || (key.technique.supports_depth_offset() && !key.measure),
             "invalid key {key:?} compiled"
         );
     }

@@ -9,6 +9,8 @@ const uint FLAG_USE_COLOUR_MAP = 8u;
 const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
+const uint FLAG_MIP_LOD = 128u;
+const uint FLAG_SILHOUETTE = 256u;
 
 const float TESS_MODE_SCREEN = 0.0;
 const float TESS_MODE_DISTANCE = 1.0;
@@ -37,6 +39,8 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits
+    vec4 sizing;               // x: layer_texels (texels per layer, 0 = the view-angle rule),
+                               // y: fade_start, z: fade_end (world distances; issue 13)
 } material;
 
 layout(set = 1, binding = 1) uniform sampler2D colour_map;
@@ -50,6 +54,9 @@ layout(set = 1, binding = 5) uniform sampler2D ao_map;
 // maxmip; the relaxed cone map (src/scene/cone.rs), read bilinearly, for cone; a 1x1 stand-in for
 // techniques that read neither.
 layout(set = 1, binding = 6) uniform sampler2D height_bounds;
+// The averaged mip chain of the height map (src/scene/height_mips.rs), read with textureLod by
+// materials with mip_lod only; a 1x1 stand-in otherwise. The oracle's field stays height_map.
+layout(set = 1, binding = 7) uniform sampler2D height_mips;
 
 bool material_flag(uint bit) {
     return (material.flags.x & bit) != 0u;

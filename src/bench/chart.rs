@@ -296,6 +296,7 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
                 "binary_steps" => "binary steps",
                 "cone_steps" => "cone steps",
                 "tess_factor" => "tess factor",
+                "layer_texels" => "texels per layer",
                 other => other,
             };
             (points.len() > 1).then(|| Series {

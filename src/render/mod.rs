@@ -134,7 +134,8 @@ pub struct Renderer {
     pub targets: SceneTargets,
     layouts: SurfaceLayouts,
     fallbacks: Fallbacks,
-    samplers: [Sampler; 3],
+    /// Material maps, height, post, height mips (`SamplerDesc`'s of those names).
+    samplers: [Sampler; 4],
     desc: RendererDesc,
     /// The scene the content was built or last updated from.
     built_from: Scene,
@@ -160,12 +161,14 @@ impl Renderer {
             Sampler::new(device, &SamplerDesc::MATERIAL)?,
             Sampler::new(device, &SamplerDesc::HEIGHT)?,
             Sampler::new(device, &SamplerDesc::POST)?,
+            Sampler::new(device, &SamplerDesc::HEIGHT_MIPS)?,
         ];
         let fallbacks = Fallbacks::new(device, commands)?;
         let layouts = SurfaceLayouts::new(device)?;
         let material_samplers = MaterialSamplers {
             maps: samplers[0].raw,
             height: samplers[1].raw,
+            height_mips: samplers[3].raw,
         };
         let mut textures = TextureCache::default();
         let content = SceneGpu::new(
@@ -279,6 +282,7 @@ impl Renderer {
             let samplers = MaterialSamplers {
                 maps: self.samplers[0].raw,
                 height: self.samplers[1].raw,
+                height_mips: self.samplers[3].raw,
             };
             let content = SceneGpu::new(
                 &self.device,
@@ -751,7 +755,9 @@ unsafe fn begin_scene_rendering(
         .image_view(targets.depth.view)
         .image_layout(vk::ImageLayout::DEPTH_ATTACHMENT_OPTIMAL)
         .load_op(vk::AttachmentLoadOp::CLEAR)
-        .store_op(vk::AttachmentStoreOp::DONT_CARE)
+        // Stored: the tests read back the depth that depth_offset writes (a split view's second
+        // half loads nothing of it, it clears its own area).
+        .store_op(vk::AttachmentStoreOp::STORE)
         .clear_value(vk::ClearValue {
             depth_stencil: vk::ClearDepthStencilValue {
                 depth: 1.0,

@@ -100,6 +100,8 @@ pub const FLAG_USE_COLOUR_MAP: u32 = 8;
 pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
 pub const FLAG_USE_AO_MAP: u32 = 32;
 pub const FLAG_SHOW_COST: u32 = 64;
+pub const FLAG_MIP_LOD: u32 = 128;
+pub const FLAG_SILHOUETTE: u32 = 256;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -129,6 +131,9 @@ pub struct MaterialUniforms {
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
+    /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
+    /// units), w unused (issue 13).
+    pub sizing: [f32; 4],
 }
 
 impl MaterialUniforms {
@@ -144,6 +149,8 @@ impl MaterialUniforms {
             (p.use_specular_map, FLAG_USE_SPECULAR_MAP),
             (p.use_ao_map, FLAG_USE_AO_MAP),
             (p.show_cost, FLAG_SHOW_COST),
+            (p.mip_lod, FLAG_MIP_LOD),
+            (p.silhouette, FLAG_SILHOUETTE),
         ] {
             if on {
                 flags |= bit;
@@ -180,6 +187,7 @@ impl MaterialUniforms {
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
+            sizing: [p.layer_texels, p.fade_start, p.fade_end, 0.0],
         }
     }
 }
@@ -231,7 +239,7 @@ mod tests {
             std::mem::size_of::<FrameUniforms>(),
             3 * 64 + 3 * 16 + 8 * 96
         );
-        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 3 * 16);
+        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 4 * 16);
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }
 }

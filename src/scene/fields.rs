@@ -399,6 +399,21 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("max_layers", |m, v| {
         parse_f32(v).map(|x| m.params.max_layers = x)
     }),
+    field("layer_texels", |m, v| {
+        parse_f32(v).map(|x| m.params.layer_texels = x)
+    }),
+    field("silhouette", |m, v| {
+        parse_bool(v).map(|x| m.params.silhouette = x)
+    }),
+    field("mip_lod", |m, v| {
+        parse_bool(v).map(|x| m.params.mip_lod = x)
+    }),
+    field("fade_start", |m, v| {
+        parse_f32(v).map(|x| m.params.fade_start = x)
+    }),
+    field("fade_end", |m, v| {
+        parse_f32(v).map(|x| m.params.fade_end = x)
+    }),
     field("binary_steps", |m, v| {
         parse_u32(v).map(|x| m.params.binary_steps = x)
     }),
@@ -422,6 +437,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     }),
     field("edge_discard", |m, v| {
         parse_bool(v).map(|x| m.params.edge_discard = x)
+    }),
+    field("depth_offset", |m, v| {
+        parse_bool(v).map(|x| m.params.depth_offset = x)
     }),
     field("tess_mode", |m, v| {
         choice(v, &named!(TessMode::Screen, TessMode::Distance)).map(|x| m.params.tess_mode = x)

@@ -181,6 +181,22 @@ pub struct MaterialParams {
     pub min_layers: f32,
     /// ... and at a grazing view; linear in |V.z| between.
     pub max_layers: f32,
+    /// The layer rule: 0 = the thesis' (from the view angle, above); > 0 = one layer per this
+    /// many texels the ray crosses inside the height range, clamped to `min_layers..max_layers`.
+    pub layer_texels: f32,
+    /// Sample the height map at one level of detail per pixel, picked from the uv derivatives
+    /// before the search, from an averaged mip chain beside the height map (parallax, steep,
+    /// relief, pom).
+    pub mip_lod: bool,
+    /// Discard where the view ray leaves the curved base surface before it meets the relief
+    /// (steep, relief, pom; the surface's curvature from the normal's screen derivatives): the
+    /// relief gets a silhouette on curved meshes.
+    pub silhouette: bool,
+    /// Distance fade to normal mapping: the height effect (and the layer count) is whole nearer
+    /// than `fade_start` and gone beyond `fade_end` (world distances from the eye), linear
+    /// between. `fade_end = 0` (the default) is no fade.
+    pub fade_start: f32,
+    pub fade_end: f32,
     /// Relief mapping's binary search steps (fetches; see `glsl/include/parallax.glsl`).
     pub binary_steps: u32,
     /// POM's secant refinement steps after its line intersection; 0 = the thesis' POM.
@@ -196,6 +212,12 @@ pub struct MaterialParams {
     pub show_cost: bool,
     /// Discard pixels whose final uv leaves the model's uv range (plane only, as in the thesis).
     pub edge_discard: bool,
+    /// Write the depth of the hit on the relief surface instead of the polygon's (pixel depth
+    /// offset), so other geometry intersects the relief. A permutation: the pipeline loses early
+    /// depth testing. Accepted with every technique and a no-op where there is no search hit:
+    /// displacement and tessellation draw the relief as geometry (its depth already), texture and
+    /// normal mapping have no relief; so a scene can switch a material's technique freely.
+    pub depth_offset: bool,
     /// How tessellation picks its factors: from each edge's size on screen (the default) or from
     /// the camera distance (the thesis' way).
     pub tess_mode: TessMode,
@@ -231,6 +253,11 @@ impl Default for MaterialParams {
             offset_limiting: false,
             min_layers: 8.0,
             max_layers: 32.0,
+            layer_texels: 0.0,
+            mip_lod: false,
+            silhouette: false,
+            fade_start: 0.0,
+            fade_end: 0.0,
             binary_steps: 5,
             secant_steps: 0,
             cone_steps: 16,
@@ -239,6 +266,7 @@ impl Default for MaterialParams {
             show_shadow_only: false,
             show_cost: false,
             edge_discard: false,
+            depth_offset: false,
             tess_mode: TessMode::Screen,
             tess_factor: 16.0,
             tess_dist_min: 1.0,
@@ -260,12 +288,15 @@ impl Default for MaterialParams {
 impl MaterialParams {
     /// Rejects values that make no sense, naming the field.
     pub fn check(&self) -> Result<(), FieldError> {
-        let ranges: [(&str, f32, f32, f32); 13] = [
+        let ranges: [(&str, f32, f32, f32); 16] = [
             ("height_scale", self.height_scale, 0.0, 1.0),
             ("height_bias", self.height_bias, -1.0, 1.0),
             ("effect_clamp", self.effect_clamp, 0.0, 10.0),
             ("min_layers", self.min_layers, 1.0, 1024.0),
             ("max_layers", self.max_layers, 1.0, 1024.0),
+            ("layer_texels", self.layer_texels, 0.0, 64.0),
+            ("fade_start", self.fade_start, 0.0, 1e6),
+            ("fade_end", self.fade_end, 0.0, 1e6),
             ("shadow_strength", self.shadow_strength, 0.0, 1.0),
             ("tess_factor", self.tess_factor, 1.0, 64.0),
             ("tess_dist_min", self.tess_dist_min, 0.0, 1e6),
@@ -318,6 +349,15 @@ impl MaterialParams {
                 format!(
                     "min_layers = {} is larger than max_layers = {}",
                     self.min_layers, self.max_layers
+                ),
+            ));
+        }
+        if self.fade_end > 0.0 && self.fade_start > self.fade_end {
+            return Err(FieldError::new(
+                "fade_start",
+                format!(
+                    "fade_start = {} is beyond fade_end = {}",
+                    self.fade_start, self.fade_end
                 ),
             ));
         }

@@ -9,6 +9,7 @@ pub mod cone_cache;
 pub mod convention;
 pub mod fields;
 pub mod gltf;
+pub mod height_mips;
 pub mod light;
 pub mod material;
 pub mod maxmip;

@@ -33,6 +33,8 @@ pub struct MapNeeds {
     /// The relaxed cone map of the height map (`scene::cone`), built on load or read from its
     /// cache, bound where the height bounds are (`MapRole::HeightBounds`).
     pub cone_map: bool,
+    /// The averaged mip chain of the height map (`scene::height_mips`), for `mip_lod`.
+    pub height_mips: bool,
 }
 
 impl MapNeeds {
@@ -45,6 +47,7 @@ impl MapNeeds {
         ao: true,
         height_bounds: false,
         cone_map: false,
+        height_mips: false,
     };
 
     /// What `material`'s technique and switches read of what its texture set offers: texture
@@ -62,6 +65,7 @@ impl MapNeeds {
             ao: has_ao && p.use_ao_map,
             height_bounds: t.reads_height_bounds(),
             cone_map: t.reads_cone_map(),
+            height_mips: p.mip_lod && t.supports_lod_fade(),
         }
     }
 
@@ -75,6 +79,7 @@ impl MapNeeds {
             ao: self.ao || other.ao,
             height_bounds: self.height_bounds || other.height_bounds,
             cone_map: self.cone_map || other.cone_map,
+            height_mips: self.height_mips || other.height_mips,
         }
     }
 
@@ -87,6 +92,7 @@ impl MapNeeds {
             MapRole::Specular => self.specular,
             MapRole::Ao => self.ao,
             MapRole::HeightBounds => self.height_bounds || self.cone_map,
+            MapRole::HeightMips => self.height_mips,
         }
     }
 }
@@ -104,17 +110,26 @@ pub enum MapRole {
     /// height data of the one technique a material runs).
     #[serde(rename = "height_bounds")]
     HeightBounds,
+    /// Derived from the height map: its averaged mip chain (`mip_lod`).
+    #[serde(rename = "height_mips")]
+    HeightMips,
 }
 
 impl MapRole {
-    pub const ALL: [MapRole; 6] = [
+    pub const ALL: [MapRole; 7] = [
         MapRole::Colour,
         MapRole::Normal,
         MapRole::Height,
         MapRole::Specular,
         MapRole::Ao,
         MapRole::HeightBounds,
+        MapRole::HeightMips,
     ];
+
+    /// Whether the role is made from the height map rather than being a map a set has.
+    pub fn is_derived(self) -> bool {
+        matches!(self, MapRole::HeightBounds | MapRole::HeightMips)
+    }
 
     pub fn name(self) -> &'static str {
         match self {
@@ -124,6 +139,7 @@ impl MapRole {
             MapRole::Specular => "specular",
             MapRole::Ao => "ao",
             MapRole::HeightBounds => "height bounds",
+            MapRole::HeightMips => "height mips",
         }
     }
 }
@@ -150,6 +166,8 @@ pub enum TextureKey {
     HeightBounds { height: Box<TextureKey> },
     /// The relaxed cone map built from the height map `height` (shared like it).
     ConeMap { height: Box<TextureKey> },
+    /// The averaged mip chain built from the height map `height` (shared like it).
+    HeightMips { height: Box<TextureKey> },
 }
 
 impl TextureKey {
@@ -172,13 +190,16 @@ impl TextureKey {
                 format!("max-height mips of {}", height.describe())
             }
             TextureKey::ConeMap { height } => format!("cone map of {}", height.describe()),
+            TextureKey::HeightMips { height } => {
+                format!("averaged mips of {}", height.describe())
+            }
         }
     }
 }
 
 /// Per role, the key of the map `source` has for it among those `needs` asks for; `None` where the
 /// source has no such map or it is not needed (the renderer binds the neutral stand-in).
-pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 6] {
+pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 7] {
     MapRole::ALL.map(|role| {
         let key = if needs.reads(role) {
             let key = key_of(source, role);
@@ -201,15 +222,20 @@ pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<Textu
 pub fn unread(source: &TextureSource, needs: &MapNeeds) -> Vec<(MapRole, TextureKey)> {
     MapRole::ALL
         .into_iter()
-        .filter(|role| !needs.reads(*role) && *role != MapRole::HeightBounds)
+        .filter(|role| !needs.reads(*role) && !role.is_derived())
         .filter_map(|role| key_of(source, role).map(|key| (role, key)))
         .collect()
 }
 
 fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
-    if role == MapRole::HeightBounds {
-        return key_of(source, MapRole::Height).map(|height| TextureKey::HeightBounds {
-            height: Box::new(height),
+    if role.is_derived() {
+        return key_of(source, MapRole::Height).map(|height| {
+            let height = Box::new(height);
+            if role == MapRole::HeightBounds {
+                TextureKey::HeightBounds { height }
+            } else {
+                TextureKey::HeightMips { height }
+            }
         });
     }
     let files = match source {
@@ -244,7 +270,7 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
         },
         MapRole::Specular => file(&files.specular, MapKind::Linear),
         MapRole::Ao => file(&files.ao, MapKind::Linear),
-        MapRole::HeightBounds => unreachable!("derived above"),
+        MapRole::HeightBounds | MapRole::HeightMips => unreachable!("derived above"),
     }
 }
 
@@ -278,7 +304,9 @@ pub fn load_keys_counted(
             TextureKey::Generated { set, size, .. } => {
                 sets.entry((set, *size)).or_default().push(i)
             }
-            TextureKey::HeightBounds { .. } | TextureKey::ConeMap { .. } => bounds.push(i),
+            TextureKey::HeightBounds { .. }
+            | TextureKey::ConeMap { .. }
+            | TextureKey::HeightMips { .. } => bounds.push(i),
             _ => files.push(i),
         }
     }
@@ -339,8 +367,8 @@ fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> 
     })
 }
 
-/// The hierarchy or cone map of `keys[i]`, a derived key, from its height map: the one loaded
-/// beside it when `keys` has it, else loaded now.
+/// The texture of `keys[i]`, a derived key (the hierarchy, the cone map or the averaged mips),
+/// from its height map: the one loaded beside it when `keys` has it, else loaded now.
 fn load_derived(
     keys: &[TextureKey],
     loaded: &[Option<Result<TextureData, String>>],
@@ -348,7 +376,10 @@ fn load_derived(
     max_size: u32,
     cones: &mut ConeStats,
 ) -> Result<TextureData, String> {
-    let (TextureKey::HeightBounds { height } | TextureKey::ConeMap { height }) = &keys[i] else {
+    let (TextureKey::HeightBounds { height }
+    | TextureKey::ConeMap { height }
+    | TextureKey::HeightMips { height }) = &keys[i]
+    else {
         unreachable!("grouped as derived")
     };
     let beside = keys.iter().position(|k| k == height.as_ref());
@@ -373,6 +404,10 @@ fn load_derived(
         }
         return Ok(cone.to_texture(format!("{} cone map", map.label)));
     }
+    if let TextureKey::HeightMips { .. } = &keys[i] {
+        return super::height_mips::averaged(map)
+            .ok_or_else(|| "the height map is not 16-bit".into());
+    }
     let mip = MaxMip::of_texture(map).ok_or("the height map is not 16-bit")?;
     if mip.padded[0].max(mip.padded[1]) > max_size {
         return Err(format!(
@@ -392,7 +427,7 @@ fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureDa
         MapRole::Height => Some(std::mem::replace(&mut set.height, placeholder())),
         MapRole::Specular => set.specular.take(),
         MapRole::Ao => set.ao.take(),
-        MapRole::HeightBounds => None,
+        MapRole::HeightBounds | MapRole::HeightMips => None,
     };
     map.ok_or_else(|| format!("generated set `{name}` has no {} map", role.name()))
 }
@@ -421,7 +456,8 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
             .map_err(|e| format!("the normal map's alpha: {e}")),
         TextureKey::Generated { .. }
         | TextureKey::HeightBounds { .. }
-        | TextureKey::ConeMap { .. } => {
+        | TextureKey::ConeMap { .. }
+        | TextureKey::HeightMips { .. } => {
             unreachable!("generated and derived keys are not files")
         }
     }
@@ -469,6 +505,8 @@ pub fn neutral(role: MapRole) -> TextureData {
         MapRole::HeightBounds => MaxMip::of_texture(&neutral_height())
             .expect("the neutral height map is 16-bit")
             .to_texture("neutral height bounds"),
+        MapRole::HeightMips => super::height_mips::averaged(&neutral_height())
+            .expect("the neutral height map is 16-bit"),
     }
 }
 
