@@ -35,7 +35,7 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     float tess_mode;           // TESS_MODE_SCREEN or TESS_MODE_DISTANCE
     float tess_edge_px;        // screen mode: the edge length on screen to aim for, pixels
     float cone_steps;          // the cone technique's cone steps before its binary search
-    float _pad1;               // std140: the vec4 below starts on 16 bytes
+    float maxmip_iterations;   // the cap of maxmip's loops (node visits)
     vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits

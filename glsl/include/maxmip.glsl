@@ -16,16 +16,16 @@
 // and descend (at level 0: solve the patch exactly, and on a miss step to the next cell without
 // climbing). Each bound read counts 1 sample, each patch solve 4 (its texelFetches).
 
-// Iterations one ray may take. The CPU prototype's worst pixel took 213 reads on thin spikes at 85
-// degrees; rays that reach the cap return where they are and are counted.
-const int MAXMIP_MAX_ITERATIONS = 2048;
+// Iterations one ray may take: material.maxmip_iterations (default 2048). The CPU prototype's worst
+// pixel took 213 reads on thin spikes at 85 degrees; rays that reach the cap return where they are
+// and are counted.
 const float MAXMIP_NEVER = 1e30;
 
 struct MaxMipHit {
     vec2 uv;       // the hit's texture coordinate (not wrapped)
     float layer;   // its depth in layer units, [0, 1]
     uint samples;  // height-map reads
-    bool capped;   // stopped by MAXMIP_MAX_ITERATIONS
+    bool capped;   // stopped by material.maxmip_iterations
 };
 
 // The smallest root in [0, 1] of q(s) = a s^2 + b s + c, given c < 0; -1 if none. Split at the
@@ -214,7 +214,7 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;
     MaxMipWalk w = maxmip_start(uv0, duv * vec2(textureSize(height_map, 0)));
     float t = 0.0;
-    for (int i = 0; i < MAXMIP_MAX_ITERATIONS; i++) {
+    for (int i = 0; i < int(material.maxmip_iterations); i++) {
         vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
         float bound = maxmip_bound(w);
@@ -260,7 +260,7 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
     vec2 duv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale;
     MaxMipWalk w = maxmip_start(uv, duv * vec2(textureSize(height_map, 0)));
     float s = 0.0;
-    for (int i = 0; i < MAXMIP_MAX_ITERATIONS && s < t0; i++) {
+    for (int i = 0; i < int(material.maxmip_iterations) && s < t0; i++) {
         vec2 exits = maxmip_exits(w);
         float s_exit = min(exits.x, exits.y);
         samples += 1u;

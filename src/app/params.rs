@@ -62,6 +62,9 @@ fn binary_refined(t: Technique) -> bool {
 fn only_cone(t: Technique) -> bool {
     t == Technique::Cone
 }
+fn only_maxmip(t: Technique) -> bool {
+    t == Technique::MaxMip
+}
 fn only_pom(t: Technique) -> bool {
     t == Technique::Pom
 }
@@ -273,6 +276,13 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         64,
         |m| m.params.cone_steps as f32,
         only_cone,
+    ),
+    param(
+        "maxmip iterations",
+        "maxmip_iterations",
+        Kind::Whole { min: 1, max: 4096 },
+        |m| m.params.maxmip_iterations as f32,
+        only_maxmip,
     ),
     whole(
         "secant steps",

@@ -127,7 +127,7 @@ pub(super) struct Setting {
     pub(super) technique: Technique,
     pub(super) values: BTreeMap<String, f64>,
     /// In a sweep, the parameter this point's series varies (`max_layers`, `binary_steps`,
-    /// `secant_steps`, `cone_steps`, `tess_factor`): the chart joins a series' points in its order.
+    /// `secant_steps`, `cone_steps`, `maxmip_iterations`, `tess_factor`): the chart joins a series' points in its order.
     pub(super) swept: Option<&'static str>,
 }
 
@@ -184,6 +184,11 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
             }
             s
         }
+        // The traversal's iteration cap: how many node visits the exact answer needs.
+        Technique::MaxMip if sweep => [8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 2048.0]
+            .into_iter()
+            .map(|n| point(Some("maxmip_iterations"), &[("maxmip_iterations", n)]))
+            .collect(),
         Technique::Tessellation if sweep => [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
             .into_iter()
             .map(|f| point(Some("tess_factor"), &[("tess_factor", f)]))

@@ -127,7 +127,7 @@ pub struct MaterialUniforms {
     pub tess_edge_px: f32,
     pub cone_steps: f32,
     /// std140: `uv_bounds` starts on 16 bytes.
-    pub _pad1: f32,
+    pub maxmip_iterations: f32,
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
@@ -183,7 +183,7 @@ impl MaterialUniforms {
             },
             tess_edge_px: p.tess_edge_px,
             cone_steps: p.cone_steps as f32,
-            _pad1: 0.0,
+            maxmip_iterations: p.maxmip_iterations as f32,
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],

@@ -420,6 +420,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("cone_steps", |m, v| {
         parse_u32(v).map(|x| m.params.cone_steps = x)
     }),
+    field("maxmip_iterations", |m, v| {
+        parse_u32(v).map(|x| m.params.maxmip_iterations = x)
+    }),
     field("secant_steps", |m, v| {
         parse_u32(v).map(|x| m.params.secant_steps = x)
     }),

@@ -10,6 +10,8 @@ use std::path::{Path, PathBuf};
 
 /// The most cone steps a material may ask for (the shader's loop cap, `glsl/include/cone.glsl`).
 pub const MAX_CONE_STEPS: u32 = 256;
+/// The largest `maxmip_iterations`.
+pub const MAX_MAXMIP_ITERATIONS: u32 = 4096;
 
 /// Side of a generated set when the scene does not say (`texture_size`).
 pub const GENERATED_SIZE: u32 = 256;
@@ -203,6 +205,8 @@ pub struct MaterialParams {
     pub secant_steps: u32,
     /// The cone technique's cone steps before its binary search (`binary_steps` of them).
     pub cone_steps: u32,
+    /// The cap of maxmip's traversal loops (its trace and its shadow march), in node visits.
+    pub maxmip_iterations: u32,
     pub self_shadow: bool,
     /// 0 = no shadow, 1 = full shadow.
     pub shadow_strength: f32,
@@ -261,6 +265,7 @@ impl Default for MaterialParams {
             binary_steps: 5,
             secant_steps: 0,
             cone_steps: 16,
+            maxmip_iterations: 2048,
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
@@ -340,6 +345,15 @@ impl MaterialParams {
                 format!(
                     "cone_steps = {} is outside [0, {MAX_CONE_STEPS}]",
                     self.cone_steps
+                ),
+            ));
+        }
+        if !(1..=MAX_MAXMIP_ITERATIONS).contains(&self.maxmip_iterations) {
+            return Err(FieldError::new(
+                "maxmip_iterations",
+                format!(
+                    "maxmip_iterations = {} is outside [1, {MAX_MAXMIP_ITERATIONS}]",
+                    self.maxmip_iterations
                 ),
             ));
         }
