@@ -48,13 +48,29 @@ pub fn write() -> Result<(), String> {
 }
 
 fn save(path: &Path, image: image::ImageBuffer<image::Luma<u16>, Vec<u16>>) -> Result<(), String> {
-    image
-        .save(path)
-        .map_err(|e| format!("{}: {e}", path.display()))
+    replace(path, |tmp| {
+        image
+            .save_with_format(tmp, image::ImageFormat::Png)
+            .map_err(|e| e.to_string())
+    })
 }
 
 fn text(path: &Path, text: &str) -> Result<(), String> {
-    std::fs::write(path, text).map_err(|e| format!("{}: {e}", path.display()))
+    replace(path, |tmp| {
+        std::fs::write(tmp, text).map_err(|e| e.to_string())
+    })
+}
+
+/// Writes `path` through `write` into a file of its own beside it, then renames it into place:
+/// several suites (tests in parallel, or processes) may write the same inputs at once, and a
+/// reader must never see a file half written.
+fn replace(path: &Path, write: impl FnOnce(&Path) -> Result<(), String>) -> Result<(), String> {
+    static NEXT: std::sync::atomic::AtomicU32 = std::sync::atomic::AtomicU32::new(0);
+    let n = NEXT.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+    let tmp = path.with_extension(format!("{}-{n}.part", std::process::id()));
+    write(&tmp)
+        .and_then(|()| std::fs::rename(&tmp, path).map_err(|e| e.to_string()))
+        .map_err(|e| format!("{}: {e}", path.display()))
 }
 
 /// A 2 x 2 unit square in the XZ plane facing +Y, as four quads; `kind` picks its defect.
