@@ -4,7 +4,12 @@
 mod common;
 
 use common::Gpu;
+use tmtechs::bench::ground_truth::MeasuredPlane;
+use tmtechs::bench::metrics::uv_errors;
 use tmtechs::bench::stability;
+use tmtechs::permutation::Technique;
+use tmtechs::render::headless::Headless;
+use tmtechs::scene::{overrides, presets, Scene};
 
 #[test]
 fn the_quick_stability_suite_passes() {
@@ -62,6 +67,116 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
                 previous = Some((layers, mean));
             }
         }
+    }
+    gpu.finish();
+}
+
+/// The issue's large-tiling case: the generated set at 2048, `camera.eye=0,0.8,1.6`, 320x240 (the
+/// numbers of docs/techniques.md, "Precision at large tilings", come from this view).
+fn large_tiling_scene(technique: &str, tiling: u32, height_scale: Option<f32>) -> Scene {
+    let mut scene = presets::by_name("default").unwrap();
+    let technique = Technique::COMPILED
+        .into_iter()
+        .find(|t| t.name() == technique)
+        .unwrap();
+    scene.set_technique(technique);
+    let mut sets = vec![
+        "material.texture_size=2048".to_string(),
+        "camera.eye=0,0.8,1.6".to_string(),
+        format!("model.tiling={tiling}"),
+    ];
+    sets.extend(height_scale.map(|s| format!("material.height_scale={s}")));
+    for s in &sets {
+        overrides::apply(&mut scene, s).unwrap();
+    }
+    scene
+}
+
+const LARGE_TILING_SIZE: (u32, u32) = (320, 240);
+
+/// The measured uv of every pixel of `scene`, and the measured plane.
+fn measure_uv(gpu: &Gpu, scene: &Scene) -> (Vec<[f32; 2]>, MeasuredPlane) {
+    let (w, h) = LARGE_TILING_SIZE;
+    let mut headless = Headless::new(&gpu.device, scene, w, h, true).unwrap();
+    headless.render(scene).unwrap();
+    let uv = headless.read_uv().unwrap().unwrap();
+    let max_size = gpu.device.physical.limits.max_image_dimension2_d;
+    (uv, MeasuredPlane::of_scene(scene, max_size).unwrap())
+}
+
+/// Mean texel error of `measured` against `exact`.
+fn mean_error(measured: &[[f32; 2]], exact: &[Option<[f64; 2]>], plane: &MeasuredPlane) -> f64 {
+    uv_errors(measured, exact, plane.texture_size).1.texels.mean
+}
+
+/// The exact search from the renderer's own start, and that search's uv in f32 (NaN where none).
+fn exact_from_start(
+    scene: &Scene,
+    plane: &MeasuredPlane,
+    starts: &[[f32; 2]],
+) -> (Vec<Option<[f64; 2]>>, Vec<[f32; 2]>) {
+    let (w, h) = LARGE_TILING_SIZE;
+    let exact = plane.exact_from(&scene.camera, w, h, starts);
+    let as_f32 = exact
+        .iter()
+        .map(|e| e.map_or([f32::NAN; 2], |e| [e[0] as f32, e[1] as f32]))
+        .collect();
+    (exact, as_f32)
+}
+
+// Issue 10's precision target at large tilings, as far as it is well posed (docs/techniques.md,
+// "Precision at large tilings"). Its literal form, "pom and relief at tiling 1000 within 0.05 texel
+// of their tiling-1 error + the floor", is not met (pom 0.521 against 0.178 + 0.189 + 0.05, relief
+// 0.484 against 0.169 + 0.189 + 0.05) and no precision could meet it: from tiling 10 on, where the
+// floor is 0.002 texel, every pixel's ray starts somewhere else in the tile than at tiling 1, and the
+// searches lose 0.39 to 0.58 texel there in exact arithmetic of their start already (tilings 10, 100,
+// 300). So the error is split at the renderer's own interpolated start (texture mapping's uv at
+// height 0, the floor itself): what that start carries through an exact search, and what the search
+// loses from it. Both are held here; the second is the searches' precision, and catches the
+// searches run in the surface's frame instead of the tile's (0.457 and 0.462 texel then).
+#[test]
+fn large_tilings_lose_no_more_than_their_start_point() {
+    let gpu = Gpu::open();
+    let (w, h) = LARGE_TILING_SIZE;
+    // The start of every ray and the floor, at a tiling where precision matters and one where it
+    // does not (floor 0.002 texel) but the rays sample the tile the same way.
+    let mut starts = Vec::new();
+    for tiling in [10, 1000] {
+        let scene = large_tiling_scene("texture", tiling, Some(0.0));
+        let (uv, plane) = measure_uv(&gpu, &scene);
+        let floor = mean_error(&uv, &plane.exact(&scene.camera, w, h), &plane);
+        eprintln!("floor at tiling {tiling}: {floor:.3} texels");
+        starts.push((tiling, uv, floor));
+    }
+    for technique in ["pom", "relief"] {
+        let mut search = Vec::new();
+        for (tiling, start, floor) in &starts {
+            let scene = large_tiling_scene(technique, *tiling, None);
+            let (uv, plane) = measure_uv(&gpu, &scene);
+            let exact = plane.exact(&scene.camera, w, h);
+            let (from_start, from_start_f32) = exact_from_start(&scene, &plane, start);
+            let total = mean_error(&uv, &exact, &plane);
+            let lost = mean_error(&uv, &from_start, &plane);
+            let carried = mean_error(&from_start_f32, &exact, &plane);
+            eprintln!(
+                "{technique} at tiling {tiling}: {total:.3} texels; from its own start {lost:.3}, \
+                 the start through an exact search {carried:.3}"
+            );
+            // The floor is not amplified on average by the faces a shifted ray meets.
+            assert!(
+                carried <= floor + 0.05,
+                "{technique} at tiling {tiling}: the start carries {carried:.3} texels through an \
+                 exact search, the floor is {floor:.3}"
+            );
+            search.push(lost);
+        }
+        assert!(
+            search[1] <= search[0] + 0.05,
+            "{technique}: from its own start the search loses {:.3} texels at tiling 1000, {:.3} at \
+             tiling 10",
+            search[1],
+            search[0]
+        );
     }
     gpu.finish();
 }

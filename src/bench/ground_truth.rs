@@ -48,6 +48,25 @@ pub fn exact_uvs(
     width: u32,
     height: u32,
 ) -> Vec<Option<[f64; 2]>> {
+    exact_uvs_from(camera, surface, width, height, None)
+}
+
+/// As [`exact_uvs`], but where `starts` is given each pixel's ray enters the field at
+/// `starts[pixel]` (e.g. the rasterizer's interpolated texture coordinate, as texture mapping
+/// measures it) instead of where the exact ray meets the polygon; `None` where that start is not
+/// finite or the exact ray misses. The exact search from the renderer's own start separates what a
+/// search loses from what its start point already lost (docs/techniques.md, "Precision at large
+/// tilings").
+pub fn exact_uvs_from(
+    camera: &Camera,
+    surface: &PlaneSurface<'_>,
+    width: u32,
+    height: u32,
+    starts: Option<&[[f32; 2]]>,
+) -> Vec<Option<[f64; 2]>> {
+    if let Some(s) = starts {
+        assert_eq!(s.len(), (width * height) as usize, "one start per pixel");
+    }
     let to_object = surface.model.transform().as_dmat4().inverse();
     let eye = to_object.transform_point3(camera.eye.as_dvec3());
     let k = surface.model.shape().map_or(1.0, |s| s.tiling) as f64;
@@ -66,7 +85,8 @@ pub fn exact_uvs(
                     let x = (i % width as usize) as u32;
                     let y = (first_row + i / width as usize) as u32;
                     let dir = to_object.transform_vector3(camera.pixel_ray(x, y, width, height));
-                    *out = pixel(surface, eye, dir, k, bounds);
+                    let start = starts.map(|s| s[first_row * width as usize + i]);
+                    *out = pixel(surface, eye, dir, k, bounds, start);
                 }
             });
         }
@@ -80,6 +100,7 @@ fn pixel(
     dir: DVec3,
     k: f64,
     bounds: Option<[f64; 4]>,
+    start: Option<[f32; 2]>,
 ) -> Option<[f64; 2]> {
     // The polygon is y = 0 in object space, |x|, |z| <= 1, seen from above (its back is culled).
     if dir.y >= 0.0 || eye.y <= 0.0 {
@@ -90,7 +111,11 @@ fn pixel(
     if p.x.abs() > 1.0 || p.z.abs() > 1.0 {
         return None;
     }
-    let uv0 = [k * (p.x + 1.0) * 0.5, k * (1.0 - p.z) * 0.5];
+    let uv0 = match start {
+        None => [k * (p.x + 1.0) * 0.5, k * (1.0 - p.z) * 0.5],
+        Some(s) if s[0].is_finite() && s[1].is_finite() => [s[0] as f64, s[1] as f64],
+        Some(_) => return None,
+    };
     // Tangent space of the plane: T = +X, B = -Z, N = +Y; V points to the eye.
     let v = (-dir).normalize();
     let view_ts = [v.x, -v.z, v.y];
@@ -141,15 +166,29 @@ impl MeasuredPlane {
         })
     }
 
-    /// Exact uv per pixel for `camera`.
-    pub fn exact(&self, camera: &Camera, width: u32, height: u32) -> Vec<Option<[f64; 2]>> {
-        let surface = PlaneSurface {
+    fn surface(&self) -> PlaneSurface<'_> {
+        PlaneSurface {
             model: &self.model,
             heights: &self.field,
             height_scale: self.height_scale,
             edge_discard: self.edge_discard,
-        };
-        exact_uvs(camera, &surface, width, height)
+        }
+    }
+
+    /// Exact uv per pixel for `camera`.
+    pub fn exact(&self, camera: &Camera, width: u32, height: u32) -> Vec<Option<[f64; 2]>> {
+        exact_uvs(camera, &self.surface(), width, height)
+    }
+
+    /// Exact uv per pixel for `camera` from the given start of each ray ([`exact_uvs_from`]).
+    pub fn exact_from(
+        &self,
+        camera: &Camera,
+        width: u32,
+        height: u32,
+        starts: &[[f32; 2]],
+    ) -> Vec<Option<[f64; 2]>> {
+        exact_uvs_from(camera, &self.surface(), width, height, Some(starts))
     }
 }
 
@@ -216,5 +255,40 @@ mod tests {
         let c = uvs[4 * 9 + 4].unwrap();
         assert!((c[0] - 0.5).abs() < 1e-9);
         assert!((c[1] - 0.6).abs() < 1e-6, "{c:?}");
+    }
+
+    #[test]
+    fn a_given_start_replaces_where_the_ray_meets_the_polygon() {
+        let model = plane(3.0);
+        let heights = HeightField::from_fn(8, 8, |x, y| ((x * 3 + y * 5) % 7) as f32 / 7.0);
+        let camera = Camera {
+            eye: Vec3::new(0.2, 1.0, 1.2),
+            target: Vec3::ZERO,
+            ..Camera::default()
+        };
+        let flat = PlaneSurface {
+            model: &model,
+            heights: &heights,
+            height_scale: 0.0,
+            edge_discard: false,
+        };
+        let deep = PlaneSurface {
+            height_scale: 0.2,
+            ..flat
+        };
+        // At height 0 the exact uv is the polygon's: as starts, they give the exact search back.
+        let starts: Vec<[f32; 2]> = exact_uvs(&camera, &flat, 9, 9)
+            .iter()
+            .map(|e| e.map_or([f32::NAN; 2], |e| [e[0] as f32, e[1] as f32]))
+            .collect();
+        let from = exact_uvs_from(&camera, &deep, 9, 9, Some(&starts));
+        let exact = exact_uvs(&camera, &deep, 9, 9);
+        assert!(exact.iter().any(Option::is_some));
+        for (a, b) in from.iter().zip(&exact) {
+            match (a, b) {
+                (Some(a), Some(b)) => assert!((a[0] - b[0]).abs() + (a[1] - b[1]).abs() < 1e-5),
+                (a, b) => assert_eq!(a.is_some(), b.is_some()),
+            }
+        }
     }
 }
