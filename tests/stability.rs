@@ -109,74 +109,107 @@ fn mean_error(measured: &[[f32; 2]], exact: &[Option<[f64; 2]>], plane: &Measure
     uv_errors(measured, exact, plane.texture_size).1.texels.mean
 }
 
-/// The exact search from the renderer's own start, and that search's uv in f32 (NaN where none).
-fn exact_from_start(
-    scene: &Scene,
-    plane: &MeasuredPlane,
-    starts: &[[f32; 2]],
-) -> (Vec<Option<[f64; 2]>>, Vec<[f32; 2]>) {
+/// The floor at `tiling`: texture mapping's error at height 0, and its uv, the start of every ray.
+fn floor_and_starts(gpu: &Gpu, tiling: u32) -> (f64, Vec<[f32; 2]>) {
     let (w, h) = LARGE_TILING_SIZE;
-    let exact = plane.exact_from(&scene.camera, w, h, starts);
-    let as_f32 = exact
+    let scene = large_tiling_scene("texture", tiling, Some(0.0));
+    let (uv, plane) = measure_uv(gpu, &scene);
+    (
+        mean_error(&uv, &plane.exact(&scene.camera, w, h), &plane),
+        uv,
+    )
+}
+
+/// A search's error at `tiling` split at the renderer's own start of each ray (`starts`).
+struct Split {
+    /// Against the exact hit, as `render --error-out` measures it.
+    total: f64,
+    /// Against the exact search from the same start: what the search itself loses.
+    lost: f64,
+    /// The exact search from that start against the exact hit: what the start carries.
+    carried: f64,
+}
+
+fn split_at_start(gpu: &Gpu, technique: &str, tiling: u32, starts: &[[f32; 2]]) -> Split {
+    let (w, h) = LARGE_TILING_SIZE;
+    let scene = large_tiling_scene(technique, tiling, None);
+    let (uv, plane) = measure_uv(gpu, &scene);
+    let exact = plane.exact(&scene.camera, w, h);
+    let from_start = plane.exact_from(&scene.camera, w, h, starts);
+    let from_start_f32: Vec<[f32; 2]> = from_start
         .iter()
         .map(|e| e.map_or([f32::NAN; 2], |e| [e[0] as f32, e[1] as f32]))
         .collect();
-    (exact, as_f32)
+    Split {
+        total: mean_error(&uv, &exact, &plane),
+        lost: mean_error(&uv, &from_start, &plane),
+        carried: mean_error(&from_start_f32, &exact, &plane),
+    }
 }
 
 // Issue 10's precision target at large tilings, as far as it is well posed (docs/techniques.md,
 // "Precision at large tilings"). Its literal form, "pom and relief at tiling 1000 within 0.05 texel
 // of their tiling-1 error + the floor", is not met (pom 0.521 against 0.178 + 0.189 + 0.05, relief
 // 0.484 against 0.169 + 0.189 + 0.05) and no precision could meet it: from tiling 10 on, where the
-// floor is 0.002 texel, every pixel's ray starts somewhere else in the tile than at tiling 1, and the
-// searches lose 0.39 to 0.58 texel there in exact arithmetic of their start already (tilings 10, 100,
-// 300). So the error is split at the renderer's own interpolated start (texture mapping's uv at
-// height 0, the floor itself): what that start carries through an exact search, and what the search
-// loses from it. Both are held here; the second is the searches' precision, and catches the
-// searches run in the surface's frame instead of the tile's (0.457 and 0.462 texel then).
+// floor is 0.002 texel, every pixel's ray starts somewhere else in the tile than at tiling 1, and
+// the searches lose 0.39 to 0.58 texel there from an exact start already (tilings 10, 100, 300;
+// `large_tiling_table` below). So the error is split at the renderer's own interpolated start
+// (texture mapping's uv at height 0, whose error is the floor): what that start carries through an
+// exact search, and what the search loses from it. Both are held here; the second is the searches'
+// precision, and catches searches run in the surface's frame instead of the tile's (0.457 and 0.462
+// texel then, against 0.388 and 0.383 at tiling 10).
 #[test]
 fn large_tilings_lose_no_more_than_their_start_point() {
     let gpu = Gpu::open();
-    let (w, h) = LARGE_TILING_SIZE;
-    // The start of every ray and the floor, at a tiling where precision matters and one where it
-    // does not (floor 0.002 texel) but the rays sample the tile the same way.
-    let mut starts = Vec::new();
-    for tiling in [10, 1000] {
-        let scene = large_tiling_scene("texture", tiling, Some(0.0));
-        let (uv, plane) = measure_uv(&gpu, &scene);
-        let floor = mean_error(&uv, &plane.exact(&scene.camera, w, h), &plane);
-        eprintln!("floor at tiling {tiling}: {floor:.3} texels");
-        starts.push((tiling, uv, floor));
-    }
+    // A tiling where precision does not matter (floor 0.002 texel) but the rays sample the tile
+    // the same way, and the issue's.
+    let floors = [10, 1000].map(|tiling| (tiling, floor_and_starts(&gpu, tiling)));
     for technique in ["pom", "relief"] {
-        let mut search = Vec::new();
-        for (tiling, start, floor) in &starts {
-            let scene = large_tiling_scene(technique, *tiling, None);
-            let (uv, plane) = measure_uv(&gpu, &scene);
-            let exact = plane.exact(&scene.camera, w, h);
-            let (from_start, from_start_f32) = exact_from_start(&scene, &plane, start);
-            let total = mean_error(&uv, &exact, &plane);
-            let lost = mean_error(&uv, &from_start, &plane);
-            let carried = mean_error(&from_start_f32, &exact, &plane);
+        let mut lost = Vec::new();
+        for (tiling, (floor, starts)) in &floors {
+            let s = split_at_start(&gpu, technique, *tiling, starts);
             eprintln!(
-                "{technique} at tiling {tiling}: {total:.3} texels; from its own start {lost:.3}, \
-                 the start through an exact search {carried:.3}"
+                "{technique} at tiling {tiling}: {:.3} texels; from its own start {:.3}, the start \
+                 through an exact search {:.3}, floor {floor:.3}",
+                s.total, s.lost, s.carried
             );
-            // The floor is not amplified on average by the faces a shifted ray meets.
+            // The floor is not amplified on average by the other faces a shifted ray meets.
             assert!(
-                carried <= floor + 0.05,
-                "{technique} at tiling {tiling}: the start carries {carried:.3} texels through an \
-                 exact search, the floor is {floor:.3}"
+                s.carried <= floor + 0.05,
+                "{technique} at tiling {tiling}: the start carries {:.3} texels through an exact \
+                 search, the floor is {floor:.3}",
+                s.carried
             );
-            search.push(lost);
+            lost.push(s.lost);
         }
         assert!(
-            search[1] <= search[0] + 0.05,
+            lost[1] <= lost[0] + 0.05,
             "{technique}: from its own start the search loses {:.3} texels at tiling 1000, {:.3} at \
              tiling 10",
-            search[1],
-            search[0]
+            lost[1],
+            lost[0]
         );
+    }
+    gpu.finish();
+}
+
+/// The table of docs/techniques.md, "Precision at large tilings" (about 30 s):
+/// `cargo test --test stability large_tiling_table -- --ignored --nocapture`.
+#[test]
+#[ignore = "prints the docs' table; the test above holds what matters"]
+fn large_tiling_table() {
+    let gpu = Gpu::open();
+    println!("| tiling | floor | technique | error | from its own start | the start through an exact search |");
+    println!("|---|---|---|---|---|---|");
+    for tiling in [1, 10, 100, 300, 1000] {
+        let (floor, starts) = floor_and_starts(&gpu, tiling);
+        for technique in ["pom", "relief"] {
+            let s = split_at_start(&gpu, technique, tiling, &starts);
+            println!(
+                "| {tiling} | {floor:.3} | {technique} | {:.3} | {:.3} | {:.3} |",
+                s.total, s.lost, s.carried
+            );
+        }
     }
     gpu.finish();
 }
