@@ -215,17 +215,25 @@ pub fn cases(quick: bool) -> Vec<Case> {
                 s(&[&format!("material.binary_steps={steps}")]),
             ));
         }
-        for (t, k) in [
-            (Technique::Relief, "1000"),
-            (Technique::Pom, "100"),
-            (Technique::Texture, "1000"),
-        ] {
+        for (t, k) in [(Technique::Relief, "1000"), (Technique::Pom, "100")] {
             single.push((
                 "tiling, 2048 map",
                 t,
                 s(&[&format!("model.tiling={k}"), "material.texture_size=2048"]),
             ));
         }
+        // Texture mapping at height 0: its error is the rasterizer's interpolation floor, which
+        // the tiling cases above are read beside (docs/techniques.md, "Precision at large
+        // tilings"). At the base height scale it would be the parallax texture mapping ignores.
+        single.push((
+            "tiling floor, 2048 map",
+            Technique::Texture,
+            s(&[
+                "model.tiling=1000",
+                "material.texture_size=2048",
+                "material.height_scale=0",
+            ]),
+        ));
         single.push((
             "tess. factor 1",
             Technique::Tessellation,
