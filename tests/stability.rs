@@ -4,7 +4,12 @@
 mod common;
 
 use common::Gpu;
+use tmtechs::bench::ground_truth::MeasuredPlane;
+use tmtechs::bench::metrics::uv_errors;
 use tmtechs::bench::stability;
+use tmtechs::permutation::Technique;
+use tmtechs::render::headless::Headless;
+use tmtechs::scene::{overrides, presets, Scene};
 
 #[test]
 fn the_quick_stability_suite_passes() {
@@ -61,6 +66,149 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
                 }
                 previous = Some((layers, mean));
             }
+        }
+    }
+    gpu.finish();
+}
+
+/// The issue's large-tiling case: the generated set at 2048, `camera.eye=0,0.8,1.6`, 320x240 (the
+/// numbers of docs/techniques.md, "Precision at large tilings", come from this view).
+fn large_tiling_scene(technique: &str, tiling: u32, height_scale: Option<f32>) -> Scene {
+    let mut scene = presets::by_name("default").unwrap();
+    let technique = Technique::COMPILED
+        .into_iter()
+        .find(|t| t.name() == technique)
+        .unwrap();
+    scene.set_technique(technique);
+    let mut sets = vec![
+        "material.texture_size=2048".to_string(),
+        "camera.eye=0,0.8,1.6".to_string(),
+        format!("model.tiling={tiling}"),
+    ];
+    sets.extend(height_scale.map(|s| format!("material.height_scale={s}")));
+    for s in &sets {
+        overrides::apply(&mut scene, s).unwrap();
+    }
+    scene
+}
+
+const LARGE_TILING_SIZE: (u32, u32) = (320, 240);
+
+/// The measured uv of every pixel of `scene`, and the measured plane.
+fn measure_uv(gpu: &Gpu, scene: &Scene) -> (Vec<[f32; 2]>, MeasuredPlane) {
+    let (w, h) = LARGE_TILING_SIZE;
+    let mut headless = Headless::new(&gpu.device, scene, w, h, true).unwrap();
+    headless.render(scene).unwrap();
+    let uv = headless.read_uv().unwrap().unwrap();
+    let max_size = gpu.device.physical.limits.max_image_dimension2_d;
+    (uv, MeasuredPlane::of_scene(scene, max_size).unwrap())
+}
+
+/// Mean texel error of `measured` against `exact`.
+fn mean_error(measured: &[[f32; 2]], exact: &[Option<[f64; 2]>], plane: &MeasuredPlane) -> f64 {
+    uv_errors(measured, exact, plane.texture_size).1.texels.mean
+}
+
+/// The floor at `tiling`: texture mapping's error at height 0, and its uv, the start of every ray.
+fn floor_and_starts(gpu: &Gpu, tiling: u32) -> (f64, Vec<[f32; 2]>) {
+    let (w, h) = LARGE_TILING_SIZE;
+    let scene = large_tiling_scene("texture", tiling, Some(0.0));
+    let (uv, plane) = measure_uv(gpu, &scene);
+    (
+        mean_error(&uv, &plane.exact(&scene.camera, w, h), &plane),
+        uv,
+    )
+}
+
+/// A search's error at `tiling` split at the renderer's own start of each ray (`starts`).
+struct Split {
+    /// Against the exact hit, as `render --error-out` measures it.
+    total: f64,
+    /// Against the exact search from the same start: what the search itself loses.
+    lost: f64,
+    /// The exact search from that start against the exact hit: what the start carries.
+    carried: f64,
+}
+
+fn split_at_start(gpu: &Gpu, technique: &str, tiling: u32, starts: &[[f32; 2]]) -> Split {
+    let (w, h) = LARGE_TILING_SIZE;
+    let scene = large_tiling_scene(technique, tiling, None);
+    let (uv, plane) = measure_uv(gpu, &scene);
+    let exact = plane.exact(&scene.camera, w, h);
+    let from_start = plane.exact_from(&scene.camera, w, h, starts);
+    let from_start_f32: Vec<[f32; 2]> = from_start
+        .iter()
+        .map(|e| e.map_or([f32::NAN; 2], |e| [e[0] as f32, e[1] as f32]))
+        .collect();
+    Split {
+        total: mean_error(&uv, &exact, &plane),
+        lost: mean_error(&uv, &from_start, &plane),
+        carried: mean_error(&from_start_f32, &exact, &plane),
+    }
+}
+
+// Issue 10's precision target at large tilings, as far as it is well posed (docs/techniques.md,
+// "Precision at large tilings"). Its literal form, "pom and relief at tiling 1000 within 0.05 texel
+// of their tiling-1 error + the floor", is not met (pom 0.521 against 0.178 + 0.189 + 0.05, relief
+// 0.484 against 0.169 + 0.189 + 0.05) and no precision could meet it: from tiling 10 on, where the
+// floor is 0.002 texel, every pixel's ray starts somewhere else in the tile than at tiling 1, and
+// the searches lose 0.39 to 0.58 texel there from an exact start already (tilings 10, 100, 300;
+// `large_tiling_table` below). So the error is split at the renderer's own interpolated start
+// (texture mapping's uv at height 0, whose error is the floor): what that start carries through an
+// exact search, and what the search loses from it. Both are held here; the second is the searches'
+// precision, and catches searches run in the surface's frame instead of the tile's (0.457 and 0.462
+// texel then, against 0.388 and 0.383 at tiling 10).
+#[test]
+fn large_tilings_lose_no_more_than_their_start_point() {
+    let gpu = Gpu::open();
+    // A tiling where precision does not matter (floor 0.002 texel) but the rays sample the tile
+    // the same way, and the issue's.
+    let floors = [10, 1000].map(|tiling| (tiling, floor_and_starts(&gpu, tiling)));
+    for technique in ["pom", "relief"] {
+        let mut lost = Vec::new();
+        for (tiling, (floor, starts)) in &floors {
+            let s = split_at_start(&gpu, technique, *tiling, starts);
+            eprintln!(
+                "{technique} at tiling {tiling}: {:.3} texels; from its own start {:.3}, the start \
+                 through an exact search {:.3}, floor {floor:.3}",
+                s.total, s.lost, s.carried
+            );
+            // The floor is not amplified on average by the other faces a shifted ray meets.
+            assert!(
+                s.carried <= floor + 0.05,
+                "{technique} at tiling {tiling}: the start carries {:.3} texels through an exact \
+                 search, the floor is {floor:.3}",
+                s.carried
+            );
+            lost.push(s.lost);
+        }
+        assert!(
+            lost[1] <= lost[0] + 0.05,
+            "{technique}: from its own start the search loses {:.3} texels at tiling 1000, {:.3} at \
+             tiling 10",
+            lost[1],
+            lost[0]
+        );
+    }
+    gpu.finish();
+}
+
+/// The table of docs/techniques.md, "Precision at large tilings" (about 30 s):
+/// `cargo test --test stability large_tiling_table -- --ignored --nocapture`.
+#[test]
+#[ignore = "prints the docs' table; the test above holds what matters"]
+fn large_tiling_table() {
+    let gpu = Gpu::open();
+    println!("| tiling | floor | technique | error | from its own start | the start through an exact search |");
+    println!("|---|---|---|---|---|---|");
+    for tiling in [1, 10, 100, 300, 1000] {
+        let (floor, starts) = floor_and_starts(&gpu, tiling);
+        for technique in ["pom", "relief"] {
+            let s = split_at_start(&gpu, technique, tiling, &starts);
+            println!(
+                "| {tiling} | {floor:.3} | {technique} | {:.3} | {:.3} | {:.3} |",
+                s.total, s.lost, s.carried
+            );
         }
     }
     gpu.finish();
