@@ -80,13 +80,13 @@ void main() {
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
-    mat2 curvature = shape_operator(v_world_pos, normal, tbn, v_uv_length);
+    MeshFrame mesh = mesh_frame(v_world_pos, normal, tbn, v_uv, v_uv_length);
     // Past the distance fade's end the pixel is normal mapping's: no search (lod_fade.glsl).
     if (search_fade > 0.0) {
         LayerHit hit;
         if (material_flag(FLAG_SILHOUETTE)) {
             bool left;
-            hit = silhouette_search(v_uv, view_ts, layer_count(view_ts), curvature, left);
+            hit = silhouette_search(v_uv, view_ts, layer_count(view_ts), mesh, left);
             if (left) {
                 discard;
             }
