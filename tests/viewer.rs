@@ -24,7 +24,7 @@ impl Xvfb {
     fn start() -> Xvfb {
         let guard = XVFB.lock().unwrap_or_else(|e| e.into_inner());
         let n = (90..200)
-            .find(|n| !Path::new(&format!("/tmp/.X11-unix/X{n}")).exists())
+            .find(|&n| display_is_free(n))
             .expect("a free X display number");
         let display = format!(":{n}");
         let child = Command::new("Xvfb")
@@ -57,8 +57,37 @@ impl Xvfb {
     }
 }
 
+/// Whether display `n` can be ours: no server holds it. An X server that was killed without the
+/// chance to clean up leaves its lock file and socket behind; those of a process that no longer
+/// runs are removed here, so stale files never use up the display numbers.
+fn display_is_free(n: u32) -> bool {
+    let lock = format!("/tmp/.X{n}-lock");
+    let socket = format!("/tmp/.X11-unix/X{n}");
+    if let Ok(text) = std::fs::read_to_string(&lock) {
+        let pid = text.trim();
+        if !pid.is_empty() && Path::new(&format!("/proc/{pid}")).exists() {
+            return false;
+        }
+    }
+    let _ = std::fs::remove_file(&lock);
+    let _ = std::fs::remove_file(&socket);
+    !Path::new(&lock).exists() && !Path::new(&socket).exists()
+}
+
 impl Drop for Xvfb {
     fn drop(&mut self) {
+        // SIGTERM first, so that Xvfb removes its lock file and socket; SIGKILL if it lingers.
+        let terminated = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status()
+            .is_ok_and(|s| s.success());
+        let start = Instant::now();
+        while terminated && start.elapsed() < Duration::from_secs(5) {
+            if let Ok(Some(_)) = self.child.try_wait() {
+                return;
+            }
+            std::thread::sleep(Duration::from_millis(20));
+        }
         let _ = self.child.kill();
         let _ = self.child.wait();
     }
