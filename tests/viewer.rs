@@ -326,8 +326,10 @@ const SOAK_SIZES: [&str; 5] = ["640x480", "1x1", "320x200", "800x600", "17x400"]
 /// rotating before memory is judged. Then a deterministic random walk over the viewer's parameters: technique
 /// changes, every slider and toggle of the material and light panels within its range, the model's
 /// shape, tiling and position, split view on and off, FXAA and greyscale, resizes (1x1 included).
-/// Three frames before every memory sample the preset is reloaded and the window sized back to
-/// 640x480 (a scene reload every 100 frames), so every sample sees the same content. Tessellation
+/// Twelve frames before every memory sample the preset is reloaded and the window sized back to
+/// 640x480 (a scene reload every 100 frames), so every sample sees the same content: a resize takes
+/// effect when the window system delivers it, some frames later (three were too few: a sample
+/// now and then saw the previous size's render targets). Tessellation
 /// factors and subdivisions stay moderate: the walk is about leaks, not the triangle budget (the
 /// stability suite's part).
 fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String> {
@@ -470,9 +472,9 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
         frame += 3 + next() % 5;
         // The reset before the sample at the next multiple of 100.
         let sample = frame - frame % 100 + 100;
-        if frame + 6 >= sample {
-            steps.push(format!("{}:scene={}", sample - 3, preset.display()));
-            steps.push(format!("{}:size=640x480", sample - 3));
+        if frame + 15 >= sample {
+            steps.push(format!("{}:scene={}", sample - 12, preset.display()));
+            steps.push(format!("{}:size=640x480", sample - 12));
             frame = sample + 3;
         }
     }
