@@ -141,10 +141,9 @@ impl Technique {
         )
     }
 
-    /// Techniques whose hit is a point of the relief surface, so that they can write its depth
-    /// (`depth_offset`): the parallax family, maxmip and cone (not the reference, a picture of the
-    /// field).
-    pub fn supports_depth_offset(self) -> bool {
+    /// The techniques that find the relief per pixel in the fragment shader: parallax, the layered
+    /// searches, maxmip and cone (not the reference, which is the benchmark's picture of the field).
+    pub fn is_parallax_family(self) -> bool {
         matches!(
             self,
             Technique::Parallax
@@ -154,6 +153,12 @@ impl Technique {
                 | Technique::MaxMip
                 | Technique::Cone
         )
+    }
+
+    /// Techniques whose hit is a point of the relief surface, so that they can write its depth
+    /// (`depth_offset`): the parallax family.
+    pub fn supports_depth_offset(self) -> bool {
+        self.is_parallax_family()
     }
 
     /// Techniques whose searches read the height map through `depth_at` (glsl/include/parallax.glsl)

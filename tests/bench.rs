@@ -56,19 +56,7 @@ fn quick_run_writes_every_output_and_the_schema() {
         ..BenchConfig::quick(dir.clone())
     };
     let report = run(&gpu.device, &config).unwrap();
-    for file in [
-        "results.json",
-        "results.csv",
-        "report.md",
-        "report.html",
-        "error_vs_time.png",
-        "error_vs_time.svg",
-        "error_vs_samples.png",
-        "error_vs_samples.svg",
-    ] {
-        let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
-        assert!(meta.len() > 100, "{file} is nearly empty");
-    }
+    common::assert_bench_outputs(&dir);
     // Every technique (the new ones and the reference too) at both quick views, each with its picture and heat map.
     assert_eq!(report.results.len(), Technique::COMPILED.len() * 2);
     for r in &report.results {

@@ -40,19 +40,7 @@ fn quick(scene: &str, name: &str, techniques: Option<&[Technique]>) -> BenchConf
 /// What every scene run must have: its files, image-error rows with FLIP maps, per-material rows
 /// (each height-mapped material, then the others), zero error of the reference against itself.
 fn check_outputs(report: &BenchReport, dir: &Path, mapped: &[&str], views: usize) {
-    for file in [
-        "results.json",
-        "results.csv",
-        "report.md",
-        "report.html",
-        "error_vs_time.png",
-        "error_vs_time.svg",
-        "error_vs_samples.png",
-        "error_vs_samples.svg",
-    ] {
-        let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
-        assert!(meta.len() > 100, "{file} is nearly empty");
-    }
+    common::assert_bench_outputs(dir);
     assert_eq!(report.views().len(), views);
     let pixels = (report.size[0] * report.size[1]) as usize;
     for r in &report.results {

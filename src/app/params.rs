@@ -31,15 +31,7 @@ fn always(_: Technique) -> bool {
     true
 }
 fn parallax_family(t: Technique) -> bool {
-    matches!(
-        t,
-        Technique::Parallax
-            | Technique::SteepParallax
-            | Technique::Relief
-            | Technique::Pom
-            | Technique::MaxMip
-            | Technique::Cone
-    )
+    t.is_parallax_family()
 }
 fn reads_height(t: Technique) -> bool {
     t.reads_height()

@@ -131,6 +131,44 @@ pub(super) struct Setting {
     pub(super) swept: Option<&'static str>,
 }
 
+/// Every setting of `techniques` in order (each one's sweep when `sweep`).
+pub(super) fn settings_for(techniques: &[Technique], sweep: bool) -> Vec<Setting> {
+    techniques
+        .iter()
+        .flat_map(|t| settings_of(*t, sweep))
+        .collect()
+}
+
+/// The report of a run that started at `start`: the device's and the run's description around
+/// `results`; `texture` is the field's label, size and height scale (a scene run's materials
+/// each have their own).
+pub(super) fn bench_report(
+    device: &Device,
+    config: &BenchConfig,
+    texture: (String, [u32; 2], f64),
+    start: Instant,
+    rounds: RoundsSummary,
+    results: Vec<BenchResult>,
+) -> BenchReport {
+    let physical = &device.physical;
+    BenchReport {
+        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
+        device: physical.name.clone(),
+        driver: format!("{} ({})", physical.driver_name, physical.driver_info),
+        api: physical.api_version_string(),
+        size: [config.width, config.height],
+        frames: config.frames,
+        warmup: config.warmup,
+        scene: config.scene.source.clone(),
+        texture: texture.0,
+        texture_size: texture.1,
+        height_scale: texture.2,
+        wall_seconds: start.elapsed().as_secs_f64(),
+        rounds,
+        results,
+    }
+}
+
 pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
     let point = |swept: Option<&'static str>, values: &[(&str, f64)]| Setting {
         technique,
@@ -314,10 +352,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     let mut techniques = config.techniques.clone();
     let picture_reference = image_reference(&techniques);
     techniques.sort_by_key(|t| Some(*t) != picture_reference);
-    let settings: Vec<Setting> = techniques
-        .iter()
-        .flat_map(|t| settings_of(*t, config.sweep))
-        .collect();
+    let settings = settings_for(&techniques, config.sweep);
     let scenes = settings
         .iter()
         .map(|s| scene_for(base, s))
@@ -332,23 +367,18 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         .collect();
     let (rounds, _) = time_rows(device, config, &scenes, &cameras, &mut results, false)?;
 
-    let physical = &device.physical;
-    let report = BenchReport {
-        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
-        device: physical.name.clone(),
-        driver: format!("{} ({})", physical.driver_name, physical.driver_info),
-        api: physical.api_version_string(),
-        size: [config.width, config.height],
-        frames: config.frames,
-        warmup: config.warmup,
-        scene: base.source.clone(),
-        texture: plane.texture_label.clone(),
-        texture_size: plane.texture_size,
-        height_scale: plane.height_scale,
-        wall_seconds: start.elapsed().as_secs_f64(),
+    let report = bench_report(
+        device,
+        config,
+        (
+            plane.texture_label.clone(),
+            plane.texture_size,
+            plane.height_scale,
+        ),
+        start,
         rounds,
         results,
-    };
+    );
     write_outputs(&report, config, &techniques)?;
     Ok(report)
 }

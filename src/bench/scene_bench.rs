@@ -13,7 +13,8 @@ use super::ground_truth::PlaneSurface;
 use super::metrics::image_rmse;
 use super::report::{BenchReport, BenchResult, ErrorKind, MaterialResult};
 use super::run::{
-    progress_bar, settings_of, time_rows, write_outputs, BenchConfig, BenchError, Setting,
+    bench_report, progress_bar, settings_for, time_rows, write_outputs, BenchConfig, BenchError,
+    Setting,
 };
 use super::stats::TimeStats;
 use crate::permutation::Technique;
@@ -173,10 +174,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         techniques.push(Technique::Reference);
     }
     techniques.sort_by_key(|t| *t != Technique::Reference);
-    let settings: Vec<Setting> = techniques
-        .iter()
-        .flat_map(|t| settings_of(*t, config.sweep))
-        .collect();
+    let settings = settings_for(&techniques, config.sweep);
     let scenes = settings
         .iter()
         .map(|s| scene_for(base, s, &mapped))
@@ -205,27 +203,19 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         }
     }
 
-    let physical = &device.physical;
     let names: Vec<&str> = mapped
         .iter()
         .map(|m| base.materials[*m].name.as_str())
         .collect();
-    let report = BenchReport {
-        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
-        device: physical.name.clone(),
-        driver: format!("{} ({})", physical.driver_name, physical.driver_info),
-        api: physical.api_version_string(),
-        size: [config.width, config.height],
-        frames: config.frames,
-        warmup: config.warmup,
-        scene: base.source.clone(),
-        texture: format!("height-mapped materials: {}", names.join(", ")),
-        texture_size: [0, 0],
-        height_scale: 0.0,
-        wall_seconds: start.elapsed().as_secs_f64(),
+    let texture = format!("height-mapped materials: {}", names.join(", "));
+    let report = bench_report(
+        device,
+        config,
+        (texture, [0, 0], 0.0),
+        start,
         rounds,
         results,
-    };
+    );
     write_outputs(&report, config, &techniques)?;
     Ok(report)
 }

@@ -165,3 +165,20 @@ impl Frame {
         path
     }
 }
+
+/// Every file a benchmark run writes into `dir` exists and is not nearly empty.
+pub fn assert_bench_outputs(dir: &std::path::Path) {
+    for file in [
+        "results.json",
+        "results.csv",
+        "report.md",
+        "report.html",
+        "error_vs_time.png",
+        "error_vs_time.svg",
+        "error_vs_samples.png",
+        "error_vs_samples.svg",
+    ] {
+        let meta = std::fs::metadata(dir.join(file)).unwrap_or_else(|_| panic!("{file} missing"));
+        assert!(meta.len() > 100, "{file} is nearly empty");
+    }
+}
