@@ -182,7 +182,8 @@ void main() {
     if (material_flag(FLAG_SHOW_COST)) {
         colour = cost_heat(float(height_samples));
     }
-    out_colour = vec4(colour, 1.0);
+    // + 0: the host writes NaN there only to test that the stability suite catches a NaN pixel.
+    out_colour = vec4(colour + frame.limits.w, 1.0);
 #ifdef MEASURE
     out_measure = vec4(uv, float(height_samples), float(loop_caps));
     out_material = uint(draw.normal_matrix[3].x);

@@ -37,6 +37,36 @@ fn the_quick_stability_suite_passes() {
     gpu.finish();
 }
 
+// A case built to produce NaN is reported as failing. No input the scene checks accept makes one
+// (non-finite numbers and out-of-range parameters are refused before they reach a shader), so the
+// case has the renderer add NaN to every surface colour (`Renderer::inject_nan`).
+#[test]
+fn a_case_that_draws_nan_fails() {
+    let gpu = Gpu::open();
+    let mut case = stability::Case {
+        name: "pom, NaN injected".into(),
+        technique: "pom",
+        view_deg: 60.0,
+        set: vec![],
+        scene: None,
+        inject_nan: false,
+    };
+    let clean = stability::run_case(&gpu.device, &case, 64, 48, None).unwrap();
+    assert!(clean.pass, "without the fault: {}", clean.rule);
+    case.inject_nan = true;
+    let r = stability::run_case(&gpu.device, &case, 64, 48, None).unwrap();
+    assert!(!r.pass, "a NaN picture passed");
+    assert_eq!(r.rule, "NaN or Inf pixels");
+    // Every pixel the clean case covers, in all three colour components.
+    assert!(
+        r.hdr_nan >= 3 * clean.covered,
+        "{} NaN components, {} pixels",
+        r.hdr_nan,
+        clean.covered
+    );
+    gpu.finish();
+}
+
 #[test]
 fn more_layers_never_make_the_error_larger_at_any_view() {
     // Within 10% + 0.02 texel, as tests/techniques.rs allows at the benchmark's views.
@@ -54,6 +84,7 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
                         format!("material.max_layers={layers}"),
                     ],
                     scene: None,
+                    inject_nan: false,
                 };
                 let r = stability::run_case(&gpu.device, &case, 128, 96, None).unwrap();
                 let mean = r.error.expect("a plane case")[0];

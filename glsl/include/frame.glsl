@@ -22,7 +22,8 @@ layout(std140, set = 0, binding = 0) uniform FrameBlock {
     vec4 eye;            // xyz world position of the camera
     vec4 term_switches;  // ambient, diffuse, specular on (1) or off (0); w = light count
     vec4 limits;         // x = device's max tessellation level, y = the triangle budget's scale
-                         // of every tessellation factor (1 = within budget), z = viewport height, px
+                         // of every tessellation factor (1 = within budget), z = viewport height, px,
+                         // w = added to every surface colour: 0, NaN for a test's fault (Renderer::inject_nan)
     Light lights[MAX_LIGHTS];
 } frame;
 

@@ -38,6 +38,10 @@ pub struct Case {
     /// `stability_inputs`), from its own camera: the view and the plane's base assignments do not
     /// apply, nor does the oracle.
     pub scene: Option<String>,
+    /// Every pixel made NaN by the renderer (`Renderer::inject_nan`): a case built to fail, for the
+    /// test that the verdicts can. No case of the suite sets it.
+    #[serde(skip)]
+    pub inject_nan: bool,
 }
 
 /// What a case measured, and its verdict.
@@ -89,6 +93,7 @@ fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Ca
         view_deg,
         set,
         scene: None,
+        inject_nan: false,
     }
 }
 
@@ -368,6 +373,7 @@ pub fn run_case(
     let scene = scene_of(case)?;
     let mut headless =
         Headless::new(device, &scene, width, height, true).map_err(|e| e.to_string())?;
+    headless.renderer.inject_nan(case.inject_nan);
     // The second frame's time: the first pays for cold caches and lazily compiled shaders.
     headless.render(&scene).map_err(|e| e.to_string())?;
     let timings = headless.render(&scene).map_err(|e| e.to_string())?;

@@ -146,6 +146,9 @@ pub struct Renderer {
     tess_budget: tess_budget::BudgetState,
     /// Whether frames write each material's timestamps (`time_materials`).
     time_materials: bool,
+    /// Added to every surface colour (`frame.limits.w`): 0, or NaN while a test injects a fault
+    /// (`inject_nan`) to show that the stability verdicts catch one. Nothing a user sets reaches it.
+    fault: f32,
     device: Arc<Device>,
 }
 
@@ -211,6 +214,7 @@ impl Renderer {
             warned: HashSet::new(),
             tess_budget: Default::default(),
             time_materials: false,
+            fault: 0.0,
             device: device.clone(),
         };
         renderer.warn_conventions();
@@ -378,7 +382,8 @@ impl Renderer {
             budget_scale: fit.map_or(1.0, |f| f.scale),
             viewport_height: view.viewport_height,
         };
-        let frame = FrameUniforms::new(scene, aspect, tess);
+        let mut frame = FrameUniforms::new(scene, aspect, tess);
+        frame.limits[3] = self.fault;
         self.frames[slot]
             .uniforms
             .write(0, std::slice::from_ref(&frame));
@@ -629,6 +634,13 @@ impl Renderer {
     /// GPU times of the frame last recorded with `slot`; call after its submission has completed.
     pub fn timings(&self, slot: usize) -> Result<Option<PassTimings>, VkError> {
         self.frames[slot].timings()
+    }
+
+    /// Makes every surface pixel NaN from the next frame on (or not): a fault for tests of the
+    /// stability suite's verdicts, which the scene checks would otherwise never let through.
+    #[doc(hidden)]
+    pub fn inject_nan(&mut self, on: bool) {
+        self.fault = if on { f32::NAN } else { 0.0 };
     }
 
     /// The triangle budget's fit of the last frame recorded, if it tessellated anything.
