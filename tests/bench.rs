@@ -331,3 +331,46 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
     }
     gpu.finish();
 }
+
+// The error half of issue 9's Pareto target: at each view, the cone configuration that
+// docs/techniques.md ("cone against POM 8-32 at its time") found at POM 8-32's GPU time or less
+// has at most a quarter of POM's mean texel error. The time half is the benchmark's to show
+// (timings are never a test's), at the bench size 160x120 as the docs measured it.
+#[test]
+fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
+    let gpu = Gpu::open();
+    // View, cone steps, binary steps, secant steps.
+    let configurations = [
+        (0.0, 24, 5, 2),
+        (45.0, 24, 5, 3),
+        (70.0, 24, 5, 0),
+        (80.0, 16, 5, 0),
+        (85.0, 16, 3, 0),
+    ];
+    for (view, cone_steps, binary_steps, secant_steps) in configurations {
+        // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
+        let error_of = |technique: Technique, tune: bool| {
+            let name = format!("bench-fast-cone-{view}-{}", technique.name());
+            let mut config = small(&name, &[technique], &[view]);
+            (config.width, config.height) = (160, 120);
+            if tune {
+                let params = &mut config.scene.materials[0].params;
+                params.cone_steps = cone_steps;
+                params.binary_steps = binary_steps;
+                params.secant_steps = secant_steps;
+            }
+            let report = run(&gpu.device, &config).unwrap();
+            mean_error(&report, technique.name(), view, None)
+        };
+        let cone = error_of(Technique::Cone, true);
+        let pom = error_of(Technique::Pom, false);
+        eprintln!(
+            "{view} deg: cone {cone_steps}+{binary_steps} binary, {secant_steps} secant: {cone:.4}, pom {pom:.4}"
+        );
+        assert!(
+            cone <= pom / 4.0,
+            "at {view} degrees: cone {cone:.4}, pom {pom:.4}"
+        );
+    }
+    gpu.finish();
+}

@@ -14,7 +14,8 @@
 // Rule per node: if the ray leaves the node before it gets as deep as the node's bound, skip it, and
 // climb one level when the crossed boundary is also the parent's; otherwise advance t to the bound
 // and descend (at level 0: solve the patch exactly, and on a miss step to the next cell without
-// climbing). Each bound read counts 1 sample, each patch solve 4 (its texelFetches).
+// climbing). Each bound read counts 1 sample, each patch solve 1 (one gather of its four texels,
+// as a bilinear read elsewhere counts 1 for its four).
 
 // Iterations one ray may take: material.maxmip_iterations (default 2048). The CPU prototype's worst
 // pixel took 213 reads on thin spikes at 85 degrees; rays that reach the cap return where they are
@@ -60,20 +61,20 @@ float maxmip_first_root(float a, float b, float c) {
     return -1.0;
 }
 
+// The four texels of the cell in one gather, at the corner their centres surround: (cell + 1) /
+// size lies half a texel from every centre, so rounding cannot pick other texels, and the height
+// sampler's repeat wrap supplies the far column and row at the tile's edge. A gather returns the
+// texels unfiltered, exactly what texelFetch would (the GPU's 8-bit filter weights never enter).
 vec4 maxmip_patch_coefficients(ivec2 cell, ivec2 size) {
-    ivec2 c1 = (cell + 1) % size;
-    float h00 = texelFetch(height_map, cell, 0).r;
-    float h10 = texelFetch(height_map, ivec2(c1.x, cell.y), 0).r;
-    float h01 = texelFetch(height_map, ivec2(cell.x, c1.y), 0).r;
-    float h11 = texelFetch(height_map, c1, 0).r;
+    vec4 g = textureGather(height_map, (vec2(cell) + 1.0) / vec2(size), 0);
+    float h00 = g.w, h10 = g.z, h01 = g.x, h11 = g.y;
     return vec4(h00, h10 - h00, h01 - h00, h11 - h10 - h01 + h00);
 }
 
-// The first t in [t0, t1] where the ray meets the bilinear patch of cell `cell`; -1 if it does not. `local` is the ray's cell-local position at t0, `dp` its
-// grid step per unit t. The cell is parametrised from t0 to t1 so the coefficients stay of order
-// one at any speed.
-// The bilinear patch of cell `cell` (texels cell and cell + 1, wrapped) as h = x + y s + z r + w s r
-// in cell-local coordinates (s, r): four texelFetches.
+// The first t in [t0, t1] where the ray meets the bilinear patch of cell `cell` (texels cell and
+// cell + 1, wrapped; h = x + y s + z r + w s r in cell-local coordinates (s, r)); -1 if it does
+// not. `local` is the ray's cell-local position at t0, `dp` its grid step per unit t. The cell is
+// parametrised from t0 to t1 so the coefficients stay of order one at any speed.
 float maxmip_patch(ivec2 cell, ivec2 size, vec2 local, vec2 dp, float t0, float t1) {
     vec4 k = maxmip_patch_coefficients(cell, size);
     float len = t1 - t0;
@@ -229,7 +230,7 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
             }
             float t_end = min(t_exit, 1.0);
             float t_hit = maxmip_patch(w.node, w.size, maxmip_local(w, t), w.dp, t, t_end);
-            hit.samples += 4u;
+            hit.samples += 1u;
             if (t_hit >= 0.0 || t_exit >= 1.0) {
                 t = t_hit >= 0.0 ? t_hit : t_end;
                 hit.capped = false;
@@ -271,7 +272,7 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
                 continue;
             }
             vec4 k = maxmip_patch_coefficients(w.node, w.size);
-            samples += 4u;
+            samples += 1u;
             float len = min(s_exit, t0) - s;
             vec2 local = maxmip_local(w, s);
             vec2 d = w.dp * len;

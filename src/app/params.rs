@@ -57,8 +57,8 @@ fn only_cone(t: Technique) -> bool {
 fn only_maxmip(t: Technique) -> bool {
     t == Technique::MaxMip
 }
-fn only_pom(t: Technique) -> bool {
-    t == Technique::Pom
+fn secant_refined(t: Technique) -> bool {
+    matches!(t, Technique::Pom | Technique::Cone)
 }
 fn geometric(t: Technique) -> bool {
     matches!(t, Technique::Displacement | Technique::Tessellation)
@@ -281,7 +281,7 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         "secant_steps",
         16,
         |m| m.params.secant_steps as f32,
-        only_pom,
+        secant_refined,
     ),
     toggle(
         "edge discard",
@@ -493,6 +493,7 @@ mod tests {
         assert!(shown(Technique::MaxMip).contains(&"self_shadow"));
         assert!(shown(Technique::Cone).contains(&"cone_steps"));
         assert!(shown(Technique::Cone).contains(&"binary_steps"));
+        assert!(shown(Technique::Cone).contains(&"secant_steps"));
         assert!(!shown(Technique::Cone).contains(&"self_shadow"));
         assert!(!shown(Technique::Relief).contains(&"cone_steps"));
     }

@@ -208,7 +208,10 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
             s.extend(texel_layer_sweep(technique));
             s
         }
-        // The cone steps at the default 5 binary steps, then the binary steps at 8 cone steps.
+        // The cone steps at the default 5 binary steps, then the binary steps at 8 cone steps;
+        // and, as single points, the configurations that reach a quarter of POM 8-32's error at
+        // its time or less on the bench scene (docs/techniques.md, cone): more cone steps with a
+        // short binary or secant search after them.
         Technique::Cone if sweep => {
             let mut s: Vec<_> = [2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
                 .into_iter()
@@ -219,6 +222,12 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     Some("binary_steps"),
                     &[("cone_steps", 8.0), ("binary_steps", steps)],
                 ));
+            }
+            for (cone, binary) in [(12.0, 8.0), (16.0, 3.0), (24.0, 5.0), (24.0, 8.0)] {
+                s.push(one(&[("cone_steps", cone), ("binary_steps", binary)]));
+            }
+            for secant in [2.0, 3.0] {
+                s.push(one(&[("cone_steps", 24.0), ("secant_steps", secant)]));
             }
             s
         }

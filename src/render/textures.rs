@@ -45,6 +45,8 @@ pub fn upload_texture(
         TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, true),
         TexelFormat::R8Unorm => (vk::Format::R8_UNORM, true),
         TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
+        // A cone map is read bilinearly at mip 0, as the height it carries (cone.glsl).
+        TexelFormat::Rg16Unorm => (vk::Format::R16G16_UNORM, false),
         TexelFormat::R16UnormChain { .. } => {
             // A full chain computed on the CPU (the max-height hierarchy): uploaded, not blitted.
             let desc = ImageDesc::texture(

@@ -27,7 +27,7 @@
 //! searched too (within the cone's reach, `MAX_RATIO * d_A` texels).
 
 use super::maxmip::{level_size, reduce_levels};
-use super::texture::TextureData;
+use super::texture::{TexelFormat, TextureData};
 
 /// The widest cone stored, texels per layer unit. Wide cones matter at grazing views (a ray at 85
 /// degrees on a 256 map at height scale 0.08 travels 234 texels per layer: a cone of ratio `c`
@@ -190,14 +190,23 @@ impl ConeMap {
         f64::from(self.ratios[(j * self.width + i) as usize]) / 65535.0 * MAX_RATIO
     }
 
-    /// As an `R16Unorm` texture (one level), for upload.
-    pub fn to_texture(&self, label: impl Into<String>) -> TextureData {
-        TextureData::from_u16(
-            self.width,
-            self.height,
-            self.ratios.iter().copied(),
-            label.into(),
-        )
+    /// As an `Rg16Unorm` texture (one level) for upload: r the height map's texel (`heights`,
+    /// the texels the map was built from), g the ratio, so that the march reads the surface and
+    /// the cone under the ray in one bilinear sample.
+    pub fn to_texture(&self, heights: &[u16], label: impl Into<String>) -> TextureData {
+        assert_eq!(heights.len(), self.ratios.len(), "one height per ratio");
+        TextureData {
+            width: self.width,
+            height: self.height,
+            format: TexelFormat::Rg16Unorm,
+            data: heights
+                .iter()
+                .zip(&self.ratios)
+                .flat_map(|(h, r)| [h.to_le_bytes(), r.to_le_bytes()])
+                .flatten()
+                .collect(),
+            label: label.into(),
+        }
     }
 }
 
@@ -401,6 +410,29 @@ mod tests {
     use super::*;
     use crate::bench::oracle::HeightField;
     use crate::scene::maxmip::tests::random_texels;
+
+    #[test]
+    fn the_texture_carries_the_height_and_the_ratio_of_each_texel() {
+        let texels = random_texels(7, 5 * 3);
+        let map = ConeMap::build(5, 3, &texels);
+        let t = map.to_texture(&texels, "test");
+        assert_eq!(
+            (t.width, t.height, t.format),
+            (5, 3, TexelFormat::Rg16Unorm)
+        );
+        for (k, pair) in t.data.chunks_exact(4).enumerate() {
+            assert_eq!(
+                u16::from_le_bytes([pair[0], pair[1]]),
+                texels[k],
+                "r of texel {k}"
+            );
+            assert_eq!(
+                u16::from_le_bytes([pair[2], pair[3]]),
+                map.ratios[k],
+                "g of texel {k}"
+            );
+        }
+    }
 
     /// A smoother field: random texels averaged over a 3x3 window (wrapping), so the cones are
     /// wider and the rays longer than on white noise.

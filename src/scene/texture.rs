@@ -32,13 +32,16 @@ pub enum TexelFormat {
     /// One 16-bit linear channel with a full mip chain of `levels` levels, level 0 first, each
     /// `max(1, size >> k)` per axis (the max-height hierarchy, `scene::maxmip`).
     R16UnormChain { levels: u32 },
+    /// Two 16-bit linear channels per texel, little-endian, r first (a cone map: the height and
+    /// the cone ratio, `scene::cone`, so that one bilinear read gives both).
+    Rg16Unorm,
 }
 
 impl TexelFormat {
     /// Bytes one texel occupies in [`TextureData::data`].
     pub fn bytes_per_texel(self) -> usize {
         match self {
-            TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm => 4,
+            TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm | TexelFormat::Rg16Unorm => 4,
             TexelFormat::R16Unorm | TexelFormat::R16UnormChain { .. } => 2,
             TexelFormat::R8Unorm => 1,
         }

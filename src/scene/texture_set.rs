@@ -402,7 +402,7 @@ fn load_derived(
             cone_cache::Origin::Built => cones.built += 1,
             cone_cache::Origin::Cached => cones.cached += 1,
         }
-        return Ok(cone.to_texture(format!("{} cone map", map.label)));
+        return Ok(cone.to_texture(&texels, format!("{} cone map", map.label)));
     }
     if let TextureKey::HeightMips { .. } = &keys[i] {
         return super::height_mips::averaged(map)
