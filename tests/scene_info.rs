@@ -259,7 +259,8 @@ fn the_cone_map_is_built_only_for_cone_and_shared() {
     assert_eq!(cones.len(), 1, "{:?}", info.textures);
     let c = cones[0];
     assert!(c.source.contains("ramp-height"), "{c:?}");
-    assert_eq!((c.format.as_str(), c.mips), ("R16_UNORM", 1), "{c:?}");
+    // The height and the cone ratio per texel, one level.
+    assert_eq!((c.format.as_str(), c.mips), ("R16G16_UNORM", 1), "{c:?}");
     let mut users = c.used_as.clone();
     users.sort();
     assert_eq!(users, ["a:height bounds", "b:height bounds"]);
