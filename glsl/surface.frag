@@ -51,6 +51,19 @@ layout(location = 2) out uint out_material;
 // Masked materials keep the fragments whose colour-map alpha reaches this (the glTF default).
 const float ALPHA_CUTOFF = 0.5;
 
+// At a grazing view the parallax family's offset reaches tens of texture repeats from the
+// polygon's uv (V.z is clamped at MIN_VIEW_Z only), and llvmpipe reads a map at such coordinates
+// slowly: plain parallax took 3.8 s a frame on a sphere's rim at 320x240. Where the offset is more
+// than a repeat the maps are read in the tile's frame instead (the repeat wrap reads the same
+// texels; the implicit LOD sees the jump at the tile's seam, as it saw the offset's jumps before):
+// 0.03 s. A smaller offset is read as it is, so every picture within a repeat is unchanged.
+#ifdef PARALLAX_FAMILY
+bool map_far = false;
+#define SAMPLE_MAP(map, at) texture(map, map_far ? (at) - floor(at) : (at))
+#else
+#define SAMPLE_MAP(map, at) texture(map, at)
+#endif
+
 void main() {
     // Back faces reach this shader only for double-sided materials (culling removes them
     // otherwise): seen from behind, the surface faces the other way.
@@ -110,6 +123,7 @@ void main() {
 #endif
 
 #ifdef PARALLAX_FAMILY
+    map_far = any(greaterThan(abs(uv - v_uv), vec2(1.0)));
     vec4 bounds = material.uv_bounds;
     if (material_flag(FLAG_EDGE_DISCARD)
         && (uv.x < bounds.x || uv.y < bounds.y || uv.x > bounds.z || uv.y > bounds.w)) {
@@ -119,7 +133,7 @@ void main() {
 
 #ifdef ALPHA_TEST
     // At the final uv, so a parallax-shifted mask stays on the shifted colour.
-    if (texture(colour_map, uv).a < ALPHA_CUTOFF) {
+    if (SAMPLE_MAP(colour_map, uv).a < ALPHA_CUTOFF) {
         discard;
     }
 #endif
@@ -127,12 +141,12 @@ void main() {
     SurfacePoint s;
     s.albedo = material.base_colour.rgb;
     if (material_flag(FLAG_USE_COLOUR_MAP)) {
-        s.albedo *= texture(colour_map, uv).rgb;
+        s.albedo *= SAMPLE_MAP(colour_map, uv).rgb;
     }
 #ifdef TECH_TEXTURE
     s.normal_ts = vec3(0.0, 0.0, 1.0);
 #else
-    vec3 n = texture(normal_map, uv).xyz * 2.0 - 1.0;
+    vec3 n = SAMPLE_MAP(normal_map, uv).xyz * 2.0 - 1.0;
     n.xy *= vec2(material.normal_scale, material.normal_y_sign * material.normal_scale);
     s.normal_ts = normalize_or(n, vec3(0.0, 0.0, 1.0));
 #endif
@@ -142,13 +156,13 @@ void main() {
     s.specular_mask = 1.0;
 #ifdef SPECULAR_MAP
     if (material_flag(FLAG_USE_SPECULAR_MAP)) {
-        s.specular_mask = texture(specular_map, uv).r;
+        s.specular_mask = SAMPLE_MAP(specular_map, uv).r;
     }
 #endif
     s.ambient_occlusion = 1.0;
 #ifdef AO_MAP
     if (material_flag(FLAG_USE_AO_MAP)) {
-        s.ambient_occlusion = mix(1.0, texture(ao_map, uv).r, material.ao_strength);
+        s.ambient_occlusion = mix(1.0, SAMPLE_MAP(ao_map, uv).r, material.ao_strength);
     }
 #endif
 
