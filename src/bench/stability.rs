@@ -143,8 +143,14 @@ fn extra_fields() -> Vec<(&'static str, Vec<String>)> {
 /// The OBJ cases: each input model drawn by the techniques that read its tangent frames or
 /// normals in different ways.
 fn obj_cases(techniques: &[Technique]) -> Vec<Case> {
+    scene_cases(&stability_inputs::OBJ_SCENES, techniques)
+}
+
+/// Every technique of `techniques` on each scene file of `scenes` (name, what it shows), all of
+/// `stability_inputs`.
+fn scene_cases(scenes: &[(&str, &str)], techniques: &[Technique]) -> Vec<Case> {
     let mut all = Vec::new();
-    for (file, what) in stability_inputs::OBJ_SCENES {
+    for &(file, what) in scenes {
         for &t in techniques {
             let mut c = case(format!("{} {what}", t.name()), t, 0.0, &[]);
             c.set.clear();
@@ -320,6 +326,16 @@ pub fn cases(quick: bool) -> Vec<Case> {
             Technique::Tessellation,
         ]),
     });
+    // A sphere's rim: every grazing angle at once, on a curved surface. The cost against normal
+    // mapping is the figure to read (before the maps were read in the tile's frame where the offset
+    // is more than a repeat, parallax there cost 19 times normal mapping's time at 320x240).
+    if !quick {
+        let family = Technique::COMPILED
+            .into_iter()
+            .filter(|t| t.is_parallax_family());
+        let family: Vec<Technique> = std::iter::once(Technique::Normal).chain(family).collect();
+        all.extend(scene_cases(&[stability_inputs::SPHERE_SCENE], &family));
+    }
     all
 }
 

@@ -2,7 +2,8 @@
 //! into one folder (`dir()`): a 16-bit height ramp finer than 8 bits can hold, a height map as wide
 //! as Vulkan's guaranteed-at-least image limit on lavapipe (16384), and OBJ models with mirrored
 //! UVs (negative tangent-space handedness), a degenerate UV triangle and zero-length normals, each
-//! with a scene file that draws it with the generated bricks.
+//! with a scene file that draws it with the generated bricks; and a scene of the bricks on a
+//! sphere, whose rim the parallax family sees at every grazing angle.
 
 use std::path::{Path, PathBuf};
 
@@ -25,6 +26,9 @@ pub const OBJ_SCENES: [(&str, &str); 3] = [
     ("zero-normals.xml", "OBJ with zero-length normals"),
 ];
 
+/// The sphere's scene file.
+pub const SPHERE_SCENE: (&str, &str) = ("sphere.xml", "on a sphere");
+
 /// Writes every input into `dir()`.
 pub fn write() -> Result<(), String> {
     let dir = dir();
@@ -42,8 +46,15 @@ pub fn write() -> Result<(), String> {
         let stem = scene.trim_end_matches(".xml");
         let obj = format!("{stem}.obj");
         text(&dir.join(&obj), &obj_text(stem))?;
-        text(&dir.join(scene), &scene_text(&obj))?;
+        text(
+            &dir.join(scene),
+            &scene_text(&obj, &format!(r#"obj="{obj}""#)),
+        )?;
     }
+    text(
+        &dir.join(SPHERE_SCENE.0),
+        &scene_text("a sphere", r#"shape="sphere""#),
+    )?;
     Ok(())
 }
 
@@ -113,15 +124,17 @@ fn obj_text(kind: &str) -> String {
     obj
 }
 
-fn scene_text(obj: &str) -> String {
+/// A scene drawing the bricks on `what`, the model with attributes `model` (an `obj` file or a
+/// `shape`).
+fn scene_text(what: &str, model: &str) -> String {
     format!(
         r#"<?xml version="1.0" encoding="UTF-8"?>
 <!-- Written by tmtechs stability (src/bench/stability_inputs.rs). -->
-<scene description="stability input {obj}">
+<scene description="stability input {what}">
   <camera eye="0,1.0,1.7" target="0,0,0"/>
   <light kind="directional" direction="-0.4,-1,-0.3"/>
   <material name="bricks" technique="pom" textures="bricks" height_scale="0.08"/>
-  <model obj="{obj}" material="bricks"/>
+  <model {model} material="bricks"/>
 </scene>
 "#
     )
