@@ -625,7 +625,7 @@ fn stability(global: &Global, args: StabilityArgs) -> Result<()> {
         args.out.display(),
         start.elapsed().as_secs_f64()
     );
-    if results.iter().any(|r| !r.pass) {
+    if results.iter().any(tmtechs::bench::stability::fails) {
         bail!("some stability cases fail (see stability.md)");
     }
     Ok(())

@@ -50,6 +50,7 @@ fn a_case_that_draws_nan_fails() {
         set: vec![],
         scene: None,
         inject_nan: false,
+        limitation: None,
     };
     let clean = stability::run_case(&gpu.device, &case, 64, 48, None).unwrap();
     assert!(clean.pass, "without the fault: {}", clean.rule);
@@ -85,6 +86,7 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
                     ],
                     scene: None,
                     inject_nan: false,
+                    limitation: None,
                 };
                 let r = stability::run_case(&gpu.device, &case, 128, 96, None).unwrap();
                 let mean = r.error.expect("a plane case")[0];

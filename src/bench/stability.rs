@@ -42,7 +42,38 @@ pub struct Case {
     /// test that the verdicts can. No case of the suite sets it.
     #[serde(skip)]
     pub inject_nan: bool,
+    /// What the product cannot do in this case, if the suite knows it: the rule the case breaks
+    /// for that reason and the reason. Breaking that rule makes it a known limitation, not a
+    /// failure; breaking another, or passing, is reported as usual.
+    pub limitation: Option<Limitation>,
 }
+
+/// A case's known limitation ([`Case::limitation`]).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Limitation {
+    pub rule: &'static str,
+    pub why: &'static str,
+}
+
+/// The cases the parallax family cannot draw, by label: it draws the relief on its polygon, and
+/// drawing it from inside its volume would need the volume's box as a proxy and searches that
+/// start at the eye (docs/stability.md).
+const LIMITATIONS: [(&str, Limitation); 2] = [
+    (
+        "eye on the polygon",
+        Limitation {
+            rule: "empty picture",
+            why: "seen edge-on the polygon covers no pixel, and the relief is drawn on it",
+        },
+    ),
+    (
+        "eye in the relief",
+        Limitation {
+            rule: "empty picture",
+            why: "seen from below the polygon is culled, and the relief is drawn on it",
+        },
+    ),
+];
 
 /// What a case measured, and its verdict.
 #[derive(Clone, Debug, Serialize)]
@@ -73,6 +104,8 @@ pub struct CaseResult {
     pub pass: bool,
     /// The rule that failed the case, or "ok".
     pub rule: String,
+    /// The case broke the rule of its known limitation ([`Case::limitation`]): not a failure.
+    pub known: bool,
 }
 
 fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Case {
@@ -94,6 +127,7 @@ fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Ca
         set,
         scene: None,
         inject_nan: false,
+        limitation: None,
     }
 }
 
@@ -313,7 +347,9 @@ pub fn cases(quick: bool) -> Vec<Case> {
     }
     for (label, t, set) in single {
         let name = format!("{} {label} ({})", t.name(), set.join(" "));
-        all.push(case(name, t, 60.0, &set));
+        let mut c = case(name, t, 60.0, &set);
+        c.limitation = LIMITATIONS.iter().find(|l| l.0 == label).map(|l| l.1);
+        all.push(c);
     }
     all.extend(match quick {
         true => obj_cases(&[Technique::Tessellation]),
@@ -439,10 +475,10 @@ pub fn run_case(
         wall_s: 0.0,
         pass: true,
         rule: "ok".into(),
+        known: false,
     };
     result.validation_messages = messages(&counts) - before;
-    result.rule = verdict(&result).unwrap_or("ok").into();
-    result.pass = result.rule == "ok";
+    judge(&mut result);
     if let (false, Some(dir)) = (result.pass, images) {
         let pixels = headless.read_output().map_err(|e| e.to_string())?;
         let path = dir.join(format!("{}.png", file_name(&case.name)));
@@ -458,6 +494,13 @@ fn is_bad_uv(uv: &[f32; 2]) -> bool {
     let finite = uv[0].is_finite() && uv[1].is_finite();
     let no_surface = uv[0].is_nan() && uv[1].is_nan();
     !(finite || no_surface)
+}
+
+/// Gives `r` its verdict: the rule it breaks (or "ok"), and whether that is its known limitation.
+fn judge(r: &mut CaseResult) {
+    r.rule = verdict(r).unwrap_or("ok").into();
+    r.pass = r.rule == "ok";
+    r.known = r.case.limitation.is_some_and(|l| l.rule == r.rule);
 }
 
 /// The first rule `r` breaks, by name (docs/stability.md explains each).
@@ -477,10 +520,15 @@ pub fn verdict(r: &CaseResult) -> Option<&'static str> {
     }
 }
 
-/// The results as one markdown table, failing cases first.
+/// Whether `r` counts as failing: it broke a rule, and not as its known limitation says.
+pub fn fails(r: &CaseResult) -> bool {
+    !r.pass && !r.known
+}
+
+/// The results as one markdown table, failing cases first, then the known limitations.
 pub fn table(results: &[CaseResult]) -> String {
     let mut sorted: Vec<&CaseResult> = results.iter().collect();
-    sorted.sort_by_key(|r| r.pass);
+    sorted.sort_by_key(|r| (r.pass, r.known));
     let mut md = String::from(
         "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | samples/px mean / max | loop caps | GPU ms | x normal | triangles | wall s |\n\
          |---|---|---|---|---|---|---|---|---|---|\n",
@@ -508,10 +556,10 @@ pub fn table(results: &[CaseResult]) -> String {
         };
         md += &format!(
             "| {name} | {} | {}, {} | {error} | {samples} | {caps} | {} | {} | {} | {:.2} |\n",
-            if r.pass {
-                "pass".into()
-            } else {
-                format!("**fail: {}**", r.rule)
+            match (r.pass, r.case.limitation.filter(|_| r.known)) {
+                (true, _) => "pass".into(),
+                (false, Some(l)) => format!("known limitation: {} ({})", r.rule, l.why),
+                (false, None) => format!("**fail: {}**", r.rule),
             },
             r.hdr_nan + r.hdr_inf,
             r.uv_bad,
@@ -597,7 +645,13 @@ pub fn run(
             i + 1,
             all.len(),
             case.name,
-            if r.pass { "pass" } else { &r.rule }
+            if r.pass {
+                "pass"
+            } else if r.known {
+                "known limitation"
+            } else {
+                &r.rule
+            }
         );
         results.push(r);
     }
@@ -629,20 +683,32 @@ pub fn run(
 
 /// One line: how many cases passed, and which failed.
 pub fn summary(results: &[CaseResult]) -> String {
-    let failed: Vec<&str> = results
-        .iter()
-        .filter(|r| !r.pass)
-        .map(|r| r.case.name.as_str())
-        .collect();
-    match failed.is_empty() {
-        true => format!("stability: all {} cases pass", results.len()),
+    let names = |keep: fn(&CaseResult) -> bool| -> Vec<&str> {
+        results
+            .iter()
+            .filter(|r| keep(r))
+            .map(|r| r.case.name.as_str())
+            .collect()
+    };
+    let failed = names(fails);
+    let known = names(|r| r.known);
+    let mut line = match failed.is_empty() {
+        true => format!("stability: no case of {} fails", results.len()),
         false => format!(
             "stability: {} of {} cases fail: {}",
             failed.len(),
             results.len(),
             failed.join("; ")
         ),
+    };
+    if !known.is_empty() {
+        line += &format!(
+            "; {} known limitations (docs/stability.md): {}",
+            known.len(),
+            known.join("; ")
+        );
     }
+    line
 }
 
 #[cfg(test)]
@@ -666,6 +732,7 @@ mod tests {
             wall_s: 0.1,
             pass: true,
             rule: "ok".into(),
+            known: false,
         };
         change(&mut r);
         r
@@ -695,6 +762,32 @@ mod tests {
             verdict(&result(|r| (r.triangles, r.budget) = (Some(10), Some(5)))),
             Some("frame over budget")
         );
+    }
+
+    #[test]
+    fn a_known_limitation_is_not_a_failure_unless_another_rule_breaks() {
+        let limited = |change: fn(&mut CaseResult)| {
+            let mut r = result(|r| {
+                r.case.limitation = Some(LIMITATIONS[0].1);
+            });
+            change(&mut r);
+            judge(&mut r);
+            r
+        };
+        let empty = limited(|r| r.covered = 0);
+        assert!(!empty.pass && empty.known && !fails(&empty));
+        let nan = limited(|r| (r.covered, r.hdr_nan) = (0, 1));
+        assert!(!nan.known && fails(&nan), "{}", nan.rule);
+        let drawn = limited(|_| {});
+        assert!(drawn.pass && !drawn.known && !fails(&drawn));
+        // The suite's own cases carry them.
+        let names: Vec<String> = cases(false)
+            .into_iter()
+            .filter(|c| c.limitation.is_some())
+            .map(|c| c.name)
+            .collect();
+        assert_eq!(names.len(), 2, "{names:?}");
+        assert!(summary(&[empty]).contains("no case of 1 fails; 1 known limitations"));
     }
 
     #[test]
