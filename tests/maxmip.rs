@@ -173,11 +173,9 @@ fn the_check_can_fail_pom_misses_the_spike() {
 /// Hard self-shadows against the oracle: a hit is in shadow exactly when the ray from it toward the
 /// light meets the surface, i.e. when the oracle's first hit of the reversed ray (cast down from
 /// where the light ray leaves the field's top) is shallower than the hit.
-#[test]
-fn maxmip_shadows_agree_with_the_oracle() {
-    use tmtechs::bench::oracle;
-    use tmtechs::scene::light::Light;
-    let gpu = Gpu::open();
+/// maxmip with its self-shadow shown alone, on 64x64 bricks at 50 degrees, lit by one directional
+/// light travelling along `travel`.
+fn shadow_scene(travel: glam::Vec3) -> Scene {
     let mut scene = presets::by_name("default").unwrap();
     scene.set_technique(Technique::MaxMip);
     let m = &mut scene.materials[0];
@@ -188,9 +186,17 @@ fn maxmip_shadows_agree_with_the_oracle() {
     m.params.height_scale = 0.08;
     m.params.self_shadow = true;
     m.params.show_shadow_only = true;
-    let travel = glam::Vec3::new(-1.0, -0.45, 0.3).normalize();
-    scene.lights = vec![Light::directional(travel)];
+    scene.lights = vec![tmtechs::scene::light::Light::directional(travel)];
     scene.camera = view_camera(&scene.camera, 50.0);
+    scene
+}
+
+#[test]
+fn maxmip_shadows_agree_with_the_oracle() {
+    use tmtechs::bench::oracle;
+    let gpu = Gpu::open();
+    let travel = glam::Vec3::new(-1.0, -0.45, 0.3).normalize();
+    let scene = shadow_scene(travel);
     let (w, h) = (96, 72);
     let max_size = gpu.device.physical.limits.max_image_dimension2_d;
     let plane = MeasuredPlane::of_scene(&scene, max_size).unwrap();
@@ -334,5 +340,51 @@ fn maxmip_is_exact_from_the_rasterizers_start() {
             );
         }
     }
+    gpu.finish();
+}
+
+/// The shadow factor per pixel of `scene` (shown alone, `show_shadow_only`), from the HDR target.
+fn shadow_factors(gpu: &Gpu, scene: &Scene, w: u32, h: u32) -> Vec<f32> {
+    let mut headless = Headless::new(&gpu.device, scene, w, h, true).unwrap();
+    headless.render(scene).unwrap();
+    let hdr = headless.read_hdr().unwrap();
+    hdr.chunks_exact(4).map(|p| p[0]).collect()
+}
+
+// The soft variant of maxmip's self-shadow (issue 9, item 1): never darker than the hard, exact
+// test (a pixel the hard test lights is lit, a shadowed one gets between 0 and 1), and soft
+// indeed: part of the hard shadow is a penumbra.
+#[test]
+fn maxmip_soft_shadows_lie_between_the_hard_shadow_and_light() {
+    let gpu = Gpu::open();
+    let mut scene = shadow_scene(glam::Vec3::new(-1.0, -0.45, 0.3).normalize());
+    let (w, h) = (96, 72);
+    let hard = shadow_factors(&gpu, &scene, w, h);
+    scene.materials[0].params.soft_shadow = true;
+    let soft = shadow_factors(&gpu, &scene, w, h);
+    let (mut lit, mut shadowed, mut penumbra) = (0usize, 0usize, 0usize);
+    for (i, (&h, &s)) in hard.iter().zip(&soft).enumerate() {
+        assert!(
+            s.is_finite() && (0.0..=1.0 + 1e-3).contains(&s),
+            "pixel {i}: {s}"
+        );
+        assert!(s >= h - 1e-3, "pixel {i}: soft {s} darker than hard {h}");
+        if h > 0.999 {
+            lit += 1;
+            assert!(s > 0.999, "pixel {i}: lit by the hard test, soft {s}");
+        } else if h < 0.001 {
+            shadowed += 1;
+            penumbra += usize::from(s > 0.02 && s < 0.98);
+        }
+    }
+    eprintln!("{lit} lit, {shadowed} shadowed, {penumbra} of them in between when soft");
+    assert!(
+        lit > 1000 && shadowed > 200,
+        "{lit} lit, {shadowed} shadowed"
+    );
+    assert!(
+        penumbra * 10 >= shadowed,
+        "{penumbra} of {shadowed} shadowed pixels are soft"
+    );
     gpu.finish();
 }

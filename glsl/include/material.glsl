@@ -11,6 +11,7 @@ const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
 const uint FLAG_MIP_LOD = 128u;
 const uint FLAG_SILHOUETTE = 256u;
+const uint FLAG_SOFT_SHADOW = 512u;
 
 const float TESS_MODE_SCREEN = 0.0;
 const float TESS_MODE_DISTANCE = 1.0;

@@ -249,17 +249,23 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
 // starts on the surface, which must not shadow itself through rounding.
 const float MAXMIP_SHADOW_EPSILON = 1e-4;
 
-// Hard self-shadow with the same walk: 1 = lit, 0 = occluded. From the hit (`uv`, depth `t0` in
-// layer units) toward the light `l` (tangent space) the ray rises, depth(s) = t0 - s for s in
-// [0, t0], so its deepest point in a node is where it enters: a node whose highest point is not
-// above the ray there is skipped; otherwise it descends, and at level 0 the patch is tested
-// exactly (the largest of g = h - (1 - depth) at both ends and at the quadratic's vertex).
+// Self-shadow with the same walk: 1 = lit, 0 = occluded. From the hit (`uv`, depth `t0` in layer
+// units) toward the light `l` (tangent space) the ray rises, depth(s) = t0 - s for s in [0, t0],
+// so its deepest point in a node is where it enters: a node whose highest point is not above the
+// ray there is skipped; otherwise it descends, and at level 0 the patch is tested exactly (the
+// largest of g = h - (1 - depth) at both ends and at the quadratic's vertex). Hard: the first
+// patch that rises above the ray shadows the point. Soft (FLAG_SOFT_SHADOW): the walk goes on to
+// the top and the occlusion is the largest rise above the ray times the nearness of where it
+// rises (1 - s / t0), the layered searches' multiplier (parallax.glsl, self_shadow) on the exact
+// patches: a point lit by the hard test is lit by the soft one, and no point gets brighter.
 float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
     if (l.z <= 0.0 || t0 <= 0.0) {
         return 1.0;
     }
     vec2 duv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale;
     MaxMipWalk w = maxmip_start(uv, duv * vec2(textureSize(height_map, 0)));
+    bool soft = material_flag(FLAG_SOFT_SHADOW);
+    float occlusion = 0.0;
     float s = 0.0;
     for (int i = 0; i < int(material.maxmip_iterations) && s < t0; i++) {
         vec2 exits = maxmip_exits(w);
@@ -286,11 +292,16 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
                 highest = max(highest, (qa * vertex + qb) * vertex + qc);
             }
             if (highest > MAXMIP_SHADOW_EPSILON) {
-                return 0.0;
+                if (!soft) {
+                    return 0.0;
+                }
+                // Where in the cell it rises most is not tracked: its entry is the nearest point,
+                // so the weight is never too small for the cell.
+                occlusion = max(occlusion, highest * (1.0 - s / t0));
             }
         }
         s = s_exit;
         maxmip_leave(w, exits, skip);
     }
-    return 1.0;
+    return 1.0 - clamp(occlusion, 0.0, 1.0);
 }

@@ -316,6 +316,12 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         shadowed,
     ),
     toggle(
+        "soft shadow (else hard and exact)",
+        "soft_shadow",
+        |m| b(m.params.soft_shadow),
+        only_maxmip,
+    ),
+    toggle(
         "cost view (reads: blue 0 .. red 128+)",
         "show_cost",
         |m| b(m.params.show_cost),

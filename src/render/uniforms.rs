@@ -102,6 +102,7 @@ pub const FLAG_USE_AO_MAP: u32 = 32;
 pub const FLAG_SHOW_COST: u32 = 64;
 pub const FLAG_MIP_LOD: u32 = 128;
 pub const FLAG_SILHOUETTE: u32 = 256;
+pub const FLAG_SOFT_SHADOW: u32 = 512;
 
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
@@ -151,6 +152,7 @@ impl MaterialUniforms {
             (p.show_cost, FLAG_SHOW_COST),
             (p.mip_lod, FLAG_MIP_LOD),
             (p.silhouette, FLAG_SILHOUETTE),
+            (p.soft_shadow, FLAG_SOFT_SHADOW),
         ] {
             if on {
                 flags |= bit;

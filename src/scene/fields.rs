@@ -435,6 +435,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("show_shadow_only", |m, v| {
         parse_bool(v).map(|x| m.params.show_shadow_only = x)
     }),
+    field("soft_shadow", |m, v| {
+        parse_bool(v).map(|x| m.params.soft_shadow = x)
+    }),
     field("show_cost", |m, v| {
         parse_bool(v).map(|x| m.params.show_cost = x)
     }),

@@ -212,6 +212,9 @@ pub struct MaterialParams {
     pub shadow_strength: f32,
     /// Show the self-shadow factor instead of the lit colour.
     pub show_shadow_only: bool,
+    /// maxmip's self-shadow soft: occluders weighed by how far they rise above the light ray and
+    /// how near the hit they are, as the layered searches' shadow does, instead of hard and exact.
+    pub soft_shadow: bool,
     /// Show the pixel's cost (height-map reads, a heat map from 0 to 128+) instead of its colour.
     pub show_cost: bool,
     /// Discard pixels whose final uv leaves the model's uv range (plane only, as in the thesis).
@@ -269,6 +272,7 @@ impl Default for MaterialParams {
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
+            soft_shadow: false,
             show_cost: false,
             edge_discard: false,
             depth_offset: false,
