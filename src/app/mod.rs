@@ -40,6 +40,10 @@ pub enum ScriptAction {
 /// How often the memory log (`ViewerOptions::memory_log`) gets a line, in frames.
 pub const MEMORY_LOG_EVERY: u64 = 100;
 
+/// How often the viewer reads back the loop-cap hits of the frame it just drew, for the panel's
+/// warning: the read waits for the GPU, so not every frame.
+const LOOP_CAP_PROBE_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
+
 /// Anonymous resident memory of this process in bytes (`RssAnon` of Linux's
 /// `/proc/self/status`; 0 elsewhere): the heaps and anonymous mappings, which a leak grows. Not the
 /// pages of mapped files: lavapipe's LLVM library alone is over 100 MB of them, and they come and
@@ -117,6 +121,7 @@ pub fn run(options: ViewerOptions) -> Result<ViewerReport, ViewerError> {
         dragging: false,
         last_cursor: None,
         last_frame: Instant::now(),
+        last_probe: Instant::now(),
         frames: 0,
         error: None,
         screenshots_taken: 0,
@@ -156,6 +161,8 @@ struct Viewer {
     dragging: bool,
     last_cursor: Option<(f64, f64)>,
     last_frame: Instant,
+    /// When the loop-cap hits were last read back (`LOOP_CAP_PROBE_EVERY`).
+    last_probe: Instant,
     frames: u64,
     error: Option<ViewerError>,
     screenshots_taken: u32,
@@ -341,16 +348,24 @@ impl Viewer {
         let Some(gpu) = self.gpu.as_mut() else {
             return;
         };
+        let probe = now.duration_since(self.last_probe) >= LOOP_CAP_PROBE_EVERY;
+        if probe {
+            self.last_probe = now;
+        }
         match gpu.draw(
             (size.width, size.height),
             area,
             &scene,
             egui_frame,
             screenshot,
+            probe,
         ) {
             Ok(drawn) => {
                 self.ui.record_times(drawn.timings, dt * 1000.0);
                 self.ui.tess_budget = drawn.tess_budget;
+                if let Some(caps) = drawn.loop_caps {
+                    self.ui.loop_caps = caps;
+                }
                 if let Some((w, h, pixels)) = drawn.screenshot {
                     let path = match (&self.options.screenshot, last) {
                         (Some(p), true) => p.clone(),

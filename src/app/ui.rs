@@ -8,11 +8,12 @@ use crate::permutation::Technique;
 use crate::render::tess_budget::BudgetFit;
 use crate::render::PassTimings;
 use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
+use crate::scene::material::Material;
 use crate::scene::shapes::Shape;
 use crate::scene::{overrides, presets, texgen, Geometry, Scene};
 use crate::vk::swapchain::PresentMode;
 use glam::Vec3;
-use std::collections::VecDeque;
+use std::collections::{BTreeMap, VecDeque};
 
 /// Frame times kept for the graph.
 const GRAPH_FRAMES: usize = 240;
@@ -33,6 +34,9 @@ pub struct UiState {
     pub frame_ms: VecDeque<f32>,
     /// The tessellation triangle budget's fit of the last frame, if it tessellated.
     pub tess_budget: Option<BudgetFit>,
+    /// Per scene material, the share of its pixels whose loops stopped at their cap, as last read
+    /// back (`app::LOOP_CAP_PROBE_EVERY`).
+    pub loop_caps: BTreeMap<u32, f64>,
 }
 
 /// What the panels asked for this frame.
@@ -61,6 +65,7 @@ impl UiState {
             gpu: PassTimings::default(),
             frame_ms: VecDeque::new(),
             tess_budget: None,
+            loop_caps: BTreeMap::new(),
         }
     }
 
@@ -216,10 +221,38 @@ fn timing_section(ui: &mut egui::Ui, state: &mut UiState) {
                     ),
                 );
             }
+            for (&index, &share) in &state.loop_caps {
+                let material = state.scene.materials.get(index as usize);
+                if let Some(text) = material.and_then(|m| loop_cap_warning(m, share)) {
+                    ui.colored_label(egui::Color32::from_rgb(255, 170, 60), text);
+                }
+            }
             let last = state.frame_ms.back().copied().unwrap_or(0.0);
             ui.label(format!("frame {last:.1} ms (CPU clock)"));
             frame_graph(ui, &state.frame_ms);
         });
+}
+
+/// Loop caps hit on more than this share of a material's pixels get a warning line.
+const LOOP_CAP_WARNING_SHARE: f64 = 0.01;
+
+/// The panel's warning when `share` of material `m`'s pixels stopped a loop at its cap, naming the
+/// parameter that moves the cap; `None` below `LOOP_CAP_WARNING_SHARE`.
+pub fn loop_cap_warning(m: &Material, share: f64) -> Option<String> {
+    if share <= LOOP_CAP_WARNING_SHARE {
+        return None;
+    }
+    let what = match m.technique {
+        Technique::Cone => "raise cone steps (its march ends where they run out)",
+        Technique::MaxMip => "raise maxmip iterations",
+        _ => "lower max layers or the height scale",
+    };
+    Some(format!(
+        "loop cap hit on {:.1}% of the pixels of `{}` ({}): {what}",
+        100.0 * share,
+        m.name,
+        m.technique.name()
+    ))
 }
 
 /// The frame-time graph: one bar per frame, scaled to the slowest.
@@ -612,5 +645,25 @@ fn help(ui: &mut egui::Ui) {
     ui.label("Techniques");
     for t in Technique::COMPILED {
         ui.label(format!("{}: {}", t.name(), t.description()));
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn loop_cap_warnings_name_the_parameter_past_one_percent() {
+        let mut m = presets::by_name("default").unwrap().materials[0].clone();
+        m.technique = Technique::Cone;
+        assert_eq!(loop_cap_warning(&m, 0.01), None);
+        let cone = loop_cap_warning(&m, 0.145).unwrap();
+        assert!(
+            cone.contains("14.5%") && cone.contains("cone steps"),
+            "{cone}"
+        );
+        m.technique = Technique::MaxMip;
+        let maxmip = loop_cap_warning(&m, 0.5).unwrap();
+        assert!(maxmip.contains("maxmip iterations"), "{maxmip}");
     }
 }

@@ -2,6 +2,7 @@
 //! buffer with its fence and an "image acquired" semaphore each), the renderer drawing into the
 //! swapchain image, and egui's renderer drawing the panels on top.
 
+use crate::render::targets::SceneTargets;
 use crate::render::tess_budget::BudgetFit;
 use crate::render::{PassTimings, RenderError, RenderTarget, Renderer, RendererDesc};
 use crate::scene::Scene;
@@ -9,6 +10,7 @@ use crate::vk::barrier::{state, transition, ImageTransition};
 use crate::vk::swapchain::{Acquired, PresentMode, Surface, Swapchain};
 use crate::vk::{Buffer, BufferDesc, Commands, Device, VkError, VkResultExt};
 use ash::vk;
+use std::collections::BTreeMap;
 use std::sync::Arc;
 
 /// Frames the CPU may record ahead of the GPU.
@@ -56,6 +58,9 @@ pub struct DrawnFrame {
     pub tess_budget: Option<BudgetFit>,
     /// RGBA8 pixels of the window, when a screenshot was asked for.
     pub screenshot: Option<(u32, u32, Vec<u8>)>,
+    /// Per scene material, the share of its pixels whose loops stopped at their cap, when asked
+    /// for (`probe_loop_caps`).
+    pub loop_caps: Option<BTreeMap<u32, f64>>,
 }
 
 pub struct WindowGpu {
@@ -92,7 +97,9 @@ impl WindowGpu {
             &RendererDesc {
                 extent: swapchain.extent,
                 output_format: swapchain.format,
-                measure: false,
+                // The measurement attachments carry each pixel's loop-cap hits, which the panel
+                // warns about (`probe_loop_caps`).
+                measure: true,
                 frames_in_flight: FRAMES_IN_FLIGHT,
             },
         )?;
@@ -163,6 +170,7 @@ impl WindowGpu {
         scene: &Scene,
         egui_output: EguiFrame,
         screenshot: bool,
+        probe_loop_caps: bool,
     ) -> Result<DrawnFrame, RenderError> {
         let mut egui_output = egui_output;
         // egui's new and changed textures are uploaded whether or not this frame is drawn (its
@@ -181,6 +189,7 @@ impl WindowGpu {
             timings: None,
             tess_budget: None,
             screenshot: None,
+            loop_caps: None,
         };
         if size.0 == 0 || size.1 == 0 {
             return Ok(drawn);
@@ -304,6 +313,16 @@ impl WindowGpu {
                 }
             }
             drawn.screenshot = Some((extent.width, extent.height, pixels));
+        }
+        if probe_loop_caps {
+            // The frame just submitted wrote the measurement; it and the one before it, which
+            // shares those targets, must be done.
+            self.device.wait_idle()?;
+            drawn.loop_caps = self
+                .renderer
+                .targets
+                .read_measure(&mut self.upload)?
+                .map(|m| SceneTargets::loop_cap_shares(&m));
         }
         Ok(drawn)
     }

@@ -1,7 +1,7 @@
 //! The offscreen driver: a renderer drawing into an image of its own, for `tmtechs render`, the
 //! benchmark and the tests. It submits each frame and waits for it, so results can be read back.
 
-use super::targets::{DEPTH_FORMAT, HDR_FORMAT, MATERIAL_FORMAT, UV_FORMAT};
+use super::targets::{DEPTH_FORMAT, HDR_FORMAT};
 use super::{PassTimings, RenderError, RenderTarget, Renderer, RendererDesc};
 use crate::scene::Scene;
 use crate::vk::barrier::state;
@@ -12,18 +12,7 @@ use std::sync::Arc;
 /// The output image's format: the post pass writes linear colour, the hardware encodes sRGB.
 pub const OUTPUT_FORMAT: vk::Format = vk::Format::R8G8B8A8_SRGB;
 
-/// One pixel of the measurement attachment.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct Measured {
-    /// The final texture coordinate; NaN where the pixel shows no surface.
-    pub uv: [f32; 2],
-    /// Height-map reads the pixel's fragment made (0 where no surface).
-    pub samples: f32,
-    /// How many of its loops stopped at their iteration cap.
-    pub loop_caps: f32,
-    /// The scene material index of its surface, `targets::NO_MATERIAL` where none.
-    pub material: u32,
-}
+pub use super::targets::Measured;
 
 /// Owns a renderer, its output image and the command buffer that drives both.
 pub struct Headless {
@@ -152,28 +141,7 @@ impl Headless {
     /// What the measurement attachment holds per pixel, if measuring.
     pub fn read_measure(&mut self) -> Result<Option<Vec<Measured>>, RenderError> {
         self.assert_rendered();
-        debug_assert_eq!(UV_FORMAT, vk::Format::R32G32B32A32_SFLOAT);
-        debug_assert_eq!(MATERIAL_FORMAT, vk::Format::R32_UINT);
-        let targets = &self.renderer.targets;
-        let (Some(uv), Some(material)) = (&targets.uv, &targets.material) else {
-            return Ok(None);
-        };
-        let bytes = uv.read_back(&mut self.commands, state::COLOUR_ATTACHMENT, 16)?;
-        let ids = material.read_back(&mut self.commands, state::COLOUR_ATTACHMENT, 4)?;
-        let word = |b: &[u8]| [b[0], b[1], b[2], b[3]];
-        let f = |b: &[u8]| f32::from_le_bytes(word(b));
-        Ok(Some(
-            bytes
-                .chunks_exact(16)
-                .zip(ids.chunks_exact(4))
-                .map(|(b, id)| Measured {
-                    uv: [f(&b[0..4]), f(&b[4..8])],
-                    samples: f(&b[8..12]),
-                    loop_caps: f(&b[12..16]),
-                    material: u32::from_le_bytes(word(id)),
-                })
-                .collect(),
-        ))
+        Ok(self.renderer.targets.read_measure(&mut self.commands)?)
     }
 
     pub fn extent(&self) -> vk::Extent2D {

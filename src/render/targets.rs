@@ -1,7 +1,8 @@
 //! The scene pass's attachments: HDR colour, depth and (when measuring) the final texture
 //! coordinate and the cost per pixel, and the index of the material each pixel shows.
 
-use crate::vk::{Device, Image, ImageDesc, VkResult};
+use crate::vk::barrier::state;
+use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
 use std::sync::Arc;
 
@@ -15,6 +16,19 @@ pub const UV_FORMAT: vk::Format = vk::Format::R32G32B32A32_SFLOAT;
 pub const MATERIAL_FORMAT: vk::Format = vk::Format::R32_UINT;
 /// The material id of a pixel that shows no surface (the attachment's clear value).
 pub const NO_MATERIAL: u32 = u32::MAX;
+
+/// One pixel of the measurement attachment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Measured {
+    /// The final texture coordinate; NaN where the pixel shows no surface.
+    pub uv: [f32; 2],
+    /// Height-map reads the pixel's fragment made (0 where no surface).
+    pub samples: f32,
+    /// How many of its loops stopped at their iteration cap.
+    pub loop_caps: f32,
+    /// The scene material index of its surface, `targets::NO_MATERIAL` where none.
+    pub material: u32,
+}
 
 /// Owns the scene pass's images.
 pub struct SceneTargets {
@@ -57,6 +71,48 @@ impl SceneTargets {
         })
     }
 
+    /// The measurement attachments read back, one [`Measured`] per pixel (row 0 at the top); `None`
+    /// when not measuring. The GPU must be done with the frame that wrote them, which left them
+    /// colour attachments.
+    pub fn read_measure(&self, commands: &mut Commands) -> VkResult<Option<Vec<Measured>>> {
+        debug_assert_eq!(UV_FORMAT, vk::Format::R32G32B32A32_SFLOAT);
+        debug_assert_eq!(MATERIAL_FORMAT, vk::Format::R32_UINT);
+        let (Some(uv), Some(material)) = (&self.uv, &self.material) else {
+            return Ok(None);
+        };
+        let bytes = uv.read_back(commands, state::COLOUR_ATTACHMENT, 16)?;
+        let ids = material.read_back(commands, state::COLOUR_ATTACHMENT, 4)?;
+        let word = |b: &[u8]| [b[0], b[1], b[2], b[3]];
+        let f = |b: &[u8]| f32::from_le_bytes(word(b));
+        Ok(Some(
+            bytes
+                .chunks_exact(16)
+                .zip(ids.chunks_exact(4))
+                .map(|(b, id)| Measured {
+                    uv: [f(&b[0..4]), f(&b[4..8])],
+                    samples: f(&b[8..12]),
+                    loop_caps: f(&b[12..16]),
+                    material: u32::from_le_bytes(word(id)),
+                })
+                .collect(),
+        ))
+    }
+
+    /// Per scene material that covers a pixel, the share of its pixels whose loops stopped at
+    /// their cap (the viewer warns where it is large).
+    pub fn loop_cap_shares(measured: &[Measured]) -> std::collections::BTreeMap<u32, f64> {
+        let mut counts = std::collections::BTreeMap::<u32, (usize, usize)>::new();
+        for m in measured.iter().filter(|m| m.uv[0].is_finite()) {
+            let c = counts.entry(m.material).or_default();
+            c.0 += 1;
+            c.1 += usize::from(m.loop_caps > 0.0);
+        }
+        counts
+            .into_iter()
+            .map(|(material, (covered, capped))| (material, capped as f64 / covered as f64))
+            .collect()
+    }
+
     /// The measurement attachments, when measuring: measured uv, material id.
     pub fn measurement(&self) -> impl Iterator<Item = &Image> {
         self.uv.iter().chain(&self.material)
@@ -69,5 +125,30 @@ impl SceneTargets {
         } else {
             &[HDR_FORMAT]
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn loop_cap_shares_count_covered_pixels_per_material() {
+        let px = |material: u32, covered: bool, caps: f32| Measured {
+            uv: if covered { [0.5, 0.5] } else { [f32::NAN; 2] },
+            samples: 1.0,
+            loop_caps: caps,
+            material,
+        };
+        let measured = [
+            px(0, true, 1.0),
+            px(0, true, 0.0),
+            px(0, true, 0.0),
+            px(0, true, 2.0),
+            px(3, true, 0.0),
+            px(NO_MATERIAL, false, 0.0),
+        ];
+        let shares = SceneTargets::loop_cap_shares(&measured);
+        assert_eq!(shares.into_iter().collect::<Vec<_>>(), [(0, 0.5), (3, 0.0)]);
     }
 }
