@@ -2,7 +2,7 @@
 //! buffer with its fence and an "image acquired" semaphore each), the renderer drawing into the
 //! swapchain image, and egui's renderer drawing the panels on top.
 
-use crate::render::targets::SceneTargets;
+use crate::render::targets::{MeasureReadback, SceneTargets};
 use crate::render::tess_budget::BudgetFit;
 use crate::render::{PassTimings, RenderError, RenderTarget, Renderer, RendererDesc};
 use crate::scene::Scene;
@@ -77,6 +77,9 @@ pub struct WindowGpu {
     needs_recreate: bool,
     /// egui textures to free once no frame in flight uses them.
     pending_frees: Vec<egui::TextureId>,
+    /// Where the loop-cap probe copies the measurement (kept: a new one each second, or at each
+    /// resize, made the soak's resident memory climb), remade only when the targets outgrow it.
+    measure_readback: Option<MeasureReadback>,
     pub device: Arc<Device>,
 }
 
@@ -113,7 +116,7 @@ impl WindowGpu {
             })
             .collect::<Result<Vec<_>, VkError>>()?;
         let egui = egui_renderer(device, swapchain.format)?;
-        Ok(WindowGpu {
+        let mut gpu = WindowGpu {
             egui,
             renderer,
             frames,
@@ -124,8 +127,11 @@ impl WindowGpu {
             present_mode,
             needs_recreate: false,
             pending_frees: Vec::new(),
+            measure_readback: None,
             device: device.clone(),
-        })
+        };
+        gpu.fit_measure_readback()?;
+        Ok(gpu)
     }
 
     /// Makes the renderer draw `scene` from now on. A change of parameters only (a slider) keeps
@@ -156,7 +162,23 @@ impl WindowGpu {
         }
         self.swapchain = swapchain;
         self.renderer.resize(self.swapchain.extent)?;
+        self.fit_measure_readback()?;
         self.needs_recreate = false;
+        Ok(())
+    }
+
+    /// A readback for the loop-cap probe that holds the current targets: made when they outgrow
+    /// the one kept (at a resize, so the largest size visited sets it), never shrunk.
+    fn fit_measure_readback(&mut self) -> Result<(), RenderError> {
+        let targets = &self.renderer.targets;
+        if !self
+            .measure_readback
+            .as_ref()
+            .is_some_and(|r| r.fits(targets))
+        {
+            self.measure_readback = None;
+            self.measure_readback = targets.measure_readback()?;
+        }
         Ok(())
     }
 
@@ -318,11 +340,11 @@ impl WindowGpu {
             // The frame just submitted wrote the measurement; it and the one before it, which
             // shares those targets, must be done.
             self.device.wait_idle()?;
-            drawn.loop_caps = self
-                .renderer
-                .targets
-                .read_measure(&mut self.upload)?
-                .map(|m| SceneTargets::loop_cap_shares(&m));
+            let targets = &self.renderer.targets;
+            if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
+                targets.copy_measure(&mut self.upload, readback)?;
+                drawn.loop_caps = Some(SceneTargets::loop_cap_shares(readback.measured(targets)));
+            }
         }
         Ok(drawn)
     }

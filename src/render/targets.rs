@@ -2,7 +2,7 @@
 //! coordinate and the cost per pixel, and the index of the material each pixel shows.
 
 use crate::vk::barrier::state;
-use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
+use crate::vk::{Buffer, Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
 use std::sync::Arc;
 
@@ -75,34 +75,51 @@ impl SceneTargets {
     /// when not measuring. The GPU must be done with the frame that wrote them, which left them
     /// colour attachments.
     pub fn read_measure(&self, commands: &mut Commands) -> VkResult<Option<Vec<Measured>>> {
-        debug_assert_eq!(UV_FORMAT, vk::Format::R32G32B32A32_SFLOAT);
-        debug_assert_eq!(MATERIAL_FORMAT, vk::Format::R32_UINT);
+        let Some(readback) = self.measure_readback()? else {
+            return Ok(None);
+        };
+        self.copy_measure(commands, &readback)?;
+        Ok(Some(readback.measured(self).collect()))
+    }
+
+    /// Host buffers that hold the measurement attachments at their current size; `None` when not
+    /// measuring.
+    pub fn measure_readback(&self) -> VkResult<Option<MeasureReadback>> {
         let (Some(uv), Some(material)) = (&self.uv, &self.material) else {
             return Ok(None);
         };
-        let bytes = uv.read_back(commands, state::COLOUR_ATTACHMENT, 16)?;
-        let ids = material.read_back(commands, state::COLOUR_ATTACHMENT, 4)?;
-        let word = |b: &[u8]| [b[0], b[1], b[2], b[3]];
-        let f = |b: &[u8]| f32::from_le_bytes(word(b));
-        Ok(Some(
-            bytes
-                .chunks_exact(16)
-                .zip(ids.chunks_exact(4))
-                .map(|(b, id)| Measured {
-                    uv: [f(&b[0..4]), f(&b[4..8])],
-                    samples: f(&b[8..12]),
-                    loop_caps: f(&b[12..16]),
-                    material: u32::from_le_bytes(word(id)),
-                })
-                .collect(),
-        ))
+        Ok(Some(MeasureReadback {
+            uv: uv.readback_buffer(16)?,
+            material: material.readback_buffer(4)?,
+            pixels: Self::pixels(uv),
+        }))
+    }
+
+    fn pixels(image: &Image) -> usize {
+        let e = image.extent();
+        e.width as usize * e.height as usize
+    }
+
+    /// Copies the measurement attachments into `into` (large enough) and waits, as
+    /// [`SceneTargets::read_measure`] does.
+    pub fn copy_measure(&self, commands: &mut Commands, into: &MeasureReadback) -> VkResult<()> {
+        debug_assert_eq!(UV_FORMAT, vk::Format::R32G32B32A32_SFLOAT);
+        debug_assert_eq!(MATERIAL_FORMAT, vk::Format::R32_UINT);
+        if let (Some(uv), Some(material)) = (&self.uv, &self.material) {
+            debug_assert!(into.fits(self));
+            uv.copy_into(commands, state::COLOUR_ATTACHMENT, &into.uv)?;
+            material.copy_into(commands, state::COLOUR_ATTACHMENT, &into.material)?;
+        }
+        Ok(())
     }
 
     /// Per scene material that covers a pixel, the share of its pixels whose loops stopped at
     /// their cap (the viewer warns where it is large).
-    pub fn loop_cap_shares(measured: &[Measured]) -> std::collections::BTreeMap<u32, f64> {
+    pub fn loop_cap_shares(
+        measured: impl IntoIterator<Item = Measured>,
+    ) -> std::collections::BTreeMap<u32, f64> {
         let mut counts = std::collections::BTreeMap::<u32, (usize, usize)>::new();
-        for m in measured.iter().filter(|m| m.uv[0].is_finite()) {
+        for m in measured.into_iter().filter(|m| m.uv[0].is_finite()) {
             let c = counts.entry(m.material).or_default();
             c.0 += 1;
             c.1 += usize::from(m.loop_caps > 0.0);
@@ -128,6 +145,43 @@ impl SceneTargets {
     }
 }
 
+/// The measurement attachments' host copies ([`SceneTargets::measure_readback`]): a driver that
+/// reads them often keeps one and makes a new one only when the targets outgrow it.
+pub struct MeasureReadback {
+    uv: Buffer,
+    material: Buffer,
+    /// How many pixels the buffers hold.
+    pixels: usize,
+}
+
+impl MeasureReadback {
+    /// Whether these buffers can hold `targets`' measurement attachments.
+    pub fn fits(&self, targets: &SceneTargets) -> bool {
+        targets
+            .uv
+            .as_ref()
+            .is_some_and(|uv| SceneTargets::pixels(uv) <= self.pixels)
+    }
+
+    /// The pixels of the last copy from `targets`, row 0 at the top.
+    pub fn measured(&self, targets: &SceneTargets) -> impl Iterator<Item = Measured> + '_ {
+        let n = targets.uv.as_ref().map_or(0, SceneTargets::pixels);
+        let word = |b: &[u8]| [b[0], b[1], b[2], b[3]];
+        let f = move |b: &[u8]| f32::from_le_bytes(word(b));
+        self.uv
+            .mapped()
+            .chunks_exact(16)
+            .zip(self.material.mapped().chunks_exact(4))
+            .take(n)
+            .map(move |(b, id)| Measured {
+                uv: [f(&b[0..4]), f(&b[4..8])],
+                samples: f(&b[8..12]),
+                loop_caps: f(&b[12..16]),
+                material: u32::from_le_bytes(word(id)),
+            })
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -148,7 +202,7 @@ mod tests {
             px(3, true, 0.0),
             px(NO_MATERIAL, false, 0.0),
         ];
-        let shares = SceneTargets::loop_cap_shares(&measured);
+        let shares = SceneTargets::loop_cap_shares(measured);
         assert_eq!(shares.into_iter().collect::<Vec<_>>(), [(0, 0.5), (3, 0.0)]);
     }
 }

@@ -318,11 +318,29 @@ impl Image {
         layout: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
         bytes_per_texel: u32,
     ) -> VkResult<Vec<u8>> {
+        let buffer = self.readback_buffer(bytes_per_texel)?;
+        self.copy_into(commands, layout, &buffer)?;
+        Ok(buffer.mapped().to_vec())
+    }
+
+    /// A host buffer that holds mip 0 at `bytes_per_texel` (for [`Image::copy_into`]).
+    pub fn readback_buffer(&self, bytes_per_texel: u32) -> VkResult<Buffer> {
         let size = self.desc.width as u64 * self.desc.height as u64 * bytes_per_texel as u64;
-        let buffer = Buffer::new(
+        Buffer::new(
             &self.device,
             &BufferDesc::readback(size, &format!("{} readback", self.desc.name)),
-        )?;
+        )
+    }
+
+    /// Copies mip 0 into `buffer` (tightly packed rows, at least that large) and waits for it: a
+    /// reader that reads again and again keeps one buffer rather than allocating one each time.
+    /// The image must be in `layout`; it is left in `layout` again.
+    pub fn copy_into(
+        &self,
+        commands: &mut Commands,
+        layout: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
+        buffer: &Buffer,
+    ) -> VkResult<()> {
         let raw = &self.device.raw;
         commands.run_once(|cmd| {
             if layout.2 != vk::ImageLayout::TRANSFER_SRC_OPTIMAL {
@@ -353,8 +371,7 @@ impl Image {
                     }],
                 );
             }
-        })?;
-        Ok(buffer.mapped().to_vec())
+        })
     }
 }
 
