@@ -646,7 +646,6 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     for s in &args.sets {
         overrides::apply(&mut config.scene, s).map_err(|e| anyhow!(e))?;
     }
-    config.scene.check().map_err(|e| anyhow!(e))?;
     if !args.techniques.is_empty() {
         config.techniques = args
             .techniques
@@ -660,6 +659,14 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
                 })
             })
             .collect::<Result<_>>()?;
+    }
+    // Checked as each technique draws it: the benchmark switches every material to each in turn,
+    // and an option only some take (`self_shadow`) is dropped for the others, as `set_technique`
+    // does, rather than refused because the base scene's technique lacks it.
+    for &t in &config.techniques {
+        let mut scene = config.scene.clone();
+        scene.set_technique(t);
+        scene.check().map_err(|e| anyhow!(e))?;
     }
     tmtechs::bench::sets::check_sets(&args.textures).map_err(|e| anyhow!(e))?;
     if let Some((w, h)) = args.size {

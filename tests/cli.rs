@@ -141,3 +141,32 @@ fn list_and_devices() {
     assert!(o.status.success(), "{}", stderr(&o));
     assert!(String::from_utf8_lossy(&o.stdout).contains("Vulkan 1."));
 }
+
+// An option only some techniques take is set for those and dropped for the others, as drawing
+// does: `self_shadow` with normal mapping in the list was refused before (the base scene's
+// technique is normal mapping); an invalid value is still refused.
+#[test]
+fn bench_takes_an_option_only_some_techniques_take() {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-bench-shadow");
+    let o = tmtechs(&[
+        "bench",
+        "--validate",
+        "--quick",
+        "--techniques",
+        "normal,pom",
+        "--set",
+        "material.self_shadow=true",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let bad = tmtechs(&[
+        "bench",
+        "--quick",
+        "--set",
+        "material.height_scale=7",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!bad.status.success() && stderr(&bad).contains("height_scale"));
+}
