@@ -55,9 +55,18 @@ fn a_case_that_draws_nan_fails() {
     let clean = stability::run_case(&gpu.device, &case, 64, 48, None).unwrap();
     assert!(clean.pass, "without the fault: {}", clean.rule);
     case.inject_nan = true;
-    let r = stability::run_case(&gpu.device, &case, 64, 48, None).unwrap();
+    // A failing case leaves its picture and, on the plane, its error map.
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("stability-nan");
+    std::fs::create_dir_all(out.join("images")).unwrap();
+    let r = stability::run_case(&gpu.device, &case, 64, 48, Some(&out.join("images"))).unwrap();
     assert!(!r.pass, "a NaN picture passed");
     assert_eq!(r.rule, "NaN or Inf pixels");
+    let map = r.map.as_deref().expect("a failing case's map");
+    assert!(
+        map.ends_with("-error.png") && out.join(map).exists(),
+        "{map}"
+    );
+    assert!(out.join("images/pom-NaN-injected.png").exists());
     // Every pixel the clean case covers, in all three colour components.
     assert!(
         r.hdr_nan >= 3 * clean.covered,

@@ -6,9 +6,10 @@
 //! height field at the base height scale, then varies one factor at a time around a base case (POM
 //! on the bricks at 60 degrees); `--quick` keeps a representative subset that runs in seconds.
 
-use super::cost::{sample_cost, SampleCost};
+use super::cost::{sample_cost, write_cost_map, SampleCost};
 use super::ground_truth::MeasuredPlane;
 use super::metrics::uv_errors;
+use super::outputs::write_error_map;
 use super::run::{default_scene, view_camera};
 use super::stability_inputs;
 use super::stats::percentile_sorted;
@@ -106,6 +107,9 @@ pub struct CaseResult {
     pub rule: String,
     /// The case broke the rule of its known limitation ([`Case::limitation`]): not a failure.
     pub known: bool,
+    /// A case that did not pass: its error map (where the oracle measures it) or its cost map,
+    /// relative to the output folder, beside its picture `images/NAME.png`.
+    pub map: Option<String>,
 }
 
 fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Case {
@@ -443,17 +447,26 @@ pub fn run_case(
         .count();
     let uv_bad = uv.iter().filter(|p| is_bad_uv(p)).count();
     let max_size = device.physical.limits.max_image_dimension2_d;
-    let error = MeasuredPlane::of_scene(&scene, max_size).ok().map(|plane| {
+    // Per pixel texel error and coverage mismatch, where the oracle measures the scene.
+    let per_pixel = MeasuredPlane::of_scene(&scene, max_size).ok().map(|plane| {
         let exact = plane.exact(&scene.camera, width, height);
         let (per_pixel, summary) = uv_errors(&uv, &exact, plane.texture_size);
-        let mut e: Vec<f64> = per_pixel.into_iter().filter(|e| !e.is_nan()).collect();
+        let mismatch: Vec<bool> = exact
+            .iter()
+            .zip(&uv)
+            .map(|(e, m)| e.is_some() != m[0].is_finite())
+            .collect();
+        (per_pixel, mismatch, summary.texels)
+    });
+    let error = per_pixel.as_ref().map(|(per_pixel, _, texels)| {
+        let mut e: Vec<f64> = per_pixel.iter().copied().filter(|e| !e.is_nan()).collect();
         e.sort_by(f64::total_cmp);
         let p99 = if e.is_empty() {
             0.0
         } else {
             percentile_sorted(&e, 0.99)
         };
-        [summary.texels.mean, p99, summary.texels.max]
+        [texels.mean, p99, texels.max]
     });
     let mut result = CaseResult {
         case: case.clone(),
@@ -476,14 +489,27 @@ pub fn run_case(
         pass: true,
         rule: "ok".into(),
         known: false,
+        map: None,
     };
     result.validation_messages = messages(&counts) - before;
     judge(&mut result);
     if let (false, Some(dir)) = (result.pass, images) {
         let pixels = headless.read_output().map_err(|e| e.to_string())?;
-        let path = dir.join(format!("{}.png", file_name(&case.name)));
+        let name = file_name(&case.name);
+        let path = dir.join(format!("{name}.png"));
         image::save_buffer(&path, &pixels, width, height, image::ColorType::Rgba8)
             .map_err(|e| format!("{}: {e}", path.display()))?;
+        // Beside it the error map where the oracle measures the case, else the cost map.
+        let out_dir = dir.parent().unwrap_or(dir);
+        result.map = Some(match &per_pixel {
+            Some((per_pixel, mismatch, _)) => {
+                let relative = format!("images/{name}-error.png");
+                let path = out_dir.join(&relative);
+                write_error_map(&path, per_pixel, mismatch, width, height)?;
+                relative
+            }
+            None => write_cost_map(out_dir, &name, &measured, width, height)?,
+        });
     }
     result.wall_s = start.elapsed().as_secs_f64();
     Ok(result)
@@ -542,9 +568,12 @@ pub fn table(results: &[CaseResult]) -> String {
         let name = match r.pass {
             true => r.case.name.clone(),
             false => format!(
-                "{} ![](images/{}.png)",
+                "{} ![](images/{}.png){}",
                 r.case.name,
-                file_name(&r.case.name)
+                file_name(&r.case.name),
+                r.map
+                    .as_ref()
+                    .map_or(String::new(), |m| format!(" ![]({m})"))
             ),
         };
         let (samples, caps) = match r.samples {
@@ -733,6 +762,7 @@ mod tests {
             pass: true,
             rule: "ok".into(),
             known: false,
+            map: None,
         };
         change(&mut r);
         r
