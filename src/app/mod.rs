@@ -40,8 +40,8 @@ pub enum ScriptAction {
 /// How often the memory log (`ViewerOptions::memory_log`) gets a line, in frames.
 pub const MEMORY_LOG_EVERY: u64 = 100;
 
-/// How often the viewer reads back the loop-cap hits of the frame it just drew, for the panel's
-/// warning: the read waits for the GPU, so not every frame.
+/// How often a frame copies its loop-cap hits to the host for the panel's warning (read when its
+/// slot comes round again, without a wait): the copy is a full-size readback, so not every frame.
 const LOOP_CAP_PROBE_EVERY: std::time::Duration = std::time::Duration::from_secs(1);
 
 /// Anonymous resident memory of this process in bytes (`RssAnon` of Linux's

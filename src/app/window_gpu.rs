@@ -58,8 +58,8 @@ pub struct DrawnFrame {
     pub tess_budget: Option<BudgetFit>,
     /// RGBA8 pixels of the window, when a screenshot was asked for.
     pub screenshot: Option<(u32, u32, Vec<u8>)>,
-    /// Per scene material, the share of its pixels whose loops stopped at their cap, when asked
-    /// for (`probe_loop_caps`).
+    /// Per scene material, the share of its pixels whose loops stopped at their cap, from the
+    /// frame that last probed (`probe_loop_caps`), once its slot's fence has signalled.
     pub loop_caps: Option<BTreeMap<u32, f64>>,
 }
 
@@ -80,6 +80,9 @@ pub struct WindowGpu {
     /// Where the loop-cap probe copies the measurement (kept: a new one each second, or at each
     /// resize, made the soak's resident memory climb), remade only when the targets outgrow it.
     measure_readback: Option<MeasureReadback>,
+    /// The frame slot whose frame copies the measurement into `measure_readback`: read when that
+    /// slot's fence is next waited on, so the probe never stalls the frames in flight.
+    probe_slot: Option<usize>,
     pub device: Arc<Device>,
 }
 
@@ -128,6 +131,7 @@ impl WindowGpu {
             needs_recreate: false,
             pending_frees: Vec::new(),
             measure_readback: None,
+            probe_slot: None,
             device: device.clone(),
         };
         gpu.fit_measure_readback()?;
@@ -179,6 +183,8 @@ impl WindowGpu {
             self.measure_readback = None;
             self.measure_readback = targets.measure_readback()?;
         }
+        // The GPU is idle here (a resize waits), and a copy of the old size is not worth reading.
+        self.probe_slot = None;
         Ok(())
     }
 
@@ -226,6 +232,13 @@ impl WindowGpu {
         if self.frames[slot].used {
             drawn.timings = self.renderer.timings(slot)?;
         }
+        if self.probe_slot == Some(slot) {
+            self.probe_slot = None;
+            let targets = &self.renderer.targets;
+            if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
+                drawn.loop_caps = Some(SceneTargets::loop_cap_shares(readback.measured(targets)));
+            }
+        }
         drawn.tess_budget = self.renderer.tess_budget();
         let index = match self.swapchain.acquire(self.frames[slot].acquired.raw)? {
             Acquired::Image(i) => i,
@@ -261,6 +274,13 @@ impl WindowGpu {
                 after: state::COLOUR_ATTACHMENT,
             },
         );
+        if probe_loop_caps && self.probe_slot.is_none() {
+            let targets = &self.renderer.targets;
+            if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
+                targets.record_measure_copy(cmd, readback);
+                self.probe_slot = Some(slot);
+            }
+        }
         let raw = &self.device.raw;
         // SAFETY: the renderer left the image a colour attachment; egui draws over the scene.
         unsafe {
@@ -335,16 +355,6 @@ impl WindowGpu {
                 }
             }
             drawn.screenshot = Some((extent.width, extent.height, pixels));
-        }
-        if probe_loop_caps {
-            // The frame just submitted wrote the measurement; it and the one before it, which
-            // shares those targets, must be done.
-            self.device.wait_idle()?;
-            let targets = &self.renderer.targets;
-            if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
-                targets.copy_measure(&mut self.upload, readback)?;
-                drawn.loop_caps = Some(SceneTargets::loop_cap_shares(readback.measured(targets)));
-            }
         }
         Ok(drawn)
     }

@@ -103,14 +103,19 @@ impl SceneTargets {
     /// Copies the measurement attachments into `into` (large enough) and waits, as
     /// [`SceneTargets::read_measure`] does.
     pub fn copy_measure(&self, commands: &mut Commands, into: &MeasureReadback) -> VkResult<()> {
+        commands.run_once(|cmd| self.record_measure_copy(cmd, into))
+    }
+
+    /// Records the copy of the measurement attachments into `into` (large enough) in `cmd`,
+    /// after the frame that writes them: `into` holds them once that submission is done.
+    pub fn record_measure_copy(&self, cmd: vk::CommandBuffer, into: &MeasureReadback) {
         debug_assert_eq!(UV_FORMAT, vk::Format::R32G32B32A32_SFLOAT);
         debug_assert_eq!(MATERIAL_FORMAT, vk::Format::R32_UINT);
         if let (Some(uv), Some(material)) = (&self.uv, &self.material) {
             debug_assert!(into.fits(self));
-            uv.copy_into(commands, state::COLOUR_ATTACHMENT, &into.uv)?;
-            material.copy_into(commands, state::COLOUR_ATTACHMENT, &into.material)?;
+            uv.record_copy_into(cmd, state::COLOUR_ATTACHMENT, &into.uv);
+            material.record_copy_into(cmd, state::COLOUR_ATTACHMENT, &into.material);
         }
-        Ok(())
     }
 
     /// Per scene material that covers a pixel, the share of its pixels whose loops stopped at

@@ -341,37 +341,42 @@ impl Image {
         layout: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
         buffer: &Buffer,
     ) -> VkResult<()> {
+        commands.run_once(|cmd| self.record_copy_into(cmd, layout, buffer))
+    }
+
+    /// Records [`Image::copy_into`]'s copy into `cmd` instead, for a frame that reads its own
+    /// output back once its fence has signalled.
+    pub fn record_copy_into(
+        &self,
+        cmd: vk::CommandBuffer,
+        layout: (vk::PipelineStageFlags2, vk::AccessFlags2, vk::ImageLayout),
+        buffer: &Buffer,
+    ) {
         let raw = &self.device.raw;
-        commands.run_once(|cmd| {
+        // To the transfer layout and back, unless the image is already there.
+        let to = |from, to| {
             if layout.2 != vk::ImageLayout::TRANSFER_SRC_OPTIMAL {
+                let colour = ImageTransition::colour(self.raw, from, to);
                 transition(
                     raw,
                     cmd,
                     &[ImageTransition {
                         aspect: self.desc.aspect,
-                        ..ImageTransition::colour(self.raw, layout, state::TRANSFER_SRC)
+                        ..colour
                     }],
                 );
             }
-            copy_aspect_to_buffer(
-                raw,
-                cmd,
-                self.raw,
-                self.desc.aspect,
-                self.extent(),
-                buffer.raw,
-            );
-            if layout.2 != vk::ImageLayout::TRANSFER_SRC_OPTIMAL {
-                transition(
-                    raw,
-                    cmd,
-                    &[ImageTransition {
-                        aspect: self.desc.aspect,
-                        ..ImageTransition::colour(self.raw, state::TRANSFER_SRC, layout)
-                    }],
-                );
-            }
-        })
+        };
+        to(layout, state::TRANSFER_SRC);
+        copy_aspect_to_buffer(
+            raw,
+            cmd,
+            self.raw,
+            self.desc.aspect,
+            self.extent(),
+            buffer.raw,
+        );
+        to(state::TRANSFER_SRC, layout);
     }
 }
 
