@@ -9,7 +9,7 @@ use tmtechs::bench::ground_truth::MeasuredPlane;
 use tmtechs::bench::run::view_camera;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::material::{HeightKind, TextureFiles, TextureSource};
+use tmtechs::scene::material::{HeightKind, TextureFiles, TextureSource, MAX_MAXMIP_LEVELS};
 use tmtechs::scene::{overrides, presets, Scene};
 
 const VIEWS_DEG: [f64; 4] = [0.0, 60.0, 85.0, 89.0];
@@ -101,19 +101,25 @@ fn assert_agrees(name: &str, h: impl Fn(u32, u32) -> f64) {
     assert_agrees_on(name, height_file(name, h));
 }
 
+/// Every walk agrees: the whole hierarchy (the default), the hierarchy's lowest two levels, and
+/// the cell walk (`maxmip_levels` = 1, its own loop).
 fn assert_agrees_on(name: &str, path: std::path::PathBuf) {
     let gpu = Gpu::open();
-    let scene = scene_on(Technique::MaxMip, path);
-    for (view, worst, mismatched) in compare_with_oracle(&gpu, &scene, name) {
-        assert!(
-            worst <= TOLERANCE_TEXELS,
-            "{name} at {view} degrees: {worst} texels from the oracle"
-        );
-        // Only the polygon's outline may differ (rasteriser coverage against the exact edge).
-        assert!(
-            mismatched <= 2 * 80,
-            "{name} at {view}: {mismatched} pixels"
-        );
+    for levels in [MAX_MAXMIP_LEVELS, 2, 1] {
+        let mut scene = scene_on(Technique::MaxMip, path.clone());
+        scene.materials[0].params.maxmip_levels = levels;
+        let name = format!("{name}, {levels} levels");
+        for (view, worst, mismatched) in compare_with_oracle(&gpu, &scene, &name) {
+            assert!(
+                worst <= TOLERANCE_TEXELS,
+                "{name} at {view} degrees: {worst} texels from the oracle"
+            );
+            // Only the polygon's outline may differ (rasteriser coverage against the exact edge).
+            assert!(
+                mismatched <= 2 * 80,
+                "{name} at {view}: {mismatched} pixels"
+            );
+        }
     }
     gpu.finish();
 }

@@ -65,31 +65,57 @@ float maxmip_first_root(float a, float b, float c) {
 // size lies half a texel from every centre, so rounding cannot pick other texels, and the height
 // sampler's repeat wrap supplies the far column and row at the tile's edge. A gather returns the
 // texels unfiltered, exactly what texelFetch would (the GPU's 8-bit filter weights never enter).
-vec4 maxmip_patch_coefficients(ivec2 cell, ivec2 size) {
-    vec4 g = textureGather(height_map, (vec2(cell) + 1.0) / vec2(size), 0);
+vec4 maxmip_gather(ivec2 cell, ivec2 size) {
+    return textureGather(height_map, (vec2(cell) + 1.0) / vec2(size), 0);
+}
+
+// A cell's least depth, 1 - its highest corner: the bilinear patch peaks at a corner, so this is
+// the level-0 bound (src/scene/maxmip.rs builds level 0 the same way from the same texels).
+float maxmip_cell_bound(vec4 g) {
+    return 1.0 - max(max(g.x, g.y), max(g.z, g.w));
+}
+
+// The patch h = x + y s + z r + w s r from the gathered texels (gather order: (0,1), (1,1),
+// (1,0), (0,0)).
+vec4 maxmip_patch_coefficients(vec4 g) {
     float h00 = g.w, h10 = g.z, h01 = g.x, h11 = g.y;
     return vec4(h00, h10 - h00, h01 - h00, h11 - h10 - h01 + h00);
 }
 
-// The first t in [t0, t1] where the ray meets the bilinear patch of cell `cell` (texels cell and
-// cell + 1, wrapped; h = x + y s + z r + w s r in cell-local coordinates (s, r)); -1 if it does
-// not. `local` is the ray's cell-local position at t0, `dp` its grid step per unit t. The cell is
+// The ray against the bilinear patch `k` of the current cell (h = x + y s + z r + w s r in
+// cell-local coordinates (s, r)) over [t0, t1]: q(sigma) = (t - (1 - h)) at t = t0 + sigma (t1 -
+// t0), as (a, b, c) of a sigma^2 + b sigma + c; the ray is at or below the surface where q >= 0.
+// `local` is the ray's cell-local position at t0, `dp` its grid step per unit t. The cell is
 // parametrised from t0 to t1 so the coefficients stay of order one at any speed.
-float maxmip_patch(ivec2 cell, ivec2 size, vec2 local, vec2 dp, float t0, float t1) {
-    vec4 k = maxmip_patch_coefficients(cell, size);
+vec3 maxmip_patch_quadratic(vec4 k, vec2 local, vec2 dp, float t0, float t1) {
     float len = t1 - t0;
     float s = local.x;
     float r = local.y;
     vec2 d = dp * len;
-    // f(t) = t - (1 - h): the ray is at or below the surface where f >= 0.
     float qc = t0 - 1.0 + (k.x + k.y * s + (k.z + k.w * s) * r);
-    if (qc >= 0.0) {
-        return t0;
-    }
     float qb = len + k.y * d.x + k.z * d.y + k.w * (s * d.y + r * d.x);
     float qa = k.w * d.x * d.y;
-    float sigma = maxmip_first_root(qa, qb, qc);
-    return sigma < 0.0 ? -1.0 : t0 + sigma * len;
+    return vec3(qa, qb, qc);
+}
+
+// Whether the ray meets the patch within the cell: exactly when maxmip_patch_hit finds a root
+// (the same expressions, so the loop's test and the solve after it never disagree). Only this
+// runs per cell; the root is solved once, after the walk.
+bool maxmip_patch_reached(vec3 q) {
+    if (q.z >= 0.0) {
+        return true;
+    }
+    float vertex = q.x != 0.0 ? -q.y / (2.0 * q.x) : -1.0;
+    bool split = vertex > 0.0 && vertex < 1.0;
+    return (split && (q.x * vertex + q.y) * vertex + q.z >= 0.0) || (q.x + q.y) + q.z >= 0.0;
+}
+
+// The first t in [t0, t1] where q (maxmip_patch_quadratic) reaches 0, given maxmip_patch_reached.
+float maxmip_patch_hit(vec3 q, float t0, float t1) {
+    if (q.z >= 0.0) {
+        return t0;
+    }
+    return t0 + max(maxmip_first_root(q.x, q.y, q.z), 0.0) * (t1 - t0);
 }
 
 // The t at which the ray p0 + t dp crosses the grid line x = line (per axis); MAXMIP_NEVER if it
@@ -141,7 +167,8 @@ struct MaxMipWalk {
     vec2 dp;       // grid step per unit of the ray's parameter
     ivec2 dir;     // the sign of dp per axis (+1 where 0)
     ivec2 size;    // the height map's size: the tile, in cells
-    int top;       // the hierarchy's top level (one node covering the tile)
+    int top;       // the highest level the walk uses: the hierarchy's top (one node covering the
+                   // tile) unless material.hierarchy.x (maxmip_levels) allows fewer
     ivec2 origin;  // the repeat of the tile the node is in, in cells
     ivec2 node;
     int level;
@@ -155,7 +182,8 @@ struct MaxMipWalk {
 MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     MaxMipWalk w;
     w.size = textureSize(height_map, 0);
-    w.top = textureQueryLevels(height_bounds) - 1;
+    // material.hierarchy.x: the levels the walk may use (maxmip_levels), from level 0 up.
+    w.top = clamp(int(material.hierarchy.x) - 1, 0, textureQueryLevels(height_bounds) - 1);
     w.dp = dp;
     w.dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);
     w.p0 = fract(uv) * vec2(w.size) - 0.5;
@@ -208,17 +236,78 @@ vec2 maxmip_local(MaxMipWalk w, float t) {
     return w.p0 + w.dp * t - vec2(w.origin + w.node);
 }
 
+// The last cell a walk tested: the ray's quadratic against its patch over [t, t_end], and whether
+// the ray meets the patch there.
+struct MaxMipCell {
+    vec3 q;
+    float t_end;
+    bool reached;
+};
+
+// Tests the current level-0 cell (its gathered texels `g`) from t to where the ray leaves it.
+MaxMipCell maxmip_meet(MaxMipWalk w, vec4 g, float t, float t_exit) {
+    MaxMipCell c;
+    c.t_end = min(t_exit, 1.0);
+    c.q = maxmip_patch_quadratic(maxmip_patch_coefficients(g), maxmip_local(w, t), w.dp, t,
+                                 c.t_end);
+    c.reached = maxmip_patch_reached(c.q);
+    return c;
+}
+
+// Where a walk that stopped at t in cell `c` hit: the patch's root if it met it, the cell's end if
+// the walk ended at the field's bottom, t itself if the cap stopped it.
+MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
+    t = c.reached ? maxmip_patch_hit(c.q, t, c.t_end) : (hit.capped ? t : c.t_end);
+    hit.layer = clamp(t, 0.0, 1.0);
+    hit.uv = uv0 + duv * hit.layer;
+    return hit;
+}
+
+// The cell walk (maxmip_levels = 1): no hierarchy, the ray steps from cell to cell in the order
+// it crosses them (grid tracing: Musgrave, "Grid tracing: fast ray tracing for height fields",
+// 1988) and meets each cell's patch exactly, one gather per cell. The same answer as the
+// hierarchy's walk when neither is capped; it cannot skip open space, but its loop is about half
+// as long (no bound read, no descent or climb), so where the hit is a few cells away (views near
+// the normal, fields with features everywhere such as white noise) it is the cheaper of the two.
+MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
+    float t = 0.0;
+    MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
+    for (int i = 0; i < int(material.maxmip_iterations); i++) {
+        vec2 exits = maxmip_exits(w);
+        float t_exit = min(exits.x, exits.y);
+        hit.samples += 1u;
+        c = maxmip_meet(w, maxmip_gather(w.node, w.size), t, t_exit);
+        if (c.reached || t_exit >= 1.0) {
+            hit.capped = false;
+            break;
+        }
+        t = t_exit;
+        if (exits.x <= exits.y) {
+            maxmip_step(w.node.x, w.origin.x, w.dir.x, 0, w.size.x);
+        } else {
+            maxmip_step(w.node.y, w.origin.y, w.dir.y, 0, w.size.y);
+        }
+    }
+    return maxmip_hit(hit, uv0, duv, t, c);
+}
+
 MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
     MaxMipHit hit;
     hit.samples = 0u;
     hit.capped = true;
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;
     MaxMipWalk w = maxmip_start(uv0, duv * vec2(textureSize(height_map, 0)));
+    if (w.top == 0) {
+        return maxmip_cells(hit, uv0, duv, w);  // uniform: every pixel of the draw takes it
+    }
     float t = 0.0;
+    MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
         vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
-        float bound = maxmip_bound(w);
+        // At level 0 the cell's four texels give both its bound and its patch: one read.
+        vec4 g = w.level == 0 ? maxmip_gather(w.node, w.size) : vec4(0.0);
+        float bound = w.level == 0 ? maxmip_cell_bound(g) : maxmip_bound(w);
         hit.samples += 1u;
         // The ray leaves the node before it gets as deep as the node's bound: skip it.
         bool skip = bound >= t_exit;
@@ -228,11 +317,8 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
                 maxmip_descend(w, t);
                 continue;
             }
-            float t_end = min(t_exit, 1.0);
-            float t_hit = maxmip_patch(w.node, w.size, maxmip_local(w, t), w.dp, t, t_end);
-            hit.samples += 1u;
-            if (t_hit >= 0.0 || t_exit >= 1.0) {
-                t = t_hit >= 0.0 ? t_hit : t_end;
+            c = maxmip_meet(w, g, t, t_exit);
+            if (c.reached || t_exit >= 1.0) {
                 hit.capped = false;
                 break;
             }
@@ -240,9 +326,7 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
         t = t_exit;
         maxmip_leave(w, exits, skip);
     }
-    hit.layer = clamp(t, 0.0, 1.0);
-    hit.uv = uv0 + duv * hit.layer;
-    return hit;
+    return maxmip_hit(hit, uv0, duv, t, c);
 }
 
 // Depth (layer units) by which the surface must rise above a shadow ray to occlude it: the ray
@@ -271,14 +355,15 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
         vec2 exits = maxmip_exits(w);
         float s_exit = min(exits.x, exits.y);
         samples += 1u;
-        bool skip = maxmip_bound(w) >= t0 - s - MAXMIP_SHADOW_EPSILON;
+        vec4 g = w.level == 0 ? maxmip_gather(w.node, w.size) : vec4(0.0);
+        float bound = w.level == 0 ? maxmip_cell_bound(g) : maxmip_bound(w);
+        bool skip = bound >= t0 - s - MAXMIP_SHADOW_EPSILON;
         if (!skip) {
             if (w.level > 0) {
                 maxmip_descend(w, s);
                 continue;
             }
-            vec4 k = maxmip_patch_coefficients(w.node, w.size);
-            samples += 1u;
+            vec4 k = maxmip_patch_coefficients(g);
             float len = min(s_exit, t0) - s;
             vec2 local = maxmip_local(w, s);
             vec2 d = w.dp * len;

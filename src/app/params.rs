@@ -276,6 +276,13 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| m.params.maxmip_iterations as f32,
         only_maxmip,
     ),
+    param(
+        "maxmip levels",
+        "maxmip_levels",
+        Kind::Whole { min: 1, max: 16 },
+        |m| m.params.maxmip_levels as f32,
+        only_maxmip,
+    ),
     whole(
         "secant steps",
         "secant_steps",

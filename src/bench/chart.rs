@@ -284,7 +284,12 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
     parameters
         .into_iter()
         .filter_map(|parameter| {
-            let value = |r: &BenchResult| r.settings.get(parameter).copied().unwrap_or(0.0);
+            // `maxmip_cells` is maxmip's cell walk, whose series varies its iteration cap.
+            let key = match parameter {
+                "maxmip_cells" => "maxmip_iterations",
+                other => other,
+            };
+            let value = |r: &BenchResult| r.settings.get(key).copied().unwrap_or(0.0);
             let mut points: Vec<&BenchResult> = rows
                 .iter()
                 .copied()
@@ -297,6 +302,8 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
                 "cone_steps" => "cone steps",
                 "tess_factor" => "tess factor",
                 "layer_texels" => "texels per layer",
+                "maxmip_iterations" => "node visits",
+                "maxmip_cells" => "cells",
                 other => other,
             };
             (points.len() > 1).then(|| Series {

@@ -231,11 +231,21 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
             }
             s
         }
-        // The traversal's iteration cap: how many node visits the exact answer needs.
-        Technique::MaxMip if sweep => [8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 2048.0]
-            .into_iter()
-            .map(|n| point(Some("maxmip_iterations"), &[("maxmip_iterations", n)]))
-            .collect(),
+        // The traversal's iteration cap: how many node visits the exact answer needs; then the
+        // cell walk (maxmip_levels = 1) at caps of 8 to 64 cells, its own series.
+        Technique::MaxMip if sweep => {
+            let mut s: Vec<_> = [8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 2048.0]
+                .into_iter()
+                .map(|n| point(Some("maxmip_iterations"), &[("maxmip_iterations", n)]))
+                .collect();
+            for n in [8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0] {
+                s.push(point(
+                    Some("maxmip_cells"),
+                    &[("maxmip_levels", 1.0), ("maxmip_iterations", n)],
+                ));
+            }
+            s
+        }
         Technique::Tessellation if sweep => [1.0, 2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
             .into_iter()
             .map(|f| point(Some("tess_factor"), &[("tess_factor", f)]))

@@ -135,6 +135,8 @@ pub struct MaterialUniforms {
     /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
     /// units), w unused (issue 13).
     pub sizing: [f32; 4],
+    /// x: `maxmip_levels` (1 = the cell walk), yzw unused.
+    pub hierarchy: [f32; 4],
 }
 
 impl MaterialUniforms {
@@ -190,6 +192,7 @@ impl MaterialUniforms {
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
             sizing: [p.layer_texels, p.fade_start, p.fade_end, 0.0],
+            hierarchy: [p.maxmip_levels as f32, 0.0, 0.0, 0.0],
         }
     }
 }
@@ -241,7 +244,7 @@ mod tests {
             std::mem::size_of::<FrameUniforms>(),
             3 * 64 + 3 * 16 + 8 * 96
         );
-        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 4 * 16);
+        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 5 * 16);
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }
 }

@@ -423,6 +423,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("maxmip_iterations", |m, v| {
         parse_u32(v).map(|x| m.params.maxmip_iterations = x)
     }),
+    field("maxmip_levels", |m, v| {
+        parse_u32(v).map(|x| m.params.maxmip_levels = x)
+    }),
     field("secant_steps", |m, v| {
         parse_u32(v).map(|x| m.params.secant_steps = x)
     }),

@@ -13,6 +13,10 @@ pub const MAX_CONE_STEPS: u32 = 256;
 /// The largest `maxmip_iterations`.
 pub const MAX_MAXMIP_ITERATIONS: u32 = 4096;
 
+/// The most `maxmip_levels`, the default: every level a map of the largest size (8192, padded to a
+/// power of two: 14 levels) has, and a margin.
+pub const MAX_MAXMIP_LEVELS: u32 = 16;
+
 /// Side of a generated set when the scene does not say (`texture_size`).
 pub const GENERATED_SIZE: u32 = 256;
 
@@ -207,6 +211,9 @@ pub struct MaterialParams {
     pub cone_steps: u32,
     /// The cap of maxmip's traversal loops (its trace and its shadow march), in node visits.
     pub maxmip_iterations: u32,
+    /// The hierarchy levels maxmip's walk uses, from level 0 up (more than the map has = all);
+    /// 1 is the cell walk, which reads no bound (`glsl/include/maxmip.glsl`, `maxmip_cells`).
+    pub maxmip_levels: u32,
     pub self_shadow: bool,
     /// 0 = no shadow, 1 = full shadow.
     pub shadow_strength: f32,
@@ -269,6 +276,7 @@ impl Default for MaterialParams {
             secant_steps: 0,
             cone_steps: 16,
             maxmip_iterations: 2048,
+            maxmip_levels: MAX_MAXMIP_LEVELS,
             self_shadow: false,
             shadow_strength: 1.0,
             show_shadow_only: false,
@@ -358,6 +366,15 @@ impl MaterialParams {
                 format!(
                     "maxmip_iterations = {} is outside [1, {MAX_MAXMIP_ITERATIONS}]",
                     self.maxmip_iterations
+                ),
+            ));
+        }
+        if !(1..=MAX_MAXMIP_LEVELS).contains(&self.maxmip_levels) {
+            return Err(FieldError::new(
+                "maxmip_levels",
+                format!(
+                    "maxmip_levels = {} is outside [1, {MAX_MAXMIP_LEVELS}]",
+                    self.maxmip_levels
                 ),
             ));
         }
