@@ -125,42 +125,6 @@ vec2 maxmip_crossing(vec2 line, vec2 p0, vec2 dp) {
                 dp.y != 0.0 ? (line.y - p0.y) / dp.y : MAXMIP_NEVER);
 }
 
-// Steps one node index along one axis in the ray's direction `dir` (+1 or -1) at `level`, wrapping
-// at the tile's edge (`origin` moves by a tile). Returns whether the crossed boundary is also the
-// parent's.
-bool maxmip_step(inout int node, inout int origin, int dir, int level, int size) {
-    if (dir > 0) {
-        node += 1;
-        if ((node << level) >= size) {
-            node = 0;
-            origin += size;
-            return true;
-        }
-        return (node & 1) == 0;
-    }
-    if (node == 0) {
-        node = (size - 1) >> level;
-        origin -= size;
-        return true;
-    }
-    node -= 1;
-    return (node & 1) == 1;
-}
-
-// Which child (0 or 1) along one axis the ray is in at t, for a node whose children meet at grid
-// line `mid` (the tile's coordinates plus origin); `exists` is false when the far child lies past
-// the tile's edge.
-int maxmip_child(float t, float mid, float origin, float p0, float dp, bool exists) {
-    if (!exists) {
-        return 0;
-    }
-    if (dp == 0.0) {
-        return p0 >= origin + mid ? 1 : 0;
-    }
-    bool past = t >= (origin + mid - p0) / dp;
-    return (past == (dp > 0.0)) ? 1 : 0;
-}
-
 // Where a walk is: the ray p0 + t dp in grid coordinates, and the node it is in.
 struct MaxMipWalk {
     vec2 p0;       // the start, in the first tile's cells [0, size)
@@ -212,9 +176,12 @@ float maxmip_bound(MaxMipWalk w) {
 // Into the child the ray is in at parameter t.
 void maxmip_descend(inout MaxMipWalk w, float t) {
     ivec2 mid = (2 * w.node + 1) << (w.level - 1);
-    w.node = 2 * w.node + ivec2(
-        maxmip_child(t, float(mid.x), float(w.origin.x), w.p0.x, w.dp.x, mid.x < w.size.x),
-        maxmip_child(t, float(mid.y), float(w.origin.y), w.p0.y, w.dp.y, mid.y < w.size.y));
+    vec2 line = vec2(w.origin) + vec2(mid);
+    bvec2 past = greaterThanEqual(vec2(t), (line - w.p0) / w.dp);
+    bvec2 upper = equal(past, greaterThan(w.dp, vec2(0.0)));
+    bvec2 still = greaterThanEqual(w.p0, line);
+    ivec2 child = ivec2(w.dp.x == 0.0 ? still.x : upper.x, w.dp.y == 0.0 ? still.y : upper.y);
+    w.node = 2 * w.node + child * ivec2(lessThan(mid, w.size));
     w.level -= 1;
 }
 
@@ -222,9 +189,17 @@ void maxmip_descend(inout MaxMipWalk w, float t) {
 // and only evaluated at that corner); after a skipped node, up a level when that boundary is also
 // the parent's.
 void maxmip_leave(inout MaxMipWalk w, vec2 exits, bool skipped) {
-    bool parent = exits.x <= exits.y
-        ? maxmip_step(w.node.x, w.origin.x, w.dir.x, w.level, w.size.x)
-        : maxmip_step(w.node.y, w.origin.y, w.dir.y, w.level, w.size.y);
+    bool x_first = exits.x <= exits.y;
+    ivec2 axis = x_first ? ivec2(1, 0) : ivec2(0, 1);
+    ivec2 node = w.node + axis * w.dir;
+    ivec2 last = (w.size - 1) >> w.level;
+    ivec2 over = ivec2(greaterThan(node, last));
+    ivec2 under = ivec2(lessThan(node, ivec2(0)));
+    w.node = node * (1 - over - under) + last * under;
+    w.origin += w.size * (over - under);
+    int moved = x_first ? w.node.x : w.node.y;
+    int dir = x_first ? w.dir.x : w.dir.y;
+    bool parent = (over.x + over.y + under.x + under.y) > 0 || (moved & 1) == (dir > 0 ? 0 : 1);
     if (skipped && parent && w.level < w.top) {
         w.level += 1;
         w.node >>= 1;
@@ -282,11 +257,7 @@ MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
             break;
         }
         t = t_exit;
-        if (exits.x <= exits.y) {
-            maxmip_step(w.node.x, w.origin.x, w.dir.x, 0, w.size.x);
-        } else {
-            maxmip_step(w.node.y, w.origin.y, w.dir.y, 0, w.size.y);
-        }
+        maxmip_leave(w, exits, false);
     }
     return maxmip_hit(hit, uv0, duv, t, c);
 }

@@ -304,6 +304,7 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
                 "layer_texels" => "texels per layer",
                 "maxmip_iterations" => "node visits",
                 "maxmip_cells" => "cells",
+                "maxmip_levels" => "levels",
                 other => other,
             };
             (points.len() > 1).then(|| Series {

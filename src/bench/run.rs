@@ -231,8 +231,10 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
             }
             s
         }
-        // The traversal's iteration cap: how many node visits the exact answer needs; then the
-        // cell walk (maxmip_levels = 1) at caps of 8 to 64 cells, its own series.
+        // The traversal's iteration cap: how many node visits the exact answer needs; the cell
+        // walk (maxmip_levels = 1) at caps of 8 to 64 cells, its own series; and the hierarchy cut
+        // to its lowest 2 to 6 levels at 24 visits (a walk that cannot climb to nodes larger than
+        // the field's features spends no visits descending through them).
         Technique::MaxMip if sweep => {
             let mut s: Vec<_> = [8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 2048.0]
                 .into_iter()
@@ -242,6 +244,12 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                 s.push(point(
                     Some("maxmip_cells"),
                     &[("maxmip_levels", 1.0), ("maxmip_iterations", n)],
+                ));
+            }
+            for levels in [2.0, 3.0, 4.0, 6.0] {
+                s.push(point(
+                    Some("maxmip_levels"),
+                    &[("maxmip_levels", levels), ("maxmip_iterations", 24.0)],
                 ));
             }
             s
