@@ -333,7 +333,7 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
 }
 
 // The error half of issue 9's Pareto target: at each view, the cone configuration that
-// docs/techniques.md ("cone against POM 8-32 at its time") found at POM 8-32's GPU time or less
+// docs/techniques.md ("The new techniques against POM 8-32 at its time") found at POM 8-32's GPU time or less
 // has at most a quarter of POM's mean texel error. The time half is the benchmark's to show
 // (timings are never a test's), at the bench size 160x120 as the docs measured it.
 #[test]
@@ -370,6 +370,50 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         assert!(
             cone <= pom / 4.0,
             "at {view} degrees: cone {cone:.4}, pom {pom:.4}"
+        );
+    }
+    gpu.finish();
+}
+
+// The error half of issue 9's Pareto target for maxmip's cell walk (maxmip_levels = 1): the
+// configurations docs/techniques.md ("The new techniques against POM 8-32 at its time") found at
+// POM 8-32's GPU time or less have at most a quarter of POM's mean texel error, on the sets and
+// views where the walk is the cheapest such configuration. Timings are the benchmark's.
+#[test]
+fn the_fast_cell_walks_have_a_quarter_of_poms_error() {
+    use tmtechs::scene::material::TextureSource;
+    let gpu = Gpu::open();
+    // Set, view, cells.
+    let configurations = [
+        ("bricks", 0.0, 24),
+        ("bricks", 45.0, 64),
+        ("noise", 0.0, 8),
+        ("noise", 45.0, 12),
+        ("noise", 70.0, 16),
+        ("spikes", 0.0, 32),
+        ("terraces", 0.0, 32),
+    ];
+    for (set, view, cells) in configurations {
+        let error_of = |technique: Technique| {
+            let name = format!("bench-cell-walk-{set}-{view}-{}", technique.name());
+            let mut config = small(&name, &[technique], &[view]);
+            (config.width, config.height) = (160, 120);
+            let material = &mut config.scene.materials[0];
+            material.textures = TextureSource::Generated {
+                name: set.to_string(),
+                size: tmtechs::scene::material::GENERATED_SIZE,
+            };
+            material.params.maxmip_levels = 1;
+            material.params.maxmip_iterations = cells;
+            let report = run(&gpu.device, &config).unwrap();
+            mean_error(&report, technique.name(), view, None)
+        };
+        let walk = error_of(Technique::MaxMip);
+        let pom = error_of(Technique::Pom);
+        eprintln!("{set} at {view} deg: cell walk of {cells}: {walk:.4}, pom {pom:.4}");
+        assert!(
+            walk <= pom / 4.0,
+            "{set} at {view} degrees: cell walk {walk:.4}, pom {pom:.4}"
         );
     }
     gpu.finish();
