@@ -332,27 +332,33 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
     gpu.finish();
 }
 
-// The error half of issue 9's Pareto target: at each view, the cone configuration that
-// docs/techniques.md ("The new techniques against POM 8-32 at its time") found at POM 8-32's GPU time or less
-// has at most a quarter of POM's mean texel error. The time half is the benchmark's to show
-// (timings are never a test's), at the bench size 160x120 as the docs measured it.
+// The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's table
+// ("The new techniques against POM 8-32 at its time") on the generated sets have at most a quarter
+// of POM 8-32's mean texel error. The time half is the benchmark's to show (timings are never a
+// test's), at the bench size 160x120 as the docs measured it.
 #[test]
 fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
+    use tmtechs::scene::material::TextureSource;
     let gpu = Gpu::open();
-    // View, cone steps, binary steps, secant steps.
+    // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
-        (0.0, 24, 5, 2),
-        (45.0, 24, 5, 3),
-        (70.0, 24, 5, 0),
-        (80.0, 16, 5, 0),
-        (85.0, 16, 3, 0),
+        ("bricks", 70.0, 24, 5, 0),
+        ("bricks", 80.0, 12, 8, 0),
+        ("bricks", 85.0, 16, 3, 0),
+        ("terraces", 70.0, 16, 5, 0),
+        ("terraces", 80.0, 24, 5, 2),
+        ("terraces", 85.0, 28, 3, 0),
     ];
-    for (view, cone_steps, binary_steps, secant_steps) in configurations {
+    for (set, view, cone_steps, binary_steps, secant_steps) in configurations {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
         let error_of = |technique: Technique, tune: bool| {
-            let name = format!("bench-fast-cone-{view}-{}", technique.name());
+            let name = format!("bench-fast-cone-{set}-{view}-{}", technique.name());
             let mut config = small(&name, &[technique], &[view]);
             (config.width, config.height) = (160, 120);
+            config.scene.materials[0].textures = TextureSource::Generated {
+                name: set.to_string(),
+                size: tmtechs::scene::material::GENERATED_SIZE,
+            };
             if tune {
                 let params = &mut config.scene.materials[0].params;
                 params.cone_steps = cone_steps;
@@ -365,11 +371,11 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         let cone = error_of(Technique::Cone, true);
         let pom = error_of(Technique::Pom, false);
         eprintln!(
-            "{view} deg: cone {cone_steps}+{binary_steps} binary, {secant_steps} secant: {cone:.4}, pom {pom:.4}"
+            "{set} at {view} deg: cone {cone_steps}+{binary_steps} binary, {secant_steps} secant: {cone:.4}, pom {pom:.4}"
         );
         assert!(
             cone <= pom / 4.0,
-            "at {view} degrees: cone {cone:.4}, pom {pom:.4}"
+            "{set} at {view} degrees: cone {cone:.4}, pom {pom:.4}"
         );
     }
     gpu.finish();
@@ -385,13 +391,14 @@ fn the_fast_cell_walks_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cells.
     let configurations = [
-        ("bricks", 0.0, 24),
+        ("bricks", 0.0, 48),
         ("bricks", 45.0, 64),
+        ("terraces", 0.0, 24),
+        ("terraces", 45.0, 64),
+        ("spikes", 0.0, 48),
         ("noise", 0.0, 8),
         ("noise", 45.0, 12),
         ("noise", 70.0, 16),
-        ("spikes", 0.0, 32),
-        ("terraces", 0.0, 32),
     ];
     for (set, view, cells) in configurations {
         let error_of = |technique: Technique| {

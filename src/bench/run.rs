@@ -223,7 +223,13 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     &[("cone_steps", 8.0), ("binary_steps", steps)],
                 ));
             }
-            for (cone, binary) in [(12.0, 8.0), (16.0, 3.0), (24.0, 5.0), (24.0, 8.0)] {
+            for (cone, binary) in [
+                (12.0, 8.0),
+                (16.0, 3.0),
+                (24.0, 5.0),
+                (24.0, 8.0),
+                (28.0, 3.0),
+            ] {
                 s.push(one(&[("cone_steps", cone), ("binary_steps", binary)]));
             }
             for secant in [2.0, 3.0] {
@@ -240,7 +246,7 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                 .into_iter()
                 .map(|n| point(Some("maxmip_iterations"), &[("maxmip_iterations", n)]))
                 .collect();
-            for n in [8.0, 12.0, 16.0, 24.0, 32.0, 48.0, 64.0] {
+            for n in [8.0, 12.0, 16.0, 20.0, 24.0, 32.0, 48.0, 64.0] {
                 s.push(point(
                     Some("maxmip_cells"),
                     &[("maxmip_levels", 1.0), ("maxmip_iterations", n)],

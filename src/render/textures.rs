@@ -9,6 +9,7 @@ use super::{LoadStats, RenderError};
 use crate::scene::convention::Probe;
 use crate::scene::texture::{dimensions, MapKind, TexelFormat, TextureData};
 use crate::scene::texture_set::{load_keys_counted, MapRole, TextureKey};
+use crate::vk::image::require_features;
 use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
 use std::collections::HashMap;
@@ -49,6 +50,13 @@ pub fn upload_texture(
         TexelFormat::Rg16Unorm => (vk::Format::R16G16_UNORM, false),
         TexelFormat::R16UnormChain { .. } => {
             // A full chain computed on the CPU (the max-height hierarchy): uploaded, not blitted.
+            require_features(
+                device,
+                vk::Format::R16_UNORM,
+                vk::FormatFeatureFlags::SAMPLED_IMAGE,
+                &texture.label,
+                "a sampled texture",
+            )?;
             let desc = ImageDesc::texture(
                 texture.width,
                 texture.height,
@@ -61,6 +69,15 @@ pub fn upload_texture(
             return Ok(image);
         }
     };
+    // Every map is sampled bilinearly (the 16-bit height and cone maps too: the oracle's field is
+    // their bilinear interpolation).
+    require_features(
+        device,
+        format,
+        vk::FormatFeatureFlags::SAMPLED_IMAGE | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR,
+        &texture.label,
+        "a bilinearly sampled texture",
+    )?;
     let image = Image::new(
         device,
         &ImageDesc::texture(texture.width, texture.height, format, mips, &texture.label),
@@ -87,19 +104,19 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             (dimensions(colour.as_ref().unwrap_or(mask))?, 4, true)
         }
         TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
-        // One 16-bit ratio per height texel, one level.
+        // The height and a 16-bit ratio per height texel (R16G16), one level.
         TextureKey::ConeMap { height } => {
             let texels = estimate_bytes(height)? / 2;
             let side = (texels as f64).sqrt().ceil() as u32;
-            ((side, side), 2, false)
+            ((side, side), 4, false)
         }
-        // The max-height mips of a height map padded to powers of two, 16-bit.
         // The averaged chain of a height map: its size, 16-bit, with mips.
         TextureKey::HeightMips { height } => {
             let texels = estimate_bytes(height)? / 2;
             let side = (texels as f64).sqrt().ceil() as u32;
             ((side, side), 2, true)
         }
+        // The max-height mips of a height map padded to powers of two, 16-bit.
         TextureKey::HeightBounds { height } => {
             let texels = estimate_bytes(height)? / 2;
             let side = (texels as f64).sqrt().ceil() as u32;

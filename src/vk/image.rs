@@ -82,6 +82,38 @@ impl ImageDesc {
 }
 
 /// Owns a `VkImage`, its memory and a view of all its mips.
+/// Fails with an error naming the image, the format and the missing features unless this
+/// device's optimal tiling of `format` has all of `needed` (Vulkan makes linear filtering of 16-bit
+/// UNORM formats optional: many mobile GPUs lack it), `purpose` saying what needs them.
+pub fn require_features(
+    device: &Device,
+    format: vk::Format,
+    needed: vk::FormatFeatureFlags,
+    name: &str,
+    purpose: &str,
+) -> VkResult<()> {
+    let features = unsafe {
+        device
+            .instance
+            .raw
+            .get_physical_device_format_properties(device.physical.raw, format)
+    };
+    missing_features(features.optimal_tiling_features, needed).map_or(Ok(()), |missing| {
+        Err(VkError::Unsupported(format!(
+            "`{name}`: this device cannot use format {format:?} for {purpose}: it lacks {missing:?}"
+        )))
+    })
+}
+
+/// The features of `needed` that `have` lacks, if any.
+fn missing_features(
+    have: vk::FormatFeatureFlags,
+    needed: vk::FormatFeatureFlags,
+) -> Option<vk::FormatFeatureFlags> {
+    let missing = needed & !have;
+    (!missing.is_empty()).then_some(missing)
+}
+
 pub struct Image {
     device: Arc<Device>,
     pub raw: vk::Image,
@@ -183,21 +215,16 @@ impl Image {
     pub fn upload(&self, commands: &mut Commands, texels: &[u8]) -> VkResult<()> {
         let device = &self.device;
         if self.desc.mip_levels > 1 {
-            let features = unsafe {
-                device
-                    .instance
-                    .raw
-                    .get_physical_device_format_properties(device.physical.raw, self.desc.format)
-            };
             let needed = vk::FormatFeatureFlags::BLIT_SRC
                 | vk::FormatFeatureFlags::BLIT_DST
                 | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR;
-            if !features.optimal_tiling_features.contains(needed) {
-                return Err(VkError::Unsupported(format!(
-                    "format {:?} of `{}` cannot be blitted with linear filtering for mipmaps on this device",
-                    self.desc.format, self.desc.name
-                )));
-            }
+            require_features(
+                device,
+                self.desc.format,
+                needed,
+                &self.desc.name,
+                "its mipmaps",
+            )?;
         }
         let staging = self.staging(texels)?;
         let raw = &device.raw;
@@ -481,5 +508,23 @@ fn mip_extent(w: u32, h: u32, level: u32) -> vk::Offset3D {
         x: (w >> level).max(1) as i32,
         y: (h >> level).max(1) as i32,
         z: 1,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn missing_features_names_only_what_is_missing() {
+        let linear = vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR;
+        let sampled = vk::FormatFeatureFlags::SAMPLED_IMAGE;
+        // A Mali-like R16_UNORM: sampled, not filterable.
+        assert_eq!(missing_features(sampled, sampled | linear), Some(linear));
+        assert_eq!(missing_features(sampled | linear, sampled | linear), None);
+        assert_eq!(
+            missing_features(vk::FormatFeatureFlags::empty(), sampled),
+            Some(sampled)
+        );
     }
 }
