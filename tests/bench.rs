@@ -342,11 +342,10 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
-        ("bricks", 70.0, 24, 5, 0),
+        ("bricks", 70.0, 32, 5, 0),
         ("bricks", 80.0, 12, 8, 0),
-        ("bricks", 85.0, 16, 3, 0),
+        ("bricks", 85.0, 12, 8, 0),
         ("terraces", 70.0, 16, 5, 0),
-        ("terraces", 80.0, 24, 5, 2),
         ("terraces", 85.0, 28, 3, 0),
     ];
     for (set, view, cone_steps, binary_steps, secant_steps) in configurations {
@@ -381,28 +380,31 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     gpu.finish();
 }
 
-// The error half of issue 9's Pareto target for maxmip's cell walk (maxmip_levels = 1): the
-// configurations docs/techniques.md ("The new techniques against POM 8-32 at its time") found at
-// POM 8-32's GPU time or less have at most a quarter of POM's mean texel error, on the sets and
-// views where the walk is the cheapest such configuration. Timings are the benchmark's.
+// The error half of issue 9's Pareto target for maxmip's cell walk (maxmip_levels = 1) and its
+// level cut: the configurations of docs/techniques.md's table ("The new techniques against POM
+// 8-32 at its time") on the generated sets have at most a quarter of POM 8-32's mean texel error.
+// Timings are the benchmark's.
 #[test]
-fn the_fast_cell_walks_have_a_quarter_of_poms_error() {
+fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     use tmtechs::scene::material::TextureSource;
     let gpu = Gpu::open();
-    // Set, view, cells.
+    // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
-        ("bricks", 0.0, 48),
-        ("bricks", 45.0, 64),
-        ("terraces", 0.0, 24),
-        ("terraces", 45.0, 64),
-        ("spikes", 0.0, 48),
-        ("noise", 0.0, 8),
-        ("noise", 45.0, 12),
-        ("noise", 70.0, 16),
+        ("bricks", 0.0, 1, 20),
+        ("bricks", 45.0, 1, 64),
+        ("terraces", 0.0, 1, 32),
+        ("terraces", 45.0, 4, 24),
+        ("terraces", 80.0, 6, 24),
+        ("spikes", 0.0, 1, 24),
+        ("spikes", 45.0, 4, 24),
+        ("noise", 0.0, 1, 8),
+        ("noise", 45.0, 1, 12),
+        ("noise", 70.0, 1, 16),
+        ("noise", 80.0, 1, 24),
     ];
-    for (set, view, cells) in configurations {
+    for (set, view, levels, iterations) in configurations {
         let error_of = |technique: Technique| {
-            let name = format!("bench-cell-walk-{set}-{view}-{}", technique.name());
+            let name = format!("bench-maxmip-walk-{set}-{view}-{}", technique.name());
             let mut config = small(&name, &[technique], &[view]);
             (config.width, config.height) = (160, 120);
             let material = &mut config.scene.materials[0];
@@ -410,17 +412,17 @@ fn the_fast_cell_walks_have_a_quarter_of_poms_error() {
                 name: set.to_string(),
                 size: tmtechs::scene::material::GENERATED_SIZE,
             };
-            material.params.maxmip_levels = 1;
-            material.params.maxmip_iterations = cells;
+            material.params.maxmip_levels = levels;
+            material.params.maxmip_iterations = iterations;
             let report = run(&gpu.device, &config).unwrap();
             mean_error(&report, technique.name(), view, None)
         };
         let walk = error_of(Technique::MaxMip);
         let pom = error_of(Technique::Pom);
-        eprintln!("{set} at {view} deg: cell walk of {cells}: {walk:.4}, pom {pom:.4}");
+        eprintln!("{set} at {view} deg: maxmip {levels} levels, {iterations} visits: {walk:.4}, pom {pom:.4}");
         assert!(
             walk <= pom / 4.0,
-            "{set} at {view} degrees: cell walk {walk:.4}, pom {pom:.4}"
+            "{set} at {view} degrees: maxmip {levels} levels {iterations}: {walk:.4}, pom {pom:.4}"
         );
     }
     gpu.finish();

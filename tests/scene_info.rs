@@ -226,7 +226,7 @@ fn the_height_bounds_are_built_only_for_maxmip_and_shared() {
     assert_eq!(bounds.len(), 1, "{:?}", info.textures);
     let b = bounds[0];
     assert!(b.source.contains("ramp-height"), "{b:?}");
-    assert_eq!(b.format, "R16_UNORM");
+    assert_eq!(b.format, "R16G16B16A16_UNORM");
     assert!(b.mips > 1, "{b:?}");
     let mut users = b.used_as.clone();
     users.sort();

@@ -14,8 +14,8 @@
 // Rule per node: if the ray leaves the node before it gets as deep as the node's bound, skip it, and
 // climb one level when the crossed boundary is also the parent's; otherwise advance t to the bound
 // and descend (at level 0: solve the patch exactly, and on a miss step to the next cell without
-// climbing). Each bound read counts 1 sample, each patch solve 1 (one gather of its four texels,
-// as a bilinear read elsewhere counts 1 for its four).
+// climbing). Each visit reads one texel of the hierarchy and counts 1 sample (at level 0 the
+// texel holds the cell's four corners, as a bilinear read elsewhere counts 1 for its four).
 
 // Iterations one ray may take: material.maxmip_iterations (default 2048). The CPU prototype's worst
 // pixel took 213 reads on thin spikes at 85 degrees; rays that reach the cap return where they are
@@ -61,24 +61,15 @@ float maxmip_first_root(float a, float b, float c) {
     return -1.0;
 }
 
-// The four texels of the cell in one gather, at the corner their centres surround: (cell + 1) /
-// size lies half a texel from every centre, so rounding cannot pick other texels, and the height
-// sampler's repeat wrap supplies the far column and row at the tile's edge. A gather returns the
-// texels unfiltered, exactly what texelFetch would (the GPU's 8-bit filter weights never enter).
-vec4 maxmip_gather(ivec2 cell, ivec2 size) {
-    return textureGather(height_map, (vec2(cell) + 1.0) / vec2(size), 0);
+// A node's least depth, 1 - its highest point: the largest channel of its texel (a bilinear patch
+// peaks at a corner).
+float maxmip_texel_bound(vec4 texel) {
+    return 1.0 - max(max(texel.r, texel.g), max(texel.b, texel.a));
 }
 
-// A cell's least depth, 1 - its highest corner: the bilinear patch peaks at a corner, so this is
-// the level-0 bound (src/scene/maxmip.rs builds level 0 the same way from the same texels).
-float maxmip_cell_bound(vec4 g) {
-    return 1.0 - max(max(g.x, g.y), max(g.z, g.w));
-}
-
-// The patch h = x + y s + z r + w s r from the gathered texels (gather order: (0,1), (1,1),
-// (1,0), (0,0)).
-vec4 maxmip_patch_coefficients(vec4 g) {
-    float h00 = g.w, h10 = g.z, h01 = g.x, h11 = g.y;
+// The patch h = x + y s + z r + w s r from a level-0 texel's corners.
+vec4 maxmip_patch_coefficients(vec4 c) {
+    float h00 = c.r, h10 = c.g, h01 = c.b, h11 = c.a;
     return vec4(h00, h10 - h00, h01 - h00, h11 - h10 - h01 + h00);
 }
 
@@ -168,9 +159,12 @@ vec2 maxmip_exits(MaxMipWalk w) {
     return maxmip_crossing(far_side, w.p0, w.dp);
 }
 
-// The current node's bound: its least depth, 1 - its greatest height.
-float maxmip_bound(MaxMipWalk w) {
-    return 1.0 - texelFetch(height_bounds, w.node, w.level).r;
+// The current node's texel: at level 0 the cell's four corner texels (r: (i, j), g: (i + 1, j),
+// b: (i, j + 1), a: (i + 1, j + 1), repeat wrap included; src/scene/maxmip.rs), above it the
+// node's bound in every channel. One read per visit at any level, unfiltered: exactly the stored
+// texels (the GPU's 8-bit filter weights never enter).
+vec4 maxmip_texel(MaxMipWalk w) {
+    return texelFetch(height_bounds, w.node, w.level);
 }
 
 // Into the child the ray is in at parameter t.
@@ -219,7 +213,7 @@ struct MaxMipCell {
     bool reached;
 };
 
-// Tests the current level-0 cell (its gathered texels `g`) from t to where the ray leaves it.
+// Tests the current level-0 cell (its texel `g`: the four corners) from t to where the ray leaves it.
 MaxMipCell maxmip_meet(MaxMipWalk w, vec4 g, float t, float t_exit) {
     MaxMipCell c;
     c.t_end = min(t_exit, 1.0);
@@ -240,7 +234,7 @@ MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
 
 // The cell walk (maxmip_levels = 1): no hierarchy, the ray steps from cell to cell in the order
 // it crosses them (grid tracing: Musgrave, "Grid tracing: fast ray tracing for height fields",
-// 1988) and meets each cell's patch exactly, one gather per cell. The same answer as the
+// 1988) and meets each cell's patch exactly, one read per cell. The same answer as the
 // hierarchy's walk when neither is capped; it cannot skip open space, but its loop is about half
 // as long (no bound read, no descent or climb), so where the hit is a few cells away (views near
 // the normal, fields with features everywhere such as white noise) it is the cheaper of the two.
@@ -251,7 +245,7 @@ MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
         vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
         hit.samples += 1u;
-        c = maxmip_meet(w, maxmip_gather(w.node, w.size), t, t_exit);
+        c = maxmip_meet(w, maxmip_texel(w), t, t_exit);
         if (c.reached || t_exit >= 1.0) {
             hit.capped = false;
             break;
@@ -276,9 +270,9 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
         vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
-        // At level 0 the cell's four texels give both its bound and its patch: one read.
-        vec4 g = w.level == 0 ? maxmip_gather(w.node, w.size) : vec4(0.0);
-        float bound = w.level == 0 ? maxmip_cell_bound(g) : maxmip_bound(w);
+        // One read: the node's bound, and at level 0 the cell's patch too.
+        vec4 g = maxmip_texel(w);
+        float bound = maxmip_texel_bound(g);
         hit.samples += 1u;
         // The ray leaves the node before it gets as deep as the node's bound: skip it.
         bool skip = bound >= t_exit;
@@ -326,8 +320,8 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
         vec2 exits = maxmip_exits(w);
         float s_exit = min(exits.x, exits.y);
         samples += 1u;
-        vec4 g = w.level == 0 ? maxmip_gather(w.node, w.size) : vec4(0.0);
-        float bound = w.level == 0 ? maxmip_cell_bound(g) : maxmip_bound(w);
+        vec4 g = maxmip_texel(w);
+        float bound = maxmip_texel_bound(g);
         bool skip = bound >= t0 - s - MAXMIP_SHADOW_EPSILON;
         if (!skip) {
             if (w.level > 0) {

@@ -48,24 +48,35 @@ pub fn upload_texture(
         TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
         // A cone map is read bilinearly at mip 0, as the height it carries (cone.glsl).
         TexelFormat::Rg16Unorm => (vk::Format::R16G16_UNORM, false),
-        TexelFormat::R16UnormChain { .. } => {
-            // A full chain computed on the CPU (the max-height hierarchy): uploaded, not blitted.
+        // A full chain computed on the CPU (the averaged height mips, read bilinearly; the
+        // max-height hierarchy, read with texelFetch only): uploaded, not blitted.
+        TexelFormat::R16UnormChain { .. } | TexelFormat::Rgba16UnormChain { .. } => {
+            let (format, needed) = match texture.format {
+                TexelFormat::R16UnormChain { .. } => (
+                    vk::Format::R16_UNORM,
+                    vk::FormatFeatureFlags::SAMPLED_IMAGE
+                        | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR,
+                ),
+                _ => (
+                    vk::Format::R16G16B16A16_UNORM,
+                    vk::FormatFeatureFlags::SAMPLED_IMAGE,
+                ),
+            };
             require_features(
                 device,
-                vk::Format::R16_UNORM,
-                vk::FormatFeatureFlags::SAMPLED_IMAGE,
+                format,
+                needed,
                 &texture.label,
-                "a sampled texture",
+                "a sampled mip chain",
             )?;
-            let desc = ImageDesc::texture(
-                texture.width,
-                texture.height,
-                vk::Format::R16_UNORM,
-                true,
-                &texture.label,
-            );
+            let desc =
+                ImageDesc::texture(texture.width, texture.height, format, true, &texture.label);
             let image = Image::new(device, &desc)?;
-            image.upload_levels(commands, &texture.data, 2)?;
+            image.upload_levels(
+                commands,
+                &texture.data,
+                texture.format.bytes_per_texel() as u64,
+            )?;
             return Ok(image);
         }
     };
@@ -116,16 +127,18 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             let side = (texels as f64).sqrt().ceil() as u32;
             ((side, side), 2, true)
         }
-        // The max-height mips of a height map padded to powers of two, 16-bit.
+        // The max-height mips of a height map padded to powers of two, four 16-bit channels
+        // (level 0: each cell's corners).
         TextureKey::HeightBounds { height } => {
             let texels = estimate_bytes(height)? / 2;
             let side = (texels as f64).sqrt().ceil() as u32;
             let padded = side.next_power_of_two();
-            ((padded, padded), 2, true)
+            ((padded, padded), 8, true)
         }
         TextureKey::Generated { size, role, .. } => {
             let texel = match role {
-                MapRole::Height | MapRole::HeightBounds | MapRole::HeightMips => 2,
+                MapRole::Height | MapRole::HeightMips => 2,
+                MapRole::HeightBounds => 8,
                 MapRole::Specular | MapRole::Ao => 1,
                 MapRole::Colour | MapRole::Normal => 4,
             };

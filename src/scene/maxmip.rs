@@ -12,8 +12,13 @@
 //! power of two per axis with the field's lowest height, which never raises a bound; the traversal
 //! clips every node at the tile's edge (`x = W`, `y = H`), so it never walks into the padding.
 //!
-//! Stored as `R16Unorm` (the bounds are texel values, so exactly representable), a full mip chain of
-//! `next_pow2(W) x next_pow2(H)`, level `k` being `max(1, P >> k)` per axis as Vulkan sizes mips.
+//! Stored as `Rgba16UnormChain` (the bounds are texel values, so exactly representable), a full mip
+//! chain of `next_pow2(W) x next_pow2(H)`, level `k` being `max(1, P >> k)` per axis as Vulkan
+//! sizes mips. A level-0 texel holds its cell's four corner texels (r: `(i, j)`, g: `(i + 1, j)`,
+//! b: `(i, j + 1)`, a: `(i + 1, j + 1)`; their largest is the bound) and a texel above level 0 its
+//! bound in every channel, so the shader reads one texel per visit at any level: the bound is the
+//! largest channel, and at level 0 the channels are the patch. Four times the memory of one
+//! channel, for one read per visit instead of two (the bound, then the cell's texels).
 
 use super::texture::{TexelFormat, TextureData};
 
@@ -26,6 +31,9 @@ pub struct MaxMip {
     pub padded: [u32; 2],
     /// Bounds as raw `u16` heights, per level.
     pub levels: Vec<Vec<u16>>,
+    /// Level 0's cells' corner texels (`(i, j)`, `(i + 1, j)`, `(i, j + 1)`, `(i + 1, j + 1)`,
+    /// wrapped), row-major over the padded size; padding cells hold the lowest height.
+    pub corners: Vec<[u16; 4]>,
 }
 
 impl MaxMip {
@@ -41,20 +49,22 @@ impl MaxMip {
         let (pw, ph) = (padded[0] as usize, padded[1] as usize);
         let lowest = texels.iter().copied().min().unwrap_or(0);
         let at = |i: usize, j: usize| texels[(j % h) * w + i % w];
-        let mut level0 = vec![lowest; pw * ph];
+        let mut corners = vec![[lowest; 4]; pw * ph];
         for j in 0..h {
             for i in 0..w {
-                level0[j * pw + i] = at(i, j)
-                    .max(at(i + 1, j))
-                    .max(at(i, j + 1))
-                    .max(at(i + 1, j + 1));
+                corners[j * pw + i] = [at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)];
             }
         }
+        let level0 = corners
+            .iter()
+            .map(|c| c[0].max(c[1]).max(c[2]).max(c[3]))
+            .collect();
         let levels = reduce_levels(padded, level0, lowest, u16::max);
         MaxMip {
             field: [width, height],
             padded,
             levels,
+            corners,
         }
     }
 
@@ -75,17 +85,21 @@ impl MaxMip {
         f64::from(self.levels[k as usize][(b * w + a) as usize]) / 65535.0
     }
 
-    /// As an `R16UnormChain` texture (every level, level 0 first), for upload.
+    /// As an `Rgba16UnormChain` texture (every level, level 0 first: the corners, then the bounds
+    /// in every channel), for upload.
     pub fn to_texture(&self, label: impl Into<String>) -> TextureData {
+        let above = self.levels[1..].iter().flatten().map(|&b| [b; 4]);
         TextureData {
             width: self.padded[0],
             height: self.padded[1],
-            format: TexelFormat::R16UnormChain {
+            format: TexelFormat::Rgba16UnormChain {
                 levels: self.levels.len() as u32,
             },
             data: self
-                .levels
+                .corners
                 .iter()
+                .copied()
+                .chain(above)
                 .flatten()
                 .flat_map(|t| t.to_le_bytes())
                 .collect(),
@@ -227,6 +241,25 @@ pub(crate) mod tests {
         assert_eq!(mip.levels[0][7], 1000);
         assert_eq!(mip.bound(3, 0, 0), f64::from(1000 + 17) / 65535.0);
         let t = mip.to_texture("test");
-        assert_eq!(t.data.len(), 2 * (32 + 8 + 2 + 1));
+        assert_eq!(t.data.len(), 8 * (32 + 8 + 2 + 1));
+    }
+
+    #[test]
+    fn level_zero_holds_each_cells_corners_and_the_levels_above_their_bound() {
+        let texels: Vec<u16> = (0..4 * 2).map(|k| 100 * k as u16).collect();
+        let mip = MaxMip::build(4, 2, &texels);
+        // Cell (3, 1) wraps onto column 0 and row 0.
+        assert_eq!(mip.corners[4 + 3], [700, 400, 300, 0]);
+        assert_eq!(mip.corners[0], [0, 100, 400, 500]);
+        let t = mip.to_texture("test");
+        let texel = |k: usize| -> Vec<u16> {
+            (0..4)
+                .map(|c| u16::from_le_bytes([t.data[8 * k + 2 * c], t.data[8 * k + 2 * c + 1]]))
+                .collect()
+        };
+        assert_eq!(texel(7), vec![700, 400, 300, 0]);
+        // Level 1 (2 x 1) starts after level 0's 8 texels: node (0, 0) covers cells 0..2 x 0..2.
+        assert_eq!(texel(8), vec![mip.levels[1][0]; 4]);
+        assert_eq!(mip.levels[1][0], 600);
     }
 }

@@ -30,11 +30,15 @@ pub enum TexelFormat {
     /// One 16-bit linear channel, little-endian (heights).
     R16Unorm,
     /// One 16-bit linear channel with a full mip chain of `levels` levels, level 0 first, each
-    /// `max(1, size >> k)` per axis (the max-height hierarchy, `scene::maxmip`).
+    /// `max(1, size >> k)` per axis (the averaged height mips, `scene::height_mips`).
     R16UnormChain { levels: u32 },
     /// Two 16-bit linear channels per texel, little-endian, r first (a cone map: the height and
     /// the cone ratio, `scene::cone`, so that one bilinear read gives both).
     Rg16Unorm,
+    /// Four 16-bit linear channels per texel with a full mip chain, laid out as
+    /// `R16UnormChain` (the max-height hierarchy, `scene::maxmip`: each level-0 texel holds its
+    /// cell's four corner heights, so that one read gives a visit everything it needs).
+    Rgba16UnormChain { levels: u32 },
 }
 
 impl TexelFormat {
@@ -44,6 +48,7 @@ impl TexelFormat {
             TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm | TexelFormat::Rg16Unorm => 4,
             TexelFormat::R16Unorm | TexelFormat::R16UnormChain { .. } => 2,
             TexelFormat::R8Unorm => 1,
+            TexelFormat::Rgba16UnormChain { .. } => 8,
         }
     }
 }

@@ -353,7 +353,7 @@ fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_
     let bounds = loaded[1].as_ref().unwrap();
     // 48 pads to 64: 7 levels, 64x64 down to 1x1.
     assert_eq!((bounds.width, bounds.height), (64, 64));
-    assert_eq!(bounds.format, TexelFormat::R16UnormChain { levels: 7 });
+    assert_eq!(bounds.format, TexelFormat::Rgba16UnormChain { levels: 7 });
     // Alone (its height map not loaded beside it) it loads the map itself; padded past the
     // device's limit it is an error that says so.
     assert!(load_keys(&keys[1..], 4096)[0].is_ok());
