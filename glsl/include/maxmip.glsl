@@ -213,7 +213,8 @@ struct MaxMipCell {
     bool reached;
 };
 
-// Tests the current level-0 cell (its texel `g`: the four corners) from t to where the ray leaves it.
+// Tests the current level-0 cell (its texel `g`, the four corners) from t to where the ray leaves
+// it.
 MaxMipCell maxmip_meet(MaxMipWalk w, vec4 g, float t, float t_exit) {
     MaxMipCell c;
     c.t_end = min(t_exit, 1.0);
@@ -235,9 +236,9 @@ MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
 // The cell walk (maxmip_levels = 1): no hierarchy, the ray steps from cell to cell in the order
 // it crosses them (grid tracing: Musgrave, "Grid tracing: fast ray tracing for height fields",
 // 1988) and meets each cell's patch exactly, one read per cell. The same answer as the
-// hierarchy's walk when neither is capped; it cannot skip open space, but its loop is about half
-// as long (no bound read, no descent or climb), so where the hit is a few cells away (views near
-// the normal, fields with features everywhere such as white noise) it is the cheaper of the two.
+// hierarchy's walk when neither is capped; it cannot skip open space, but its loop is shorter (no
+// bound test, descent or climb), so where the hit is a few cells away (views near the normal,
+// fields with features everywhere such as white noise) it is the cheaper of the two.
 MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);

@@ -212,7 +212,7 @@ pub struct MaterialParams {
     /// The cap of maxmip's traversal loops (its trace and its shadow march), in node visits.
     pub maxmip_iterations: u32,
     /// The hierarchy levels maxmip's walk uses, from level 0 up (more than the map has = all);
-    /// 1 is the cell walk, which reads no bound (`glsl/include/maxmip.glsl`, `maxmip_cells`).
+    /// 1 is the cell walk, over level 0 only (`glsl/include/maxmip.glsl`, `maxmip_cells`).
     pub maxmip_levels: u32,
     pub self_shadow: bool,
     /// 0 = no shadow, 1 = full shadow.

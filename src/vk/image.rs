@@ -81,7 +81,6 @@ impl ImageDesc {
     }
 }
 
-/// Owns a `VkImage`, its memory and a view of all its mips.
 /// Fails with an error naming the image, the format and the missing features unless this
 /// device's optimal tiling of `format` has all of `needed` (Vulkan makes linear filtering of 16-bit
 /// UNORM formats optional: many mobile GPUs lack it), `purpose` saying what needs them.
@@ -114,6 +113,7 @@ fn missing_features(
     (!missing.is_empty()).then_some(missing)
 }
 
+/// Owns a `VkImage`, its memory and a view of all its mips.
 pub struct Image {
     device: Arc<Device>,
     pub raw: vk::Image,
