@@ -290,7 +290,8 @@ fn widen(uv: &[[f32; 2]]) -> Vec<Option<[f64; 2]>> {
 // uv at height 0, a few float roundings off the exact start) lands on them too, and maxmip agrees
 // with that search everywhere. Rounding the exact start to f32 once moves no pixel over one texel,
 // so what is left is the interpolation, which no shader controls. This holds maxmip to the target
-// against the exact search from its own start, and prints the split (docs/techniques.md, maxmip).
+// against the exact search from its own start, and prints the split (docs/techniques.md, maxmip);
+// its cell walk (maxmip_levels 1, with cells enough for any hit) is held to the same.
 #[test]
 fn maxmip_is_exact_from_the_rasterizers_start() {
     let gpu = Gpu::open();
@@ -330,6 +331,19 @@ fn maxmip_is_exact_from_the_rasterizers_start() {
             let from_start = plane.exact_from(&scene.camera, w, h, &starts);
             let size = plane.texture_size;
             let own = compare_answers(&maxmip, &from_start, size);
+            // The cell walk, given cells enough to reach any hit, finds the same answers.
+            let mut walk = scene.clone();
+            walk.materials[0].params.maxmip_levels = 1;
+            walk.materials[0].params.maxmip_iterations = 4096;
+            let cells = widen(&draw_uv(&gpu, Technique::MaxMip, &walk, w, h));
+            let walked = compare_answers(&cells, &from_start, size);
+            assert!(
+                walked.0 <= 0.02 && walked.1 <= 0.0005,
+                "{set} at {view} deg: the cell walk {:.4} texels from the exact search from its \
+                 start, {:.3}% of pixels over one texel",
+                walked.0,
+                100.0 * walked.1
+            );
             let show = |(m, o): (f64, f64)| format!("{m:.4} / {:.3}%", 100.0 * o);
             eprintln!(
                 "| {set} | {view} | {} | {} | {} |",
