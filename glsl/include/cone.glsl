@@ -27,6 +27,8 @@ struct ConeHit {
 // bilinear read of the cone map, whose r is the height map's texel, so the depth is depth_at's.
 vec2 cone_at(vec2 uv) {
     height_samples += 1u;
+    // `texture`, not `textureLod(.., 0.0)`: the same texels (the map has one level), but llvmpipe's
+    // explicit-LOD path made cone 14 to 24% slower (session 5, alternating bench runs).
     vec2 hr = texture(height_bounds, uv).rg;
     return vec2(1.0 - hr.r, hr.g * CONE_MAX_RATIO);
 }
