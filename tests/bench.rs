@@ -30,6 +30,18 @@ fn small(name: &str, techniques: &[Technique], views: &[f64]) -> BenchConfig {
     }
 }
 
+/// One technique at one view on a generated set, at the bench size 160x120 the docs' Pareto table
+/// was measured at.
+fn at_bench_size_on(set: &str, name: &str, technique: Technique, view: f64) -> BenchConfig {
+    let mut config = small(name, &[technique], &[view]);
+    (config.width, config.height) = (160, 120);
+    config.scene.materials[0].textures = tmtechs::scene::material::TextureSource::Generated {
+        name: set.to_string(),
+        size: tmtechs::scene::material::GENERATED_SIZE,
+    };
+    config
+}
+
 fn mean_error(report: &BenchReport, technique: &str, view: f64, max_layers: Option<f64>) -> f64 {
     report
         .results
@@ -338,7 +350,6 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
 // test's), at the bench size 160x120 as the docs measured it.
 #[test]
 fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
-    use tmtechs::scene::material::TextureSource;
     let gpu = Gpu::open();
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
@@ -352,12 +363,7 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
         let error_of = |technique: Technique, tune: bool| {
             let name = format!("bench-fast-cone-{set}-{view}-{}", technique.name());
-            let mut config = small(&name, &[technique], &[view]);
-            (config.width, config.height) = (160, 120);
-            config.scene.materials[0].textures = TextureSource::Generated {
-                name: set.to_string(),
-                size: tmtechs::scene::material::GENERATED_SIZE,
-            };
+            let mut config = at_bench_size_on(set, &name, technique, view);
             if tune {
                 let params = &mut config.scene.materials[0].params;
                 params.cone_steps = cone_steps;
@@ -386,7 +392,6 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
 // Timings are the benchmark's.
 #[test]
 fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
-    use tmtechs::scene::material::TextureSource;
     let gpu = Gpu::open();
     // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
@@ -405,13 +410,8 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     for (set, view, levels, iterations) in configurations {
         let error_of = |technique: Technique| {
             let name = format!("bench-maxmip-walk-{set}-{view}-{}", technique.name());
-            let mut config = small(&name, &[technique], &[view]);
-            (config.width, config.height) = (160, 120);
+            let mut config = at_bench_size_on(set, &name, technique, view);
             let material = &mut config.scene.materials[0];
-            material.textures = TextureSource::Generated {
-                name: set.to_string(),
-                size: tmtechs::scene::material::GENERATED_SIZE,
-            };
             material.params.maxmip_levels = levels;
             material.params.maxmip_iterations = iterations;
             let report = run(&gpu.device, &config).unwrap();

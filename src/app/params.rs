@@ -5,7 +5,7 @@
 
 use crate::permutation::Technique;
 use crate::scene::light::Light;
-use crate::scene::material::Material;
+use crate::scene::material::{Material, MAX_MAXMIP_ITERATIONS, MAX_MAXMIP_LEVELS};
 use crate::scene::overrides;
 use crate::scene::Scene;
 
@@ -272,14 +272,20 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
     param(
         "maxmip iterations",
         "maxmip_iterations",
-        Kind::Whole { min: 1, max: 4096 },
+        Kind::Whole {
+            min: 1,
+            max: MAX_MAXMIP_ITERATIONS,
+        },
         |m| m.params.maxmip_iterations as f32,
         only_maxmip,
     ),
     param(
         "maxmip levels",
         "maxmip_levels",
-        Kind::Whole { min: 1, max: 16 },
+        Kind::Whole {
+            min: 1,
+            max: MAX_MAXMIP_LEVELS,
+        },
         |m| m.params.maxmip_levels as f32,
         only_maxmip,
     ),

@@ -41,59 +41,58 @@ pub fn upload_texture(
     commands: &mut Commands,
     texture: &TextureData,
 ) -> VkResult<Image> {
-    let (format, mips) = match texture.format {
-        TexelFormat::Rgba8Srgb => (vk::Format::R8G8B8A8_SRGB, true),
-        TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, true),
-        TexelFormat::R8Unorm => (vk::Format::R8_UNORM, true),
-        TexelFormat::R16Unorm => (vk::Format::R16_UNORM, false),
+    /// Where the image's levels come from.
+    #[derive(PartialEq)]
+    enum Levels {
+        One,
+        /// Blitted from level 0 on the GPU.
+        Blitted,
+        /// A full chain computed on the CPU, uploaded as it is.
+        Uploaded,
+    }
+    // Format, levels, and whether it is sampled bilinearly: every map is, the 16-bit height and
+    // cone maps too (the oracle's field is their bilinear interpolation); the max-height
+    // hierarchy is read with texelFetch only.
+    let (format, levels, filtered) = match texture.format {
+        TexelFormat::Rgba8Srgb => (vk::Format::R8G8B8A8_SRGB, Levels::Blitted, true),
+        TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, Levels::Blitted, true),
+        TexelFormat::R8Unorm => (vk::Format::R8_UNORM, Levels::Blitted, true),
+        TexelFormat::R16Unorm => (vk::Format::R16_UNORM, Levels::One, true),
         // A cone map is read bilinearly at mip 0, as the height it carries (cone.glsl).
-        TexelFormat::Rg16Unorm => (vk::Format::R16G16_UNORM, false),
-        // A full chain computed on the CPU (the averaged height mips, read bilinearly; the
-        // max-height hierarchy, read with texelFetch only): uploaded, not blitted.
-        TexelFormat::R16UnormChain { .. } | TexelFormat::Rgba16UnormChain { .. } => {
-            let (format, needed) = match texture.format {
-                TexelFormat::R16UnormChain { .. } => (
-                    vk::Format::R16_UNORM,
-                    vk::FormatFeatureFlags::SAMPLED_IMAGE
-                        | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR,
-                ),
-                _ => (
-                    vk::Format::R16G16B16A16_UNORM,
-                    vk::FormatFeatureFlags::SAMPLED_IMAGE,
-                ),
-            };
-            require_features(
-                device,
-                format,
-                needed,
-                &texture.label,
-                "a sampled mip chain",
-            )?;
-            let desc =
-                ImageDesc::texture(texture.width, texture.height, format, true, &texture.label);
-            let image = Image::new(device, &desc)?;
-            image.upload_levels(
-                commands,
-                &texture.data,
-                texture.format.bytes_per_texel() as u64,
-            )?;
-            return Ok(image);
+        TexelFormat::Rg16Unorm => (vk::Format::R16G16_UNORM, Levels::One, true),
+        // The averaged height mips.
+        TexelFormat::R16UnormChain { .. } => (vk::Format::R16_UNORM, Levels::Uploaded, true),
+        TexelFormat::Rgba16UnormChain { .. } => {
+            (vk::Format::R16G16B16A16_UNORM, Levels::Uploaded, false)
         }
     };
-    // Every map is sampled bilinearly (the 16-bit height and cone maps too: the oracle's field is
-    // their bilinear interpolation).
-    require_features(
-        device,
-        format,
-        vk::FormatFeatureFlags::SAMPLED_IMAGE | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR,
-        &texture.label,
-        "a bilinearly sampled texture",
-    )?;
+    let needed = if filtered {
+        vk::FormatFeatureFlags::SAMPLED_IMAGE | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
+    } else {
+        vk::FormatFeatureFlags::SAMPLED_IMAGE
+    };
+    let purpose = if filtered {
+        "a bilinearly sampled texture"
+    } else {
+        "a sampled texture"
+    };
+    require_features(device, format, needed, &texture.label, purpose)?;
     let image = Image::new(
         device,
-        &ImageDesc::texture(texture.width, texture.height, format, mips, &texture.label),
+        &ImageDesc::texture(
+            texture.width,
+            texture.height,
+            format,
+            levels != Levels::One,
+            &texture.label,
+        ),
     )?;
-    image.upload(commands, &texture.data)?;
+    if levels == Levels::Uploaded {
+        let texel_bytes = texture.format.bytes_per_texel() as u64;
+        image.upload_levels(commands, &texture.data, texel_bytes)?;
+    } else {
+        image.upload(commands, &texture.data)?;
+    }
     Ok(image)
 }
 

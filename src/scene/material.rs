@@ -340,43 +340,25 @@ impl MaterialParams {
                 ),
             ));
         }
-        for (name, steps) in [
-            ("binary_steps", self.binary_steps),
-            ("secant_steps", self.secant_steps),
-        ] {
-            if steps > 32 {
+        let whole: [(&str, u32, u32, u32); 5] = [
+            ("binary_steps", self.binary_steps, 0, 32),
+            ("secant_steps", self.secant_steps, 0, 32),
+            ("cone_steps", self.cone_steps, 0, MAX_CONE_STEPS),
+            (
+                "maxmip_iterations",
+                self.maxmip_iterations,
+                1,
+                MAX_MAXMIP_ITERATIONS,
+            ),
+            ("maxmip_levels", self.maxmip_levels, 1, MAX_MAXMIP_LEVELS),
+        ];
+        for (name, value, lo, hi) in whole {
+            if !(lo..=hi).contains(&value) {
                 return Err(FieldError::new(
                     name,
-                    format!("{name} = {steps} is outside [0, 32]"),
+                    format!("{name} = {value} is outside [{lo}, {hi}]"),
                 ));
             }
-        }
-        if self.cone_steps > MAX_CONE_STEPS {
-            return Err(FieldError::new(
-                "cone_steps",
-                format!(
-                    "cone_steps = {} is outside [0, {MAX_CONE_STEPS}]",
-                    self.cone_steps
-                ),
-            ));
-        }
-        if !(1..=MAX_MAXMIP_ITERATIONS).contains(&self.maxmip_iterations) {
-            return Err(FieldError::new(
-                "maxmip_iterations",
-                format!(
-                    "maxmip_iterations = {} is outside [1, {MAX_MAXMIP_ITERATIONS}]",
-                    self.maxmip_iterations
-                ),
-            ));
-        }
-        if !(1..=MAX_MAXMIP_LEVELS).contains(&self.maxmip_levels) {
-            return Err(FieldError::new(
-                "maxmip_levels",
-                format!(
-                    "maxmip_levels = {} is outside [1, {MAX_MAXMIP_LEVELS}]",
-                    self.maxmip_levels
-                ),
-            ));
         }
         if self.min_layers > self.max_layers {
             return Err(FieldError::new(
