@@ -345,7 +345,8 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
 }
 
 // The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's table
-// ("The new techniques against POM 8-32 at its time") on the generated sets have at most a quarter
+// ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not
+// (bricks at 85 degrees), have at most a quarter
 // of POM 8-32's mean texel error. The time half is the benchmark's to show (timings are never a
 // test's), at the bench size 160x120 as the docs measured it.
 #[test]
@@ -353,10 +354,11 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
-        ("bricks", 70.0, 32, 5, 0),
-        ("bricks", 80.0, 12, 8, 0),
-        ("bricks", 85.0, 12, 8, 0),
-        ("terraces", 70.0, 16, 5, 0),
+        ("bricks", 70.0, 24, 5, 0),
+        ("bricks", 80.0, 12, 6, 0),
+        ("bricks", 85.0, 10, 8, 0),
+        ("terraces", 70.0, 20, 5, 1),
+        ("terraces", 80.0, 24, 5, 2),
         ("terraces", 85.0, 28, 3, 0),
     ];
     for (set, view, cone_steps, binary_steps, secant_steps) in configurations {
@@ -386,26 +388,29 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     gpu.finish();
 }
 
-// The error half of issue 9's Pareto target for maxmip's cell walk (maxmip_levels = 1) and its
-// level cut: the configurations of docs/techniques.md's table ("The new techniques against POM
-// 8-32 at its time") on the generated sets have at most a quarter of POM 8-32's mean texel error.
-// Timings are the benchmark's.
+// The error half of issue 9's Pareto target for maxmip, its cell walk (maxmip_levels = 1) and its
+// level cut: every maxmip configuration of docs/techniques.md's table ("The new techniques against
+// POM 8-32 at its time") on the generated sets, met on time or not, has at most a quarter of POM
+// 8-32's mean texel error. Timings are the benchmark's.
 #[test]
 fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
-        ("bricks", 0.0, 1, 20),
+        ("bricks", 0.0, 1, 48),
         ("bricks", 45.0, 1, 64),
-        ("terraces", 0.0, 1, 32),
-        ("terraces", 45.0, 4, 24),
-        ("terraces", 80.0, 6, 24),
-        ("spikes", 0.0, 1, 24),
-        ("spikes", 45.0, 4, 24),
+        ("terraces", 0.0, 1, 24),
+        ("terraces", 45.0, 4, 32),
+        ("spikes", 0.0, 1, 64),
+        ("spikes", 45.0, 3, 24),
+        ("spikes", 70.0, 4, 32),
+        ("spikes", 80.0, 8, 48),
+        ("spikes", 85.0, 16, 64),
         ("noise", 0.0, 1, 8),
         ("noise", 45.0, 1, 12),
         ("noise", 70.0, 1, 16),
         ("noise", 80.0, 1, 24),
+        ("noise", 85.0, 1, 28),
     ];
     for (set, view, levels, iterations) in configurations {
         let error_of = |technique: Technique| {

@@ -209,9 +209,9 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
             s
         }
         // The cone steps at the default 5 binary steps, then the binary steps at 8 cone steps;
-        // and, as single points, the configurations that reach a quarter of POM 8-32's error at
-        // its time or less on the bench scene (docs/techniques.md, cone): more cone steps with a
-        // short binary or secant search after them.
+        // and, as single points, the configurations near a quarter of POM 8-32's error at its time
+        // on the five sets of docs/techniques.md ("The new techniques against POM 8-32 at its
+        // time"): 10 to 28 cone steps with a short binary search, or secant steps, after them.
         Technique::Cone if sweep => {
             let mut s: Vec<_> = [2.0, 4.0, 8.0, 16.0, 32.0, 64.0]
                 .into_iter()
@@ -223,24 +223,41 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     &[("cone_steps", 8.0), ("binary_steps", steps)],
                 ));
             }
-            for (cone, binary) in [
-                (12.0, 8.0),
-                (16.0, 3.0),
-                (24.0, 5.0),
-                (24.0, 8.0),
-                (28.0, 3.0),
-            ] {
-                s.push(one(&[("cone_steps", cone), ("binary_steps", binary)]));
-            }
-            for secant in [2.0, 3.0] {
-                s.push(one(&[("cone_steps", 24.0), ("secant_steps", secant)]));
+            // (cone steps, binary steps, secant steps); secant steps replace the binary search.
+            let singles = [
+                (12.0, 8.0, 0.0),
+                (16.0, 3.0, 0.0),
+                (24.0, 5.0, 0.0),
+                (24.0, 8.0, 0.0),
+                (28.0, 3.0, 0.0),
+                (24.0, 0.0, 2.0),
+                (24.0, 0.0, 3.0),
+                (12.0, 0.0, 2.0),
+                (16.0, 0.0, 2.0),
+                (20.0, 0.0, 2.0),
+                (16.0, 0.0, 1.0),
+                (20.0, 0.0, 1.0),
+                (10.0, 8.0, 0.0),
+                (12.0, 6.0, 0.0),
+                (10.0, 6.0, 0.0),
+                (14.0, 6.0, 0.0),
+                (20.0, 3.0, 0.0),
+                (11.0, 7.0, 0.0),
+            ];
+            for (cone, binary, secant) in singles {
+                s.push(if secant > 0.0 {
+                    one(&[("cone_steps", cone), ("secant_steps", secant)])
+                } else {
+                    one(&[("cone_steps", cone), ("binary_steps", binary)])
+                });
             }
             s
         }
         // The traversal's iteration cap: how many node visits the exact answer needs; the cell
-        // walk (maxmip_levels = 1) at caps of 8 to 64 cells, its own series; and the hierarchy cut
+        // walk (maxmip_levels = 1) at caps of 8 to 64 cells, its own series; the hierarchy cut
         // to its lowest 2 to 6 levels at 24 visits (a walk that cannot climb to nodes larger than
-        // the field's features spends no visits descending through them).
+        // the field's features spends no visits descending through them); and single points near
+        // the frontier on the five sets.
         Technique::MaxMip if sweep => {
             let mut s: Vec<_> = [8.0, 16.0, 32.0, 64.0, 128.0, 256.0, 2048.0]
                 .into_iter()
@@ -257,6 +274,25 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     Some("maxmip_levels"),
                     &[("maxmip_levels", levels), ("maxmip_iterations", 24.0)],
                 ));
+            }
+            // Single points near the frontier (as the cone's): (levels, visits); 16 is the whole
+            // hierarchy, 1 the cell walk.
+            let singles = [
+                (16.0, 24.0),
+                (16.0, 28.0),
+                (1.0, 28.0),
+                (6.0, 16.0),
+                (6.0, 20.0),
+                (6.0, 28.0),
+                (6.0, 32.0),
+                (5.0, 20.0),
+                (5.0, 24.0),
+                (8.0, 32.0),
+                (8.0, 48.0),
+                (4.0, 32.0),
+            ];
+            for (levels, n) in singles {
+                s.push(one(&[("maxmip_levels", levels), ("maxmip_iterations", n)]));
             }
             s
         }
