@@ -346,9 +346,9 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
 
 // The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's table
 // ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not
-// (bricks at 85 degrees), have at most a quarter
-// of POM 8-32's mean texel error. The time half is the benchmark's to show (timings are never a
-// test's), at the bench size 160x120 as the docs measured it.
+// (bricks at 85 degrees), have at most a quarter of POM 8-32's mean texel error. The time half is
+// the benchmark's to show (timings are never a test's), at the bench size 160x120 as the docs
+// measured it.
 #[test]
 fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();

@@ -275,8 +275,8 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     &[("maxmip_levels", levels), ("maxmip_iterations", 24.0)],
                 ));
             }
-            // Single points near the frontier (as the cone's): (levels, visits); 16 is the whole
-            // hierarchy, 1 the cell walk.
+            // Single points near the frontier, as the cone's: (levels, visits), 16 levels being
+            // the whole hierarchy and 1 the cell walk.
             let singles = [
                 (16.0, 24.0),
                 (16.0, 28.0),
