@@ -30,10 +30,10 @@ fn small(name: &str, techniques: &[Technique], views: &[f64]) -> BenchConfig {
     }
 }
 
-/// One technique at one view on a generated set, at the bench size 160x120 the docs' Pareto table
+/// Techniques at one view on a generated set, at the bench size 160x120 the docs' Pareto table
 /// was measured at.
-fn at_bench_size_on(set: &str, name: &str, technique: Technique, view: f64) -> BenchConfig {
-    let mut config = small(name, &[technique], &[view]);
+fn at_bench_size_on(set: &str, name: &str, techniques: &[Technique], view: f64) -> BenchConfig {
+    let mut config = small(name, techniques, &[view]);
     (config.width, config.height) = (160, 120);
     config.scene.materials[0].textures = tmtechs::scene::material::TextureSource::Generated {
         name: set.to_string(),
@@ -365,7 +365,7 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
         let error_of = |technique: Technique, tune: bool| {
             let name = format!("bench-fast-cone-{set}-{view}-{}", technique.name());
-            let mut config = at_bench_size_on(set, &name, technique, view);
+            let mut config = at_bench_size_on(set, &name, &[technique], view);
             if tune {
                 let params = &mut config.scene.materials[0].params;
                 params.cone_steps = cone_steps;
@@ -413,17 +413,15 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
         ("noise", 85.0, 1, 28),
     ];
     for (set, view, levels, iterations) in configurations {
-        let error_of = |technique: Technique| {
-            let name = format!("bench-maxmip-walk-{set}-{view}-{}", technique.name());
-            let mut config = at_bench_size_on(set, &name, technique, view);
-            let material = &mut config.scene.materials[0];
-            material.params.maxmip_levels = levels;
-            material.params.maxmip_iterations = iterations;
-            let report = run(&gpu.device, &config).unwrap();
-            mean_error(&report, technique.name(), view, None)
-        };
-        let walk = error_of(Technique::MaxMip);
-        let pom = error_of(Technique::Pom);
+        // One run of both: the two parameters are maxmip's alone, so POM runs at its defaults.
+        let name = format!("bench-maxmip-walk-{set}-{view}");
+        let mut config = at_bench_size_on(set, &name, &[Technique::MaxMip, Technique::Pom], view);
+        let material = &mut config.scene.materials[0];
+        material.params.maxmip_levels = levels;
+        material.params.maxmip_iterations = iterations;
+        let report = run(&gpu.device, &config).unwrap();
+        let walk = mean_error(&report, Technique::MaxMip.name(), view, None);
+        let pom = mean_error(&report, Technique::Pom.name(), view, None);
         eprintln!("{set} at {view} deg: maxmip {levels} levels, {iterations} visits: {walk:.4}, pom {pom:.4}");
         assert!(
             walk <= pom / 4.0,

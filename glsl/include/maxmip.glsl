@@ -238,7 +238,9 @@ MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
 // 1988) and meets each cell's patch exactly, one read per cell. The same answer as the
 // hierarchy's walk when neither is capped; it cannot skip open space, but its loop is shorter (no
 // bound test, descent or climb), so where the hit is a few cells away (views near the normal,
-// fields with features everywhere such as white noise) it is the cheaper of the two.
+// fields with features everywhere such as white noise) it is the cheaper of the two. A loop of its
+// own, not maxmip_trace's with the top at level 0: that was 2 to 16% slower at 32 cells on the
+// bench scene (medians of six alternating runs, session 6).
 MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);

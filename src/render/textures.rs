@@ -66,15 +66,14 @@ pub fn upload_texture(
             (vk::Format::R16G16B16A16_UNORM, Levels::Uploaded, false)
         }
     };
-    let needed = if filtered {
-        vk::FormatFeatureFlags::SAMPLED_IMAGE | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR
+    let sampled = vk::FormatFeatureFlags::SAMPLED_IMAGE;
+    let (needed, purpose) = if filtered {
+        (
+            sampled | vk::FormatFeatureFlags::SAMPLED_IMAGE_FILTER_LINEAR,
+            "a bilinearly sampled texture",
+        )
     } else {
-        vk::FormatFeatureFlags::SAMPLED_IMAGE
-    };
-    let purpose = if filtered {
-        "a bilinearly sampled texture"
-    } else {
-        "a sampled texture"
+        (sampled, "a sampled texture")
     };
     require_features(device, format, needed, &texture.label, purpose)?;
     let image = Image::new(
