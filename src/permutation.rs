@@ -263,6 +263,12 @@ pub struct PermutationKey {
     /// not a uniform flag: a shader that writes gl_FragDepth at all loses early depth testing, so
     /// the default pipelines must not contain the write.
     pub depth_offset: bool,
+    /// The layered searches read the height map's averaged mip chain at one LOD per pixel
+    /// (`mip_lod`; supports_lod_fade techniques only). An axis, not a uniform flag: as a flag the
+    /// choice between the two maps is a test in every read, and llvmpipe ran both reads for every
+    /// pixel with the flag off (POM 8-32 took 1.78 times normal mapping's GPU time on the bench's
+    /// bricks at 0 degrees with the test, 1.58 without; docs/techniques.md).
+    pub mip_lod: bool,
 }
 
 impl PermutationKey {
@@ -276,6 +282,7 @@ impl PermutationKey {
             alpha_test: false,
             measure: false,
             depth_offset: false,
+            mip_lod: false,
         }
     }
 
@@ -288,6 +295,7 @@ impl PermutationKey {
         (!self.self_shadow || self.technique.supports_self_shadow())
             && (!self.alpha_test || self.technique.supports_alpha_test())
             && (!self.depth_offset || (self.technique.supports_depth_offset() && !self.measure))
+            && (!self.mip_lod || self.technique.supports_lod_fade())
     }
 
     /// Every valid key, in a stable order (the order of the generated table).
@@ -300,17 +308,20 @@ impl PermutationKey {
                         for alpha_test in [false, true] {
                             for measure in [false, true] {
                                 for depth_offset in [false, true] {
-                                    let key = PermutationKey {
-                                        technique,
-                                        self_shadow,
-                                        specular_map,
-                                        ao_map,
-                                        alpha_test,
-                                        measure,
-                                        depth_offset,
-                                    };
-                                    if key.is_valid() {
-                                        keys.push(key);
+                                    for mip_lod in [false, true] {
+                                        let key = PermutationKey {
+                                            technique,
+                                            self_shadow,
+                                            specular_map,
+                                            ao_map,
+                                            alpha_test,
+                                            measure,
+                                            depth_offset,
+                                            mip_lod,
+                                        };
+                                        if key.is_valid() {
+                                            keys.push(key);
+                                        }
                                     }
                                 }
                             }
@@ -343,6 +354,9 @@ impl PermutationKey {
         if self.depth_offset {
             defines.push("DEPTH_OFFSET");
         }
+        if self.mip_lod {
+            defines.push("MIP_LOD");
+        }
         defines
     }
 
@@ -356,6 +370,7 @@ impl PermutationKey {
             (self.alpha_test, "+alpha"),
             (self.measure, "+measure"),
             (self.depth_offset, "+depth"),
+            (self.mip_lod, "+mip"),
         ] {
             if on {
                 label.push_str(part);

@@ -18,10 +18,12 @@ fn table_holds_exactly_the_valid_keys() {
     // reference) x spec x AO x measure, an alpha-test variant of each for all but the reference,
     // and a self-shadow variant (with and without the alpha test) only for the three layered
     // searches, maxmip and cone; then a depth-offset variant of every unmeasured key of parallax,
-    // the three layered searches, maxmip and cone (6 x 2 x 4, and the 4 x 2 x 4 self-shadowed ones).
+    // the three layered searches, maxmip and cone (6 x 2 x 4, and the 4 x 2 x 4 self-shadowed ones);
+    // then a mip_lod variant of every key of parallax and the three layered searches (parallax:
+    // 2 x 8 and its 2 x 4 depth-offset keys; each layered search: 4 x 8 and its 4 x 4).
     assert_eq!(
         table.len(),
-        (11 + 10) * 8 + 4 * 2 * 8 + 6 * 2 * 4 + 4 * 2 * 4
+        (11 + 10) * 8 + 4 * 2 * 8 + 6 * 2 * 4 + 4 * 2 * 4 + (2 * 8 + 2 * 4) + 3 * (4 * 8 + 4 * 4)
     );
     for key in &table {
         assert!(
@@ -41,6 +43,17 @@ fn table_holds_exactly_the_valid_keys() {
         );
         assert!(
             !key.depth_offset || (key.technique.supports_depth_offset() && !key.measure),
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.mip_lod
+                || matches!(
+                    key.technique,
+                    Technique::Parallax
+                        | Technique::SteepParallax
+                        | Technique::Relief
+                        | Technique::Pom
+                ),
             "invalid key {key:?} compiled"
         );
     }

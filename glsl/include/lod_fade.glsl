@@ -10,11 +10,12 @@
 // `fade_end`; past it the search is skipped and the pixel is normal mapping's.
 
 // What `begin_search` decided for this pixel: the fade (1 = the whole effect), the height scale
-// the searches use (the material's times the fade), the LOD of their reads (< 0: the height map at
-// mip 0, as the thesis).
+// the searches use (the material's times the fade), the LOD of their reads from the mip chain
+// (MIP_LOD, the permutation of `mip_lod`; without it they read the height map at mip 0, as the
+// thesis, and this stays 0).
 float search_fade = 1.0;
 float search_height_scale = 0.0;
-float search_lod = -1.0;
+float search_lod = 0.0;
 
 // Decides the above for the fragment at `uv` (the interpolated one) and `world_pos`. `options`:
 // whether this technique takes them (supports_lod_fade in src/permutation.rs); without, the
@@ -26,12 +27,12 @@ void begin_search(vec2 uv, vec3 world_pos, bool options) {
     if (!options) {
         return;
     }
-    if (material_flag(FLAG_MIP_LOD)) {
-        // The level whose texel is as wide as the pixel's footprint's smaller side (`footprint`
-        // above); mip 0 where the map is magnified. The larger side, the usual isotropic rule,
-        // blurs the field along the view at grazing angles: measured worse in docs/techniques.md.
-        search_lod = max(log2(max(footprint, 1e-8)), 0.0);
-    }
+#ifdef MIP_LOD
+    // The level whose texel is as wide as the pixel's footprint's smaller side (`footprint`
+    // above); mip 0 where the map is magnified. The larger side, the usual isotropic rule, blurs
+    // the field along the view at grazing angles: measured worse in docs/techniques.md.
+    search_lod = max(log2(max(footprint, 1e-8)), 0.0);
+#endif
     float fade_start = material.sizing.y;
     float fade_end = material.sizing.z;
     if (fade_end > 0.0) {

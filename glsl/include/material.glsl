@@ -9,7 +9,7 @@ const uint FLAG_USE_COLOUR_MAP = 8u;
 const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
-const uint FLAG_MIP_LOD = 128u;
+// 128: free (mip_lod is the MIP_LOD permutation, src/permutation.rs).
 const uint FLAG_SILHOUETTE = 256u;
 const uint FLAG_SOFT_SHADOW = 512u;
 

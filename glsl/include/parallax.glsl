@@ -28,8 +28,13 @@ const int MAX_BINARY_STEPS = 32;
 
 float depth_at(vec2 uv) {
     height_samples += 1u;
-    // The LOD was picked per pixel by begin_search (lod_fade.glsl); a uniform branch.
-    float h = search_lod < 0.0 ? texture(height_map, uv).r : textureLod(height_mips, uv, search_lod).r;
+    // The map by permutation, not by a test per read (permutation.rs, `mip_lod`); the LOD was
+    // picked per pixel by begin_search (lod_fade.glsl).
+#ifdef MIP_LOD
+    float h = textureLod(height_mips, uv, search_lod).r;
+#else
+    float h = texture(height_map, uv).r;
+#endif
     return 1.0 - h;
 }
 
