@@ -346,19 +346,18 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
 
 // The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's table
 // ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not
-// (bricks at 85 degrees), have at most a quarter of POM 8-32's mean texel error. The time half is
-// the benchmark's to show (timings are never a test's), at the bench size 160x120 as the docs
-// measured it.
+// (none is since session 7's faster POM), have at most a quarter of POM 8-32's mean texel error.
+// The time half is the benchmark's to show (timings are never a test's), at the bench size 160x120
+// as the docs measured it.
 #[test]
 fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
-        ("bricks", 70.0, 24, 5, 0),
         ("bricks", 80.0, 12, 6, 0),
         ("bricks", 85.0, 10, 8, 0),
+        ("terraces", 45.0, 12, 5, 2),
         ("terraces", 70.0, 20, 5, 1),
-        ("terraces", 80.0, 24, 5, 2),
         ("terraces", 85.0, 28, 3, 0),
     ];
     for (set, view, cone_steps, binary_steps, secant_steps) in configurations {
@@ -397,12 +396,13 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
-        ("bricks", 0.0, 1, 48),
+        ("bricks", 0.0, 1, 20),
         ("bricks", 45.0, 1, 64),
-        ("terraces", 0.0, 1, 24),
-        ("terraces", 45.0, 4, 32),
-        ("spikes", 0.0, 1, 64),
-        ("spikes", 45.0, 3, 24),
+        ("bricks", 70.0, 1, 64),
+        ("terraces", 0.0, 1, 20),
+        ("terraces", 80.0, 6, 28),
+        ("spikes", 0.0, 1, 20),
+        ("spikes", 45.0, 4, 24),
         ("spikes", 70.0, 4, 32),
         ("spikes", 80.0, 8, 48),
         ("spikes", 85.0, 16, 64),
