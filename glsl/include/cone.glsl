@@ -19,7 +19,8 @@ const float CONE_MAX_RATIO = 128.0;
 const int CONE_MAX_STEPS = 256;
 
 struct ConeHit {
-    LayerHit hit;  // the bracket's end below the surface and its length, for relief_refine
+    LayerHit hit;  // the bracket's end below the surface and its length
+    float above;   // the surface's depth at the bracket's other end, where the last step began
     bool reached;  // a step ended at or below the surface
 };
 
@@ -44,9 +45,11 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
     vec2 here = cone_at(uv);  // the surface's depth and the cone's ratio under the ray
     int steps = min(int(material.cone_steps), CONE_MAX_STEPS);
     c.reached = here.x <= t;
+    c.above = here.x;
     for (int i = 0; i < steps && !c.reached; i++) {
         step_t = here.y * (here.x - t) / (rho + here.y);
         t += step_t;
+        c.above = here.x;
         here = cone_at(uv + duv * t);
         c.reached = here.x <= t;
     }
@@ -59,15 +62,50 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
     return c;
 }
 
-// The march, then a search within its last step (when that step found the surface): POM's secant
-// steps when `secant_steps` > 0 (the step's two ends bracket the hit as two layers do), relief's
-// binary search otherwise.
+// The search within the march's last step, from its two ends (the ray above the surface where
+// the step began, at or below it where it ended): each round reads the surface at one point of
+// the bracket and keeps the part the ray enters the solid in. The point is the bracket's midpoint
+// (relief's binary search: `binary_steps` reads, then the last bracket's midpoint, as
+// relief_refine) or, when `secant_steps` > 0, where the straight line between the ray's heights
+// above the surface at the two ends crosses zero (POM's secant steps: `secant_steps` reads, then
+// that crossing, as pom_refine, whose read of the upper end the march has already made). One loop
+// for both, not relief_refine and pom_refine behind a test: llvmpipe runs a branch's both sides.
+LayerHit cone_refine(ConeHit c) {
+    bool secant = material.secant_steps > 0.0;
+    int steps = min(int(secant ? material.secant_steps : material.binary_steps), MAX_BINARY_STEPS);
+    vec2 below_uv = c.hit.uv;
+    float below_layer = c.hit.layer;
+    float below = c.hit.surface - c.hit.layer;  // <= 0: at or below the surface
+    vec2 above_uv = c.hit.uv + c.hit.step_uv;
+    float above_layer = c.hit.layer - c.hit.step_depth;
+    float above = c.above - above_layer;        // > 0: above it
+    LayerHit hit = c.hit;
+    for (int i = 0; i <= steps; i++) {
+        float denom = below - above;
+        float secant_weight = abs(denom) > 1e-7 ? clamp(below / denom, 0.0, 1.0) : 0.0;
+        float weight = secant ? secant_weight : 0.5;  // from the lower end toward the upper
+        hit.uv = mix(below_uv, above_uv, weight);
+        hit.layer = mix(below_layer, above_layer, weight);
+        if (i >= steps) {
+            break;
+        }
+        float f = depth_at(hit.uv) - hit.layer;
+        bool is_above = secant ? f > 0.0 : f >= 0.0;
+        above_uv = is_above ? hit.uv : above_uv;
+        above_layer = is_above ? hit.layer : above_layer;
+        above = is_above ? f : above;
+        below_uv = is_above ? below_uv : hit.uv;
+        below_layer = is_above ? below_layer : hit.layer;
+        below = is_above ? below : f;
+    }
+    return hit;
+}
+
+// The march, then a search within its last step (when that step found the surface).
 LayerHit cone_trace(vec2 uv0, vec3 v) {
     ConeHit c = cone_march(uv0, v);
     if (!c.reached || c.hit.step_depth <= 0.0) {
         return c.hit;
     }
-    return material.secant_steps > 0.0
-        ? pom_refine(c.hit, int(material.secant_steps))
-        : relief_refine(c.hit, int(material.binary_steps));
+    return cone_refine(c);
 }
