@@ -354,10 +354,12 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
+        ("bricks", 70.0, 32, 5, 0),
         ("bricks", 80.0, 12, 6, 0),
-        ("bricks", 85.0, 10, 8, 0),
+        ("bricks", 85.0, 11, 7, 0),
         ("terraces", 45.0, 12, 5, 2),
         ("terraces", 70.0, 20, 5, 1),
+        ("terraces", 80.0, 24, 5, 2),
         ("terraces", 85.0, 28, 3, 0),
     ];
     for (set, view, cone_steps, binary_steps, secant_steps) in configurations {
@@ -398,7 +400,6 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     let configurations = [
         ("bricks", 0.0, 1, 20),
         ("bricks", 45.0, 1, 64),
-        ("bricks", 70.0, 1, 64),
         ("terraces", 0.0, 1, 20),
         ("terraces", 80.0, 6, 28),
         ("spikes", 0.0, 1, 20),

@@ -1,6 +1,6 @@
 // Relaxed cone step mapping (Policarpo and Oliveira, "Relaxed cone stepping for relief mapping",
 // GPU Gems 3 ch. 18) on the surface of DESIGN section 5, then relief's binary search. Requires
-// material.glsl, cost.glsl and parallax.glsl (depth_at, LayerHit, relief_refine).
+// material.glsl, cost.glsl and parallax.glsl (depth_at, LayerHit, MAX_BINARY_STEPS).
 //
 // The cone map (src/scene/cone.rs, bound as height_bounds) holds per texel the height (r, the
 // height map's own texel) and the ratio (g: radius over height, texels per layer unit, over
@@ -9,9 +9,10 @@
 // until it meets the side of the cone under it: with a gap `g` (layer units) between the ray and
 // the surface, `rho` texels of travel per layer and the cone's ratio `c`, that is
 // `c * g / (rho + c)` layers on. The first step that ends at or below the surface brackets the hit,
-// and `binary_steps` halvings of that step (relief_refine) find it. Each step reads the depth and
-// the cone ratio in one sample (both channels); a march that uses all `cone_steps` without
-// reaching the surface is counted as a cap hit and ends where it is.
+// and `binary_steps` halvings of that step (or `secant_steps` secant steps; cone_refine, below)
+// find it. Each step reads the depth and the cone ratio in one sample (both channels); a march
+// that uses all `cone_steps` without reaching the surface is counted as a cap hit and ends where
+// it is.
 
 // Must match scene::cone::MAX_RATIO.
 const float CONE_MAX_RATIO = 128.0;
