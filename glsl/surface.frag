@@ -93,19 +93,22 @@ void main() {
     LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
     uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
+#ifdef SILHOUETTE
+    // Before the fade's test: mesh_frame takes derivatives, which need uniform control flow.
     MeshFrame mesh = mesh_frame(v_world_pos, normal, tbn, v_uv, v_uv_length);
+#endif
     // Past the distance fade's end the pixel is normal mapping's: no search (lod_fade.glsl).
     if (search_fade > 0.0) {
-        LayerHit hit;
-        if (material_flag(FLAG_SILHOUETTE)) {
-            bool left;
-            hit = silhouette_search(v_uv, view_ts, layer_count(view_ts), mesh, left);
-            if (left) {
-                discard;
-            }
-        } else {
-            hit = steep_search(v_uv, view_ts, layer_count(view_ts));
+        // The search by permutation, not by a test (permutation.rs, `silhouette`).
+#ifdef SILHOUETTE
+        bool left;
+        LayerHit hit = silhouette_search(v_uv, view_ts, layer_count(view_ts), mesh, left);
+        if (left) {
+            discard;
         }
+#else
+        LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
+#endif
 #if defined(TECH_RELIEF)
         hit = relief_refine(hit, int(material.binary_steps));
 #elif defined(TECH_POM)

@@ -155,6 +155,15 @@ impl Technique {
         )
     }
 
+    /// The layered searches (steep parallax, relief, POM): the techniques with a silhouette search
+    /// on curved meshes (`silhouette`, glsl/include/silhouette.glsl).
+    pub fn supports_silhouette(self) -> bool {
+        matches!(
+            self,
+            Technique::SteepParallax | Technique::Relief | Technique::Pom
+        )
+    }
+
     /// Techniques whose hit is a point of the relief surface, so that they can write its depth
     /// (`depth_offset`): the parallax family.
     pub fn supports_depth_offset(self) -> bool {
@@ -269,6 +278,11 @@ pub struct PermutationKey {
     /// pixel with the flag off (POM 8-32 took 1.78 times normal mapping's GPU time on the bench's
     /// bricks at 0 degrees with the test, 1.58 without; docs/techniques.md).
     pub mip_lod: bool,
+    /// The layered searches march the curved-mesh silhouette search (`silhouette`) instead of the
+    /// plane's. An axis for the same reason as `mip_lod`: as a flag both searches ran for every
+    /// pixel (POM 8-32 on the bench's bricks at 0 degrees: x1.543 of normal mapping's GPU time with
+    /// the test, x1.440 without; docs/techniques.md).
+    pub silhouette: bool,
 }
 
 impl PermutationKey {
@@ -283,6 +297,7 @@ impl PermutationKey {
             measure: false,
             depth_offset: false,
             mip_lod: false,
+            silhouette: false,
         }
     }
 
@@ -296,6 +311,7 @@ impl PermutationKey {
             && (!self.alpha_test || self.technique.supports_alpha_test())
             && (!self.depth_offset || (self.technique.supports_depth_offset() && !self.measure))
             && (!self.mip_lod || self.technique.supports_lod_fade())
+            && (!self.silhouette || self.technique.supports_silhouette())
     }
 
     /// Every valid key, in a stable order (the order of the generated table).
@@ -309,18 +325,21 @@ impl PermutationKey {
                             for measure in [false, true] {
                                 for depth_offset in [false, true] {
                                     for mip_lod in [false, true] {
-                                        let key = PermutationKey {
-                                            technique,
-                                            self_shadow,
-                                            specular_map,
-                                            ao_map,
-                                            alpha_test,
-                                            measure,
-                                            depth_offset,
-                                            mip_lod,
-                                        };
-                                        if key.is_valid() {
-                                            keys.push(key);
+                                        for silhouette in [false, true] {
+                                            let key = PermutationKey {
+                                                technique,
+                                                self_shadow,
+                                                specular_map,
+                                                ao_map,
+                                                alpha_test,
+                                                measure,
+                                                depth_offset,
+                                                mip_lod,
+                                                silhouette,
+                                            };
+                                            if key.is_valid() {
+                                                keys.push(key);
+                                            }
                                         }
                                     }
                                 }
@@ -357,6 +376,9 @@ impl PermutationKey {
         if self.mip_lod {
             defines.push("MIP_LOD");
         }
+        if self.silhouette {
+            defines.push("SILHOUETTE");
+        }
         defines
     }
 
@@ -371,6 +393,7 @@ impl PermutationKey {
             (self.measure, "+measure"),
             (self.depth_offset, "+depth"),
             (self.mip_lod, "+mip"),
+            (self.silhouette, "+silhouette"),
         ] {
             if on {
                 label.push_str(part);

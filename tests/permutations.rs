@@ -20,10 +20,17 @@ fn table_holds_exactly_the_valid_keys() {
     // searches, maxmip and cone; then a depth-offset variant of every unmeasured key of parallax,
     // the three layered searches, maxmip and cone (6 x 2 x 4, and the 4 x 2 x 4 self-shadowed ones);
     // then a mip_lod variant of every key of parallax and the three layered searches (parallax:
-    // 2 x 8 and its 2 x 4 depth-offset keys; each layered search: 4 x 8 and its 4 x 4).
+    // 2 x 8 and its 2 x 4 depth-offset keys; each layered search: 4 x 8 and its 4 x 4); then a
+    // silhouette variant of every key of the three layered searches (each: twice 4 x 8 + 4 x 4).
     assert_eq!(
         table.len(),
-        (11 + 10) * 8 + 4 * 2 * 8 + 6 * 2 * 4 + 4 * 2 * 4 + (2 * 8 + 2 * 4) + 3 * (4 * 8 + 4 * 4)
+        (11 + 10) * 8
+            + 4 * 2 * 8
+            + 6 * 2 * 4
+            + 4 * 2 * 4
+            + (2 * 8 + 2 * 4)
+            + 3 * (4 * 8 + 4 * 4)
+            + 3 * 2 * (4 * 8 + 4 * 4)
     );
     for key in &table {
         assert!(
@@ -53,6 +60,14 @@ fn table_holds_exactly_the_valid_keys() {
                         | Technique::SteepParallax
                         | Technique::Relief
                         | Technique::Pom
+                ),
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.silhouette
+                || matches!(
+                    key.technique,
+                    Technique::SteepParallax | Technique::Relief | Technique::Pom
                 ),
             "invalid key {key:?} compiled"
         );

@@ -10,7 +10,7 @@ const uint FLAG_USE_SPECULAR_MAP = 16u;
 const uint FLAG_USE_AO_MAP = 32u;
 const uint FLAG_SHOW_COST = 64u;
 // 128: free (mip_lod is the MIP_LOD permutation, src/permutation.rs).
-const uint FLAG_SILHOUETTE = 256u;
+// 256: free (silhouette is the SILHOUETTE permutation, src/permutation.rs).
 const uint FLAG_SOFT_SHADOW = 512u;
 
 const float TESS_MODE_SCREEN = 0.0;

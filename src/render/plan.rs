@@ -23,6 +23,7 @@ pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> Pe
         // Measuring leaves it out: it changes neither the uv nor the reads (permutation.rs).
         depth_offset: material.params.depth_offset && t.supports_depth_offset() && !measure,
         mip_lod: material.params.mip_lod && t.supports_lod_fade(),
+        silhouette: material.params.silhouette && t.supports_silhouette(),
     }
 }
 

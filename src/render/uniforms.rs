@@ -101,7 +101,7 @@ pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
 pub const FLAG_USE_AO_MAP: u32 = 32;
 pub const FLAG_SHOW_COST: u32 = 64;
 // 128: free (mip_lod is a permutation axis, src/permutation.rs).
-pub const FLAG_SILHOUETTE: u32 = 256;
+// 256: free (silhouette is a permutation axis, src/permutation.rs).
 pub const FLAG_SOFT_SHADOW: u32 = 512;
 
 #[repr(C)]
@@ -152,7 +152,6 @@ impl MaterialUniforms {
             (p.use_specular_map, FLAG_USE_SPECULAR_MAP),
             (p.use_ao_map, FLAG_USE_AO_MAP),
             (p.show_cost, FLAG_SHOW_COST),
-            (p.silhouette, FLAG_SILHOUETTE),
             (p.soft_shadow, FLAG_SOFT_SHADOW),
         ] {
             if on {
