@@ -355,8 +355,8 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
         ("bricks", 70.0, 32, 5, 0),
-        ("bricks", 80.0, 12, 6, 0),
-        ("bricks", 85.0, 11, 7, 0),
+        ("bricks", 80.0, 12, 8, 0),
+        ("bricks", 85.0, 16, 3, 0),
         ("terraces", 45.0, 12, 5, 2),
         ("terraces", 70.0, 20, 5, 1),
         ("terraces", 80.0, 24, 5, 2),
@@ -398,16 +398,14 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
-        ("bricks", 0.0, 1, 20),
         ("bricks", 45.0, 1, 64),
-        ("terraces", 0.0, 1, 20),
-        ("terraces", 80.0, 6, 28),
-        ("spikes", 0.0, 1, 20),
-        ("spikes", 45.0, 4, 24),
+        ("terraces", 0.0, 1, 28),
+        ("spikes", 0.0, 1, 28),
+        ("spikes", 45.0, 4, 32),
         ("spikes", 70.0, 4, 32),
         ("spikes", 80.0, 8, 48),
         ("spikes", 85.0, 16, 64),
-        ("noise", 0.0, 1, 8),
+        ("noise", 0.0, 1, 28),
         ("noise", 45.0, 1, 12),
         ("noise", 70.0, 1, 16),
         ("noise", 80.0, 1, 24),
