@@ -155,13 +155,18 @@ impl Technique {
         )
     }
 
-    /// The layered searches (steep parallax, relief, POM): the techniques with a silhouette search
-    /// on curved meshes (`silhouette`, glsl/include/silhouette.glsl).
-    pub fn supports_silhouette(self) -> bool {
+    /// The layered searches: steep parallax, relief and POM (`LAYERED_SEARCH` in surface.frag).
+    pub fn is_layered_search(self) -> bool {
         matches!(
             self,
             Technique::SteepParallax | Technique::Relief | Technique::Pom
         )
+    }
+
+    /// The techniques with a silhouette search on curved meshes (`silhouette`,
+    /// glsl/include/silhouette.glsl): the layered searches.
+    pub fn supports_silhouette(self) -> bool {
+        self.is_layered_search()
     }
 
     /// Techniques whose hit is a point of the relief surface, so that they can write its depth
@@ -318,34 +323,23 @@ impl PermutationKey {
     pub fn all_valid() -> Vec<PermutationKey> {
         let mut keys = Vec::new();
         for technique in Technique::COMPILED {
-            for self_shadow in [false, true] {
-                for specular_map in [false, true] {
-                    for ao_map in [false, true] {
-                        for alpha_test in [false, true] {
-                            for measure in [false, true] {
-                                for depth_offset in [false, true] {
-                                    for mip_lod in [false, true] {
-                                        for silhouette in [false, true] {
-                                            let key = PermutationKey {
-                                                technique,
-                                                self_shadow,
-                                                specular_map,
-                                                ao_map,
-                                                alpha_test,
-                                                measure,
-                                                depth_offset,
-                                                mip_lod,
-                                                silhouette,
-                                            };
-                                            if key.is_valid() {
-                                                keys.push(key);
-                                            }
-                                        }
-                                    }
-                                }
-                            }
-                        }
-                    }
+            // Every combination of the eight options, the last one varying fastest (the order of
+            // nested `for option in [false, true]` loops).
+            for bits in 0u32..1 << 8 {
+                let on = |option: u32| bits & (1 << (7 - option)) != 0;
+                let key = PermutationKey {
+                    technique,
+                    self_shadow: on(0),
+                    specular_map: on(1),
+                    ao_map: on(2),
+                    alpha_test: on(3),
+                    measure: on(4),
+                    depth_offset: on(5),
+                    mip_lod: on(6),
+                    silhouette: on(7),
+                };
+                if key.is_valid() {
+                    keys.push(key);
                 }
             }
         }

@@ -40,10 +40,7 @@ fn only_parallax(t: Technique) -> bool {
     t == Technique::Parallax
 }
 fn layered(t: Technique) -> bool {
-    matches!(
-        t,
-        Technique::SteepParallax | Technique::Relief | Technique::Pom
-    )
+    t.is_layered_search()
 }
 fn shadowed(t: Technique) -> bool {
     t.supports_self_shadow()
