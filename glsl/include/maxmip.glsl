@@ -240,12 +240,16 @@ MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
 // bound test, descent or climb), so where the hit is a few cells away (views near the normal,
 // fields with features everywhere such as white noise) it is the cheaper of the two. A loop of its
 // own, not maxmip_trace's with the top at level 0: that was 2 to 16% slower at 32 cells on the
-// bench scene (medians of six alternating runs, session 6).
+// bench scene (medians of six alternating runs, session 6). The crossings are stepped
+// incrementally (Amanatides and Woo, "A fast voxel traversal algorithm", 1987): the next
+// crossing on the axis just crossed is one cell's t further, an add where maxmip_exits divides.
 MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
+    vec2 exits = maxmip_exits(w);
+    vec2 cell_t = vec2(w.dp.x != 0.0 ? 1.0 / abs(w.dp.x) : 0.0,
+                       w.dp.y != 0.0 ? 1.0 / abs(w.dp.y) : 0.0);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
-        vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
         hit.samples += 1u;
         c = maxmip_meet(w, maxmip_texel(w), t, t_exit);
@@ -254,7 +258,15 @@ MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
             break;
         }
         t = t_exit;
-        maxmip_leave(w, exits, false);
+        // Into the next cell through the line crossed first (x on a tie), across the tile's edge
+        // into the next repeat.
+        ivec2 axis = exits.x <= exits.y ? ivec2(1, 0) : ivec2(0, 1);
+        exits += vec2(axis) * cell_t;
+        ivec2 node = w.node + axis * w.dir;
+        ivec2 over = ivec2(greaterThanEqual(node, w.size));
+        ivec2 under = ivec2(lessThan(node, ivec2(0)));
+        w.node = node + w.size * (under - over);
+        w.origin += w.size * (over - under);
     }
     return maxmip_hit(hit, uv0, duv, t, c);
 }
