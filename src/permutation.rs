@@ -169,6 +169,11 @@ impl Technique {
         self.is_layered_search()
     }
 
+    /// The techniques with a cell walk (`maxmip_levels` 1, glsl/include/maxmip.glsl): maxmip.
+    pub fn supports_cell_walk(self) -> bool {
+        self == Technique::MaxMip
+    }
+
     /// Techniques whose hit is a point of the relief surface, so that they can write its depth
     /// (`depth_offset`): the parallax family.
     pub fn supports_depth_offset(self) -> bool {
@@ -288,6 +293,11 @@ pub struct PermutationKey {
     /// pixel (POM 8-32 on the bench's bricks at 0 degrees: x1.543 of normal mapping's GPU time with
     /// the test, x1.440 without; docs/techniques.md).
     pub silhouette: bool,
+    /// maxmip walks cell by cell without the hierarchy (`maxmip_levels` 1). An axis for the same
+    /// reason: as a uniform test llvmpipe ran the hierarchy's loop beside the cell walk's (the cell
+    /// walk at 28 cells took 2 to 7% less GPU time against POM 8-32 at 0 and 45 degrees without it,
+    /// docs/techniques.md).
+    pub cell_walk: bool,
 }
 
 impl PermutationKey {
@@ -303,6 +313,7 @@ impl PermutationKey {
             depth_offset: false,
             mip_lod: false,
             silhouette: false,
+            cell_walk: false,
         }
     }
 
@@ -317,16 +328,17 @@ impl PermutationKey {
             && (!self.depth_offset || (self.technique.supports_depth_offset() && !self.measure))
             && (!self.mip_lod || self.technique.supports_lod_fade())
             && (!self.silhouette || self.technique.supports_silhouette())
+            && (!self.cell_walk || self.technique.supports_cell_walk())
     }
 
     /// Every valid key, in a stable order (the order of the generated table).
     pub fn all_valid() -> Vec<PermutationKey> {
         let mut keys = Vec::new();
         for technique in Technique::COMPILED {
-            // Every combination of the eight options, the last one varying fastest (the order of
+            // Every combination of the nine options, the last one varying fastest (the order of
             // nested `for option in [false, true]` loops).
-            for bits in 0u32..1 << 8 {
-                let on = |option: u32| bits & (1 << (7 - option)) != 0;
+            for bits in 0u32..1 << 9 {
+                let on = |option: u32| bits & (1 << (8 - option)) != 0;
                 let key = PermutationKey {
                     technique,
                     self_shadow: on(0),
@@ -337,6 +349,7 @@ impl PermutationKey {
                     depth_offset: on(5),
                     mip_lod: on(6),
                     silhouette: on(7),
+                    cell_walk: on(8),
                 };
                 if key.is_valid() {
                     keys.push(key);
@@ -373,6 +386,9 @@ impl PermutationKey {
         if self.silhouette {
             defines.push("SILHOUETTE");
         }
+        if self.cell_walk {
+            defines.push("CELL_WALK");
+        }
         defines
     }
 
@@ -388,6 +404,7 @@ impl PermutationKey {
             (self.depth_offset, "+depth"),
             (self.mip_lod, "+mip"),
             (self.silhouette, "+silhouette"),
+            (self.cell_walk, "+cells"),
         ] {
             if on {
                 label.push_str(part);

@@ -21,7 +21,8 @@ fn table_holds_exactly_the_valid_keys() {
     // the three layered searches, maxmip and cone (6 x 2 x 4, and the 4 x 2 x 4 self-shadowed ones);
     // then a mip_lod variant of every key of parallax and the three layered searches (parallax:
     // 2 x 8 and its 2 x 4 depth-offset keys; each layered search: 4 x 8 and its 4 x 4); then a
-    // silhouette variant of every key of the three layered searches (each: twice 4 x 8 + 4 x 4).
+    // silhouette variant of every key of the three layered searches (each: twice 4 x 8 + 4 x 4);
+    // then a cell-walk variant of every maxmip key (4 x 8 and its 4 x 4 depth-offset keys).
     assert_eq!(
         table.len(),
         (11 + 10) * 8
@@ -31,6 +32,7 @@ fn table_holds_exactly_the_valid_keys() {
             + (2 * 8 + 2 * 4)
             + 3 * (4 * 8 + 4 * 4)
             + 3 * 2 * (4 * 8 + 4 * 4)
+            + (4 * 8 + 4 * 4)
     );
     for key in &table {
         assert!(
@@ -69,6 +71,10 @@ fn table_holds_exactly_the_valid_keys() {
                     key.technique,
                     Technique::SteepParallax | Technique::Relief | Technique::Pom
                 ),
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.cell_walk || key.technique == Technique::MaxMip,
             "invalid key {key:?} compiled"
         );
     }

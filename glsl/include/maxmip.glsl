@@ -277,9 +277,10 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
     hit.capped = true;
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;
     MaxMipWalk w = maxmip_start(uv0, duv * vec2(textureSize(height_map, 0)));
-    if (w.top == 0) {
-        return maxmip_cells(hit, uv0, duv, w);  // uniform: every pixel of the draw takes it
-    }
+#ifdef CELL_WALK
+    // By permutation (maxmip_levels 1), not by a test: llvmpipe ran the hierarchy's loop too.
+    return maxmip_cells(hit, uv0, duv, w);
+#else
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
@@ -307,6 +308,7 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
         maxmip_leave(w, exits, skip);
     }
     return maxmip_hit(hit, uv0, duv, t, c);
+#endif
 }
 
 // Depth (layer units) by which the surface must rise above a shadow ray to occlude it: the ray

@@ -24,6 +24,7 @@ pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> Pe
         depth_offset: material.params.depth_offset && t.supports_depth_offset() && !measure,
         mip_lod: material.params.mip_lod && t.supports_lod_fade(),
         silhouette: material.params.silhouette && t.supports_silhouette(),
+        cell_walk: material.params.maxmip_levels == 1 && t.supports_cell_walk(),
     }
 }
 
