@@ -137,15 +137,24 @@ struct MaxMipWalk {
 MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     MaxMipWalk w;
     w.size = textureSize(height_map, 0);
+#ifdef CELL_WALK
+    // maxmip_levels is 1: level 0 only, constant, so none of the below is in the shader.
+    w.top = 0;
+#else
     // material.hierarchy.x: the levels the walk may use (maxmip_levels), from level 0 up.
     w.top = clamp(int(material.hierarchy.x) - 1, 0, textureQueryLevels(height_bounds) - 1);
+#endif
     w.dp = dp;
     w.dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);
     w.p0 = fract(uv) * vec2(w.size) - 0.5;
     w.p0 += vec2(lessThan(w.p0, vec2(0.0))) * vec2(w.size);
     w.origin = ivec2(0);
+#ifdef CELL_WALK
+    w.level = 0;
+#else
     float travel = max(max(abs(dp.x), abs(dp.y)), 1.0);
     w.level = clamp(int(ceil(log2(travel))), 0, w.top);
+#endif
     // p0 is a start, not a crossing: flooring it is safe (and within the tile: p0 < size).
     w.node = min(ivec2(w.p0), w.size - 1) >> w.level;
     return w;
