@@ -408,3 +408,46 @@ fn maxmip_soft_shadows_lie_between_the_hard_shadow_and_light() {
     );
     gpu.finish();
 }
+
+// The cell walk is its own permutation (`+cells`), chosen by `maxmip_levels` 1: the viewer's
+// slider crossing 1 rebuilds the pipeline (not in place) and the picture is the one a fresh build
+// of the new value draws; a change between hierarchy levels stays in place.
+#[test]
+fn maxmip_levels_of_1_switch_to_the_cell_walk_permutation() {
+    let gpu = Gpu::open();
+    let hierarchy = presets::by_name("maxmip").unwrap();
+    assert!(hierarchy.materials[0].params.maxmip_levels > 2);
+    let mut cells = hierarchy.clone();
+    cells.materials[0].params.maxmip_levels = 1;
+    let mut two = hierarchy.clone();
+    two.materials[0].params.maxmip_levels = 2;
+
+    let mut headless = Headless::new(&gpu.device, &hierarchy, 64, 48, false).unwrap();
+    headless.render(&hierarchy).unwrap();
+    let labels =
+        |h: &Headless| -> Vec<String> { h.renderer.pipeline_keys().map(|k| k.label()).collect() };
+    assert!(labels(&headless).iter().all(|l| !l.contains("+cells")));
+    assert!(
+        headless.renderer.updates_in_place(&two),
+        "2 levels: the same walk"
+    );
+    assert!(
+        !headless.renderer.updates_in_place(&cells),
+        "1 level: the cell walk's permutation"
+    );
+    headless.update_scene(&cells).unwrap();
+    headless.render(&cells).unwrap();
+    let built = labels(&headless);
+    assert!(
+        built
+            .iter()
+            .any(|l| l.starts_with("maxmip") && l.contains("+cells")),
+        "{built:?}"
+    );
+    assert_eq!(
+        headless.read_hdr().unwrap(),
+        common::render(&gpu, &cells, 64, 48).hdr
+    );
+    drop(headless);
+    gpu.finish();
+}
