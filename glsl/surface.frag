@@ -1,8 +1,8 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
 // Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
-// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE and DEPTH_OFFSET are options
-// (src/permutation.rs).
+// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE, DEPTH_OFFSET, MIP_LOD,
+// SILHOUETTE and CELL_WALK are options (src/permutation.rs).
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"
