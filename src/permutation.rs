@@ -295,7 +295,7 @@ pub struct PermutationKey {
     pub silhouette: bool,
     /// maxmip walks cell by cell without the hierarchy (`maxmip_levels` 1). An axis for the same
     /// reason: as a uniform test llvmpipe ran the hierarchy's loop beside the cell walk's (the cell
-    /// walk at 28 cells took 2 to 7% less GPU time against POM 8-32 at 0 and 45 degrees without it,
+    /// walk at 28 cells took 1 to 6% less GPU time against POM 8-32 at 0 and 45 degrees without it,
     /// docs/techniques.md).
     pub cell_walk: bool,
 }
