@@ -222,6 +222,16 @@ pub fn cases(quick: bool) -> Vec<Case> {
             }
         }
     }
+    // maxmip's cell walk (maxmip_levels 1) is a shader of its own (the `+cells` permutation):
+    // the same fields and views.
+    for (field, set) in &fields {
+        for &view in views {
+            let mut set = set.clone();
+            set.push("material.maxmip_levels=1".into());
+            let name = format!("maxmip cells {field} {view} deg");
+            all.push(case(name, Technique::MaxMip, view, &set));
+        }
+    }
     // One factor at a time around POM on the bricks at 60 degrees.
     let mut single: Vec<(&str, Technique, Vec<String>)> = vec![
         (
