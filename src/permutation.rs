@@ -359,56 +359,34 @@ impl PermutationKey {
         keys
     }
 
+    /// The options, in the table's order: whether each is on, its `#define` and its label part.
+    /// The one list `fragment_defines` and `label` read, so an option added here gets both.
+    fn options(&self) -> [(bool, &'static str, &'static str); 9] {
+        [
+            (self.self_shadow, "SELF_SHADOW", "+shadow"),
+            (self.specular_map, "SPECULAR_MAP", "+spec"),
+            (self.ao_map, "AO_MAP", "+ao"),
+            (self.alpha_test, "ALPHA_TEST", "+alpha"),
+            (self.measure, "MEASURE", "+measure"),
+            (self.depth_offset, "DEPTH_OFFSET", "+depth"),
+            (self.mip_lod, "MIP_LOD", "+mip"),
+            (self.silhouette, "SILHOUETTE", "+silhouette"),
+            (self.cell_walk, "CELL_WALK", "+cells"),
+        ]
+    }
+
     /// The fragment-stage `#define`s of this key.
     pub fn fragment_defines(&self) -> Vec<&'static str> {
         let mut defines = vec![self.technique.define()];
-        if self.self_shadow {
-            defines.push("SELF_SHADOW");
-        }
-        if self.specular_map {
-            defines.push("SPECULAR_MAP");
-        }
-        if self.ao_map {
-            defines.push("AO_MAP");
-        }
-        if self.alpha_test {
-            defines.push("ALPHA_TEST");
-        }
-        if self.measure {
-            defines.push("MEASURE");
-        }
-        if self.depth_offset {
-            defines.push("DEPTH_OFFSET");
-        }
-        if self.mip_lod {
-            defines.push("MIP_LOD");
-        }
-        if self.silhouette {
-            defines.push("SILHOUETTE");
-        }
-        if self.cell_walk {
-            defines.push("CELL_WALK");
-        }
+        defines.extend(self.options().iter().filter(|o| o.0).map(|o| o.1));
         defines
     }
 
     /// A file-name-safe name, e.g. `pom+shadow+ao+alpha+measure`.
     pub fn label(&self) -> String {
         let mut label = self.technique.name().to_string();
-        for (on, part) in [
-            (self.self_shadow, "+shadow"),
-            (self.specular_map, "+spec"),
-            (self.ao_map, "+ao"),
-            (self.alpha_test, "+alpha"),
-            (self.measure, "+measure"),
-            (self.depth_offset, "+depth"),
-            (self.mip_lod, "+mip"),
-            (self.silhouette, "+silhouette"),
-            (self.cell_walk, "+cells"),
-        ] {
-            if on {
-                label.push_str(part);
-            }
+        for (_, _, part) in self.options().iter().filter(|o| o.0) {
+            label.push_str(part);
         }
         label
     }

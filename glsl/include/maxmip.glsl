@@ -268,7 +268,8 @@ MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
         }
         t = t_exit;
         // Into the next cell through the line crossed first (x on a tie), across the tile's edge
-        // into the next repeat.
+        // into the next repeat. Not maxmip_leave: with its climb and general wrap this loop was
+        // 1 to 2% slower at 28 cells near the normal (three alternating runs, session 8).
         ivec2 axis = exits.x <= exits.y ? ivec2(1, 0) : ivec2(0, 1);
         exits += vec2(axis) * cell_t;
         ivec2 node = w.node + axis * w.dir;
