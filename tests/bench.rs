@@ -102,6 +102,15 @@ fn quick_run_writes_every_output_and_the_schema() {
             assert!((0.0..=1.0).contains(&v), "{k} = {v}");
         }
         assert!(r["ns_per_fragment"].is_number() || r["ns_per_fragment"].is_null());
+        // A pixel waits at least for its own reads, and an 8x4 block holds its two 4x2 blocks.
+        let cost = |k: &str| r["samples_per_pixel"][k].as_f64().unwrap();
+        assert!(
+            cost("mean") <= cost("lockstep_8")
+                && cost("lockstep_8") <= cost("lockstep_32")
+                && cost("lockstep_32") <= cost("max"),
+            "{}",
+            r["samples_per_pixel"]
+        );
     }
     let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + report.results.len());

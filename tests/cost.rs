@@ -1,6 +1,7 @@
 //! The per-pixel cost the measurement permutation writes (glsl/include/cost.glsl): height-map reads
 //! per pixel are smallest on a flat field, grow with the layer count where a layered search takes
-//! them all, and are the same on every run. Validation on.
+//! them all, and are the same on every run; the lockstep counts wait for each block's slowest
+//! pixel. Validation on.
 
 mod common;
 
@@ -24,14 +25,17 @@ fn scene_with(technique: Technique, set: &str, view_deg: f64) -> Scene {
     scene
 }
 
+const WIDTH: u32 = 96;
+const HEIGHT: u32 = 72;
+
 fn measure(gpu: &Gpu, scene: &Scene) -> Vec<Measured> {
-    let mut headless = Headless::new(&gpu.device, scene, 96, 72, true).unwrap();
+    let mut headless = Headless::new(&gpu.device, scene, WIDTH, HEIGHT, true).unwrap();
     headless.render(scene).unwrap();
     headless.read_measure().unwrap().unwrap()
 }
 
 fn cost(gpu: &Gpu, scene: &Scene) -> SampleCost {
-    let c = sample_cost(&measure(gpu, scene));
+    let c = sample_cost(&measure(gpu, scene), WIDTH as usize);
     assert!(c.mean.is_finite() && c.max.is_finite());
     c
 }
@@ -84,6 +88,23 @@ fn steep_parallax_cost_grows_with_max_layers_at_grazing_views() {
         few < some && some < many && many > 2.0 * few,
         "16 layers: {few}, 32: {some}, 64: {many}"
     );
+    gpu.finish();
+}
+
+#[test]
+fn lockstep_counts_wait_for_each_blocks_slowest_pixel() {
+    let gpu = Gpu::open();
+    // Every pixel of the flat field takes steep parallax's one read: nothing to wait for.
+    let flat = cost(&gpu, &scene_with(Technique::SteepParallax, "flat", 70.0));
+    assert_eq!((flat.lockstep_8, flat.lockstep_32), (1.0, 1.0), "{flat:?}");
+    // On noise neighbours take different walks: a block waits for its slowest, the bigger block
+    // for more.
+    let noise = cost(&gpu, &scene_with(Technique::MaxMip, "noise", 70.0));
+    assert!(
+        noise.mean < noise.lockstep_8 && noise.lockstep_8 < noise.lockstep_32,
+        "{noise:?}"
+    );
+    assert!(noise.lockstep_32 <= noise.max, "{noise:?}");
     gpu.finish();
 }
 

@@ -14,14 +14,33 @@ pub struct SampleCost {
     pub p95: f64,
     pub max: f64,
     pub cap_hits: f64,
+    /// The reads each covered pixel waits for when pixels run in lockstep, 8 at a time (a 4x2
+    /// block, as llvmpipe runs a fragment shader with AVX2) and 32 (an 8x4 block, a GPU warp's
+    /// worth): the mean over covered pixels of the most reads any covered pixel of its block took.
+    /// A loop runs until its last lane is done, so this, not `mean`, is what a technique's time
+    /// follows (docs/techniques.md, "what a read costs"). 0 where the pixels' layout is unknown
+    /// (a material's pixels gathered from a scene).
+    pub lockstep_8: f64,
+    pub lockstep_32: f64,
 }
 
-/// The cost over the pixels that show the surface (finite uv).
-pub fn sample_cost(measured: &[Measured]) -> SampleCost {
-    let covered: Vec<&Measured> = measured
-        .iter()
-        .filter(|m| m.uv[0].is_finite() && m.uv[1].is_finite())
-        .collect();
+fn is_covered(m: &Measured) -> bool {
+    m.uv[0].is_finite() && m.uv[1].is_finite()
+}
+
+/// The cost over the pixels that show the surface (finite uv) of an image `width` pixels wide,
+/// row by row.
+pub fn sample_cost(measured: &[Measured], width: usize) -> SampleCost {
+    SampleCost {
+        lockstep_8: lockstep_reads(measured, width, [4, 2]),
+        lockstep_32: lockstep_reads(measured, width, [8, 4]),
+        ..pixel_cost(measured)
+    }
+}
+
+/// The mean, p95, max and cap hits over the covered pixels of `measured`, in any order.
+pub fn pixel_cost(measured: &[Measured]) -> SampleCost {
+    let covered: Vec<&Measured> = measured.iter().filter(|m| is_covered(m)).collect();
     if covered.is_empty() {
         return SampleCost::default();
     }
@@ -33,6 +52,36 @@ pub fn sample_cost(measured: &[Measured]) -> SampleCost {
         p95: percentile_sorted(&samples, 0.95),
         max: samples[samples.len() - 1],
         cap_hits: covered.iter().filter(|m| m.loop_caps > 0.0).count() as f64 / n,
+        lockstep_8: 0.0,
+        lockstep_32: 0.0,
+    }
+}
+
+/// The mean over covered pixels of the most reads taken by a covered pixel in the same `block`
+/// (width, height; blocks aligned to the image's corner) of an image `width` pixels wide.
+fn lockstep_reads(measured: &[Measured], width: usize, block: [usize; 2]) -> f64 {
+    if width == 0 {
+        return 0.0;
+    }
+    let height = measured.len() / width;
+    let (mut total, mut covered) = (0.0, 0usize);
+    for y0 in (0..height).step_by(block[1]) {
+        for x0 in (0..width).step_by(block[0]) {
+            let lanes = (y0..(y0 + block[1]).min(height))
+                .flat_map(|y| (x0..(x0 + block[0]).min(width)).map(move |x| y * width + x))
+                .map(|i| &measured[i])
+                .filter(|m| is_covered(m));
+            let (most, n) = lanes.fold((0.0f64, 0usize), |(most, n), m| {
+                (most.max(f64::from(m.samples)), n + 1)
+            });
+            total += most * n as f64;
+            covered += n;
+        }
+    }
+    if covered == 0 {
+        0.0
+    } else {
+        total / covered as f64
     }
 }
 
@@ -86,9 +135,39 @@ mod tests {
             px(0.2, 4.0, 1.0),
             px(0.3, 6.0, 0.0),
         ];
-        let c = sample_cost(&m);
+        let c = pixel_cost(&m);
         assert_eq!((c.mean, c.max), (4.0, 6.0));
         assert!((c.cap_hits - 1.0 / 3.0).abs() < 1e-12);
-        assert_eq!(sample_cost(&m[..1]), SampleCost::default());
+        assert_eq!(pixel_cost(&m[..1]), SampleCost::default());
+    }
+
+    #[test]
+    fn lockstep_reads_are_each_blocks_most_over_its_covered_pixels() {
+        let px = |samples: f32| Measured {
+            uv: [0.5, 0.5],
+            samples,
+            loop_caps: 0.0,
+            material: 0,
+        };
+        let empty = Measured {
+            uv: [f32::NAN; 2],
+            samples: 99.0,
+            loop_caps: 0.0,
+            material: 0,
+        };
+        // 8 x 2 pixels: the left 4x2 block has one slow pixel (9 reads), the right one a pixel off
+        // the surface whose count must not be waited for.
+        let mut m = vec![px(1.0); 16];
+        m[2] = px(9.0);
+        m[5] = empty;
+        let c = sample_cost(&m, 8);
+        assert_eq!(c.mean, (15.0 + 8.0) / 15.0);
+        // Left block: 8 pixels wait for 9; right: 7 covered pixels wait for 1.
+        assert_eq!(c.lockstep_8, (8.0 * 9.0 + 7.0) / 15.0);
+        // One 8x4 block (clipped at the image's bottom): every covered pixel waits for 9.
+        assert_eq!(c.lockstep_32, 9.0);
+        // Pixels with the same count wait for nothing more.
+        assert_eq!(sample_cost(&vec![px(3.0); 12], 3).lockstep_8, 3.0);
+        assert_eq!(sample_cost(&m, 0).lockstep_8, 0.0);
     }
 }

@@ -154,14 +154,14 @@ impl BenchReport {
     /// The text of `results.csv`.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,samples_lockstep_8,samples_lockstep_32,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             let ci = r.gpu_ms.median_ci95;
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.textures,
                 r.view_deg,
@@ -180,6 +180,8 @@ impl BenchReport {
                 r.samples_per_pixel.mean,
                 r.samples_per_pixel.p95,
                 r.samples_per_pixel.max,
+                r.samples_per_pixel.lockstep_8,
+                r.samples_per_pixel.lockstep_32,
                 r.samples_per_pixel.cap_hits,
                 r.uv_error_texels.mean,
                 r.uv_error_texels.p95,
@@ -197,7 +199,7 @@ impl BenchReport {
     }
 
     /// The column names of `table`, also the columns of report.html's table.
-    pub const TABLE_COLUMNS: [&'static str; 20] = [
+    pub const TABLE_COLUMNS: [&'static str; 21] = [
         "technique",
         "textures",
         "view",
@@ -211,6 +213,7 @@ impl BenchReport {
         "samples/pixel mean",
         "p95",
         "max",
+        "lockstep 8",
         "cap hits",
         "texel error mean",
         "p95",
@@ -221,7 +224,7 @@ impl BenchReport {
     ];
 
     /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
-    pub fn table_cells(&self) -> Vec<[String; 20]> {
+    pub fn table_cells(&self) -> Vec<[String; 21]> {
         let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         self.results
             .iter()
@@ -249,6 +252,7 @@ impl BenchReport {
                     format!("{:.1}", r.samples_per_pixel.mean),
                     format!("{:.0}", r.samples_per_pixel.p95),
                     format!("{:.0}", r.samples_per_pixel.max),
+                    format!("{:.1}", r.samples_per_pixel.lockstep_8),
                     format!("{:.2}%", 100.0 * r.samples_per_pixel.cap_hits),
                     texels(format!("{:.3}", r.uv_error_texels.mean)),
                     texels(format!("{:.3}", r.uv_error_texels.p95)),

@@ -592,7 +592,7 @@ fn measure_errors(
                 converged: false,
                 fragments: None,
                 ns_per_fragment: None,
-                samples_per_pixel: super::cost::sample_cost(&measured),
+                samples_per_pixel: super::cost::sample_cost(&measured, w as usize),
                 uv_error_texels: errors.texels,
                 over_1_texel: errors.over_1_texel,
                 coverage_mismatch: errors.coverage_mismatch,

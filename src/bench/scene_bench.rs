@@ -7,7 +7,7 @@
 //! scene's camera, its `<view>` elements, or `--views`. Timing is the plane benchmark's rounds,
 //! with timestamps around each material's draws besides the pass's.
 
-use super::cost::{sample_cost, write_cost_map};
+use super::cost::{pixel_cost, sample_cost, write_cost_map};
 use super::flip::{flip_map, mean_where, write_flip_map};
 use super::ground_truth::PlaneSurface;
 use super::metrics::image_rmse;
@@ -289,7 +289,7 @@ fn measure(
                 converged: false,
                 fragments: None,
                 ns_per_fragment: None,
-                samples_per_pixel: sample_cost(&measured),
+                samples_per_pixel: sample_cost(&measured, w as usize),
                 uv_error_texels: Default::default(),
                 over_1_texel: 0.0,
                 coverage_mismatch: 0.0,
@@ -340,7 +340,7 @@ fn material_rows(
             pixels: pixels.len(),
             image_rmse: some.then(|| image_rmse(&rgba(&reference.picture), &rgba(picture))),
             image_flip: some.then(|| mean_where(flip, |i| of(ids[i]))),
-            samples_mean: sample_cost(&own).mean,
+            samples_mean: pixel_cost(&own).mean,
             gpu_ms: None,
         }
     };

@@ -488,7 +488,7 @@ pub fn run_case(
         gpu_ms: timings.map(|t| t.scene_ms),
         cost_vs_normal: None,
         triangles: timings.and_then(|t| t.primitives),
-        samples: (!measured.is_empty()).then(|| sample_cost(&measured)),
+        samples: (!measured.is_empty()).then(|| sample_cost(&measured, width as usize)),
         budget: budget.or(scene
             .materials
             .iter()
