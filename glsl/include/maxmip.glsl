@@ -176,16 +176,14 @@ vec4 maxmip_texel(MaxMipWalk w) {
     return texelFetch(height_bounds, w.node, w.level);
 }
 
-// Into the child the ray is in at parameter t.
+// Into the child the ray is in at parameter t: the one holding the level-0 cell under the ray's
+// position, clamped into the node (the position rounds; the node's range does not).
 void maxmip_descend(inout MaxMipWalk w, float t) {
-    ivec2 mid = (2 * w.node + 1) << (w.level - 1);
-    vec2 line = vec2(w.origin) + vec2(mid);
-    bvec2 past = greaterThanEqual(vec2(t), (line - w.p0) / w.dp);
-    bvec2 upper = equal(past, greaterThan(w.dp, vec2(0.0)));
-    bvec2 still = greaterThanEqual(w.p0, line);
-    ivec2 child = ivec2(w.dp.x == 0.0 ? still.x : upper.x, w.dp.y == 0.0 ? still.y : upper.y);
-    w.node = 2 * w.node + child * ivec2(lessThan(mid, w.size));
+    ivec2 lo = w.node << w.level;
+    ivec2 hi = min((w.node + 1) << w.level, w.size) - 1;
+    ivec2 cell = clamp(ivec2(floor(w.p0 + w.dp * t)) - w.origin, lo, hi);
     w.level -= 1;
+    w.node = cell >> w.level;
 }
 
 // Out of the current node through the boundary crossed first (x on a tie: the node between is empty
