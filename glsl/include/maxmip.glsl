@@ -7,9 +7,11 @@
 // the bilinear cell between texel centres i..i+1, j..j+1 and a level-k node covers 2^k x 2^k cells,
 // clipped at the tile's edge (the tile's edge is a boundary of every level). The ray's parameter t is
 // the depth in layer units, depth / height_scale in [0, 1]; a node's bound is its least depth
-// 1 - max height. Nodes are tracked as integer indices and stepped explicitly (a position that lies
-// on a boundary is never floored back into the node just left), and which side of a boundary the
-// ray is on is always decided by comparing t with the crossing's t, the same formula the exits use.
+// 1 - max height. Nodes are tracked as integer indices and stepped explicitly from one to the next
+// (a position that lies on a boundary is never floored back into the node just left). Only a
+// descent reads the position, clamped into the node: at a midline it may round into either child,
+// which costs at most a rounding of t, as the field is continuous across the line (a hit in the
+// sliver skipped is met at the next cell's start).
 //
 // Rule per node: if the ray leaves the node before it gets as deep as the node's bound, skip it, and
 // climb one level when the crossed boundary is also the parent's; otherwise advance t to the bound
