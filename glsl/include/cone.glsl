@@ -1,6 +1,6 @@
 // Relaxed cone step mapping (Policarpo and Oliveira, "Relaxed cone stepping for relief mapping",
 // GPU Gems 3 ch. 18) on the surface of DESIGN section 5, then relief's binary search. Requires
-// material.glsl, cost.glsl and parallax.glsl (depth_at, LayerHit, MAX_BINARY_STEPS).
+// material.glsl, cost.glsl and parallax.glsl (LayerHit, MAX_BINARY_STEPS).
 //
 // The cone map (src/scene/cone.rs, bound as height_bounds) holds per texel the height (r, the
 // height map's own texel) and the ratio (g: radius over height, texels per layer unit, over
@@ -71,6 +71,9 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
 // above the surface at the two ends crosses zero (POM's secant steps: `secant_steps` reads, then
 // that crossing, as pom_refine, whose read of the upper end the march has already made). One loop
 // for both, not relief_refine and pom_refine behind a test: llvmpipe runs a branch's both sides.
+// Its reads are of the cone map's r, the height map's texel filtered alike (the same depths as
+// depth_at, the same answers): one texture in the whole technique rather than two was 1 to 10%
+// faster against POM 8-32 (three alternating runs, session 9).
 LayerHit cone_refine(ConeHit c) {
     bool secant = material.secant_steps > 0.0;
     int steps = min(int(secant ? material.secant_steps : material.binary_steps), MAX_BINARY_STEPS);
@@ -90,7 +93,7 @@ LayerHit cone_refine(ConeHit c) {
         if (i >= steps) {
             break;
         }
-        float f = depth_at(hit.uv) - hit.layer;
+        float f = cone_at(hit.uv).x - hit.layer;  // the depth, as depth_at would read it
         bool is_above = secant ? f > 0.0 : f >= 0.0;
         above_uv = is_above ? hit.uv : above_uv;
         above_layer = is_above ? hit.layer : above_layer;
