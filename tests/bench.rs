@@ -355,8 +355,8 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
 
 // The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's table
 // ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not
-// (none is since session 7's faster POM), and those session 7's table had where session 8's has a
-// cell walk (bricks at 70, terraces at 45), have at most a quarter of POM 8-32's mean texel error.
+// (none is since session 7's faster POM), and those earlier tables had where session 9's has
+// another (terraces at 45 and 70), have at most a quarter of POM 8-32's mean texel error.
 // The time half is the benchmark's to show (timings are never a test's), at the bench size 160x120
 // as the docs measured it.
 #[test]
@@ -364,10 +364,11 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cone steps, binary steps, secant steps.
     let configurations = [
-        ("bricks", 70.0, 32, 5, 0),
-        ("bricks", 80.0, 12, 8, 0),
-        ("bricks", 85.0, 16, 3, 0),
+        ("bricks", 70.0, 24, 5, 0),
+        ("bricks", 80.0, 12, 6, 0),
+        ("bricks", 85.0, 12, 6, 0),
         ("terraces", 45.0, 12, 5, 2),
+        ("terraces", 70.0, 16, 5, 0),
         ("terraces", 70.0, 20, 5, 1),
         ("terraces", 80.0, 24, 5, 2),
         ("terraces", 85.0, 28, 3, 0),
@@ -408,20 +409,21 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
-        ("bricks", 0.0, 1, 28),
+        ("bricks", 0.0, 1, 24),
         ("bricks", 45.0, 1, 48),
         ("bricks", 70.0, 1, 64),
-        ("terraces", 0.0, 1, 28),
+        ("terraces", 0.0, 1, 24),
         ("terraces", 45.0, 1, 48),
-        ("spikes", 0.0, 1, 64),
-        ("spikes", 45.0, 3, 24),
+        ("terraces", 45.0, 4, 24),
+        ("spikes", 0.0, 1, 28),
+        ("spikes", 45.0, 4, 32),
         ("spikes", 70.0, 4, 32),
         ("spikes", 80.0, 8, 48),
         ("spikes", 85.0, 16, 64),
         ("noise", 0.0, 1, 8),
         ("noise", 45.0, 1, 12),
         ("noise", 70.0, 1, 16),
-        ("noise", 80.0, 1, 28),
+        ("noise", 80.0, 1, 24),
         ("noise", 85.0, 1, 28),
     ];
     for (set, view, levels, iterations) in configurations {
