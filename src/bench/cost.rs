@@ -15,11 +15,12 @@ pub struct SampleCost {
     pub max: f64,
     pub cap_hits: f64,
     /// The reads each covered pixel waits for when pixels run in lockstep, 8 at a time (a 4x2
-    /// block, as llvmpipe runs a fragment shader with AVX2) and 32 (an 8x4 block, a GPU warp's
+    /// block: with 8 lanes llvmpipe shades two 2x2 quads side by side, the top or bottom half of
+    /// a 4x4 stamp, lp_state_fs.c's `generate_quad_mask`) and 32 (an 8x4 block, a GPU warp's
     /// worth): the mean over covered pixels of the most reads any covered pixel of its block took.
-    /// A loop runs until its last lane is done, so this, not `mean`, is what a technique's time
-    /// follows (docs/techniques.md, "what a read costs"). 0 where the pixels' layout is unknown
-    /// (a material's pixels gathered from a scene).
+    /// A loop runs until its last lane is done, so this, more than `mean`, is what a technique's
+    /// time follows (docs/techniques.md, "What a read costs"). 0 where the pixels' layout is
+    /// unknown (`pixel_cost`: a material's pixels gathered from a scene).
     pub lockstep_8: f64,
     pub lockstep_32: f64,
 }

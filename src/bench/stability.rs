@@ -213,23 +213,20 @@ pub fn cases(quick: bool) -> Vec<Case> {
     if !quick {
         fields.extend(extra_fields());
     }
+    // Every technique, then maxmip's cell walk (maxmip_levels 1), a shader of its own (the
+    // `+cells` permutation), on every field at every view.
+    let shaders = Technique::ALL.iter().map(|&t| (t.name(), t, None)).chain([(
+        "maxmip cells",
+        Technique::MaxMip,
+        Some("material.maxmip_levels=1"),
+    )]);
     let mut all = Vec::new();
-    for &t in &Technique::ALL {
+    for (label, t, extra) in shaders {
         for (field, set) in &fields {
+            let set: Vec<String> = set.iter().cloned().chain(extra.map(String::from)).collect();
             for &view in views {
-                let name = format!("{} {field} {view} deg", t.name());
-                all.push(case(name, t, view, set));
+                all.push(case(format!("{label} {field} {view} deg"), t, view, &set));
             }
-        }
-    }
-    // maxmip's cell walk (maxmip_levels 1) is a shader of its own (the `+cells` permutation):
-    // the same fields and views.
-    for (field, set) in &fields {
-        for &view in views {
-            let mut set = set.clone();
-            set.push("material.maxmip_levels=1".into());
-            let name = format!("maxmip cells {field} {view} deg");
-            all.push(case(name, Technique::MaxMip, view, &set));
         }
     }
     // One factor at a time around POM on the bricks at 60 degrees.
