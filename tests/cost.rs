@@ -128,7 +128,8 @@ fn counts_are_the_same_on_two_runs() {
 fn refinements_cost_exactly_their_fetches_on_a_flat_field() {
     // On the flat field every search stops at its first sample, so the refinements' own fetches
     // are all that is added: binary_steps for relief (the linear search's layer is not read twice),
-    // one for POM's line intersection plus secant_steps.
+    // one for the thesis' POM (its second read of the layer above), and for POM with secant steps
+    // those steps alone (it takes the layer above from the search).
     let gpu = Gpu::open();
     let mut relief = scene_with(Technique::Relief, "flat", 60.0);
     relief.materials[0].params.binary_steps = 5;
@@ -136,7 +137,7 @@ fn refinements_cost_exactly_their_fetches_on_a_flat_field() {
     let mut pom = scene_with(Technique::Pom, "flat", 60.0);
     assert_eq!(cost(&gpu, &pom).max, 2.0);
     pom.materials[0].params.secant_steps = 3;
-    assert_eq!(cost(&gpu, &pom).max, 5.0);
+    assert_eq!(cost(&gpu, &pom).max, 4.0);
     gpu.finish();
 }
 

@@ -20,8 +20,8 @@ const float CONE_MAX_RATIO = 128.0;
 const int CONE_MAX_STEPS = 256;
 
 struct ConeHit {
-    LayerHit hit;  // the bracket's end below the surface and its length
-    float above;   // the surface's depth at the bracket's other end, where the last step began
+    LayerHit hit;  // the bracket's end below the surface, its length and (hit.above) the surface's
+                   // depth at its other end, where the last step began
     bool reached;  // a step ended at or below the surface
 };
 
@@ -46,11 +46,11 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
     vec2 here = cone_at(uv);  // the surface's depth and the cone's ratio under the ray
     int steps = min(int(material.cone_steps), CONE_MAX_STEPS);
     c.reached = here.x <= t;
-    c.above = here.x;
+    c.hit.above = here.x;
     for (int i = 0; i < steps && !c.reached; i++) {
         step_t = here.y * (here.x - t) / (rho + here.y);
         t += step_t;
-        c.above = here.x;
+        c.hit.above = here.x;
         here = cone_at(uv + duv * t);
         c.reached = here.x <= t;
     }
@@ -82,7 +82,7 @@ LayerHit cone_refine(ConeHit c) {
     float below = c.hit.surface - c.hit.layer;  // <= 0: at or below the surface
     vec2 above_uv = c.hit.uv + c.hit.step_uv;
     float above_layer = c.hit.layer - c.hit.step_depth;
-    float above = c.above - above_layer;        // > 0: above it
+    float above = c.hit.above - above_layer;        // > 0: above it
     LayerHit hit = c.hit;
     for (int i = 0; i <= steps; i++) {
         float denom = below - above;

@@ -61,6 +61,8 @@ struct LayerHit {
     vec2 uv;          // tile-local texture coordinate at the first layer at or below the surface
     float layer;      // that layer's depth (layer units)
     float surface;    // the surface's depth there
+    float above;      // the surface's depth at the layer before (the bracket's upper end), as the
+                      // search read it; 0 before the first step (see pom_refine)
     vec2 step_uv;     // uv step per layer
     float step_depth; // depth step per layer
 };
@@ -100,6 +102,7 @@ LayerHit search_start(vec2 uv0, vec3 v, float n) {
     hit.uv = uv0 - hit.tile;
     hit.layer = 0.0;
     hit.surface = depth_at(hit.uv);
+    hit.above = 0.0;
     return hit;
 }
 
@@ -109,6 +112,7 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
     // The ray reaches depth 1 (the field's bottom) after n layers; the cap only guards rounding.
     int max_steps = min(int(ceil(n)) + 1, MAX_LAYER_STEPS);
     for (int i = 0; i < max_steps && hit.layer < hit.surface; i++) {
+        hit.above = hit.surface;
         hit.uv -= hit.step_uv;
         hit.surface = depth_at(hit.uv);
         hit.layer += hit.step_depth;
@@ -148,11 +152,17 @@ LayerHit relief_refine(LayerHit hit, int steps) {
 // taken as linear between its two samples. With `secant_steps` > 0 the crossing is refined by that
 // many secant (false-position) steps: sample the surface at the crossing, keep the half of the
 // bracket where the ray passes from above the surface to below it, and intersect again. 0 is the
-// thesis' POM exactly.
+// thesis' POM exactly, with its second read of the upper layer (LearnOpenGL's `beforeDepth`). The
+// secant steps start from the depth the search read there instead (hit.above): on the plane the
+// same point up to a rounding of its uv, so the same answer with one read fewer, and in the
+// silhouette search the depth as that search scaled it, so the bracket's two ends agree. A hit at
+// the first layer has the surface at depth 0 there and takes weight 0 whatever is above it, so
+// hit.above's 0 before any step changes nothing.
 LayerHit pom_refine(LayerHit hit, int secant_steps) {
     vec2 above_uv = hit.uv + hit.step_uv;
     float above_layer = hit.layer - hit.step_depth;
-    float above = depth_at(above_uv) - above_layer;           // >= 0: the ray above the surface
+    float above_surface = secant_steps > 0 ? hit.above : depth_at(above_uv);
+    float above = above_surface - above_layer;                // >= 0: the ray above the surface
     vec2 below_uv = hit.uv;
     float below_layer = hit.layer;
     float below = hit.surface - hit.layer;                    // <= 0: at or below it

@@ -107,6 +107,7 @@ LayerHit silhouette_search(vec2 uv0, vec3 v, float n, MeshFrame mesh, out bool l
         vec2 d = -(mesh.uv_map * foot);
         d += vec2(-slope_v * d.x * d.y, 0.5 * slope_v / v_length2 * d.x * d.x);
         // The refinements take the layer before as `layer - step_depth` at `uv + step_uv`.
+        hit.above = hit.surface;
         hit.step_uv = hit.uv - (start + d);
         hit.step_depth = layer - hit.layer;
         hit.uv = start + d;
