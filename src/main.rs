@@ -647,6 +647,7 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     for s in &args.sets {
         overrides::apply(&mut config.scene, s).map_err(|e| anyhow!(e))?;
     }
+    config.sets = args.sets.clone();
     if !args.techniques.is_empty() {
         config.techniques = args
             .techniques

@@ -170,3 +170,75 @@ fn bench_takes_an_option_only_some_techniques_take() {
     ]);
     assert!(!bad.status.success() && stderr(&bad).contains("height_scale"));
 }
+
+// A `--set` of a field the benchmark sets for a technique (POM's layer counts, relief's binary
+// steps) is what runs outside a sweep, and the rows say so; before, the benchmark's 8-32 layers
+// were set over it without a word. The sample counts show it ran: a flat-topped field read at
+// fewer layers takes fewer reads.
+#[test]
+fn bench_runs_the_layer_counts_set_on_the_command_line() {
+    let run = |name: &str, sets: &[&str]| {
+        let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+        let mut args = vec![
+            "bench",
+            "--validate",
+            "--quick",
+            "--size",
+            "48x36",
+            "--techniques",
+            "pom,relief",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        let o = tmtechs(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let text = std::fs::read_to_string(out.join("results.json")).unwrap();
+        let report: serde_json::Value = serde_json::from_str(&text).unwrap();
+        report["results"].as_array().unwrap().clone()
+    };
+    let setting = |row: &serde_json::Value, key: &str| row["settings"][key].as_f64().unwrap();
+    let reads = |rows: &[serde_json::Value], technique: &str| -> f64 {
+        rows.iter()
+            .filter(|r| r["technique"] == technique)
+            .map(|r| r["samples_per_pixel"]["mean"].as_f64().unwrap())
+            .sum()
+    };
+    let defaults = run("cli-bench-defaults", &[]);
+    let set = run(
+        "cli-bench-set-layers",
+        &[
+            "material.max_layers=8",
+            "material.min_layers=2",
+            "material.binary_steps=1",
+        ],
+    );
+    for row in &defaults {
+        if row["technique"] == "pom" {
+            assert_eq!(
+                (setting(row, "min_layers"), setting(row, "max_layers")),
+                (8.0, 32.0)
+            );
+        }
+    }
+    for row in &set {
+        assert_eq!(
+            (setting(row, "min_layers"), setting(row, "max_layers")),
+            (2.0, 8.0),
+            "{row}"
+        );
+        if row["technique"] == "relief" {
+            assert_eq!(setting(row, "binary_steps"), 1.0);
+        }
+    }
+    for technique in ["pom", "relief"] {
+        assert!(
+            reads(&set, technique) < reads(&defaults, technique),
+            "{technique}: {} reads at the set layers, {} at the defaults",
+            reads(&set, technique),
+            reads(&defaults, technique)
+        );
+    }
+}

@@ -61,6 +61,12 @@ pub struct BenchConfig {
     /// `--views`: the scene's views to measure (`camera`, a `<view>`'s name) or new ones
     /// (`NAME=EYE/TARGET`); empty: the camera and every `<view>` (scene_bench.rs).
     pub views: Vec<String>,
+    /// The command line's `--set` assignments, already applied to `scene`. Outside a sweep a
+    /// `material.FIELD=VALUE` one also replaces the benchmark's own value of that field (POM's and
+    /// steep parallax's layer counts, relief's binary steps, tessellation's factor), which would
+    /// otherwise be set over it: the rows run what was asked for, and their settings say so. A
+    /// sweep's points keep their values (they are what it varies).
+    pub sets: Vec<String>,
     pub out_dir: PathBuf,
 }
 
@@ -85,6 +91,7 @@ impl BenchConfig {
             seed: 1,
             sweep: false,
             views: Vec::new(),
+            sets: Vec::new(),
             out_dir,
         }
     }
@@ -131,12 +138,38 @@ pub(super) struct Setting {
     pub(super) swept: Option<&'static str>,
 }
 
-/// Every setting of `techniques` in order (each one's sweep when `sweep`).
-pub(super) fn settings_for(techniques: &[Technique], sweep: bool) -> Vec<Setting> {
-    techniques
+/// Every setting of `techniques` in order (each one's sweep when `sweep`); outside a sweep with
+/// the values that `sets` assigns to every material (BenchConfig::sets).
+pub(super) fn settings_for(techniques: &[Technique], sweep: bool, sets: &[String]) -> Vec<Setting> {
+    let mut settings: Vec<Setting> = techniques
         .iter()
         .flat_map(|t| settings_of(*t, sweep))
-        .collect()
+        .collect();
+    if !sweep {
+        for setting in &mut settings {
+            setting.yield_to(sets);
+        }
+    }
+    settings
+}
+
+impl Setting {
+    /// Takes the value of each of its fields that a `material.FIELD=VALUE` assignment sets (the
+    /// last one wins, as when they were applied). The assignments were applied to the scene
+    /// already, so their values parse; `materialN.FIELD` names one material, not the row's.
+    fn yield_to(&mut self, sets: &[String]) {
+        for assignment in sets {
+            let Some((key, value)) = assignment.split_once('=') else {
+                continue;
+            };
+            let Some(field) = key.trim().strip_prefix("material.") else {
+                continue;
+            };
+            if let (Some(v), Ok(x)) = (self.values.get_mut(field), value.trim().parse::<f64>()) {
+                *v = x;
+            }
+        }
+    }
 }
 
 /// The report of a run that started at `start`: the device's and the run's description around
@@ -421,7 +454,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     let mut techniques = config.techniques.clone();
     let picture_reference = image_reference(&techniques);
     techniques.sort_by_key(|t| Some(*t) != picture_reference);
-    let settings = settings_for(&techniques, config.sweep);
+    let settings = settings_for(&techniques, config.sweep, &config.sets);
     let scenes = settings
         .iter()
         .map(|s| scene_for(base, s))

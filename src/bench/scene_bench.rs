@@ -174,7 +174,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         techniques.push(Technique::Reference);
     }
     techniques.sort_by_key(|t| *t != Technique::Reference);
-    let settings = settings_for(&techniques, config.sweep);
+    let settings = settings_for(&techniques, config.sweep, &config.sets);
     let scenes = settings
         .iter()
         .map(|s| scene_for(base, s, &mapped))
