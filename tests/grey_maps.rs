@@ -104,10 +104,13 @@ fn specular_and_ao_maps_draw_the_picture_they_drew_as_rgba() {
     let max = diffs.iter().copied().max().unwrap();
     let mean = diffs.iter().map(|&d| f64::from(d)).sum::<f64>() / diffs.len() as f64;
     eprintln!("against {GOLDEN}: max {max}, mean {mean:.4} levels");
-    // An 8-bit map sampled from R8 or from RGBA8 is the same value, and lavapipe draws the golden
-    // exactly (max 0). One level allows for a driver's rounding in filtering and mip blits; a 10%
-    // change of either material's `ao_strength`, or shininess 16 -> 17, moves pixels by 3 levels.
-    if max > 1 || mean > 0.002 {
+    // An 8-bit map sampled from R8 or from RGBA8 is the same value, and lavapipe drew the golden
+    // exactly (max 0) on the machine that made it. One level allows for a driver's rounding in
+    // filtering and mip blits, and for llvmpipe's code, which depends on the CPU: on an AMD EPYC
+    // with AVX-512 (session 10) the same commit drew max 1, mean 0.005 levels, and the mean cap
+    // was 0.002 then. A 10% change of either material's `ao_strength`, or shininess 16 -> 17,
+    // moves pixels by 3 levels: the max catches it.
+    if max > 1 || mean > 0.02 {
         let actual = frame.save("grey-maps-actual");
         let difference: Vec<u8> = diffs
             .chunks_exact(4)
