@@ -82,7 +82,7 @@ LayerHit cone_refine(ConeHit c) {
     float below = c.hit.surface - c.hit.layer;  // <= 0: at or below the surface
     vec2 above_uv = c.hit.uv + c.hit.step_uv;
     float above_layer = c.hit.layer - c.hit.step_depth;
-    float above = c.hit.above - above_layer;        // > 0: above it
+    float above = c.hit.above - above_layer;    // > 0: above it
     LayerHit hit = c.hit;
     for (int i = 0; i <= steps; i++) {
         float denom = below - above;

@@ -106,7 +106,8 @@ LayerHit silhouette_search(vec2 uv0, vec3 v, float n, MeshFrame mesh, out bool l
         vec2 foot = t * dir * (kw > 1e-6 ? atan(kw, 1.0 - k * plane) / kw : 1.0);
         vec2 d = -(mesh.uv_map * foot);
         d += vec2(-slope_v * d.x * d.y, 0.5 * slope_v / v_length2 * d.x * d.x);
-        // The refinements take the layer before as `layer - step_depth` at `uv + step_uv`.
+        // The refinements take the layer before as `layer - step_depth` at `uv + step_uv`, its
+        // depth (for POM's secant steps) as `above`.
         hit.above = hit.surface;
         hit.step_uv = hit.uv - (start + d);
         hit.step_depth = layer - hit.layer;
