@@ -177,7 +177,7 @@ fn bench_takes_an_option_only_some_techniques_take() {
 // fewer layers takes fewer reads.
 #[test]
 fn bench_runs_the_layer_counts_set_on_the_command_line() {
-    let run = |name: &str, sets: &[&str]| {
+    let run = |name: &str, sets_given: &[&str]| {
         let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
         let mut args = vec![
             "bench",
@@ -190,13 +190,20 @@ fn bench_runs_the_layer_counts_set_on_the_command_line() {
             "--out",
             out.to_str().unwrap(),
         ];
-        for s in sets {
+        for s in sets_given {
             args.extend(["--set", s]);
         }
         let o = tmtechs(&args);
         assert!(o.status.success(), "{}", stderr(&o));
         let text = std::fs::read_to_string(out.join("results.json")).unwrap();
         let report: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let sets: Vec<&str> = report["sets"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_str().unwrap())
+            .collect();
+        assert_eq!(sets, sets_given, "the report's sets");
         report["results"].as_array().unwrap().clone()
     };
     let setting = |row: &serde_json::Value, key: &str| row["settings"][key].as_f64().unwrap();

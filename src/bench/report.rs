@@ -113,6 +113,9 @@ pub struct BenchReport {
     pub frames: u32,
     pub warmup: u32,
     pub scene: String,
+    /// The command line's `--set` assignments, in order, as applied to the scene: what a row's
+    /// settings leave out (they hold the fields the benchmark sets, e.g. not `secant_steps`).
+    pub sets: Vec<String>,
     pub texture: String,
     pub texture_size: [u32; 2],
     pub height_scale: f64,
@@ -274,8 +277,13 @@ impl BenchReport {
                 self.scene, self.texture, self.height_scale
             ),
         };
+        let sets = if self.sets.is_empty() {
+            String::new()
+        } else {
+            format!(" With --set {}.", self.sets.join(", "))
+        };
         format!(
-            "Device {}, driver {}, Vulkan {}. {}x{} pixels. {subject}. Wall time {:.1} s.",
+            "Device {}, driver {}, Vulkan {}. {}x{} pixels. {subject}.{sets} Wall time {:.1} s.",
             self.device, self.driver, self.api, self.size[0], self.size[1], self.wall_seconds
         )
     }
@@ -491,6 +499,7 @@ pub(crate) mod tests {
             frames: 6,
             warmup: 0,
             scene: "synthetic".into(),
+            sets: Vec::new(),
             texture: "none".into(),
             texture_size: [1, 1],
             height_scale: 0.1,

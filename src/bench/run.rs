@@ -193,6 +193,7 @@ pub(super) fn bench_report(
         frames: config.frames,
         warmup: config.warmup,
         scene: config.scene.source.clone(),
+        sets: config.sets.clone(),
         texture: texture.0,
         texture_size: texture.1,
         height_scale: texture.2,
