@@ -5,7 +5,7 @@
 
 Each OUT is the folder of a `tmtechs bench --sweep` run (its results.json). For every set and view
 it takes POM 8-32 (the thesis' default: min_layers 8, max_layers 32, no secant steps) and, among the
-rows of the new techniques (cone, maxmip, and POM or steep parallax with secant steps), those whose
+rows of the new techniques (cone, maxmip, and POM with secant steps), those whose
 mean texel error is at most a quarter of POM's in every run. Of those it names the one with the
 least time, as the median over the runs of its GPU ms divided by POM 8-32's in the same run (a run's
 own ratio is what a comparison on a noisy machine can trust; the median of three keeps one slow

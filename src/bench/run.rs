@@ -17,7 +17,7 @@ use crate::render::headless::Headless;
 use crate::render::RenderError;
 use crate::scene::camera::Camera;
 use crate::scene::shapes::Shape;
-use crate::scene::{presets, Model, Scene};
+use crate::scene::{overrides, presets, Model, Scene};
 use crate::vk::Device;
 use glam::Vec3;
 use std::collections::BTreeMap;
@@ -156,16 +156,13 @@ pub(super) fn settings_for(techniques: &[Technique], sweep: bool, sets: &[String
 impl Setting {
     /// Takes the value of each of its fields that a `material.FIELD=VALUE` assignment sets (the
     /// last one wins, as when they were applied). The assignments were applied to the scene
-    /// already, so their values parse; `materialN.FIELD` names one material, not the row's.
+    /// already, so they parse; `materialN.FIELD` names one material, not the row's.
     fn yield_to(&mut self, sets: &[String]) {
-        for assignment in sets {
-            let Some((key, value)) = assignment.split_once('=') else {
+        for a in sets.iter().filter_map(|s| overrides::parse(s).ok()) {
+            if a.name != "material" || a.index.is_some() {
                 continue;
-            };
-            let Some(field) = key.trim().strip_prefix("material.") else {
-                continue;
-            };
-            if let (Some(v), Ok(x)) = (self.values.get_mut(field), value.trim().parse::<f64>()) {
+            }
+            if let (Some(v), Ok(x)) = (self.values.get_mut(a.field), a.value.parse::<f64>()) {
                 *v = x;
             }
         }
@@ -395,7 +392,7 @@ fn scene_for(base: &Scene, setting: &Setting) -> Result<Scene, String> {
     let mut scene = base.clone();
     scene.set_technique(setting.technique);
     for (key, value) in &setting.values {
-        crate::scene::overrides::apply(&mut scene, &format!("material.{key}={value}"))?;
+        overrides::apply(&mut scene, &format!("material.{key}={value}"))?;
     }
     for shape in scene.models.iter_mut().filter_map(Model::shape_mut) {
         match setting.technique {

@@ -10,8 +10,19 @@
 use super::fields::{self, Field};
 use super::Scene;
 
-/// Applies `key=value` to `scene`. The error names the key and says what was expected.
-pub fn apply(scene: &mut Scene, assignment: &str) -> Result<(), String> {
+/// One `--set` assignment split into its parts: `material3.max_layers=16` is the object
+/// `material3`, named `material` with index 3, field `max_layers`, value `16`.
+pub struct Assignment<'a> {
+    pub key: &'a str,
+    pub object: &'a str,
+    pub name: &'a str,
+    pub index: Option<usize>,
+    pub field: &'a str,
+    pub value: &'a str,
+}
+
+/// Splits `OBJECT[N].FIELD=VALUE` (the object and field are not checked here; `apply` does).
+pub fn parse(assignment: &str) -> Result<Assignment<'_>, String> {
     let (key, value) = assignment
         .split_once('=')
         .ok_or_else(|| format!("--set `{assignment}`: expected KEY=VALUE"))?;
@@ -19,9 +30,23 @@ pub fn apply(scene: &mut Scene, assignment: &str) -> Result<(), String> {
     let (object, field) = key
         .split_once('.')
         .ok_or_else(|| format!("--set {key}: expected OBJECT.FIELD, e.g. material.height_scale"))?;
-    let err = |e: String| format!("--set {key}={value}: {e}");
     let (name, index) = split_index(object);
-    match name {
+    Ok(Assignment {
+        key,
+        object,
+        name,
+        index,
+        field,
+        value,
+    })
+}
+
+/// Applies `key=value` to `scene`. The error names the key and says what was expected.
+pub fn apply(scene: &mut Scene, assignment: &str) -> Result<(), String> {
+    let a = parse(assignment)?;
+    let (key, object, index, field, value) = (a.key, a.object, a.index, a.field, a.value);
+    let err = |e: String| format!("--set {key}={value}: {e}");
+    match a.name {
         "camera" => fields::set(
             fields::CAMERA,
             "camera field",
