@@ -41,6 +41,8 @@ def label(cfg):
         return f"maxmip {levels} levels {visits}"
     if technique == "cone":
         text = f"cone {int(s.get('cone_steps', 16))}"
+        if s.get("cone_layers", 0) > 0:
+            text += f" floored at {int(s['cone_layers'])} layers"
         if s.get("secant_steps", 0) > 0:
             return text + f" + {int(s['secant_steps'])} secant"
         return text + f" + {int(s.get('binary_steps', 5))} binary"

@@ -226,8 +226,9 @@ struct BenchArgs {
     textures: Vec<String>,
     /// Sweep layer counts (4 to 256; and by texels crossed, 4 to 1/4 texels per layer), binary
     /// steps (0 to 8), secant steps (1 to 8), cone steps (2 to 64, and cone with binary or secant
-    /// steps at 10 to 28 cone steps), maxmip's iteration cap (8 to 2048, and its cell walk's, 8
-    /// to 64) and levels (2 to 8) and tessellation factors (1 to 64).
+    /// steps at 10 to 28 cone steps), cone's shortest step (32 to 192 cone layers), maxmip's
+    /// iteration cap (8 to 2048, and its cell walk's, 8 to 64) and levels (2 to 8) and
+    /// tessellation factors (1 to 64).
     #[arg(long, conflicts_with = "quick")]
     sweep: bool,
     /// A smoke run that finishes in seconds (two views, small image, few frames).

@@ -353,27 +353,36 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
     gpu.finish();
 }
 
-// The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's table
-// ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not
-// (none is since session 7's faster POM), and those earlier tables had where session 9's has
-// another (terraces at 45 and 70), have at most a quarter of POM 8-32's mean texel error.
+// The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's tables
+// ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not,
+// and those earlier tables had where session 9's has another (terraces at 45 and 70), have at most
+// a quarter of POM 8-32's mean texel error.
 // The time half is the benchmark's to show (timings are never a test's), at the bench size 160x120
 // as the docs measured it.
 #[test]
 fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
-    // Set, view, cone steps, binary steps, secant steps.
+    // Set, view, cone steps, cone layers (the step's floor, 0 = none), binary steps, secant steps.
     let configurations = [
-        ("bricks", 70.0, 24, 5, 0),
-        ("bricks", 80.0, 12, 6, 0),
-        ("bricks", 85.0, 12, 6, 0),
-        ("terraces", 45.0, 12, 5, 2),
-        ("terraces", 70.0, 16, 5, 0),
-        ("terraces", 70.0, 20, 5, 1),
-        ("terraces", 80.0, 24, 5, 2),
-        ("terraces", 85.0, 28, 3, 0),
+        ("bricks", 70.0, 24, 0, 5, 0),
+        ("bricks", 80.0, 12, 0, 6, 0),
+        ("bricks", 85.0, 12, 0, 6, 0),
+        ("terraces", 45.0, 12, 0, 5, 2),
+        ("terraces", 70.0, 16, 0, 5, 0),
+        ("terraces", 70.0, 20, 0, 5, 1),
+        ("terraces", 80.0, 24, 0, 5, 2),
+        ("terraces", 85.0, 28, 0, 3, 0),
+        // Session 11's, with the step floored (cone_layers).
+        ("bricks", 70.0, 64, 96, 5, 0),
+        ("bricks", 80.0, 64, 96, 5, 0),
+        ("bricks", 85.0, 64, 96, 5, 0),
+        ("terraces", 0.0, 64, 128, 5, 1),
+        ("terraces", 45.0, 64, 192, 5, 1),
+        ("terraces", 70.0, 64, 192, 5, 1),
+        ("terraces", 80.0, 64, 128, 5, 1),
+        ("terraces", 85.0, 64, 96, 5, 1),
     ];
-    for (set, view, cone_steps, binary_steps, secant_steps) in configurations {
+    for (set, view, cone_steps, cone_layers, binary_steps, secant_steps) in configurations {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
         let error_of = |technique: Technique, tune: bool| {
             let name = format!("bench-fast-cone-{set}-{view}-{}", technique.name());
@@ -381,6 +390,7 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
             if tune {
                 let params = &mut config.scene.materials[0].params;
                 params.cone_steps = cone_steps;
+                params.cone_layers = cone_layers;
                 params.binary_steps = binary_steps;
                 params.secant_steps = secant_steps;
             }
@@ -390,7 +400,7 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         let cone = error_of(Technique::Cone, true);
         let pom = error_of(Technique::Pom, false);
         eprintln!(
-            "{set} at {view} deg: cone {cone_steps}+{binary_steps} binary, {secant_steps} secant: {cone:.4}, pom {pom:.4}"
+            "{set} at {view} deg: cone {cone_steps} (floor {cone_layers} layers) + {binary_steps} binary, {secant_steps} secant: {cone:.4}, pom {pom:.4}"
         );
         assert!(
             cone <= pom / 4.0,

@@ -142,6 +142,30 @@ fn refinements_cost_exactly_their_fetches_on_a_flat_field() {
 }
 
 #[test]
+fn cone_layers_bound_the_march_as_a_layered_search_is_bounded() {
+    // With cone_layers N no cone step is shorter than 1/N of the depth, so the march is at the
+    // field's bottom, below every surface, after N steps (N + 1 where the steps' sum rounds just
+    // short of it): with no refinement at most 1 + N + 1 reads, however narrow the cones. Without
+    // the floor the spikes' narrow cones keep grazing rays crawling toward the surface.
+    let gpu = Gpu::open();
+    let at = |layers: u32| {
+        let mut scene = scene_with(Technique::Cone, "spikes", 85.0);
+        let params = &mut scene.materials[0].params;
+        params.cone_steps = 256;
+        params.cone_layers = layers;
+        params.binary_steps = 0;
+        cost(&gpu, &scene)
+    };
+    let (free, floored) = (at(0), at(16));
+    assert!(floored.max <= 18.0, "cone_layers 16: {floored:?}");
+    assert!(
+        free.max > 18.0 && floored.mean < free.mean,
+        "no floor: {free:?}, cone_layers 16: {floored:?}"
+    );
+    gpu.finish();
+}
+
+#[test]
 fn the_cost_view_shows_the_reads() {
     let gpu = Gpu::open();
     let view = |set: &str| {

@@ -13,6 +13,14 @@
 // find it. Each step reads the depth and the cone ratio in one sample (both channels); a march
 // that uses all `cone_steps` without reaching the surface is counted as a cap hit and ends where
 // it is.
+//
+// With `cone_layers` > 0 no step is shorter than 1 / cone_layers of the depth. Near the surface a
+// cone's step shrinks with the gap, so a march toward a grazing hit takes step after shorter step
+// (the gap falls by a constant share per step) and its SIMD group waits for the slowest pixel's
+// crawl; under the floor those last steps are a layered search's, whose bracket the refinement
+// then searches. The floor can step over a feature thinner than one layer, as POM's layers do,
+// but only where the cone under the ray is narrower than a layer; and the march reaches the
+// field's bottom within cone_layers steps.
 
 // Must match scene::cone::MAX_RATIO.
 const float CONE_MAX_RATIO = 128.0;
@@ -45,10 +53,11 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
     float step_t = 0.0;
     vec2 here = cone_at(uv);  // the surface's depth and the cone's ratio under the ray
     int steps = min(int(material.cone_steps), CONE_MAX_STEPS);
+    float min_step = material.bounds.y > 0.0 ? 1.0 / material.bounds.y : 0.0;  // cone_layers
     c.reached = here.x <= t;
     c.hit.above = here.x;
     for (int i = 0; i < steps && !c.reached; i++) {
-        step_t = here.y * (here.x - t) / (rho + here.y);
+        step_t = max(here.y * (here.x - t) / (rho + here.y), min_step);
         t += step_t;
         c.hit.above = here.x;
         here = cone_at(uv + duv * t);

@@ -42,8 +42,9 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     uvec4 flags;               // x: FLAG_* bits
     vec4 sizing;               // x: layer_texels (texels per layer, 0 = the view-angle rule),
                                // y: fade_start, z: fade_end (world distances; issue 13)
-    vec4 hierarchy;            // x: maxmip_levels (hierarchy levels maxmip's walk uses, from
-                               // level 0; 1 = the cell walk), yzw unused
+    vec4 bounds;               // x: maxmip_levels (hierarchy levels maxmip's walk uses, from
+                               // level 0; 1 = the cell walk), y: cone_layers (cone's shortest
+                               // step is 1 / cone_layers of the depth; 0 = no floor), zw unused
 } material;
 
 layout(set = 1, binding = 1) uniform sampler2D colour_map;

@@ -125,7 +125,7 @@ struct MaxMipWalk {
     ivec2 dir;     // the sign of dp per axis (+1 where 0)
     ivec2 size;    // the height map's size: the tile, in cells
     int top;       // the highest level the walk uses: the hierarchy's top (one node covering the
-                   // tile) unless material.hierarchy.x (maxmip_levels) allows fewer
+                   // tile) unless material.bounds.x (maxmip_levels) allows fewer
     ivec2 origin;  // the repeat of the tile the node is in, in cells
     ivec2 node;
     int level;
@@ -143,8 +143,8 @@ MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     // maxmip_levels is 1: level 0 only, constant, so none of the below is in the shader.
     w.top = 0;
 #else
-    // material.hierarchy.x: the levels the walk may use (maxmip_levels), from level 0 up.
-    w.top = clamp(int(material.hierarchy.x) - 1, 0, textureQueryLevels(height_bounds) - 1);
+    // material.bounds.x: the levels the walk may use (maxmip_levels), from level 0 up.
+    w.top = clamp(int(material.bounds.x) - 1, 0, textureQueryLevels(height_bounds) - 1);
 #endif
     w.dp = dp;
     w.dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);

@@ -266,6 +266,13 @@ pub const MATERIAL_PARAMS: &[Param<Material>] = &[
         |m| m.params.cone_steps as f32,
         only_cone,
     ),
+    whole(
+        "cone layers",
+        "cone_layers",
+        256,
+        |m| m.params.cone_layers as f32,
+        only_cone,
+    ),
     param(
         "maxmip iterations",
         "maxmip_iterations",
@@ -508,6 +515,7 @@ mod tests {
         assert!(!shown(Technique::MaxMip).contains(&"max_layers"));
         assert!(shown(Technique::MaxMip).contains(&"self_shadow"));
         assert!(shown(Technique::Cone).contains(&"cone_steps"));
+        assert!(shown(Technique::Cone).contains(&"cone_layers"));
         assert!(shown(Technique::Cone).contains(&"binary_steps"));
         assert!(shown(Technique::Cone).contains(&"secant_steps"));
         assert!(!shown(Technique::Cone).contains(&"self_shadow"));

@@ -300,6 +300,7 @@ fn sweep_series<'a>(rows: &[&'a BenchResult]) -> Vec<Series<'a>> {
                 "max_layers" => "layers",
                 "binary_steps" => "binary steps",
                 "cone_steps" => "cone steps",
+                "cone_layers" => "cone layers",
                 "tess_factor" => "tess factor",
                 "layer_texels" => "texels per layer",
                 "maxmip_iterations" => "node visits",

@@ -200,6 +200,45 @@ pub(super) fn bench_report(
     }
 }
 
+/// Cone with its step floored at one of `cone_layers` layers (docs/techniques.md, "cone"): the
+/// floor as a series at 1 secant step, and single points with 2 secant steps or a binary search,
+/// the configurations near a quarter of POM 8-32's error at its time on the five sets. 64 cone
+/// steps, enough for the floor to bind before the cap on the smooth sets.
+fn cone_layer_sweep() -> Vec<Setting> {
+    let point = |swept: Option<&'static str>, layers: f64, binary: f64, secant: f64| Setting {
+        technique: Technique::Cone,
+        values: [
+            ("cone_steps", 64.0),
+            ("cone_layers", layers),
+            ("binary_steps", binary),
+            ("secant_steps", secant),
+        ]
+        .iter()
+        .filter(|(_, v)| *v > 0.0)
+        .map(|(k, v)| (k.to_string(), *v))
+        .collect(),
+        swept,
+    };
+    let mut s: Vec<_> = [32.0, 48.0, 64.0, 96.0, 128.0, 192.0]
+        .into_iter()
+        .map(|n| point(Some("cone_layers"), n, 0.0, 1.0))
+        .collect();
+    // (cone_layers, binary steps, secant steps)
+    let singles = [
+        (32.0, 0.0, 2.0),
+        (96.0, 0.0, 2.0),
+        (192.0, 0.0, 2.0),
+        (128.0, 3.0, 0.0),
+        (48.0, 5.0, 0.0),
+        (96.0, 5.0, 0.0),
+        (128.0, 5.0, 0.0),
+    ];
+    for (layers, binary, secant) in singles {
+        s.push(point(None, layers, binary, secant));
+    }
+    s
+}
+
 pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
     let point = |swept: Option<&'static str>, values: &[(&str, f64)]| Setting {
         technique,
@@ -282,6 +321,7 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
                     one(&[("cone_steps", cone), ("binary_steps", binary)])
                 });
             }
+            s.extend(cone_layer_sweep());
             s
         }
         // The traversal's iteration cap: how many node visits the exact answer needs; the cell

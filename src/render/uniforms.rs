@@ -135,8 +135,9 @@ pub struct MaterialUniforms {
     /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
     /// units), w unused (issue 13).
     pub sizing: [f32; 4],
-    /// x: `maxmip_levels` (1 = the cell walk), yzw unused.
-    pub hierarchy: [f32; 4],
+    /// The height-bounds techniques': x `maxmip_levels` (1 = the cell walk), y `cone_layers`
+    /// (0 = no floor on cone's step), zw unused.
+    pub bounds: [f32; 4],
 }
 
 impl MaterialUniforms {
@@ -190,7 +191,7 @@ impl MaterialUniforms {
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
             sizing: [p.layer_texels, p.fade_start, p.fade_end, 0.0],
-            hierarchy: [p.maxmip_levels as f32, 0.0, 0.0, 0.0],
+            bounds: [p.maxmip_levels as f32, p.cone_layers as f32, 0.0, 0.0],
         }
     }
 }

@@ -420,6 +420,9 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("cone_steps", |m, v| {
         parse_u32(v).map(|x| m.params.cone_steps = x)
     }),
+    field("cone_layers", |m, v| {
+        parse_u32(v).map(|x| m.params.cone_layers = x)
+    }),
     field("maxmip_iterations", |m, v| {
         parse_u32(v).map(|x| m.params.maxmip_iterations = x)
     }),

@@ -10,6 +10,8 @@ use std::path::{Path, PathBuf};
 
 /// The most cone steps a material may ask for (the shader's loop cap, `glsl/include/cone.glsl`).
 pub const MAX_CONE_STEPS: u32 = 256;
+/// The most layers `cone_layers` may name (its shortest step is one of them).
+pub const MAX_CONE_LAYERS: u32 = 1024;
 /// The largest `maxmip_iterations`.
 pub const MAX_MAXMIP_ITERATIONS: u32 = 4096;
 
@@ -209,6 +211,10 @@ pub struct MaterialParams {
     pub secant_steps: u32,
     /// The cone technique's cone steps before its binary search (`binary_steps` of them).
     pub cone_steps: u32,
+    /// The cone march's shortest step, as the number of layers of a layered search over the
+    /// field's depth: a step is never shorter than one of them (the last steps before a hit no
+    /// longer shrink with the gap). 0 = no floor, the relaxed cone stepping of the paper.
+    pub cone_layers: u32,
     /// The cap of maxmip's traversal loops (its trace and its shadow march), in node visits.
     pub maxmip_iterations: u32,
     /// The hierarchy levels maxmip's walk uses, from level 0 up (more than the map has = all);
@@ -275,6 +281,7 @@ impl Default for MaterialParams {
             binary_steps: 5,
             secant_steps: 0,
             cone_steps: 16,
+            cone_layers: 0,
             maxmip_iterations: 2048,
             maxmip_levels: MAX_MAXMIP_LEVELS,
             self_shadow: false,
@@ -340,10 +347,11 @@ impl MaterialParams {
                 ),
             ));
         }
-        let whole: [(&str, u32, u32, u32); 5] = [
+        let whole: [(&str, u32, u32, u32); 6] = [
             ("binary_steps", self.binary_steps, 0, 32),
             ("secant_steps", self.secant_steps, 0, 32),
             ("cone_steps", self.cone_steps, 0, MAX_CONE_STEPS),
+            ("cone_layers", self.cone_layers, 0, MAX_CONE_LAYERS),
             (
                 "maxmip_iterations",
                 self.maxmip_iterations,
