@@ -271,6 +271,18 @@ pub fn cases(quick: bool) -> Vec<Case> {
                 s(&[&format!("material.binary_steps={steps}")]),
             ));
         }
+        // Cone's floor at its ends: one step to the field's bottom, and steps of 1/1024 of the
+        // depth (with the most cone steps, so that the floor can bind).
+        for (layers, steps) in [("1", "16"), ("1024", "256")] {
+            single.push((
+                "cone layers",
+                Technique::Cone,
+                s(&[
+                    &format!("material.cone_layers={layers}"),
+                    &format!("material.cone_steps={steps}"),
+                ]),
+            ));
+        }
         for (t, k) in [(Technique::Relief, "1000"), (Technique::Pom, "100")] {
             single.push((
                 "tiling, 2048 map",
