@@ -202,13 +202,14 @@ pub(super) fn bench_report(
 
 /// Cone with its step floored at one of `cone_layers` layers (docs/techniques.md, "cone"): the
 /// floor as a series at 1 secant step, and single points with 2 secant steps or a binary search,
-/// the configurations near a quarter of POM 8-32's error at its time on the five sets. 64 cone
-/// steps, enough for the floor to bind before the cap on the smooth sets.
+/// the configurations near a quarter of POM 8-32's error at its time on the five sets. Mostly at 64
+/// cone steps, enough for the floor to bind before the cap on the smooth sets; at 24 the cap
+/// also stops the slowest pixels of a SIMD group.
 fn cone_layer_sweep() -> Vec<Setting> {
-    let point = |swept: Option<&'static str>, layers: f64, binary: f64, secant: f64| Setting {
+    let point = |swept, steps: f64, layers: f64, binary: f64, secant: f64| Setting {
         technique: Technique::Cone,
         values: [
-            ("cone_steps", 64.0),
+            ("cone_steps", steps),
             ("cone_layers", layers),
             ("binary_steps", binary),
             ("secant_steps", secant),
@@ -221,20 +222,23 @@ fn cone_layer_sweep() -> Vec<Setting> {
     };
     let mut s: Vec<_> = [32.0, 48.0, 64.0, 96.0, 128.0, 192.0]
         .into_iter()
-        .map(|n| point(Some("cone_layers"), n, 0.0, 1.0))
+        .map(|n| point(Some("cone_layers"), 64.0, n, 0.0, 1.0))
         .collect();
-    // (cone_layers, binary steps, secant steps)
+    // (cone steps, cone_layers, binary steps, secant steps)
     let singles = [
-        (32.0, 0.0, 2.0),
-        (96.0, 0.0, 2.0),
-        (192.0, 0.0, 2.0),
-        (128.0, 3.0, 0.0),
-        (48.0, 5.0, 0.0),
-        (96.0, 5.0, 0.0),
-        (128.0, 5.0, 0.0),
+        (64.0, 32.0, 0.0, 2.0),
+        (64.0, 96.0, 0.0, 2.0),
+        (64.0, 192.0, 0.0, 2.0),
+        (64.0, 128.0, 3.0, 0.0),
+        (64.0, 48.0, 5.0, 0.0),
+        (64.0, 96.0, 5.0, 0.0),
+        (64.0, 128.0, 5.0, 0.0),
+        (24.0, 128.0, 0.0, 1.0),
+        (24.0, 96.0, 4.0, 0.0),
+        (24.0, 192.0, 4.0, 0.0),
     ];
-    for (layers, binary, secant) in singles {
-        s.push(point(None, layers, binary, secant));
+    for (steps, layers, binary, secant) in singles {
+        s.push(point(None, steps, layers, binary, secant));
     }
     s
 }
