@@ -381,6 +381,9 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         ("terraces", 70.0, 64, 192, 5, 1),
         ("terraces", 80.0, 64, 128, 5, 1),
         ("terraces", 85.0, 64, 96, 5, 1),
+        ("terraces", 45.0, 24, 128, 5, 1),
+        ("terraces", 85.0, 24, 128, 5, 1),
+        ("bricks", 80.0, 24, 96, 4, 0),
     ];
     for (set, view, cone_steps, cone_layers, binary_steps, secant_steps) in configurations {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
