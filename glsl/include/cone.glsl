@@ -53,7 +53,7 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
     float step_t = 0.0;
     vec2 here = cone_at(uv);  // the surface's depth and the cone's ratio under the ray
     int steps = min(int(material.cone_steps), CONE_MAX_STEPS);
-    float min_step = material.bounds.y > 0.0 ? 1.0 / material.bounds.y : 0.0;  // cone_layers
+    float min_step = material.bounds.y;  // 1 / cone_layers, 0 without the floor
     c.reached = here.x <= t;
     c.hit.above = here.x;
     for (int i = 0; i < steps && !c.reached; i++) {

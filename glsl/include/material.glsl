@@ -43,8 +43,8 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     vec4 sizing;               // x: layer_texels (texels per layer, 0 = the view-angle rule),
                                // y: fade_start, z: fade_end (world distances; issue 13)
     vec4 bounds;               // x: maxmip_levels (hierarchy levels maxmip's walk uses, from
-                               // level 0; 1 = the cell walk), y: cone_layers (cone's shortest
-                               // step is 1 / cone_layers of the depth; 0 = no floor), zw unused
+                               // level 0; 1 = the cell walk), y: cone's shortest step, layer
+                               // units (1 / cone_layers; 0 = no floor), zw unused
 } material;
 
 layout(set = 1, binding = 1) uniform sampler2D colour_map;

@@ -135,8 +135,8 @@ pub struct MaterialUniforms {
     /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
     /// units), w unused (issue 13).
     pub sizing: [f32; 4],
-    /// The height-bounds techniques': x `maxmip_levels` (1 = the cell walk), y `cone_layers`
-    /// (0 = no floor on cone's step), zw unused.
+    /// The height-bounds techniques': x `maxmip_levels` (1 = the cell walk), y cone's shortest
+    /// step, `1 / cone_layers` of the depth (0 = no floor), zw unused.
     pub bounds: [f32; 4],
 }
 
@@ -191,8 +191,23 @@ impl MaterialUniforms {
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
             sizing: [p.layer_texels, p.fade_start, p.fade_end, 0.0],
-            bounds: [p.maxmip_levels as f32, p.cone_layers as f32, 0.0, 0.0],
+            bounds: [
+                p.maxmip_levels as f32,
+                cone_min_step(p.cone_layers),
+                0.0,
+                0.0,
+            ],
         }
+    }
+}
+
+/// Cone's shortest step in layer units (the field's depth is 1) for `cone_layers`, once per
+/// material rather than per pixel: 0 when there is no floor.
+fn cone_min_step(cone_layers: u32) -> f32 {
+    if cone_layers > 0 {
+        1.0 / cone_layers as f32
+    } else {
+        0.0
     }
 }
 
