@@ -162,6 +162,34 @@ fn updating_the_scene_matches_building_it_afresh() {
 }
 
 #[test]
+fn anisotropy_reaches_the_maps_sampler_fresh_and_on_update() {
+    // A grazing view of the default preset, where the maps' footprints are long and thin: an
+    // anisotropic sampler reads them differently from a trilinear one.
+    let gpu = Gpu::open();
+    let mut trilinear = presets::by_name("default").unwrap();
+    tmtechs::scene::overrides::apply(&mut trilinear, "camera.eye=0,0.25,2.5").unwrap();
+    tmtechs::scene::overrides::apply(&mut trilinear, "settings.anisotropy=1").unwrap();
+    let mut anisotropic = trilinear.clone();
+    anisotropic.settings.anisotropy = 16;
+    let fresh_trilinear = render(&gpu, &trilinear, 64, 48);
+    let fresh_anisotropic = render(&gpu, &anisotropic, 64, 48);
+    assert_ne!(fresh_trilinear.hdr, fresh_anisotropic.hdr);
+
+    // A new anisotropy is a new sampler in every material's descriptor set: not in place.
+    let mut headless = Headless::new(&gpu.device, &trilinear, 64, 48, false).unwrap();
+    headless.render(&trilinear).unwrap();
+    assert!(!headless.renderer.updates_in_place(&anisotropic));
+    headless.update_scene(&anisotropic).unwrap();
+    headless.render(&anisotropic).unwrap();
+    assert_eq!(headless.read_hdr().unwrap(), fresh_anisotropic.hdr);
+    headless.update_scene(&trilinear).unwrap();
+    headless.render(&trilinear).unwrap();
+    assert_eq!(headless.read_hdr().unwrap(), fresh_trilinear.hdr);
+    drop(headless);
+    gpu.finish();
+}
+
+#[test]
 fn post_effects_are_recorded_only_when_on() {
     let gpu = Gpu::open();
     let plain = presets::by_name("pom").unwrap();

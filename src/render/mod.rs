@@ -161,7 +161,7 @@ impl Renderer {
         desc: &RendererDesc,
     ) -> Result<Self, RenderError> {
         let samplers = [
-            Sampler::new(device, &SamplerDesc::MATERIAL)?,
+            Sampler::new(device, &SamplerDesc::material(scene.settings.anisotropy))?,
             Sampler::new(device, &SamplerDesc::HEIGHT)?,
             Sampler::new(device, &SamplerDesc::POST)?,
             Sampler::new(device, &SamplerDesc::HEIGHT_MIPS)?,
@@ -267,7 +267,14 @@ impl Renderer {
     /// next frame of each slot picks the values up. Otherwise content or post passes are replaced
     /// and the GPU must be idle first.
     pub fn updates_in_place(&self, scene: &Scene) -> bool {
-        self.content.fits(scene, &self.built_from) && self.post.effects == effects_of(scene)
+        self.content_fits(scene) && self.post.effects == effects_of(scene)
+    }
+
+    /// Whether the content (its descriptor sets included) can draw `scene`: a new anisotropy is a
+    /// new maps sampler, which every material's set names.
+    fn content_fits(&self, scene: &Scene) -> bool {
+        self.content.fits(scene, &self.built_from)
+            && scene.settings.anisotropy == self.built_from.settings.anisotropy
     }
 
     /// Makes the renderer draw `scene` from now on: parameters are taken in place; other content
@@ -280,11 +287,18 @@ impl Renderer {
         scene: &Scene,
     ) -> Result<(), RenderError> {
         scene.check().map_err(RenderError::Scene)?;
-        if self.content.fits(scene, &self.built_from) {
+        if self.content_fits(scene) {
             self.content.update_parameters(scene);
         } else {
+            // The old content's sets name the old sampler: it is replaced after the content.
+            let maps = if scene.settings.anisotropy == self.built_from.settings.anisotropy {
+                None
+            } else {
+                let desc = SamplerDesc::material(scene.settings.anisotropy);
+                Some(Sampler::new(&self.device, &desc)?)
+            };
             let samplers = MaterialSamplers {
-                maps: self.samplers[0].raw,
+                maps: maps.as_ref().map_or(self.samplers[0].raw, |s| s.raw),
                 height: self.samplers[1].raw,
                 height_mips: self.samplers[3].raw,
             };
@@ -300,6 +314,9 @@ impl Renderer {
                 &mut self.textures,
             )?;
             self.content = content;
+            if let Some(maps) = maps {
+                self.samplers[0] = maps;
+            }
             // New meshes: the cached fit no longer describes them (the warning stays given).
             self.tess_budget.forget();
             self.textures.prune();

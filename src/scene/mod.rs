@@ -66,6 +66,10 @@ pub struct Settings {
     /// frame, the factors are scaled down to fit (with one warning naming this field). `None`
     /// (`auto`): the device's default, `render::tess_budget::device_default`.
     pub triangle_budget: Option<u32>,
+    /// The most anisotropy of the colour, normal, specular and AO maps' sampler (1: none, plain
+    /// trilinear). On llvmpipe these reads are most of a frame at grazing views, and 1 leaves the
+    /// techniques' own cost to time (docs/techniques.md, "What a read costs").
+    pub anisotropy: u32,
 }
 
 impl Settings {
@@ -86,6 +90,15 @@ impl Settings {
                 format!("exposure = {} is outside [0, 1000]", self.exposure),
             ));
         }
+        if !(1..=MAX_ANISOTROPY).contains(&self.anisotropy) {
+            return Err(FieldError::new(
+                "anisotropy",
+                format!(
+                    "anisotropy = {} is outside [1, {MAX_ANISOTROPY}]",
+                    self.anisotropy
+                ),
+            ));
+        }
         if let Some(budget) = self.triangle_budget.filter(|b| *b < MIN_TRIANGLE_BUDGET) {
             return Err(FieldError::new(
                 "triangle_budget",
@@ -95,6 +108,9 @@ impl Settings {
         Ok(())
     }
 }
+
+/// Vulkan's limit is at least 16 where anisotropy is supported; a device with less clamps to its own.
+pub const MAX_ANISOTROPY: u32 = 16;
 
 /// Below this a budget would make factor 1 on the smallest shapes impossible anyway.
 pub const MIN_TRIANGLE_BUDGET: u32 = 1000;
@@ -113,6 +129,7 @@ impl Default for Settings {
             greyscale: false,
             split: None,
             triangle_budget: None,
+            anisotropy: 8,
         }
     }
 }

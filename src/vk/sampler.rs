@@ -16,13 +16,16 @@ pub struct SamplerDesc {
 }
 
 impl SamplerDesc {
-    /// Colour, normal, specular and AO maps: trilinear, repeat, anisotropic where available.
-    pub const MATERIAL: SamplerDesc = SamplerDesc {
-        filter: vk::Filter::LINEAR,
-        mipmaps: true,
-        address: vk::SamplerAddressMode::REPEAT,
-        anisotropy: Some(8.0),
-    };
+    /// Colour, normal, specular and AO maps: trilinear, repeat, anisotropic up to `anisotropy`
+    /// where available (1: none).
+    pub fn material(anisotropy: u32) -> SamplerDesc {
+        SamplerDesc {
+            filter: vk::Filter::LINEAR,
+            mipmaps: true,
+            address: vk::SamplerAddressMode::REPEAT,
+            anisotropy: (anisotropy > 1).then_some(anisotropy as f32),
+        }
+    }
     /// The height field of DESIGN section 5: bilinear at mip 0, repeat wrap, nothing else.
     pub const HEIGHT: SamplerDesc = SamplerDesc {
         filter: vk::Filter::LINEAR,
