@@ -137,12 +137,15 @@ fn viewer_runs_changes_and_screenshots_validation_clean() {
             "29:material.self_shadow=false",
             "--at",
             "30:material.technique=normal",
+            "--at",
+            "35:settings.anisotropy=1",
         ],
     );
 
-    // Each technique or self-shadow switch is new content, which waits for the GPU.
+    // Each technique or self-shadow switch is new content, which waits for the GPU; so is a new
+    // anisotropy (a new sampler in every material's descriptor set).
     assert!(
-        stdout.contains("40 frames, 4 scene updates, 4 of them waited"),
+        stdout.contains("40 frames, 5 scene updates, 5 of them waited"),
         "{stdout}"
     );
     // The resize mid-run took effect.

@@ -10,7 +10,7 @@ use crate::render::PassTimings;
 use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
 use crate::scene::material::Material;
 use crate::scene::shapes::Shape;
-use crate::scene::{overrides, presets, texgen, Geometry, Scene};
+use crate::scene::{overrides, presets, texgen, Geometry, Scene, MAX_ANISOTROPY};
 use crate::vk::swapchain::PresentMode;
 use glam::Vec3;
 use std::collections::{BTreeMap, VecDeque};
@@ -576,6 +576,13 @@ fn settings_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
             .changed()
         {
             state.set(&format!("settings.exposure={exposure}"), actions);
+        }
+        let mut anisotropy = s.anisotropy;
+        if ui
+            .add(egui::Slider::new(&mut anisotropy, 1..=MAX_ANISOTROPY).text("anisotropy (maps)"))
+            .changed()
+        {
+            state.set(&format!("settings.anisotropy={anisotropy}"), actions);
         }
         for (name, on) in [("fxaa", s.fxaa), ("greyscale", s.greyscale)] {
             let mut on = on;
