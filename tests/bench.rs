@@ -384,6 +384,13 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         ("terraces", 45.0, 24, 128, 5, 1),
         ("terraces", 85.0, 24, 128, 5, 1),
         ("bricks", 80.0, 24, 96, 4, 0),
+        // Session 12's three runs chose these as well.
+        ("terraces", 45.0, 64, 96, 5, 1),
+        ("terraces", 70.0, 64, 96, 5, 2),
+        ("terraces", 85.0, 64, 128, 5, 1),
+        ("bricks", 45.0, 64, 192, 5, 2),
+        ("bricks", 70.0, 24, 192, 4, 0),
+        ("bricks", 85.0, 24, 96, 4, 0),
     ];
     for (set, view, cone_steps, cone_layers, binary_steps, secant_steps) in configurations {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
