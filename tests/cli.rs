@@ -176,6 +176,45 @@ fn bench_takes_an_option_only_some_techniques_take() {
 // were set over it without a word. The sample counts show it ran: a flat-topped field read at
 // fewer layers takes fewer reads.
 #[test]
+fn bench_reports_the_anisotropy_the_maps_were_filtered_with() {
+    // lavapipe takes anisotropy up to 16: the report says what the sampler got, default or set.
+    let anisotropy = |name: &str, sets: &[&str]| {
+        let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+        let mut args = vec![
+            "bench",
+            "--validate",
+            "--quick",
+            "--size",
+            "32x24",
+            "--techniques",
+            "normal",
+            "--out",
+            out.to_str().unwrap(),
+        ];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        let o = tmtechs(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let report: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
+                .unwrap();
+        let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+        let value = report["anisotropy"].as_f64().unwrap();
+        assert!(
+            md.contains(&format!("anisotropy {value}")),
+            "report.md names it: {md}"
+        );
+        value
+    };
+    assert_eq!(anisotropy("cli-bench-anisotropy-default", &[]), 8.0);
+    assert_eq!(
+        anisotropy("cli-bench-anisotropy-1", &["settings.anisotropy=1"]),
+        1.0
+    );
+}
+
+#[test]
 fn bench_runs_the_layer_counts_set_on_the_command_line() {
     let run = |name: &str, sets_given: &[&str]| {
         let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);

@@ -119,6 +119,10 @@ pub struct BenchReport {
     pub texture: String,
     pub texture_size: [u32; 2],
     pub height_scale: f64,
+    /// The anisotropy the colour, normal, specular and AO maps were filtered with: the scene's
+    /// `settings.anisotropy` as the device takes it (1 without the feature). On llvmpipe these
+    /// reads are most of a frame at grazing views (docs/techniques.md, "What a frame costs").
+    pub anisotropy: f32,
     pub wall_seconds: f64,
     /// How the timing rounds ran and why they stopped.
     pub rounds: RoundsSummary,
@@ -283,8 +287,15 @@ impl BenchReport {
             format!(" With --set {}.", self.sets.join(", "))
         };
         format!(
-            "Device {}, driver {}, Vulkan {}. {}x{} pixels. {subject}.{sets} Wall time {:.1} s.",
-            self.device, self.driver, self.api, self.size[0], self.size[1], self.wall_seconds
+            "Device {}, driver {}, Vulkan {}. {}x{} pixels, maps filtered with anisotropy {}. \
+             {subject}.{sets} Wall time {:.1} s.",
+            self.device,
+            self.driver,
+            self.api,
+            self.size[0],
+            self.size[1],
+            self.anisotropy,
+            self.wall_seconds
         )
     }
 
@@ -503,6 +514,7 @@ pub(crate) mod tests {
             texture: "none".into(),
             texture_size: [1, 1],
             height_scale: 0.1,
+            anisotropy: 8.0,
             wall_seconds: 1.0,
             rounds: RoundsSummary {
                 rounds: 3,

@@ -18,6 +18,7 @@ use crate::render::RenderError;
 use crate::scene::camera::Camera;
 use crate::scene::shapes::Shape;
 use crate::scene::{overrides, presets, Model, Scene};
+use crate::vk::sampler::{effective_anisotropy, SamplerDesc};
 use crate::vk::Device;
 use glam::Vec3;
 use std::collections::BTreeMap;
@@ -194,6 +195,10 @@ pub(super) fn bench_report(
         texture: texture.0,
         texture_size: texture.1,
         height_scale: texture.2,
+        anisotropy: effective_anisotropy(
+            device,
+            &SamplerDesc::material(config.scene.settings.anisotropy),
+        ),
         wall_seconds: start.elapsed().as_secs_f64(),
         rounds,
         results,

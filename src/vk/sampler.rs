@@ -56,12 +56,20 @@ pub struct Sampler {
     pub raw: vk::Sampler,
 }
 
+/// The anisotropy a sampler made from `desc` filters with on `device`: 1 where `desc` asks for none
+/// or the device lacks the feature, else at most the device's limit.
+pub fn effective_anisotropy(device: &Device, desc: &SamplerDesc) -> f32 {
+    desc.anisotropy
+        .filter(|_| device.features.anisotropy)
+        .map_or(1.0, |a| {
+            a.min(device.physical.limits.max_sampler_anisotropy)
+        })
+}
+
 impl Sampler {
     pub fn new(device: &Arc<Device>, desc: &SamplerDesc) -> VkResult<Self> {
         let anisotropy = desc.anisotropy.filter(|_| device.features.anisotropy);
-        let max_anisotropy = anisotropy
-            .unwrap_or(1.0)
-            .min(device.physical.limits.max_sampler_anisotropy);
+        let max_anisotropy = effective_anisotropy(device, desc);
         let info = vk::SamplerCreateInfo::default()
             .mag_filter(desc.filter)
             .min_filter(desc.filter)
