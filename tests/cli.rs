@@ -171,34 +171,40 @@ fn bench_takes_an_option_only_some_techniques_take() {
     assert!(!bad.status.success() && stderr(&bad).contains("height_scale"));
 }
 
-// A `--set` of a field the benchmark sets for a technique (POM's layer counts, relief's binary
-// steps) is what runs outside a sweep, and the rows say so; before, the benchmark's 8-32 layers
-// were set over it without a word. The sample counts show it ran: a flat-topped field read at
-// fewer layers takes fewer reads.
+/// `bench --validate --quick` at `size` of `techniques` with `sets`, into a folder named `name`:
+/// the folder and its results.json.
+fn quick_bench(
+    name: &str,
+    size: &str,
+    techniques: &str,
+    sets: &[&str],
+) -> (std::path::PathBuf, serde_json::Value) {
+    let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
+    let mut args = vec![
+        "bench",
+        "--validate",
+        "--quick",
+        "--size",
+        size,
+        "--techniques",
+        techniques,
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    for s in sets {
+        args.extend(["--set", s]);
+    }
+    let o = tmtechs(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = std::fs::read_to_string(out.join("results.json")).unwrap();
+    (out, serde_json::from_str(&text).unwrap())
+}
+
 #[test]
 fn bench_reports_the_anisotropy_the_maps_were_filtered_with() {
     // lavapipe takes anisotropy up to 16: the report says what the sampler got, default or set.
     let anisotropy = |name: &str, sets: &[&str]| {
-        let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-        let mut args = vec![
-            "bench",
-            "--validate",
-            "--quick",
-            "--size",
-            "32x24",
-            "--techniques",
-            "normal",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        for s in sets {
-            args.extend(["--set", s]);
-        }
-        let o = tmtechs(&args);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let report: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
-                .unwrap();
+        let (out, report) = quick_bench(name, "32x24", "normal", sets);
         let md = std::fs::read_to_string(out.join("report.md")).unwrap();
         let value = report["anisotropy"].as_f64().unwrap();
         assert!(
@@ -214,28 +220,14 @@ fn bench_reports_the_anisotropy_the_maps_were_filtered_with() {
     );
 }
 
+// A `--set` of a field the benchmark sets for a technique (POM's layer counts, relief's binary
+// steps) is what runs outside a sweep, and the rows say so; before, the benchmark's 8-32 layers
+// were set over it without a word. The sample counts show it ran: a flat-topped field read at
+// fewer layers takes fewer reads.
 #[test]
 fn bench_runs_the_layer_counts_set_on_the_command_line() {
     let run = |name: &str, sets_given: &[&str]| {
-        let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
-        let mut args = vec![
-            "bench",
-            "--validate",
-            "--quick",
-            "--size",
-            "48x36",
-            "--techniques",
-            "pom,relief",
-            "--out",
-            out.to_str().unwrap(),
-        ];
-        for s in sets_given {
-            args.extend(["--set", s]);
-        }
-        let o = tmtechs(&args);
-        assert!(o.status.success(), "{}", stderr(&o));
-        let text = std::fs::read_to_string(out.join("results.json")).unwrap();
-        let report: serde_json::Value = serde_json::from_str(&text).unwrap();
+        let (_, report) = quick_bench(name, "48x36", "pom,relief", sets_given);
         let sets: Vec<&str> = report["sets"]
             .as_array()
             .unwrap()
