@@ -291,12 +291,10 @@ impl Renderer {
             self.content.update_parameters(scene);
         } else {
             // The old content's sets name the old sampler: it is replaced after the content.
-            let maps = if scene.settings.anisotropy == self.built_from.settings.anisotropy {
-                None
-            } else {
-                let desc = SamplerDesc::material(scene.settings.anisotropy);
-                Some(Sampler::new(&self.device, &desc)?)
-            };
+            let anisotropy = scene.settings.anisotropy;
+            let maps = (anisotropy != self.built_from.settings.anisotropy)
+                .then(|| Sampler::new(&self.device, &SamplerDesc::material(anisotropy)))
+                .transpose()?;
             let samplers = MaterialSamplers {
                 maps: maps.as_ref().map_or(self.samplers[0].raw, |s| s.raw),
                 height: self.samplers[1].raw,

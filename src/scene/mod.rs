@@ -68,7 +68,7 @@ pub struct Settings {
     pub triangle_budget: Option<u32>,
     /// The most anisotropy of the colour, normal, specular and AO maps' sampler (1: none, plain
     /// trilinear). On llvmpipe these reads are most of a frame at grazing views, and 1 leaves the
-    /// techniques' own cost to time (docs/techniques.md, "What a read costs").
+    /// techniques' own cost to time (docs/techniques.md, "What a frame costs").
     pub anisotropy: u32,
 }
 

@@ -68,7 +68,7 @@ pub fn effective_anisotropy(device: &Device, desc: &SamplerDesc) -> f32 {
 
 impl Sampler {
     pub fn new(device: &Arc<Device>, desc: &SamplerDesc) -> VkResult<Self> {
-        let anisotropy = desc.anisotropy.filter(|_| device.features.anisotropy);
+        // 1 is no anisotropy: the same filtering whether enabled at 1 or disabled.
         let max_anisotropy = effective_anisotropy(device, desc);
         let info = vk::SamplerCreateInfo::default()
             .mag_filter(desc.filter)
@@ -77,7 +77,7 @@ impl Sampler {
             .address_mode_u(desc.address)
             .address_mode_v(desc.address)
             .address_mode_w(desc.address)
-            .anisotropy_enable(anisotropy.is_some())
+            .anisotropy_enable(max_anisotropy > 1.0)
             .max_anisotropy(max_anisotropy)
             .min_lod(0.0)
             .max_lod(if desc.mipmaps {
