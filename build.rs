@@ -84,7 +84,7 @@ fn main() {
         let tessellated = key.technique == Technique::Tessellation;
         writeln!(
             table,
-            "    (PermutationKey {{ technique: Technique::{:?}, self_shadow: {}, specular_map: {}, ao_map: {}, alpha_test: {}, measure: {}, depth_offset: {}, mip_lod: {}, silhouette: {}, cell_walk: {} }},\n     SurfaceModules {{ vertex: VERT_{}, tess_control: {}, tess_eval: {}, fragment: {} }}),",
+            "    (PermutationKey {{ technique: Technique::{:?}, self_shadow: {}, specular_map: {}, ao_map: {}, alpha_test: {}, measure: {}, depth_offset: {}, mip_lod: {}, silhouette: {}, cell_walk: {}, uv_shading: {} }},\n     SurfaceModules {{ vertex: VERT_{}, tess_control: {}, tess_eval: {}, fragment: {} }}),",
             key.technique,
             key.self_shadow,
             key.specular_map,
@@ -95,6 +95,7 @@ fn main() {
             key.mip_lod,
             key.silhouette,
             key.cell_walk,
+            key.uv_shading,
             key.technique.vertex_variant().name().to_uppercase(),
             if tessellated { "Some(TESC)" } else { "None" },
             if tessellated { "Some(TESE)" } else { "None" },

@@ -2,7 +2,7 @@
 #extension GL_GOOGLE_include_directive : require
 // Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
 // technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE, DEPTH_OFFSET, MIP_LOD,
-// SILHOUETTE and CELL_WALK are options (src/permutation.rs).
+// SILHOUETTE, CELL_WALK and UV_SHADING are options (src/permutation.rs).
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"
@@ -142,6 +142,12 @@ void main() {
 #endif
 
     SurfacePoint s;
+#ifdef UV_SHADING
+    // settings.map_reads off: the final uv as the colour, the polygon's normal; the search above
+    // is the same and its uv is used, so only the maps' reads and their filtering are left out.
+    s.albedo = vec3(fract(uv), 0.5);
+    s.normal_ts = vec3(0.0, 0.0, 1.0);
+#else
     s.albedo = material.base_colour.rgb;
     if (material_flag(FLAG_USE_COLOUR_MAP)) {
         s.albedo *= SAMPLE_MAP(colour_map, uv).rgb;
@@ -152,6 +158,7 @@ void main() {
     vec3 n = SAMPLE_MAP(normal_map, uv).xyz * 2.0 - 1.0;
     n.xy *= vec2(material.normal_scale, material.normal_y_sign * material.normal_scale);
     s.normal_ts = normalize_or(n, vec3(0.0, 0.0, 1.0));
+#endif
 #endif
     s.view_ts = view_ts;
     s.world_pos = v_world_pos;

@@ -5,7 +5,9 @@
 //! one place. It must therefore stay dependency-free plain Rust.
 //!
 //! Axes (DESIGN section 3): technique, self-shadow, optional maps present (specular, AO), the alpha
-//! test (masked materials such as foliage and chains) and the measurement output. Light types are not an axis: the light loop branches on a per-light uniform,
+//! test (masked materials such as foliage and chains) and the measurement output, and options that
+//! swap a part of a technique's code for another (depth offset, mip-aware reads, the silhouette
+//! search, the cell walk, the uv view without map reads). Light types are not an axis: the light loop branches on a per-light uniform,
 //! which is coherent across a draw, and an axis per combination of light types would multiply the
 //! fragment variants by eight. Continuous numbers (height scale, layer counts, ...) are uniforms.
 
@@ -298,6 +300,12 @@ pub struct PermutationKey {
     /// walk at 28 cells took 1 to 6% less GPU time against POM 8-32 at 0 and 45 degrees without it,
     /// docs/techniques.md).
     pub cell_walk: bool,
+    /// The colour and normal maps are not read: the surface shows its final uv as its colour, lit
+    /// with the polygon's normal (`settings.map_reads` false). A way to time a technique's search
+    /// without the maps' filtering, which is most of a frame on llvmpipe (docs/techniques.md, "What
+    /// a frame costs"). An axis for the reason `mip_lod` is: behind a uniform test llvmpipe would
+    /// read the maps anyway. Never with the specular or AO map, which it does not read either.
+    pub uv_shading: bool,
 }
 
 impl PermutationKey {
@@ -314,6 +322,7 @@ impl PermutationKey {
             mip_lod: false,
             silhouette: false,
             cell_walk: false,
+            uv_shading: false,
         }
     }
 
@@ -321,7 +330,7 @@ impl PermutationKey {
     /// reference (the benchmark's picture of the bare height field) has no alpha test. Depth
     /// offset needs a technique whose hit is on the relief, and is not measured: it changes
     /// neither the uv nor the reads, so the measuring pipelines leave it out (half the new
-    /// variants).
+    /// variants). The uv view reads neither the specular nor the AO map.
     pub fn is_valid(&self) -> bool {
         (!self.self_shadow || self.technique.supports_self_shadow())
             && (!self.alpha_test || self.technique.supports_alpha_test())
@@ -329,16 +338,17 @@ impl PermutationKey {
             && (!self.mip_lod || self.technique.supports_lod_fade())
             && (!self.silhouette || self.technique.supports_silhouette())
             && (!self.cell_walk || self.technique.supports_cell_walk())
+            && (!self.uv_shading || !(self.specular_map || self.ao_map))
     }
 
     /// Every valid key, in a stable order (the order of the generated table).
     pub fn all_valid() -> Vec<PermutationKey> {
         let mut keys = Vec::new();
         for technique in Technique::COMPILED {
-            // Every combination of the nine options, the last one varying fastest (the order of
+            // Every combination of the ten options, the last one varying fastest (the order of
             // nested `for option in [false, true]` loops).
-            for bits in 0u32..1 << 9 {
-                let on = |option: u32| bits & (1 << (8 - option)) != 0;
+            for bits in 0u32..1 << 10 {
+                let on = |option: u32| bits & (1 << (9 - option)) != 0;
                 let key = PermutationKey {
                     technique,
                     self_shadow: on(0),
@@ -350,6 +360,7 @@ impl PermutationKey {
                     mip_lod: on(6),
                     silhouette: on(7),
                     cell_walk: on(8),
+                    uv_shading: on(9),
                 };
                 if key.is_valid() {
                     keys.push(key);
@@ -361,7 +372,7 @@ impl PermutationKey {
 
     /// The options, in the table's order: whether each is on, its `#define` and its label part.
     /// The one list `fragment_defines` and `label` read, so an option added here gets both.
-    fn options(&self) -> [(bool, &'static str, &'static str); 9] {
+    fn options(&self) -> [(bool, &'static str, &'static str); 10] {
         [
             (self.self_shadow, "SELF_SHADOW", "+shadow"),
             (self.specular_map, "SPECULAR_MAP", "+spec"),
@@ -372,6 +383,7 @@ impl PermutationKey {
             (self.mip_lod, "MIP_LOD", "+mip"),
             (self.silhouette, "SILHOUETTE", "+silhouette"),
             (self.cell_walk, "CELL_WALK", "+cells"),
+            (self.uv_shading, "UV_SHADING", "+uv"),
         ]
     }
 

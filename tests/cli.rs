@@ -220,6 +220,32 @@ fn bench_reports_the_anisotropy_the_maps_were_filtered_with() {
     );
 }
 
+// Without the map reads the rows time the same searches: the report says so, and the uv error and
+// the reads per pixel are those of a run with the maps, row for row.
+#[test]
+fn bench_without_map_reads_measures_the_same_searches() {
+    let (_, with_maps) = quick_bench("cli-bench-map-reads", "32x24", "pom,maxmip", &[]);
+    let (out, without) = quick_bench(
+        "cli-bench-no-map-reads",
+        "32x24",
+        "pom,maxmip",
+        &["settings.map_reads=false"],
+    );
+    assert_eq!(with_maps["map_reads"], true);
+    assert_eq!(without["map_reads"], false);
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(md.contains("maps not read"), "report.md says so: {md}");
+    let rows = |report: &serde_json::Value| report["results"].as_array().unwrap().clone();
+    let (a, b) = (rows(&with_maps), rows(&without));
+    assert!(!a.is_empty());
+    assert_eq!(a.len(), b.len());
+    for (x, y) in a.iter().zip(&b) {
+        assert_eq!((&x["technique"], &x["view"]), (&y["technique"], &y["view"]));
+        assert_eq!(x["uv_error_texels"], y["uv_error_texels"], "{x} / {y}");
+        assert_eq!(x["samples_per_pixel"], y["samples_per_pixel"], "{x} / {y}");
+    }
+}
+
 // A `--set` of a field the benchmark sets for a technique (POM's layer counts, relief's binary
 // steps) is what runs outside a sweep, and the rows say so; before, the benchmark's 8-32 layers
 // were set over it without a word. The sample counts show it ran: a flat-topped field read at

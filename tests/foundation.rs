@@ -190,6 +190,71 @@ fn anisotropy_reaches_the_maps_sampler_fresh_and_on_update() {
 }
 
 #[test]
+fn without_map_reads_the_search_is_the_same_and_the_picture_shows_its_uv() {
+    // POM at a grazing view, where its search moves the uv far from the polygon's.
+    let gpu = Gpu::open();
+    let mut shaded = presets::by_name("pom").unwrap();
+    tmtechs::scene::overrides::apply(&mut shaded, "camera.eye=0,0.6,2.2").unwrap();
+    let mut uv_view = shaded.clone();
+    tmtechs::scene::overrides::apply(&mut uv_view, "settings.map_reads=false").unwrap();
+    let (w, h) = (64, 48);
+
+    let mut headless = Headless::new(&gpu.device, &shaded, w, h, true).unwrap();
+    headless.render(&shaded).unwrap();
+    let shaded_uv = headless.read_uv().unwrap().unwrap();
+    let shaded_hdr = headless.read_hdr().unwrap();
+    // Another permutation: the content is rebuilt, not updated in place.
+    assert!(!headless.renderer.updates_in_place(&uv_view));
+    headless.update_scene(&uv_view).unwrap();
+    assert!(headless
+        .renderer
+        .plan()
+        .permutations
+        .iter()
+        .all(|k| k.uv_shading && k.label().ends_with("+uv")));
+    headless.render(&uv_view).unwrap();
+    let uv = headless.read_uv().unwrap().unwrap();
+    let hdr = headless.read_hdr().unwrap();
+
+    // The same search, so the same uv bit for bit; only the colour changes.
+    let same = shaded_uv
+        .iter()
+        .zip(&uv)
+        .all(|(a, b)| a[0].to_bits() == b[0].to_bits() && a[1].to_bits() == b[1].to_bits());
+    assert!(same, "the uv changed without the map reads");
+    assert_ne!(shaded_hdr, hdr);
+    // The colour is the uv: red (fract u) above green (fract v) where u's fraction is the larger
+    // by a clear margin, below it where v's is (a white light scales both alike).
+    let (mut agree, mut counted) = (0, 0);
+    for (p, c) in uv.iter().zip(hdr.chunks_exact(4)) {
+        let (fu, fv) = (p[0] - p[0].floor(), p[1] - p[1].floor());
+        if !fu.is_finite() || (fu - fv).abs() < 0.3 {
+            continue;
+        }
+        counted += 1;
+        if (fu > fv) == (c[0] > c[1]) {
+            agree += 1;
+        }
+    }
+    assert!(counted > 200, "only {counted} pixels to compare");
+    assert!(
+        agree * 100 >= counted * 98,
+        "the colour follows the uv at {agree} of {counted} pixels"
+    );
+
+    // Back to the maps: the first picture again; and a fresh renderer draws the uv view alike.
+    headless.update_scene(&shaded).unwrap();
+    headless.render(&shaded).unwrap();
+    assert_eq!(headless.read_hdr().unwrap(), shaded_hdr);
+    drop(headless);
+    let mut fresh = Headless::new(&gpu.device, &uv_view, w, h, true).unwrap();
+    fresh.render(&uv_view).unwrap();
+    assert_eq!(fresh.read_hdr().unwrap(), hdr);
+    drop(fresh);
+    gpu.finish();
+}
+
+#[test]
 fn post_effects_are_recorded_only_when_on() {
     let gpu = Gpu::open();
     let plain = presets::by_name("pom").unwrap();

@@ -139,13 +139,16 @@ fn viewer_runs_changes_and_screenshots_validation_clean() {
             "30:material.technique=normal",
             "--at",
             "35:settings.anisotropy=1",
+            "--at",
+            "37:settings.map_reads=false",
         ],
     );
 
     // Each technique or self-shadow switch is new content, which waits for the GPU; so is a new
-    // anisotropy (a new sampler in every material's descriptor set).
+    // anisotropy (a new sampler in every material's descriptor set) and the uv view (another
+    // permutation).
     assert!(
-        stdout.contains("40 frames, 5 scene updates, 5 of them waited"),
+        stdout.contains("40 frames, 6 scene updates, 6 of them waited"),
         "{stdout}"
     );
     // The resize mid-run took effect.

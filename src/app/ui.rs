@@ -584,6 +584,14 @@ fn settings_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
         {
             state.set(&format!("settings.anisotropy={anisotropy}"), actions);
         }
+        let mut map_reads = s.map_reads;
+        if ui
+            .checkbox(&mut map_reads, "read the maps")
+            .on_hover_text("off: the surface shows its uv, and the timings leave the maps out")
+            .changed()
+        {
+            state.set(&format!("settings.map_reads={map_reads}"), actions);
+        }
         for (name, on) in [("fxaa", s.fxaa), ("greyscale", s.greyscale)] {
             let mut on = on;
             if ui.checkbox(&mut on, name).changed() {

@@ -123,6 +123,9 @@ pub struct BenchReport {
     /// `settings.anisotropy` as the device takes it (1 without the feature). On llvmpipe these
     /// reads are most of a frame at grazing views (docs/techniques.md, "What a frame costs").
     pub anisotropy: f32,
+    /// The scene's `settings.map_reads`: false when the maps were not read and every time leaves
+    /// their reads and filtering out (the `+uv` permutation), so that it is the search's.
+    pub map_reads: bool,
     pub wall_seconds: f64,
     /// How the timing rounds ran and why they stopped.
     pub rounds: RoundsSummary,
@@ -286,16 +289,15 @@ impl BenchReport {
         } else {
             format!(" With --set {}.", self.sets.join(", "))
         };
+        let maps = if self.map_reads {
+            format!("maps filtered with anisotropy {}", self.anisotropy)
+        } else {
+            "maps not read (settings.map_reads false: the times leave their reads out)".to_string()
+        };
         format!(
-            "Device {}, driver {}, Vulkan {}. {}x{} pixels, maps filtered with anisotropy {}. \
-             {subject}.{sets} Wall time {:.1} s.",
-            self.device,
-            self.driver,
-            self.api,
-            self.size[0],
-            self.size[1],
-            self.anisotropy,
-            self.wall_seconds
+            "Device {}, driver {}, Vulkan {}. {}x{} pixels, {maps}. {subject}.{sets} Wall time \
+             {:.1} s.",
+            self.device, self.driver, self.api, self.size[0], self.size[1], self.wall_seconds
         )
     }
 
@@ -515,6 +517,7 @@ pub(crate) mod tests {
             texture_size: [1, 1],
             height_scale: 0.1,
             anisotropy: 8.0,
+            map_reads: true,
             wall_seconds: 1.0,
             rounds: RoundsSummary {
                 rounds: 3,

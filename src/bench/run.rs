@@ -199,6 +199,7 @@ pub(super) fn bench_report(
             device,
             &SamplerDesc::material(config.scene.settings.anisotropy),
         ),
+        map_reads: config.scene.settings.map_reads,
         wall_seconds: start.elapsed().as_secs_f64(),
         rounds,
         results,

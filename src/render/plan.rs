@@ -10,14 +10,20 @@ use std::collections::BTreeSet;
 
 pub use crate::scene::texture_set::MapNeeds;
 
-/// The permutation a material is drawn with.
-pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> PermutationKey {
+/// The permutation a material is drawn with; `map_reads` is the scene's `settings.map_reads`.
+pub fn permutation_of(
+    material: &Material,
+    maps: &MapNeeds,
+    measure: bool,
+    map_reads: bool,
+) -> PermutationKey {
     let t = material.technique;
     PermutationKey {
         technique: t,
         self_shadow: material.params.self_shadow && t.supports_self_shadow(),
-        specular_map: maps.specular,
-        ao_map: maps.ao,
+        // Without map reads the specular and AO maps are not read either (permutation.rs).
+        specular_map: maps.specular && map_reads,
+        ao_map: maps.ao && map_reads,
         alpha_test: material.params.alpha_test && t.supports_alpha_test(),
         measure,
         // Measuring leaves it out: it changes neither the uv nor the reads (permutation.rs).
@@ -25,6 +31,7 @@ pub fn permutation_of(material: &Material, maps: &MapNeeds, measure: bool) -> Pe
         mip_lod: material.params.mip_lod && t.supports_lod_fade(),
         silhouette: material.params.silhouette && t.supports_silhouette(),
         cell_walk: material.params.maxmip_levels == 1 && t.supports_cell_walk(),
+        uv_shading: !map_reads,
     }
 }
 
@@ -81,6 +88,7 @@ pub struct Plan {
 impl Plan {
     pub fn new(scene: &Scene, measure: bool) -> Plan {
         let used = scene.used_materials();
+        let map_reads = scene.settings.map_reads;
         let materials: Vec<MaterialPlan> = scene
             .materials
             .iter()
@@ -103,8 +111,8 @@ impl Plan {
                 MaterialPlan {
                     used,
                     maps,
-                    permutation: permutation_of(m, &maps, measure),
-                    split: other.map(|o| permutation_of(&o, &maps, measure)),
+                    permutation: permutation_of(m, &maps, measure, map_reads),
+                    split: other.map(|o| permutation_of(&o, &maps, measure, map_reads)),
                     double_sided: m.params.double_sided,
                 }
             })

@@ -207,6 +207,7 @@ pub const SETTINGS: &[Field<Settings>] = &[
         parse_u32(v).map(|x| s.triangle_budget = Some(x))
     }),
     field("anisotropy", |s, v| parse_u32(v).map(|x| s.anisotropy = x)),
+    field("map_reads", |s, v| parse_bool(v).map(|x| s.map_reads = x)),
     field("split", |s, v| {
         if v == "none" {
             s.split = None;

@@ -70,6 +70,13 @@ pub struct Settings {
     /// trilinear). On llvmpipe these reads are most of a frame at grazing views, and 1 leaves the
     /// techniques' own cost to time (docs/techniques.md, "What a frame costs").
     pub anisotropy: u32,
+    /// Whether the colour, normal, specular and AO maps are read (the default). Off, each pixel
+    /// shows its final uv as its colour (red u, green v, their fractions), lit with the polygon's
+    /// normal: the same searches and the same uv, without the maps' filtering, so that a
+    /// technique's search can be timed apart from it (the `+uv` permutation; docs/techniques.md,
+    /// "What a frame costs"). A masked material's alpha test still reads the colour map's alpha,
+    /// so the same pixels are drawn.
+    pub map_reads: bool,
 }
 
 impl Settings {
@@ -130,6 +137,7 @@ impl Default for Settings {
             split: None,
             triangle_budget: None,
             anisotropy: 8,
+            map_reads: true,
         }
     }
 }
