@@ -22,18 +22,18 @@ fn table_holds_exactly_the_valid_keys() {
     // then a mip_lod variant of every key of parallax and the three layered searches (parallax:
     // 2 x 8 and its 2 x 4 depth-offset keys; each layered search: 4 x 8 and its 4 x 4); then a
     // silhouette variant of every key of the three layered searches (each: twice 4 x 8 + 4 x 4);
-    // then a cell-walk variant of every maxmip key (4 x 8 and its 4 x 4 depth-offset keys).
-    assert_eq!(
-        table.len(),
-        (11 + 10) * 8
-            + 4 * 2 * 8
-            + 6 * 2 * 4
-            + 4 * 2 * 4
-            + (2 * 8 + 2 * 4)
-            + 3 * (4 * 8 + 4 * 4)
-            + 3 * 2 * (4 * 8 + 4 * 4)
-            + (4 * 8 + 4 * 4)
-    );
+    // then a cell-walk variant of every maxmip key (4 x 8 and its 4 x 4 depth-offset keys); then a
+    // uv-view variant (no map reads) of every key so far without the specular and AO maps: a
+    // quarter of them, as spec x AO are a factor of every term.
+    let without_uv_view = (11 + 10) * 8
+        + 4 * 2 * 8
+        + 6 * 2 * 4
+        + 4 * 2 * 4
+        + (2 * 8 + 2 * 4)
+        + 3 * (4 * 8 + 4 * 4)
+        + 3 * 2 * (4 * 8 + 4 * 4)
+        + (4 * 8 + 4 * 4);
+    assert_eq!(table.len(), without_uv_view + without_uv_view / 4);
     for key in &table {
         assert!(
             !key.self_shadow
@@ -75,6 +75,10 @@ fn table_holds_exactly_the_valid_keys() {
         );
         assert!(
             !key.cell_walk || key.technique == Technique::MaxMip,
+            "invalid key {key:?} compiled"
+        );
+        assert!(
+            !key.uv_shading || !(key.specular_map || key.ao_map),
             "invalid key {key:?} compiled"
         );
     }
