@@ -152,6 +152,16 @@ pub struct Renderer {
     device: Arc<Device>,
 }
 
+/// What a material's descriptor set names from the renderer's samplers (maps, height, post, height
+/// mips): `maps` in place of the renderer's maps sampler where given (a new anisotropy's).
+fn material_samplers(samplers: &[Sampler; 4], maps: Option<&Sampler>) -> MaterialSamplers {
+    MaterialSamplers {
+        maps: maps.unwrap_or(&samplers[0]).raw,
+        height: samplers[1].raw,
+        height_mips: samplers[3].raw,
+    }
+}
+
 impl Renderer {
     /// Loads and uploads exactly what `scene`'s plan needs. `commands` is used for uploads.
     pub fn new(
@@ -168,11 +178,7 @@ impl Renderer {
         ];
         let fallbacks = Fallbacks::new(device, commands)?;
         let layouts = SurfaceLayouts::new(device)?;
-        let material_samplers = MaterialSamplers {
-            maps: samplers[0].raw,
-            height: samplers[1].raw,
-            height_mips: samplers[3].raw,
-        };
+        let material_samplers = material_samplers(&samplers, None);
         let mut textures = TextureCache::default();
         let content = SceneGpu::new(
             device,
@@ -295,11 +301,7 @@ impl Renderer {
             let maps = (anisotropy != self.built_from.settings.anisotropy)
                 .then(|| Sampler::new(&self.device, &SamplerDesc::material(anisotropy)))
                 .transpose()?;
-            let samplers = MaterialSamplers {
-                maps: maps.as_ref().map_or(self.samplers[0].raw, |s| s.raw),
-                height: self.samplers[1].raw,
-                height_mips: self.samplers[3].raw,
-            };
+            let samplers = material_samplers(&self.samplers, maps.as_ref());
             let content = SceneGpu::new(
                 &self.device,
                 commands,
