@@ -1,14 +1,17 @@
 #!/usr/bin/env python3
 """What the maps' reads cost each row, from bench runs with and without them (standard library only).
 
+    scripts/shading_share.py OUT [OUT...]
     scripts/shading_share.py WITH [WITH...] -- WITHOUT [WITHOUT...]
 
-Each WITH is the folder of a `tmtechs bench` run (its results.json) at the scene's defaults, each
-WITHOUT the same command with `--set settings.map_reads=false`, which draws every technique with
-its own search and uv but without reading the colour, normal, specular and AO maps. Give them in
-pairs run one after the other (WITH 1, WITHOUT 1, WITH 2, ...): the i-th of each list is a pair, and
-every figure is the median over the pairs of the figure within one pair, since on a noisy machine
-one run's times can stand 10 to 40% from another's.
+Each OUT is the folder of a `tmtechs bench --without-maps` run (its results.json), whose rows hold
+both times: with the maps, and without them (`settings.map_reads` false, which draws every
+technique with its own search and uv but without reading the colour, normal, specular and AO maps),
+timed in the same interleaved rounds. Or, from separate runs: each WITH a run at the scene's
+defaults, each WITHOUT the same command with `--set settings.map_reads=false`, given in pairs run
+one after the other (the i-th of each list is a pair). Every figure is the median over the runs (or
+pairs) of the figure within one, since on a noisy machine one run's times can stand 10 to 40% from
+another's.
 
 For every set, view and technique (configuration) found in all the runs it prints the GPU ms with
 the maps and without (medians), the maps' part (with minus without) and its share of the frame.
@@ -33,11 +36,13 @@ def load(folder):
     return report
 
 
-def rows(report):
+def times(report, field):
+    """Row key -> the median GPU ms in `field` (gpu_ms or gpu_ms_without_maps)."""
     out = {}
     for r in report["results"]:
         cfg = (r["technique"], tuple(sorted(r["settings"].items())))
-        out[(r["textures"], r["view_deg"], cfg)] = r
+        if r.get(field) is not None:
+            out[(r["textures"], r["view_deg"], cfg)] = r[field]["median"]
     return out
 
 
@@ -52,9 +57,19 @@ POM_8_32 = ("pom", (("max_layers", 32.0), ("min_layers", 8.0)))
 NORMAL = ("normal", ())
 
 
-def main(argv):
-    if "--" not in argv:
+def pairs_of(argv):
+    """(with, without) time tables, one per run or pair of runs."""
+    if not argv or argv[0] in ("-h", "--help"):
         sys.exit(__doc__)
+    if "--" not in argv:
+        pairs = []
+        for folder in argv:
+            report = load(folder)
+            without = times(report, "gpu_ms_without_maps")
+            if not report["map_reads"] or not without:
+                sys.exit(f"{folder}: not a --without-maps run (give WITH... -- WITHOUT... for two)")
+            pairs.append((times(report, "gpu_ms"), without))
+        return pairs
     cut = argv.index("--")
     with_maps, without = argv[:cut], argv[cut + 1:]
     if not with_maps or len(with_maps) != len(without):
@@ -64,11 +79,16 @@ def main(argv):
         ra, rb = load(a), load(b)
         if not ra["map_reads"] or rb["map_reads"]:
             sys.exit(f"{a} must be a run with the maps and {b} one without (settings.map_reads)")
-        pairs.append((rows(ra), rows(rb)))
+        pairs.append((times(ra, "gpu_ms"), times(rb, "gpu_ms")))
+    return pairs
+
+
+def main(argv):
+    pairs = pairs_of(argv)
     keys = sorted(set.intersection(*(set(a) & set(b) for a, b in pairs)))
 
     def ms(table, key):
-        return table[key]["gpu_ms"]["median"]
+        return table[key]
 
     print("| set | view | technique | ms with the maps | without | the maps' part | share | free search / POM 8-32 |")
     print("|---|---|---|---|---|---|---|---|")

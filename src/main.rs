@@ -256,6 +256,11 @@ struct BenchArgs {
     /// No timing round starts after this many seconds of rounds (default 90; 5 with --quick).
     #[arg(long, value_name = "SECONDS")]
     max_seconds: Option<f64>,
+    /// Also time every row without the colour, normal, specular and AO maps' reads
+    /// (settings.map_reads false), in the same interleaved rounds: each row's "GPU ms without
+    /// maps" (results.json gpu_ms_without_maps). Twice the timing work.
+    #[arg(long)]
+    without_maps: bool,
     /// Output folder.
     #[arg(long, default_value = "target/tmtechs-bench")]
     out: PathBuf,
@@ -649,6 +654,13 @@ fn bench(global: &Global, args: BenchArgs) -> Result<()> {
         overrides::apply(&mut config.scene, s).map_err(|e| anyhow!(e))?;
     }
     config.sets = args.sets.clone();
+    if args.without_maps && !config.scene.settings.map_reads {
+        bail!(
+            "--without-maps: the scene's settings.map_reads is already false, so both times \
+             would be without the maps"
+        );
+    }
+    config.without_maps = args.without_maps;
     if !args.techniques.is_empty() {
         config.techniques = args
             .techniques

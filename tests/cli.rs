@@ -179,6 +179,17 @@ fn quick_bench(
     techniques: &str,
     sets: &[&str],
 ) -> (std::path::PathBuf, serde_json::Value) {
+    quick_bench_with(name, size, techniques, sets, &[])
+}
+
+/// `quick_bench` with more arguments (`extra`) after the others.
+fn quick_bench_with(
+    name: &str,
+    size: &str,
+    techniques: &str,
+    sets: &[&str],
+    extra: &[&str],
+) -> (std::path::PathBuf, serde_json::Value) {
     let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(name);
     let mut args = vec![
         "bench",
@@ -194,6 +205,7 @@ fn quick_bench(
     for s in sets {
         args.extend(["--set", s]);
     }
+    args.extend(extra);
     let o = tmtechs(&args);
     assert!(o.status.success(), "{}", stderr(&o));
     let text = std::fs::read_to_string(out.join("results.json")).unwrap();
@@ -244,6 +256,59 @@ fn bench_without_map_reads_measures_the_same_searches() {
         assert_eq!(x["uv_error_texels"], y["uv_error_texels"], "{x} / {y}");
         assert_eq!(x["samples_per_pixel"], y["samples_per_pixel"], "{x} / {y}");
     }
+}
+
+// --without-maps times every row a second time without the maps, in the same rounds: each row has
+// both times, the rounds counted both, and every output shows the second.
+#[test]
+fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
+    let (out, report) = quick_bench_with(
+        "cli-bench-without-maps",
+        "32x24",
+        "normal,pom",
+        &[],
+        &["--without-maps"],
+    );
+    let rows = report["results"].as_array().unwrap();
+    assert!(!rows.is_empty());
+    for r in rows {
+        let without = &r["gpu_ms_without_maps"];
+        assert!(without["median"].as_f64().unwrap() > 0.0, "{r}");
+        assert!(
+            without["samples"].as_u64().unwrap() >= report["frames"].as_u64().unwrap(),
+            "{r}"
+        );
+    }
+    assert_eq!(
+        report["rounds"]["rows"].as_u64().unwrap(),
+        2 * rows.len() as u64
+    );
+    let md = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        md.contains("timed again without reading them (--without-maps)"),
+        "{md}"
+    );
+    assert!(md.contains("| GPU ms without maps |"), "{md}");
+    let csv = std::fs::read_to_string(out.join("results.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert!(lines
+        .next()
+        .unwrap()
+        .ends_with(",gpu_ms_without_maps_median"));
+    assert!(lines.all(|l| !l.ends_with(',')), "{csv}");
+
+    // Both times without the maps would be one time twice: refused, naming the option.
+    let o = tmtechs(&[
+        "bench",
+        "--quick",
+        "--without-maps",
+        "--set",
+        "settings.map_reads=false",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("--without-maps"), "{}", stderr(&o));
 }
 
 // A `--set` of a field the benchmark sets for a technique (POM's layer counts, relief's binary

@@ -69,8 +69,12 @@ pub struct BenchResult {
     pub swept: Option<String>,
     /// Scene pass GPU time per frame, ms.
     pub gpu_ms: TimeStats,
-    /// Whether `gpu_ms`'s median interval reached the target half-width (with enough frames);
-    /// a row that did not is marked in every output.
+    /// With `--without-maps`: the same row's scene pass without the maps' reads
+    /// (`settings.map_reads` false), timed in the same rounds; `None` otherwise.
+    pub gpu_ms_without_maps: Option<TimeStats>,
+    /// Whether `gpu_ms`'s median interval reached the target half-width (with enough frames),
+    /// and `gpu_ms_without_maps`'s too where there is one; a row that did not is marked in every
+    /// output.
     pub converged: bool,
     /// Post pass (tone map) GPU time per frame, ms.
     pub post_ms: TimeStats,
@@ -164,14 +168,14 @@ impl BenchReport {
     /// The text of `results.csv`.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,samples_lockstep_8,samples_lockstep_32,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,samples_lockstep_8,samples_lockstep_32,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error,gpu_ms_without_maps_median\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             let ci = r.gpu_ms.median_ci95;
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.textures,
                 r.view_deg,
@@ -202,6 +206,7 @@ impl BenchReport {
                 opt(r.image_flip),
                 r.view,
                 r.error.label(),
+                opt(r.gpu_ms_without_maps.as_ref().map(|t| t.median)),
             )
             .unwrap();
         }
@@ -209,7 +214,7 @@ impl BenchReport {
     }
 
     /// The column names of `table`, also the columns of report.html's table.
-    pub const TABLE_COLUMNS: [&'static str; 21] = [
+    pub const TABLE_COLUMNS: [&'static str; 22] = [
         "technique",
         "textures",
         "view",
@@ -231,10 +236,11 @@ impl BenchReport {
         "coverage mismatch",
         "image RMSE",
         "FLIP",
+        "GPU ms without maps",
     ];
 
     /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
-    pub fn table_cells(&self) -> Vec<[String; 21]> {
+    pub fn table_cells(&self) -> Vec<[String; 22]> {
         let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         self.results
             .iter()
@@ -270,6 +276,11 @@ impl BenchReport {
                     texels(format!("{:.2}%", 100.0 * r.coverage_mismatch)),
                     dash(r.image_rmse.map(|v| format!("{v:.4}"))),
                     dash(r.image_flip.map(|v| format!("{v:.4}"))),
+                    dash(
+                        r.gpu_ms_without_maps
+                            .as_ref()
+                            .map(|t| format!("{:.3}", t.median)),
+                    ),
                 ]
             })
             .collect()
@@ -289,7 +300,13 @@ impl BenchReport {
         } else {
             format!(" With --set {}.", self.sets.join(", "))
         };
-        let maps = if self.map_reads {
+        let maps = if self.map_reads && self.timed_without_maps() {
+            format!(
+                "maps filtered with anisotropy {}, and each row timed again without reading them \
+                 (--without-maps)",
+                self.anisotropy
+            )
+        } else if self.map_reads {
             format!("maps filtered with anisotropy {}", self.anisotropy)
         } else {
             "maps not read (settings.map_reads false: the times leave their reads out)".to_string()
@@ -403,12 +420,23 @@ impl BenchReport {
             r.min_frames,
             r.max_seconds,
         );
+        if self.timed_without_maps() {
+            text.push_str(
+                " With --without-maps each row is timed twice, with and without the maps, and \
+                 both count here.",
+            );
+        }
         if r.converged_rows < r.rows {
             text.push_str(&format!(
                 " Rows marked \"{NOT_CONVERGED}\" have a median known less well than that."
             ));
         }
         text
+    }
+
+    /// Whether the rows were also timed without the maps' reads (`--without-maps`).
+    pub fn timed_without_maps(&self) -> bool {
+        self.results.iter().any(|r| r.gpu_ms_without_maps.is_some())
     }
 
     pub fn write_markdown(&self, path: &Path) -> Result<(), String> {
@@ -490,6 +518,7 @@ pub(crate) mod tests {
             settings: BTreeMap::from([("max_layers".to_string(), 32.0)]),
             swept: None,
             gpu_ms: TimeStats::of(samples).unwrap(),
+            gpu_ms_without_maps: None,
             converged,
             post_ms: TimeStats::of(&[0.1]).unwrap(),
             fragments: Some(1000),

@@ -68,6 +68,10 @@ pub struct BenchConfig {
     /// otherwise be set over it: the rows run what was asked for, and their settings say so. A
     /// sweep's points keep their values (they are what it varies).
     pub sets: Vec<String>,
+    /// `--without-maps`: time every row a second time with `settings.map_reads` false, in the same
+    /// interleaved rounds, so that each row also has its time without the maps' reads
+    /// (`BenchResult::gpu_ms_without_maps`).
+    pub without_maps: bool,
     pub out_dir: PathBuf,
 }
 
@@ -93,6 +97,7 @@ impl BenchConfig {
             sweep: false,
             views: Vec::new(),
             sets: Vec::new(),
+            without_maps: false,
             out_dir,
         }
     }
@@ -669,6 +674,7 @@ fn measure_errors(
                 settings: setting.values.clone(),
                 swept: setting.swept.map(str::to_string),
                 gpu_ms: TimeStats::default(),
+                gpu_ms_without_maps: None,
                 post_ms: TimeStats::default(),
                 converged: false,
                 fragments: None,
@@ -709,6 +715,22 @@ pub(super) fn time_rows(
 ) -> Result<(RoundsSummary, MaterialSamples), BenchError> {
     let (w, h) = (config.width, config.height);
     let views = cameras.len();
+    let rows = results.len();
+    debug_assert_eq!(rows, scenes.len() * views);
+    // With --without-maps every setting has a second renderer without the map reads, and its rows
+    // (rows..2 * rows, in the same order) are timed in the same rounds as the first.
+    let mut scenes = scenes.to_vec();
+    if config.without_maps {
+        let unmapped: Vec<Scene> = scenes
+            .iter()
+            .map(|s| {
+                let mut s = s.clone();
+                s.settings.map_reads = false;
+                s
+            })
+            .collect();
+        scenes.extend(unmapped);
+    }
     let mut timers = scenes
         .iter()
         .map(|scene| Headless::new(device, scene, w, h, false))
@@ -716,13 +738,12 @@ pub(super) fn time_rows(
     for timer in &mut timers {
         timer.renderer.time_materials(per_material);
     }
-    let mut scenes = scenes.to_vec();
-    let rows = results.len();
-    debug_assert_eq!(rows, scenes.len() * views);
+    let timed_rows = scenes.len() * views;
     let mut post_ms: Vec<Vec<f64>> = vec![Vec::new(); rows];
     let mut fragments: Vec<Option<u64>> = vec![None; rows];
     let mut material_ms: MaterialSamples = vec![Vec::new(); rows];
     // One row's frames: its setting's renderer, its view's camera; warm-up frames are not kept.
+    // Only the scene pass is kept of a row without the maps (row >= rows).
     let mut frames = |row: usize, count: u32, keep: bool| -> Result<Vec<f64>, BenchError> {
         let (s, v) = (row / views, row % views);
         scenes[s].camera = cameras[v];
@@ -730,6 +751,9 @@ pub(super) fn time_rows(
         for _ in 0..count {
             if let (Some(t), true) = (timers[s].render(&scenes[s])?, keep) {
                 scene_ms.push(t.scene_ms);
+                if row >= rows {
+                    continue;
+                }
                 post_ms[row].push(t.post_ms);
                 fragments[row] = t.fragments;
                 if let Some(ms) = timers[s].renderer.material_timings(0)? {
@@ -743,7 +767,7 @@ pub(super) fn time_rows(
         }
         Ok(scene_ms)
     };
-    for row in 0..rows {
+    for row in 0..timed_rows {
         frames(row, config.warmup, false)?;
     }
 
@@ -759,10 +783,10 @@ pub(super) fn time_rows(
         indicatif::ProgressStyle::with_template("{spinner} timing: {msg} [{elapsed}]")
             .expect("valid template"),
     );
-    progress.set_message(format!("round 1, {rows} rows"));
+    progress.set_message(format!("round 1, {timed_rows} rows"));
     let start = Instant::now();
     let (samples, summary) = run_rounds(
-        rows,
+        timed_rows,
         &plan,
         |row, count| {
             frames(row, config.settle_frames, false)?;
@@ -771,7 +795,7 @@ pub(super) fn time_rows(
         || start.elapsed().as_secs_f64(),
         |round, converged| {
             progress.set_message(format!(
-                "round {round}: {converged} of {rows} rows converged"
+                "round {round}: {converged} of {timed_rows} rows converged"
             ));
             progress.tick();
         },
@@ -781,6 +805,11 @@ pub(super) fn time_rows(
         r.gpu_ms = TimeStats::of(&samples[row]).unwrap_or_default();
         r.post_ms = TimeStats::of(&post_ms[row]).unwrap_or_default();
         r.converged = plan.converged(&samples[row]);
+        if config.without_maps {
+            let without = &samples[rows + row];
+            r.gpu_ms_without_maps = Some(TimeStats::of(without).unwrap_or_default());
+            r.converged &= plan.converged(without);
+        }
         r.fragments = fragments[row];
         r.ns_per_fragment = fragments[row]
             .filter(|f| *f > 0)

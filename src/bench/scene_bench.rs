@@ -285,6 +285,7 @@ fn measure(
                 settings: setting.values.clone(),
                 swept: setting.swept.map(str::to_string),
                 gpu_ms: TimeStats::default(),
+                gpu_ms_without_maps: None,
                 post_ms: TimeStats::default(),
                 converged: false,
                 fragments: None,
