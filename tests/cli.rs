@@ -251,6 +251,8 @@ fn bench_without_map_reads_measures_the_same_searches() {
     let (a, b) = (rows(&with_maps), rows(&without));
     assert!(!a.is_empty());
     assert_eq!(a.len(), b.len());
+    // No normal mapping in these runs: no time over it.
+    assert!(a.iter().all(|r| r["gpu_ms_over_normal"].is_null()));
     for (x, y) in a.iter().zip(&b) {
         assert_eq!((&x["technique"], &x["view"]), (&y["technique"], &y["view"]));
         assert_eq!(x["uv_error_texels"], y["uv_error_texels"], "{x} / {y}");
@@ -283,6 +285,16 @@ fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
         report["rounds"]["rows"].as_u64().unwrap(),
         2 * rows.len() as u64
     );
+    // Each row's time over normal mapping's at its view: 1 for normal mapping itself.
+    let median = |r: &serde_json::Value| r["gpu_ms"]["median"].as_f64().unwrap();
+    for r in rows {
+        let normal = rows
+            .iter()
+            .find(|n| n["technique"] == "normal" && n["view"] == r["view"])
+            .unwrap();
+        let over = r["gpu_ms_over_normal"].as_f64().unwrap();
+        assert!((over - median(r) / median(normal)).abs() < 1e-9, "{r}");
+    }
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         md.contains("timed again without reading them (--without-maps)"),
@@ -294,8 +306,11 @@ fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
     assert!(lines
         .next()
         .unwrap()
-        .ends_with(",gpu_ms_without_maps_median"));
-    assert!(lines.all(|l| !l.ends_with(',')), "{csv}");
+        .ends_with(",gpu_ms_without_maps_median,gpu_ms_over_normal"));
+    assert!(
+        lines.all(|l| l.rsplit(',').take(2).all(|cell| !cell.is_empty())),
+        "{csv}"
+    );
 
     // Both times without the maps would be one time twice: refused, naming the option.
     let o = tmtechs(&[

@@ -72,6 +72,9 @@ pub struct BenchResult {
     /// With `--without-maps`: the same row's scene pass without the maps' reads
     /// (`settings.map_reads` false), timed in the same rounds; `None` otherwise.
     pub gpu_ms_without_maps: Option<TimeStats>,
+    /// `gpu_ms`'s median over normal mapping's at the same texture set and view, when the run has
+    /// normal mapping (null otherwise).
+    pub gpu_ms_over_normal: Option<f64>,
     /// Whether `gpu_ms`'s median interval reached the target half-width (with enough frames),
     /// and `gpu_ms_without_maps`'s too where there is one; a row that did not is marked in every
     /// output.
@@ -168,14 +171,14 @@ impl BenchReport {
     /// The text of `results.csv`.
     pub fn csv(&self) -> String {
         let mut out = String::from(
-            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,samples_lockstep_8,samples_lockstep_32,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error,gpu_ms_without_maps_median\n",
+            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,samples_lockstep_8,samples_lockstep_32,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error,gpu_ms_without_maps_median,gpu_ms_over_normal\n",
         );
         for r in &self.results {
             let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
             let ci = r.gpu_ms.median_ci95;
             writeln!(
                 out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 r.technique,
                 r.textures,
                 r.view_deg,
@@ -207,6 +210,7 @@ impl BenchReport {
                 r.view,
                 r.error.label(),
                 opt(r.gpu_ms_without_maps.as_ref().map(|t| t.median)),
+                opt(r.gpu_ms_over_normal),
             )
             .unwrap();
         }
@@ -214,7 +218,7 @@ impl BenchReport {
     }
 
     /// The column names of `table`, also the columns of report.html's table.
-    pub const TABLE_COLUMNS: [&'static str; 22] = [
+    pub const TABLE_COLUMNS: [&'static str; 23] = [
         "technique",
         "textures",
         "view",
@@ -237,10 +241,11 @@ impl BenchReport {
         "image RMSE",
         "FLIP",
         "GPU ms without maps",
+        "x normal",
     ];
 
     /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
-    pub fn table_cells(&self) -> Vec<[String; 22]> {
+    pub fn table_cells(&self) -> Vec<[String; 23]> {
         let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         self.results
             .iter()
@@ -281,6 +286,7 @@ impl BenchReport {
                             .as_ref()
                             .map(|t| format!("{:.3}", t.median)),
                     ),
+                    dash(r.gpu_ms_over_normal.map(|x| format!("x{x:.2}"))),
                 ]
             })
             .collect()
@@ -519,6 +525,7 @@ pub(crate) mod tests {
             swept: None,
             gpu_ms: TimeStats::of(samples).unwrap(),
             gpu_ms_without_maps: None,
+            gpu_ms_over_normal: None,
             converged,
             post_ms: TimeStats::of(&[0.1]).unwrap(),
             fragments: Some(1000),

@@ -184,8 +184,9 @@ pub(super) fn bench_report(
     texture: (String, [u32; 2], f64),
     start: Instant,
     rounds: RoundsSummary,
-    results: Vec<BenchResult>,
+    mut results: Vec<BenchResult>,
 ) -> BenchReport {
+    set_over_normal(&mut results);
     let physical = &device.physical;
     BenchReport {
         tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
@@ -208,6 +209,21 @@ pub(super) fn bench_report(
         wall_seconds: start.elapsed().as_secs_f64(),
         rounds,
         results,
+    }
+}
+
+/// Each row's median GPU ms over normal mapping's at the same texture set and view, where the
+/// rows hold normal mapping there (the issue 9 target's measure for maxmip: at most 3 times).
+fn set_over_normal(results: &mut [BenchResult]) {
+    let normal: BTreeMap<(String, String), f64> = results
+        .iter()
+        .filter(|r| r.technique == Technique::Normal.name() && r.gpu_ms.median > 0.0)
+        .map(|r| ((r.textures.clone(), r.view.clone()), r.gpu_ms.median))
+        .collect();
+    for r in results.iter_mut() {
+        r.gpu_ms_over_normal = normal
+            .get(&(r.textures.clone(), r.view.clone()))
+            .map(|n| r.gpu_ms.median / n);
     }
 }
 
@@ -675,6 +691,7 @@ fn measure_errors(
                 swept: setting.swept.map(str::to_string),
                 gpu_ms: TimeStats::default(),
                 gpu_ms_without_maps: None,
+                gpu_ms_over_normal: None,
                 post_ms: TimeStats::default(),
                 converged: false,
                 fragments: None,

@@ -286,6 +286,7 @@ fn measure(
                 swept: setting.swept.map(str::to_string),
                 gpu_ms: TimeStats::default(),
                 gpu_ms_without_maps: None,
+                gpu_ms_over_normal: None,
                 post_ms: TimeStats::default(),
                 converged: false,
                 fragments: None,
