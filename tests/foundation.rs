@@ -9,6 +9,14 @@ use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
 use tmtechs::scene::light::Light;
 use tmtechs::scene::presets;
+use tmtechs::scene::Scene;
+
+/// `headless` updated to `scene`, one frame drawn, and its HDR picture read back.
+fn redrawn_hdr(headless: &mut Headless, scene: &Scene) -> Vec<f32> {
+    headless.update_scene(scene).unwrap();
+    headless.render(scene).unwrap();
+    headless.read_hdr().unwrap()
+}
 
 #[test]
 fn default_preset_renders_lit_and_validation_clean() {
@@ -133,9 +141,7 @@ fn updating_the_scene_matches_building_it_afresh() {
     // A new technique: its maps are loaded and its pipeline built (new content: the GPU must be
     // idle first).
     assert!(!headless.renderer.updates_in_place(&pom));
-    headless.update_scene(&pom).unwrap();
-    headless.render(&pom).unwrap();
-    assert_eq!(headless.read_hdr().unwrap(), fresh.hdr);
+    assert_eq!(redrawn_hdr(&mut headless, &pom), fresh.hdr);
     assert_eq!(headless.renderer.pipeline_count(), 2);
     // Back to normal mapping: the cached pipeline serves, nothing new is built.
     headless.update_scene(&normal).unwrap();
@@ -152,9 +158,7 @@ fn updating_the_scene_matches_building_it_afresh() {
         !headless.renderer.updates_in_place(&grey),
         "a new post chain"
     );
-    headless.update_scene(&deeper).unwrap();
-    headless.render(&deeper).unwrap();
-    let shallow = headless.read_hdr().unwrap();
+    let shallow = redrawn_hdr(&mut headless, &deeper);
     assert_eq!(shallow, render(&gpu, &deeper, 64, 48).hdr);
     assert_ne!(shallow, fresh.hdr);
     drop(headless);
@@ -179,12 +183,11 @@ fn anisotropy_reaches_the_maps_sampler_fresh_and_on_update() {
     let mut headless = Headless::new(&gpu.device, &trilinear, 64, 48, false).unwrap();
     headless.render(&trilinear).unwrap();
     assert!(!headless.renderer.updates_in_place(&anisotropic));
-    headless.update_scene(&anisotropic).unwrap();
-    headless.render(&anisotropic).unwrap();
-    assert_eq!(headless.read_hdr().unwrap(), fresh_anisotropic.hdr);
-    headless.update_scene(&trilinear).unwrap();
-    headless.render(&trilinear).unwrap();
-    assert_eq!(headless.read_hdr().unwrap(), fresh_trilinear.hdr);
+    assert_eq!(
+        redrawn_hdr(&mut headless, &anisotropic),
+        fresh_anisotropic.hdr
+    );
+    assert_eq!(redrawn_hdr(&mut headless, &trilinear), fresh_trilinear.hdr);
     drop(headless);
     gpu.finish();
 }
@@ -243,9 +246,7 @@ fn without_map_reads_the_search_is_the_same_and_the_picture_shows_its_uv() {
     );
 
     // Back to the maps: the first picture again; and a fresh renderer draws the uv view alike.
-    headless.update_scene(&shaded).unwrap();
-    headless.render(&shaded).unwrap();
-    assert_eq!(headless.read_hdr().unwrap(), shaded_hdr);
+    assert_eq!(redrawn_hdr(&mut headless, &shaded), shaded_hdr);
     drop(headless);
     let mut fresh = Headless::new(&gpu.device, &uv_view, w, h, true).unwrap();
     fresh.render(&uv_view).unwrap();
