@@ -1,8 +1,8 @@
 # The two commands of README.md. Both install what is missing first (scripts/setup.sh).
-# One cargo profile (dev, optimised in Cargo.toml) serves clippy, tests and the binary: shaderc's
-# C++ build costs ~10 minutes per profile directory.
+# One cargo profile (dev, optimised in Cargo.toml) serves clippy, tests, the benchmark and the
+# binary, so the dependencies build once.
 
-.PHONY: setup bench test lint
+.PHONY: setup bench test lint results
 
 setup:
 	./scripts/setup.sh
@@ -18,3 +18,7 @@ test: setup
 lint: setup
 	cargo fmt --check
 	cargo clippy --all-targets -- -D warnings
+
+# The measurement tables of docs/results/, each stamped with commit, device, driver and command.
+results: setup
+	./scripts/results.sh

@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # Installs what tmtechs needs on Debian or Ubuntu, and only what is missing:
-# - shaderc's build from source: build-essential cmake python3 git ninja-build
+# - the build: a C and C++ compiler and linker (build-essential: FLIP's C++ and the link), git, and
+#   glslc, the GLSL compiler build.rs runs
 # - Vulkan: the loader, Mesa's lavapipe (a CPU Vulkan device) and the Khronos validation layer
 # - the viewer's tests: xvfb and the X libraries winit loads at run time
-# Elsewhere, install the same things by hand and a Rust toolchain (1.80 or newer, from rustup.rs).
+# Elsewhere, install the same things by hand and a Rust toolchain (1.95 or newer, from rustup.rs).
 set -euo pipefail
 
-packages=(build-essential cmake python3 git ninja-build pkg-config
+packages=(build-essential git pkg-config glslc
           libvulkan1 mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
           xvfb libxcursor1 libxi6 libxkbcommon-x11-0)
 
