@@ -3,10 +3,12 @@
 
 pub mod app;
 pub mod bench;
+pub mod cli;
 pub mod fuzz_entry;
 pub mod gpu;
 pub mod heap;
 pub mod permutation;
+pub mod provenance;
 pub mod render;
 pub mod scene;
 pub mod shaders;

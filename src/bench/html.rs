@@ -54,6 +54,7 @@ impl BenchReport {
         .unwrap();
         writeln!(w, "<body>\n<h1>tmtechs benchmark</h1>").unwrap();
         writeln!(w, "<p>{}</p>", escape(&self.header())).unwrap();
+        writeln!(w, "<p>{}</p>", escape(&self.provenance())).unwrap();
         writeln!(w, "<p>{}</p>", escape(&self.rounds_text())).unwrap();
         writeln!(
             w,

@@ -113,6 +113,11 @@ pub struct BenchResult {
 #[derive(Clone, Debug, Serialize)]
 pub struct BenchReport {
     pub tool: String,
+    /// The source commit (`crate::provenance::commit`) and the command line that made the run.
+    pub commit: String,
+    pub command: String,
+    /// The day the run was made, UTC, `YYYY-MM-DD`.
+    pub date: String,
     pub device: String,
     pub driver: String,
     pub api: String,
@@ -292,6 +297,14 @@ impl BenchReport {
             .collect()
     }
 
+    /// Where the run comes from: the command, the commit and the day.
+    pub fn provenance(&self) -> String {
+        format!(
+            "Made by `{}` at commit {} on {} (UTC).",
+            self.command, self.commit, self.date
+        )
+    }
+
     /// The run in one sentence: device, size, scene and what was measured, wall time.
     pub fn header(&self) -> String {
         let subject = match self.texture_size {
@@ -449,6 +462,7 @@ impl BenchReport {
         let mut out = String::new();
         writeln!(out, "# tmtechs benchmark\n").unwrap();
         writeln!(out, "{}\n", self.header()).unwrap();
+        writeln!(out, "{}\n", self.provenance()).unwrap();
         writeln!(out, "{}\n", self.rounds_text()).unwrap();
         writeln!(
             out,
@@ -541,6 +555,9 @@ pub(crate) mod tests {
         };
         BenchReport {
             tool: "tmtechs test".into(),
+            commit: "0000000".into(),
+            command: "tmtechs bench".into(),
+            date: "1970-01-01".into(),
             device: "none".into(),
             driver: "none".into(),
             api: "1.3".into(),

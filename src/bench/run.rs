@@ -1,8 +1,9 @@
-//! The benchmark run (DESIGN section 9), in two phases. First, for every technique and setting at
-//! every view, one measuring frame: its texture coordinates against the exact oracle, its picture
-//! against the image reference's (`image_reference`). Then the timing: a renderer per setting, all alive at once,
-//! timed in interleaved rounds over every setting and view until the medians are known well
-//! enough (`rounds.rs`), so a slow stretch of the machine spreads over all rows alike.
+//! The benchmark run (docs/architecture.md, section 9), in two phases. First, for every technique
+//! and setting at every view, one measuring frame: its texture coordinates against the exact
+//! oracle, its picture against the image reference's (`image_reference`). Then the timing: a
+//! renderer per setting, all alive at once, timed in interleaved rounds over every setting and view
+//! until the medians are known well enough (`rounds.rs`), so a slow stretch of the machine spreads
+//! over all rows alike.
 
 use super::chart::write_chart;
 use super::flip::{flip_map, mean_where, write_flip_map};
@@ -118,8 +119,8 @@ impl BenchConfig {
 }
 
 /// The technique whose pictures the image metrics (RMSE, FLIP) are measured against, of those run:
-/// `maxmip`, the exact traversal (it matched the oracle more closely than the 2048-layer search on
-/// every set of issue 9's measurement, `docs/techniques.md`), else that dense search, `reference`.
+/// `maxmip`, the exact traversal (it matches the oracle more closely than the 2048-layer search,
+/// `docs/techniques.md`), else that dense search, `reference`.
 pub fn image_reference(techniques: &[Technique]) -> Option<Technique> {
     [Technique::MaxMip, Technique::Reference]
         .into_iter()
@@ -190,6 +191,9 @@ pub(super) fn bench_report(
     let physical = &device.physical;
     BenchReport {
         tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
+        commit: crate::provenance::commit(),
+        command: crate::provenance::command_line(),
+        date: crate::provenance::date_utc(),
         device: physical.name.clone(),
         driver: format!("{} ({})", physical.driver_name, physical.driver_info),
         api: physical.api_version_string(),
@@ -213,7 +217,7 @@ pub(super) fn bench_report(
 }
 
 /// Each row's median GPU ms over normal mapping's at the same texture set and view, where the
-/// rows hold normal mapping there (the issue 9 target's measure for maxmip: at most 3 times).
+/// rows hold normal mapping there (`gpu_ms_over_normal`, docs/bench-format.md).
 fn set_over_normal(results: &mut [BenchResult]) {
     let normal: BTreeMap<(String, String), f64> = results
         .iter()
@@ -412,8 +416,8 @@ pub(super) fn settings_of(technique: Technique, sweep: bool) -> Vec<Setting> {
     }
 }
 
-/// The texel layer rule (issue 13) beside the view rule's layer sweep: 4 to 1/4 texels per layer,
-/// between 1 and 1024 layers (relief with its default 5 binary steps).
+/// The texel layer rule (`layer_texels`) beside the view rule's layer sweep: 4 to 1/4 texels per
+/// layer, between 1 and 1024 layers (relief with its default 5 binary steps).
 fn texel_layer_sweep(technique: Technique) -> Vec<Setting> {
     [4.0, 2.0, 1.0, 0.5, 0.25]
         .into_iter()

@@ -386,8 +386,8 @@ pub fn cases(quick: bool) -> Vec<Case> {
         ]),
     });
     // A sphere's rim: every grazing angle at once, on a curved surface. The cost against normal
-    // mapping is the figure to read (before the maps were read in the tile's frame where the offset
-    // is more than a repeat, parallax there cost 19 times normal mapping's time at 320x240).
+    // mapping is the figure to read: at the rim the parallax family's offsets reach many repeats,
+    // where the maps are read in the tile's frame (`SAMPLE_MAP` in glsl/surface.frag).
     if !quick {
         let family = Technique::COMPILED
             .into_iter()
@@ -708,8 +708,16 @@ pub fn run(
         let path = out_dir.join(name);
         std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
     };
+    let driver = format!(
+        "{} ({})",
+        device.physical.driver_name, device.physical.driver_info
+    );
     let json = serde_json::json!({
         "device": device.physical.name,
+        "driver": driver,
+        "commit": crate::provenance::commit(),
+        "command": crate::provenance::command_line(),
+        "date": crate::provenance::date_utc(),
         "size": [width, height],
         "quick": quick,
         "cases": results,
@@ -719,7 +727,8 @@ pub fn run(
         serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
     )?;
     let md = format!(
-        "# Stability suite\n\nDevice: {}, {width}x{height}{}.\n\n{}\n{}\n",
+        "# Stability suite\n\n{}\n\nDevice: {}, {width}x{height}{}.\n\n{}\n{}\n",
+        crate::provenance::stamp(&device.physical.name, &driver),
         device.physical.name,
         if quick { ", quick" } else { "" },
         summary(&results),

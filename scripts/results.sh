@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Writes the measurement tables of docs/results/ from the commands that measure them. Each file
+# starts with a line naming the command, the commit, the device, the driver and the day.
+#   bench      tmtechs bench: the built-in benchmark scene, every technique at five views
+#   sets       the five texture sets (four generated, ground054) at five views
+#   stability  tmtechs stability: every extreme case with its verdict
+# Usage: scripts/results.sh [NAME...]   (default: all three; `make results`)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+cargo build --quiet --bin tmtechs
+bin=target/debug/tmtechs
+names=("$@")
+[ ${#names[@]} -gt 0 ] || names=(bench sets stability)
+
+# The report without its per-row pictures, its charts copied beside it.
+publish_bench() {
+    local name=$1 out=$2
+    mkdir -p "docs/results/$name"
+    cp "$out/error_vs_time.png" "$out/error_vs_samples.png" "docs/results/$name/"
+    {
+        echo "<!-- Written by scripts/results.sh $name; do not edit. -->"
+        sed -e '/^## Pictures/,$d' -e "s#](error_vs_#]($name/error_vs_#g" "$out/report.md"
+    } > "docs/results/$name.md"
+}
+
+for name in "${names[@]}"; do
+    out=target/results/$name
+    rm -rf "$out"
+    case $name in
+        bench)
+            "$bin" bench --out "$out"
+            publish_bench bench "$out" ;;
+        sets)
+            "$bin" bench --textures bricks,spikes,terraces,noise,scenes/ground054.xml \
+                --techniques normal,parallax,steep-parallax,relief,pom,maxmip,cone,reference \
+                --size 160x120 --frames 10 --warmup 3 --out "$out"
+            publish_bench sets "$out" ;;
+        stability)
+            "$bin" stability --validate --out "$out" || true
+            {
+                echo "<!-- Written by scripts/results.sh stability; do not edit. -->"
+                sed -e 's/ !\[\]([^)]*)//g' "$out/stability.md"
+            } > docs/results/stability.md ;;
+        *)
+            echo "results: unknown table \`$name\` (bench, sets, stability)" >&2
+            exit 1 ;;
+    esac
+    echo "results: wrote docs/results/$name.md"
+done
