@@ -1,6 +1,6 @@
 //! `cargo bench --profile dev --bench quick`: the quick benchmark (`tmtechs bench --quick`) through
 //! the library, printing its table. (`--profile dev` reuses the one build profile the project uses;
-//! a plain `cargo bench` works too but builds shaderc again for the release profile.)
+//! a plain `cargo bench` works too but builds everything again for the release profile.)
 
 fn main() {
     let out = std::path::PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("tmtechs-bench-quick");

@@ -53,10 +53,10 @@ const float ALPHA_CUTOFF = 0.5;
 
 // At a grazing view the parallax family's offset reaches tens of texture repeats from the
 // polygon's uv (V.z is clamped at MIN_VIEW_Z only), and llvmpipe reads a map at such coordinates
-// slowly: plain parallax took 3.8 s a frame on a sphere's rim at 320x240. Where the offset is more
-// than a repeat the maps are read in the tile's frame instead (the repeat wrap reads the same
-// texels; the implicit LOD sees the jump at the tile's seam, as it saw the offset's jumps before):
-// 0.03 s. A smaller offset is read as it is, so every picture within a repeat is unchanged.
+// very slowly. Where the offset is more than a repeat the maps are read in the tile's frame
+// instead (the repeat wrap reads the same texels; the implicit LOD sees the jump at the tile's
+// seam, as it sees the offset's own jumps). A smaller offset is read as it is, so every picture
+// within a repeat is the same either way.
 #ifdef PARALLAX_FAMILY
 bool map_far = false;
 #define SAMPLE_MAP(map, at) texture(map, map_far ? (at) - floor(at) : (at))

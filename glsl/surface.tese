@@ -1,9 +1,10 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
-// Tessellation evaluation: interpolate the patch and displace along -N by the height field, the same
-// surface as the parallax family builds (DESIGN section 5). Corners displace by their position's
-// welded attributes, and points on an edge between two seam vertices by the two corners'
-// displacements interpolated, so the patches on either side of a UV seam meet (src/scene/weld.rs).
+// Tessellation evaluation: interpolate the patch and displace along -N by the height field, the
+// same surface as the parallax family builds (docs/architecture.md, section 5). Corners displace by
+// their position's welded attributes, and points on an edge between two seam vertices by the two
+// corners' displacements interpolated, so the patches on either side of a UV seam meet
+// (src/scene/weld.rs).
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"

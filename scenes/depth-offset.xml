@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- Pixel depth offset (issue 13): a sphere and a cube partly sunk into a POM floor of the
+<!-- Pixel depth offset: a sphere and a cube partly sunk into a POM floor of the
      project's bricks. With depth_offset the floor's depth is the relief's: the bricks, level with
      the polygon, hide the parts of the sphere and cube below it, and the mortar grooves, up to
      0.15 units deep, show them. Without it (`- -set material0.depth_offset=false`) the floor is

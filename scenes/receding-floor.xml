@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- A long tiled floor that recedes far (issue 13): 40 x 40 units of the project's bricks, one
+<!-- A long tiled floor that recedes far: 40 x 40 units of the project's bricks, one
      texture repeat per unit, POM. Far away a pixel covers many texels and the search aliases and
      costs the most where it matters least; mip-aware sampling and the distance fade are for this:
        tmtechs bench - -scene scenes/receding-floor.xml - -techniques normal,pom \

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The long soak of the viewer (issue 14): 3000 frames (or $1) under Xvfb with validation on. Up to
+# The long soak of the viewer: 3000 frames (or $1) under Xvfb with validation on. Up to
 # frame 500 a sweep builds every pipeline the walk can ask for (filling the bounded pipeline cache)
 # and visits every shape and window size; then a scripted random walk over every panel parameter.
 # Memory is sampled every 100 frames and printed. Pass: no validation message, no panic, the

@@ -4,12 +4,13 @@
 //! crate (which looks keys up in the generated table), so the list of valid combinations lives in exactly
 //! one place. It must therefore stay dependency-free plain Rust.
 //!
-//! Axes (DESIGN section 3): technique, self-shadow, optional maps present (specular, AO), the alpha
-//! test (masked materials such as foliage and chains) and the measurement output, and options that
-//! swap a part of a technique's code for another (depth offset, mip-aware reads, the silhouette
-//! search, the cell walk, the uv view without map reads). Light types are not an axis: the light loop branches on a per-light uniform,
-//! which is coherent across a draw, and an axis per combination of light types would multiply the
-//! fragment variants by eight. Continuous numbers (height scale, layer counts, ...) are uniforms.
+//! Axes (docs/architecture.md, section 3): technique, self-shadow, optional maps present (specular,
+//! AO), the alpha test (masked materials such as foliage and chains) and the measurement output,
+//! and options that swap a part of a technique's code for another (depth offset, mip-aware reads,
+//! the silhouette search, the cell walk, the uv view without map reads). Light types are not an
+//! axis: the light loop branches on a per-light uniform, which is coherent across a draw, and an
+//! axis per combination of light types would multiply the fragment variants by eight. Continuous
+//! numbers (height scale, layer counts, ...) are uniforms.
 
 /// A surface-detail technique; the names follow the thesis.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
@@ -31,10 +32,10 @@ pub enum Technique {
     /// Screen- or distance-adaptive tessellation, displaced in the evaluation shader.
     Tessellation,
     /// Conservative traversal of a max-height mip hierarchy, exact ray/bilinear-patch hit at the
-    /// finest level (issue 9). Not one of the thesis' techniques, so not in `ALL`.
+    /// finest level. Not one of the thesis' techniques, so not in `ALL`.
     MaxMip,
     /// Relaxed cone step mapping with a binary refinement (Policarpo and Oliveira, GPU Gems 3
-    /// ch. 18; issue 9), its cone map built on load. Not one of the thesis' techniques.
+    /// ch. 18), its cone map built on load. Not one of the thesis' techniques.
     Cone,
     /// The benchmark's GPU reference: a very fine linear search and a long binary refinement. Not
     /// one of the thesis' techniques, so not in `ALL`.
@@ -53,11 +54,11 @@ impl Technique {
         Technique::Tessellation,
     ];
 
-    /// Techniques beyond the thesis' eight (issue 9), offered wherever techniques are listed.
+    /// Techniques beyond the thesis' eight, offered wherever techniques are listed.
     pub const NEW: [Technique; 2] = [Technique::MaxMip, Technique::Cone];
 
-    /// Every technique that has shaders: the thesis' eight, the new ones and the benchmark's
-    /// reference (last).
+    /// Every technique that has shaders: the thesis' eight, the ones beyond them (`NEW`) and the
+    /// benchmark's reference (last).
     pub const COMPILED: [Technique; 11] = {
         let mut all = [Technique::Reference; 11];
         let mut i = 0;
@@ -286,19 +287,16 @@ pub struct PermutationKey {
     pub depth_offset: bool,
     /// The layered searches read the height map's averaged mip chain at one LOD per pixel
     /// (`mip_lod`; supports_lod_fade techniques only). An axis, not a uniform flag: as a flag the
-    /// choice between the two maps is a test in every read, and llvmpipe ran both reads for every
-    /// pixel with the flag off (POM 8-32 took 1.78 times normal mapping's GPU time on the bench's
-    /// bricks at 0 degrees with the test, 1.58 without; docs/techniques.md).
+    /// choice between the two maps is a test in every read, and llvmpipe runs both reads for every
+    /// pixel with the flag off (docs/techniques.md).
     pub mip_lod: bool,
     /// The layered searches march the curved-mesh silhouette search (`silhouette`) instead of the
-    /// plane's. An axis for the same reason as `mip_lod`: as a flag both searches ran for every
-    /// pixel (POM 8-32 on the bench's bricks at 0 degrees: x1.543 of normal mapping's GPU time with
-    /// the test, x1.440 without; docs/techniques.md).
+    /// plane's. An axis for the same reason as `mip_lod`: as a flag both searches would run for
+    /// every pixel (docs/techniques.md).
     pub silhouette: bool,
     /// maxmip walks cell by cell without the hierarchy (`maxmip_levels` 1). An axis for the same
-    /// reason: as a uniform test llvmpipe ran the hierarchy's loop beside the cell walk's (the cell
-    /// walk at 28 cells took 1 to 6% less GPU time against POM 8-32 at 0 and 45 degrees without it,
-    /// docs/techniques.md).
+    /// reason: behind a uniform test llvmpipe runs the hierarchy's loop beside the cell walk's
+    /// (docs/techniques.md).
     pub cell_walk: bool,
     /// The colour and normal maps are not read: the surface shows its final uv as its colour, lit
     /// with the polygon's normal (`settings.map_reads` false). A way to time a technique's search
@@ -326,11 +324,12 @@ impl PermutationKey {
         }
     }
 
-    /// Invalid combinations are never compiled: self-shadow needs a layered search, and the
-    /// reference (the benchmark's picture of the bare height field) has no alpha test. Depth
-    /// offset needs a technique whose hit is on the relief, and is not measured: it changes
-    /// neither the uv nor the reads, so the measuring pipelines leave it out (half the new
-    /// variants). The uv view reads neither the specular nor the AO map.
+    /// Invalid combinations are never compiled: self-shadow needs a technique that marches toward
+    /// the light (`supports_self_shadow`), and the reference (the benchmark's picture of the bare
+    /// height field) has no alpha test. Depth offset needs a technique whose hit is on the relief,
+    /// and is not measured: it changes neither the uv nor the reads, so the measuring pipelines
+    /// leave it out (half the variants it would add). The uv view reads neither the specular nor
+    /// the AO map.
     pub fn is_valid(&self) -> bool {
         (!self.self_shadow || self.technique.supports_self_shadow())
             && (!self.alpha_test || self.technique.supports_alpha_test())

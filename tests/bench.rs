@@ -353,12 +353,11 @@ fn more_cone_steps_bring_cone_closer_and_it_beats_pom_on_bricks() {
     gpu.finish();
 }
 
-// The error half of issue 9's Pareto target: the cone configurations of docs/techniques.md's tables
-// ("The new techniques against POM 8-32 at its time") on the generated sets, met on time or not,
-// and those earlier tables had where session 9's has another (terraces at 45 and 70), have at most
-// a quarter of POM 8-32's mean texel error.
+// The error half of the Pareto target for cone: the cone configurations near POM 8-32's time on
+// the generated sets (docs/techniques.md, "The new techniques against POM 8-32 at its time"), met
+// on time or not, have at most a quarter of POM 8-32's mean texel error.
 // The time half is the benchmark's to show (timings are never a test's), at the bench size 160x120
-// as the docs measured it.
+// as the docs measure it.
 #[test]
 fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
@@ -372,7 +371,7 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         ("terraces", 70.0, 20, 0, 5, 1),
         ("terraces", 80.0, 24, 0, 5, 2),
         ("terraces", 85.0, 28, 0, 3, 0),
-        // Session 11's, with the step floored (cone_layers).
+        // With the step floored (cone_layers).
         ("bricks", 70.0, 64, 96, 5, 0),
         ("bricks", 80.0, 64, 96, 5, 0),
         ("bricks", 85.0, 64, 96, 5, 0),
@@ -384,7 +383,6 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
         ("terraces", 45.0, 24, 128, 5, 1),
         ("terraces", 85.0, 24, 128, 5, 1),
         ("bricks", 80.0, 24, 96, 4, 0),
-        // Session 12's three runs chose these as well.
         ("terraces", 45.0, 64, 96, 5, 1),
         ("terraces", 70.0, 64, 96, 5, 2),
         ("terraces", 85.0, 64, 128, 5, 1),
@@ -420,7 +418,7 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     gpu.finish();
 }
 
-// The error half of issue 9's Pareto target for maxmip, its cell walk (maxmip_levels = 1) and its
+// The error half of the Pareto target for maxmip, its cell walk (maxmip_levels = 1) and its
 // level cut: every maxmip configuration of docs/techniques.md's table ("The new techniques against
 // POM 8-32 at its time") on the generated sets, met on time or not, has at most a quarter of POM
 // 8-32's mean texel error. Timings are the benchmark's.

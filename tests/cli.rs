@@ -143,8 +143,8 @@ fn list_and_devices() {
 }
 
 // An option only some techniques take is set for those and dropped for the others, as drawing
-// does: `self_shadow` with normal mapping in the list was refused before (the base scene's
-// technique is normal mapping); an invalid value is still refused.
+// does: `self_shadow` with normal mapping in the list runs, although the base scene's technique is
+// normal mapping; an invalid value is refused.
 #[test]
 fn bench_takes_an_option_only_some_techniques_take() {
     let out = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join("cli-bench-shadow");
@@ -327,9 +327,9 @@ fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
 }
 
 // A `--set` of a field the benchmark sets for a technique (POM's layer counts, relief's binary
-// steps) is what runs outside a sweep, and the rows say so; before, the benchmark's 8-32 layers
-// were set over it without a word. The sample counts show it ran: a flat-topped field read at
-// fewer layers takes fewer reads.
+// steps) is what runs outside a sweep, and the rows say so, rather than the benchmark's own 8-32
+// layers. The sample counts show it ran: a flat-topped field read at fewer layers takes fewer
+// reads.
 #[test]
 fn bench_runs_the_layer_counts_set_on_the_command_line() {
     let run = |name: &str, sets_given: &[&str]| {

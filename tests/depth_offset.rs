@@ -1,5 +1,5 @@
-//! Pixel depth offset (issue 13, `depth_offset`): the parallax family, maxmip and cone write the depth of
-//! the hit they found, so the depth buffer holds the relief surface; off, it holds the polygon's.
+//! Pixel depth offset (`depth_offset`): the parallax family, maxmip and cone write the depth of the
+//! hit they found, so the depth buffer holds the relief surface; off, it holds the polygon's.
 //! Checked on the plane against the depth computed from each pixel's ray and its final uv, and in
 //! `scenes/depth-offset.xml` against the same floor drawn as geometry by tessellation. Validation
 //! on.
@@ -60,8 +60,9 @@ fn depths(gpu: &Gpu, scene: &Scene) -> Vec<(f64, f64, f64)> {
                 continue;
             }
             let ray = scene.camera.pixel_ray(x, y, W, H);
-            // The plane's position of the uv (DESIGN section 5), then the ray's point above or
-            // below it: least squares over x and z (the ray is far from vertical at 55 degrees).
+            // The plane's position of the uv (docs/architecture.md, section 5), then the ray's
+            // point above or below it: least squares over x and z (the ray is far from vertical at
+            // 55 degrees).
             let (px, pz) = (2.0 * u as f64 / k - 1.0, 1.0 - 2.0 * v as f64 / k);
             let t = ((px - eye.x) * ray.x + (pz - eye.z) * ray.z) / (ray.x * ray.x + ray.z * ray.z);
             let polygon_t = -eye.y / ray.y;

@@ -1,4 +1,4 @@
-//! Mip-aware sampling and distance fade (issue 13, `mip_lod`, `fade_start`/`fade_end`): past
+//! Mip-aware sampling and distance fade (`mip_lod`, `fade_start`/`fade_end`): past
 //! `fade_end` a parallax technique's picture is normal mapping's, nearer than `fade_start` it is
 //! the technique's without the fade; where the height map is magnified, `mip_lod` reads mip 0 and
 //! changes nothing. Validation on.

@@ -1,6 +1,6 @@
 //! The `maxmip` technique against the exact oracle on fields whose surface is known in closed form
 //! (constant, tilted plane, a single one-texel spike, a step): it must find the same first hit as
-//! the oracle on every pixel, at views from the normal to nearly edge-on (issue 9). Validation on.
+//! the oracle on every pixel, at views from the normal to nearly edge-on. Validation on.
 
 mod common;
 
@@ -282,7 +282,7 @@ fn widen(uv: &[[f32; 2]]) -> Vec<Option<[f64; 2]>> {
         .collect()
 }
 
-// Issue 9's accuracy target for maxmip, "mean <= 0.02 texel and at most 0.05% of pixels over one
+// The accuracy target for maxmip, "mean <= 0.02 texel and at most 0.05% of pixels over one
 // texel at every view on every set: as good as the exact oracle allows in f32", on the benchmark's
 // scene (height scale 0.08) at its views, the four stiff sets and a real one. Against the exact hit
 // of each pixel's ray, white noise at 85 degrees has 0.19% of its pixels over one texel. Those are
@@ -371,7 +371,7 @@ fn shadow_factors(gpu: &Gpu, scene: &Scene, w: u32, h: u32) -> Vec<f32> {
     hdr.chunks_exact(4).map(|p| p[0]).collect()
 }
 
-// The soft variant of maxmip's self-shadow (issue 9, item 1): never darker than the hard, exact
+// The soft variant of maxmip's self-shadow: never darker than the hard, exact
 // test (a pixel the hard test lights is lit, a shadowed one gets between 0 and 1), and soft
 // indeed: part of the hard shadow is a penumbra.
 #[test]

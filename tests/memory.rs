@@ -1,4 +1,4 @@
-//! Memory across a session: every shipped scene and preset loaded, drawn and dropped in turn,
+//! Memory across a long run: every shipped scene and preset loaded, drawn and dropped in turn,
 //! four times, in one process leaves nothing allocated on the device, no Rust heap memory held
 //! (a counting allocator), and resident memory flat once warm; and a scene that asks for more
 //! device memory than the device has is one clear error, not a crash, after which the same device
@@ -106,11 +106,9 @@ fn switching_scenes_leaks_no_device_memory_and_no_host_memory() {
     );
     // Resident (anonymous) memory: the hard checks are the two above; what the driver's and the
     // validation layer's C heaps do is not ours to hold to a few percent. They step up and down by
-    // tens of MiB between rounds: measured over 8 rounds without Sponza, 113, 197, 202, 236, 200,
-    // 234, 243, 243 MiB without validation and 128, 192, 198, 199, 202, 202, 205, 241 MiB with it,
-    // the Rust heap flat to the byte throughout. The first round is the cold start. So only a
-    // gross leak fails here (Sponza's textures kept per round would add 180 MiB a round): the last
-    // round stays within 1.5 times the second.
+    // tens of MiB between rounds, with validation or without, while the Rust heap stays flat to the
+    // byte; the first round is the cold start. So only a gross leak fails here (Sponza's textures
+    // kept per round would add 180 MiB a round): the last round stays within 1.5 times the second.
     assert!(
         resident[3] as f64 <= resident[1] as f64 * 1.5,
         "resident memory grew from {} to {} bytes from the second round to the fourth",

@@ -1,6 +1,6 @@
-//! `scene-info` tells the truth (DESIGN section 4): what a scene's plan builds is only what its
-//! materials' techniques read, and the report says so. Checked on the renderer's own account of
-//! what it built, and once through the command line's JSON.
+//! `scene-info` tells the truth (docs/architecture.md, section 4): what a scene's plan builds is
+//! only what its materials' techniques read, and the report says so. Checked on the renderer's own
+//! account of what it built, and once through the command line's JSON.
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! Silhouettes on curved meshes (issue 13, `silhouette`): with the option the coverage of a
+//! Silhouettes on curved meshes (`silhouette`): with the option the coverage of a
 //! parallax technique on a sphere and a torus is that of the same surface drawn as geometry
 //! (tessellation displacement, same height map and scale), closer than without it: the relief
 //! lies below the mesh, so its outline is inside the mesh's. Validation on.
@@ -56,9 +56,8 @@ fn silhouette_coverage_follows_the_displaced_surface() {
             let without = mismatch(&[]);
             let with = mismatch(&["material.silhouette=true"]);
             println!("{shape} from {eye}: coverage mismatch {without} pixels without, {with} with");
-            // The issue's check on the sphere: at least 5 times fewer at every view (measured 5.5
-            // to 6.8, docs/techniques.md). The torus is reported and only asserted fewer (measured
-            // 2.1 to 8 times).
+            // The check on the sphere: at least 5 times fewer at every view (docs/techniques.md).
+            // The torus is reported and only asserted fewer.
             if shape == "sphere" {
                 assert!(
                     5 * with <= without,

@@ -1,4 +1,4 @@
-//! The quick stability suite (issue 10) with validation on: every case passes its rules (no NaN or
+//! The quick stability suite with validation on: every case passes its rules (no NaN or
 //! Inf, a picture at 89.9 degrees, finite errors, tessellation within its triangle budget).
 
 mod common;
@@ -113,15 +113,15 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
     gpu.finish();
 }
 
-/// The issue's large-tiling view: the generated set at 2048 seen from here, 320x240 (the numbers of
+/// The large-tiling view: the generated set at 2048 seen from here, 320x240 (the numbers of
 /// docs/techniques.md, "Precision at large tilings", come from this view).
 const LARGE_TILING_EYE: &str = "0,0.8,1.6";
 
-/// The issue's view and five eyes within 13 cm of it, chosen before anything was measured from
-/// them. At tiling 1 the view holds about fifteen bricks and its mean error is a few wall pixels
-/// 100 to 300 texels off: moving the eye 5 cm doubles it (pom 0.178 at the issue's eye, 0.349 at
-/// the second). Its mean over these eyes is the tiling-1 error a view over a thousand tiles, which
-/// averages every placement of the tile already, is compared with.
+/// The large-tiling view and five eyes within 13 cm of it, fixed in advance rather than picked by
+/// their results. At tiling 1 the view holds about fifteen bricks and its mean error is a few wall
+/// pixels 100 to 300 texels off, so moving the eye 5 cm can double it. Its mean over these eyes is
+/// the tiling-1 error a view over a thousand tiles, which averages every placement of the tile
+/// already, is compared with.
 const LARGE_TILING_EYES: [&str; 6] = [
     LARGE_TILING_EYE,
     "0.05,0.8,1.6",
@@ -131,7 +131,7 @@ const LARGE_TILING_EYES: [&str; 6] = [
     "-0.11,0.8,1.57",
 ];
 
-/// The large-tiling case from the issue's eye.
+/// The large-tiling case from `LARGE_TILING_EYE`.
 fn large_tiling_scene(technique: &str, tiling: u32, height_scale: Option<f32>) -> Scene {
     large_tiling_scene_from(LARGE_TILING_EYE, technique, tiling, height_scale)
 }
@@ -216,19 +216,18 @@ fn split_at_start(gpu: &Gpu, technique: &str, tiling: u32, starts: &[[f32; 2]]) 
 }
 
 // What the searches lose at large tilings, split from what their start carries (docs/techniques.md,
-// "Precision at large tilings"): from tiling 10 on, where the floor is 0.002 texel, every pixel's ray
-// starts somewhere else in the tile than at tiling 1, and the searches lose 0.39 to 0.58 texel there
-// from an exact start already (tilings 10, 100, 300; `large_tiling_table` below). So the error is
-// split at the renderer's own interpolated start (texture mapping's uv at height 0, whose error is
-// the floor): what that start carries through an exact search, and what the search loses from it.
-// Both are held here; the second is the searches' precision, and catches searches run in the
-// surface's frame instead of the tile's (0.457 and 0.462 texel then, against 0.388 and 0.383 at
-// tiling 10). The issue's own wording of the target is the next test.
+// "Precision at large tilings"): from tiling 10 on, where the floor is 0.002 texel, every pixel's
+// ray starts somewhere else in the tile than at tiling 1, and the searches lose some tenths of a
+// texel there from an exact start already (tilings 10, 100, 300; `large_tiling_table` below). So
+// the error is split at the renderer's own interpolated start (texture mapping's uv at height 0,
+// whose error is the floor): what that start carries through an exact search, and what the search
+// loses from it. Both are held here; the second is the searches' precision, and catches searches
+// run in the surface's frame instead of the tile's. The target in its own terms is the next test.
 #[test]
 fn large_tilings_lose_no_more_than_their_start_point() {
     let gpu = Gpu::open();
     // A tiling where precision does not matter (floor 0.002 texel) but the rays sample the tile
-    // the same way, and the issue's.
+    // the same way, and the target's (1000).
     let floors = [10, 1000].map(|tiling| (tiling, floor_and_starts(&gpu, tiling)));
     for technique in ["pom", "relief"] {
         let mut lost = Vec::new();
@@ -274,11 +273,10 @@ fn mean_over_eyes(gpu: &Gpu, technique: &str, tiling: u32, height_scale: Option<
     errors.iter().sum::<f64>() / errors.len() as f64
 }
 
-// Issue 10's precision target in its own words: at tiling 1000 on the 2048 map, pom and relief
-// within 0.05 texel of their tiling-1 error plus the interpolation floor (texture mapping at height
-// 0). Each error is the mean over the same six eyes (`LARGE_TILING_EYES`): from the issue's eye
-// alone the tiling-1 error is a lucky draw (pom 0.178 there, 0.26 to 0.35 from the other five).
-// Measured: pom 0.490 against 0.280 + 0.209 + 0.05, relief 0.444 against 0.271 + 0.209 + 0.05.
+// The precision target at large tilings: at tiling 1000 on the 2048 map, pom and relief within
+// 0.05 texel of their tiling-1 error plus the interpolation floor (texture mapping at height 0).
+// Each error is the mean over the same six eyes (`LARGE_TILING_EYES`): from one eye alone the
+// tiling-1 error is a matter of luck.
 #[test]
 fn large_tilings_stay_within_the_floor_of_tiling_one() {
     let gpu = Gpu::open();

@@ -1,5 +1,6 @@
-//! Known answers for the techniques (DESIGN section 10): what must be equal is equal, what must not
-//! brighten does not, what must move the silhouette does, and no input reaches a NaN.
+//! Known answers for the techniques (docs/architecture.md, section 10): what must be equal is
+//! equal, what must not brighten does not, what must move the silhouette does, and no input reaches
+//! a NaN.
 
 mod common;
 

@@ -1,4 +1,4 @@
-//! Tessellation bounded by the screen and by the triangle budget (issue 10): the densest mesh at
+//! Tessellation bounded by the screen and by the triangle budget: the densest mesh at
 //! the highest factor finishes a frame within the budget's triangles, as the pipeline statistics
 //! count them; the screen mode follows the screen; split vertices of a UV seam leave no crack.
 
@@ -58,7 +58,7 @@ fn factor_64_at_the_most_subdivisions_stays_within_the_budget() {
 
 #[test]
 fn the_budget_scales_a_dense_grid_and_the_estimate_is_what_the_gpu_draws() {
-    // The issue's hang: 256 x 256 quads at factor 64 in distance mode asked for 805 million.
+    // 256 x 256 quads at factor 64 in distance mode ask for 805 million triangles unscaled.
     let gpu = Gpu::open();
     let scene = tessellation(&[
         "model.shape=grid",
@@ -149,8 +149,8 @@ fn the_frogs_uv_seams_do_not_open() {
     let covered = frame.coverage(background);
     let flat = common::render(&gpu, &flat, w, h).coverage(background);
     assert!(covered.iter().filter(|c| **c).count() > (w * h / 10) as usize);
-    // Before the seams were welded: 43 such pixels along the back and flanks; now 5 (at the
-    // hump's join, where the surface folds).
+    // Unwelded seams would open cracks along the back and flanks; a few pixels remain at the
+    // hump's join, where the surface folds.
     let holes = cracks(&covered, &flat, w as usize, h as usize);
     assert!(
         holes <= 12,

@@ -1,4 +1,4 @@
-//! Layer counts sized in texels (issue 13, `layer_texels`): one layer per `layer_texels` texels
+//! Layer counts sized in texels (`layer_texels`): one layer per `layer_texels` texels
 //! the ray crosses inside the height range, clamped by min_layers/max_layers. On a field at the
 //! bottom everywhere a steep search walks every layer, so its reads per pixel (the cost counters)
 //! are the layer count plus its first read, and the count must follow the map's size. Validation
@@ -44,7 +44,7 @@ fn scene(size: u32, texels_per_layer: f32) -> Scene {
 }
 
 /// The texel rule's count for the ray of pixel (x, y), computed here in f64 from the camera: the
-/// tangent frame of the plane is T = +X, B = -Z, N = +Y (DESIGN section 5).
+/// tangent frame of the plane is T = +X, B = -Z, N = +Y (docs/architecture.md, section 5).
 fn expected_layers(scene: &Scene, x: u32, y: u32, size: u32, texels_per_layer: f64) -> f64 {
     let eye = scene.camera.eye.as_dvec3();
     let ray = scene.camera.pixel_ray(x, y, W, H);

@@ -58,8 +58,8 @@ impl Xvfb {
 }
 
 /// Whether display `n` can be ours: no server holds it. An X server that was killed without the
-/// chance to clean up leaves its lock file and socket behind; those of a process that no longer
-/// runs are removed here, so stale files never use up the display numbers.
+/// chance to clean up leaves its lock file and socket behind; those of a process that is not
+/// running are removed here, so stale files never use up the display numbers.
 fn display_is_free(n: u32) -> bool {
     let lock = format!("/tmp/.X{n}-lock");
     let socket = format!("/tmp/.X11-unix/X{n}");
@@ -328,16 +328,16 @@ const SOAK_SIZES: [&str; 5] = ["640x480", "1x1", "320x200", "800x600", "17x400"]
 /// The soak's script for `frames` frames over `techniques`. Up to `settle`, a sweep that builds
 /// every pipeline the walk can ask for (each technique with every combination of the switches that
 /// pick a permutation or pipeline state: self-shadow, alpha test, double-siding, specular and AO
-/// maps), so the renderer's pipeline cache (bounded: `render::PIPELINE_CACHE`) is full and
-/// rotating before memory is judged. Then a deterministic random walk over the viewer's parameters: technique
-/// changes, every slider and toggle of the material and light panels within its range, the model's
-/// shape, tiling and position, split view on and off, FXAA and greyscale, resizes (1x1 included).
-/// Twelve frames before every memory sample the preset is reloaded and the window sized back to
-/// 640x480 (a scene reload every 100 frames), so every sample sees the same content: a resize takes
-/// effect when the window system delivers it, some frames later (three were too few: a sample
-/// now and then saw the previous size's render targets). Tessellation
-/// factors and subdivisions stay moderate: the walk is about leaks, not the triangle budget (the
-/// stability suite's part).
+/// maps), so the renderer's pipeline cache (bounded: `render::PIPELINE_CACHE`) is full and rotating
+/// before memory is judged. Then a deterministic random walk over the viewer's parameters:
+/// technique changes, every slider and toggle of the material and light panels within its range,
+/// the model's shape, tiling and position, split view on and off, FXAA and greyscale, resizes (1x1
+/// included). Twelve frames before every memory sample the preset is reloaded and the window sized
+/// back to 640x480 (a scene reload every 100 frames), so every sample sees the same content: a
+/// resize takes effect when the window system delivers it, some frames later (with only a few
+/// frames a sample may still see the previous size's render targets). Tessellation factors and
+/// subdivisions stay moderate: the walk is about leaks, not the triangle budget (the stability
+/// suite's part).
 fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String> {
     use tmtechs::app::params::{LIGHT_PARAMS, MATERIAL_PARAMS};
     let preset = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/presets/pom.xml");
@@ -541,7 +541,7 @@ fn soak(frames: u64, settle: u64, techniques: &[Technique], resident_growth: f64
     assert!(after.len() >= 3, "too few samples after frame {settle}");
     // After the settling frames each figure stays within its growth of its value then: the GPU
     // allocator's bytes and our own heap (no driver noise in either) 5%, resident memory
-    // `resident_growth` (the rule: 5% in the long run).
+    // `resident_growth` (the soak rule: 5% in the long run).
     let columns = [
         (2, "GPU memory", 0.05),
         (4, "the Rust heap", 0.05),

@@ -1,6 +1,6 @@
 // Relaxed cone step mapping (Policarpo and Oliveira, "Relaxed cone stepping for relief mapping",
-// GPU Gems 3 ch. 18) on the surface of DESIGN section 5, then relief's binary search. Requires
-// material.glsl, cost.glsl and parallax.glsl (LayerHit, MAX_BINARY_STEPS).
+// GPU Gems 3 ch. 18) on the surface of docs/architecture.md (section 5), then relief's binary
+// search. Requires material.glsl, cost.glsl and parallax.glsl (LayerHit, MAX_BINARY_STEPS).
 //
 // The cone map (src/scene/cone.rs, bound as height_bounds) holds per texel the height (r, the
 // height map's own texel) and the ratio (g: radius over height, texels per layer unit, over
@@ -37,8 +37,8 @@ struct ConeHit {
 // bilinear read of the cone map, whose r is the height map's texel, so the depth is depth_at's.
 vec2 cone_at(vec2 uv) {
     height_samples += 1u;
-    // `texture`, not `textureLod(.., 0.0)`: the same texels (the map has one level), but llvmpipe's
-    // explicit-LOD path made cone 14 to 24% slower (session 5, alternating bench runs).
+    // `texture`, not `textureLod(.., 0.0)`: the same texels (the map has one level), and llvmpipe's
+    // explicit-LOD path is the slower one.
     vec2 hr = texture(height_bounds, uv).rg;
     return vec2(1.0 - hr.r, hr.g * CONE_MAX_RATIO);
 }
@@ -81,8 +81,8 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
 // that crossing, as pom_refine, whose read of the upper end the march has already made). One loop
 // for both, not relief_refine and pom_refine behind a test: llvmpipe runs a branch's both sides.
 // Its reads are of the cone map's r, the height map's texel filtered alike (the same depths as
-// depth_at, the same answers): one texture in the whole technique rather than two was 1 to 10%
-// faster against POM 8-32 (three alternating runs, session 9).
+// depth_at, the same answers): one texture in the whole technique rather than two, which is
+// the faster of the two on llvmpipe.
 LayerHit cone_refine(ConeHit c) {
     bool secant = material.secant_steps > 0.0;
     int steps = min(int(secant ? material.secant_steps : material.binary_steps), MAX_BINARY_STEPS);

@@ -1,4 +1,4 @@
-// Pixel depth offset (issue 13, `depth_offset`): the fragment's depth becomes the depth of the hit
+// Pixel depth offset (`depth_offset`): the fragment's depth becomes the depth of the hit
 // on the relief surface instead of the polygon's, so other geometry standing on or sunk into the
 // relief is hidden where the relief is higher and shows where it is deeper, as with displaced
 // geometry. Any technique whose search ends at a point of the ray below the polygon calls

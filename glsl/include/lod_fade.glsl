@@ -1,4 +1,4 @@
-// Mip-aware sampling and distance fade (issue 13, `mip_lod`, `fade_start`/`fade_end`) for the
+// Mip-aware sampling and distance fade (`mip_lod`, `fade_start`/`fade_end`) for the
 // searches of parallax.glsl, which include this. Requires frame.glsl and material.glsl.
 //
 // The thesis' searches read the height map (one level, the oracle's field) with implicit LOD.

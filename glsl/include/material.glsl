@@ -41,7 +41,7 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
     uvec4 flags;               // x: FLAG_* bits
     vec4 sizing;               // x: layer_texels (texels per layer, 0 = the view-angle rule),
-                               // y: fade_start, z: fade_end (world distances; issue 13)
+                               // y: fade_start, z: fade_end (world distances)
     vec4 bounds;               // x: maxmip_levels (hierarchy levels maxmip's walk uses, from
                                // level 0; 1 = the cell walk), y: cone's shortest step, layer
                                // units (1 / cone_layers; 0 = no floor), zw unused
@@ -49,8 +49,8 @@ layout(std140, set = 1, binding = 0) uniform MaterialBlock {
 
 layout(set = 1, binding = 1) uniform sampler2D colour_map;
 layout(set = 1, binding = 2) uniform sampler2D normal_map;
-// One mip level only, bilinear, repeat: `texture` and `textureLod(.., 0)` read the same field, the one
-// the CPU oracle intersects exactly (DESIGN section 5).
+// One mip level only, bilinear, repeat: `texture` and `textureLod(.., 0)` read the same field, the
+// one the CPU oracle intersects exactly (docs/architecture.md, section 5).
 layout(set = 1, binding = 3) uniform sampler2D height_map;
 layout(set = 1, binding = 4) uniform sampler2D specular_map;
 layout(set = 1, binding = 5) uniform sampler2D ao_map;

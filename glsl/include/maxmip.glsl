@@ -1,7 +1,8 @@
 // Maximum-mipmap (quadtree) tracing: a walk over the max-height hierarchy of the height map
-// (src/scene/maxmip.rs) that can never step over the bilinear surface of DESIGN section 5, with the
-// exact ray/bilinear-patch hit at the finest level (Tevs, Ihrke and Seidel, I3D 2008). Requires
-// material.glsl and parallax.glsl (MIN_VIEW_Z); the caller adds `samples` to cost.glsl's count.
+// (src/scene/maxmip.rs) that can never step over the bilinear surface (docs/architecture.md,
+// section 5), with the exact ray/bilinear-patch hit at the finest level (Tevs, Ihrke and Seidel,
+// I3D 2008). Requires material.glsl and parallax.glsl (MIN_VIEW_Z); the caller adds `samples` to
+// cost.glsl's count.
 //
 // The ray is walked in grid coordinates p = uv * size - 0.5, where hierarchy level 0 node (i, j) is
 // the bilinear cell between texel centres i..i+1, j..j+1 and a level-k node covers 2^k x 2^k cells,
@@ -19,9 +20,8 @@
 // climbing). Each visit reads one texel of the hierarchy and counts 1 sample (at level 0 the
 // texel holds the cell's four corners, as a bilinear read elsewhere counts 1 for its four).
 
-// Iterations one ray may take: material.maxmip_iterations (default 2048). The CPU prototype's worst
-// pixel took 213 reads on thin spikes at 85 degrees; rays that reach the cap return where they are
-// and are counted.
+// Iterations one ray may take: material.maxmip_iterations (default 2048); rays that reach the cap
+// return where they are and are counted.
 const float MAXMIP_NEVER = 1e30;
 
 struct MaxMipHit {
@@ -134,7 +134,7 @@ struct MaxMipWalk {
 // A walk from `uv` along `dp`. The cell left of the first texel centre is the last column's (the
 // wrap cell). It starts in the node, at the smallest level whose nodes are as wide as the ray's
 // whole travel (|dp| cells over a unit of its parameter) rather than at the top: the nodes above
-// would only be descended through (the CPU prototype measured 3-5 reads saved), and a start at any
+// would only be descended through (a read each), and a start at any
 // level is correct, since the walk climbs again as it leaves nodes.
 MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     MaxMipWalk w;
@@ -248,8 +248,8 @@ MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
 // hierarchy's walk when neither is capped; it cannot skip open space, but its loop is shorter (no
 // bound test, descent or climb), so where the hit is a few cells away (views near the normal,
 // fields with features everywhere such as white noise) it is the cheaper of the two. A loop of its
-// own, not maxmip_trace's with the top at level 0: that was 2 to 16% slower at 32 cells on the
-// bench scene (medians of six alternating runs, session 6). The crossings are stepped
+// own, not maxmip_trace's with the top at level 0, which is the slower of the two on the bench
+// scene. The crossings are stepped
 // incrementally (Amanatides and Woo, "A fast voxel traversal algorithm", 1987): the next
 // crossing on the axis just crossed is one cell's t further, an add where maxmip_exits divides.
 MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
@@ -268,8 +268,8 @@ MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
         }
         t = t_exit;
         // Into the next cell through the line crossed first (x on a tie), across the tile's edge
-        // into the next repeat. Not maxmip_leave: with its climb and general wrap this loop was
-        // 1 to 2% slower at 28 cells near the normal (three alternating runs, session 8).
+        // into the next repeat. Not maxmip_leave: its climb and general wrap would slow this
+        // loop down for nothing.
         ivec2 axis = exits.x <= exits.y ? ivec2(1, 0) : ivec2(0, 1);
         exits += vec2(axis) * cell_t;
         ivec2 node = w.node + axis * w.dir;

@@ -1,7 +1,8 @@
-// The parallax family, as the thesis wrote them (after LearnOpenGL's "Parallax Mapping"), on the one
-// surface of DESIGN section 5: depth(uv) = height_scale * (1 - h(uv)) below the polygon, and a view ray
-// that travels uv(d) = uv0 - d * V.xy / V.z. Depths here are in layer units, depth / height_scale in
-// [0, 1]. Requires material.glsl and cost.glsl (every depth_at counts one sample).
+// The parallax family, as the thesis wrote them (after LearnOpenGL's "Parallax Mapping"), on the
+// one surface (docs/architecture.md, section 5): depth(uv) = height_scale * (1 - h(uv)) below the
+// polygon, and a view ray that travels uv(d) = uv0 - d * V.xy / V.z. Depths here are in layer
+// units, depth / height_scale in [0, 1]. Requires material.glsl and cost.glsl (every depth_at
+// counts one sample).
 //
 // The searches sample with implicit LOD exactly as the thesis did; the height map has a single mip
 // level, so this is the same bilinear field the oracle intersects and is well-defined in loops.
@@ -22,7 +23,7 @@ const float MIN_VIEW_Z = 1e-3;
 
 // Loop caps, whatever the uniforms say (the scene reader already rejects more than 1024 layers
 // and 32 binary steps): the reference's 2048 layers plus the rounding guard, and 32 halvings,
-// past which a float step no longer moves the uv.
+// past which a float step does not move the uv.
 const int MAX_LAYER_STEPS = 2049;
 const int MAX_BINARY_STEPS = 32;
 
@@ -73,7 +74,7 @@ vec2 hit_uv(LayerHit hit) {
 }
 
 // The layer count. The thesis' rule: more layers at grazing angles, from the view angle alone.
-// With `layer_texels` > 0 (issue 13): one layer per that many texels the ray crosses between the
+// With `layer_texels` > 0: one layer per that many texels the ray crosses between the
 // polygon and the field's bottom (the cells a segment crosses: its texel extent in u plus in v),
 // so a larger map or a deeper field gets more layers and a steep view few; whole, clamped to
 // min_layers..max_layers. The texels are those of the level the search reads (mip_lod), and the
@@ -125,8 +126,7 @@ LayerHit steep_search(vec2 uv0, vec3 v, float n) {
 // thesis' Algorithm 2 does. Each of the `steps` rounds halves the step, moves toward the surface
 // (back toward the eye while below it, on while above) and samples there; a last halving and move
 // after the last sample uses it too. So `steps` fetches give steps + 1 halvings: the linear
-// search's last layer is never sampled twice. (Before issue 9 the first round re-sampled that
-// layer: the old binary_steps = N + 1 landed where this N lands, one fetch later.)
+// search's last layer is never sampled twice.
 LayerHit relief_refine(LayerHit hit, int steps) {
     vec2 step_uv = hit.step_uv;
     float step_depth = hit.step_depth;

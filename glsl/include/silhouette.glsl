@@ -1,4 +1,4 @@
-// Silhouettes on curved meshes (issue 13, `silhouette`), after Oliveira and Policarpo, "An
+// Silhouettes on curved meshes (`silhouette`), after Oliveira and Policarpo, "An
 // efficient representation for surface details" (2005): near a point the base surface bends away
 // from its tangent plane, S the shape operator. A straight view ray that enters the polygon sinks
 // below the tangent plane, but the curved surface falls away from the plane too: the ray's depth

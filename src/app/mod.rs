@@ -71,7 +71,7 @@ pub struct ViewerOptions {
     pub screenshot: Option<PathBuf>,
     /// Every [`MEMORY_LOG_EVERY`] frames, append `frame resident_bytes gpu_allocated_bytes
     /// pipelines rust_heap_bytes` here (resident: anonymous, [`resident_bytes`]; the Rust heap:
-    /// [`crate::heap::live_bytes`]), for soak tests: memory that grows over a long session is a
+    /// [`crate::heap::live_bytes`]), for soak tests: memory that grows over a long run is a
     /// leak, unless it is the pipeline cache filling (the pipelines column), and the Rust heap
     /// column tells our own allocations from the driver's and the layer's.
     pub memory_log: Option<PathBuf>,

@@ -203,7 +203,7 @@ impl WindowGpu {
         let mut egui_output = egui_output;
         // egui's new and changed textures are uploaded whether or not this frame is drawn (its
         // uploads wait for the queue, so frames in flight are not disturbed); freed ones wait
-        // until the frame below no longer needs them.
+        // until the frame below is done with them.
         for (id, deltas) in egui_output.textures_delta.set.drain() {
             for delta in deltas {
                 self.egui

@@ -7,7 +7,7 @@
 //! the same against height-map reads per pixel, the cost that does not depend on the device.
 //!
 //! The ticks are chosen here, not by plotters: its log axis puts ticks only at round numbers, so a
-//! panel whose times fall within a narrow range had no labels at all.
+//! panel whose times fall within a narrow range would have no labels at all.
 
 use super::report::{BenchResult, ErrorKind};
 use plotters::coord::Shift;
@@ -447,7 +447,7 @@ mod tests {
     }
 
     /// Every axis gets at least three labelled ticks inside its range, whether it spans decades
-    /// or a few percent (the sweep at 160x120 had times within 0.5 to 0.55 ms and no labels).
+    /// or a few percent (a sweep's times can all lie between two round numbers).
     #[test]
     fn tick_labels_drop_trailing_zeros() {
         assert_eq!(tick_label(50.0, 3), "50");

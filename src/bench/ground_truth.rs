@@ -1,6 +1,6 @@
-//! The exact texture coordinate of every pixel: each pixel's camera ray (DESIGN section 5) meets the
-//! plane model's polygon, and from there the exact oracle intersects the bilinear height field.
-//! Multithreaded over rows; f64 throughout.
+//! The exact texture coordinate of every pixel: each pixel's camera ray (docs/architecture.md,
+//! section 5) meets the plane model's polygon, and from there the exact oracle intersects the
+//! bilinear height field. Multithreaded over rows; f64 throughout.
 
 use super::oracle::{self, HeightField};
 use crate::scene::camera::Camera;

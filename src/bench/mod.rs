@@ -1,5 +1,6 @@
-//! The measurement (DESIGN section 9): the exact CPU oracle, the per-pixel ground truth, error
-//! metrics, timing statistics, and the benchmark that runs them and writes its reports.
+//! The measurement (docs/architecture.md, section 9): the exact CPU oracle, the per-pixel ground
+//! truth, error metrics, timing statistics, and the benchmark that runs them and writes its
+//! reports.
 
 pub mod chart;
 pub mod cost;

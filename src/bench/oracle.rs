@@ -163,7 +163,7 @@ pub fn intersect_linear_reference(
     for k in 1..=steps {
         let mut hi = height_scale * k as f64 / steps as f64;
         if f(hi) >= 0.0 {
-            // f(lo) < 0 <= f(hi): bisect until the midpoint is no longer distinct from an end.
+            // f(lo) < 0 <= f(hi): bisect while the midpoint is distinct from both ends.
             loop {
                 let mid = 0.5 * (lo + hi);
                 if mid <= lo || mid >= hi {

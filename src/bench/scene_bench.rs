@@ -1,4 +1,4 @@
-//! The benchmark on any scene (issue 12): Sponza, the gallery, a glTF file. There is no exact
+//! The benchmark on any scene: Sponza, the gallery, a glTF file. There is no exact
 //! oracle for a whole scene, so the error is the picture's against the same scene and view drawn
 //! with the `reference` technique: image RMSE and mean FLIP over the whole picture and per
 //! material, the pixels attributed to materials through the measuring permutation's material-id

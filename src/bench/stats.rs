@@ -1,5 +1,5 @@
-//! Summary statistics of repeated GPU timings (DESIGN section 9): median, min, p90, max, and a
-//! 95% confidence interval of the median.
+//! Summary statistics of repeated GPU timings (docs/architecture.md, section 9): median, min, p90,
+//! max, and a 95% confidence interval of the median.
 //!
 //! The interval is the distribution-free order-statistics one: with `n` independent frames, the
 //! number of them below the true median is Binomial(n, 1/2), so the k-th smallest and the k-th

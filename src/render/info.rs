@@ -1,8 +1,8 @@
 //! What `tmtechs scene-info` reports: the plan of a scene and what the renderer built for it
-//! (DESIGN section 4) — permutations, pipelines, textures with sizes and formats, the maps left
-//! out because no technique reads them, passes, GPU memory — and where the load time went. Built
-//! from a live renderer, so it tells what was built, not what was meant to be; the tests assert
-//! on it.
+//! (docs/architecture.md, section 4) — permutations, pipelines, textures with sizes and formats,
+//! the maps left out because no technique reads them, passes, GPU memory — and where the load time
+//! went. Built from a live renderer, so it tells what was built, not what was meant to be; the
+//! tests assert on it.
 
 use super::scene_gpu::SceneGpu;
 use super::targets::{DEPTH_FORMAT, HDR_FORMAT, MATERIAL_FORMAT, UV_FORMAT};

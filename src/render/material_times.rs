@@ -1,4 +1,4 @@
-//! GPU time per material (issue 12): a timestamp before the scene pass's first draw and after each
+//! GPU time per material: a timestamp before the scene pass's first draw and after each
 //! run of draws that share a material (the draws are sorted by pipeline and material, so a run is
 //! usually a material's every draw), summed per material. Off unless asked for
 //! (`Renderer::time_materials`): on tiling GPUs timestamps inside a pass say little, and on

@@ -1,5 +1,6 @@
 //! The renderer: builds the GPU resources of a scene's plan and records a frame into an image it is
-//! given. It does not know whether a window, a file or a benchmark asked (DESIGN section 2).
+//! given. It does not know whether a window, a file or a benchmark asked (docs/architecture.md,
+//! section 2).
 //!
 //! A frame is the scene pass (HDR colour + depth [+ measured uv and material id]) and the post
 //! pass (tone map into the target), with a timestamp before, between and after (and, when timing
@@ -113,8 +114,8 @@ pub struct RendererDesc {
 
 /// How many surface pipelines the renderer keeps (besides the current plan's) so that switching
 /// back is free. Bounded because a pipeline is not small everywhere: on lavapipe each holds its
-/// JIT-compiled code, about 3.5 MiB (the viewer soak measured 676 MiB resident with 176 pipelines
-/// cached, before this bound), and a session that visits every permutation would keep them all.
+/// JIT-compiled code, megabytes of it, and a long viewer run that visits every permutation would
+/// otherwise keep them all.
 pub const PIPELINE_CACHE: usize = 32;
 
 pub struct Renderer {
@@ -317,7 +318,7 @@ impl Renderer {
             if let Some(maps) = maps {
                 self.samplers[0] = maps;
             }
-            // New meshes: the cached fit no longer describes them (the warning stays given).
+            // New meshes: the cached fit does not describe them (the warning stays given).
             self.tess_budget.forget();
             self.textures.prune();
             self.stats = self.content.stats;

@@ -1,7 +1,7 @@
-//! The plan: what this scene needs, decided before anything is created (DESIGN section 4). Only the
-//! pipelines of permutations some drawn material uses, only the maps a material's technique reads
-//! (a material no model draws loads nothing), the tessellation stages only if a material
-//! tessellates, the measurement attachment only if asked.
+//! The plan: what this scene needs, decided before anything is created (docs/architecture.md,
+//! section 4). Only the pipelines of permutations some drawn material uses, only the maps a
+//! material's technique reads (a material no model draws loads nothing), the tessellation stages
+//! only if a material tessellates, the measurement attachment only if asked.
 
 use crate::permutation::{PermutationKey, Technique};
 use crate::scene::material::Material;

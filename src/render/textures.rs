@@ -34,8 +34,8 @@ impl GpuTexture {
 }
 
 /// Uploads a CPU texture. Colour-like maps get a mip chain; the height map gets exactly one level
-/// (DESIGN section 5 reads it at mip 0, and the searches' implicit-LOD samples then agree); a
-/// height-bounds hierarchy brings its own levels.
+/// (the surface of docs/architecture.md, section 5, reads it at mip 0, and the searches'
+/// implicit-LOD samples then agree); a height-bounds hierarchy brings its own levels.
 pub fn upload_texture(
     device: &Arc<Device>,
     commands: &mut Commands,

@@ -133,7 +133,7 @@ pub struct MaterialUniforms {
     pub base_colour: [f32; 4],
     pub flags: [u32; 4],
     /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
-    /// units), w unused (issue 13).
+    /// units), w unused.
     pub sizing: [f32; 4],
     /// The height-bounds techniques': x `maxmip_levels` (1 = the cell walk), y cone's shortest
     /// step, `1 / cone_layers` of the depth (0 = no floor), zw unused.

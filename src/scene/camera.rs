@@ -1,5 +1,6 @@
-//! The camera of DESIGN section 5: right-handed world, +Y up, look-at, vertical field of view, and the
-//! exact ray of each pixel (which the projection below reproduces on the GPU).
+//! The camera of docs/architecture.md, section 5: right-handed world, +Y up, look-at, vertical
+//! field of view, and the exact ray of each pixel (which the projection below reproduces on the
+//! GPU).
 
 use super::fields::FieldError;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3};
@@ -98,7 +99,8 @@ impl Camera {
     }
 
     /// Vulkan clip space: depth in [0, 1] and y flipped, so that pixel row 0 (the top of the image)
-    /// is +Y in view space, as DESIGN's pixel-ray formula says.
+    /// is +Y in view space, as the pixel-ray formula of docs/architecture.md
+    /// (section 5) says.
     pub fn projection(&self, aspect: f32) -> Mat4 {
         let f = 1.0 / (self.fov_y_deg.to_radians() * 0.5).tan();
         let (n, far) = (self.near, self.far);

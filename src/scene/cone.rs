@@ -8,9 +8,9 @@
 //! before it reaches the cone's side. The shader steps from cone to cone; a step can end below the
 //! surface, and a binary search between the step's ends finds the crossing.
 //!
-//! Units, on the bilinear field of DESIGN section 5 in grid coordinates `x = u * W - 0.5`,
-//! `y = v * H - 0.5` (texel centres on integers) and depth `d = 1 - h` in layer units: a cone's
-//! ratio is its radius over its height, in texels per layer unit, so it does not depend on
+//! Units, on the bilinear field (docs/architecture.md, section 5) in grid coordinates `x = u * W -
+//! 0.5`, `y = v * H - 0.5` (texel centres on integers) and depth `d = 1 - h` in layer units: a
+//! cone's ratio is its radius over its height, in texels per layer unit, so it does not depend on
 //! `height_scale`. Ratios are capped at [`MAX_RATIO`] and stored as `R16Unorm` `ratio / MAX_RATIO`,
 //! rounded down (a narrower cone is still a valid one).
 //!
@@ -294,8 +294,8 @@ fn rect(tree: &Tree, v: Visit) -> Option<[f64; 4]> {
     ])
 }
 
-/// `sqrt(x^2 + y^2)`: `f64::hypot` guards against overflow these small numbers never reach, and it
-/// was a third of the build time.
+/// `sqrt(x^2 + y^2)`: `f64::hypot` guards against overflow these small numbers never reach, at a
+/// cost that would be a large share of the build time.
 fn length(x: f64, y: f64) -> f64 {
     (x * x + y * y).sqrt()
 }

@@ -15,10 +15,11 @@
 //!   names the file and the JSON path or accessor; nothing here panics on malformed input (the
 //!   crate's readers are only given accessors checked to fit, and a catch-all guards the rest).
 //!
-//! Conventions: glTF texture coordinates have (0,0) at the top-left of the image, as Vulkan's do, so
-//! UVs are kept as they are. glTF defines the bitangent as `cross(N, T) * w` pointing up the image
-//! (its normal maps are green-up, GL convention); ours points down (+v, DESIGN section 5), so a
-//! file's tangent `w` is negated. MikkTSpace run on our UVs gives our convention directly.
+//! Conventions: glTF texture coordinates have (0,0) at the top-left of the image, as Vulkan's do,
+//! so UVs are kept as they are. glTF defines the bitangent as `cross(N, T) * w` pointing up the
+//! image (its normal maps are green-up, GL convention); ours points down (+v, docs/architecture.md,
+//! section 5), so a file's tangent `w` is negated. MikkTSpace run on our UVs gives our convention
+//! directly.
 
 use crate::scene::mesh::{Mesh, Vertex};
 use crate::scene::obj::{LoadStats, ObjMaterial, ObjMesh, ObjScene};

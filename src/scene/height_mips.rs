@@ -1,7 +1,7 @@
-//! The averaged mip chain of a height map (issue 13, `mip_lod`): what the parallax searches read
-//! when a material asks them to sample at one level of detail per pixel. A copy beside the height
-//! map, never in place of it: the height map keeps its single level, the field of DESIGN section
-//! 5 that the oracle intersects, and only materials with `mip_lod` load this.
+//! The averaged mip chain of a height map (`mip_lod`): what the parallax searches read when a
+//! material asks them to sample at one level of detail per pixel. A copy beside the height map,
+//! never in place of it: the height map keeps its single level, the field of docs/architecture.md
+//! (section 5) that the oracle intersects, and only materials with `mip_lod` load this.
 //!
 //! Built on the CPU (each level the mean of 2 x 2 texels of the one below, the last row or
 //! column repeated where a side is odd) and uploaded as a chain, like the max-height hierarchy

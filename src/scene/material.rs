@@ -135,7 +135,7 @@ impl TextureFiles {
     }
 }
 
-/// Which way the normal map's green channel points (DESIGN section 5).
+/// Which way the normal map's green channel points (docs/architecture.md, section 5).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum NormalY {
     /// Green = +B (+v, toward the bottom of the image).

@@ -5,8 +5,8 @@
 
 /// One vertex of the surface pass.
 ///
-/// The tangent frame follows DESIGN section 5: `tangent.xyz` is the unit `T = dP/du` (orthogonalised
-/// against `normal`), `tangent.w` the handedness so that `B = w * cross(N, T)`.
+/// The tangent frame follows docs/architecture.md, section 5: `tangent.xyz` is the unit `T = dP/du`
+/// (orthogonalised against `normal`), `tangent.w` the handedness so that `B = w * cross(N, T)`.
 #[repr(C)]
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
 pub struct Vertex {
@@ -39,10 +39,11 @@ impl Mesh {
 }
 
 impl Vertex {
-    /// What breaks the frame contract of DESIGN section 5 at this vertex, if anything: a non-finite
-    /// number, a normal or tangent not of unit length, a tangent not perpendicular to the normal, a
-    /// handedness other than +1 or -1, or a `uv_length` that is not positive. For tests and checks of
-    /// loaded models; the tolerance (1e-4) is far above f32 rounding and far below a visible error.
+    /// What breaks the frame contract (docs/architecture.md, section 5) at this vertex, if
+    /// anything: a non-finite number, a normal or tangent not of unit length, a tangent not
+    /// perpendicular to the normal, a handedness other than +1 or -1, or a `uv_length` that is not
+    /// positive. For tests and checks of loaded models; the tolerance (1e-4) is far above f32
+    /// rounding and far below a visible error.
     pub fn frame_problem(&self) -> Option<&'static str> {
         let n = glam::Vec3::from(self.normal);
         let t = glam::Vec3::from_slice(&self.tangent[..3]);

@@ -1,6 +1,6 @@
-//! The scene model: pure data and CPU work, testable without a GPU (DESIGN section 2). A `Scene`
-//! holds what is drawn (models with materials), how it is lit and seen, and global settings; the
-//! renderer's plan decides from it what to build.
+//! The scene model: pure data and CPU work, testable without a GPU (docs/architecture.md, section
+//! 2). A `Scene` holds what is drawn (models with materials), how it is lit and seen, and global
+//! settings; the renderer's plan decides from it what to build.
 
 pub mod camera;
 pub mod check_textures;

@@ -2,11 +2,11 @@
 //!
 //! tobj does the parsing (triangulated, one index per vertex so that each vertex has one position,
 //! normal and uv); this module owns what the project adds on top: one [`Mesh`] per (object,
-//! material) group with the tangent frames of DESIGN section 5, errors that name the file and line,
-//! and leniency where real files are sloppy. A missing MTL file or texture is a warning, not an
-//! error, because the geometry is still worth drawing with a neutral material; a file that cannot
-//! be read as OBJ is an error. Nothing here panics on malformed input (see `scan` for the one tobj
-//! panic we guard against, and the catch-all below for any other).
+//! material) group with the tangent frames of docs/architecture.md (section 5), errors that name
+//! the file and line, and leniency where real files are sloppy. A missing MTL file or texture is a
+//! warning, not an error, because the geometry is still worth drawing with a neutral material; a
+//! file that cannot be read as OBJ is an error. Nothing here panics on malformed input (see `scan`
+//! for the one tobj panic we guard against, and the catch-all below for any other).
 //!
 //! Conventions: OBJ texture coordinates are OpenGL's (v = 0 at the bottom row of the image); ours
 //! are Vulkan's (v = 0 at the top row), so every `vt` is flipped `v -> 1 - v` on load. Faces keep
@@ -467,7 +467,7 @@ fn part(m: &tobj::Mesh, object: &str, warnings: &mut Vec<String>) -> Part {
             } else {
                 [0.0; 3]
             },
-            // OBJ's v grows up the image, ours down it (DESIGN section 5).
+            // OBJ's v grows up the image, ours down it (docs/architecture.md, section 5).
             uv: if has_uvs {
                 [m.texcoords[2 * i], 1.0 - m.texcoords[2 * i + 1]]
             } else {

@@ -1,8 +1,8 @@
 //! Built-in presets: scene files in `scenes/presets/`, embedded in the binary so that they work
-//! from any folder (DESIGN section 7). `default` is the plane with normal mapping on the project's
-//! own bricks under one directional light; there is one preset per technique, named as the
-//! technique, and the thesis' presets (texture map, normal map, relief map, disp. tess., tess.
-//! sphere). Each file's root `description` is what `tmtechs list presets` prints.
+//! from any folder (docs/architecture.md, section 7). `default` is the plane with normal mapping on
+//! the project's own bricks under one directional light; there is one preset per technique, named
+//! as the technique, and the thesis' presets (texture map, normal map, relief map, disp. tess.,
+//! tess. sphere). Each file's root `description` is what `tmtechs list presets` prints.
 
 use super::xml;
 use super::Scene;

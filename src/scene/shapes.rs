@@ -4,14 +4,15 @@
 //! tiling factor; the tangent frame and `uv_length` then come from [`generate_tangents`], so built-in
 //! shapes and loaded models get their frames from the same code.
 //!
-//! Conventions (DESIGN section 5): right-handed, +Y up, Vulkan UVs (v = 0 on the top image row),
-//! triangles counter-clockwise seen from outside, `B = w * cross(N, T)` toward increasing v.
-//! The plane fixes the mapping: `u = k (x + 1) / 2`, `v = k (1 - z) / 2`, so `T = +X`, `B = -Z`,
-//! `w = +1`. Every shape here keeps that handedness (`dP/du x dP/dv` along the outward normal), so
-//! shaders see `w = +1` on all built-in shapes: each cube face and the cylinder's bottom cap are the
-//! plane rigidly rotated, and the curved surfaces are parametrised the same way round. Mirrored
-//! mappings (`w = -1`) only come from models. (With v pointing down the image, `w = +1` means an image
-//! reads mirrored seen from outside; that is the plane's convention, invisible with tiling materials.)
+//! Conventions (docs/architecture.md, section 5): right-handed, +Y up, Vulkan UVs (v = 0 on the top
+//! image row), triangles counter-clockwise seen from outside, `B = w * cross(N, T)` toward
+//! increasing v. The plane fixes the mapping: `u = k (x + 1) / 2`, `v = k (1 - z) / 2`, so
+//! `T = +X`, `B = -Z`, `w = +1`. Every shape here keeps that handedness (`dP/du x dP/dv` along the
+//! outward normal), so shaders see `w = +1` on all built-in shapes: each cube face and the
+//! cylinder's bottom cap are the plane rigidly rotated, and the curved surfaces are parametrised
+//! the same way round. Mirrored mappings (`w = -1`) only come from models. (With v pointing down
+//! the image, `w = +1` means an image reads mirrored seen from outside; that is the plane's
+//! convention, invisible with tiling materials.)
 //!
 //! On the curved shapes u covers a whole number of repeats chosen so that texels are roughly square
 //! (sphere: on the equator, cylinder: everywhere on the side, torus: along the middle of the tube),

@@ -1,11 +1,11 @@
 //! Per-vertex tangent frames and normals computed from a mesh's positions and texture coordinates.
 //!
-//! Every surface-detail technique reads its texture in tangent space, so every mesh the renderer draws
-//! (procedural shapes and loaded models alike) must carry the frame of DESIGN section 5:
-//! `T` = unit `dP/du` orthogonalised against `N`, `tangent.w` the handedness so that
+//! Every surface-detail technique reads its texture in tangent space, so every mesh the renderer
+//! draws (procedural shapes and loaded models alike) must carry the frame of docs/architecture.md,
+//! section 5: `T` = unit `dP/du` orthogonalised against `N`, `tangent.w` the handedness so that
 //! `B = w * cross(N, T)` points toward increasing `v`, and `uv_length = |dP/du|` for the displacement
-//! techniques. This module owns deriving that frame, and the normals of models that lack them, in one
-//! place so that all meshes agree on it.
+//! techniques. This module owns deriving that frame, and the normals of models that lack them, in
+//! one place so that all meshes agree on it.
 //!
 //! Both functions are total: degenerate input (zero-area triangles, collapsed UVs, zero or NaN normals,
 //! unreferenced vertices) yields a finite orthonormal frame, never NaN, because a single NaN vertex

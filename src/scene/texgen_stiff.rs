@@ -1,5 +1,5 @@
 //! Stiff generated height fields for the benchmark: features thinner than any layer step, where
-//! linear searches fail and only conservative or exact methods find the surface (issue 9).
+//! linear searches fail and only conservative or exact methods find the surface.
 //!
 //! - `spikes`: thin isolated cones (1.5 texels in radius) on a low floor, one per cell of a 16 x 16
 //!   grid, at hashed positions kept away from the cell edges;

@@ -203,8 +203,8 @@ pub enum MapKind {
     Height,
     /// Depth, white = deep: `R16Unorm` of `1 - value`, so that it reads as a height.
     Depth,
-    /// Other linear grey data (AO, specular): `R8Unorm` of the first channel (the grey level, or red
-    /// of a colour file: what the shaders read of these maps when they were RGBA).
+    /// Other linear grey data (AO, specular): `R8Unorm` of the first channel (the grey level, or
+    /// red of a colour file: the channel the shaders read of such a map in RGBA).
     Linear,
 }
 
@@ -509,8 +509,8 @@ mod tests {
         );
         assert_eq!(t.byte_len(), 8);
         assert_eq!(t.label, l.display().to_string());
-        // Grey data maps are one channel: the grey level, or red of a colour file (what the shaders
-        // read of the RGBA maps these were), alpha dropped.
+        // Grey data maps are one channel: the grey level, or red of a colour file (the channel the
+        // shaders read of an RGBA map), alpha dropped.
         let t = load(&l, MapKind::Linear);
         assert_eq!(
             (t.format, t.data.as_slice()),
@@ -573,7 +573,7 @@ mod tests {
             load(&rgb16, MapKind::Height).heights_u16().unwrap(),
             vec![1234]
         );
-        // A 16-bit grey data map is rounded to 8 bits, as the RGBA8 one was.
+        // A 16-bit grey data map is rounded to 8 bits, as an RGBA8 upload rounds it.
         let t = load(&l16, MapKind::Linear);
         assert_eq!(
             (t.format, t.data),

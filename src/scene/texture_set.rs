@@ -1,12 +1,12 @@
 //! Loading a material's maps from its `TextureSource`: the project's generated sets, or image files
-//! with the conventions the material states (DESIGN section 5, `assets/README.md`).
+//! with the conventions the material states (docs/architecture.md, section 5; `assets/README.md`).
 //!
-//! The renderer loads only what a material's technique reads (DESIGN section 4): the plan says which
-//! maps that is ([`MapNeeds`]), [`keys`] turns a source and its needs into one [`TextureKey`] per
-//! map, and [`load_keys`] decodes or generates each distinct key once, in parallel. Equal keys are
-//! one texture, so materials that name the same file share it. A map the source lacks has no key:
-//! the renderer binds a 1x1 neutral stand-in (white, flat, height 1 = the polygon), so a missing map
-//! changes nothing rather than needing a special case in the shaders.
+//! The renderer loads only what a material's technique reads (docs/architecture.md, section 4): the
+//! plan says which maps that is ([`MapNeeds`]), [`keys`] turns a source and its needs into one
+//! [`TextureKey`] per map, and [`load_keys`] decodes or generates each distinct key once, in
+//! parallel. Equal keys are one texture, so materials that name the same file share it. A map the
+//! source lacks has no key: the renderer binds a 1x1 neutral stand-in (white, flat, height 1 = the
+//! polygon), so a missing map changes nothing rather than needing a special case in the shaders.
 //!
 //! [`load`] builds a whole [`TextureSet`] (every map, neutral where missing), for the benchmark's
 //! oracle and the tests. Also here: [`real_sets_dir`], the one place that finds the real

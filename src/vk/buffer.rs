@@ -149,7 +149,7 @@ impl Buffer {
 
 impl Drop for Buffer {
     fn drop(&mut self) {
-        // SAFETY: the owner guarantees the GPU no longer uses the buffer (it waits on the fences of
+        // SAFETY: the owner guarantees the GPU is done with the buffer (it waits on the fences of
         // every submission that used it before dropping).
         unsafe { self.device.raw.destroy_buffer(self.raw, None) };
         if let Some(a) = self.allocation.take() {

@@ -141,7 +141,7 @@ impl Commands {
 
 impl Drop for Commands {
     fn drop(&mut self) {
-        // SAFETY: wait so the GPU no longer uses the buffer before it is freed with its pool.
+        // SAFETY: wait so the GPU is done with the buffer before it is freed with its pool.
         let _ = self.wait();
         unsafe {
             self.device.raw.destroy_fence(self.fence, None);

@@ -409,7 +409,7 @@ impl Image {
 
 impl Drop for Image {
     fn drop(&mut self) {
-        // SAFETY: the owner guarantees the GPU no longer uses the image.
+        // SAFETY: the owner guarantees the GPU is done with the image.
         unsafe {
             if self.view != vk::ImageView::null() {
                 self.device.raw.destroy_image_view(self.view, None);

@@ -26,7 +26,8 @@ impl SamplerDesc {
             anisotropy: (anisotropy > 1).then_some(anisotropy as f32),
         }
     }
-    /// The height field of DESIGN section 5: bilinear at mip 0, repeat wrap, nothing else.
+    /// The height field of docs/architecture.md, section 5: bilinear at mip 0, repeat wrap, nothing
+    /// else.
     pub const HEIGHT: SamplerDesc = SamplerDesc {
         filter: vk::Filter::LINEAR,
         mipmaps: false,

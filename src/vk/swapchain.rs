@@ -124,7 +124,7 @@ pub struct Swapchain {
 /// What `acquire` found.
 pub enum Acquired {
     Image(u32),
-    /// The swapchain no longer matches the surface: recreate it and try again.
+    /// The swapchain does not match the surface any more: recreate it and try again.
     OutOfDate,
 }
 

@@ -16,9 +16,10 @@
 //! | specular | `map_Ks` |
 //! | alpha mask | `map_d` |
 //!
-//! Older MTL files (McGuire's original Sponza among them) use `bump` for a greyscale bump map, which
-//! this reads as a normal map: such a scene reassigns the map in its XML, where every material's
-//! conventions live (DESIGN section 7). Sponza's height maps are not in its MTL at all.
+//! Older MTL files (McGuire's original Sponza among them) use `bump` for a greyscale bump map,
+//! which this reads as a normal map: such a scene reassigns the map in its XML, where every
+//! material's conventions live (docs/architecture.md, section 7). Sponza's height maps are not in
+//! its MTL at all.
 
 use super::ObjMaterial;
 use std::path::{Component, Path, PathBuf};
