@@ -214,10 +214,21 @@ fn normalise(path: &Path) -> Option<PathBuf> {
     Some(parts.iter().collect())
 }
 
+/// Whether a script of the repository writes `path` (a generated file under docs/results/ that a
+/// fresh clone may not have yet).
+fn written_by_a_script(path: &Path, files: &[(PathBuf, String)]) -> bool {
+    let path = path.display().to_string();
+    path.starts_with("docs/results/")
+        && files
+            .iter()
+            .any(|(p, text)| p.starts_with("scripts") && text.contains(&path))
+}
+
 #[test]
 fn cited_files_exist_in_the_repository() {
     let mut missing = Vec::new();
-    for (path, text) in tracked_text_files() {
+    let files = tracked_text_files();
+    for (path, text) in &files {
         for (n, line) in text.lines().enumerate() {
             if line.contains("DESIGN.md") || line.contains("shared/notes") {
                 missing.push(format!(
@@ -226,9 +237,12 @@ fn cited_files_exist_in_the_repository() {
                     n + 1
                 ));
             }
-            for cited in citations(&path, line) {
+            for cited in citations(path, line) {
                 let text = cited.display().to_string();
-                let exists = normalise(&cited).is_some_and(|p| root().join(p).exists());
+                let normalised = normalise(&cited);
+                let exists = normalised.as_ref().is_some_and(|p| {
+                    root().join(p).exists() || written_by_a_script(p, &files)
+                });
                 if !exists && !is_placeholder(&text) && !text.contains("/sponza") {
                     missing.push(format!(
                         "{}:{}: `{text}` does not exist",
