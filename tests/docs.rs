@@ -240,9 +240,9 @@ fn cited_files_exist_in_the_repository() {
             for cited in citations(path, line) {
                 let text = cited.display().to_string();
                 let normalised = normalise(&cited);
-                let exists = normalised.as_ref().is_some_and(|p| {
-                    root().join(p).exists() || written_by_a_script(p, &files)
-                });
+                let exists = normalised
+                    .as_ref()
+                    .is_some_and(|p| root().join(p).exists() || written_by_a_script(p, &files));
                 if !exists && !is_placeholder(&text) && !text.contains("/sponza") {
                     missing.push(format!(
                         "{}:{}: `{text}` does not exist",
