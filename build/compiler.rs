@@ -172,7 +172,7 @@ fn shaderc_compile(root: &Path, job: &Job) -> Result<Module, String> {
     let path = root.join(&tag);
     let source = std::fs::read_to_string(&path)
         .map_err(|e| format!("cannot read {}: {e}", path.display()))?;
-    let mut options = CompileOptions::new().ok_or("shaderc options")?;
+    let mut options = CompileOptions::new().map_err(|e| format!("shaderc options: {e}"))?;
     options.set_target_env(TargetEnv::Vulkan, EnvVersion::Vulkan1_3 as u32);
     for define in &job.defines {
         options.add_macro_definition(define, Some("1"));
@@ -193,7 +193,7 @@ fn shaderc_compile(root: &Path, job: &Job) -> Result<Module, String> {
         Stage::TessEvaluation => ShaderKind::TessEvaluation,
         Stage::Fragment => ShaderKind::Fragment,
     };
-    let compiler = Compiler::new().ok_or("shaderc failed to initialise")?;
+    let compiler = Compiler::new().map_err(|e| format!("shaderc failed to initialise: {e}"))?;
     let artifact = compiler
         .compile_into_spirv(&source, kind, &tag, "main", Some(&options))
         .map_err(|e| job.error(&e.to_string()))?;

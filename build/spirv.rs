@@ -21,7 +21,7 @@ const DEBUG_OPCODES: [u32; 9] = [
 /// The module without its debug instructions; the header and every other instruction unchanged.
 pub fn strip_debug(module: &[u8]) -> Vec<u8> {
     assert!(
-        module.len() % 4 == 0 && module.len() >= 20,
+        module.len().is_multiple_of(4) && module.len() >= 20,
         "a SPIR-V module is whole words"
     );
     let words: Vec<u32> = module

@@ -1,5 +1,7 @@
 #version 450
 #extension GL_GOOGLE_include_directive : require
+// `demote` leaves a discarded pixel running as a helper, so its quad's derivatives stay defined.
+#extension GL_EXT_demote_to_helper_invocation : require
 // Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
 // technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE, DEPTH_OFFSET, MIP_LOD,
 // SILHOUETTE, CELL_WALK and UV_SHADING are options (src/permutation.rs).
@@ -104,7 +106,7 @@ void main() {
         bool left;
         LayerHit hit = silhouette_search(v_uv, view_ts, layer_count(view_ts), mesh, left);
         if (left) {
-            discard;
+            demote;
         }
 #else
         LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
@@ -130,14 +132,14 @@ void main() {
     vec4 bounds = material.uv_bounds;
     if (material_flag(FLAG_EDGE_DISCARD)
         && (uv.x < bounds.x || uv.y < bounds.y || uv.x > bounds.z || uv.y > bounds.w)) {
-        discard;
+        demote;
     }
 #endif
 
 #ifdef ALPHA_TEST
     // At the final uv, so a parallax-shifted mask stays on the shifted colour.
     if (SAMPLE_MAP(colour_map, uv).a < ALPHA_CUTOFF) {
-        discard;
+        demote;
     }
 #endif
 

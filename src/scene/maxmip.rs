@@ -3,15 +3,15 @@
 //! shared by every material that reads the same height map (its `TextureKey::HeightBounds`).
 //!
 //! It is conservative for the bilinear field of docs/architecture.md (section 5), the one the
-//! oracle intersects. In grid coordinates `x = u * W - 0.5`, `y = v * H - 0.5`, level 0 node `(i,
-//! j)` is the cell between the four texel centres `(i, j)`, `(i + 1, j)`, `(i, j + 1)`, `(i + 1, j
-//! + 1)` (indices modulo the size: the last column's cell wraps onto the first), where the field is
-//! one bilinear patch and so never above the largest of those four texels. That maximum is its
-//! bound. Node `(a, b)` of level `k` covers the cells `[a * 2^k, (a + 1) * 2^k) x [b * 2^k, (b + 1)
-//! * 2^k)` and its bound is the maximum of its four children. A non-power-of-two map's cell grid is
-//! padded up to the next power of two per axis with the field's lowest height, which never raises a
-//! bound; the traversal clips every node at the tile's edge (`x = W`, `y = H`), so it never walks
-//! into the padding.
+//! oracle intersects. In grid coordinates `x = u * W - 0.5`, `y = v * H - 0.5`, level 0 node
+//! `(i, j)` is the cell between the four texel centres `(i, j)`, `(i + 1, j)`, `(i, j + 1)`,
+//! `(i + 1, j + 1)` (indices modulo the size: the last column's cell wraps onto the first), where
+//! the field is one bilinear patch and so never above the largest of those four texels. That
+//! maximum is its bound. Node `(a, b)` of level `k` covers the cells
+//! `[a * 2^k, (a + 1) * 2^k) x [b * 2^k, (b + 1) * 2^k)` and its bound is the maximum of its four
+//! children. A non-power-of-two map's cell grid is padded up to the next power of two per axis with
+//! the field's lowest height, which never raises a bound; the traversal clips every node at the
+//! tile's edge (`x = W`, `y = H`), so it never walks into the padding.
 //!
 //! Stored as `Rgba16UnormChain` (the bounds are texel values, so exactly representable), a full mip
 //! chain of `next_pow2(W) x next_pow2(H)`, level `k` being `max(1, P >> k)` per axis as Vulkan
