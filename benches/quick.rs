@@ -11,7 +11,7 @@ fn main() {
             std::process::exit(1);
         }
     };
-    match tmtechs::bench::run::run(
+    match tmtechs::bench::benchmark(
         &device,
         &tmtechs::bench::run::BenchConfig::quick(out.clone()),
     ) {

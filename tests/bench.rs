@@ -5,8 +5,9 @@ mod common;
 
 use common::Gpu;
 use std::path::PathBuf;
+use tmtechs::bench::benchmark as run;
 use tmtechs::bench::report::BenchReport;
-use tmtechs::bench::run::{run, BenchConfig};
+use tmtechs::bench::run::BenchConfig;
 use tmtechs::permutation::Technique;
 
 fn out_dir(name: &str) -> PathBuf {

@@ -6,8 +6,9 @@ mod common;
 
 use common::Gpu;
 use std::path::{Path, PathBuf};
+use tmtechs::bench::benchmark as run;
 use tmtechs::bench::report::{BenchReport, ErrorKind};
-use tmtechs::bench::run::{run, BenchConfig};
+use tmtechs::bench::run::BenchConfig;
 use tmtechs::bench::scene_bench::OTHERS;
 use tmtechs::permutation::Technique;
 use tmtechs::scene::{shared_data, xml};

@@ -9,24 +9,11 @@
 //! The ticks are chosen here, not by plotters: its log axis puts ticks only at round numbers, so a
 //! panel whose times fall within a narrow range would have no labels at all.
 
+use super::font::register_font;
 use super::report::{BenchResult, ErrorKind};
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
-use std::sync::Once;
-
-/// Plotters draws text with ab_glyph from a registered font (the machine has no fontconfig); the
-/// font comes from egui's font crate.
-pub fn register_font() {
-    static ONCE: Once = Once::new();
-    ONCE.call_once(|| {
-        let _ = plotters::style::register_font(
-            "sans-serif",
-            FontStyle::Normal,
-            epaint_default_fonts::UBUNTU_LIGHT,
-        );
-    });
-}
 
 /// Errors below this are drawn at it (a log axis has no zero).
 const ERROR_FLOOR: f64 = 1e-3;

@@ -5,6 +5,7 @@
 pub mod chart;
 pub mod cost;
 pub mod flip;
+pub mod font;
 pub mod ground_truth;
 pub mod html;
 pub mod metrics;
@@ -18,3 +19,19 @@ pub mod sets;
 pub mod stability;
 pub mod stability_inputs;
 pub mod stats;
+
+use std::sync::Arc;
+
+/// Runs the benchmark `config` asks for and writes every output into `config.out_dir`: the scene
+/// benchmark (`scene_bench`) when the scene is not one plane model or names views, else the plane
+/// benchmark (`run`).
+pub fn benchmark(
+    device: &Arc<crate::vk::Device>,
+    config: &run::BenchConfig,
+) -> Result<report::BenchReport, run::BenchError> {
+    if scene_bench::is_scene_run(config) {
+        scene_bench::run(device, config)
+    } else {
+        run::run_plane(device, config)
+    }
+}

@@ -1,7 +1,7 @@
 //! Per-pixel outputs: the measured texture coordinates as a two-channel float EXR, and the texel
 //! error and the cost (height-map reads) as heat map PNGs with a colour bar.
 
-use super::chart::register_font;
+use super::font::register_font;
 use plotters::prelude::*;
 use std::path::Path;
 

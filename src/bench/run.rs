@@ -18,6 +18,7 @@ use crate::render::headless::Headless;
 use crate::render::RenderError;
 use crate::scene::camera::Camera;
 use crate::scene::shapes::Shape;
+use crate::scene::texture_set::source_name;
 use crate::scene::{overrides, presets, Model, Scene};
 use crate::vk::sampler::{effective_anisotropy, SamplerDesc};
 use crate::vk::Device;
@@ -510,11 +511,17 @@ impl From<crate::vk::VkError> for BenchError {
     }
 }
 
-/// Runs the benchmark and writes every output into `config.out_dir`.
-pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, BenchError> {
-    if super::scene_bench::is_scene_run(config) {
-        return super::scene_bench::run(device, config);
-    }
+/// The name of the texture set a benchmark scene measures (its first material's), as rows name it.
+pub fn textures_of(scene: &Scene) -> String {
+    scene
+        .materials
+        .first()
+        .map_or_else(|| "none".into(), |m| source_name(&m.textures))
+}
+
+/// Runs the plane benchmark (the scene's one plane, measured against the exact oracle) and writes
+/// every output into `config.out_dir`.
+pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, BenchError> {
     let start = Instant::now();
     let setup = BenchError::Setup;
     let base = &config.scene;
@@ -685,7 +692,7 @@ fn measure_errors(
             };
             results.push(BenchResult {
                 technique: setting.technique.name().into(),
-                textures: super::sets::textures_of(&config.scene),
+                textures: textures_of(&config.scene),
                 view: format!("{view_deg}deg"),
                 view_deg: *view_deg,
                 error: ErrorKind::UvOracle,

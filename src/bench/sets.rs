@@ -2,27 +2,20 @@
 //!
 //! An entry is a generated set's name (`spikes`) or a scene file (`FILE.xml`) whose first
 //! material's maps, with their conventions, are the set (so a real file set is measured as a scene
-//! states it). Each set is an ordinary run ([`super::run::run`]) of the same scene with its
+//! states it). Each set is an ordinary run ([`super::benchmark`]) of the same scene with its
 //! materials' textures switched to that set, into its own sub-folder `OUT/SET/` (so its pictures and per-set reports
 //! never collide with another set's); the rows are then merged into one report at `OUT/` whose
 //! table, CSV and JSON name the set in every row and whose chart has a row of panels per set.
 //! Kept apart from the timing loop so that changes to either stay small.
 
+use super::benchmark;
 use super::chart::write_chart;
 use super::report::BenchReport;
-use super::run::{run, BenchConfig, BenchError};
+use super::run::{BenchConfig, BenchError};
 use crate::scene::texture_set::source_name;
 use crate::scene::{overrides, texgen, Scene};
 use crate::vk::Device;
 use std::sync::Arc;
-
-/// The name of the texture set a benchmark scene measures (its first material's), as rows name it.
-pub fn textures_of(scene: &Scene) -> String {
-    scene
-        .materials
-        .first()
-        .map_or_else(|| "none".into(), |m| source_name(&m.textures))
-}
 
 /// Whether a `--textures` entry names a scene file rather than a generated set.
 fn is_scene_file(entry: &str) -> bool {
@@ -83,7 +76,7 @@ pub fn run_sets(
             )));
         }
         one.out_dir = config.out_dir.join(&set);
-        let mut report = run(device, &one)?;
+        let mut report = benchmark(device, &one)?;
         for r in &mut report.results {
             r.picture = format!("{set}/{}", r.picture);
             r.error_map = format!("{set}/{}", r.error_map);

@@ -146,7 +146,7 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     let device = crate::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let report = if args.textures.is_empty() {
-        crate::bench::run::run(&device, &config)?
+        crate::bench::benchmark(&device, &config)?
     } else {
         crate::bench::sets::run_sets(&device, &config, &args.textures)?
     };

@@ -394,7 +394,8 @@ impl Renderer {
                 .max_tessellation_generation_level as f32,
         };
         let budget = tess_budget::budget(scene, &self.device);
-        let fit = self.tess_budget.frame(&self.content, scene, view, budget);
+        let draws = self.content.tess_draws(scene);
+        let fit = self.tess_budget.frame(&draws, view, budget);
         let tess = TessLimits {
             max_level: view.max_level,
             budget_scale: fit.map_or(1.0, |f| f.scale),

@@ -9,7 +9,7 @@
 use super::gpu_material::{Fallbacks, GpuMaterial, MaterialSamplers};
 use super::gpu_mesh::GpuMesh;
 use super::plan::{PipelineKey, Plan};
-use super::tess_budget::{self, tessellates, Patches};
+use super::tess_budget::{self, tessellates, Patches, TessDraw};
 use super::textures::{GpuTexture, TextureCache};
 use super::uniforms::{DrawPush, MaterialUniforms};
 use super::{LoadStats, RenderError, SurfaceLayouts};
@@ -87,6 +87,21 @@ enum MeshKey {
 const EMPTY_BOUNDS: [f32; 4] = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
 
 impl SceneGpu {
+    /// The draws of `scene` that tessellate, with their patches, for the triangle budget.
+    pub fn tess_draws<'a>(&'a self, scene: &'a Scene) -> Vec<TessDraw<'a>> {
+        let tessellated = self.draws.iter().filter(|d| tessellates(scene, d.material));
+        tessellated
+            .filter_map(|d| {
+                let patches = self.meshes[d.mesh].patches.as_ref()?;
+                Some(TessDraw {
+                    patches,
+                    model: scene.models[d.model].transform(),
+                    params: &scene.materials[d.material].params,
+                })
+            })
+            .collect()
+    }
+
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,

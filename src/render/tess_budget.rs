@@ -12,7 +12,6 @@
 //! already fits, so the usual scenes cost nothing; when even factor 1 everywhere exceeds the budget
 //! there is nothing to scale and the scale is 0 (factor 1).
 
-use super::scene_gpu::SceneGpu;
 use crate::permutation::Technique;
 use crate::scene::material::{MaterialParams, TessMode};
 use crate::scene::Scene;
@@ -252,29 +251,10 @@ struct LastFit {
 }
 
 impl BudgetState {
-    /// The fit of this frame of `scene` drawn with `content` within `budget` triangles; `None`
-    /// when nothing tessellates. Warns once (on stderr) the first time a frame is over budget.
-    pub fn frame(
-        &mut self,
-        content: &SceneGpu,
-        scene: &Scene,
-        view: TessView,
-        budget: u32,
-    ) -> Option<BudgetFit> {
-        let mut draws = Vec::new();
-        for d in content
-            .draws
-            .iter()
-            .filter(|d| tessellates(scene, d.material))
-        {
-            if let Some(patches) = &content.meshes[d.mesh].patches {
-                draws.push(TessDraw {
-                    patches,
-                    model: scene.models[d.model].transform(),
-                    params: &scene.materials[d.material].params,
-                });
-            }
-        }
+    /// The fit of this frame's tessellated draws (`SceneGpu::tess_draws`) within `budget`
+    /// triangles; `None` when nothing tessellates. Warns once (on stderr) the first time a frame
+    /// is over budget.
+    pub fn frame(&mut self, draws: &[TessDraw], view: TessView, budget: u32) -> Option<BudgetFit> {
         if draws.is_empty() {
             return None;
         }
@@ -282,7 +262,7 @@ impl BudgetState {
         let budget = u64::from(budget);
         let fit = match &self.last {
             Some(l) if l.view == view && l.inputs == inputs && l.budget == budget => l.fit,
-            _ => fit(&draws, &view, budget),
+            _ => fit(draws, &view, budget),
         };
         self.last = Some(LastFit {
             view,

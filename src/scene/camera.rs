@@ -2,7 +2,7 @@
 //! field of view, and the exact ray of each pixel (which the projection below reproduces on the
 //! GPU).
 
-use super::fields::FieldError;
+use super::field_error::FieldError;
 use glam::{DMat4, DVec3, DVec4, Mat4, Vec3};
 
 /// A named camera of a scene file (`<view name=... eye=... target=...>`): the benchmark measures

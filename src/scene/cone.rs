@@ -408,7 +408,7 @@ fn direction_arc(r: &[f64; 4]) -> Option<[[f64; 2]; 2]> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::bench::oracle::HeightField;
+    use crate::scene::height_field::HeightField;
     use crate::scene::maxmip::tests::random_texels;
 
     #[test]

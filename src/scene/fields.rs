@@ -29,26 +29,6 @@ pub struct Field<T> {
     pub set: fn(&mut T, &str) -> Result<(), String>,
 }
 
-/// A value that makes no sense, found when checking a whole object, with the field it concerns so
-/// that a scene file can point at the attribute.
-#[derive(Clone, Debug, PartialEq, thiserror::Error)]
-#[error("{message}")]
-pub struct FieldError {
-    /// The field's name as in the tables here.
-    pub field: &'static str,
-    /// The whole message, naming the field.
-    pub message: String,
-}
-
-impl FieldError {
-    pub fn new(field: &'static str, message: impl Into<String>) -> Self {
-        FieldError {
-            field,
-            message: message.into(),
-        }
-    }
-}
-
 /// Writes `value` into `object`'s field `name`. `what` names the object kind for the message about an
 /// unknown field (e.g. "material field").
 pub fn set<T>(

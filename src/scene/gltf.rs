@@ -24,6 +24,7 @@
 use crate::scene::mesh::{Mesh, Vertex};
 use crate::scene::obj::{LoadStats, ObjMaterial, ObjMesh, ObjScene};
 use crate::scene::tangents::{generate_normals, generate_tangents};
+use crate::scene::uv_transform::UvTransform;
 use glam::{Mat3, Mat4, Vec3};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
@@ -483,27 +484,6 @@ fn transform_of(t: Option<gltf::texture::TextureTransform>) -> Option<UvTransfor
         rotation: t.rotation(),
         scale: t.scale(),
     })
-}
-
-/// `KHR_texture_transform`: `uv' = T(offset) * R(rotation) * S(scale) * uv`.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub struct UvTransform {
-    pub offset: [f32; 2],
-    pub rotation: f32,
-    pub scale: [f32; 2],
-}
-
-impl UvTransform {
-    pub fn apply(&self, uv: [f32; 2]) -> [f32; 2] {
-        let (s, c) = self.rotation.sin_cos();
-        let (x, y) = (uv[0] * self.scale[0], uv[1] * self.scale[1]);
-        // The extension's rotation matrix, as its specification writes it (counter-clockwise in
-        // the image with v down).
-        [
-            c * x + s * y + self.offset[0],
-            -s * x + c * y + self.offset[1],
-        ]
-    }
 }
 
 /// One triangle primitive as a mesh in the model's space, and the seconds its tangents took.

@@ -1,7 +1,7 @@
 //! Lights of the Phong model: directional, point (constant/linear/quadratic attenuation) and spot
 //! (inner/outer cut-off), each with colour and ambient/diffuse/specular factors.
 
-use super::fields::FieldError;
+use super::field_error::FieldError;
 use glam::Vec3;
 
 /// The most lights a scene may have (the size of the frame uniform's light array).

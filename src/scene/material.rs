@@ -4,7 +4,7 @@
 //! A file's conventions (green up or down, height or depth) are part of the material, not of the
 //! file: real sets differ (see `assets/README.md`), and the files are used as they are.
 
-use super::fields::FieldError;
+use super::field_error::FieldError;
 use crate::permutation::Technique;
 use std::path::{Path, PathBuf};
 

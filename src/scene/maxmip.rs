@@ -150,7 +150,7 @@ pub(crate) fn reduce_levels<T: Copy>(
 #[cfg(test)]
 pub(crate) mod tests {
     use super::*;
-    use crate::bench::oracle::HeightField;
+    use crate::scene::height_field::HeightField;
 
     /// xorshift64*: deterministic test fields.
     pub(crate) fn random_texels(seed: u64, n: usize) -> Vec<u16> {

@@ -64,7 +64,7 @@ pub struct ObjMaterial {
     pub shininess: f32,
     /// A glTF `KHR_texture_transform`, already baked into the UVs of the meshes that use it
     /// (kept for reports); `None` for MTL.
-    pub uv_transform: Option<crate::scene::gltf::UvTransform>,
+    pub uv_transform: Option<crate::scene::uv_transform::UvTransform>,
 }
 
 impl Default for ObjMaterial {

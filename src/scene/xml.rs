@@ -16,7 +16,8 @@
 //! an OBJ file (its MTL, a texture) is a warning in `Scene::warnings`, not an error.
 
 use super::camera::{Camera, NamedView, SCENE_CAMERA_VIEW};
-use super::fields::{self, Field, FieldError};
+use super::field_error::FieldError;
+use super::fields::{self, Field};
 use super::light::{self, Light, LightKind};
 use super::material::{Material, TextureSource};
 use super::{shared_data, Geometry, Scene, Settings};
