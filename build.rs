@@ -42,7 +42,9 @@ fn main() {
     for warning in modules.iter().flat_map(|m| &m.warnings) {
         println!("cargo:warning={warning}");
     }
-    let store = spirv::Store::new(modules.iter().map(|m| spirv::strip_debug(&m.spirv)));
+    let stripped = modules.iter().zip(&jobs);
+    let store =
+        spirv::Store::new(stripped.map(|(m, job)| spirv::strip_debug(&m.spirv, &job.name())));
     store
         .write(&out)
         .unwrap_or_else(|e| fail(&format!("cannot write SPIR-V to {}: {e}", out.display())));

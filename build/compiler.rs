@@ -43,6 +43,11 @@ impl Job {
         }
     }
 
+    /// The file and the defines, as the build's messages name a module.
+    pub fn name(&self) -> String {
+        format!("{} [{}]", self.tag(), self.defines.join(" "))
+    }
+
     /// The file as messages name it, relative to the crate: `glsl/surface.frag`.
     fn tag(&self) -> String {
         format!("glsl/{}", self.file)
@@ -157,7 +162,7 @@ fn glslc_compile(glslc: &Path, root: &Path, job: &Job) -> Result<Module, String>
     let warnings = stderr
         .lines()
         .filter(|line| !line.trim().is_empty())
-        .map(|line| format!("{} [{}]: {line}", job.tag(), job.defines.join(" ")))
+        .map(|line| format!("{}: {line}", job.name()))
         .collect();
     Ok(Module {
         spirv: output.stdout,
@@ -199,7 +204,7 @@ fn shaderc_compile(root: &Path, job: &Job) -> Result<Module, String> {
         .map_err(|e| job.error(&e.to_string()))?;
     let warnings = if artifact.get_num_warnings() > 0 {
         let text = artifact.get_warning_messages().replace('\n', " | ");
-        vec![format!("{tag} [{}]: {text}", job.defines.join(" "))]
+        vec![format!("{}: {text}", job.name())]
     } else {
         Vec::new()
     };

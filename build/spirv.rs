@@ -6,7 +6,7 @@ use std::fmt::Write as _;
 use std::path::Path;
 
 /// The debug instructions' opcodes (SPIR-V specification, section 3.49.2 "Debug Instructions").
-const DEBUG_OPCODES: [u32; 9] = [
+pub const DEBUG_OPCODES: [u32; 9] = [
     2,   // OpSourceContinued
     3,   // OpSource
     4,   // OpSourceExtension
@@ -19,16 +19,17 @@ const DEBUG_OPCODES: [u32; 9] = [
 ];
 
 /// The module without its debug instructions; the header and every other instruction unchanged.
-pub fn strip_debug(module: &[u8]) -> Vec<u8> {
+/// `name` (the GLSL file and defines) names the module if the compiler's output is not SPIR-V.
+pub fn strip_debug(module: &[u8], name: &str) -> Vec<u8> {
     assert!(
         module.len().is_multiple_of(4) && module.len() >= 20,
-        "a SPIR-V module is whole words"
+        "{name}: the compiler's output is not whole SPIR-V words"
     );
     let words: Vec<u32> = module
         .chunks_exact(4)
         .map(|w| u32::from_le_bytes([w[0], w[1], w[2], w[3]]))
         .collect();
-    assert_eq!(words[0], 0x0723_0203, "SPIR-V magic number (little-endian)");
+    assert_eq!(words[0], 0x0723_0203, "{name}: no SPIR-V magic number");
     let mut kept = words[..5].to_vec();
     let mut at = 5;
     while at < words.len() {
@@ -36,7 +37,7 @@ pub fn strip_debug(module: &[u8]) -> Vec<u8> {
         let opcode = words[at] & 0xffff;
         assert!(
             count > 0 && at + count <= words.len(),
-            "a SPIR-V instruction runs past the module"
+            "{name}: a SPIR-V instruction runs past the module"
         );
         if !DEBUG_OPCODES.contains(&opcode) {
             kept.extend_from_slice(&words[at..at + count]);

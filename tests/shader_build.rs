@@ -95,8 +95,8 @@ fn stripping_drops_the_debug_instructions_only() {
         .compile_all(&root, &jobs)
         .expect("the shader compiles");
     let full = &modules[0].spirv;
-    let stripped = spirv::strip_debug(full);
-    let debug = |op: &u32| [2, 3, 4, 5, 6, 7, 8, 317, 330].contains(op);
+    let stripped = spirv::strip_debug(full, "good.frag [RED]");
+    let debug = |op: &u32| spirv::DEBUG_OPCODES.contains(op);
     assert!(
         opcodes(full).iter().any(debug),
         "glslc writes OpName and OpSource"
@@ -110,7 +110,11 @@ fn stripping_drops_the_debug_instructions_only() {
     );
     assert_eq!(stripped[..20], full[..20], "the header");
 
-    let store = spirv::Store::new(modules.iter().map(|m| spirv::strip_debug(&m.spirv)));
+    let store = spirv::Store::new(
+        modules
+            .iter()
+            .map(|m| spirv::strip_debug(&m.spirv, "good.frag")),
+    );
     assert_eq!(
         store.name_of(0),
         store.name_of(2),
