@@ -226,13 +226,20 @@ fn written_by_a_script(path: &Path, files: &[(PathBuf, String)]) -> bool {
             .any(|(p, text)| p.starts_with("scripts") && text.contains(&path))
 }
 
+/// Files outside the repository that nothing in it may cite: the seed design and the planning
+/// notes beside the checkout, each joined from two halves so that this file cites neither.
+const OUTSIDE: [[&str; 2]; 2] = [["DESIGN", ".md"], ["shared/", "notes"]];
+
 #[test]
 fn cited_files_exist_in_the_repository() {
     let mut missing = Vec::new();
     let files = tracked_text_files();
     for (path, text) in &files {
         for (n, line) in text.lines().enumerate() {
-            if line.contains("DESIGN.md") || line.contains("shared/notes") {
+            if OUTSIDE
+                .iter()
+                .any(|[a, b]| line.contains(&format!("{a}{b}")))
+            {
                 missing.push(format!(
                     "{}:{}: cites a file outside the repository",
                     path.display(),
