@@ -4,7 +4,7 @@
 // same surface as the parallax family builds (docs/architecture.md, section 5). Corners displace by
 // their position's welded attributes, and points on an edge between two seam vertices by the two
 // corners' displacements interpolated, so the patches on either side of a UV seam meet
-// (src/scene/weld.rs).
+// (src/geometry/weld.rs).
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"

@@ -5,9 +5,9 @@
 //! `tests/fuzz_regressions.rs` replays every input kept in `tests/fuzz/TARGET/` through them on
 //! stable Rust, so CI guards what the fuzzer found without nightly.
 
+use crate::formats::image::{load_height_from_alpha, load_map, MapKind};
+use crate::formats::{gltf, obj, overrides, presets, xml};
 use crate::render::plan::Plan;
-use crate::scene::texture::{load_height_from_alpha, load_map, MapKind};
-use crate::scene::{gltf, obj, overrides, presets, xml};
 use std::path::{Path, PathBuf};
 
 /// A loader as a fuzz target sees it: any bytes in, nothing out.

@@ -36,9 +36,9 @@ fn small(name: &str, techniques: &[Technique], views: &[f64]) -> BenchConfig {
 fn at_bench_size_on(set: &str, name: &str, techniques: &[Technique], view: f64) -> BenchConfig {
     let mut config = small(name, techniques, &[view]);
     (config.width, config.height) = (160, 120);
-    config.scene.materials[0].textures = tmtechs::scene::material::TextureSource::Generated {
+    config.scene.materials[0].textures = tmtechs::model::material::TextureSource::Generated {
         name: set.to_string(),
-        size: tmtechs::scene::material::GENERATED_SIZE,
+        size: tmtechs::model::material::GENERATED_SIZE,
     };
     config
 }
@@ -127,7 +127,7 @@ fn quick_run_writes_every_output_and_the_schema() {
     assert!(md.contains("1 interleaved rounds") && md.contains("not converged"));
     // report.html: well-formed, every image it names exists, every table row has every column.
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-    let (images, rows) = tmtechs::bench::html::page_contents(&html).unwrap();
+    let (images, rows) = tmtechs::bench::report::html::page_contents(&html).unwrap();
     // Picture, error map, FLIP map (the reference ran) and cost map per row.
     assert_eq!(images.len(), 1 + 4 * report.results.len());
     for image in &images {
@@ -168,9 +168,9 @@ fn reference_matches_the_oracle() {
 
 #[test]
 fn reference_matches_the_oracle_on_a_real_texture_set() {
-    use tmtechs::scene::material::{HeightKind, NormalY, TextureFiles, TextureSource};
+    use tmtechs::model::material::{HeightKind, NormalY, TextureFiles, TextureSource};
     let gpu = Gpu::open();
-    let dir = tmtechs::scene::texture_set::real_sets_dir().join("ambientcg-ground054");
+    let dir = tmtechs::formats::texture_set::real_sets_dir().join("ambientcg-ground054");
     let file = |name: &str| Some(dir.join(format!("Ground054_1K-JPG_{name}.jpg")));
     let mut config = small(
         "bench-reference-real",

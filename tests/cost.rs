@@ -6,12 +6,13 @@
 mod common;
 
 use common::Gpu;
-use tmtechs::bench::cost::{sample_cost, SampleCost};
+use tmtechs::bench::metrics::cost::{sample_cost, SampleCost};
 use tmtechs::bench::run::view_camera;
+use tmtechs::formats::presets;
+use tmtechs::model::material::TextureSource;
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::{Headless, Measured};
-use tmtechs::scene::material::TextureSource;
-use tmtechs::scene::{presets, Scene};
 
 fn scene_with(technique: Technique, set: &str, view_deg: f64) -> Scene {
     let mut scene = presets::by_name("default").unwrap();

@@ -8,9 +8,10 @@ mod common;
 
 use common::Gpu;
 use glam::{DVec3, DVec4};
+use tmtechs::formats::{overrides, presets, xml};
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{overrides, presets, xml, Scene};
 
 const W: u32 = 96;
 const H: u32 = 72;

@@ -5,11 +5,11 @@ mod common;
 
 use common::{render, Gpu};
 use glam::Vec3;
+use tmtechs::formats::presets;
+use tmtechs::model::light::Light;
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::light::Light;
-use tmtechs::scene::presets;
-use tmtechs::scene::Scene;
 
 /// `headless` updated to `scene`, one frame drawn, and its HDR picture read back.
 fn redrawn_hdr(headless: &mut Headless, scene: &Scene) -> Vec<f32> {
@@ -171,8 +171,8 @@ fn anisotropy_reaches_the_maps_sampler_fresh_and_on_update() {
     // anisotropic sampler reads them differently from a trilinear one.
     let gpu = Gpu::open();
     let mut trilinear = presets::by_name("default").unwrap();
-    tmtechs::scene::overrides::apply(&mut trilinear, "camera.eye=0,0.25,2.5").unwrap();
-    tmtechs::scene::overrides::apply(&mut trilinear, "settings.anisotropy=1").unwrap();
+    tmtechs::formats::overrides::apply(&mut trilinear, "camera.eye=0,0.25,2.5").unwrap();
+    tmtechs::formats::overrides::apply(&mut trilinear, "settings.anisotropy=1").unwrap();
     let mut anisotropic = trilinear.clone();
     anisotropic.settings.anisotropy = 16;
     let fresh_trilinear = render(&gpu, &trilinear, 64, 48);
@@ -197,9 +197,9 @@ fn without_map_reads_the_search_is_the_same_and_the_picture_shows_its_uv() {
     // POM at a grazing view, where its search moves the uv far from the polygon's.
     let gpu = Gpu::open();
     let mut shaded = presets::by_name("pom").unwrap();
-    tmtechs::scene::overrides::apply(&mut shaded, "camera.eye=0,0.6,2.2").unwrap();
+    tmtechs::formats::overrides::apply(&mut shaded, "camera.eye=0,0.6,2.2").unwrap();
     let mut uv_view = shaded.clone();
-    tmtechs::scene::overrides::apply(&mut uv_view, "settings.map_reads=false").unwrap();
+    tmtechs::formats::overrides::apply(&mut uv_view, "settings.map_reads=false").unwrap();
     let (w, h) = (64, 48);
 
     let mut headless = Headless::new(&gpu.device, &shaded, w, h, true).unwrap();

@@ -10,8 +10,8 @@ use common::{render, Gpu};
 use serde_json::json;
 use std::path::{Path, PathBuf};
 use tmtechs::bench::metrics::{image_flip, image_rmse};
-use tmtechs::scene::gltf::load_gltf;
-use tmtechs::scene::{shared_data, xml};
+use tmtechs::formats::gltf::load_gltf;
+use tmtechs::formats::{shared_data, xml};
 
 /// A folder of its own for each test.
 fn folder(test: &str) -> PathBuf {

@@ -10,9 +10,9 @@ mod common;
 
 use common::{render, tmtechs, Gpu};
 use std::path::Path;
+use tmtechs::formats::xml;
 use tmtechs::render::headless::Headless;
 use tmtechs::render::info::SceneInfo;
-use tmtechs::scene::xml;
 
 const SCENE: &str = "tests/scenes/good/grey-maps.xml";
 const GOLDEN: &str = "tests/golden/grey-maps.png";

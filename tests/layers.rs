@@ -6,11 +6,13 @@ use std::path::{Path, PathBuf};
 
 /// The layers, bottom first: a folder (or top-level file) may import only from lower layers and
 /// from itself.
-const LAYERS: [&[&str]; 5] = [
-    &["vk", "permutation", "heap", "provenance"],
-    &["shaders", "scene", "gpu"],
+const LAYERS: [&[&str]; 7] = [
+    &["vk", "permutation", "heap", "provenance", "test_dir"],
+    &["model", "shaders", "gpu"],
+    &["geometry", "surface"],
+    &["formats"],
     &["render"],
-    &["bench", "app", "fuzz_entry"],
+    &["bench", "viewer", "fuzz_entry"],
     &["cli", "main", "lib"],
 ];
 
@@ -32,7 +34,7 @@ fn rust_files(dir: &Path, files: &mut Vec<(PathBuf, String)>) {
     }
 }
 
-/// A file's module path: `src/scene/obj/mtl.rs` is `scene::obj::mtl`, a `mod.rs` its folder's.
+/// A file's module path: `src/formats/obj/mtl.rs` is `formats::obj::mtl`, a `mod.rs` its folder's.
 fn module_of(file: &Path) -> Vec<String> {
     let mut parts: Vec<String> = file
         .strip_prefix("src")

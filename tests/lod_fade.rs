@@ -6,9 +6,10 @@
 mod common;
 
 use common::Gpu;
+use tmtechs::formats::presets;
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{presets, Scene};
 
 const W: u32 = 96;
 const H: u32 = 72;
@@ -132,7 +133,8 @@ fn uvs(gpu: &Gpu, scene: &Scene) -> Vec<[f32; 2]> {
 #[test]
 fn mip_lod_reads_mip_0_where_the_map_is_magnified() {
     let gpu = Gpu::open();
-    let set = |scene: &mut Scene, key: &str| tmtechs::scene::overrides::apply(scene, key).unwrap();
+    let set =
+        |scene: &mut Scene, key: &str| tmtechs::formats::overrides::apply(scene, key).unwrap();
     // An 8 x 8 map, tiled twice over a plane seen 30 degrees from the normal, 96 pixels wide:
     // every pixel is smaller than a texel.
     let mut base = plane(Technique::Pom);

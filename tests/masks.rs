@@ -5,9 +5,10 @@
 mod common;
 
 use common::{render, Gpu};
+use tmtechs::formats::presets;
+use tmtechs::model::material::{TextureFiles, TextureSource};
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
-use tmtechs::scene::material::{TextureFiles, TextureSource};
-use tmtechs::scene::{presets, Scene};
 
 /// The default plane, seen from straight above, with a colour map whose left half is transparent.
 fn masked_plane(dir: &std::path::Path) -> Scene {

@@ -5,12 +5,13 @@
 mod common;
 
 use common::Gpu;
-use tmtechs::bench::ground_truth::MeasuredPlane;
 use tmtechs::bench::run::view_camera;
+use tmtechs::bench::truth::ground_truth::MeasuredPlane;
+use tmtechs::formats::{overrides, presets};
+use tmtechs::model::material::{HeightKind, TextureFiles, TextureSource, MAX_MAXMIP_LEVELS};
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::material::{HeightKind, TextureFiles, TextureSource, MAX_MAXMIP_LEVELS};
-use tmtechs::scene::{overrides, presets, Scene};
 
 const VIEWS_DEG: [f64; 4] = [0.0, 60.0, 85.0, 89.0];
 const N: u32 = 16;
@@ -192,14 +193,14 @@ fn shadow_scene(travel: glam::Vec3) -> Scene {
     m.params.height_scale = 0.08;
     m.params.self_shadow = true;
     m.params.show_shadow_only = true;
-    scene.lights = vec![tmtechs::scene::light::Light::directional(travel)];
+    scene.lights = vec![tmtechs::model::light::Light::directional(travel)];
     scene.camera = view_camera(&scene.camera, 50.0);
     scene
 }
 
 #[test]
 fn maxmip_shadows_agree_with_the_oracle() {
-    use tmtechs::bench::oracle;
+    use tmtechs::bench::truth::oracle;
     let gpu = Gpu::open();
     let travel = glam::Vec3::new(-1.0, -0.45, 0.3).normalize();
     let scene = shadow_scene(travel);
@@ -297,7 +298,7 @@ fn maxmip_is_exact_from_the_rasterizers_start() {
     let gpu = Gpu::open();
     let (w, h) = (160, 120);
     let max_size = gpu.device.physical.limits.max_image_dimension2_d;
-    let ground = tmtechs::scene::texture_set::real_sets_dir()
+    let ground = tmtechs::formats::texture_set::real_sets_dir()
         .join("ambientcg-ground054/Ground054_1K-JPG_Displacement.jpg");
     let sets: [(&str, Option<std::path::PathBuf>); 5] = [
         ("bricks", None),

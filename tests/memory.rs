@@ -8,8 +8,9 @@ mod common;
 
 use common::{tmtechs, xml_files, Gpu};
 use std::path::Path;
+use tmtechs::formats::{presets, shared_data, xml};
+use tmtechs::model::Scene;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{presets, shared_data, xml, Scene};
 
 /// Counts the bytes the Rust code of this process holds on the heap (the driver's and the
 /// validation layer's C allocations are not counted: resident memory covers those).
@@ -29,12 +30,12 @@ extern "C" {
     fn malloc_trim(pad: usize) -> i32;
 }
 
-/// Anonymous resident memory of this process in bytes (`tmtechs::app::resident_bytes`), after
+/// Anonymous resident memory of this process in bytes (`tmtechs::viewer::resident_bytes`), after
 /// giving freed heap memory back.
 fn resident_bytes() -> u64 {
     // SAFETY: malloc_trim only releases free memory; it has no preconditions.
     unsafe { malloc_trim(0) };
-    tmtechs::app::resident_bytes()
+    tmtechs::viewer::resident_bytes()
 }
 
 /// Every shipped scene (Sponza's only where it is found) and every preset.

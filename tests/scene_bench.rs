@@ -10,8 +10,8 @@ use tmtechs::bench::benchmark as run;
 use tmtechs::bench::report::{BenchReport, ErrorKind};
 use tmtechs::bench::run::BenchConfig;
 use tmtechs::bench::scene_bench::OTHERS;
+use tmtechs::formats::{shared_data, xml};
 use tmtechs::permutation::Technique;
-use tmtechs::scene::{shared_data, xml};
 
 fn out_dir(name: &str) -> PathBuf {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join(name);
@@ -91,7 +91,7 @@ fn check_outputs(report: &BenchReport, dir: &Path, mapped: &[&str], views: usize
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("## Per material") && md.contains(mapped[0]));
     let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
-    let (images, rows) = tmtechs::bench::html::page_contents(&html).unwrap();
+    let (images, rows) = tmtechs::bench::report::html::page_contents(&html).unwrap();
     for image in &images {
         assert!(
             dir.join(image).is_file(),

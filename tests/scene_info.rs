@@ -6,9 +6,10 @@ mod common;
 
 use common::{tmtechs, Gpu};
 use std::path::Path;
+use tmtechs::formats::xml;
+use tmtechs::model::Scene;
 use tmtechs::render::headless::Headless;
 use tmtechs::render::info::SceneInfo;
-use tmtechs::scene::{xml, Scene};
 
 /// `tests/scenes/good/`, where the small map files are.
 fn good_dir() -> &'static Path {
@@ -290,7 +291,7 @@ fn scene_info_reports_the_cone_map_built_then_read_from_the_cache() {
     let run = || {
         let o = std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
             .args(["scene-info", "--validate", file.to_str().unwrap()])
-            .env(tmtechs::scene::cone_cache::ENV, &cache)
+            .env(tmtechs::surface::cone_cache::ENV, &cache)
             .output()
             .expect("the tmtechs binary runs");
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));

@@ -8,8 +8,9 @@ mod common;
 use common::{tmtechs, xml_files, Gpu};
 use std::path::{Path, PathBuf};
 use std::time::Instant;
+use tmtechs::formats::{presets, shared_data, texture_set, xml};
+use tmtechs::model::Scene;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{presets, shared_data, texture_set, xml, Scene};
 
 /// Renders each scene once on one validated device at `width` x `height`, then tears everything
 /// down and asserts the validation layer reported nothing (`Gpu::finish`). Returns each frame's

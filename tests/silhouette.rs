@@ -6,8 +6,9 @@
 mod common;
 
 use common::Gpu;
+use tmtechs::formats::{overrides, presets};
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
-use tmtechs::scene::{overrides, presets, Scene};
 
 const W: u32 = 160;
 const H: u32 = 120;

@@ -4,12 +4,13 @@
 mod common;
 
 use common::Gpu;
-use tmtechs::bench::ground_truth::MeasuredPlane;
 use tmtechs::bench::metrics::uv_errors;
 use tmtechs::bench::stability;
+use tmtechs::bench::truth::ground_truth::MeasuredPlane;
+use tmtechs::formats::{overrides, presets};
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::{overrides, presets, Scene};
 
 #[test]
 fn the_quick_stability_suite_passes() {

@@ -6,11 +6,12 @@ mod common;
 
 use common::{render, Frame, Gpu};
 use glam::Vec3;
+use tmtechs::formats::presets;
+use tmtechs::model::light::Light;
+use tmtechs::model::material::TextureSource;
+use tmtechs::model::shape::Shape;
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
-use tmtechs::scene::light::Light;
-use tmtechs::scene::material::TextureSource;
-use tmtechs::scene::shapes::Shape;
-use tmtechs::scene::{presets, Scene};
 
 const PARALLAX_FAMILY: [Technique; 4] = [
     Technique::Parallax,

@@ -5,9 +5,10 @@
 mod common;
 
 use common::Gpu;
+use tmtechs::formats::{overrides, presets, xml};
+use tmtechs::model::shape::MAX_SUBDIVISIONS;
+use tmtechs::model::Scene;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::shapes::MAX_SUBDIVISIONS;
-use tmtechs::scene::{overrides, presets, xml, Scene};
 
 fn tessellation(assignments: &[&str]) -> Scene {
     let mut scene = presets::by_name("tessellation").unwrap();

@@ -8,10 +8,11 @@ mod common;
 
 use common::Gpu;
 use glam::DVec3;
+use tmtechs::formats::presets;
+use tmtechs::model::material::{HeightKind, TextureFiles, TextureSource};
+use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::material::{HeightKind, TextureFiles, TextureSource};
-use tmtechs::scene::{presets, Scene};
 
 const W: u32 = 64;
 const H: u32 = 48;

@@ -339,7 +339,7 @@ const SOAK_SIZES: [&str; 5] = ["640x480", "1x1", "320x200", "800x600", "17x400"]
 /// subdivisions stay moderate: the walk is about leaks, not the triangle budget (the stability
 /// suite's part).
 fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String> {
-    use tmtechs::app::params::{LIGHT_PARAMS, MATERIAL_PARAMS};
+    use tmtechs::viewer::params::{LIGHT_PARAMS, MATERIAL_PARAMS};
     let preset = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/presets/pom.xml");
     let mut steps = Vec::new();
     let mut frame = 5;
@@ -488,8 +488,8 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
 }
 
 /// A random value for a panel widget, within its range.
-fn random_value(kind: tmtechs::app::params::Kind, next: &mut impl FnMut() -> u64) -> String {
-    use tmtechs::app::params::Kind;
+fn random_value(kind: tmtechs::viewer::params::Kind, next: &mut impl FnMut() -> u64) -> String {
+    use tmtechs::viewer::params::Kind;
     match kind {
         Kind::Slider { min, max } => {
             format!("{}", min + (max - min) * (next() % 1000) as f32 / 999.0)

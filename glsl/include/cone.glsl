@@ -2,7 +2,7 @@
 // GPU Gems 3 ch. 18) on the surface of docs/architecture.md (section 5), then relief's binary
 // search. Requires material.glsl, cost.glsl and parallax.glsl (LayerHit, MAX_BINARY_STEPS).
 //
-// The cone map (src/scene/cone.rs, bound as height_bounds) holds per texel the height (r, the
+// The cone map (src/surface/cone.rs, bound as height_bounds) holds per texel the height (r, the
 // height map's own texel) and the ratio (g: radius over height, texels per layer unit, over
 // CONE_MAX_RATIO) of the widest cone standing on the texel's surface point inside which a ray from
 // the top may enter the solid but not leave it. From a point above the surface the ray travels
@@ -22,9 +22,9 @@
 // but only where the cone under the ray is narrower than a layer; and the march reaches the
 // field's bottom within cone_layers steps.
 
-// Must match scene::cone::MAX_RATIO.
+// Must match surface::cone::MAX_RATIO.
 const float CONE_MAX_RATIO = 128.0;
-// Must match scene::material::MAX_CONE_STEPS.
+// Must match model::material::MAX_CONE_STEPS.
 const int CONE_MAX_STEPS = 256;
 
 struct ConeHit {

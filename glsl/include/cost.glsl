@@ -5,7 +5,7 @@ uint height_samples = 0u;
 uint loop_caps = 0u;
 
 // The viewer's cost view (material flag FLAG_SHOW_COST): reads per pixel as the benchmark's heat
-// map colours (src/bench/outputs.rs), dark blue at 0 to red at COST_VIEW_MAX_SAMPLES and more.
+// map colours (src/bench/report/outputs.rs), dark blue at 0 to red at COST_VIEW_MAX_SAMPLES and more.
 const float COST_VIEW_MAX_SAMPLES = 128.0;
 
 vec3 cost_heat(float samples) {

@@ -54,11 +54,11 @@ layout(set = 1, binding = 2) uniform sampler2D normal_map;
 layout(set = 1, binding = 3) uniform sampler2D height_map;
 layout(set = 1, binding = 4) uniform sampler2D specular_map;
 layout(set = 1, binding = 5) uniform sampler2D ao_map;
-// The max-height hierarchy of the height map (src/scene/maxmip.rs), read with texelFetch only, for
-// maxmip; the relaxed cone map (src/scene/cone.rs), read bilinearly, for cone; a 1x1 stand-in for
+// The max-height hierarchy of the height map (src/surface/maxmip.rs), read with texelFetch only, for
+// maxmip; the relaxed cone map (src/surface/cone.rs), read bilinearly, for cone; a 1x1 stand-in for
 // techniques that read neither.
 layout(set = 1, binding = 6) uniform sampler2D height_bounds;
-// The averaged mip chain of the height map (src/scene/height_mips.rs), read with textureLod by
+// The averaged mip chain of the height map (src/surface/height_mips.rs), read with textureLod by
 // materials with mip_lod only; a 1x1 stand-in otherwise. The oracle's field stays height_map.
 layout(set = 1, binding = 7) uniform sampler2D height_mips;
 

@@ -1,5 +1,5 @@
 // Maximum-mipmap (quadtree) tracing: a walk over the max-height hierarchy of the height map
-// (src/scene/maxmip.rs) that can never step over the bilinear surface (docs/architecture.md,
+// (src/surface/maxmip.rs) that can never step over the bilinear surface (docs/architecture.md,
 // section 5), with the exact ray/bilinear-patch hit at the finest level (Tevs, Ihrke and Seidel,
 // I3D 2008). Requires material.glsl and parallax.glsl (MIN_VIEW_Z); the caller adds `samples` to
 // cost.glsl's count.
@@ -32,7 +32,7 @@ struct MaxMipHit {
 };
 
 // The smallest root in [0, 1] of q(s) = a s^2 + b s + c, given c < 0; -1 if none. Split at the
-// vertex so that q is monotone on each piece, as the oracle (src/bench/oracle.rs) does.
+// vertex so that q is monotone on each piece, as the oracle (src/bench/truth/oracle.rs) does.
 float maxmip_first_root(float a, float b, float c) {
     float vertex = a != 0.0 ? -b / (2.0 * a) : -1.0;
     bool split = vertex > 0.0 && vertex < 1.0;
@@ -171,7 +171,7 @@ vec2 maxmip_exits(MaxMipWalk w) {
 }
 
 // The current node's texel: at level 0 the cell's four corner texels (r: (i, j), g: (i + 1, j),
-// b: (i, j + 1), a: (i + 1, j + 1), repeat wrap included; src/scene/maxmip.rs), above it the
+// b: (i, j + 1), a: (i + 1, j + 1), repeat wrap included; src/surface/maxmip.rs), above it the
 // node's bound in every channel. One read per visit at any level, unfiltered: exactly the stored
 // texels (the GPU's 8-bit filter weights never enter).
 vec4 maxmip_texel(MaxMipWalk w) {

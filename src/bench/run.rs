@@ -5,21 +5,22 @@
 //! until the medians are known well enough (`rounds.rs`), so a slow stretch of the machine spreads
 //! over all rows alike.
 
-use super::chart::write_chart;
-use super::flip::{flip_map, mean_where, write_flip_map};
-use super::ground_truth::MeasuredPlane;
-use super::metrics::{image_rmse, uv_errors};
-use super::outputs::write_error_map;
-use super::report::{BenchReport, BenchResult, ErrorKind};
-use super::rounds::{run_rounds, RoundPlan, RoundsSummary};
-use super::stats::TimeStats;
+use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
+use crate::bench::metrics::{image_rmse, uv_errors};
+use crate::bench::report::chart::write_chart;
+use crate::bench::report::outputs::write_error_map;
+use crate::bench::report::{BenchReport, BenchResult, ErrorKind};
+use crate::bench::timing::rounds::{run_rounds, RoundPlan, RoundsSummary};
+use crate::bench::timing::stats::TimeStats;
+use crate::bench::truth::ground_truth::MeasuredPlane;
+use crate::formats::texture_set::source_name;
+use crate::formats::{overrides, presets};
+use crate::model::camera::Camera;
+use crate::model::shape::Shape;
+use crate::model::{Model, Scene};
 use crate::permutation::Technique;
 use crate::render::headless::Headless;
 use crate::render::RenderError;
-use crate::scene::camera::Camera;
-use crate::scene::shapes::Shape;
-use crate::scene::texture_set::source_name;
-use crate::scene::{overrides, presets, Model, Scene};
 use crate::vk::sampler::{effective_anisotropy, SamplerDesc};
 use crate::vk::Device;
 use glam::Vec3;
@@ -666,8 +667,14 @@ fn measure_errors(
                 h,
             )
             .map_err(setup)?;
-            let cost_map = super::cost::write_cost_map(&config.out_dir, &name, &measured, w, h)
-                .map_err(setup)?;
+            let cost_map = crate::bench::metrics::cost::write_cost_map(
+                &config.out_dir,
+                &name,
+                &measured,
+                w,
+                h,
+            )
+            .map_err(setup)?;
 
             let key = view_deg.to_bits();
             if Some(setting.technique) == picture_reference {
@@ -707,7 +714,7 @@ fn measure_errors(
                 converged: false,
                 fragments: None,
                 ns_per_fragment: None,
-                samples_per_pixel: super::cost::sample_cost(&measured, w as usize),
+                samples_per_pixel: crate::bench::metrics::cost::sample_cost(&measured, w as usize),
                 uv_error_texels: errors.texels,
                 over_1_texel: errors.over_1_texel,
                 coverage_mismatch: errors.coverage_mismatch,

@@ -7,23 +7,24 @@
 //! scene's camera, its `<view>` elements, or `--views`. Timing is the plane benchmark's rounds,
 //! with timestamps around each material's draws besides the pass's.
 
-use super::cost::{pixel_cost, sample_cost, write_cost_map};
-use super::flip::{flip_map, mean_where, write_flip_map};
-use super::ground_truth::PlaneSurface;
-use super::metrics::image_rmse;
-use super::report::{BenchReport, BenchResult, ErrorKind, MaterialResult};
-use super::run::{
+use crate::bench::metrics::cost::{pixel_cost, sample_cost, write_cost_map};
+use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
+use crate::bench::metrics::image_rmse;
+use crate::bench::report::{BenchReport, BenchResult, ErrorKind, MaterialResult};
+use crate::bench::run::{
     bench_report, progress_bar, settings_for, time_rows, write_outputs, BenchConfig, BenchError,
     Setting,
 };
-use super::stats::TimeStats;
+use crate::bench::timing::stats::TimeStats;
+use crate::bench::truth::ground_truth::PlaneSurface;
+use crate::formats::fields;
+use crate::model::camera::{NamedView, SCENE_CAMERA_VIEW};
+use crate::model::material::{Material, TextureSource};
+use crate::model::shape::Shape;
+use crate::model::Scene;
 use crate::permutation::Technique;
 use crate::render::headless::{Headless, Measured};
 use crate::render::targets::NO_MATERIAL;
-use crate::scene::camera::{NamedView, SCENE_CAMERA_VIEW};
-use crate::scene::material::{Material, TextureSource};
-use crate::scene::shapes::Shape;
-use crate::scene::{fields, Scene};
 use crate::vk::Device;
 use std::sync::Arc;
 use std::time::Instant;
@@ -41,7 +42,7 @@ pub fn is_scene_run(config: &BenchConfig) -> bool {
 
 /// Whether the material has a height field for the parallax family (a generated set always has).
 pub fn has_height_map(material: &Material) -> bool {
-    use crate::scene::material::HeightKind;
+    use crate::model::material::HeightKind;
     match &material.textures {
         TextureSource::Generated { .. } => true,
         TextureSource::Files(f) => f.height.is_some() || f.height_kind == HeightKind::NormalAlpha,
@@ -123,7 +124,7 @@ fn scene_for(base: &Scene, setting: &Setting, mapped: &[usize]) -> Result<Scene,
             material.params.alpha_test = false;
         }
         for (key, value) in &setting.values {
-            crate::scene::overrides::apply(&mut scene, &format!("material{m}.{key}={value}"))?;
+            crate::formats::overrides::apply(&mut scene, &format!("material{m}.{key}={value}"))?;
         }
     }
     let geometry = matches!(technique, Technique::Displacement | Technique::Tessellation);
@@ -359,7 +360,7 @@ mod tests {
     use super::*;
 
     fn scene() -> Scene {
-        let mut scene = crate::scene::presets::by_name("default").unwrap();
+        let mut scene = crate::formats::presets::by_name("default").unwrap();
         scene.views.push(NamedView {
             name: "low".into(),
             camera: scene.camera,

@@ -9,11 +9,13 @@
 //! Kept apart from the timing loop so that changes to either stay small.
 
 use super::benchmark;
-use super::chart::write_chart;
-use super::report::BenchReport;
-use super::run::{BenchConfig, BenchError};
-use crate::scene::texture_set::source_name;
-use crate::scene::{overrides, texgen, Scene};
+use crate::bench::report::chart::write_chart;
+use crate::bench::report::BenchReport;
+use crate::bench::run::{BenchConfig, BenchError};
+use crate::formats::overrides;
+use crate::formats::texture_set::source_name;
+use crate::model::generated_sets;
+use crate::model::Scene;
 use crate::vk::Device;
 use std::sync::Arc;
 
@@ -25,10 +27,10 @@ fn is_scene_file(entry: &str) -> bool {
 /// Checks a `--textures` list: every entry a generated set or a scene file, no repeats.
 pub fn check_sets(sets: &[String]) -> Result<(), String> {
     for (i, set) in sets.iter().enumerate() {
-        if !is_scene_file(set) && !texgen::NAMES.contains(&set.as_str()) {
+        if !is_scene_file(set) && !generated_sets::NAMES.contains(&set.as_str()) {
             return Err(format!(
                 "--textures: unknown generated set `{set}` (and not a scene FILE.xml); sets: {}",
-                texgen::NAMES.join(", ")
+                generated_sets::NAMES.join(", ")
             ));
         }
         if sets[..i].contains(set) {
@@ -45,7 +47,7 @@ fn apply_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
         overrides::apply(scene, &format!("material.textures={entry}"))?;
         return Ok(entry.to_string());
     }
-    let source = crate::scene::xml::load_scene(std::path::Path::new(entry))
+    let source = crate::formats::xml::load_scene(std::path::Path::new(entry))
         .map_err(|e| format!("--textures {entry}: {e}"))?;
     let from = source
         .materials

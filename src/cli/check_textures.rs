@@ -21,8 +21,8 @@ pub struct CheckTexturesArgs {
 /// One line per normal/grey pair: the correlations and what they show; with a declaration, a
 /// `warning:` line for each pair that disagrees and a failure if any does.
 pub fn check_textures(args: &CheckTexturesArgs) -> Result<()> {
-    use crate::scene::check_textures::check_files;
-    use crate::scene::material::{HeightKind, NormalY};
+    use crate::formats::check_textures::check_files;
+    use crate::model::material::{HeightKind, NormalY};
     let checks = check_files(&args.files).map_err(|e| anyhow!(e))?;
     let declared_y = args.normal_y.as_deref().map(|y| match y {
         "gl" => NormalY::Gl,

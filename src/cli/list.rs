@@ -1,8 +1,8 @@
 //! `tmtechs list` (techniques, presets, the shipped scenes) and `tmtechs devices`.
 
+use crate::formats::presets;
+use crate::formats::xml;
 use crate::permutation::Technique;
-use crate::scene::presets;
-use crate::scene::xml;
 use crate::vk::device;
 use crate::vk::Instance;
 use crate::vk::InstanceDesc;

@@ -1,10 +1,10 @@
 //! Which scene a command draws: a scene file or a preset, then `--technique`, then each `--set`.
 
+use crate::formats::overrides;
+use crate::formats::presets;
+use crate::formats::xml;
+use crate::model::Scene;
 use crate::permutation::Technique;
-use crate::scene::overrides;
-use crate::scene::presets;
-use crate::scene::xml;
-use crate::scene::Scene;
 use anyhow::{anyhow, Result};
 use clap::Args;
 use std::path::Path;

@@ -4,9 +4,9 @@ use super::parse_size;
 use super::scene_args::load_scene_args;
 use super::Global;
 use super::SceneArgs;
-use crate::app::ScriptAction;
-use crate::app::ViewerOptions;
-use crate::scene::overrides;
+use crate::formats::overrides;
+use crate::viewer::ScriptAction;
+use crate::viewer::ViewerOptions;
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
 use std::path::PathBuf;
@@ -63,7 +63,7 @@ pub fn view(global: &Global, args: ViewArgs) -> Result<()> {
             overrides::apply(&mut scene.clone(), assignment).map_err(|e| anyhow!("--at: {e}"))?;
         }
     }
-    let report = crate::app::run(ViewerOptions {
+    let report = crate::viewer::run(ViewerOptions {
         scene,
         validate: global.validate,
         device: global.device.clone(),

@@ -7,10 +7,11 @@
 //! on the CPU and written into a slot's block only when that slot is recorded next, after its
 //! previous frame has finished, so changing a parameter never waits for the GPU.
 
-use super::plan::MapNeeds;
 use super::textures::{upload_texture, GpuTexture};
 use super::uniforms::MaterialUniforms;
-use crate::scene::texture_set::{self, MapRole};
+use crate::formats::texture_set;
+use crate::model::maps::MapNeeds;
+use crate::model::maps::MapRole;
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
 use crate::vk::{Buffer, BufferDesc, Commands, Device, Image, VkResult};
 use ash::vk;

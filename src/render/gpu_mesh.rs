@@ -1,9 +1,9 @@
 //! A mesh in device memory: vertex and index buffers filled through a staging copy. Each vertex
-//! carries its position's displacement attributes beside its own (`scene::weld`), so that the
+//! carries its position's displacement attributes beside its own (`geometry::weld`), so that the
 //! displacement techniques move split copies of a position alike.
 
-use crate::scene::mesh::{Mesh, Vertex};
-use crate::scene::weld::{weld, Weld};
+use crate::geometry::weld::{weld, Weld};
+use crate::model::mesh::{Mesh, Vertex};
 use crate::vk::pipeline::VertexLayout;
 use crate::vk::{Buffer, BufferDesc, Commands, Device, VkResult};
 use ash::vk;

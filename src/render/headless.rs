@@ -3,7 +3,7 @@
 
 use super::targets::{DEPTH_FORMAT, HDR_FORMAT};
 use super::{PassTimings, RenderError, RenderTarget, Renderer, RendererDesc};
-use crate::scene::Scene;
+use crate::model::Scene;
 use crate::vk::barrier::state;
 use crate::vk::{Commands, Device, Image, ImageDesc};
 use ash::vk;

@@ -7,8 +7,8 @@
 use super::scene_gpu::SceneGpu;
 use super::targets::{DEPTH_FORMAT, HDR_FORMAT, MATERIAL_FORMAT, UV_FORMAT};
 use super::Renderer;
+use crate::model::Scene;
 use crate::permutation::Technique;
-use crate::scene::Scene;
 use serde::Serialize;
 use std::fmt::Write as _;
 use std::sync::Arc;
@@ -118,7 +118,7 @@ pub struct LoadTimes {
     pub decode: f64,
     /// Buffers, images and mipmaps to the GPU.
     pub upload: f64,
-    /// Building the cone maps (or reading them from the cache, `scene::cone_cache`).
+    /// Building the cone maps (or reading them from the cache, `surface::cone_cache`).
     pub cone_maps: f64,
     /// How many cone maps were built, and how many read from the cache.
     pub cone_maps_built: u32,
@@ -149,7 +149,7 @@ impl SceneInfo {
                 } else {
                     String::new()
                 },
-                maps: crate::scene::texture_set::MapRole::ALL
+                maps: crate::model::maps::MapRole::ALL
                     .iter()
                     .zip(&gpu.maps)
                     .filter(|(_, t)| t.is_some())
@@ -373,7 +373,7 @@ impl SceneInfo {
                 l.cone_maps,
                 l.cone_maps_built,
                 l.cone_maps_cached,
-                crate::scene::cone_cache::dir()
+                crate::surface::cone_cache::dir()
                     .map_or("off".to_string(), |d| d.display().to_string())
             );
         }
@@ -395,10 +395,7 @@ fn texture_infos(scene: &Scene, content: &SceneGpu) -> Vec<TextureInfo> {
         .map(|t| {
             let mut used_as = Vec::new();
             for (m, gpu) in scene.materials.iter().zip(&content.materials) {
-                for (role, slot) in crate::scene::texture_set::MapRole::ALL
-                    .iter()
-                    .zip(&gpu.maps)
-                {
+                for (role, slot) in crate::model::maps::MapRole::ALL.iter().zip(&gpu.maps) {
                     if slot.as_ref().is_some_and(|s| Arc::ptr_eq(s, t)) {
                         used_as.push(format!("{}:{}", m.name, role.name()));
                     }

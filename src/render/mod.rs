@@ -21,8 +21,8 @@ pub mod tess_budget;
 pub mod textures;
 pub mod uniforms;
 
-use crate::scene::texture::TextureError;
-use crate::scene::Scene;
+use crate::formats::image::TextureError;
+use crate::model::Scene;
 use crate::vk::barrier::{state, transition, ImageTransition};
 use crate::vk::pipeline::Pipeline;
 use crate::vk::sampler::{Sampler, SamplerDesc};
@@ -82,7 +82,7 @@ pub struct PassTimings {
 
 /// Where the time to load a scene's content went, in seconds, measured where the work happens.
 /// Parsing the scene file and its OBJ files (and their tangent frames) happens before the renderer
-/// sees the scene: `scene::obj::LoadStats` has those.
+/// sees the scene: `model::imported::LoadStats` has those.
 #[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize)]
 pub struct LoadStats {
     /// Building procedural meshes (with their tangent frames).
@@ -91,7 +91,7 @@ pub struct LoadStats {
     pub decode_seconds: f64,
     /// Creating and filling vertex, index and image memory, mipmaps included.
     pub upload_seconds: f64,
-    /// Building cone maps or reading them from their cache (`scene::cone_cache`).
+    /// Building cone maps or reading them from their cache (`surface::cone_cache`).
     pub cone_seconds: f64,
     /// Cone maps built, and read from the cache.
     pub cones_built: u32,

@@ -3,12 +3,11 @@
 //! material's technique reads (a material no model draws loads nothing), the tessellation stages
 //! only if a material tessellates, the measurement attachment only if asked.
 
+use crate::model::maps::MapNeeds;
+use crate::model::material::Material;
+use crate::model::Scene;
 use crate::permutation::{PermutationKey, Technique};
-use crate::scene::material::Material;
-use crate::scene::Scene;
 use std::collections::BTreeSet;
-
-pub use crate::scene::texture_set::MapNeeds;
 
 /// The permutation a material is drawn with; `map_reads` is the scene's `settings.map_reads`.
 pub fn permutation_of(

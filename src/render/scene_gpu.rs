@@ -13,13 +13,15 @@ use super::tess_budget::{self, tessellates, Patches, TessDraw};
 use super::textures::{GpuTexture, TextureCache};
 use super::uniforms::{DrawPush, MaterialUniforms};
 use super::{LoadStats, RenderError, SurfaceLayouts};
+use crate::formats::convention;
+use crate::formats::texture_set::{self, TextureKey};
+use crate::geometry::shapes;
+use crate::model::maps::MapRole;
+use crate::model::material::TextureSource;
+use crate::model::mesh::Mesh;
+use crate::model::shape::{Shape, ShapeDesc};
+use crate::model::{Geometry, Scene};
 use crate::permutation::Technique;
-use crate::scene::convention;
-use crate::scene::material::TextureSource;
-use crate::scene::mesh::Mesh;
-use crate::scene::shapes::{self, Shape, ShapeDesc};
-use crate::scene::texture_set::{self, MapRole, TextureKey};
-use crate::scene::{Geometry, Scene};
 use crate::vk::descriptors::DescriptorPool;
 use crate::vk::{Commands, Device};
 use ash::vk;
@@ -68,7 +70,7 @@ pub struct SceneGpu {
     pub textures: Vec<Arc<GpuTexture>>,
     pub unread: Vec<UnreadMap>,
     /// Materials whose normal and height maps disagree with the conventions declared for them
-    /// (`material NAME: normal map looks GL ...`), one line each (`scene::convention`).
+    /// (`material NAME: normal map looks GL ...`), one line each (`formats::convention`).
     pub convention_warnings: Vec<String>,
     /// Time spent on meshes, decoding and uploads for this content.
     pub stats: LoadStats,
@@ -283,7 +285,7 @@ fn build_meshes(
     plan: &Plan,
     stats: &mut LoadStats,
 ) -> Result<(Vec<SceneMesh>, Vec<DrawItem>), RenderError> {
-    // Displaced meshes weld their seams (scene::weld); tessellated ones keep their triangles on
+    // Displaced meshes weld their seams (geometry::weld); tessellated ones keep their triangles on
     // the CPU for the triangle budget.
     let keep_patches = plan.tessellation;
     let displaced = |t: Technique| matches!(t, Technique::Displacement | Technique::Tessellation);

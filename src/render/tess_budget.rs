@@ -12,9 +12,9 @@
 //! already fits, so the usual scenes cost nothing; when even factor 1 everywhere exceeds the budget
 //! there is nothing to scale and the scale is 0 (factor 1).
 
+use crate::model::material::{MaterialParams, TessMode};
+use crate::model::Scene;
 use crate::permutation::Technique;
-use crate::scene::material::{MaterialParams, TessMode};
-use crate::scene::Scene;
 use crate::vk::Device;
 use ash::vk;
 use glam::{Mat4, Vec3};

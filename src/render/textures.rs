@@ -6,9 +6,11 @@
 //! [`TextureCache::prune`] lets go of those no material binds any more.
 
 use super::{LoadStats, RenderError};
-use crate::scene::convention::Probe;
-use crate::scene::texture::{dimensions, MapKind, TexelFormat, TextureData};
-use crate::scene::texture_set::{load_keys_counted, MapRole, TextureKey};
+use crate::formats::convention::Probe;
+use crate::formats::image::{dimensions, MapKind};
+use crate::formats::texture_set::{load_keys_counted, TextureKey};
+use crate::model::maps::MapRole;
+use crate::model::texture::{TexelFormat, TextureData};
 use crate::vk::image::require_features;
 use crate::vk::{Commands, Device, Image, ImageDesc, VkResult};
 use ash::vk;
@@ -22,7 +24,7 @@ pub struct GpuTexture {
     pub key: TextureKey,
     /// For a normal or height map from a file: its small convention probe, kept so that a
     /// material's normal and height maps can be checked against each other whichever was loaded
-    /// first (`scene::convention`).
+    /// first (`formats::convention`).
     pub probe: Option<Probe>,
 }
 

@@ -2,9 +2,9 @@
 //! `glsl/include/frame.glsl` and `glsl/include/material.glsl` (std140: every member here is a vec4,
 //! a mat4 or a run of four scalars, so `#[repr(C)]` matches).
 
-use crate::scene::light::{Light, LightKind, MAX_LIGHTS};
-use crate::scene::material::{Material, NormalY, TessMode};
-use crate::scene::Scene;
+use crate::model::light::{Light, LightKind, MAX_LIGHTS};
+use crate::model::material::{Material, NormalY, TessMode};
+use crate::model::Scene;
 use glam::{Mat4, Vec4};
 
 #[repr(C)]

@@ -184,7 +184,7 @@ impl Pipeline {
                 vk::PolygonMode::FILL
             })
             .cull_mode(desc.cull_mode)
-            // Counter-clockwise seen from outside, with the projection's y flip (see scene::camera).
+            // Counter-clockwise seen from outside, with the projection's y flip (see model::camera).
             .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
             .line_width(1.0);
         let multisample = vk::PipelineMultisampleStateCreateInfo::default()

@@ -4,8 +4,8 @@
 #![allow(dead_code)]
 
 use std::sync::Arc;
+use tmtechs::model::Scene;
 use tmtechs::render::headless::Headless;
-use tmtechs::scene::Scene;
 use tmtechs::vk::debug::MessageCounts;
 use tmtechs::vk::Device;
 
@@ -47,7 +47,7 @@ pub struct Frame {
 }
 
 /// Runs the `tmtechs` binary with `args` in the crate's folder (so `tests/...` paths work).
-/// Points the cone-map cache (`scene::cone_cache`) of this test process, and of the binaries it
+/// Points the cone-map cache (`surface::cone_cache`) of this test process, and of the binaries it
 /// runs, at a folder of its own, empty at the start: no test depends on (or fills) a user's cache.
 pub fn cold_cone_cache() {
     static ONCE: std::sync::Once = std::sync::Once::new();
@@ -56,7 +56,7 @@ pub fn cold_cone_cache() {
             .join("cone-cache")
             .join(std::process::id().to_string());
         let _ = std::fs::remove_dir_all(&dir);
-        std::env::set_var(tmtechs::scene::cone_cache::ENV, dir);
+        std::env::set_var(tmtechs::surface::cone_cache::ENV, dir);
     });
 }
 

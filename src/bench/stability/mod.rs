@@ -1,0 +1,856 @@
+//! The stability suite (`tmtechs stability`): named extreme cases, each drawn headless once, each
+//! with a verdict and the rule that gave it, so that anyone can see where a technique breaks.
+//!
+//! Cases are data: a technique, a view (degrees from the plane's normal) and `--set` assignments on
+//! the benchmark's scene. The full suite runs every technique at every view on every generated
+//! height field at the base height scale, then varies one factor at a time around a base case (POM
+//! on the bricks at 60 degrees); `--quick` keeps a representative subset that runs in seconds.
+
+pub mod inputs;
+
+use crate::bench::metrics::cost::{sample_cost, write_cost_map, SampleCost};
+use crate::bench::metrics::uv_errors;
+use crate::bench::report::outputs::write_error_map;
+use crate::bench::run::{default_scene, view_camera};
+use crate::bench::timing::stats::percentile_sorted;
+use crate::bench::truth::ground_truth::MeasuredPlane;
+use crate::formats::{overrides, shared_data, xml};
+use crate::model::generated_sets;
+use crate::model::Scene;
+use crate::permutation::Technique;
+use crate::render::headless::Headless;
+use crate::render::tess_budget;
+use crate::vk::debug::MessageCounts;
+use crate::vk::Device;
+use serde::Serialize;
+use std::path::Path;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Views of the full suite, degrees from the normal.
+pub const VIEWS_DEG: [f64; 6] = [0.0, 60.0, 85.0, 88.0, 89.0, 89.9];
+
+/// One case: what is drawn.
+#[derive(Clone, Debug, Serialize)]
+pub struct Case {
+    pub name: String,
+    pub technique: &'static str,
+    pub view_deg: f64,
+    /// `--set` assignments on the benchmark's scene (or on `scene`'s).
+    pub set: Vec<String>,
+    /// A scene file drawn instead of the benchmark's plane (the OBJ inputs of
+    /// `stability_inputs`), from its own camera: the view and the plane's base assignments do not
+    /// apply, nor does the oracle.
+    pub scene: Option<String>,
+    /// Every pixel made NaN by the renderer (`Renderer::inject_nan`): a case built to fail, for the
+    /// test that the verdicts can. No case of the suite sets it.
+    #[serde(skip)]
+    pub inject_nan: bool,
+    /// What the product cannot do in this case, if the suite knows it: the rule the case breaks
+    /// for that reason and the reason. Breaking that rule makes it a known limitation, not a
+    /// failure; breaking another, or passing, is reported as usual.
+    pub limitation: Option<Limitation>,
+}
+
+/// A case's known limitation ([`Case::limitation`]).
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Limitation {
+    pub rule: &'static str,
+    pub why: &'static str,
+}
+
+/// The cases the parallax family cannot draw, by label: it draws the relief on its polygon, and
+/// drawing it from inside its volume would need the volume's box as a proxy and searches that
+/// start at the eye (docs/stability.md).
+const LIMITATIONS: [(&str, Limitation); 2] = [
+    (
+        "eye on the polygon",
+        Limitation {
+            rule: "empty picture",
+            why: "seen edge-on the polygon covers no pixel, and the relief is drawn on it",
+        },
+    ),
+    (
+        "eye in the relief",
+        Limitation {
+            rule: "empty picture",
+            why: "seen from below the polygon is culled, and the relief is drawn on it",
+        },
+    ),
+];
+
+/// What a case measured, and its verdict.
+#[derive(Clone, Debug, Serialize)]
+pub struct CaseResult {
+    pub case: Case,
+    /// NaN and Inf components in the HDR colour.
+    pub hdr_nan: usize,
+    pub hdr_inf: usize,
+    /// Texture coordinates that are neither finite nor the "no surface" marker (NaN in both).
+    pub uv_bad: usize,
+    /// Pixels that show the surface.
+    pub covered: usize,
+    /// Texel error against the exact oracle (plane scenes): mean, p99, max.
+    pub error: Option<[f64; 3]>,
+    pub gpu_ms: Option<f64>,
+    /// GPU time over normal mapping's at the same view on the same height field (reported, not
+    /// judged: one frame's time on a shared CPU is too noisy for a rule).
+    pub cost_vs_normal: Option<f64>,
+    pub triangles: Option<u64>,
+    /// Height-map reads per covered pixel and the share of covered pixels whose loop stopped at
+    /// its cap (the cost counters), reported, not judged.
+    pub samples: Option<SampleCost>,
+    /// The tessellation triangle budget, where the case tessellates.
+    pub budget: Option<u64>,
+    /// Validation errors and warnings while the case ran.
+    pub validation_messages: u32,
+    pub wall_s: f64,
+    pub pass: bool,
+    /// The rule that failed the case, or "ok".
+    pub rule: String,
+    /// The case broke the rule of its known limitation ([`Case::limitation`]): not a failure.
+    pub known: bool,
+    /// A case that did not pass: its error map (where the oracle measures it) or its cost map,
+    /// relative to the output folder, beside its picture `images/NAME.png`.
+    pub map: Option<String>,
+}
+
+fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Case {
+    let mut set = set.to_vec();
+    match technique {
+        Technique::Displacement => set.insert(0, "model.shape=grid".into()),
+        Technique::Tessellation => {
+            set.splice(
+                0..0,
+                ["model.shape=grid".into(), "model.subdivisions=8".into()],
+            );
+        }
+        _ => {}
+    }
+    Case {
+        name,
+        technique: technique.name(),
+        view_deg,
+        set,
+        scene: None,
+        inject_nan: false,
+        limitation: None,
+    }
+}
+
+/// The height fields of the full product beyond the generated sets: a 1x1 map, the 16-bit ramp
+/// and a real set whose side is no power of two (490), as (label, assignments).
+fn extra_fields() -> Vec<(&'static str, Vec<String>)> {
+    let inputs = inputs::dir();
+    let cheese = shared_data::assets_dir().join("godot-cheese");
+    let file = |dir: &Path, name: &str| dir.join(name).display().to_string();
+    vec![
+        (
+            "1x1 map",
+            vec![
+                "material.textures=bricks".into(),
+                "material.texture_size=1".into(),
+            ],
+        ),
+        (
+            "16-bit ramp",
+            vec![format!("material.height={}", file(&inputs, inputs::RAMP16))],
+        ),
+        (
+            "490x490 real set",
+            vec![
+                format!(
+                    "material.colour={}",
+                    file(&cheese, "texture_cheese_albedo.png")
+                ),
+                format!(
+                    "material.normal={}",
+                    file(&cheese, "texture_cheese_normal.png")
+                ),
+                "material.normal_y=gl".into(),
+                format!(
+                    "material.height={}",
+                    file(&cheese, "texture_cheese_depth.png")
+                ),
+                "material.height_kind=depth".into(),
+            ],
+        ),
+    ]
+}
+
+/// The OBJ cases: each input model drawn by the techniques that read its tangent frames or
+/// normals in different ways.
+fn obj_cases(techniques: &[Technique]) -> Vec<Case> {
+    scene_cases(&inputs::OBJ_SCENES, techniques)
+}
+
+/// Every technique of `techniques` on each scene file of `scenes` (name, what it shows), all of
+/// `stability_inputs`.
+fn scene_cases(scenes: &[(&str, &str)], techniques: &[Technique]) -> Vec<Case> {
+    let mut all = Vec::new();
+    for &(file, what) in scenes {
+        for &t in techniques {
+            let mut c = case(format!("{} {what}", t.name()), t, 0.0, &[]);
+            c.set.clear();
+            c.scene = Some(inputs::dir().join(file).display().to_string());
+            all.push(c);
+        }
+    }
+    all
+}
+
+/// The cases of the full suite, or of the quick one.
+pub fn cases(quick: bool) -> Vec<Case> {
+    let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
+    let (views, fields): (&[f64], &[&str]) = match quick {
+        true => (&[0.0, 89.9], &["bricks"]),
+        false => (&VIEWS_DEG, &generated_sets::NAMES),
+    };
+    let mut fields: Vec<(&str, Vec<String>)> = fields
+        .iter()
+        .map(|f| (*f, vec![format!("material.textures={f}")]))
+        .collect();
+    if !quick {
+        fields.extend(extra_fields());
+    }
+    // Every technique, then maxmip's cell walk (maxmip_levels 1), a shader of its own (the
+    // `+cells` permutation), on every field at every view.
+    let shaders = Technique::ALL.iter().map(|&t| (t.name(), t, None)).chain([(
+        "maxmip cells",
+        Technique::MaxMip,
+        Some("material.maxmip_levels=1"),
+    )]);
+    let mut all = Vec::new();
+    for (label, t, extra) in shaders {
+        for (field, set) in &fields {
+            let set: Vec<String> = set.iter().cloned().chain(extra.map(String::from)).collect();
+            for &view in views {
+                all.push(case(format!("{label} {field} {view} deg"), t, view, &set));
+            }
+        }
+    }
+    // One factor at a time around POM on the bricks at 60 degrees.
+    let mut single: Vec<(&str, Technique, Vec<String>)> = vec![
+        (
+            "layers 1",
+            Technique::Pom,
+            s(&["material.min_layers=1", "material.max_layers=1"]),
+        ),
+        (
+            "layers 1024",
+            Technique::Pom,
+            s(&["material.max_layers=1024", "material.min_layers=1024"]),
+        ),
+        (
+            "tiling 1000, 2048 map",
+            Technique::Pom,
+            s(&["model.tiling=1000", "material.texture_size=2048"]),
+        ),
+        (
+            "tess. factor 64, most subdivisions",
+            Technique::Tessellation,
+            s(&[
+                "material.tess_factor=64",
+                "material.tess_mode=distance",
+                "model.subdivisions=2048",
+            ]),
+        ),
+    ];
+    if !quick {
+        for scale in ["0", "0.0001", "0.3", "1"] {
+            single.push((
+                "height scale",
+                Technique::Pom,
+                s(&[&format!("material.height_scale={scale}")]),
+            ));
+        }
+        for steps in ["0", "32"] {
+            single.push((
+                "binary steps",
+                Technique::Relief,
+                s(&[&format!("material.binary_steps={steps}")]),
+            ));
+        }
+        // Cone's floor at its ends: one step to the field's bottom, and steps of 1/1024 of the
+        // depth (with the most cone steps, so that the floor can bind).
+        for (layers, steps) in [("1", "16"), ("1024", "256")] {
+            single.push((
+                "cone layers",
+                Technique::Cone,
+                s(&[
+                    &format!("material.cone_layers={layers}"),
+                    &format!("material.cone_steps={steps}"),
+                ]),
+            ));
+        }
+        for (t, k) in [(Technique::Relief, "1000"), (Technique::Pom, "100")] {
+            single.push((
+                "tiling, 2048 map",
+                t,
+                s(&[&format!("model.tiling={k}"), "material.texture_size=2048"]),
+            ));
+        }
+        // Texture mapping at height 0: its error is the rasterizer's interpolation floor, which
+        // the tiling cases above are read beside (docs/techniques.md, "Precision at large
+        // tilings"). At the base height scale it would be the parallax texture mapping ignores.
+        single.push((
+            "tiling floor, 2048 map",
+            Technique::Texture,
+            s(&[
+                "model.tiling=1000",
+                "material.texture_size=2048",
+                "material.height_scale=0",
+            ]),
+        ));
+        single.push((
+            "tess. factor 1",
+            Technique::Tessellation,
+            s(&["material.tess_factor=1"]),
+        ));
+        single.push((
+            "8192 map, tiling 1000",
+            Technique::Pom,
+            s(&["model.tiling=1000", "material.texture_size=8192"]),
+        ));
+        single.push((
+            "16384-wide map",
+            Technique::Pom,
+            vec![format!(
+                "material.height={}",
+                inputs::dir().join(inputs::WIDE).display()
+            )],
+        ));
+        // The eye exactly on the polygon, looking down through it.
+        single.push((
+            "eye on the polygon",
+            Technique::Pom,
+            s(&["camera.eye=0,0,1", "camera.target=0,-1,0"]),
+        ));
+        // The eye inside the relief volume: below the polygon, above the floor (0.16 units down).
+        single.push((
+            "eye in the relief",
+            Technique::Pom,
+            s(&["camera.eye=0,-0.05,1", "camera.target=0,-0.06,0"]),
+        ));
+        single.push((
+            "point light on the surface",
+            Technique::Pom,
+            s(&["light0.kind=point", "light0.position=0,0,0"]),
+        ));
+        single.push((
+            "no attenuation",
+            Technique::Pom,
+            s(&[
+                "light0.kind=point",
+                "light0.position=0,1,0",
+                "light0.constant=0",
+                "light0.linear=0",
+                "light0.quadratic=0",
+            ]),
+        ));
+        single.push((
+            "spot inner = outer",
+            Technique::Pom,
+            s(&[
+                "light0.kind=spot",
+                "light0.position=0,1,0",
+                "light0.direction=0,-1,0",
+                "light0.inner=20",
+                "light0.outer=20",
+            ]),
+        ));
+        single.push(("shininess 0", Technique::Pom, s(&["material.shininess=0"])));
+        single.push((
+            "shininess 10000",
+            Technique::Pom,
+            s(&["material.shininess=10000"]),
+        ));
+    }
+    for (label, t, set) in single {
+        let name = format!("{} {label} ({})", t.name(), set.join(" "));
+        let mut c = case(name, t, 60.0, &set);
+        c.limitation = LIMITATIONS.iter().find(|l| l.0 == label).map(|l| l.1);
+        all.push(c);
+    }
+    all.extend(match quick {
+        true => obj_cases(&[Technique::Tessellation]),
+        false => obj_cases(&[
+            Technique::Normal,
+            Technique::Pom,
+            Technique::Relief,
+            Technique::MaxMip,
+            Technique::Displacement,
+            Technique::Tessellation,
+        ]),
+    });
+    // A sphere's rim: every grazing angle at once, on a curved surface. The cost against normal
+    // mapping is the figure to read: at the rim the parallax family's offsets reach many repeats,
+    // where the maps are read in the tile's frame (`SAMPLE_MAP` in glsl/surface.frag).
+    if !quick {
+        let family = Technique::COMPILED
+            .into_iter()
+            .filter(|t| t.is_parallax_family());
+        let family: Vec<Technique> = std::iter::once(Technique::Normal).chain(family).collect();
+        all.extend(scene_cases(&[inputs::SPHERE_SCENE], &family));
+    }
+    all
+}
+
+/// Every case's plane is 40 units across (20 repeats, the texel density of the benchmark's 2-unit
+/// plane), so that from 2 units away even a view at 89.9 degrees has the plane under the eye and
+/// fills part of the picture; a case's own assignments come after these.
+const BASE: [&str; 2] = ["model.scale=20,20,20", "model.tiling=20"];
+
+fn scene_of(case: &Case) -> Result<Scene, String> {
+    let technique = Technique::COMPILED
+        .into_iter()
+        .find(|t| t.name() == case.technique)
+        .ok_or_else(|| format!("no technique `{}`", case.technique))?;
+    let (mut scene, base): (Scene, &[&str]) = match &case.scene {
+        Some(path) => (
+            xml::load_scene(Path::new(path)).map_err(|e| format!("{}: {e}", case.name))?,
+            &[],
+        ),
+        None => {
+            let mut scene = default_scene();
+            // The view first, so that a case may place the camera itself.
+            scene.camera = view_camera(&scene.camera, case.view_deg);
+            (scene, &BASE)
+        }
+    };
+    scene.set_technique(technique);
+    let assignments = base
+        .iter()
+        .copied()
+        .chain(case.set.iter().map(String::as_str));
+    for a in assignments {
+        overrides::apply(&mut scene, a).map_err(|e| format!("{}: {a}: {e}", case.name))?;
+    }
+    Ok(scene)
+}
+
+/// Draws `case` once at `width` x `height` and judges it; a failing case's picture goes into
+/// `images` when given.
+pub fn run_case(
+    device: &Arc<Device>,
+    case: &Case,
+    width: u32,
+    height: u32,
+    images: Option<&Path>,
+) -> Result<CaseResult, String> {
+    let start = Instant::now();
+    let counts = device.instance.validation_counts();
+    let messages =
+        |c: &Option<Arc<MessageCounts>>| c.as_ref().map_or(0, |c| c.errors() + c.warnings());
+    let before = messages(&counts);
+    let scene = scene_of(case)?;
+    let mut headless =
+        Headless::new(device, &scene, width, height, true).map_err(|e| e.to_string())?;
+    headless.renderer.inject_nan(case.inject_nan);
+    // The second frame's time: the first pays for cold caches and lazily compiled shaders.
+    headless.render(&scene).map_err(|e| e.to_string())?;
+    let timings = headless.render(&scene).map_err(|e| e.to_string())?;
+    let hdr = headless.read_hdr().map_err(|e| e.to_string())?;
+    let measured = headless
+        .read_measure()
+        .map_err(|e| e.to_string())?
+        .unwrap_or_default();
+    let uv: Vec<[f32; 2]> = measured.iter().map(|m| m.uv).collect();
+    let budget = headless.renderer.tess_budget().map(|f| f.budget);
+    let bg = scene.settings.background;
+    let covered = hdr
+        .chunks_exact(4)
+        .filter(|p| (0..3).any(|c| (p[c] - bg[c]).abs() > 1e-3))
+        .count();
+    let uv_bad = uv.iter().filter(|p| is_bad_uv(p)).count();
+    let max_size = device.physical.limits.max_image_dimension2_d;
+    // Per pixel texel error and coverage mismatch, where the oracle measures the scene.
+    let per_pixel = MeasuredPlane::of_scene(&scene, max_size).ok().map(|plane| {
+        let exact = plane.exact(&scene.camera, width, height);
+        let (per_pixel, summary) = uv_errors(&uv, &exact, plane.texture_size);
+        let mismatch: Vec<bool> = exact
+            .iter()
+            .zip(&uv)
+            .map(|(e, m)| e.is_some() != m[0].is_finite())
+            .collect();
+        (per_pixel, mismatch, summary.texels)
+    });
+    let error = per_pixel.as_ref().map(|(per_pixel, _, texels)| {
+        let mut e: Vec<f64> = per_pixel.iter().copied().filter(|e| !e.is_nan()).collect();
+        e.sort_by(f64::total_cmp);
+        let p99 = if e.is_empty() {
+            0.0
+        } else {
+            percentile_sorted(&e, 0.99)
+        };
+        [texels.mean, p99, texels.max]
+    });
+    let mut result = CaseResult {
+        case: case.clone(),
+        hdr_nan: hdr.iter().filter(|v| v.is_nan()).count(),
+        hdr_inf: hdr.iter().filter(|v| v.is_infinite()).count(),
+        uv_bad,
+        covered,
+        error,
+        gpu_ms: timings.map(|t| t.scene_ms),
+        cost_vs_normal: None,
+        triangles: timings.and_then(|t| t.primitives),
+        samples: (!measured.is_empty()).then(|| sample_cost(&measured, width as usize)),
+        budget: budget.or(scene
+            .materials
+            .iter()
+            .any(|m| m.technique == Technique::Tessellation)
+            .then(|| u64::from(tess_budget::budget(&scene, device)))),
+        validation_messages: 0,
+        wall_s: 0.0,
+        pass: true,
+        rule: "ok".into(),
+        known: false,
+        map: None,
+    };
+    result.validation_messages = messages(&counts) - before;
+    judge(&mut result);
+    if let (false, Some(dir)) = (result.pass, images) {
+        let pixels = headless.read_output().map_err(|e| e.to_string())?;
+        let name = file_name(&case.name);
+        let path = dir.join(format!("{name}.png"));
+        image::save_buffer(&path, &pixels, width, height, image::ColorType::Rgba8)
+            .map_err(|e| format!("{}: {e}", path.display()))?;
+        // Beside it the error map where the oracle measures the case, else the cost map.
+        let out_dir = dir.parent().unwrap_or(dir);
+        result.map = Some(match &per_pixel {
+            Some((per_pixel, mismatch, _)) => {
+                let relative = format!("images/{name}-error.png");
+                let path = out_dir.join(&relative);
+                write_error_map(&path, per_pixel, mismatch, width, height)?;
+                relative
+            }
+            None => write_cost_map(out_dir, &name, &measured, width, height)?,
+        });
+    }
+    result.wall_s = start.elapsed().as_secs_f64();
+    Ok(result)
+}
+
+/// A texture coordinate that is neither finite nor the "no surface" marker (NaN in both).
+fn is_bad_uv(uv: &[f32; 2]) -> bool {
+    let finite = uv[0].is_finite() && uv[1].is_finite();
+    let no_surface = uv[0].is_nan() && uv[1].is_nan();
+    !(finite || no_surface)
+}
+
+/// Gives `r` its verdict: the rule it breaks (or "ok"), and whether that is its known limitation.
+fn judge(r: &mut CaseResult) {
+    r.rule = verdict(r).unwrap_or("ok").into();
+    r.pass = r.rule == "ok";
+    r.known = r.case.limitation.is_some_and(|l| l.rule == r.rule);
+}
+
+/// The first rule `r` breaks, by name (docs/stability.md explains each).
+pub fn verdict(r: &CaseResult) -> Option<&'static str> {
+    if r.validation_messages > 0 {
+        Some("validation messages")
+    } else if r.hdr_nan + r.hdr_inf + r.uv_bad > 0 {
+        Some("NaN or Inf pixels")
+    } else if r.covered == 0 {
+        Some("empty picture")
+    } else if r.error.is_some_and(|e| e.iter().any(|v| !v.is_finite())) {
+        Some("error not finite")
+    } else if matches!((r.triangles, r.budget), (Some(t), Some(b)) if t > b) {
+        Some("frame over budget")
+    } else {
+        None
+    }
+}
+
+/// Whether `r` counts as failing: it broke a rule, and not as its known limitation says.
+pub fn fails(r: &CaseResult) -> bool {
+    !r.pass && !r.known
+}
+
+/// The results as one markdown table, failing cases first, then the known limitations.
+pub fn table(results: &[CaseResult]) -> String {
+    let mut sorted: Vec<&CaseResult> = results.iter().collect();
+    sorted.sort_by_key(|r| (r.pass, r.known));
+    let mut md = String::from(
+        "| case | verdict | NaN/Inf (HDR, uv) | texel error mean / p99 / max | samples/px mean / max | loop caps | GPU ms | x normal | triangles | wall s |\n\
+         |---|---|---|---|---|---|---|---|---|---|\n",
+    );
+    for r in sorted {
+        let error = r
+            .error
+            .map(|e| format!("{:.3} / {:.3} / {:.3}", e[0], e[1], e[2]))
+            .unwrap_or_else(|| "-".into());
+        let opt = |v: Option<String>| v.unwrap_or_else(|| "-".into());
+        let name = match r.pass {
+            true => r.case.name.clone(),
+            false => format!(
+                "{} ![](images/{}.png){}",
+                r.case.name,
+                file_name(&r.case.name),
+                r.map
+                    .as_ref()
+                    .map_or(String::new(), |m| format!(" ![]({m})"))
+            ),
+        };
+        let (samples, caps) = match r.samples {
+            Some(c) => (
+                format!("{:.1} / {:.0}", c.mean, c.max),
+                format!("{:.2}%", 100.0 * c.cap_hits),
+            ),
+            None => ("-".into(), "-".into()),
+        };
+        md += &format!(
+            "| {name} | {} | {}, {} | {error} | {samples} | {caps} | {} | {} | {} | {:.2} |\n",
+            match (r.pass, r.case.limitation.filter(|_| r.known)) {
+                (true, _) => "pass".into(),
+                (false, Some(l)) => format!("known limitation: {} ({})", r.rule, l.why),
+                (false, None) => format!("**fail: {}**", r.rule),
+            },
+            r.hdr_nan + r.hdr_inf,
+            r.uv_bad,
+            opt(r.gpu_ms.map(|m| format!("{m:.2}"))),
+            opt(r.cost_vs_normal.map(|c| format!("{c:.1}"))),
+            opt(r.triangles.map(|t| t.to_string())),
+            r.wall_s
+        );
+    }
+    md
+}
+
+/// The height field a case draws: its assignments that pick maps (the bricks when it has none),
+/// and its scene file if it has one.
+fn field_of(case: &Case) -> String {
+    let maps: Vec<&str> = case
+        .set
+        .iter()
+        .filter(|a| {
+            ["textures=", "texture_size=", "height="]
+                .iter()
+                .any(|k| a.starts_with(&format!("material.{k}")))
+        })
+        .map(String::as_str)
+        .collect();
+    match (&case.scene, maps.is_empty()) {
+        (Some(scene), _) => scene.clone(),
+        (None, true) => "material.textures=bricks".into(),
+        (None, false) => maps.join(" "),
+    }
+}
+
+/// Fills `cost_vs_normal`: each case's GPU time over that of normal mapping at its view and field.
+fn relate_costs(results: &mut [CaseResult]) {
+    let baselines: Vec<(f64, String, f64)> = results
+        .iter()
+        .filter(|r| r.case.technique == Technique::Normal.name())
+        .filter_map(|r| Some((r.case.view_deg, field_of(&r.case), r.gpu_ms?)))
+        .collect();
+    for r in results.iter_mut() {
+        let base = baselines
+            .iter()
+            .find(|(view, field, _)| *view == r.case.view_deg && *field == field_of(&r.case));
+        r.cost_vs_normal = match (r.gpu_ms, base) {
+            (Some(ms), Some((_, _, base))) if *base > 0.0 => Some(ms / base),
+            _ => None,
+        };
+    }
+}
+
+/// A case's name as a file name: letters, digits and dashes.
+fn file_name(name: &str) -> String {
+    let mut out = String::new();
+    for c in name.chars() {
+        match c.is_ascii_alphanumeric() {
+            true => out.push(c),
+            false if !out.ends_with('-') => out.push('-'),
+            false => {}
+        }
+    }
+    out.trim_end_matches('-').to_string()
+}
+
+/// Runs every case of the suite (`quick`: the subset) at `width` x `height`, with a progress line
+/// per case on stderr, and writes `stability.json`, `stability.md` and the failing cases' pictures
+/// (`images/`) into `out_dir`.
+pub fn run(
+    device: &Arc<Device>,
+    quick: bool,
+    width: u32,
+    height: u32,
+    out_dir: &Path,
+) -> Result<Vec<CaseResult>, String> {
+    let images = out_dir.join("images");
+    std::fs::create_dir_all(&images).map_err(|e| format!("{}: {e}", images.display()))?;
+    inputs::write()?;
+    let all = cases(quick);
+    let mut results = Vec::new();
+    for (i, case) in all.iter().enumerate() {
+        let r = run_case(device, case, width, height, Some(&images))?;
+        eprintln!(
+            "[{}/{}] {}: {}",
+            i + 1,
+            all.len(),
+            case.name,
+            if r.pass {
+                "pass"
+            } else if r.known {
+                "known limitation"
+            } else {
+                &r.rule
+            }
+        );
+        results.push(r);
+    }
+    relate_costs(&mut results);
+    let write = |name: &str, text: String| {
+        let path = out_dir.join(name);
+        std::fs::write(&path, text).map_err(|e| format!("{}: {e}", path.display()))
+    };
+    let driver = format!(
+        "{} ({})",
+        device.physical.driver_name, device.physical.driver_info
+    );
+    let json = serde_json::json!({
+        "device": device.physical.name,
+        "driver": driver,
+        "commit": crate::provenance::commit(),
+        "command": crate::provenance::command_line(),
+        "date": crate::provenance::date_utc(),
+        "size": [width, height],
+        "quick": quick,
+        "cases": results,
+    });
+    write(
+        "stability.json",
+        serde_json::to_string_pretty(&json).map_err(|e| e.to_string())?,
+    )?;
+    let md = format!(
+        "# Stability suite\n\n{}\n\nDevice: {}, {width}x{height}{}.\n\n{}\n{}\n",
+        crate::provenance::stamp(&device.physical.name, &driver),
+        device.physical.name,
+        if quick { ", quick" } else { "" },
+        summary(&results),
+        table(&results)
+    );
+    write("stability.md", md)?;
+    Ok(results)
+}
+
+/// One line: how many cases passed, and which failed.
+pub fn summary(results: &[CaseResult]) -> String {
+    let names = |keep: fn(&CaseResult) -> bool| -> Vec<&str> {
+        results
+            .iter()
+            .filter(|r| keep(r))
+            .map(|r| r.case.name.as_str())
+            .collect()
+    };
+    let failed = names(fails);
+    let known = names(|r| r.known);
+    let mut line = match failed.is_empty() {
+        true => format!("stability: no case of {} fails", results.len()),
+        false => format!(
+            "stability: {} of {} cases fail: {}",
+            failed.len(),
+            results.len(),
+            failed.join("; ")
+        ),
+    };
+    if !known.is_empty() {
+        line += &format!(
+            "; {} known limitations (docs/stability.md): {}",
+            known.len(),
+            known.join("; ")
+        );
+    }
+    line
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn result(change: impl Fn(&mut CaseResult)) -> CaseResult {
+        let mut r = CaseResult {
+            case: cases(true)[0].clone(),
+            hdr_nan: 0,
+            hdr_inf: 0,
+            uv_bad: 0,
+            covered: 100,
+            error: Some([0.1, 0.5, 2.0]),
+            gpu_ms: Some(1.0),
+            cost_vs_normal: None,
+            triangles: Some(2),
+            samples: None,
+            budget: None,
+            validation_messages: 0,
+            wall_s: 0.1,
+            pass: true,
+            rule: "ok".into(),
+            known: false,
+            map: None,
+        };
+        change(&mut r);
+        r
+    }
+
+    #[test]
+    fn each_rule_can_fail_a_case() {
+        assert_eq!(verdict(&result(|_| {})), None);
+        assert_eq!(
+            verdict(&result(|r| r.validation_messages = 1)),
+            Some("validation messages")
+        );
+        assert_eq!(
+            verdict(&result(|r| r.hdr_nan = 1)),
+            Some("NaN or Inf pixels")
+        );
+        assert_eq!(
+            verdict(&result(|r| r.uv_bad = 3)),
+            Some("NaN or Inf pixels")
+        );
+        assert_eq!(verdict(&result(|r| r.covered = 0)), Some("empty picture"));
+        assert_eq!(
+            verdict(&result(|r| r.error = Some([f64::NAN; 3]))),
+            Some("error not finite")
+        );
+        assert_eq!(
+            verdict(&result(|r| (r.triangles, r.budget) = (Some(10), Some(5)))),
+            Some("frame over budget")
+        );
+    }
+
+    #[test]
+    fn a_known_limitation_is_not_a_failure_unless_another_rule_breaks() {
+        let limited = |change: fn(&mut CaseResult)| {
+            let mut r = result(|r| {
+                r.case.limitation = Some(LIMITATIONS[0].1);
+            });
+            change(&mut r);
+            judge(&mut r);
+            r
+        };
+        let empty = limited(|r| r.covered = 0);
+        assert!(!empty.pass && empty.known && !fails(&empty));
+        let nan = limited(|r| (r.covered, r.hdr_nan) = (0, 1));
+        assert!(!nan.known && fails(&nan), "{}", nan.rule);
+        let drawn = limited(|_| {});
+        assert!(drawn.pass && !drawn.known && !fails(&drawn));
+        // The suite's own cases carry them.
+        let names: Vec<String> = cases(false)
+            .into_iter()
+            .filter(|c| c.limitation.is_some())
+            .map(|c| c.name)
+            .collect();
+        assert_eq!(names.len(), 2, "{names:?}");
+        assert!(summary(&[empty]).contains("no case of 1 fails; 1 known limitations"));
+    }
+
+    #[test]
+    fn every_case_reads_as_a_scene() {
+        inputs::write().unwrap();
+        for c in cases(false) {
+            scene_of(&c).unwrap_or_else(|e| panic!("{e}"));
+        }
+    }
+}

@@ -1,0 +1,781 @@
+//! glTF 2.0 models (`.gltf` with its buffers and images, or `.glb`), loaded with the `gltf` crate
+//! into the same [`ObjScene`] an OBJ file becomes, so that scene files place, refine
+//! (`FILE/MATERIAL`, `FILE/*`) and draw both alike.
+//!
+//! What this module adds on top of the crate:
+//! - the default scene's node hierarchy flattened: each primitive's vertices are moved into the
+//!   model's space by the product of its nodes' transforms (normals by the inverse transpose, and the
+//!   winding flipped under a mirroring transform);
+//! - every triangle primitive with positions, normals (generated where absent), UV set 0, and
+//!   tangents from the file or, where absent, from MikkTSpace (`bevy_mikktspace`), as glTF
+//!   requires; indices of every width;
+//! - materials mapped onto the project's Phong materials (the rule is on [`material_of`]);
+//! - checks before anything is read: unknown required extensions, buffers that are missing or
+//!   shorter than they claim, accessors outside their buffer views, indices out of range. Each error
+//!   names the file and the JSON path or accessor; nothing here panics on malformed input (the
+//!   crate's readers are only given accessors checked to fit, and a catch-all guards the rest).
+//!
+//! Conventions: glTF texture coordinates have (0,0) at the top-left of the image, as Vulkan's do,
+//! so UVs are kept as they are. glTF defines the bitangent as `cross(N, T) * w` pointing up the
+//! image (its normal maps are green-up, GL convention); ours points down (+v, docs/architecture.md,
+//! section 5), so a file's tangent `w` is negated. MikkTSpace run on our UVs gives our convention
+//! directly.
+
+use crate::geometry::tangents::{generate_normals, generate_tangents};
+use crate::model::imported::{LoadStats, ObjMaterial, ObjMesh, ObjScene};
+use crate::model::mesh::{Mesh, Vertex};
+use crate::model::uv_transform::UvTransform;
+use glam::{Mat3, Mat4, Vec3};
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The extensions a file may require: the ones this loader reads.
+pub const SUPPORTED_EXTENSIONS: [&str; 2] =
+    ["KHR_texture_transform", "KHR_materials_emissive_strength"];
+
+/// The largest buffer a file may name (bytes): a length field beyond it is an error, not an
+/// allocation.
+pub const MAX_BUFFER_BYTES: u64 = 1 << 31;
+
+/// Why a glTF file could not be loaded. Every message names the file.
+#[derive(Debug, thiserror::Error)]
+#[error("{}: {message}", path.display())]
+pub struct GltfError {
+    pub path: PathBuf,
+    pub message: String,
+}
+
+/// Loads `path` (`.gltf` or `.glb`) with the buffers and images it names (relative to its folder).
+pub fn load_gltf(path: &Path) -> Result<ObjScene, GltfError> {
+    let fail = |message: String| GltfError {
+        path: path.to_path_buf(),
+        message,
+    };
+    let start = Instant::now();
+    let bytes = std::fs::read(path).map_err(|e| fail(format!("cannot read: {e}")))?;
+    let caught = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| load_bytes(path, bytes)));
+    let (mut scene, mut tangent_seconds) = match caught {
+        Ok(result) => result.map_err(fail)?,
+        Err(_) => return Err(fail("the glTF reader failed on malformed data".into())),
+    };
+    let total = start.elapsed().as_secs_f64();
+    tangent_seconds = tangent_seconds.min(total);
+    scene.stats.parse_seconds = total - tangent_seconds;
+    scene.stats.tangent_seconds = tangent_seconds;
+    Ok(scene)
+}
+
+/// The whole load after reading the file; returns the scene and the seconds spent on tangents.
+fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
+    let base = path.parent().unwrap_or(Path::new("."));
+    check_glb_header(&bytes)?;
+    check_primitive_accessors(&bytes)?;
+    let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| describe(&e))?;
+    let document = gltf.document;
+    let unknown: Vec<&str> = document
+        .extensions_required()
+        .filter(|e| !SUPPORTED_EXTENSIONS.contains(e))
+        .collect();
+    if !unknown.is_empty() {
+        return Err(format!(
+            "extensionsRequired: {} not supported (supported: {})",
+            unknown.join(", "),
+            SUPPORTED_EXTENSIONS.join(", ")
+        ));
+    }
+    check_buffer_files(&document, base)?;
+    let buffers =
+        gltf::import_buffers(&document, Some(base), gltf.blob).map_err(|e| describe(&e))?;
+    let data: Vec<&[u8]> = buffers.iter().map(|b| &b.0[..]).collect();
+    let mut warnings = Vec::new();
+    let images = ImageFiles::new(&document, base, &data, &mut warnings);
+    let mut materials: Vec<ObjMaterial> = document
+        .materials()
+        .map(|m| material_of(&m, &images, &mut warnings))
+        .collect();
+    // Primitives without a material use glTF's default material (white, metallic 1, roughness 1).
+    let default_material = materials.len();
+    materials.push(ObjMaterial {
+        name: "default".into(),
+        shininess: 1.0,
+        ..ObjMaterial::default()
+    });
+
+    let mut tangent_seconds = 0.0;
+    let mut meshes = Vec::new();
+    let roots: Vec<gltf::Node> = match document.default_scene().or(document.scenes().next()) {
+        Some(scene) => scene.nodes().collect(),
+        None => document.nodes().collect(),
+    };
+    let mut stack: Vec<(gltf::Node, Mat4, usize)> =
+        roots.into_iter().map(|n| (n, Mat4::IDENTITY, 0)).collect();
+    while let Some((node, parent, depth)) = stack.pop() {
+        if depth > 256 {
+            return Err(format!(
+                "nodes[{}]: the node hierarchy is deeper than 256 (a cycle?)",
+                node.index()
+            ));
+        }
+        let transform = parent * Mat4::from_cols_array_2d(&node.transform().matrix());
+        if !transform.is_finite() {
+            return Err(format!(
+                "nodes[{}]: the transform is not finite",
+                node.index()
+            ));
+        }
+        if let Some(mesh) = node.mesh() {
+            for primitive in mesh.primitives() {
+                let at = format!("meshes[{}].primitives[{}]", mesh.index(), primitive.index());
+                let material = primitive.material().index().unwrap_or(default_material);
+                let uv_transform = materials.get(material).and_then(|m| m.uv_transform);
+                let (mesh_data, seconds) =
+                    primitive_mesh(&primitive, &data, transform, uv_transform, &at)?;
+                tangent_seconds += seconds;
+                let name = match (mesh.name(), node.name()) {
+                    (Some(m), _) => format!("{m}/{}", primitive.index()),
+                    (None, Some(n)) => format!("{n}/{}", primitive.index()),
+                    (None, None) => at.clone(),
+                };
+                meshes.push(ObjMesh {
+                    mesh: mesh_data,
+                    material: Some(material),
+                    name,
+                });
+            }
+        }
+        stack.extend(node.children().map(|c| (c, transform, depth + 1)));
+    }
+    if meshes.iter().all(|m| m.mesh.indices.is_empty()) {
+        return Err("no triangles in the default scene".into());
+    }
+    if !meshes.iter().any(|m| m.material == Some(default_material)) {
+        materials.pop();
+    }
+    let mut seen = std::collections::HashSet::new();
+    warnings.retain(|w| seen.insert(w.clone()));
+    for w in &mut warnings {
+        *w = format!("{}: {w}", path.display());
+    }
+    let stats = LoadStats {
+        parse_seconds: 0.0,
+        tangent_seconds: 0.0,
+        triangles: meshes.iter().map(|m| m.mesh.triangle_count()).sum(),
+        vertices: meshes.iter().map(|m| m.mesh.vertices.len()).sum(),
+    };
+    Ok((
+        ObjScene {
+            bounds: crate::formats::obj::bounds(&meshes),
+            meshes,
+            materials,
+            warnings,
+            stats,
+        },
+        tangent_seconds,
+    ))
+}
+
+/// The little-endian 32-bit word at byte `at` of a binary glTF, if the file is that long.
+fn le_word(bytes: &[u8], at: usize) -> Option<usize> {
+    bytes
+        .get(at..at.checked_add(4)?)
+        .map(|b| u32::from_le_bytes([b[0], b[1], b[2], b[3]]) as usize)
+}
+
+/// A binary glTF's 12-byte header, checked against the file so that a truncated file or a wrong
+/// length field gets a message that says so (the crate says "could not completely read").
+fn check_glb_header(bytes: &[u8]) -> Result<(), String> {
+    if !bytes.starts_with(b"glTF") {
+        return Ok(());
+    }
+    let (Some(version), Some(length)) = (le_word(bytes, 4), le_word(bytes, 8)) else {
+        return Err(format!(
+            "a GLB header needs 12 bytes, the file has {}",
+            bytes.len()
+        ));
+    };
+    if version != 2 {
+        return Err(format!("GLB version {version} (only 2 is glTF 2.0)"));
+    }
+    if length != bytes.len() {
+        return Err(format!(
+            "the GLB header's length is {length} bytes, the file has {} (truncated or corrupt)",
+            bytes.len()
+        ));
+    }
+    Ok(())
+}
+
+/// Checks that every accessor a primitive names exists, before the crate validates the file: its
+/// validation indexes the POSITION accessor without checking (gltf-json 1.4.1, `mesh.rs`), so a
+/// file naming a missing one panicked (found by the `gltf` fuzz target). JSON the crate cannot
+/// parse is left for its own message.
+fn check_primitive_accessors(bytes: &[u8]) -> Result<(), String> {
+    let json = if bytes.starts_with(b"glTF") {
+        match (le_word(bytes, 12), bytes.get(16..20)) {
+            (Some(len), Some(b"JSON")) => bytes.get(20..20usize.saturating_add(len)).unwrap_or(&[]),
+            _ => return Ok(()),
+        }
+    } else {
+        bytes
+    };
+    // Lossy: the crate accepts invalid UTF-8 inside strings (a key it then ignores), so must this.
+    let Ok(root) = serde_json::from_str::<serde_json::Value>(&String::from_utf8_lossy(json)) else {
+        return Ok(());
+    };
+    let count = root["accessors"].as_array().map_or(0, Vec::len);
+    let meshes = root["meshes"].as_array().map(Vec::as_slice).unwrap_or(&[]);
+    for (m, mesh) in meshes.iter().enumerate() {
+        let primitives = mesh["primitives"]
+            .as_array()
+            .map(Vec::as_slice)
+            .unwrap_or(&[]);
+        for (p, primitive) in primitives.iter().enumerate() {
+            let at = format!("meshes[{m}].primitives[{p}]");
+            let mut named: Vec<(String, &serde_json::Value)> = Vec::new();
+            if let Some(attributes) = primitive["attributes"].as_object() {
+                named.extend(
+                    attributes
+                        .iter()
+                        .map(|(k, v)| (format!("attributes[\"{k}\"]"), v)),
+                );
+            }
+            if !primitive["indices"].is_null() {
+                named.push(("indices".into(), &primitive["indices"]));
+            }
+            for (what, index) in named {
+                let Some(index) = index.as_u64() else {
+                    return Err(format!("{at}.{what}: not an accessor index"));
+                };
+                if index as usize >= count {
+                    return Err(format!(
+                        "{at}.{what}: accessor {index} does not exist ({count} accessors)"
+                    ));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// The crate's error, with the JSON paths of validation errors.
+fn describe(e: &gltf::Error) -> String {
+    match e {
+        gltf::Error::Validation(errors) => errors
+            .iter()
+            .map(|(path, error)| format!("{path}: {error}"))
+            .collect::<Vec<_>>()
+            .join("; "),
+        other => other.to_string(),
+    }
+}
+
+/// Checks every external buffer file before the crate reads it: it exists, is a plain file, and is
+/// as long as the buffer claims, which is below [`MAX_BUFFER_BYTES`].
+fn check_buffer_files(document: &gltf::Document, base: &Path) -> Result<(), String> {
+    for buffer in document.buffers() {
+        let at = format!("buffers[{}]", buffer.index());
+        if buffer.length() as u64 > MAX_BUFFER_BYTES {
+            return Err(format!(
+                "{at}: byteLength {} is above the limit of {MAX_BUFFER_BYTES} bytes",
+                buffer.length()
+            ));
+        }
+        if let gltf::buffer::Source::Uri(uri) = buffer.source() {
+            if uri.starts_with("data:") {
+                continue;
+            }
+            let file = base.join(decode_uri(uri));
+            let meta = std::fs::metadata(&file)
+                .map_err(|e| format!("{at}: uri \"{uri}\": {}: {e}", file.display()))?;
+            if !meta.is_file() {
+                return Err(format!(
+                    "{at}: uri \"{uri}\": {} is not a file",
+                    file.display()
+                ));
+            }
+            if meta.len() < buffer.length() as u64 {
+                return Err(format!(
+                    "{at}: uri \"{uri}\" holds {} bytes, byteLength says {}",
+                    meta.len(),
+                    buffer.length()
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A URI's path with `%XX` escapes decoded (glTF URIs are percent-encoded).
+fn decode_uri(uri: &str) -> String {
+    let bytes = uri.as_bytes();
+    let mut out = Vec::with_capacity(bytes.len());
+    let mut i = 0;
+    while i < bytes.len() {
+        let hex = |b: u8| (b as char).to_digit(16);
+        if bytes[i] == b'%' && i + 2 < bytes.len() {
+            if let (Some(h), Some(l)) = (hex(bytes[i + 1]), hex(bytes[i + 2])) {
+                out.push((h * 16 + l) as u8);
+                i += 3;
+                continue;
+            }
+        }
+        out.push(bytes[i]);
+        i += 1;
+    }
+    String::from_utf8_lossy(&out).into_owned()
+}
+
+/// Where each image of the file is on disk: its URI's file, or for an image embedded in a buffer
+/// view (as `.glb` files have them), a copy written once to a cache folder named by its content,
+/// so the texture loader reads every image by path.
+struct ImageFiles {
+    paths: Vec<Option<PathBuf>>,
+}
+
+impl ImageFiles {
+    fn new(
+        document: &gltf::Document,
+        base: &Path,
+        buffers: &[&[u8]],
+        warnings: &mut Vec<String>,
+    ) -> ImageFiles {
+        let paths = document
+            .images()
+            .map(|image| {
+                let at = format!("images[{}]", image.index());
+                match image.source() {
+                    gltf::image::Source::Uri { uri, .. } if uri.starts_with("data:") => {
+                        warnings.push(format!(
+                            "{at}: data: URI images are not read; the map is neutral"
+                        ));
+                        None
+                    }
+                    gltf::image::Source::Uri { uri, .. } => {
+                        let file = base.join(decode_uri(uri));
+                        if file.is_file() {
+                            Some(file)
+                        } else {
+                            warnings.push(format!(
+                                "{at}: `{}` not found; the map is neutral",
+                                file.display()
+                            ));
+                            None
+                        }
+                    }
+                    gltf::image::Source::View { view, mime_type } => {
+                        let bytes = view_bytes(&view, buffers);
+                        match bytes.and_then(|b| cache_image(b, mime_type)) {
+                            Some(file) => Some(file),
+                            None => {
+                                warnings.push(format!(
+                                    "{at}: the embedded image could not be read; the map is neutral"
+                                ));
+                                None
+                            }
+                        }
+                    }
+                }
+            })
+            .collect();
+        ImageFiles { paths }
+    }
+
+    fn of(&self, texture: &gltf::Texture) -> Option<PathBuf> {
+        self.paths.get(texture.source().index()).cloned().flatten()
+    }
+}
+
+/// The bytes of a buffer view, if it lies inside its buffer.
+fn view_bytes<'a>(view: &gltf::buffer::View, buffers: &[&'a [u8]]) -> Option<&'a [u8]> {
+    let buffer = buffers.get(view.buffer().index())?;
+    buffer.get(view.offset()..view.offset().checked_add(view.length())?)
+}
+
+/// Writes an embedded image to `$TMPDIR/tmtechs-gltf-images/HASH.EXT` (once per content).
+fn cache_image(bytes: &[u8], mime_type: &str) -> Option<PathBuf> {
+    use std::hash::{Hash, Hasher};
+    let ext = match mime_type {
+        "image/png" => "png",
+        "image/jpeg" => "jpg",
+        _ => return None,
+    };
+    let mut hasher = std::collections::hash_map::DefaultHasher::new();
+    bytes.hash(&mut hasher);
+    let dir = std::env::temp_dir().join("tmtechs-gltf-images");
+    std::fs::create_dir_all(&dir).ok()?;
+    let file = dir.join(format!("{:016x}-{}.{ext}", hasher.finish(), bytes.len()));
+    if !file.is_file() {
+        let part = file.with_extension(format!("{ext}.part{}", std::process::id()));
+        std::fs::write(&part, bytes).ok()?;
+        std::fs::rename(&part, &file).ok()?;
+    }
+    Some(file)
+}
+
+/// The Phong material that stands for a glTF material. The rule:
+/// - base colour: `baseColorFactor.rgb` times the base colour texture (sRGB);
+/// - normal: the normal texture (green up: `normal_y = gl`), its `scale` kept as `normal_scale`;
+/// - occlusion: the occlusion texture (its red channel) as the AO map, `strength` as `ao_strength`;
+/// - metallic-roughness: the Phong exponent from the roughness factor `r` by the usual
+///   Blinn-Phong/microfacet correspondence `shininess = 2 / a^2 - 2` with `a = r^2` (clamped to
+///   [1, 10000]); metalness and the metallic-roughness texture are not used (Phong has no metals);
+/// - alpha: MASK turns on the alpha test (the shader cuts at 0.5: another cutoff is a warning);
+///   BLEND is drawn as MASK with a warning, until blending exists; double-sided is kept;
+/// - `KHR_texture_transform` on the base colour texture is baked into the UVs of the primitives
+///   that use the material, so every map of the material shares it (the crate exposes the
+///   extension on base colour textures only);
+/// - emission (`KHR_materials_emissive_strength` included) is not drawn.
+fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<String>) -> ObjMaterial {
+    let name = m
+        .name()
+        .map(str::to_string)
+        .unwrap_or_else(|| format!("material{}", m.index().unwrap_or(0)));
+    let pbr = m.pbr_metallic_roughness();
+    let [r, g, b, _] = pbr.base_color_factor();
+    let colour = pbr.base_color_texture();
+    let uv_transform = transform_of(colour.as_ref().and_then(|t| t.texture_transform()));
+    let normal = m.normal_texture();
+    let occlusion = m.occlusion_texture();
+    let roughness = pbr.roughness_factor().clamp(0.0, 1.0);
+    let a = (roughness * roughness).max(1e-3);
+    let shininess = (2.0 / (a * a) - 2.0).clamp(1.0, 10000.0);
+    let (alpha_test, cutoff) = match m.alpha_mode() {
+        gltf::material::AlphaMode::Opaque => (false, None),
+        gltf::material::AlphaMode::Mask => (true, m.alpha_cutoff()),
+        gltf::material::AlphaMode::Blend => {
+            warnings.push(format!(
+                "material {name}: alphaMode BLEND is drawn as MASK (blending is not implemented)"
+            ));
+            (true, None)
+        }
+    };
+    if let Some(c) = cutoff.filter(|c| (c - 0.5).abs() > 1e-6) {
+        warnings.push(format!(
+            "material {name}: alphaCutoff {c} is drawn as 0.5 (the alpha test's fixed cut)"
+        ));
+    }
+    let colour_map = colour.as_ref().and_then(|t| images.of(&t.texture()));
+    ObjMaterial {
+        name,
+        colour_map: colour_map.clone(),
+        normal_map: normal.as_ref().and_then(|n| images.of(&n.texture())),
+        height_map: None,
+        specular_map: None,
+        // The colour map's own alpha is the mask (`to_material` reads it from there).
+        alpha_map: if alpha_test { colour_map } else { None },
+        ao_map: occlusion.as_ref().and_then(|o| images.of(&o.texture())),
+        ao_strength: occlusion
+            .as_ref()
+            .map_or(1.0, |o| o.strength().clamp(0.0, 1.0)),
+        normal_scale: normal.as_ref().map_or(1.0, |n| n.scale()),
+        double_sided: m.double_sided(),
+        alpha_test,
+        diffuse: [r, g, b],
+        specular: [0.0; 3],
+        shininess,
+        uv_transform,
+    }
+}
+
+/// A texture's `KHR_texture_transform`, if it has one.
+fn transform_of(t: Option<gltf::texture::TextureTransform>) -> Option<UvTransform> {
+    t.map(|t| UvTransform {
+        offset: t.offset(),
+        rotation: t.rotation(),
+        scale: t.scale(),
+    })
+}
+
+/// One triangle primitive as a mesh in the model's space, and the seconds its tangents took.
+fn primitive_mesh(
+    primitive: &gltf::Primitive,
+    buffers: &[&[u8]],
+    transform: Mat4,
+    uv_transform: Option<UvTransform>,
+    at: &str,
+) -> Result<(Mesh, f64), String> {
+    if primitive.mode() != gltf::mesh::Mode::Triangles {
+        return Err(format!(
+            "{at}: mode {:?} is not supported (triangles only)",
+            primitive.mode()
+        ));
+    }
+    for (semantic, accessor) in primitive.attributes() {
+        let name = format!("{at}.attributes[\"{}\"]", semantic.to_string());
+        check_accessor(&accessor, buffers, &name)?;
+        check_type(&semantic, &accessor, &name)?;
+    }
+    if let Some(indices) = primitive.indices() {
+        let name = format!("{at}.indices");
+        check_accessor(&indices, buffers, &name)?;
+        use gltf::accessor::{DataType::*, Dimensions};
+        if indices.dimensions() != Dimensions::Scalar
+            || !matches!(indices.data_type(), U8 | U16 | U32)
+        {
+            return Err(format!(
+                "{name} (accessors[{}]): indices must be SCALAR unsigned bytes, shorts or ints, not {:?} {:?}",
+                indices.index(),
+                indices.dimensions(),
+                indices.data_type()
+            ));
+        }
+    }
+    let reader = primitive.reader(|b| buffers.get(b.index()).copied());
+    let positions: Vec<[f32; 3]> = reader
+        .read_positions()
+        .ok_or_else(|| format!("{at}: no POSITION attribute"))?
+        .collect();
+    let count = positions.len();
+    let normals: Option<Vec<[f32; 3]>> = reader.read_normals().map(|n| n.collect());
+    let uvs: Option<Vec<[f32; 2]>> = reader.read_tex_coords(0).map(|t| t.into_f32().collect());
+    let tangents: Option<Vec<[f32; 4]>> = reader.read_tangents().map(|t| t.collect());
+    for (what, n) in [
+        ("NORMAL", normals.as_ref().map(Vec::len)),
+        ("TEXCOORD_0", uvs.as_ref().map(Vec::len)),
+        ("TANGENT", tangents.as_ref().map(Vec::len)),
+    ] {
+        if n.is_some_and(|n| n != count) {
+            return Err(format!(
+                "{at}: {what} has {} elements, POSITION {count}",
+                n.unwrap_or(0)
+            ));
+        }
+    }
+    let mut indices: Vec<u32> = match reader.read_indices() {
+        Some(i) => i.into_u32().collect(),
+        None => (0..count as u32).collect(),
+    };
+    if !indices.len().is_multiple_of(3) {
+        return Err(format!(
+            "{at}: {} indices is not a whole number of triangles",
+            indices.len()
+        ));
+    }
+    if let Some(bad) = indices.iter().find(|&&i| i as usize >= count) {
+        return Err(format!(
+            "{at}.indices: index {bad} is out of range ({count} vertices)"
+        ));
+    }
+    let normal_matrix = Mat3::from_mat4(transform).inverse().transpose();
+    let linear = Mat3::from_mat4(transform);
+    let mirrored = linear.determinant() < 0.0;
+    let mut vertices: Vec<Vertex> = (0..count)
+        .map(|i| {
+            let p = transform.transform_point3(Vec3::from(positions[i]));
+            let n = normals.as_ref().map_or(Vec3::ZERO, |n| {
+                (normal_matrix * Vec3::from(n[i])).normalize_or_zero()
+            });
+            let uv = uvs.as_ref().map_or([0.0; 2], |t| t[i]);
+            Vertex {
+                position: p.into(),
+                normal: n.into(),
+                uv: uv_transform.map_or(uv, |t| t.apply(uv)),
+                ..Vertex::default()
+            }
+        })
+        .collect();
+    if !vertices
+        .iter()
+        .all(|v| v.position.iter().chain(&v.uv).all(|x| x.is_finite()))
+    {
+        return Err(format!(
+            "{at}: a position or texture coordinate is not a finite number"
+        ));
+    }
+    if mirrored {
+        for t in indices.chunks_exact_mut(3) {
+            t.swap(1, 2);
+        }
+    }
+    let mut mesh = Mesh {
+        vertices: std::mem::take(&mut vertices),
+        indices,
+    };
+    if normals.is_none() {
+        generate_normals(&mut mesh);
+    }
+    let start = Instant::now();
+    // Gram-Schmidt first: it fills `uv_length` and the fallbacks for degenerate UVs; the file's or
+    // MikkTSpace's tangents then replace the directions where they are usable.
+    generate_tangents(&mut mesh);
+    match &tangents {
+        Some(file) => {
+            for (v, t) in mesh.vertices.iter_mut().zip(file) {
+                let n = Vec3::from(v.normal);
+                let d = (linear * Vec3::new(t[0], t[1], t[2])).reject_from_normalized(n);
+                if d.length() > 1e-6 && d.is_finite() {
+                    // Negated: glTF's bitangent points up the image, ours down (see the top).
+                    let w = if (t[3] < 0.0) != mirrored { 1.0 } else { -1.0 };
+                    let d = d.normalize();
+                    v.tangent = [d.x, d.y, d.z, w];
+                }
+            }
+        }
+        None => mikktspace(&mut mesh),
+    }
+    Ok((mesh, start.elapsed().as_secs_f64()))
+}
+
+/// Checks the component type and dimensions glTF allows for the attributes read here (the
+/// crate's readers would reinterpret other data silently).
+fn check_type(
+    semantic: &gltf::Semantic,
+    accessor: &gltf::Accessor,
+    name: &str,
+) -> Result<(), String> {
+    use gltf::accessor::{DataType::*, Dimensions::*};
+    let (t, d, normalized) = (
+        accessor.data_type(),
+        accessor.dimensions(),
+        accessor.normalized(),
+    );
+    let ok = match semantic {
+        gltf::Semantic::Positions | gltf::Semantic::Normals => t == F32 && d == Vec3,
+        gltf::Semantic::Tangents => t == F32 && d == Vec4,
+        gltf::Semantic::TexCoords(_) => {
+            d == Vec2 && (t == F32 || (normalized && matches!(t, U8 | U16)))
+        }
+        _ => true,
+    };
+    if ok {
+        Ok(())
+    } else {
+        Err(format!(
+            "{name} (accessors[{}]): componentType {t:?} {d:?}{} is not allowed for this attribute",
+            accessor.index(),
+            if normalized { " normalized" } else { "" }
+        ))
+    }
+}
+
+/// Checks that `accessor` lies inside its buffer view and the view inside its buffer, so the
+/// crate's readers (which slice without checking) cannot go out of bounds.
+fn check_accessor(accessor: &gltf::Accessor, buffers: &[&[u8]], at: &str) -> Result<(), String> {
+    let name = format!("{at} (accessors[{}])", accessor.index());
+    if accessor.sparse().is_some() {
+        return Err(format!("{name}: sparse accessors are not supported"));
+    }
+    let Some(view) = accessor.view() else {
+        return Err(format!("{name}: no bufferView"));
+    };
+    let buffer = buffers.get(view.buffer().index()).ok_or_else(|| {
+        format!(
+            "{name}: bufferViews[{}] names a missing buffer",
+            view.index()
+        )
+    })?;
+    let view_end = view.offset().checked_add(view.length());
+    if view_end.is_none_or(|end| end > buffer.len()) {
+        return Err(format!(
+            "{name}: bufferViews[{}] (offset {}, length {}) ends past its buffer ({} bytes)",
+            view.index(),
+            view.offset(),
+            view.length(),
+            buffer.len()
+        ));
+    }
+    let size = accessor.size();
+    let stride = view.stride().unwrap_or(size);
+    let count = accessor.count();
+    let needed = count
+        .checked_sub(1)
+        .map(|last| {
+            last.checked_mul(stride)
+                .and_then(|b| b.checked_add(accessor.offset()))
+                .and_then(|b| b.checked_add(size))
+        })
+        .unwrap_or(Some(0));
+    match needed {
+        Some(bytes) if bytes <= view.length() && stride >= size => Ok(()),
+        _ => Err(format!(
+            "{name}: {count} elements of {size} bytes (stride {stride}, offset {}) do not fit bufferViews[{}] ({} bytes)",
+            accessor.offset(),
+            view.index(),
+            view.length()
+        )),
+    }
+}
+
+/// MikkTSpace tangents (what glTF requires where a file has none), written over the mesh's
+/// Gram-Schmidt directions for every corner the algorithm gives a frame to.
+fn mikktspace(mesh: &mut Mesh) {
+    struct Geometry<'a> {
+        mesh: &'a mut Mesh,
+    }
+    impl bevy_mikktspace::Geometry for Geometry<'_> {
+        fn num_faces(&self) -> usize {
+            self.mesh.indices.len() / 3
+        }
+        fn num_vertices_of_face(&self, _face: usize) -> usize {
+            3
+        }
+        fn position(&self, face: usize, vert: usize) -> [f32; 3] {
+            self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize].position
+        }
+        fn normal(&self, face: usize, vert: usize) -> [f32; 3] {
+            self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize].normal
+        }
+        fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
+            self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize].uv
+        }
+        fn set_tangent(
+            &mut self,
+            tangent_space: Option<bevy_mikktspace::TangentSpace>,
+            face: usize,
+            vert: usize,
+        ) {
+            let Some(t) = tangent_space else { return };
+            let v = &mut self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize];
+            let n = Vec3::from(v.normal);
+            let [x, y, z, w] = t.tangent_encoded();
+            let d = Vec3::new(x, y, z).reject_from_normalized(n);
+            if d.length() > 1e-6 && d.is_finite() {
+                let d = d.normalize();
+                v.tangent = [d.x, d.y, d.z, if w < 0.0 { -1.0 } else { 1.0 }];
+            }
+        }
+    }
+    let _ = bevy_mikktspace::generate_tangents(&mut Geometry { mesh });
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn uris_are_percent_decoded() {
+        assert_eq!(decode_uri("my%20textures/a%2Bb.png"), "my textures/a+b.png");
+        assert_eq!(decode_uri("100%"), "100%");
+        assert_eq!(decode_uri("%zz.png"), "%zz.png");
+    }
+
+    #[test]
+    fn the_texture_transform_is_scale_then_rotation_then_offset() {
+        let t = UvTransform {
+            offset: [0.5, 0.25],
+            rotation: std::f32::consts::FRAC_PI_2,
+            scale: [2.0, 3.0],
+        };
+        // (1, 0) scaled to (2, 0), rotated a quarter turn to (0, -2), offset to (0.5, -1.75).
+        let [u, v] = t.apply([1.0, 0.0]);
+        assert!((u - 0.5).abs() < 1e-6 && (v + 1.75).abs() < 1e-6, "{u} {v}");
+    }
+
+    #[test]
+    fn a_glb_header_must_match_the_file() {
+        let mut glb = b"glTF".to_vec();
+        glb.extend(2u32.to_le_bytes());
+        glb.extend(12u32.to_le_bytes());
+        assert_eq!(check_glb_header(&glb), Ok(()));
+        assert!(check_glb_header(&glb[..10])
+            .unwrap_err()
+            .contains("needs 12 bytes"));
+        glb[8] = 200;
+        assert!(check_glb_header(&glb)
+            .unwrap_err()
+            .contains("length is 200 bytes"));
+        glb[4] = 1;
+        assert!(check_glb_header(&glb).unwrap_err().contains("version 1"));
+        assert_eq!(check_glb_header(b"{\"asset\": {}}"), Ok(()));
+    }
+}

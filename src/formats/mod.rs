@@ -1,0 +1,16 @@
+//! Everything that reads a file: scene XML with its fields and `--set` overrides, the built-in presets,
+//! OBJ/MTL and glTF models, image decoding, texture sets, and the texture-convention check. Each
+//! reader turns text or bytes into the model (`crate::model`) and names the file, line or field of
+//! whatever it refuses.
+
+pub mod check_textures;
+pub mod convention;
+pub mod fields;
+pub mod gltf;
+pub mod image;
+pub mod obj;
+pub mod overrides;
+pub mod presets;
+pub mod shared_data;
+pub mod texture_set;
+pub mod xml;

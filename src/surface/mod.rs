@@ -1,0 +1,10 @@
+//! Height fields and everything precomputed from a height map: the generated sets, the height field the
+//! exact oracle and the precomputations read, the averaged mips, the max-mip hierarchy, and the cone
+//! maps with their cache.
+
+pub mod cone;
+pub mod cone_cache;
+pub mod height_field;
+pub mod height_mips;
+pub mod maxmip;
+pub mod texgen;
