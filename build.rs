@@ -11,6 +11,10 @@
 #[allow(dead_code)]
 mod permutation;
 
+#[path = "src/model/material_params.rs"]
+#[allow(dead_code)]
+mod material_params;
+
 #[path = "build/compiler.rs"]
 mod compiler;
 #[path = "build/spirv.rs"]
@@ -25,6 +29,7 @@ use std::path::PathBuf;
 fn main() {
     println!("cargo:rerun-if-changed=glsl");
     println!("cargo:rerun-if-changed=src/permutation.rs");
+    println!("cargo:rerun-if-changed=src/model/material_params.rs");
     println!("cargo:rerun-if-changed=build.rs");
     println!("cargo:rerun-if-changed=build");
     println!("cargo:rerun-if-env-changed=GLSLC");
@@ -35,9 +40,18 @@ fn main() {
     let keys = PermutationKey::all_valid();
     let jobs = jobs(&keys);
 
+    let generated = out.join("glsl");
+    std::fs::create_dir_all(&generated)
+        .and_then(|()| {
+            std::fs::write(
+                generated.join("material_block.glsl"),
+                material_params::glsl_block(),
+            )
+        })
+        .unwrap_or_else(|e| fail(&format!("cannot write {}: {e}", generated.display())));
     let compiler = compiler::Compiler::find().unwrap_or_else(|message| fail(&message));
     let modules = compiler
-        .compile_all(&root, &jobs)
+        .compile_all(&root, &generated, &jobs)
         .unwrap_or_else(|message| fail(&message));
     for warning in modules.iter().flat_map(|m| &m.warnings) {
         println!("cargo:warning={warning}");

@@ -96,7 +96,12 @@ impl Compiler {
 
     /// Compiles every job, in parallel, and returns the modules in the jobs' order; the first
     /// failure's message otherwise.
-    pub fn compile_all(&self, root: &Path, jobs: &[Job]) -> Result<Vec<Module>, String> {
+    pub fn compile_all(
+        &self,
+        root: &Path,
+        generated: &Path,
+        jobs: &[Job],
+    ) -> Result<Vec<Module>, String> {
         let next = AtomicUsize::new(0);
         let results: Mutex<Vec<Option<Result<Module, String>>>> =
             Mutex::new((0..jobs.len()).map(|_| None).collect());
@@ -106,7 +111,7 @@ impl Compiler {
                 scope.spawn(|| loop {
                     let index = next.fetch_add(1, Ordering::Relaxed);
                     let Some(job) = jobs.get(index) else { break };
-                    let result = self.compile(root, job);
+                    let result = self.compile(root, generated, job);
                     results.lock().unwrap()[index] = Some(result);
                 });
             }
@@ -119,11 +124,11 @@ impl Compiler {
             .collect()
     }
 
-    fn compile(&self, root: &Path, job: &Job) -> Result<Module, String> {
+    fn compile(&self, root: &Path, generated: &Path, job: &Job) -> Result<Module, String> {
         match self {
-            Compiler::Glslc(glslc) => glslc_compile(glslc, root, job),
+            Compiler::Glslc(glslc) => glslc_compile(glslc, root, generated, job),
             #[cfg(feature = "shaderc-from-source")]
-            Compiler::Shaderc => shaderc_compile(root, job),
+            Compiler::Shaderc => shaderc_compile(root, generated, job),
         }
     }
 }
@@ -142,13 +147,14 @@ fn find_glslc() -> Option<PathBuf> {
 }
 
 /// One `glslc` run from the crate's folder, so that its messages read `glsl/surface.frag:12: error`.
-fn glslc_compile(glslc: &Path, root: &Path, job: &Job) -> Result<Module, String> {
+fn glslc_compile(glslc: &Path, root: &Path, generated: &Path, job: &Job) -> Result<Module, String> {
     let mut command = std::process::Command::new(glslc);
     command
         .current_dir(root)
         .arg("--target-env=vulkan1.3")
         .arg(format!("-fshader-stage={}", job.stage.glslc_name()))
         .arg("-Iglsl/include")
+        .arg(format!("-I{}", generated.display()))
         .args(job.defines.iter().map(|d| format!("-D{d}=1")))
         .arg(job.tag())
         .args(["-o", "-"]);
@@ -171,7 +177,7 @@ fn glslc_compile(glslc: &Path, root: &Path, job: &Job) -> Result<Module, String>
 }
 
 #[cfg(feature = "shaderc-from-source")]
-fn shaderc_compile(root: &Path, job: &Job) -> Result<Module, String> {
+fn shaderc_compile(root: &Path, generated: &Path, job: &Job) -> Result<Module, String> {
     use shaderc::{CompileOptions, Compiler, EnvVersion, IncludeType, ShaderKind, TargetEnv};
     let tag = job.tag();
     let path = root.join(&tag);
@@ -182,9 +188,13 @@ fn shaderc_compile(root: &Path, job: &Job) -> Result<Module, String> {
     for define in &job.defines {
         options.add_macro_definition(define, Some("1"));
     }
-    let include_dir = root.join("glsl/include");
+    let include_dirs = [root.join("glsl/include"), generated.to_path_buf()];
     options.set_include_callback(move |name, _kind: IncludeType, _from, _depth| {
-        let path = include_dir.join(name);
+        let path = include_dirs
+            .iter()
+            .map(|dir| dir.join(name))
+            .find(|path| path.is_file())
+            .unwrap_or_else(|| include_dirs[0].join(name));
         std::fs::read_to_string(&path)
             .map(|content| shaderc::ResolvedInclude {
                 resolved_name: path.display().to_string(),

@@ -8,6 +8,7 @@
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"
+#include "displacement.glsl"
 
 // `cw` here is counter-clockwise on screen: Vulkan's tessellation domain origin is the upper left,
 // which mirrors the domain relative to OpenGL's.
@@ -32,10 +33,6 @@ layout(location = 4) out float v_uv_length;
 // coordinate as 1 - u - v, which may miss 0 by a rounding error; interior points are >= 1/64 away).
 const float ON_EDGE = 1e-5;
 
-float depth_below(vec2 uv) {
-    return material.height_scale * (1.0 - textureLod(height_map, uv, 0.0).r)
-        + material.displacement_offset;
-}
 
 // The welded displacement of corner i.
 vec3 corner_displacement(int i) {

@@ -5,6 +5,7 @@
 #include "frame.glsl"
 #include "material.glsl"
 #include "tangent_space.glsl"
+#include "displacement.glsl"
 
 layout(location = 0) in vec3 in_position;
 layout(location = 1) in vec3 in_normal;
@@ -40,9 +41,7 @@ void main() {
     // World length of one texture-coordinate unit: the object-space length times the model's stretch.
     float uv_length = in_uv_length * length(t);
 #ifdef VERT_DISPLACED
-    float h = textureLod(height_map, in_weld_uv, 0.0).r;
-    world -= displacement_dir(n, uv_length)
-        * (material.height_scale * (1.0 - h) + material.displacement_offset);
+    world -= displacement_dir(n, uv_length) * depth_below(in_weld_uv);
 #endif
 #ifdef VERT_TESSELLATED
     v_weld_dir = displacement_dir(n, uv_length);

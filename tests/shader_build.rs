@@ -38,7 +38,7 @@ fn a_compile_error_names_the_file_the_line_and_the_defines() {
         Stage::Fragment,
         vec!["TECH_POM", "SELF_SHADOW"],
     )];
-    let message = match glslc().compile_all(&root, &jobs) {
+    let message = match glslc().compile_all(&root, &root.join("generated"), &jobs) {
         Ok(_) => panic!("a shader with an undeclared name compiled"),
         Err(message) => message,
     };
@@ -60,7 +60,7 @@ fn a_missing_compiler_says_what_to_install() {
     let root = glsl_root("missing", "good.frag", GOOD);
     let missing = Compiler::Glslc(PathBuf::from("/nonexistent/glslc"));
     let jobs = [Job::new("good.frag", Stage::Fragment, vec![])];
-    let message = match missing.compile_all(&root, &jobs) {
+    let message = match missing.compile_all(&root, &root.join("generated"), &jobs) {
         Ok(_) => panic!("a compiler that does not exist compiled"),
         Err(message) => message,
     };
@@ -92,7 +92,7 @@ fn stripping_drops_the_debug_instructions_only() {
         Job::new("good.frag", Stage::Fragment, vec!["RED"]),
     ];
     let modules = glslc()
-        .compile_all(&root, &jobs)
+        .compile_all(&root, &root.join("generated"), &jobs)
         .expect("the shader compiles");
     let full = &modules[0].spirv;
     let stripped = spirv::strip_debug(full, "good.frag [RED]");

@@ -339,7 +339,8 @@ const SOAK_SIZES: [&str; 5] = ["640x480", "1x1", "320x200", "800x600", "17x400"]
 /// subdivisions stay moderate: the walk is about leaks, not the triangle budget (the stability
 /// suite's part).
 fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String> {
-    use tmtechs::viewer::params::{LIGHT_PARAMS, MATERIAL_PARAMS};
+    use tmtechs::model::material_params::PARAMS;
+    use tmtechs::viewer::params::{material_widget, Widget, LIGHT_PARAMS};
     let preset = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/presets/pom.xml");
     let mut steps = Vec::new();
     let mut frame = 5;
@@ -403,6 +404,7 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
     steps.push(format!("{frame}:size=640x480"));
     frame += 1;
     assert!(frame < settle, "the sweep needs {frame} frames");
+    let material_widgets: Vec<Widget> = PARAMS.iter().filter_map(material_widget).collect();
     let mut state = 0x2545_f491_4f6c_dd1du64;
     let mut next = move || {
         state ^= state << 13;
@@ -420,7 +422,7 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
                 steps.push(at(format!("material.technique={}", t.name())));
             }
             12..=49 => {
-                let p = &MATERIAL_PARAMS[(next() % MATERIAL_PARAMS.len() as u64) as usize];
+                let p = &material_widgets[(next() % material_widgets.len() as u64) as usize];
                 // Pairs that must stay ordered, and the costly tessellation numbers, are set apart.
                 if [
                     "min_layers",
@@ -442,7 +444,7 @@ fn soak_script(frames: u64, settle: u64, techniques: &[Technique]) -> Vec<String
                 }
             }
             50..=64 => {
-                let p = &LIGHT_PARAMS[(next() % LIGHT_PARAMS.len() as u64) as usize];
+                let p = &LIGHT_PARAMS[(next() % LIGHT_PARAMS.len() as u64) as usize].widget;
                 let value = random_value(p.kind, &mut next);
                 steps.push(at(format!("light0.{}={value}", p.key)));
             }

@@ -45,7 +45,7 @@ vec2 cone_at(vec2 uv) {
 
 ConeHit cone_march(vec2 uv0, vec3 v) {
     ConeHit c;
-    vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;  // uv per layer unit
+    vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;  // uv per layer unit
     float rho = length(duv * vec2(textureSize(height_map, 0)));       // texels per layer unit
     c.hit.tile = floor(uv0);
     vec2 uv = uv0 - c.hit.tile;  // tile-local, as the layered searches (parallax.glsl)
@@ -53,7 +53,7 @@ ConeHit cone_march(vec2 uv0, vec3 v) {
     float step_t = 0.0;
     vec2 here = cone_at(uv);  // the surface's depth and the cone's ratio under the ray
     int steps = min(int(material.cone_steps), CONE_MAX_STEPS);
-    float min_step = material.bounds.y;  // 1 / cone_layers, 0 without the floor
+    float min_step = material.cone_min_step;  // 1 / cone_layers, 0 without the floor
     c.reached = here.x <= t;
     c.hit.above = here.x;
     for (int i = 0; i < steps && !c.reached; i++) {

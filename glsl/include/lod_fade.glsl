@@ -33,8 +33,8 @@ void begin_search(vec2 uv, vec3 world_pos, bool options) {
     // the field along the view at grazing angles: measured worse in docs/techniques.md.
     search_lod = max(log2(max(footprint, 1e-8)), 0.0);
 #endif
-    float fade_start = material.sizing.y;
-    float fade_end = material.sizing.z;
+    float fade_start = material.fade_start;
+    float fade_end = material.fade_end;
     if (fade_end > 0.0) {
         float distance = length(frame.eye.xyz - world_pos);
         search_fade = clamp((fade_end - distance) / max(fade_end - fade_start, 1e-6), 0.0, 1.0);

@@ -125,7 +125,7 @@ struct MaxMipWalk {
     ivec2 dir;     // the sign of dp per axis (+1 where 0)
     ivec2 size;    // the height map's size: the tile, in cells
     int top;       // the highest level the walk uses: the hierarchy's top (one node covering the
-                   // tile) unless material.bounds.x (maxmip_levels) allows fewer
+                   // tile) unless material.maxmip_levels allows fewer
     ivec2 origin;  // the repeat of the tile the node is in, in cells
     ivec2 node;
     int level;
@@ -143,8 +143,8 @@ MaxMipWalk maxmip_start(vec2 uv, vec2 dp) {
     // maxmip_levels is 1: level 0 only, constant, so none of the below is in the shader.
     w.top = 0;
 #else
-    // material.bounds.x: the levels the walk may use (maxmip_levels), from level 0 up.
-    w.top = clamp(int(material.bounds.x) - 1, 0, textureQueryLevels(height_bounds) - 1);
+    // material.maxmip_levels: the levels the walk may use, from level 0 up.
+    w.top = clamp(int(material.maxmip_levels) - 1, 0, textureQueryLevels(height_bounds) - 1);
 #endif
     w.dp = dp;
     w.dir = ivec2(dp.x >= 0.0 ? 1 : -1, dp.y >= 0.0 ? 1 : -1);
@@ -285,7 +285,7 @@ MaxMipHit maxmip_trace(vec2 uv0, vec3 v) {
     MaxMipHit hit;
     hit.samples = 0u;
     hit.capped = true;
-    vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * material.height_scale;
+    vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;
     MaxMipWalk w = maxmip_start(uv0, duv * vec2(textureSize(height_map, 0)));
 #ifdef CELL_WALK
     // By permutation (maxmip_levels 1), not by a test: llvmpipe ran the hierarchy's loop too.
@@ -338,7 +338,7 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
     if (l.z <= 0.0 || t0 <= 0.0) {
         return 1.0;
     }
-    vec2 duv = l.xy / max(l.z, MIN_VIEW_Z) * material.height_scale;
+    vec2 duv = l.xy / max(l.z, MIN_VIEW_Z) * search_height_scale;
     MaxMipWalk w = maxmip_start(uv, duv * vec2(textureSize(height_map, 0)));
     bool soft = material_flag(FLAG_SOFT_SHADOW);
     float occlusion = 0.0;

@@ -80,7 +80,7 @@ vec2 hit_uv(LayerHit hit) {
 // min_layers..max_layers. The texels are those of the level the search reads (mip_lod), and the
 // distance fade scales either rule's count (at least 1).
 float layer_count(vec3 v) {
-    float texels_per_layer = material.sizing.x;
+    float texels_per_layer = material.layer_texels;
     float n;
     if (texels_per_layer > 0.0) {
         vec2 travel = abs(v.xy) / max(v.z, MIN_VIEW_Z) * material.height_scale

@@ -12,21 +12,65 @@ use crate::model::camera::Camera;
 use crate::model::generated_sets;
 use crate::model::light::{Light, LightKind};
 use crate::model::material::{
-    HeightKind, Material, NormalY, TessMode, TextureFiles, TextureSource, GENERATED_SIZE,
+    HeightKind, Material, NormalY, TextureFiles, TextureSource, GENERATED_SIZE,
 };
+use crate::model::material_params::{MaterialParams, Param, Range, Value, PARAMS};
 use crate::model::shape::{Shape, ShapeDesc};
 use crate::model::{Geometry, Model, Settings};
 use crate::permutation::Technique;
 use glam::Vec3;
 use std::path::PathBuf;
+use std::sync::LazyLock;
 
 /// One named field of a `T`: how a text value is written into it.
-pub struct Field<T> {
+pub struct Field<T: 'static> {
     /// The name in `--set` keys and XML attributes.
     pub name: &'static str,
-    /// Parses `value` and stores it; the error says what was expected (not which field: the caller
-    /// knows and adds it).
-    pub set: fn(&mut T, &str) -> Result<(), String>,
+    pub set: Setter<T>,
+}
+
+/// How a field's text value reaches the object.
+pub enum Setter<T: 'static> {
+    /// Parses `value` and stores it; the error says what was expected (not which field: the
+    /// caller knows and adds it).
+    Text(fn(&mut T, &str) -> Result<(), String>),
+    /// A row of the material parameter table, parsed by its range into the object's parameters.
+    Param(&'static Param, fn(&mut T) -> &mut MaterialParams),
+}
+
+impl<T> Clone for Setter<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T> Copy for Setter<T> {}
+
+impl<T> Field<T> {
+    /// Parses `value` and writes it into `object`.
+    pub fn write(&self, object: &mut T, value: &str) -> Result<(), String> {
+        match self.set {
+            Setter::Text(set) => set(object, value),
+            Setter::Param(row, params) => {
+                let value = parse_value(row.range, value)?;
+                (row.set)(params(object), value);
+                Ok(())
+            }
+        }
+    }
+}
+
+/// `value` as a value of a parameter of `range`'s type (the range itself is checked on the whole
+/// object afterwards).
+pub fn parse_value(range: Range, value: &str) -> Result<Value, String> {
+    match range {
+        Range::Number { .. } => parse_f32(value).map(Value::Number),
+        Range::Whole { .. } => parse_u32(value).map(Value::Whole),
+        Range::Switch => parse_bool(value).map(Value::Switch),
+        Range::Choice(names) => {
+            let options: Vec<(&str, usize)> = names.iter().copied().zip(0..).collect();
+            choice(value, &options).map(Value::Choice)
+        }
+    }
 }
 
 /// Writes `value` into `object`'s field `name`. `what` names the object kind for the message about an
@@ -42,7 +86,7 @@ pub fn set<T>(
         .iter()
         .find(|f| f.name == name)
         .ok_or_else(|| unknown(what, name, fields.iter().map(|f| f.name)))?;
-    (field.set)(object, value)
+    field.write(object, value)
 }
 
 /// "unknown WHAT `name`; did you mean `x`?", or the list of valid names when none is close.
@@ -151,7 +195,10 @@ pub fn choice<K: Copy>(value: &str, options: &[(&str, K)]) -> Result<K, String> 
 
 /// A table entry (a `const fn`, so that the tables are constants and each entry fits on one line).
 const fn field<T>(name: &'static str, set: fn(&mut T, &str) -> Result<(), String>) -> Field<T> {
-    Field { name, set }
+    Field {
+        name,
+        set: Setter::Text(set),
+    }
 }
 
 /// The fields of `<camera>` / `camera.*`.
@@ -306,8 +353,23 @@ fn map_path(value: &str) -> Option<PathBuf> {
 }
 
 /// The fields of `<material>` / `material[N].*`: identity, technique, textures with their
-/// conventions, and every number of its `MaterialParams`.
-pub const MATERIAL: &[Field<Material>] = &[
+/// conventions ([`MATERIAL_OWN`]), then one per row of the parameter table
+/// (`model::material_params::PARAMS`).
+pub static MATERIAL: LazyLock<Vec<Field<Material>>> = LazyLock::new(|| {
+    let params = PARAMS.iter().map(|row| Field {
+        name: row.name,
+        set: Setter::Param(row, |m: &mut Material| &mut m.params),
+    });
+    let own = MATERIAL_OWN.iter().map(|f| Field {
+        name: f.name,
+        set: f.set,
+    });
+    own.chain(params).collect()
+});
+
+/// The fields of a material that are not parameters, and the spellings the table's names also
+/// go by (`use_color_map`).
+const MATERIAL_OWN: &[Field<Material>] = &[
     field("name", |m, v| store(&mut m.name, v.trim().to_string())),
     field("technique", |m, v| {
         choice(v, &Technique::COMPILED.map(|t| (t.name(), t))).map(|x| m.technique = x)
@@ -363,122 +425,8 @@ pub const MATERIAL: &[Field<Material>] = &[
     field("base_color", |m, v| {
         parse_vec3(v).map(|x| m.base_colour = x.to_array())
     }),
-    field("height_scale", |m, v| {
-        parse_f32(v).map(|x| m.params.height_scale = x)
-    }),
-    field("height_bias", |m, v| {
-        parse_f32(v).map(|x| m.params.height_bias = x)
-    }),
-    field("effect_clamp", |m, v| {
-        parse_f32(v).map(|x| m.params.effect_clamp = x)
-    }),
-    field("offset_limiting", |m, v| {
-        parse_bool(v).map(|x| m.params.offset_limiting = x)
-    }),
-    field("min_layers", |m, v| {
-        parse_f32(v).map(|x| m.params.min_layers = x)
-    }),
-    field("max_layers", |m, v| {
-        parse_f32(v).map(|x| m.params.max_layers = x)
-    }),
-    field("layer_texels", |m, v| {
-        parse_f32(v).map(|x| m.params.layer_texels = x)
-    }),
-    field("silhouette", |m, v| {
-        parse_bool(v).map(|x| m.params.silhouette = x)
-    }),
-    field("mip_lod", |m, v| {
-        parse_bool(v).map(|x| m.params.mip_lod = x)
-    }),
-    field("fade_start", |m, v| {
-        parse_f32(v).map(|x| m.params.fade_start = x)
-    }),
-    field("fade_end", |m, v| {
-        parse_f32(v).map(|x| m.params.fade_end = x)
-    }),
-    field("binary_steps", |m, v| {
-        parse_u32(v).map(|x| m.params.binary_steps = x)
-    }),
-    field("cone_steps", |m, v| {
-        parse_u32(v).map(|x| m.params.cone_steps = x)
-    }),
-    field("cone_layers", |m, v| {
-        parse_u32(v).map(|x| m.params.cone_layers = x)
-    }),
-    field("maxmip_iterations", |m, v| {
-        parse_u32(v).map(|x| m.params.maxmip_iterations = x)
-    }),
-    field("maxmip_levels", |m, v| {
-        parse_u32(v).map(|x| m.params.maxmip_levels = x)
-    }),
-    field("secant_steps", |m, v| {
-        parse_u32(v).map(|x| m.params.secant_steps = x)
-    }),
-    field("self_shadow", |m, v| {
-        parse_bool(v).map(|x| m.params.self_shadow = x)
-    }),
-    field("shadow_strength", |m, v| {
-        parse_f32(v).map(|x| m.params.shadow_strength = x)
-    }),
-    field("show_shadow_only", |m, v| {
-        parse_bool(v).map(|x| m.params.show_shadow_only = x)
-    }),
-    field("soft_shadow", |m, v| {
-        parse_bool(v).map(|x| m.params.soft_shadow = x)
-    }),
-    field("show_cost", |m, v| {
-        parse_bool(v).map(|x| m.params.show_cost = x)
-    }),
-    field("edge_discard", |m, v| {
-        parse_bool(v).map(|x| m.params.edge_discard = x)
-    }),
-    field("depth_offset", |m, v| {
-        parse_bool(v).map(|x| m.params.depth_offset = x)
-    }),
-    field("tess_mode", |m, v| {
-        choice(v, &named!(TessMode::Screen, TessMode::Distance)).map(|x| m.params.tess_mode = x)
-    }),
-    field("tess_edge_px", |m, v| {
-        parse_f32(v).map(|x| m.params.tess_edge_px = x)
-    }),
-    field("tess_factor", |m, v| {
-        parse_f32(v).map(|x| m.params.tess_factor = x)
-    }),
-    field("tess_dist_min", |m, v| {
-        parse_f32(v).map(|x| m.params.tess_dist_min = x)
-    }),
-    field("tess_dist_max", |m, v| {
-        parse_f32(v).map(|x| m.params.tess_dist_max = x)
-    }),
-    field("displacement_offset", |m, v| {
-        parse_f32(v).map(|x| m.params.displacement_offset = x)
-    }),
-    field("shininess", |m, v| {
-        parse_f32(v).map(|x| m.params.shininess = x)
-    }),
-    field("ao_strength", |m, v| {
-        parse_f32(v).map(|x| m.params.ao_strength = x)
-    }),
-    field("normal_scale", |m, v| {
-        parse_f32(v).map(|x| m.params.normal_scale = x)
-    }),
-    field("use_colour_map", |m, v| {
-        parse_bool(v).map(|x| m.params.use_colour_map = x)
-    }),
     field("use_color_map", |m, v| {
         parse_bool(v).map(|x| m.params.use_colour_map = x)
-    }),
-    field("use_specular_map", |m, v| {
-        parse_bool(v).map(|x| m.params.use_specular_map = x)
-    }),
-    field("use_ao_map", |m, v| {
-        parse_bool(v).map(|x| m.params.use_ao_map = x)
-    }),
-    field("alpha_test", |m, v| {
-        parse_bool(v).map(|x| m.params.alpha_test = x)
-    }),
-    field("double_sided", |m, v| {
-        parse_bool(v).map(|x| m.params.double_sided = x)
     }),
 ];
 
@@ -523,6 +471,6 @@ mod tests {
         unique(SETTINGS);
         unique(LIGHT);
         unique(MODEL);
-        unique(MATERIAL);
+        unique(&MATERIAL);
     }
 }

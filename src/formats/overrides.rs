@@ -71,7 +71,7 @@ pub fn apply(scene: &mut Scene, assignment: &str) -> Result<(), String> {
             fields::set(fields::LIGHT, "light field", light, field, value)
         }
         "material" => set_each(
-            fields::MATERIAL,
+            &fields::MATERIAL,
             "material",
             &mut scene.materials,
             index,

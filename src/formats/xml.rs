@@ -372,7 +372,7 @@ impl Reader<'_, '_> {
             );
             return Err(self.at(a.range().start, message));
         };
-        (field.set)(object, a.value()).map_err(|e| {
+        field.write(object, a.value()).map_err(|e| {
             let message = format!("{element} {}=\"{}\": {e}", a.name(), a.value());
             self.at(a.range().start, message)
         })
@@ -479,7 +479,7 @@ impl Reader<'_, '_> {
             );
             return Err(self.at(set.range().start, message));
         }
-        self.fill(node, fields::MATERIAL, material, handled)?;
+        self.fill(node, &fields::MATERIAL, material, handled)?;
         if let TextureSource::Files(files) = &mut material.textures {
             let element = self.element_label(node);
             // Only the maps this element names: the others are resolved already (an OBJ file's

@@ -9,6 +9,7 @@ pub mod imported;
 pub mod light;
 pub mod maps;
 pub mod material;
+pub mod material_params;
 pub mod mesh;
 pub mod shape;
 pub mod texture;

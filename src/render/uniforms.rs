@@ -1,9 +1,10 @@
 //! The CPU side of the shaders' uniform blocks and push constants. Layouts mirror
-//! `glsl/include/frame.glsl` and `glsl/include/material.glsl` (std140: every member here is a vec4,
-//! a mat4 or a run of four scalars, so `#[repr(C)]` matches).
+//! `glsl/include/frame.glsl` and the material block `build.rs` writes from the parameter table
+//! (std140: every member here is a vec4, a mat4 or a run of four scalars, so `#[repr(C)]` matches).
 
 use crate::model::light::{Light, LightKind, MAX_LIGHTS};
-use crate::model::material::{Material, NormalY, TessMode};
+use crate::model::material::{Material, NormalY};
+use crate::model::material_params::{flag_bit, in_slot, Slot, Value, UNIFORM_FLOATS};
 use crate::model::Scene;
 use glam::{Mat4, Vec4};
 
@@ -93,110 +94,46 @@ impl FrameUniforms {
     }
 }
 
-pub const FLAG_OFFSET_LIMITING: u32 = 1;
-pub const FLAG_EDGE_DISCARD: u32 = 2;
-pub const FLAG_SHOW_SHADOW_ONLY: u32 = 4;
-pub const FLAG_USE_COLOUR_MAP: u32 = 8;
-pub const FLAG_USE_SPECULAR_MAP: u32 = 16;
-pub const FLAG_USE_AO_MAP: u32 = 32;
-pub const FLAG_SHOW_COST: u32 = 64;
-// 128: free (mip_lod is a permutation axis, src/permutation.rs).
-// 256: free (silhouette is a permutation axis, src/permutation.rs).
-pub const FLAG_SOFT_SHADOW: u32 = 512;
-
+/// The material's uniform block: the parameter table's floats, then a fixed tail
+/// (`model::material_params::glsl_block` writes the GLSL side of both).
 #[repr(C)]
 #[derive(Clone, Copy, Debug)]
 pub struct MaterialUniforms {
-    pub height_scale: f32,
-    pub height_bias: f32,
-    pub effect_clamp: f32,
-    pub shininess: f32,
-    pub min_layers: f32,
-    pub max_layers: f32,
-    pub binary_steps: f32,
-    pub shadow_strength: f32,
-    pub tess_factor: f32,
-    pub tess_dist_min: f32,
-    pub tess_dist_max: f32,
-    pub displacement_offset: f32,
-    pub ao_strength: f32,
-    pub normal_y_sign: f32,
-    pub normal_scale: f32,
-    pub secant_steps: f32,
-    /// 0 = screen, 1 = distance (`TESS_MODE_*` in material.glsl).
-    pub tess_mode: f32,
-    pub tess_edge_px: f32,
-    pub cone_steps: f32,
-    /// std140: `uv_bounds` starts on 16 bytes.
-    pub maxmip_iterations: f32,
+    /// One float per `Slot::Uniform` row of the parameter table, in its order, padded.
+    pub params: [f32; UNIFORM_FLOATS],
     pub uv_bounds: [f32; 4],
     pub base_colour: [f32; 4],
+    /// x: the `Slot::Flag` rows' bits.
     pub flags: [u32; 4],
-    /// x: `layer_texels` (0 = the view-angle layer rule), y: `fade_start`, z: `fade_end` (world
-    /// units), w unused.
-    pub sizing: [f32; 4],
-    /// The height-bounds techniques': x `maxmip_levels` (1 = the cell walk), y cone's shortest
-    /// step, `1 / cone_layers` of the depth (0 = no floor), zw unused.
-    pub bounds: [f32; 4],
+    /// x: `normal_y_sign`, y: `cone_min_step`, zw unused.
+    pub derived: [f32; 4],
 }
 
 impl MaterialUniforms {
     /// `uv_bounds` is the uv range of the model that uses the material (for edge discard).
     pub fn new(m: &Material, uv_bounds: [f32; 4]) -> Self {
         let p = &m.params;
+        let mut params = [0.0; UNIFORM_FLOATS];
+        for (slot, row) in params.iter_mut().zip(in_slot(Slot::Uniform)) {
+            *slot = (row.get)(p).as_f32();
+        }
         let mut flags = 0;
-        for (on, bit) in [
-            (p.offset_limiting, FLAG_OFFSET_LIMITING),
-            (p.edge_discard, FLAG_EDGE_DISCARD),
-            (p.show_shadow_only, FLAG_SHOW_SHADOW_ONLY),
-            (p.use_colour_map, FLAG_USE_COLOUR_MAP),
-            (p.use_specular_map, FLAG_USE_SPECULAR_MAP),
-            (p.use_ao_map, FLAG_USE_AO_MAP),
-            (p.show_cost, FLAG_SHOW_COST),
-            (p.soft_shadow, FLAG_SOFT_SHADOW),
-        ] {
-            if on {
-                flags |= bit;
+        for row in in_slot(Slot::Flag) {
+            if (row.get)(p) == Value::Switch(true) {
+                flags |= flag_bit(row).unwrap_or(0);
             }
         }
         let b = m.base_colour;
+        let normal_y_sign = match m.normal_y {
+            NormalY::Dx => 1.0,
+            NormalY::Gl => -1.0,
+        };
         MaterialUniforms {
-            height_scale: p.height_scale,
-            height_bias: p.height_bias,
-            effect_clamp: p.effect_clamp,
-            shininess: p.shininess,
-            min_layers: p.min_layers,
-            max_layers: p.max_layers,
-            binary_steps: p.binary_steps as f32,
-            shadow_strength: p.shadow_strength,
-            tess_factor: p.tess_factor,
-            tess_dist_min: p.tess_dist_min,
-            tess_dist_max: p.tess_dist_max,
-            displacement_offset: p.displacement_offset,
-            ao_strength: p.ao_strength,
-            normal_y_sign: match m.normal_y {
-                NormalY::Dx => 1.0,
-                NormalY::Gl => -1.0,
-            },
-            normal_scale: p.normal_scale,
-            secant_steps: p.secant_steps as f32,
-            tess_mode: match p.tess_mode {
-                TessMode::Screen => 0.0,
-                TessMode::Distance => 1.0,
-            },
-            tess_edge_px: p.tess_edge_px,
-            cone_steps: p.cone_steps as f32,
-            maxmip_iterations: p.maxmip_iterations as f32,
+            params,
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
-            sizing: [p.layer_texels, p.fade_start, p.fade_end, 0.0],
-            bounds: [
-                p.maxmip_levels as f32,
-                cone_min_step(p.cone_layers),
-                0.0,
-                0.0,
-            ],
+            derived: [normal_y_sign, cone_min_step(p.cone_layers), 0.0, 0.0],
         }
     }
 }
@@ -258,7 +195,10 @@ mod tests {
             std::mem::size_of::<FrameUniforms>(),
             3 * 64 + 3 * 16 + 8 * 96
         );
-        assert_eq!(std::mem::size_of::<MaterialUniforms>(), 20 * 4 + 5 * 16);
+        assert_eq!(
+            std::mem::size_of::<MaterialUniforms>(),
+            UNIFORM_FLOATS * 4 + 4 * 16
+        );
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }
 }

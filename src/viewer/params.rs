@@ -5,9 +5,9 @@
 
 use crate::formats::overrides;
 use crate::model::light::Light;
-use crate::model::material::{Material, MAX_MAXMIP_ITERATIONS, MAX_MAXMIP_LEVELS};
+use crate::model::material::Material;
+use crate::model::material_params::{self, PARAMS};
 use crate::model::Scene;
-use crate::permutation::Technique;
 
 /// How a number is edited.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -17,67 +17,18 @@ pub enum Kind {
     Toggle,
 }
 
-/// One widget: a label, its key under the object (`material0.` + key), and how to read it.
-pub struct Param<T> {
+/// One widget: a label, its key under the object (`material0.` + key), and how it is edited.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Widget {
     pub label: &'static str,
     pub key: &'static str,
     pub kind: Kind,
+}
+
+/// One light widget with how to read its value.
+pub struct Param<T> {
+    pub widget: Widget,
     pub get: fn(&T) -> f32,
-    /// Shown only for materials whose technique this returns true for.
-    pub shown: fn(Technique) -> bool,
-}
-
-fn always(_: Technique) -> bool {
-    true
-}
-fn parallax_family(t: Technique) -> bool {
-    t.is_parallax_family()
-}
-fn reads_height(t: Technique) -> bool {
-    t.reads_height()
-}
-fn only_parallax(t: Technique) -> bool {
-    t == Technique::Parallax
-}
-fn layered(t: Technique) -> bool {
-    t.is_layered_search()
-}
-fn shadowed(t: Technique) -> bool {
-    t.supports_self_shadow()
-}
-fn binary_refined(t: Technique) -> bool {
-    matches!(t, Technique::Relief | Technique::Cone)
-}
-fn only_cone(t: Technique) -> bool {
-    t == Technique::Cone
-}
-fn only_maxmip(t: Technique) -> bool {
-    t == Technique::MaxMip
-}
-fn secant_refined(t: Technique) -> bool {
-    matches!(t, Technique::Pom | Technique::Cone)
-}
-fn geometric(t: Technique) -> bool {
-    matches!(t, Technique::Displacement | Technique::Tessellation)
-}
-fn only_tessellation(t: Technique) -> bool {
-    t == Technique::Tessellation
-}
-
-const fn param<T>(
-    label: &'static str,
-    key: &'static str,
-    kind: Kind,
-    get: fn(&T) -> f32,
-    shown: fn(Technique) -> bool,
-) -> Param<T> {
-    Param {
-        label,
-        key,
-        kind,
-        get,
-        shown,
-    }
 }
 
 const fn slider<T>(
@@ -86,316 +37,60 @@ const fn slider<T>(
     min: f32,
     max: f32,
     get: fn(&T) -> f32,
-    shown: fn(Technique) -> bool,
 ) -> Param<T> {
-    param(label, key, Kind::Slider { min, max }, get, shown)
-}
-
-/// A whole number from 0 to `max`.
-const fn whole<T>(
-    label: &'static str,
-    key: &'static str,
-    max: u32,
-    get: fn(&T) -> f32,
-    shown: fn(Technique) -> bool,
-) -> Param<T> {
-    param(label, key, Kind::Whole { min: 0, max }, get, shown)
-}
-
-const fn toggle<T>(
-    label: &'static str,
-    key: &'static str,
-    get: fn(&T) -> f32,
-    shown: fn(Technique) -> bool,
-) -> Param<T> {
-    param(label, key, Kind::Toggle, get, shown)
-}
-
-fn b(v: bool) -> f32 {
-    if v {
-        1.0
-    } else {
-        0.0
+    Param {
+        widget: Widget {
+            label,
+            key,
+            kind: Kind::Slider { min, max },
+        },
+        get,
     }
 }
 
-/// The material panel, in the thesis' order.
-pub const MATERIAL_PARAMS: &[Param<Material>] = &[
-    slider(
-        "shininess",
-        "shininess",
-        0.0,
-        256.0,
-        |m| m.params.shininess,
-        always,
-    ),
-    toggle(
-        "colour map",
-        "use_colour_map",
-        |m| b(m.params.use_colour_map),
-        always,
-    ),
-    toggle(
-        "specular map",
-        "use_specular_map",
-        |m| b(m.params.use_specular_map),
-        always,
-    ),
-    toggle("AO map", "use_ao_map", |m| b(m.params.use_ao_map), always),
-    toggle(
-        "alpha test",
-        "alpha_test",
-        |m| b(m.params.alpha_test),
-        |t| t.supports_alpha_test(),
-    ),
-    toggle(
-        "double-sided",
-        "double_sided",
-        |m| b(m.params.double_sided),
-        always,
-    ),
-    slider(
-        "AO strength",
-        "ao_strength",
-        0.0,
-        1.0,
-        |m| m.params.ao_strength,
-        always,
-    ),
-    slider(
-        "normal scale",
-        "normal_scale",
-        0.0,
-        4.0,
-        |m| m.params.normal_scale,
-        |t| t.reads_normal_map(),
-    ),
-    slider(
-        "height scale",
-        "height_scale",
-        0.0,
-        0.3,
-        |m| m.params.height_scale,
-        reads_height,
-    ),
-    slider(
-        "height bias",
-        "height_bias",
-        -0.1,
-        0.1,
-        |m| m.params.height_bias,
-        only_parallax,
-    ),
-    slider(
-        "effect clamp",
-        "effect_clamp",
-        0.0,
-        1.0,
-        |m| m.params.effect_clamp,
-        only_parallax,
-    ),
-    toggle(
-        "offset limiting",
-        "offset_limiting",
-        |m| b(m.params.offset_limiting),
-        only_parallax,
-    ),
-    slider(
-        "min layers",
-        "min_layers",
-        1.0,
-        256.0,
-        |m| m.params.min_layers,
-        layered,
-    ),
-    slider(
-        "max layers",
-        "max_layers",
-        1.0,
-        256.0,
-        |m| m.params.max_layers,
-        layered,
-    ),
-    slider(
-        "texels per layer (0 = by view angle)",
-        "layer_texels",
-        0.0,
-        8.0,
-        |m| m.params.layer_texels,
-        layered,
-    ),
-    toggle(
-        "silhouette (curved meshes)",
-        "silhouette",
-        |m| b(m.params.silhouette),
-        layered,
-    ),
-    toggle(
-        "mip-aware sampling (one LOD per pixel)",
-        "mip_lod",
-        |m| b(m.params.mip_lod),
-        |t| t.supports_lod_fade(),
-    ),
-    slider(
-        "fade start (distance)",
-        "fade_start",
-        0.0,
-        50.0,
-        |m| m.params.fade_start,
-        |t| t.supports_lod_fade(),
-    ),
-    slider(
-        "fade end (0 = no fade)",
-        "fade_end",
-        0.0,
-        50.0,
-        |m| m.params.fade_end,
-        |t| t.supports_lod_fade(),
-    ),
-    whole(
-        "binary steps",
-        "binary_steps",
-        16,
-        |m| m.params.binary_steps as f32,
-        binary_refined,
-    ),
-    whole(
-        "cone steps",
-        "cone_steps",
-        64,
-        |m| m.params.cone_steps as f32,
-        only_cone,
-    ),
-    whole(
-        "cone layers",
-        "cone_layers",
-        256,
-        |m| m.params.cone_layers as f32,
-        only_cone,
-    ),
-    param(
-        "maxmip iterations",
-        "maxmip_iterations",
-        Kind::Whole {
-            min: 1,
-            max: MAX_MAXMIP_ITERATIONS,
-        },
-        |m| m.params.maxmip_iterations as f32,
-        only_maxmip,
-    ),
-    param(
-        "maxmip levels",
-        "maxmip_levels",
-        Kind::Whole {
-            min: 1,
-            max: MAX_MAXMIP_LEVELS,
-        },
-        |m| m.params.maxmip_levels as f32,
-        only_maxmip,
-    ),
-    whole(
-        "secant steps",
-        "secant_steps",
-        16,
-        |m| m.params.secant_steps as f32,
-        secant_refined,
-    ),
-    toggle(
-        "edge discard",
-        "edge_discard",
-        |m| b(m.params.edge_discard),
-        parallax_family,
-    ),
-    toggle(
-        "depth offset (writes the hit's depth)",
-        "depth_offset",
-        |m| b(m.params.depth_offset),
-        |t| t.supports_depth_offset(),
-    ),
-    toggle(
-        "self-shadow",
-        "self_shadow",
-        |m| b(m.params.self_shadow),
-        shadowed,
-    ),
-    slider(
-        "shadow strength",
-        "shadow_strength",
-        0.0,
-        1.0,
-        |m| m.params.shadow_strength,
-        shadowed,
-    ),
-    toggle(
-        "shadow only",
-        "show_shadow_only",
-        |m| b(m.params.show_shadow_only),
-        shadowed,
-    ),
-    toggle(
-        "soft shadow (else hard and exact)",
-        "soft_shadow",
-        |m| b(m.params.soft_shadow),
-        only_maxmip,
-    ),
-    toggle(
-        "cost view (reads: blue 0 .. red 128+)",
-        "show_cost",
-        |m| b(m.params.show_cost),
-        reads_height,
-    ),
-    slider(
-        "tess. factor",
-        "tess_factor",
-        1.0,
-        64.0,
-        |m| m.params.tess_factor,
-        only_tessellation,
-    ),
-    slider(
-        "tess. edge px",
-        "tess_edge_px",
-        1.0,
-        64.0,
-        |m| m.params.tess_edge_px,
-        only_tessellation,
-    ),
-    slider(
-        "tess. dist. min",
-        "tess_dist_min",
-        0.0,
-        20.0,
-        |m| m.params.tess_dist_min,
-        only_tessellation,
-    ),
-    slider(
-        "tess. dist. max",
-        "tess_dist_max",
-        0.0,
-        50.0,
-        |m| m.params.tess_dist_max,
-        only_tessellation,
-    ),
-    slider(
-        "position modifier",
-        "displacement_offset",
-        -0.2,
-        0.2,
-        |m| m.params.displacement_offset,
-        geometric,
-    ),
-];
+/// The material panel's widget of a row of the parameter table; `None` for rows it does not show.
+pub fn material_widget(row: &'static material_params::Param) -> Option<Widget> {
+    let kind = match row.widget {
+        material_params::Widget::Slider { min, max } => Kind::Slider { min, max },
+        material_params::Widget::Whole { min, max } => Kind::Whole { min, max },
+        material_params::Widget::Toggle => Kind::Toggle,
+        material_params::Widget::None => return None,
+    };
+    Some(Widget {
+        label: row.label,
+        key: row.name,
+        kind,
+    })
+}
+
+/// The material panel of `m`, in the table's order (the thesis'): each row its technique shows,
+/// with its value.
+pub fn material_widgets(m: &Material) -> Vec<(Widget, f32)> {
+    PARAMS
+        .iter()
+        .filter(|row| (row.shown)(m.technique))
+        .filter_map(|row| Some((material_widget(row)?, (row.get)(&m.params).as_f32())))
+        .collect()
+}
+
+/// One light's panel with its values.
+pub fn light_widgets(l: &Light) -> Vec<(Widget, f32)> {
+    LIGHT_PARAMS
+        .iter()
+        .map(|p| (p.widget, (p.get)(l)))
+        .collect()
+}
 
 /// The numbers of one light's panel (vectors and the type are edited separately).
 pub const LIGHT_PARAMS: &[Param<Light>] = &[
-    slider("ambient", "ambient", 0.0, 1.0, |l| l.ambient, always),
-    slider("diffuse", "diffuse", 0.0, 2.0, |l| l.diffuse, always),
-    slider("specular", "specular", 0.0, 2.0, |l| l.specular, always),
-    slider("constant", "constant", 0.0, 2.0, |l| l.constant, always),
-    slider("linear", "linear", 0.0, 1.0, |l| l.linear, always),
-    slider("quadratic", "quadratic", 0.0, 1.0, |l| l.quadratic, always),
-    slider("inner cut-off", "inner", 0.0, 90.0, |l| l.inner_deg, always),
-    slider("outer cut-off", "outer", 0.0, 90.0, |l| l.outer_deg, always),
+    slider("ambient", "ambient", 0.0, 1.0, |l| l.ambient),
+    slider("diffuse", "diffuse", 0.0, 2.0, |l| l.diffuse),
+    slider("specular", "specular", 0.0, 2.0, |l| l.specular),
+    slider("constant", "constant", 0.0, 2.0, |l| l.constant),
+    slider("linear", "linear", 0.0, 1.0, |l| l.linear),
+    slider("quadratic", "quadratic", 0.0, 1.0, |l| l.quadratic),
+    slider("inner cut-off", "inner", 0.0, 90.0, |l| l.inner_deg),
+    slider("outer cut-off", "outer", 0.0, 90.0, |l| l.outer_deg),
 ];
 
 /// The text `--set` takes for `value` of a widget of `kind`.
@@ -408,15 +103,10 @@ pub fn value_text(kind: Kind, value: f32) -> String {
 }
 
 /// Writes `value` into `object.key` (e.g. `material0`, `light2`) of `scene`.
-pub fn apply<T>(
-    scene: &mut Scene,
-    object: &str,
-    param: &Param<T>,
-    value: f32,
-) -> Result<(), String> {
+pub fn apply(scene: &mut Scene, object: &str, widget: &Widget, value: f32) -> Result<(), String> {
     overrides::apply(
         scene,
-        &format!("{object}.{}={}", param.key, value_text(param.kind, value)),
+        &format!("{object}.{}={}", widget.key, value_text(widget.kind, value)),
     )
 }
 
@@ -424,6 +114,7 @@ pub fn apply<T>(
 mod tests {
     use super::*;
     use crate::formats::presets;
+    use crate::permutation::Technique;
 
     /// A value inside the widget's range that differs from the current one.
     fn other_value(kind: Kind, current: f32) -> f32 {
@@ -447,32 +138,40 @@ mod tests {
         }
     }
 
+    /// The value of the widget `key` on `m`'s panel.
+    fn value_of(m: &Material, key: &str) -> f32 {
+        let row = material_params::param(key).unwrap();
+        (row.get)(&m.params).as_f32()
+    }
+
     #[test]
     fn every_material_widget_writes_the_field_it_reads() {
-        for param in MATERIAL_PARAMS {
+        let widgets: Vec<Widget> = PARAMS.iter().filter_map(material_widget).collect();
+        assert!(widgets.len() > 30, "the panel shows the table");
+        for widget in &widgets {
             let mut scene = presets::by_name("pom").unwrap();
-            let before = (param.get)(&scene.materials[0]);
-            let mut value = other_value(param.kind, before);
+            let before = value_of(&scene.materials[0], widget.key);
+            let mut value = other_value(widget.kind, before);
             // Keep min <= max while moving one of them.
-            if param.key == "min_layers" {
+            if widget.key == "min_layers" {
                 value = value.min(scene.materials[0].params.max_layers);
             }
-            apply(&mut scene, "material0", param, value)
-                .unwrap_or_else(|e| panic!("{}: {e}", param.key));
-            let after = (param.get)(&scene.materials[0]);
+            apply(&mut scene, "material0", widget, value)
+                .unwrap_or_else(|e| panic!("{}: {e}", widget.key));
+            let after = value_of(&scene.materials[0], widget.key);
             assert!(
                 (after - value).abs() < 1e-4,
                 "{}: wrote {value}, read {after}",
-                param.key
+                widget.key
             );
             // And nothing else changed: reading every other widget gives its old value.
             let fresh = presets::by_name("pom").unwrap();
-            for other in MATERIAL_PARAMS.iter().filter(|p| p.key != param.key) {
+            for other in widgets.iter().filter(|w| w.key != widget.key) {
                 assert_eq!(
-                    (other.get)(&scene.materials[0]),
-                    (other.get)(&fresh.materials[0]),
+                    value_of(&scene.materials[0], other.key),
+                    value_of(&fresh.materials[0], other.key),
                     "{} moved {}",
-                    param.key,
+                    widget.key,
                     other.key
                 );
             }
@@ -484,13 +183,13 @@ mod tests {
         for param in LIGHT_PARAMS {
             let mut scene = presets::by_name("default").unwrap();
             let before = (param.get)(&scene.lights[0]);
-            let value = other_value(param.kind, before);
-            apply(&mut scene, "light0", param, value)
-                .unwrap_or_else(|e| panic!("{}: {e}", param.key));
+            let value = other_value(param.widget.kind, before);
+            apply(&mut scene, "light0", &param.widget, value)
+                .unwrap_or_else(|e| panic!("{}: {e}", param.widget.key));
             assert!(
                 ((param.get)(&scene.lights[0]) - value).abs() < 1e-4,
                 "{}",
-                param.key
+                param.widget.key
             );
         }
     }
@@ -498,11 +197,8 @@ mod tests {
     #[test]
     fn shown_widgets_follow_the_technique() {
         let shown = |t: Technique| -> Vec<&str> {
-            MATERIAL_PARAMS
-                .iter()
-                .filter(|p| (p.shown)(t))
-                .map(|p| p.key)
-                .collect()
+            let m = Material::generated("m", t, "pyramids");
+            material_widgets(&m).iter().map(|(w, _)| w.key).collect()
         };
         assert!(!shown(Technique::Normal).contains(&"height_scale"));
         assert!(shown(Technique::Pom).contains(&"self_shadow"));

@@ -12,7 +12,7 @@ use crate::permutation::Technique;
 use crate::render::tess_budget::BudgetFit;
 use crate::render::PassTimings;
 use crate::viewer::camera_controller::CameraController;
-use crate::viewer::params::{self, Kind, Param, LIGHT_PARAMS, MATERIAL_PARAMS};
+use crate::viewer::params::{self, Kind, Widget};
 use crate::vk::swapchain::PresentMode;
 use glam::Vec3;
 use std::collections::{BTreeMap, VecDeque};
@@ -97,15 +97,9 @@ impl UiState {
         self.commit(scene, result, actions);
     }
 
-    fn set_param<T>(
-        &mut self,
-        object: &str,
-        param: &Param<T>,
-        value: f32,
-        actions: &mut UiActions,
-    ) {
+    fn set_param(&mut self, object: &str, widget: &Widget, value: f32, actions: &mut UiActions) {
         let mut scene = self.scene.clone();
-        let result = params::apply(&mut scene, object, param, value).and_then(|()| scene.check());
+        let result = params::apply(&mut scene, object, widget, value).and_then(|()| scene.check());
         self.commit(scene, result, actions);
     }
 
@@ -285,7 +279,7 @@ fn frame_graph(ui: &mut egui::Ui, times: &VecDeque<f32>) {
     );
 }
 
-fn param_widget<T>(ui: &mut egui::Ui, param: &Param<T>, current: f32) -> Option<f32> {
+fn param_widget(ui: &mut egui::Ui, param: &Widget, current: f32) -> Option<f32> {
     let mut v = current;
     let changed = match param.kind {
         Kind::Slider { min, max } => ui
@@ -337,9 +331,9 @@ fn material_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
                             }
                         }
                     });
-                for param in MATERIAL_PARAMS.iter().filter(|p| (p.shown)(m.technique)) {
-                    if let Some(v) = param_widget(ui, param, (param.get)(&m)) {
-                        state.set_param(&object, param, v, actions);
+                for (widget, value) in params::material_widgets(&m) {
+                    if let Some(v) = param_widget(ui, &widget, value) {
+                        state.set_param(&object, &widget, v, actions);
                     }
                 }
                 map_files(ui, state, i, actions);
@@ -468,9 +462,9 @@ fn light_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions
                             state.set(&format!("{object}.position={}", vec_text(p)), actions);
                         }
                     }
-                    for param in LIGHT_PARAMS {
-                        if let Some(v) = param_widget(ui, param, (param.get)(&l)) {
-                            state.set_param(&object, param, v, actions);
+                    for (widget, value) in params::light_widgets(&l) {
+                        if let Some(v) = param_widget(ui, &widget, value) {
+                            state.set_param(&object, &widget, v, actions);
                         }
                     }
                     if ui.button("remove").clicked() {
