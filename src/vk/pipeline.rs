@@ -102,36 +102,8 @@ pub struct Pipeline {
 
 impl Pipeline {
     pub fn graphics(device: &Arc<Device>, desc: &GraphicsPipelineDesc<'_>) -> VkResult<Self> {
-        if desc.tessellation.is_some() && !device.features.tessellation {
-            return Err(VkError::Unsupported(format!(
-                "pipeline `{}` needs tessellation shaders, which device `{}` does not support",
-                desc.name, device.physical.name
-            )));
-        }
-        if desc.wireframe && !device.features.wireframe {
-            return Err(VkError::Unsupported(format!(
-                "wireframe needs fillModeNonSolid, which device `{}` does not support",
-                device.physical.name
-            )));
-        }
-        let mut modules = vec![(
-            ShaderModule::new(device, desc.vertex, desc.name)?,
-            vk::ShaderStageFlags::VERTEX,
-        )];
-        if let Some((tesc, tese)) = desc.tessellation {
-            modules.push((
-                ShaderModule::new(device, tesc, desc.name)?,
-                vk::ShaderStageFlags::TESSELLATION_CONTROL,
-            ));
-            modules.push((
-                ShaderModule::new(device, tese, desc.name)?,
-                vk::ShaderStageFlags::TESSELLATION_EVALUATION,
-            ));
-        }
-        modules.push((
-            ShaderModule::new(device, desc.fragment, desc.name)?,
-            vk::ShaderStageFlags::FRAGMENT,
-        ));
+        check_features(device, desc)?;
+        let modules = shader_modules(device, desc)?;
         let stages: Vec<_> = modules
             .iter()
             .map(|(m, stage)| {
@@ -147,19 +119,7 @@ impl Pipeline {
             stride: desc.vertex_layout.stride,
             input_rate: vk::VertexInputRate::VERTEX,
         }];
-        let attributes: Vec<_> = desc
-            .vertex_layout
-            .attributes
-            .iter()
-            .map(
-                |(location, format, offset)| vk::VertexInputAttributeDescription {
-                    location: *location,
-                    binding: 0,
-                    format: *format,
-                    offset: *offset,
-                },
-            )
-            .collect();
+        let attributes = vertex_attributes(&desc.vertex_layout);
         let mut vertex_input = vk::PipelineVertexInputStateCreateInfo::default();
         if desc.vertex_layout.stride > 0 {
             vertex_input = vertex_input
@@ -177,30 +137,14 @@ impl Pipeline {
         let viewport = vk::PipelineViewportStateCreateInfo::default()
             .viewport_count(1)
             .scissor_count(1);
-        let raster = vk::PipelineRasterizationStateCreateInfo::default()
-            .polygon_mode(if desc.wireframe {
-                vk::PolygonMode::LINE
-            } else {
-                vk::PolygonMode::FILL
-            })
-            .cull_mode(desc.cull_mode)
-            // Counter-clockwise seen from outside, with the projection's y flip (see model::camera).
-            .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
-            .line_width(1.0);
+        let raster = rasterization(desc);
         let multisample = vk::PipelineMultisampleStateCreateInfo::default()
             .rasterization_samples(vk::SampleCountFlags::TYPE_1);
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth_format.is_some())
             .depth_write_enable(desc.depth_format.is_some())
             .depth_compare_op(vk::CompareOp::LESS_OR_EQUAL);
-        let blend_attachments: Vec<_> = desc
-            .colour_formats
-            .iter()
-            .map(|_| {
-                vk::PipelineColorBlendAttachmentState::default()
-                    .color_write_mask(vk::ColorComponentFlags::RGBA)
-            })
-            .collect();
+        let blend_attachments = blend_attachments(desc);
         let blend =
             vk::PipelineColorBlendStateCreateInfo::default().attachments(&blend_attachments);
         let dynamic_states = [vk::DynamicState::VIEWPORT, vk::DynamicState::SCISSOR];
@@ -238,6 +182,96 @@ impl Pipeline {
             raw,
         })
     }
+}
+
+/// Refuses a pipeline whose tessellation stages or wireframe the device does not support.
+fn check_features(device: &Device, desc: &GraphicsPipelineDesc<'_>) -> VkResult<()> {
+    if desc.tessellation.is_some() && !device.features.tessellation {
+        return Err(VkError::Unsupported(format!(
+            "pipeline `{}` needs tessellation shaders, which device `{}` does not support",
+            desc.name, device.physical.name
+        )));
+    }
+    if desc.wireframe && !device.features.wireframe {
+        return Err(VkError::Unsupported(format!(
+            "wireframe needs fillModeNonSolid, which device `{}` does not support",
+            device.physical.name
+        )));
+    }
+    Ok(())
+}
+
+/// The shader modules with their stages, in pipeline order: vertex, the two tessellation stages
+/// when present, fragment.
+fn shader_modules(
+    device: &Arc<Device>,
+    desc: &GraphicsPipelineDesc<'_>,
+) -> VkResult<Vec<(ShaderModule, vk::ShaderStageFlags)>> {
+    let mut modules = vec![(
+        ShaderModule::new(device, desc.vertex, desc.name)?,
+        vk::ShaderStageFlags::VERTEX,
+    )];
+    if let Some((tesc, tese)) = desc.tessellation {
+        modules.push((
+            ShaderModule::new(device, tesc, desc.name)?,
+            vk::ShaderStageFlags::TESSELLATION_CONTROL,
+        ));
+        modules.push((
+            ShaderModule::new(device, tese, desc.name)?,
+            vk::ShaderStageFlags::TESSELLATION_EVALUATION,
+        ));
+    }
+    modules.push((
+        ShaderModule::new(device, desc.fragment, desc.name)?,
+        vk::ShaderStageFlags::FRAGMENT,
+    ));
+    Ok(modules)
+}
+
+/// The vertex attributes of the one interleaved binding (binding 0).
+fn vertex_attributes(layout: &VertexLayout) -> Vec<vk::VertexInputAttributeDescription> {
+    layout
+        .attributes
+        .iter()
+        .map(
+            |(location, format, offset)| vk::VertexInputAttributeDescription {
+                location: *location,
+                binding: 0,
+                format: *format,
+                offset: *offset,
+            },
+        )
+        .collect()
+}
+
+/// The rasterisation state: filled or wireframe polygons, the desc's culling, counter-clockwise
+/// front faces.
+fn rasterization(
+    desc: &GraphicsPipelineDesc<'_>,
+) -> vk::PipelineRasterizationStateCreateInfo<'static> {
+    vk::PipelineRasterizationStateCreateInfo::default()
+        .polygon_mode(if desc.wireframe {
+            vk::PolygonMode::LINE
+        } else {
+            vk::PolygonMode::FILL
+        })
+        .cull_mode(desc.cull_mode)
+        // Counter-clockwise seen from outside, with the projection's y flip (see model::camera).
+        .front_face(vk::FrontFace::COUNTER_CLOCKWISE)
+        .line_width(1.0)
+}
+
+/// One blend attachment per colour attachment: no blending, all four channels written.
+fn blend_attachments(
+    desc: &GraphicsPipelineDesc<'_>,
+) -> Vec<vk::PipelineColorBlendAttachmentState> {
+    desc.colour_formats
+        .iter()
+        .map(|_| {
+            vk::PipelineColorBlendAttachmentState::default()
+                .color_write_mask(vk::ColorComponentFlags::RGBA)
+        })
+        .collect()
 }
 
 impl Drop for Pipeline {

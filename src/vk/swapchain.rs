@@ -128,16 +128,16 @@ pub enum Acquired {
     OutOfDate,
 }
 
-impl Swapchain {
-    /// `size` is the window's inner size, used where the surface leaves the extent to us.
-    /// `old` is the swapchain being replaced, if any.
-    pub fn new(
-        device: &Arc<Device>,
-        surface: &Surface,
-        size: (u32, u32),
-        wanted: PresentMode,
-        old: Option<&Swapchain>,
-    ) -> VkResult<Self> {
+/// What the surface offers the device: its capabilities, formats and present modes.
+struct SurfaceSupport {
+    caps: vk::SurfaceCapabilitiesKHR,
+    formats: Vec<vk::SurfaceFormatKHR>,
+    modes: Vec<vk::PresentModeKHR>,
+}
+
+impl SurfaceSupport {
+    /// Refuses a device that cannot present to the surface, then asks for what the surface offers.
+    fn query(device: &Device, surface: &Surface) -> VkResult<Self> {
         let pd = device.physical.raw;
         let supported = unsafe {
             surface
@@ -169,35 +169,68 @@ impl Swapchain {
                 .get_physical_device_surface_present_modes(pd, surface.raw)
         }
         .call("vkGetPhysicalDeviceSurfacePresentModesKHR")?;
-        // sRGB formats let the hardware encode what the post pass writes linearly.
-        let format = formats
-            .iter()
-            .find(|f| {
-                matches!(
-                    f.format,
-                    vk::Format::B8G8R8A8_SRGB | vk::Format::R8G8B8A8_SRGB
-                ) && f.color_space == vk::ColorSpaceKHR::SRGB_NONLINEAR
-            })
-            .or(formats.first())
-            .copied()
-            .ok_or_else(|| VkError::Unsupported("the surface offers no formats".into()))?;
+        Ok(SurfaceSupport {
+            caps,
+            formats,
+            modes,
+        })
+    }
+}
+
+/// The swapchain's format: an 8-bit sRGB one where offered, else the surface's first.
+fn choose_format(formats: &[vk::SurfaceFormatKHR]) -> VkResult<vk::SurfaceFormatKHR> {
+    // sRGB formats let the hardware encode what the post pass writes linearly.
+    formats
+        .iter()
+        .find(|f| {
+            matches!(
+                f.format,
+                vk::Format::B8G8R8A8_SRGB | vk::Format::R8G8B8A8_SRGB
+            ) && f.color_space == vk::ColorSpaceKHR::SRGB_NONLINEAR
+        })
+        .or(formats.first())
+        .copied()
+        .ok_or_else(|| VkError::Unsupported("the surface offers no formats".into()))
+}
+
+/// The swapchain's extent: the surface's own, or the window's size clamped to what it allows.
+fn choose_extent(caps: &vk::SurfaceCapabilitiesKHR, size: (u32, u32)) -> vk::Extent2D {
+    if caps.current_extent.width != u32::MAX {
+        caps.current_extent
+    } else {
+        vk::Extent2D {
+            width: size
+                .0
+                .clamp(caps.min_image_extent.width, caps.max_image_extent.width),
+            height: size
+                .1
+                .clamp(caps.min_image_extent.height, caps.max_image_extent.height),
+        }
+    }
+}
+
+impl Swapchain {
+    /// `size` is the window's inner size, used where the surface leaves the extent to us.
+    /// `old` is the swapchain being replaced, if any.
+    pub fn new(
+        device: &Arc<Device>,
+        surface: &Surface,
+        size: (u32, u32),
+        wanted: PresentMode,
+        old: Option<&Swapchain>,
+    ) -> VkResult<Self> {
+        let SurfaceSupport {
+            caps,
+            formats,
+            modes,
+        } = SurfaceSupport::query(device, surface)?;
+        let format = choose_format(&formats)?;
         let present_mode = if modes.contains(&wanted.raw()) {
             wanted
         } else {
             PresentMode::Fifo
         };
-        let extent = if caps.current_extent.width != u32::MAX {
-            caps.current_extent
-        } else {
-            vk::Extent2D {
-                width: size
-                    .0
-                    .clamp(caps.min_image_extent.width, caps.max_image_extent.width),
-                height: size
-                    .1
-                    .clamp(caps.min_image_extent.height, caps.max_image_extent.height),
-            }
-        };
+        let extent = choose_extent(&caps, size);
         let mut count = caps.min_image_count + 1;
         if caps.max_image_count > 0 {
             count = count.min(caps.max_image_count);
@@ -238,13 +271,21 @@ impl Swapchain {
             transfer_src,
         };
         // From here on Drop cleans up what exists.
-        swapchain.images = unsafe { swapchain.loader.get_swapchain_images(raw) }
+        swapchain.create_image_views()?;
+        Ok(swapchain)
+    }
+
+    /// Gets the swapchain's images and creates, per image, a colour view and a "rendering
+    /// finished" semaphore.
+    fn create_image_views(&mut self) -> VkResult<()> {
+        let device = &self.device;
+        self.images = unsafe { self.loader.get_swapchain_images(self.raw) }
             .call("vkGetSwapchainImagesKHR")?;
-        for image in swapchain.images.clone() {
+        for image in self.images.clone() {
             let view_info = vk::ImageViewCreateInfo::default()
                 .image(image)
                 .view_type(vk::ImageViewType::TYPE_2D)
-                .format(format.format)
+                .format(self.format)
                 .subresource_range(vk::ImageSubresourceRange {
                     aspect_mask: vk::ImageAspectFlags::COLOR,
                     base_mip_level: 0,
@@ -254,16 +295,16 @@ impl Swapchain {
                 });
             let view = unsafe { device.raw.create_image_view(&view_info, None) }
                 .call("vkCreateImageView")?;
-            swapchain.views.push(view);
+            self.views.push(view);
             let semaphore = unsafe {
                 device
                     .raw
                     .create_semaphore(&vk::SemaphoreCreateInfo::default(), None)
             }
             .call("vkCreateSemaphore")?;
-            swapchain.rendered.push(semaphore);
+            self.rendered.push(semaphore);
         }
-        Ok(swapchain)
+        Ok(())
     }
 
     /// Acquires the next image, signalling `ready` when it can be drawn into.
