@@ -201,18 +201,7 @@ impl WindowGpu {
         probe_loop_caps: bool,
     ) -> Result<DrawnFrame, RenderError> {
         let mut egui_output = egui_output;
-        // egui's new and changed textures are uploaded whether or not this frame is drawn (its
-        // uploads wait for the queue, so frames in flight are not disturbed); freed ones wait
-        // until the frame below is done with them.
-        for (id, deltas) in egui_output.textures_delta.set.drain() {
-            for delta in deltas {
-                self.egui
-                    .set_texture(self.device.queue, self.upload.pool(), id, &delta)
-                    .map_err(|e| RenderError::Scene(format!("egui texture upload: {e}")))?;
-            }
-        }
-        self.pending_frees
-            .extend(egui_output.textures_delta.free.drain());
+        self.upload_egui_textures(&mut egui_output.textures_delta)?;
         let mut drawn = DrawnFrame {
             timings: None,
             tess_budget: None,
@@ -228,18 +217,7 @@ impl WindowGpu {
             self.recreate(size)?;
         }
         let slot = self.frame_index % FRAMES_IN_FLIGHT;
-        self.frames[slot].commands.wait()?;
-        if self.frames[slot].used {
-            drawn.timings = self.renderer.timings(slot)?;
-        }
-        if self.probe_slot == Some(slot) {
-            self.probe_slot = None;
-            let targets = &self.renderer.targets;
-            if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
-                drawn.loop_caps = Some(SceneTargets::loop_cap_shares(readback.measured(targets)));
-            }
-        }
-        drawn.tess_budget = self.renderer.tess_budget();
+        self.read_finished_slot(slot, &mut drawn)?;
         let index = match self.swapchain.acquire(self.frames[slot].acquired.raw)? {
             Acquired::Image(i) => i,
             Acquired::OutOfDate => {
@@ -260,20 +238,16 @@ impl WindowGpu {
         } else {
             None
         };
+        let target = RenderTarget {
+            image,
+            view,
+            extent,
+            area,
+            before: state::UNDEFINED,
+            after: state::COLOUR_ATTACHMENT,
+        };
         let cmd = self.frames[slot].commands.begin()?;
-        self.renderer.record(
-            cmd,
-            slot,
-            scene,
-            &RenderTarget {
-                image,
-                view,
-                extent,
-                area,
-                before: state::UNDEFINED,
-                after: state::COLOUR_ATTACHMENT,
-            },
-        );
+        self.renderer.record(cmd, slot, scene, &target);
         if probe_loop_caps && self.probe_slot.is_none() {
             let targets = &self.renderer.targets;
             if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
@@ -281,23 +255,101 @@ impl WindowGpu {
                 self.probe_slot = Some(slot);
             }
         }
+        self.record_panels(cmd, &target, &egui_output)?;
+        self.record_before_present(cmd, &target, readback.as_ref());
+        self.submit_and_present(slot, index)?;
+        self.free_pending_textures()?;
+        if let Some(buffer) = readback {
+            drawn.screenshot = Some(self.read_screenshot(slot, &buffer, extent)?);
+        }
+        Ok(drawn)
+    }
+
+    /// Uploads egui's new and changed textures and keeps the freed ones for
+    /// `free_pending_textures`.
+    fn upload_egui_textures(
+        &mut self,
+        textures: &mut egui::TexturesDelta,
+    ) -> Result<(), RenderError> {
+        // egui's new and changed textures are uploaded whether or not this frame is drawn (its
+        // uploads wait for the queue, so frames in flight are not disturbed); freed ones wait
+        // until the frame is done with them.
+        for (id, deltas) in textures.set.drain() {
+            for delta in deltas {
+                self.egui
+                    .set_texture(self.device.queue, self.upload.pool(), id, &delta)
+                    .map_err(|e| RenderError::Scene(format!("egui texture upload: {e}")))?;
+            }
+        }
+        self.pending_frees.extend(textures.free.drain());
+        Ok(())
+    }
+
+    /// Waits for the frame slot's last frame and reads what it produced: its pass timings, the
+    /// loop-cap shares when that frame probed them, and the triangle budget's fit.
+    fn read_finished_slot(
+        &mut self,
+        slot: usize,
+        drawn: &mut DrawnFrame,
+    ) -> Result<(), RenderError> {
+        self.frames[slot].commands.wait()?;
+        if self.frames[slot].used {
+            drawn.timings = self.renderer.timings(slot)?;
+        }
+        if self.probe_slot == Some(slot) {
+            self.probe_slot = None;
+            let targets = &self.renderer.targets;
+            if let Some(readback) = self.measure_readback.as_ref().filter(|r| r.fits(targets)) {
+                drawn.loop_caps = Some(SceneTargets::loop_cap_shares(readback.measured(targets)));
+            }
+        }
+        drawn.tess_budget = self.renderer.tess_budget();
+        Ok(())
+    }
+
+    /// Records egui's panels in a colour pass that loads the scene the renderer drew.
+    fn record_panels(
+        &mut self,
+        cmd: vk::CommandBuffer,
+        target: &RenderTarget,
+        egui_output: &EguiFrame,
+    ) -> Result<(), RenderError> {
         let raw = &self.device.raw;
         // SAFETY: the renderer left the image a colour attachment; egui draws over the scene.
         unsafe {
-            crate::render::begin_colour_pass(raw, cmd, view, extent, vk::AttachmentLoadOp::LOAD)
+            crate::render::begin_colour_pass(
+                raw,
+                cmd,
+                target.view,
+                target.extent,
+                vk::AttachmentLoadOp::LOAD,
+            )
         };
         self.egui
             .cmd_draw(
                 cmd,
-                extent,
+                target.extent,
                 egui_output.pixels_per_point,
                 &egui_output.primitives,
             )
             .map_err(|e| RenderError::Scene(format!("egui draw: {e}")))?;
         unsafe { raw.cmd_end_rendering(cmd) };
+        Ok(())
+    }
+
+    /// Records the screenshot's copy into `readback`, when there is one, and the image's
+    /// transition to presentation.
+    fn record_before_present(
+        &self,
+        cmd: vk::CommandBuffer,
+        target: &RenderTarget,
+        readback: Option<&Buffer>,
+    ) {
+        let raw = &self.device.raw;
+        let image = target.image;
         // A screenshot copies the finished image (panels included) out before presenting it.
         let mut before_present = state::COLOUR_ATTACHMENT;
-        if let Some(buffer) = &readback {
+        if let Some(buffer) = readback {
             transition(
                 raw,
                 cmd,
@@ -307,7 +359,7 @@ impl WindowGpu {
                     state::TRANSFER_SRC,
                 )],
             );
-            crate::vk::image::copy_to_buffer(raw, cmd, image, extent, buffer.raw);
+            crate::vk::image::copy_to_buffer(raw, cmd, image, target.extent, buffer.raw);
             before_present = state::TRANSFER_SRC;
         }
         transition(
@@ -319,6 +371,11 @@ impl WindowGpu {
                 state::PRESENT,
             )],
         );
+    }
+
+    /// Submits the frame slot's commands (waiting for the image, signalling its "rendered"
+    /// semaphore) and presents swapchain image `index`.
+    fn submit_and_present(&mut self, slot: usize, index: u32) -> Result<(), RenderError> {
         let frame = &mut self.frames[slot];
         frame.commands.submit(
             &[(
@@ -332,7 +389,11 @@ impl WindowGpu {
             self.needs_recreate = true;
         }
         self.frame_index += 1;
+        Ok(())
+    }
 
+    /// Frees the egui textures kept since their frame, once the GPU is idle.
+    fn free_pending_textures(&mut self) -> Result<(), RenderError> {
         if !self.pending_frees.is_empty() {
             // Frames in flight may still sample them.
             self.device.wait_idle()?;
@@ -342,21 +403,29 @@ impl WindowGpu {
                     .map_err(|e| RenderError::Scene(format!("egui texture free: {e}")))?;
             }
         }
-        if let Some(buffer) = readback {
-            self.frames[slot].commands.wait()?;
-            let bgra = matches!(
-                self.swapchain.format,
-                vk::Format::B8G8R8A8_SRGB | vk::Format::B8G8R8A8_UNORM
-            );
-            let mut pixels = buffer.mapped().to_vec();
-            if bgra {
-                for p in pixels.chunks_exact_mut(4) {
-                    p.swap(0, 2);
-                }
+        Ok(())
+    }
+
+    /// Waits for the frame slot and reads the screenshot's RGBA8 pixels out of `buffer`,
+    /// swapping red and blue where the swapchain is BGRA.
+    fn read_screenshot(
+        &mut self,
+        slot: usize,
+        buffer: &Buffer,
+        extent: vk::Extent2D,
+    ) -> Result<(u32, u32, Vec<u8>), RenderError> {
+        self.frames[slot].commands.wait()?;
+        let bgra = matches!(
+            self.swapchain.format,
+            vk::Format::B8G8R8A8_SRGB | vk::Format::B8G8R8A8_UNORM
+        );
+        let mut pixels = buffer.mapped().to_vec();
+        if bgra {
+            for p in pixels.chunks_exact_mut(4) {
+                p.swap(0, 2);
             }
-            drawn.screenshot = Some((extent.width, extent.height, pixels));
         }
-        Ok(drawn)
+        Ok((extent.width, extent.height, pixels))
     }
 }
 
