@@ -20,7 +20,7 @@ use std::path::PathBuf;
 use std::sync::Arc;
 use std::time::Instant;
 use ui::UiState;
-use window_gpu::{EguiFrame, WindowGpu};
+use window_gpu::{DrawnFrame, EguiFrame, WindowGpu};
 use winit::application::ApplicationHandler;
 use winit::event::{ElementState, MouseButton, MouseScrollDelta, WindowEvent};
 use winit::event_loop::{ActiveEventLoop, ControlFlow, EventLoop};
@@ -362,61 +362,76 @@ impl Viewer {
             probe,
         ) {
             Ok(drawn) => {
-                self.ui.record_times(drawn.timings, dt * 1000.0);
-                self.ui.tess_budget = drawn.tess_budget;
-                if let Some(caps) = drawn.loop_caps {
-                    self.ui.loop_caps = caps;
-                }
-                if let Some((w, h, pixels)) = drawn.screenshot {
-                    let path = match (&self.options.screenshot, last) {
-                        (Some(p), true) => p.clone(),
-                        _ => {
-                            self.screenshots_taken += 1;
-                            PathBuf::from(format!(
-                                "tmtechs-screenshot-{}.png",
-                                self.screenshots_taken
-                            ))
-                        }
-                    };
-                    match image::save_buffer(&path, &pixels, w, h, image::ColorType::Rgba8) {
-                        Ok(()) => self.ui.message = Some(format!("saved {}", path.display())),
-                        Err(e) => {
-                            let e = ViewerError::Window(format!(
-                                "cannot write {}: {e}",
-                                path.display()
-                            ));
-                            return self.fail(event_loop, e);
-                        }
-                    }
+                if let Err(e) = self.show_drawn(drawn, dt, last) {
+                    return self.fail(event_loop, e);
                 }
             }
             Err(e) => return self.fail(event_loop, e.into()),
         }
         self.frames += 1;
         if self.frames.is_multiple_of(MEMORY_LOG_EVERY) {
-            if let (Some(log), Some(gpu)) = (&self.options.memory_log, &self.gpu) {
-                let line = format!(
-                    "{} {} {} {} {}\n",
-                    self.frames,
-                    resident_bytes(),
-                    gpu.device.allocated_bytes(),
-                    gpu.renderer.pipeline_count(),
-                    crate::heap::live_bytes()
-                );
-                let written = std::fs::OpenOptions::new()
-                    .create(true)
-                    .append(true)
-                    .open(log)
-                    .and_then(|mut f| std::io::Write::write_all(&mut f, line.as_bytes()));
-                if let Err(e) = written {
-                    let e = ViewerError::Window(format!("cannot write {}: {e}", log.display()));
-                    return self.fail(event_loop, e);
-                }
+            if let Err(e) = self.log_memory() {
+                return self.fail(event_loop, e);
             }
         }
         if self.options.frames.is_some_and(|n| self.frames >= n) {
             event_loop.exit();
         }
+    }
+
+    /// Hands a drawn frame's timings, triangle budget and loop-cap shares to the panel, and saves
+    /// its screenshot, if it took one: to `--screenshot` on the `last` frame, numbered otherwise.
+    fn show_drawn(&mut self, drawn: DrawnFrame, dt: f32, last: bool) -> Result<(), ViewerError> {
+        self.ui.record_times(drawn.timings, dt * 1000.0);
+        self.ui.tess_budget = drawn.tess_budget;
+        if let Some(caps) = drawn.loop_caps {
+            self.ui.loop_caps = caps;
+        }
+        if let Some((w, h, pixels)) = drawn.screenshot {
+            let path = match (&self.options.screenshot, last) {
+                (Some(p), true) => p.clone(),
+                _ => {
+                    self.screenshots_taken += 1;
+                    PathBuf::from(format!("tmtechs-screenshot-{}.png", self.screenshots_taken))
+                }
+            };
+            match image::save_buffer(&path, &pixels, w, h, image::ColorType::Rgba8) {
+                Ok(()) => self.ui.message = Some(format!("saved {}", path.display())),
+                Err(e) => {
+                    return Err(ViewerError::Window(format!(
+                        "cannot write {}: {e}",
+                        path.display()
+                    )));
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Appends a line to the memory log (`ViewerOptions::memory_log`), where there is one.
+    fn log_memory(&self) -> Result<(), ViewerError> {
+        if let (Some(log), Some(gpu)) = (&self.options.memory_log, &self.gpu) {
+            let line = format!(
+                "{} {} {} {} {}\n",
+                self.frames,
+                resident_bytes(),
+                gpu.device.allocated_bytes(),
+                gpu.renderer.pipeline_count(),
+                crate::heap::live_bytes()
+            );
+            let written = std::fs::OpenOptions::new()
+                .create(true)
+                .append(true)
+                .open(log)
+                .and_then(|mut f| std::io::Write::write_all(&mut f, line.as_bytes()));
+            if let Err(e) = written {
+                return Err(ViewerError::Window(format!(
+                    "cannot write {}: {e}",
+                    log.display()
+                )));
+            }
+        }
+        Ok(())
     }
 
     fn key(&mut self, code: KeyCode, pressed: bool) {
