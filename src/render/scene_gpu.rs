@@ -128,68 +128,16 @@ impl SceneGpu {
 
         let (meshes, mut draws) = build_meshes(device, commands, scene, &plan, &mut stats)?;
         draws.sort_by_key(|d| (plan.pipeline_of(d.material), d.material));
-        let mut uv_bounds = vec![EMPTY_BOUNDS; scene.materials.len()];
-        for d in &draws {
-            let (b, m) = (&mut uv_bounds[d.material], meshes[d.mesh].uv_bounds);
-            *b = [
-                b[0].min(m[0]),
-                b[1].min(m[1]),
-                b[2].max(m[2]),
-                b[3].max(m[3]),
-            ];
-        }
-        for b in &mut uv_bounds {
-            if b[0] > b[2] {
-                *b = [0.0, 0.0, 1.0, 1.0];
-            }
-        }
+        let uv_bounds = material_uv_bounds(scene, &meshes, &draws);
 
-        // The maps each material reads, as keys; each distinct key is loaded once. `users` names
-        // the first material and map that reads each, for a message if it cannot be loaded.
-        let mut distinct: Vec<TextureKey> = Vec::new();
-        let mut users: Vec<String> = Vec::new();
-        let mut slots = Vec::new();
-        let mut unread = Vec::new();
-        for (m, mp) in scene.materials.iter().zip(&plan.materials) {
-            let keys = texture_set::keys(&m.textures, &mp.maps);
-            slots.push(keys.map(|(role, key)| {
-                key.map(|key| {
-                    distinct.iter().position(|k| *k == key).unwrap_or_else(|| {
-                        distinct.push(key);
-                        users.push(format!("material `{}`: {} map", m.name, role.name()));
-                        distinct.len() - 1
-                    })
-                })
-            }));
-            if mp.used {
-                unread.extend(texture_set::unread(&m.textures, &mp.maps).into_iter().map(
-                    |(role, key)| UnreadMap {
-                        material: m.name.clone(),
-                        role,
-                        key,
-                    },
-                ));
-            }
-        }
+        let MaterialMaps {
+            distinct,
+            users,
+            slots,
+            unread,
+        } = MaterialMaps::new(scene, &plan);
         let textures = cache.get(device, commands, &distinct, &users, &mut stats)?;
-        let convention_warnings = scene
-            .materials
-            .iter()
-            .zip(&plan.materials)
-            .zip(&slots)
-            .filter(|((_, mp), _)| mp.used)
-            .filter_map(|((m, _), slots)| {
-                let probe =
-                    |role: MapRole| slots[role as usize].and_then(|i| textures[i].probe.as_ref());
-                let TextureSource::Files(files) = &m.textures else {
-                    return None;
-                };
-                let agreement =
-                    convention::agreement(probe(MapRole::Normal)?, probe(MapRole::Height)?)?;
-                let problem = agreement.problem(m.normal_y, files.height_kind)?;
-                Some(format!("material {}: {problem}", m.name))
-            })
-            .collect();
+        let convention_warnings = convention_warnings(scene, &plan, &slots, &textures);
 
         // One set per material and frame slot (`GpuMaterial`: parameter blocks per frame in flight).
         let n = (scene.materials.len() * frames.max(1)) as u32;
@@ -275,6 +223,105 @@ impl SceneGpu {
     pub fn pipeline_of(&self, draw: &DrawItem) -> PipelineKey {
         self.plan.pipeline_of(draw.material)
     }
+}
+
+/// The uv range each material's meshes cover, over the draws that pair them; the unit square for a
+/// material that nothing draws.
+fn material_uv_bounds(scene: &Scene, meshes: &[SceneMesh], draws: &[DrawItem]) -> Vec<[f32; 4]> {
+    let mut uv_bounds = vec![EMPTY_BOUNDS; scene.materials.len()];
+    for d in draws {
+        let (b, m) = (&mut uv_bounds[d.material], meshes[d.mesh].uv_bounds);
+        *b = [
+            b[0].min(m[0]),
+            b[1].min(m[1]),
+            b[2].max(m[2]),
+            b[3].max(m[3]),
+        ];
+    }
+    for b in &mut uv_bounds {
+        if b[0] > b[2] {
+            *b = [0.0, 0.0, 1.0, 1.0];
+        }
+    }
+    uv_bounds
+}
+
+/// The maps a scene's materials read, as keys, and those their plan leaves unread.
+struct MaterialMaps {
+    /// Each distinct key once, in first-use order: each is loaded once.
+    distinct: Vec<TextureKey>,
+    /// The first material and map that reads each distinct key, for a message if it cannot be
+    /// loaded.
+    users: Vec<String>,
+    /// Per material, per map role, the index of its map in `distinct`.
+    slots: Vec<[Option<usize>; MapRole::ALL.len()]>,
+    unread: Vec<UnreadMap>,
+}
+
+impl MaterialMaps {
+    fn new(scene: &Scene, plan: &Plan) -> Self {
+        // The maps each material reads, as keys; each distinct key is loaded once. `users` names
+        // the first material and map that reads each, for a message if it cannot be loaded.
+        let mut distinct: Vec<TextureKey> = Vec::new();
+        let mut users: Vec<String> = Vec::new();
+        let mut slots = Vec::new();
+        let mut unread = Vec::new();
+        for (m, mp) in scene.materials.iter().zip(&plan.materials) {
+            let keys = texture_set::keys(&m.textures, &mp.maps);
+            slots.push(keys.map(|(role, key)| {
+                key.map(|key| {
+                    distinct.iter().position(|k| *k == key).unwrap_or_else(|| {
+                        distinct.push(key);
+                        users.push(format!("material `{}`: {} map", m.name, role.name()));
+                        distinct.len() - 1
+                    })
+                })
+            }));
+            if mp.used {
+                unread.extend(texture_set::unread(&m.textures, &mp.maps).into_iter().map(
+                    |(role, key)| UnreadMap {
+                        material: m.name.clone(),
+                        role,
+                        key,
+                    },
+                ));
+            }
+        }
+        MaterialMaps {
+            distinct,
+            users,
+            slots,
+            unread,
+        }
+    }
+}
+
+/// One line per used material whose normal and height maps (read from files) disagree with the
+/// conventions declared for them.
+fn convention_warnings(
+    scene: &Scene,
+    plan: &Plan,
+    slots: &[[Option<usize>; MapRole::ALL.len()]],
+    textures: &[Arc<GpuTexture>],
+) -> Vec<String> {
+    scene
+        .materials
+        .iter()
+        .zip(&plan.materials)
+        .zip(slots)
+        .filter(|((_, mp), _)| mp.used)
+        .filter_map(|((m, _), slots)| {
+            let probe =
+                |role: MapRole| slots[role as usize].and_then(|i| textures[i].probe.as_ref());
+            let TextureSource::Files(files) = &m.textures else {
+                return None;
+            };
+            let agreement =
+                convention::agreement(probe(MapRole::Normal)?, probe(MapRole::Height)?)?;
+            let problem = agreement.problem(m.normal_y, files.height_kind)?;
+            Some(format!("material {}: {problem}", m.name))
+        })
+        .collect()
 }
 
 /// Builds and uploads every distinct mesh the models draw, and one draw per (model, mesh).
