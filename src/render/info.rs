@@ -4,9 +4,10 @@
 //! went. Built from a live renderer, so it tells what was built, not what was meant to be; the
 //! tests assert on it.
 
+use super::plan::Plan;
 use super::scene_gpu::SceneGpu;
 use super::targets::{DEPTH_FORMAT, HDR_FORMAT, MATERIAL_FORMAT, UV_FORMAT};
-use super::Renderer;
+use super::{LoadStats, Renderer};
 use crate::model::Scene;
 use crate::permutation::Technique;
 use serde::Serialize;
@@ -134,83 +135,11 @@ impl SceneInfo {
     pub fn new(scene: &Scene, renderer: &Renderer, scene_load_seconds: f64) -> SceneInfo {
         let content = renderer.content();
         let plan = &content.plan;
-        let materials = scene
-            .materials
-            .iter()
-            .zip(&plan.materials)
-            .zip(&content.materials)
-            .enumerate()
-            .map(|(i, ((m, mp), gpu))| MaterialInfo {
-                name: m.name.clone(),
-                technique: m.technique.name().into(),
-                used: mp.used,
-                pipeline: if mp.used {
-                    plan.pipeline_of(i).label()
-                } else {
-                    String::new()
-                },
-                maps: crate::model::maps::MapRole::ALL
-                    .iter()
-                    .zip(&gpu.maps)
-                    .filter(|(_, t)| t.is_some())
-                    .map(|(role, _)| role.name().to_string())
-                    .collect(),
-            })
-            .collect();
-        let pipelines = plan
-            .pipelines()
-            .into_iter()
-            .map(|key| {
-                let tessellated = key.permutation.technique == Technique::Tessellation;
-                let mut stages = vec!["vertex"];
-                if tessellated {
-                    stages.extend(["tessellation control", "tessellation evaluation"]);
-                }
-                stages.push("fragment");
-                PipelineInfo {
-                    label: key.label(),
-                    stages,
-                    materials: (0..plan.materials.len())
-                        .filter(|&i| plan.materials[i].used && plan.pipeline_of(i) == key)
-                        .count(),
-                    early_depth_test: !key.permutation.depth_offset,
-                }
-            })
-            .collect::<Vec<_>>();
+        let materials = material_infos(scene, content);
+        let pipelines = pipeline_infos(plan);
         let textures = texture_infos(scene, content);
-        let obj_tangents: f64 = scene
-            .obj_files()
-            .iter()
-            .map(|o| o.data.stats.tangent_seconds)
-            .fold(0.0, |a, b| a + b);
-        let stats = renderer.load_stats();
-        let load = LoadTimes {
-            parse: (scene_load_seconds - obj_tangents).max(0.0),
-            tangents: obj_tangents,
-            meshes: stats.mesh_seconds,
-            decode: stats.decode_seconds,
-            upload: stats.upload_seconds,
-            cone_maps: stats.cone_seconds,
-            cone_maps_built: stats.cones_built,
-            cone_maps_cached: stats.cones_cached,
-            pipelines: stats.pipeline_seconds,
-            total: scene_load_seconds
-                + stats.mesh_seconds
-                + stats.decode_seconds
-                + stats.upload_seconds
-                + stats.cone_seconds
-                + stats.pipeline_seconds,
-        };
+        let load = LoadTimes::new(scene, renderer.load_stats(), scene_load_seconds);
         let targets = &renderer.targets;
-        let mut scene_attachments = vec![
-            format!("HDR colour {HDR_FORMAT:?}"),
-            format!("depth {DEPTH_FORMAT:?}"),
-        ];
-        if plan.measure {
-            scene_attachments.push(format!("measured uv and cost {UV_FORMAT:?}"));
-            scene_attachments.push(format!("material id {MATERIAL_FORMAT:?}"));
-        }
-        let tone_map = if scene.settings.aces { "aces" } else { "clamp" };
         SceneInfo {
             scene: scene.source.clone(),
             device: renderer.device.physical.name.clone(),
@@ -248,16 +177,7 @@ impl SceneInfo {
                     source: u.key.describe(),
                 })
                 .collect(),
-            passes: vec![
-                PassInfo {
-                    name: "scene",
-                    attachments: scene_attachments,
-                },
-                PassInfo {
-                    name: "post",
-                    attachments: vec![format!("tone map ({tone_map}) into the target")],
-                },
-            ],
+            passes: pass_infos(scene, plan),
             load_seconds: load,
             warnings: scene.warnings.clone(),
         }
@@ -266,13 +186,40 @@ impl SceneInfo {
     /// The report as text, one section per part.
     pub fn text(&self) -> String {
         let mut out = String::new();
-        let mib = |bytes: u64| bytes as f64 / (1024.0 * 1024.0);
         let _ = writeln!(out, "scene     {} (on {})", self.scene, self.device);
         let _ = writeln!(
             out,
             "geometry  {} models, {} draws, {} meshes, {} triangles",
             self.models, self.draws, self.meshes, self.triangles
         );
+        self.write_materials(&mut out);
+        self.write_pipelines(&mut out);
+        self.write_textures(&mut out);
+        let _ = writeln!(out, "\npasses:");
+        for p in &self.passes {
+            let _ = writeln!(out, "  {:<6} {}", p.name, p.attachments.join(", "));
+        }
+        let g = &self.gpu_memory;
+        let _ = writeln!(
+            out,
+            "GPU memory {:.1} MiB: textures {:.1}, meshes {:.1}, targets {:.1}",
+            mib(g.total),
+            mib(g.textures),
+            mib(g.meshes),
+            mib(g.targets)
+        );
+        self.write_load_times(&mut out);
+        if !self.warnings.is_empty() {
+            let _ = writeln!(out, "\nwarnings ({}):", self.warnings.len());
+            for w in &self.warnings {
+                let _ = writeln!(out, "  {w}");
+            }
+        }
+        out
+    }
+
+    /// The materials section: each material's technique, pipeline and loaded maps.
+    fn write_materials(&self, out: &mut String) {
         let _ = writeln!(out, "\nmaterials ({}):", self.materials.len());
         for m in &self.materials {
             if m.used {
@@ -294,6 +241,10 @@ impl SceneInfo {
                 );
             }
         }
+    }
+
+    /// The permutations, the pipelines with their stages, and whether any tessellates.
+    fn write_pipelines(&self, out: &mut String) {
         let _ = writeln!(
             out,
             "\npermutations ({}): {}",
@@ -320,6 +271,10 @@ impl SceneInfo {
             "tessellation stages: {}",
             if self.tessellation { "yes" } else { "none" }
         );
+    }
+
+    /// The textures with their sizes, formats and users, and the maps left unloaded.
+    fn write_textures(&self, out: &mut String) {
         let _ = writeln!(
             out,
             "\ntextures ({}, {:.1} MiB):",
@@ -347,19 +302,10 @@ impl SceneInfo {
         for n in &self.not_loaded {
             let _ = writeln!(out, "  {}:{}  {}", n.material, n.role, n.source);
         }
-        let _ = writeln!(out, "\npasses:");
-        for p in &self.passes {
-            let _ = writeln!(out, "  {:<6} {}", p.name, p.attachments.join(", "));
-        }
-        let g = &self.gpu_memory;
-        let _ = writeln!(
-            out,
-            "GPU memory {:.1} MiB: textures {:.1}, meshes {:.1}, targets {:.1}",
-            mib(g.total),
-            mib(g.textures),
-            mib(g.meshes),
-            mib(g.targets)
-        );
+    }
+
+    /// Where the load time went, and the cone maps built or read from the cache.
+    fn write_load_times(&self, out: &mut String) {
         let l = &self.load_seconds;
         let _ = writeln!(
             out,
@@ -377,14 +323,115 @@ impl SceneInfo {
                     .map_or("off".to_string(), |d| d.display().to_string())
             );
         }
-        if !self.warnings.is_empty() {
-            let _ = writeln!(out, "\nwarnings ({}):", self.warnings.len());
-            for w in &self.warnings {
-                let _ = writeln!(out, "  {w}");
-            }
-        }
-        out
     }
+}
+
+/// Bytes in MiB.
+fn mib(bytes: u64) -> f64 {
+    bytes as f64 / (1024.0 * 1024.0)
+}
+
+/// Each scene material with its technique, its pipeline and the maps bound to it that were loaded.
+fn material_infos(scene: &Scene, content: &SceneGpu) -> Vec<MaterialInfo> {
+    let plan = &content.plan;
+    scene
+        .materials
+        .iter()
+        .zip(&plan.materials)
+        .zip(&content.materials)
+        .enumerate()
+        .map(|(i, ((m, mp), gpu))| MaterialInfo {
+            name: m.name.clone(),
+            technique: m.technique.name().into(),
+            used: mp.used,
+            pipeline: if mp.used {
+                plan.pipeline_of(i).label()
+            } else {
+                String::new()
+            },
+            maps: crate::model::maps::MapRole::ALL
+                .iter()
+                .zip(&gpu.maps)
+                .filter(|(_, t)| t.is_some())
+                .map(|(role, _)| role.name().to_string())
+                .collect(),
+        })
+        .collect()
+}
+
+/// The plan's pipelines with their stages and how many materials draw with each.
+fn pipeline_infos(plan: &Plan) -> Vec<PipelineInfo> {
+    plan.pipelines()
+        .into_iter()
+        .map(|key| {
+            let tessellated = key.permutation.technique == Technique::Tessellation;
+            let mut stages = vec!["vertex"];
+            if tessellated {
+                stages.extend(["tessellation control", "tessellation evaluation"]);
+            }
+            stages.push("fragment");
+            PipelineInfo {
+                label: key.label(),
+                stages,
+                materials: (0..plan.materials.len())
+                    .filter(|&i| plan.materials[i].used && plan.pipeline_of(i) == key)
+                    .count(),
+                early_depth_test: !key.permutation.depth_offset,
+            }
+        })
+        .collect()
+}
+
+impl LoadTimes {
+    /// The renderer's load `stats` with the scene's parse and tangent times, which
+    /// `scene_load_seconds` holds together.
+    fn new(scene: &Scene, stats: LoadStats, scene_load_seconds: f64) -> LoadTimes {
+        let obj_tangents: f64 = scene
+            .obj_files()
+            .iter()
+            .map(|o| o.data.stats.tangent_seconds)
+            .fold(0.0, |a, b| a + b);
+        LoadTimes {
+            parse: (scene_load_seconds - obj_tangents).max(0.0),
+            tangents: obj_tangents,
+            meshes: stats.mesh_seconds,
+            decode: stats.decode_seconds,
+            upload: stats.upload_seconds,
+            cone_maps: stats.cone_seconds,
+            cone_maps_built: stats.cones_built,
+            cone_maps_cached: stats.cones_cached,
+            pipelines: stats.pipeline_seconds,
+            total: scene_load_seconds
+                + stats.mesh_seconds
+                + stats.decode_seconds
+                + stats.upload_seconds
+                + stats.cone_seconds
+                + stats.pipeline_seconds,
+        }
+    }
+}
+
+/// The scene pass with its attachments, and the post pass.
+fn pass_infos(scene: &Scene, plan: &Plan) -> Vec<PassInfo> {
+    let mut scene_attachments = vec![
+        format!("HDR colour {HDR_FORMAT:?}"),
+        format!("depth {DEPTH_FORMAT:?}"),
+    ];
+    if plan.measure {
+        scene_attachments.push(format!("measured uv and cost {UV_FORMAT:?}"));
+        scene_attachments.push(format!("material id {MATERIAL_FORMAT:?}"));
+    }
+    let tone_map = if scene.settings.aces { "aces" } else { "clamp" };
+    vec![
+        PassInfo {
+            name: "scene",
+            attachments: scene_attachments,
+        },
+        PassInfo {
+            name: "post",
+            attachments: vec![format!("tone map ({tone_map}) into the target")],
+        },
+    ]
 }
 
 /// The distinct textures with the `material:role` slots that bind each.
