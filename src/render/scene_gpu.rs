@@ -259,6 +259,7 @@ struct MaterialMaps {
 }
 
 impl MaterialMaps {
+    /// Gives each distinct map key of the scene's materials an index, in first-use order.
     fn new(scene: &Scene, plan: &Plan) -> Self {
         // The maps each material reads, as keys; each distinct key is loaded once. `users` names
         // the first material and map that reads each, for a message if it cannot be loaded.
