@@ -2,11 +2,13 @@
 //! truth, error metrics, timing statistics, and the benchmark that runs them and writes its
 //! reports.
 
+pub mod config;
 pub mod metrics;
 pub mod report;
 pub mod run;
 pub mod scene_bench;
 pub mod sets;
+mod settings;
 pub mod stability;
 pub mod timing;
 pub mod truth;
