@@ -1,12 +1,16 @@
 //! The stability suite (`tmtechs stability`): named extreme cases, each drawn headless once, each
 //! with a verdict and the rule that gave it, so that anyone can see where a technique breaks.
 //!
-//! Cases are data: a technique, a view (degrees from the plane's normal) and `--set` assignments on
-//! the benchmark's scene. The full suite runs every technique at every view on every generated
-//! height field at the base height scale, then varies one factor at a time around a base case (POM
-//! on the bricks at 60 degrees); `--quick` keeps a representative subset that runs in seconds.
+//! Cases are data (`cases.rs`): a technique, a view (degrees from the plane's normal) and `--set`
+//! assignments on the benchmark's scene. The full suite runs every technique at every view on every
+//! generated height field at the base height scale, then varies one factor at a time around a base
+//! case (POM on the bricks at 60 degrees); `--quick` keeps a representative subset that runs in
+//! seconds.
 
+mod cases;
 pub mod inputs;
+
+pub use cases::{cases, Case, Limitation, VIEWS_DEG};
 
 use crate::bench::metrics::cost::{sample_cost, write_cost_map, SampleCost};
 use crate::bench::metrics::uv_errors;
@@ -14,8 +18,7 @@ use crate::bench::report::outputs::write_error_map;
 use crate::bench::run::{default_scene, view_camera};
 use crate::bench::timing::stats::percentile_sorted;
 use crate::bench::truth::ground_truth::MeasuredPlane;
-use crate::formats::{overrides, shared_data, xml};
-use crate::model::generated_sets;
+use crate::formats::{overrides, xml};
 use crate::model::Scene;
 use crate::permutation::Technique;
 use crate::render::headless::Headless;
@@ -26,58 +29,6 @@ use serde::Serialize;
 use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
-
-/// Views of the full suite, degrees from the normal.
-pub const VIEWS_DEG: [f64; 6] = [0.0, 60.0, 85.0, 88.0, 89.0, 89.9];
-
-/// One case: what is drawn.
-#[derive(Clone, Debug, Serialize)]
-pub struct Case {
-    pub name: String,
-    pub technique: &'static str,
-    pub view_deg: f64,
-    /// `--set` assignments on the benchmark's scene (or on `scene`'s).
-    pub set: Vec<String>,
-    /// A scene file drawn instead of the benchmark's plane (the OBJ inputs of
-    /// `stability_inputs`), from its own camera: the view and the plane's base assignments do not
-    /// apply, nor does the oracle.
-    pub scene: Option<String>,
-    /// Every pixel made NaN by the renderer (`Renderer::inject_nan`): a case built to fail, for the
-    /// test that the verdicts can. No case of the suite sets it.
-    #[serde(skip)]
-    pub inject_nan: bool,
-    /// What the product cannot do in this case, if the suite knows it: the rule the case breaks
-    /// for that reason and the reason. Breaking that rule makes it a known limitation, not a
-    /// failure; breaking another, or passing, is reported as usual.
-    pub limitation: Option<Limitation>,
-}
-
-/// A case's known limitation ([`Case::limitation`]).
-#[derive(Clone, Copy, Debug, Serialize)]
-pub struct Limitation {
-    pub rule: &'static str,
-    pub why: &'static str,
-}
-
-/// The cases the parallax family cannot draw, by label: it draws the relief on its polygon, and
-/// drawing it from inside its volume would need the volume's box as a proxy and searches that
-/// start at the eye (docs/stability.md).
-const LIMITATIONS: [(&str, Limitation); 2] = [
-    (
-        "eye on the polygon",
-        Limitation {
-            rule: "empty picture",
-            why: "seen edge-on the polygon covers no pixel, and the relief is drawn on it",
-        },
-    ),
-    (
-        "eye in the relief",
-        Limitation {
-            rule: "empty picture",
-            why: "seen from below the polygon is culled, and the relief is drawn on it",
-        },
-    ),
-];
 
 /// What a case measured, and its verdict.
 #[derive(Clone, Debug, Serialize)]
@@ -113,287 +64,6 @@ pub struct CaseResult {
     /// A case that did not pass: its error map (where the oracle measures it) or its cost map,
     /// relative to the output folder, beside its picture `images/NAME.png`.
     pub map: Option<String>,
-}
-
-fn case(name: String, technique: Technique, view_deg: f64, set: &[String]) -> Case {
-    let mut set = set.to_vec();
-    match technique {
-        Technique::Displacement => set.insert(0, "model.shape=grid".into()),
-        Technique::Tessellation => {
-            set.splice(
-                0..0,
-                ["model.shape=grid".into(), "model.subdivisions=8".into()],
-            );
-        }
-        _ => {}
-    }
-    Case {
-        name,
-        technique: technique.name(),
-        view_deg,
-        set,
-        scene: None,
-        inject_nan: false,
-        limitation: None,
-    }
-}
-
-/// The height fields of the full product beyond the generated sets: a 1x1 map, the 16-bit ramp
-/// and a real set whose side is no power of two (490), as (label, assignments).
-fn extra_fields() -> Vec<(&'static str, Vec<String>)> {
-    let inputs = inputs::dir();
-    let cheese = shared_data::assets_dir().join("godot-cheese");
-    let file = |dir: &Path, name: &str| dir.join(name).display().to_string();
-    vec![
-        (
-            "1x1 map",
-            vec![
-                "material.textures=bricks".into(),
-                "material.texture_size=1".into(),
-            ],
-        ),
-        (
-            "16-bit ramp",
-            vec![format!("material.height={}", file(&inputs, inputs::RAMP16))],
-        ),
-        (
-            "490x490 real set",
-            vec![
-                format!(
-                    "material.colour={}",
-                    file(&cheese, "texture_cheese_albedo.png")
-                ),
-                format!(
-                    "material.normal={}",
-                    file(&cheese, "texture_cheese_normal.png")
-                ),
-                "material.normal_y=gl".into(),
-                format!(
-                    "material.height={}",
-                    file(&cheese, "texture_cheese_depth.png")
-                ),
-                "material.height_kind=depth".into(),
-            ],
-        ),
-    ]
-}
-
-/// The OBJ cases: each input model drawn by the techniques that read its tangent frames or
-/// normals in different ways.
-fn obj_cases(techniques: &[Technique]) -> Vec<Case> {
-    scene_cases(&inputs::OBJ_SCENES, techniques)
-}
-
-/// Every technique of `techniques` on each scene file of `scenes` (name, what it shows), all of
-/// `stability_inputs`.
-fn scene_cases(scenes: &[(&str, &str)], techniques: &[Technique]) -> Vec<Case> {
-    let mut all = Vec::new();
-    for &(file, what) in scenes {
-        for &t in techniques {
-            let mut c = case(format!("{} {what}", t.name()), t, 0.0, &[]);
-            c.set.clear();
-            c.scene = Some(inputs::dir().join(file).display().to_string());
-            all.push(c);
-        }
-    }
-    all
-}
-
-/// The cases of the full suite, or of the quick one.
-pub fn cases(quick: bool) -> Vec<Case> {
-    let s = |v: &[&str]| v.iter().map(|a| a.to_string()).collect::<Vec<_>>();
-    let (views, fields): (&[f64], &[&str]) = match quick {
-        true => (&[0.0, 89.9], &["bricks"]),
-        false => (&VIEWS_DEG, &generated_sets::NAMES),
-    };
-    let mut fields: Vec<(&str, Vec<String>)> = fields
-        .iter()
-        .map(|f| (*f, vec![format!("material.textures={f}")]))
-        .collect();
-    if !quick {
-        fields.extend(extra_fields());
-    }
-    // Every technique, then maxmip's cell walk (maxmip_levels 1), a shader of its own (the
-    // `+cells` permutation), on every field at every view.
-    let shaders = Technique::ALL.iter().map(|&t| (t.name(), t, None)).chain([(
-        "maxmip cells",
-        Technique::MaxMip,
-        Some("material.maxmip_levels=1"),
-    )]);
-    let mut all = Vec::new();
-    for (label, t, extra) in shaders {
-        for (field, set) in &fields {
-            let set: Vec<String> = set.iter().cloned().chain(extra.map(String::from)).collect();
-            for &view in views {
-                all.push(case(format!("{label} {field} {view} deg"), t, view, &set));
-            }
-        }
-    }
-    // One factor at a time around POM on the bricks at 60 degrees.
-    let mut single: Vec<(&str, Technique, Vec<String>)> = vec![
-        (
-            "layers 1",
-            Technique::Pom,
-            s(&["material.min_layers=1", "material.max_layers=1"]),
-        ),
-        (
-            "layers 1024",
-            Technique::Pom,
-            s(&["material.max_layers=1024", "material.min_layers=1024"]),
-        ),
-        (
-            "tiling 1000, 2048 map",
-            Technique::Pom,
-            s(&["model.tiling=1000", "material.texture_size=2048"]),
-        ),
-        (
-            "tess. factor 64, most subdivisions",
-            Technique::Tessellation,
-            s(&[
-                "material.tess_factor=64",
-                "material.tess_mode=distance",
-                "model.subdivisions=2048",
-            ]),
-        ),
-    ];
-    if !quick {
-        for scale in ["0", "0.0001", "0.3", "1"] {
-            single.push((
-                "height scale",
-                Technique::Pom,
-                s(&[&format!("material.height_scale={scale}")]),
-            ));
-        }
-        for steps in ["0", "32"] {
-            single.push((
-                "binary steps",
-                Technique::Relief,
-                s(&[&format!("material.binary_steps={steps}")]),
-            ));
-        }
-        // Cone's floor at its ends: one step to the field's bottom, and steps of 1/1024 of the
-        // depth (with the most cone steps, so that the floor can bind).
-        for (layers, steps) in [("1", "16"), ("1024", "256")] {
-            single.push((
-                "cone layers",
-                Technique::Cone,
-                s(&[
-                    &format!("material.cone_layers={layers}"),
-                    &format!("material.cone_steps={steps}"),
-                ]),
-            ));
-        }
-        for (t, k) in [(Technique::Relief, "1000"), (Technique::Pom, "100")] {
-            single.push((
-                "tiling, 2048 map",
-                t,
-                s(&[&format!("model.tiling={k}"), "material.texture_size=2048"]),
-            ));
-        }
-        // Texture mapping at height 0: its error is the rasterizer's interpolation floor, which
-        // the tiling cases above are read beside (docs/techniques.md, "Precision at large
-        // tilings"). At the base height scale it would be the parallax texture mapping ignores.
-        single.push((
-            "tiling floor, 2048 map",
-            Technique::Texture,
-            s(&[
-                "model.tiling=1000",
-                "material.texture_size=2048",
-                "material.height_scale=0",
-            ]),
-        ));
-        single.push((
-            "tess. factor 1",
-            Technique::Tessellation,
-            s(&["material.tess_factor=1"]),
-        ));
-        single.push((
-            "8192 map, tiling 1000",
-            Technique::Pom,
-            s(&["model.tiling=1000", "material.texture_size=8192"]),
-        ));
-        single.push((
-            "16384-wide map",
-            Technique::Pom,
-            vec![format!(
-                "material.height={}",
-                inputs::dir().join(inputs::WIDE).display()
-            )],
-        ));
-        // The eye exactly on the polygon, looking down through it.
-        single.push((
-            "eye on the polygon",
-            Technique::Pom,
-            s(&["camera.eye=0,0,1", "camera.target=0,-1,0"]),
-        ));
-        // The eye inside the relief volume: below the polygon, above the floor (0.16 units down).
-        single.push((
-            "eye in the relief",
-            Technique::Pom,
-            s(&["camera.eye=0,-0.05,1", "camera.target=0,-0.06,0"]),
-        ));
-        single.push((
-            "point light on the surface",
-            Technique::Pom,
-            s(&["light0.kind=point", "light0.position=0,0,0"]),
-        ));
-        single.push((
-            "no attenuation",
-            Technique::Pom,
-            s(&[
-                "light0.kind=point",
-                "light0.position=0,1,0",
-                "light0.constant=0",
-                "light0.linear=0",
-                "light0.quadratic=0",
-            ]),
-        ));
-        single.push((
-            "spot inner = outer",
-            Technique::Pom,
-            s(&[
-                "light0.kind=spot",
-                "light0.position=0,1,0",
-                "light0.direction=0,-1,0",
-                "light0.inner=20",
-                "light0.outer=20",
-            ]),
-        ));
-        single.push(("shininess 0", Technique::Pom, s(&["material.shininess=0"])));
-        single.push((
-            "shininess 10000",
-            Technique::Pom,
-            s(&["material.shininess=10000"]),
-        ));
-    }
-    for (label, t, set) in single {
-        let name = format!("{} {label} ({})", t.name(), set.join(" "));
-        let mut c = case(name, t, 60.0, &set);
-        c.limitation = LIMITATIONS.iter().find(|l| l.0 == label).map(|l| l.1);
-        all.push(c);
-    }
-    all.extend(match quick {
-        true => obj_cases(&[Technique::Tessellation]),
-        false => obj_cases(&[
-            Technique::Normal,
-            Technique::Pom,
-            Technique::Relief,
-            Technique::MaxMip,
-            Technique::Displacement,
-            Technique::Tessellation,
-        ]),
-    });
-    // A sphere's rim: every grazing angle at once, on a curved surface. The cost against normal
-    // mapping is the figure to read: at the rim the parallax family's offsets reach many repeats,
-    // where the maps are read in the tile's frame (`SAMPLE_MAP` in glsl/surface.frag).
-    if !quick {
-        let family = Technique::COMPILED
-            .into_iter()
-            .filter(|t| t.is_parallax_family());
-        let family: Vec<Technique> = std::iter::once(Technique::Normal).chain(family).collect();
-        all.extend(scene_cases(&[inputs::SPHERE_SCENE], &family));
-    }
-    all
 }
 
 /// Every case's plane is 40 units across (20 repeats, the texel density of the benchmark's 2-unit
@@ -768,6 +438,7 @@ pub fn summary(results: &[CaseResult]) -> String {
 
 #[cfg(test)]
 mod tests {
+    use super::cases::LIMITATIONS;
     use super::*;
 
     fn result(change: impl Fn(&mut CaseResult)) -> CaseResult {
