@@ -11,6 +11,7 @@
 
 use crate::bench::report::font::register_font;
 use crate::bench::report::{BenchResult, ErrorKind};
+use plotters::coord::combinators::WithKeyPoints;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
@@ -103,6 +104,24 @@ pub fn write_chart_of(
         .map_err(|e| format!("cannot write {}: {e}", svg.display()))
 }
 
+/// A panel's coordinates: the horizontal axis' value against the error, both on log axes with the
+/// ticks chosen here.
+type LogLog = Cartesian2d<WithKeyPoints<LogCoord<f64>>, WithKeyPoints<LogCoord<f64>>>;
+
+/// What every panel of a chart shares: the rows, the techniques in the legend's order, the
+/// horizontal axis, whether the error is FLIP against the reference, and both axes' ranges with
+/// their ticks and decimals.
+struct Panels<'a> {
+    results: &'a [BenchResult],
+    techniques: &'a [String],
+    x: XAxis,
+    image_error: bool,
+    x_range: (f64, f64),
+    y_range: (f64, f64),
+    x_ticks: (Vec<f64>, usize),
+    y_ticks: (Vec<f64>, usize),
+}
+
 fn draw<DB: DrawingBackend>(
     root: &DrawingArea<DB, Shift>,
     results: &[BenchResult],
@@ -133,6 +152,41 @@ where
     let titled = root.titled(&title, ("sans-serif", 24))?;
     // The legend gets a strip of its own on the right, so it never hides a point.
     let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
+    draw_legend(&legend, techniques)?;
+
+    let panels_of = panel_keys(results, &views);
+    let panels = split_panels(&plots, &panels_of, views.len());
+    let (tmin, tmax) = bounds(results.iter().flat_map(|r| {
+        let v = (x.value)(r);
+        let [lo, hi] = (x.interval)(r).unwrap_or([v; 2]);
+        [lo, v, hi]
+    }));
+    let (emin, emax) = bounds(results.iter().map(error_of));
+    let shared = Panels {
+        results,
+        techniques,
+        x,
+        image_error,
+        x_range: (tmin, tmax),
+        y_range: (emin, emax),
+        x_ticks: log_ticks(tmin, tmax),
+        y_ticks: log_ticks(emin, emax),
+    };
+    for (panel, (set, view)) in panels.iter().zip(&panels_of) {
+        draw_panel(panel, &shared, set.as_ref(), view)?;
+    }
+    Ok(())
+}
+
+/// The legend: a filled point per technique in its colour, a hollow one for "not converged", and
+/// the Pareto front's line.
+fn draw_legend<DB: DrawingBackend>(
+    legend: &DrawingArea<DB, Shift>,
+    techniques: &[String],
+) -> Result<(), Box<dyn std::error::Error + 'static>>
+where
+    DB::ErrorType: 'static,
+{
     for (i, name) in techniques.iter().enumerate() {
         let colour = PALETTE[i % PALETTE.len()];
         let y = 40 + 22 * i as i32;
@@ -147,102 +201,123 @@ where
         BLACK.stroke_width(1),
     ))?;
     legend.draw(&Text::new("Pareto front", (28, y + 15), ("sans-serif", 14)))?;
+    Ok(())
+}
 
-    let panels_of = panel_keys(results, &views);
-    let panels = split_panels(&plots, &panels_of, views.len());
-    let (tmin, tmax) = bounds(results.iter().flat_map(|r| {
-        let v = (x.value)(r);
-        let [lo, hi] = (x.interval)(r).unwrap_or([v; 2]);
-        [lo, v, hi]
-    }));
-    let (emin, emax) = bounds(results.iter().map(error_of));
-    let (x_ticks, x_decimals) = log_ticks(tmin, tmax);
-    let (y_ticks, y_decimals) = log_ticks(emin, emax);
-    for (panel, (set, view)) in panels.iter().zip(&panels_of) {
-        let caption = match set {
-            Some(set) => format!("{set}, {view}"),
-            None => match results.iter().find(|r| r.view == *view).map(|r| r.view_deg) {
-                Some(deg) if deg.is_finite() => format!("{deg} degrees from the normal"),
-                _ => format!("view {view}"),
-            },
-        };
-        let mut chart = ChartBuilder::on(panel)
-            .caption(caption, ("sans-serif", 18))
-            .margin(10)
-            .x_label_area_size(36)
-            .y_label_area_size(56)
-            .build_cartesian_2d(
-                (tmin..tmax).log_scale().with_key_points(x_ticks.clone()),
-                (emin..emax).log_scale().with_key_points(y_ticks.clone()),
-            )?;
-        chart
-            .configure_mesh()
-            .x_desc(x.label)
-            .y_desc(match image_error {
-                true => "mean FLIP against the reference",
-                false => "mean texel error",
-            })
-            .x_label_formatter(&|v| tick_label(*v, x_decimals))
-            .y_label_formatter(&|v| tick_label(*v, y_decimals))
-            .light_line_style(WHITE.mix(0.0))
-            .label_style(("sans-serif", 12))
-            .draw()?;
-        let here: Vec<&BenchResult> = results
+/// One panel: the rows of `view` (and of texture set `set`, when the chart has several) with
+/// their axes, the Pareto front, and every technique's points.
+fn draw_panel<DB: DrawingBackend>(
+    panel: &DrawingArea<DB, Shift>,
+    shared: &Panels,
+    set: Option<&String>,
+    view: &str,
+) -> Result<(), Box<dyn std::error::Error + 'static>>
+where
+    DB::ErrorType: 'static,
+{
+    let (results, x) = (shared.results, shared.x);
+    let ((tmin, tmax), (emin, emax)) = (shared.x_range, shared.y_range);
+    let ((x_ticks, x_decimals), (y_ticks, y_decimals)) = (&shared.x_ticks, &shared.y_ticks);
+    let caption = match set {
+        Some(set) => format!("{set}, {view}"),
+        None => match results.iter().find(|r| r.view == *view).map(|r| r.view_deg) {
+            Some(deg) if deg.is_finite() => format!("{deg} degrees from the normal"),
+            _ => format!("view {view}"),
+        },
+    };
+    let mut chart = ChartBuilder::on(panel)
+        .caption(caption, ("sans-serif", 18))
+        .margin(10)
+        .x_label_area_size(36)
+        .y_label_area_size(56)
+        .build_cartesian_2d(
+            (tmin..tmax).log_scale().with_key_points(x_ticks.clone()),
+            (emin..emax).log_scale().with_key_points(y_ticks.clone()),
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc(x.label)
+        .y_desc(match shared.image_error {
+            true => "mean FLIP against the reference",
+            false => "mean texel error",
+        })
+        .x_label_formatter(&|v| tick_label(*v, *x_decimals))
+        .y_label_formatter(&|v| tick_label(*v, *y_decimals))
+        .light_line_style(WHITE.mix(0.0))
+        .label_style(("sans-serif", 12))
+        .draw()?;
+    let here: Vec<&BenchResult> = results
+        .iter()
+        .filter(|r| r.view == *view && set.is_none_or(|s| &r.textures == s))
+        .collect();
+    let point = |r: &BenchResult| ((x.value)(r), error_of(r));
+    chart.draw_series(LineSeries::new(
+        pareto_front(&here, |r| point(r)),
+        BLACK.stroke_width(1),
+    ))?;
+    for (i, name) in shared.techniques.iter().enumerate() {
+        let colour = PALETTE[i % PALETTE.len()];
+        let mine: Vec<&BenchResult> = here
             .iter()
-            .filter(|r| r.view == *view && set.as_ref().is_none_or(|s| &r.textures == s))
+            .copied()
+            .filter(|r| &r.technique == name)
             .collect();
-        let point = |r: &BenchResult| ((x.value)(r), error_of(r));
-        chart.draw_series(LineSeries::new(
-            pareto_front(&here, |r| point(r)),
-            BLACK.stroke_width(1),
-        ))?;
-        for (i, name) in techniques.iter().enumerate() {
-            let colour = PALETTE[i % PALETTE.len()];
-            let mine: Vec<&BenchResult> = here
-                .iter()
-                .copied()
-                .filter(|r| &r.technique == name)
-                .collect();
-            for series in sweep_series(&mine) {
-                let line: Vec<(f64, f64)> = series.points.iter().map(|r| point(r)).collect();
-                chart.draw_series(LineSeries::new(line.clone(), colour.stroke_width(1)))?;
-                // Beside the point (pixels), not on it: the circle would hide the first digit.
-                let label = |text: String, at: (f64, f64)| {
-                    EmptyElement::at(at)
-                        + Text::new(
-                            text,
-                            (7, -12),
-                            ("sans-serif", 12).into_font().color(&colour),
-                        )
-                };
-                if let (Some(first), Some(last)) = (line.first(), line.last()) {
-                    chart.draw_series([
-                        label(series.first_label.clone(), *first),
-                        label(series.last_label.clone(), *last),
-                    ])?;
-                }
-            }
-            chart.draw_series(mine.iter().filter_map(|r| {
-                let [lo, hi] = (x.interval)(r)?;
-                let (x, y) = point(r);
-                Some(ErrorBar::new_horizontal(
-                    y,
-                    lo,
-                    x,
-                    hi,
-                    colour.stroke_width(1),
-                    6,
-                ))
-            }))?;
-            chart.draw_series(mine.iter().map(|r| {
-                let style = match r.converged {
-                    true => colour.filled(),
-                    false => colour.stroke_width(1),
-                };
-                Circle::new(point(r), 4, style)
-            }))?;
+        draw_technique(&mut chart, &mine, colour, x)?;
+    }
+    Ok(())
+}
+
+/// One technique's rows in a panel, in its colour: each sweep's series joined with its first and
+/// last values written at its ends, the intervals as horizontal error bars, and the points (hollow
+/// where the interval did not converge).
+fn draw_technique<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, LogLog>,
+    mine: &[&BenchResult],
+    colour: RGBColor,
+    x: XAxis,
+) -> Result<(), Box<dyn std::error::Error + 'static>>
+where
+    DB::ErrorType: 'static,
+{
+    let point = |r: &BenchResult| ((x.value)(r), error_of(r));
+    for series in sweep_series(mine) {
+        let line: Vec<(f64, f64)> = series.points.iter().map(|r| point(r)).collect();
+        chart.draw_series(LineSeries::new(line.clone(), colour.stroke_width(1)))?;
+        // Beside the point (pixels), not on it: the circle would hide the first digit.
+        let label = |text: String, at: (f64, f64)| {
+            EmptyElement::at(at)
+                + Text::new(
+                    text,
+                    (7, -12),
+                    ("sans-serif", 12).into_font().color(&colour),
+                )
+        };
+        if let (Some(first), Some(last)) = (line.first(), line.last()) {
+            chart.draw_series([
+                label(series.first_label.clone(), *first),
+                label(series.last_label.clone(), *last),
+            ])?;
         }
     }
+    chart.draw_series(mine.iter().filter_map(|r| {
+        let [lo, hi] = (x.interval)(r)?;
+        let (x, y) = point(r);
+        Some(ErrorBar::new_horizontal(
+            y,
+            lo,
+            x,
+            hi,
+            colour.stroke_width(1),
+            6,
+        ))
+    }))?;
+    chart.draw_series(mine.iter().map(|r| {
+        let style = match r.converged {
+            true => colour.filled(),
+            false => colour.stroke_width(1),
+        };
+        Circle::new(point(r), 4, style)
+    }))?;
     Ok(())
 }
 

@@ -41,6 +41,17 @@ impl BenchReport {
     pub fn html(&self) -> String {
         let mut out = String::new();
         let w = &mut out;
+        self.write_head(w);
+        self.write_results_table(w);
+        self.write_material_table(w);
+        self.write_gallery(w);
+        writeln!(w, "</body>\n</html>").unwrap();
+        out
+    }
+
+    /// The page's head and its first lines: the run's header, provenance and rounds, and the
+    /// chart.
+    fn write_head(&self, w: &mut String) {
         writeln!(w, "<!DOCTYPE html>").unwrap();
         writeln!(
             w,
@@ -62,7 +73,11 @@ impl BenchReport {
              style=\"max-width:100%\"/></p>"
         )
         .unwrap();
+    }
 
+    /// The results table, a row per result (the rows that did not converge marked), and what its
+    /// colours and maps mean.
+    fn write_results_table(&self, w: &mut String) {
         writeln!(w, "<h2>Results</h2>\n<table>").unwrap();
         let header: Vec<String> = Self::TABLE_COLUMNS
             .iter()
@@ -90,7 +105,10 @@ impl BenchReport {
              maps: height-map reads per pixel from 0 to 128 or more.</p>"
         )
         .unwrap();
+    }
 
+    /// The per-material table, where the rows have materials (a scene run).
+    fn write_material_table(&self, w: &mut String) {
         if self.results.iter().any(|r| !r.materials.is_empty()) {
             writeln!(w, "<h2>Per material</h2>\n<table>").unwrap();
             let header: Vec<String> = Self::MATERIAL_COLUMNS
@@ -107,9 +125,11 @@ impl BenchReport {
             }
             writeln!(w, "</table>").unwrap();
         }
+    }
 
-        // The gallery: per view, every technique's picture, error map, FLIP map (when it is not
-        // the error map already) and cost map side by side.
+    /// The gallery: per view, every technique's picture, error map, FLIP map (when it is not the
+    /// error map already) and cost map side by side.
+    fn write_gallery(&self, w: &mut String) {
         for view in self.views() {
             let first = self.results.iter().find(|r| r.view == view);
             let title = match first.map(|r| r.view_deg).filter(|d| d.is_finite()) {
@@ -149,8 +169,6 @@ impl BenchReport {
             }
             writeln!(w, "</div>").unwrap();
         }
-        writeln!(w, "</body>\n</html>").unwrap();
-        out
     }
 
     pub fn write_html(&self, path: &Path) -> Result<(), String> {
