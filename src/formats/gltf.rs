@@ -8,7 +8,7 @@
 //!   winding flipped under a mirroring transform);
 //! - every triangle primitive with positions, normals (generated where absent), UV set 0, and
 //!   tangents from the file or, where absent, from MikkTSpace (`bevy_mikktspace`), as glTF
-//!   requires; indices of every width;
+//!   requires; indices of every width (`gltf_mesh.rs`);
 //! - materials mapped onto the project's Phong materials (the rule is on [`material_of`]);
 //! - checks before anything is read: unknown required extensions, buffers that are missing or
 //!   shorter than they claim, accessors outside their buffer views, indices out of range. Each error
@@ -21,11 +21,10 @@
 //! section 5), so a file's tangent `w` is negated. MikkTSpace run on our UVs gives our convention
 //! directly.
 
-use crate::geometry::tangents::{generate_normals, generate_tangents};
 use crate::model::imported::{LoadStats, ObjMaterial, ObjMesh, ObjScene};
-use crate::model::mesh::{Mesh, Vertex};
 use crate::model::uv_transform::UvTransform;
-use glam::{Mat3, Mat4, Vec3};
+use glam::Mat4;
+use mesh::primitive_mesh;
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
@@ -72,17 +71,7 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     check_primitive_accessors(&bytes)?;
     let gltf = gltf::Gltf::from_slice(&bytes).map_err(|e| describe(&e))?;
     let document = gltf.document;
-    let unknown: Vec<&str> = document
-        .extensions_required()
-        .filter(|e| !SUPPORTED_EXTENSIONS.contains(e))
-        .collect();
-    if !unknown.is_empty() {
-        return Err(format!(
-            "extensionsRequired: {} not supported (supported: {})",
-            unknown.join(", "),
-            SUPPORTED_EXTENSIONS.join(", ")
-        ));
-    }
+    check_extensions(&document)?;
     check_buffer_files(&document, base)?;
     let buffers =
         gltf::import_buffers(&document, Some(base), gltf.blob).map_err(|e| describe(&e))?;
@@ -101,6 +90,62 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
         ..ObjMaterial::default()
     });
 
+    let (meshes, tangent_seconds) = scene_meshes(&document, &data, &materials, default_material)?;
+    if meshes.iter().all(|m| m.mesh.indices.is_empty()) {
+        return Err("no triangles in the default scene".into());
+    }
+    if !meshes.iter().any(|m| m.material == Some(default_material)) {
+        materials.pop();
+    }
+    let mut seen = std::collections::HashSet::new();
+    warnings.retain(|w| seen.insert(w.clone()));
+    for w in &mut warnings {
+        *w = format!("{}: {w}", path.display());
+    }
+    let stats = LoadStats {
+        parse_seconds: 0.0,
+        tangent_seconds: 0.0,
+        triangles: meshes.iter().map(|m| m.mesh.triangle_count()).sum(),
+        vertices: meshes.iter().map(|m| m.mesh.vertices.len()).sum(),
+    };
+    Ok((
+        ObjScene {
+            bounds: crate::formats::obj::bounds(&meshes),
+            meshes,
+            materials,
+            warnings,
+            stats,
+        },
+        tangent_seconds,
+    ))
+}
+
+/// The extensions the file requires, checked to be among those this loader reads.
+fn check_extensions(document: &gltf::Document) -> Result<(), String> {
+    let unknown: Vec<&str> = document
+        .extensions_required()
+        .filter(|e| !SUPPORTED_EXTENSIONS.contains(e))
+        .collect();
+    if !unknown.is_empty() {
+        return Err(format!(
+            "extensionsRequired: {} not supported (supported: {})",
+            unknown.join(", "),
+            SUPPORTED_EXTENSIONS.join(", ")
+        ));
+    }
+    Ok(())
+}
+
+/// The meshes of the default scene (else of the first scene, else of every node): each triangle
+/// primitive in the model's space under the product of its nodes' transforms, with its material
+/// (`default_material` where it names none), named `MESH/PRIMITIVE`, `NODE/PRIMITIVE` or its
+/// JSON path; and the seconds their tangents took.
+fn scene_meshes(
+    document: &gltf::Document,
+    data: &[&[u8]],
+    materials: &[ObjMaterial],
+    default_material: usize,
+) -> Result<(Vec<ObjMesh>, f64), String> {
     let mut tangent_seconds = 0.0;
     let mut meshes = Vec::new();
     let roots: Vec<gltf::Node> = match document.default_scene().or(document.scenes().next()) {
@@ -129,7 +174,7 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
                 let material = primitive.material().index().unwrap_or(default_material);
                 let uv_transform = materials.get(material).and_then(|m| m.uv_transform);
                 let (mesh_data, seconds) =
-                    primitive_mesh(&primitive, &data, transform, uv_transform, &at)?;
+                    primitive_mesh(&primitive, data, transform, uv_transform, &at)?;
                 tangent_seconds += seconds;
                 let name = match (mesh.name(), node.name()) {
                     (Some(m), _) => format!("{m}/{}", primitive.index()),
@@ -145,33 +190,7 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
         }
         stack.extend(node.children().map(|c| (c, transform, depth + 1)));
     }
-    if meshes.iter().all(|m| m.mesh.indices.is_empty()) {
-        return Err("no triangles in the default scene".into());
-    }
-    if !meshes.iter().any(|m| m.material == Some(default_material)) {
-        materials.pop();
-    }
-    let mut seen = std::collections::HashSet::new();
-    warnings.retain(|w| seen.insert(w.clone()));
-    for w in &mut warnings {
-        *w = format!("{}: {w}", path.display());
-    }
-    let stats = LoadStats {
-        parse_seconds: 0.0,
-        tangent_seconds: 0.0,
-        triangles: meshes.iter().map(|m| m.mesh.triangle_count()).sum(),
-        vertices: meshes.iter().map(|m| m.mesh.vertices.len()).sum(),
-    };
-    Ok((
-        ObjScene {
-            bounds: crate::formats::obj::bounds(&meshes),
-            meshes,
-            materials,
-            warnings,
-            stats,
-        },
-        tangent_seconds,
-    ))
+    Ok((meshes, tangent_seconds))
 }
 
 /// The little-endian 32-bit word at byte `at` of a binary glTF, if the file is that long.
@@ -486,257 +505,8 @@ fn transform_of(t: Option<gltf::texture::TextureTransform>) -> Option<UvTransfor
     })
 }
 
-/// One triangle primitive as a mesh in the model's space, and the seconds its tangents took.
-fn primitive_mesh(
-    primitive: &gltf::Primitive,
-    buffers: &[&[u8]],
-    transform: Mat4,
-    uv_transform: Option<UvTransform>,
-    at: &str,
-) -> Result<(Mesh, f64), String> {
-    if primitive.mode() != gltf::mesh::Mode::Triangles {
-        return Err(format!(
-            "{at}: mode {:?} is not supported (triangles only)",
-            primitive.mode()
-        ));
-    }
-    for (semantic, accessor) in primitive.attributes() {
-        let name = format!("{at}.attributes[\"{}\"]", semantic.to_string());
-        check_accessor(&accessor, buffers, &name)?;
-        check_type(&semantic, &accessor, &name)?;
-    }
-    if let Some(indices) = primitive.indices() {
-        let name = format!("{at}.indices");
-        check_accessor(&indices, buffers, &name)?;
-        use gltf::accessor::{DataType::*, Dimensions};
-        if indices.dimensions() != Dimensions::Scalar
-            || !matches!(indices.data_type(), U8 | U16 | U32)
-        {
-            return Err(format!(
-                "{name} (accessors[{}]): indices must be SCALAR unsigned bytes, shorts or ints, not {:?} {:?}",
-                indices.index(),
-                indices.dimensions(),
-                indices.data_type()
-            ));
-        }
-    }
-    let reader = primitive.reader(|b| buffers.get(b.index()).copied());
-    let positions: Vec<[f32; 3]> = reader
-        .read_positions()
-        .ok_or_else(|| format!("{at}: no POSITION attribute"))?
-        .collect();
-    let count = positions.len();
-    let normals: Option<Vec<[f32; 3]>> = reader.read_normals().map(|n| n.collect());
-    let uvs: Option<Vec<[f32; 2]>> = reader.read_tex_coords(0).map(|t| t.into_f32().collect());
-    let tangents: Option<Vec<[f32; 4]>> = reader.read_tangents().map(|t| t.collect());
-    for (what, n) in [
-        ("NORMAL", normals.as_ref().map(Vec::len)),
-        ("TEXCOORD_0", uvs.as_ref().map(Vec::len)),
-        ("TANGENT", tangents.as_ref().map(Vec::len)),
-    ] {
-        if n.is_some_and(|n| n != count) {
-            return Err(format!(
-                "{at}: {what} has {} elements, POSITION {count}",
-                n.unwrap_or(0)
-            ));
-        }
-    }
-    let mut indices: Vec<u32> = match reader.read_indices() {
-        Some(i) => i.into_u32().collect(),
-        None => (0..count as u32).collect(),
-    };
-    if !indices.len().is_multiple_of(3) {
-        return Err(format!(
-            "{at}: {} indices is not a whole number of triangles",
-            indices.len()
-        ));
-    }
-    if let Some(bad) = indices.iter().find(|&&i| i as usize >= count) {
-        return Err(format!(
-            "{at}.indices: index {bad} is out of range ({count} vertices)"
-        ));
-    }
-    let normal_matrix = Mat3::from_mat4(transform).inverse().transpose();
-    let linear = Mat3::from_mat4(transform);
-    let mirrored = linear.determinant() < 0.0;
-    let mut vertices: Vec<Vertex> = (0..count)
-        .map(|i| {
-            let p = transform.transform_point3(Vec3::from(positions[i]));
-            let n = normals.as_ref().map_or(Vec3::ZERO, |n| {
-                (normal_matrix * Vec3::from(n[i])).normalize_or_zero()
-            });
-            let uv = uvs.as_ref().map_or([0.0; 2], |t| t[i]);
-            Vertex {
-                position: p.into(),
-                normal: n.into(),
-                uv: uv_transform.map_or(uv, |t| t.apply(uv)),
-                ..Vertex::default()
-            }
-        })
-        .collect();
-    if !vertices
-        .iter()
-        .all(|v| v.position.iter().chain(&v.uv).all(|x| x.is_finite()))
-    {
-        return Err(format!(
-            "{at}: a position or texture coordinate is not a finite number"
-        ));
-    }
-    if mirrored {
-        for t in indices.chunks_exact_mut(3) {
-            t.swap(1, 2);
-        }
-    }
-    let mut mesh = Mesh {
-        vertices: std::mem::take(&mut vertices),
-        indices,
-    };
-    if normals.is_none() {
-        generate_normals(&mut mesh);
-    }
-    let start = Instant::now();
-    // Gram-Schmidt first: it fills `uv_length` and the fallbacks for degenerate UVs; the file's or
-    // MikkTSpace's tangents then replace the directions where they are usable.
-    generate_tangents(&mut mesh);
-    match &tangents {
-        Some(file) => {
-            for (v, t) in mesh.vertices.iter_mut().zip(file) {
-                let n = Vec3::from(v.normal);
-                let d = (linear * Vec3::new(t[0], t[1], t[2])).reject_from_normalized(n);
-                if d.length() > 1e-6 && d.is_finite() {
-                    // Negated: glTF's bitangent points up the image, ours down (see the top).
-                    let w = if (t[3] < 0.0) != mirrored { 1.0 } else { -1.0 };
-                    let d = d.normalize();
-                    v.tangent = [d.x, d.y, d.z, w];
-                }
-            }
-        }
-        None => mikktspace(&mut mesh),
-    }
-    Ok((mesh, start.elapsed().as_secs_f64()))
-}
-
-/// Checks the component type and dimensions glTF allows for the attributes read here (the
-/// crate's readers would reinterpret other data silently).
-fn check_type(
-    semantic: &gltf::Semantic,
-    accessor: &gltf::Accessor,
-    name: &str,
-) -> Result<(), String> {
-    use gltf::accessor::{DataType::*, Dimensions::*};
-    let (t, d, normalized) = (
-        accessor.data_type(),
-        accessor.dimensions(),
-        accessor.normalized(),
-    );
-    let ok = match semantic {
-        gltf::Semantic::Positions | gltf::Semantic::Normals => t == F32 && d == Vec3,
-        gltf::Semantic::Tangents => t == F32 && d == Vec4,
-        gltf::Semantic::TexCoords(_) => {
-            d == Vec2 && (t == F32 || (normalized && matches!(t, U8 | U16)))
-        }
-        _ => true,
-    };
-    if ok {
-        Ok(())
-    } else {
-        Err(format!(
-            "{name} (accessors[{}]): componentType {t:?} {d:?}{} is not allowed for this attribute",
-            accessor.index(),
-            if normalized { " normalized" } else { "" }
-        ))
-    }
-}
-
-/// Checks that `accessor` lies inside its buffer view and the view inside its buffer, so the
-/// crate's readers (which slice without checking) cannot go out of bounds.
-fn check_accessor(accessor: &gltf::Accessor, buffers: &[&[u8]], at: &str) -> Result<(), String> {
-    let name = format!("{at} (accessors[{}])", accessor.index());
-    if accessor.sparse().is_some() {
-        return Err(format!("{name}: sparse accessors are not supported"));
-    }
-    let Some(view) = accessor.view() else {
-        return Err(format!("{name}: no bufferView"));
-    };
-    let buffer = buffers.get(view.buffer().index()).ok_or_else(|| {
-        format!(
-            "{name}: bufferViews[{}] names a missing buffer",
-            view.index()
-        )
-    })?;
-    let view_end = view.offset().checked_add(view.length());
-    if view_end.is_none_or(|end| end > buffer.len()) {
-        return Err(format!(
-            "{name}: bufferViews[{}] (offset {}, length {}) ends past its buffer ({} bytes)",
-            view.index(),
-            view.offset(),
-            view.length(),
-            buffer.len()
-        ));
-    }
-    let size = accessor.size();
-    let stride = view.stride().unwrap_or(size);
-    let count = accessor.count();
-    let needed = count
-        .checked_sub(1)
-        .map(|last| {
-            last.checked_mul(stride)
-                .and_then(|b| b.checked_add(accessor.offset()))
-                .and_then(|b| b.checked_add(size))
-        })
-        .unwrap_or(Some(0));
-    match needed {
-        Some(bytes) if bytes <= view.length() && stride >= size => Ok(()),
-        _ => Err(format!(
-            "{name}: {count} elements of {size} bytes (stride {stride}, offset {}) do not fit bufferViews[{}] ({} bytes)",
-            accessor.offset(),
-            view.index(),
-            view.length()
-        )),
-    }
-}
-
-/// MikkTSpace tangents (what glTF requires where a file has none), written over the mesh's
-/// Gram-Schmidt directions for every corner the algorithm gives a frame to.
-fn mikktspace(mesh: &mut Mesh) {
-    struct Geometry<'a> {
-        mesh: &'a mut Mesh,
-    }
-    impl bevy_mikktspace::Geometry for Geometry<'_> {
-        fn num_faces(&self) -> usize {
-            self.mesh.indices.len() / 3
-        }
-        fn num_vertices_of_face(&self, _face: usize) -> usize {
-            3
-        }
-        fn position(&self, face: usize, vert: usize) -> [f32; 3] {
-            self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize].position
-        }
-        fn normal(&self, face: usize, vert: usize) -> [f32; 3] {
-            self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize].normal
-        }
-        fn tex_coord(&self, face: usize, vert: usize) -> [f32; 2] {
-            self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize].uv
-        }
-        fn set_tangent(
-            &mut self,
-            tangent_space: Option<bevy_mikktspace::TangentSpace>,
-            face: usize,
-            vert: usize,
-        ) {
-            let Some(t) = tangent_space else { return };
-            let v = &mut self.mesh.vertices[self.mesh.indices[face * 3 + vert] as usize];
-            let n = Vec3::from(v.normal);
-            let [x, y, z, w] = t.tangent_encoded();
-            let d = Vec3::new(x, y, z).reject_from_normalized(n);
-            if d.length() > 1e-6 && d.is_finite() {
-                let d = d.normalize();
-                v.tangent = [d.x, d.y, d.z, if w < 0.0 { -1.0 } else { 1.0 }];
-            }
-        }
-    }
-    let _ = bevy_mikktspace::generate_tangents(&mut Geometry { mesh });
-}
+#[path = "gltf_mesh.rs"]
+mod mesh;
 
 #[cfg(test)]
 mod tests {
