@@ -270,16 +270,6 @@ impl Reader<'_, '_> {
         node: Node,
         materials: &[Material],
     ) -> Result<Vec<Model>, SceneError> {
-        const GRID: [&str; 5] = ["kind", "count", "materials", "subdivisions", "position"];
-        const MESH: [&str; 7] = [
-            "kind",
-            "triangles",
-            "material",
-            "position",
-            "rotation",
-            "scale",
-            "tiling",
-        ];
         let kind = node.attribute("kind").map(str::trim);
         let grid = match kind {
             Some("grid") => true,
@@ -290,6 +280,34 @@ impl Reader<'_, '_> {
                 return Err(self.at_attribute(node, "kind", message));
             }
         };
+        let mut attributes = self.stress_attributes(node, materials, kind, grid)?;
+        let chosen = self.stress_materials(node, materials, attributes.chosen.take(), grid)?;
+        let models = stress_models(grid, &attributes, &chosen);
+        for m in &models {
+            self.checked(node, m.check())?;
+        }
+        Ok(models)
+    }
+
+    /// Reads a `<stress>` element's attributes after its `kind`: each must be one that its kind
+    /// takes; the model fields go onto the offset model.
+    fn stress_attributes(
+        &self,
+        node: Node,
+        materials: &[Material],
+        kind: Option<&str>,
+        grid: bool,
+    ) -> Result<StressAttributes, SceneError> {
+        const GRID: [&str; 5] = ["kind", "count", "materials", "subdivisions", "position"];
+        const MESH: [&str; 7] = [
+            "kind",
+            "triangles",
+            "material",
+            "position",
+            "rotation",
+            "scale",
+            "tiling",
+        ];
         let valid: &[&str] = if grid { &GRID } else { &MESH };
         let error = |a: roxmltree::Attribute, e: String| {
             let message = format!(
@@ -345,43 +363,76 @@ impl Reader<'_, '_> {
                     .map_err(|e| error(a, e))?,
             }
         }
-        let chosen = match chosen {
+        Ok(StressAttributes {
+            count,
+            subdivisions,
+            triangles,
+            chosen,
+            offset,
+        })
+    }
+
+    /// The materials a `<stress>` element draws: those it names (a mesh names one), else the
+    /// scene's only material.
+    fn stress_materials(
+        &self,
+        node: Node,
+        materials: &[Material],
+        chosen: Option<Vec<usize>>,
+        grid: bool,
+    ) -> Result<Vec<usize>, SceneError> {
+        match chosen {
             Some(list) if !grid && list.len() != 1 => {
                 let message = "<stress kind=\"mesh\"> material=\"...\" names one material".into();
-                return Err(self.at_attribute(node, "material", message));
+                Err(self.at_attribute(node, "material", message))
             }
-            Some(list) => list,
-            None if materials.len() == 1 => vec![0],
+            Some(list) => Ok(list),
+            None if materials.len() == 1 => Ok(vec![0]),
             None => {
                 let attribute = if grid { "materials" } else { "material" };
                 let message = format!(
                     "<stress> needs {attribute}=\"...\": the scene has {} materials",
                     materials.len()
                 );
-                return Err(self.at_node(node, message));
+                Err(self.at_node(node, message))
             }
-        };
-        let models = if grid {
-            let mut models = stress::stress_grid(count.0, count.1, chosen.len(), subdivisions);
-            for m in &mut models {
-                m.material = chosen[m.material];
-                m.position += offset.position;
-            }
-            models
-        } else {
-            let tiling = offset.shape().map_or(1.0, |s| s.tiling);
-            let mut model = offset.clone();
-            model.geometry = Geometry::Shape(ShapeDesc {
-                tiling,
-                ..stress::dense_mesh_desc(triangles)
-            });
-            model.material = chosen[0];
-            vec![model]
-        };
-        for m in &models {
-            self.checked(node, m.check())?;
         }
-        Ok(models)
+    }
+}
+
+/// What a `<stress>` element's attributes say: the grid's columns and rows and its models'
+/// subdivisions, the mesh's triangles, the materials it names, and the offset model that holds
+/// its position and other model fields.
+struct StressAttributes {
+    count: (u32, u32),
+    subdivisions: u32,
+    triangles: usize,
+    chosen: Option<Vec<usize>>,
+    offset: Model,
+}
+
+/// A `<stress>` element's models drawn with the `chosen` materials: the grid of models cycling
+/// through the shapes and materials, moved by the offset's position, or the one dense mesh with
+/// the offset's fields and tiling.
+fn stress_models(grid: bool, attributes: &StressAttributes, chosen: &[usize]) -> Vec<Model> {
+    let (count, offset) = (attributes.count, &attributes.offset);
+    if grid {
+        let mut models =
+            stress::stress_grid(count.0, count.1, chosen.len(), attributes.subdivisions);
+        for m in &mut models {
+            m.material = chosen[m.material];
+            m.position += offset.position;
+        }
+        models
+    } else {
+        let tiling = offset.shape().map_or(1.0, |s| s.tiling);
+        let mut model = offset.clone();
+        model.geometry = Geometry::Shape(ShapeDesc {
+            tiling,
+            ..stress::dense_mesh_desc(attributes.triangles)
+        });
+        model.material = chosen[0];
+        vec![model]
     }
 }
 
