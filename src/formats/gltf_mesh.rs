@@ -1,6 +1,6 @@
 //! A glTF file's triangle primitives as meshes (`gltf.rs` loads the file): each primitive's
-//! accessors checked to fit their buffers and to hold the types glTF allows, its vertices moved
-//! into the model's space, and its tangent frames from the file or from MikkTSpace.
+//! accessors checked to fit their buffers and to hold the types glTF allows, its vertices placed
+//! in the model's space, and its tangent frames from the file or from MikkTSpace.
 
 use crate::geometry::tangents::{generate_normals, generate_tangents};
 use crate::model::mesh::{Mesh, Vertex};

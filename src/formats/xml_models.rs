@@ -412,7 +412,7 @@ struct StressAttributes {
 }
 
 /// A `<stress>` element's models drawn with the `chosen` materials: the grid of models cycling
-/// through the shapes and materials, moved by the offset's position, or the one dense mesh with
+/// through the shapes and materials, shifted by the offset's position, or the one dense mesh with
 /// the offset's fields and tiling.
 fn stress_models(grid: bool, attributes: &StressAttributes, chosen: &[usize]) -> Vec<Model> {
     let (count, offset) = (attributes.count, &attributes.offset);
