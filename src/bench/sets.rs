@@ -13,6 +13,7 @@ use crate::bench::report::chart::write_chart;
 use crate::bench::report::BenchReport;
 use crate::bench::run::{BenchConfig, BenchError};
 use crate::formats::overrides;
+use crate::formats::scene_source::{self, SceneSource};
 use crate::formats::texture_set::source_name;
 use crate::model::generated_sets;
 use crate::model::Scene;
@@ -47,7 +48,7 @@ fn apply_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
         overrides::apply(scene, &format!("material.textures={entry}"))?;
         return Ok(entry.to_string());
     }
-    let source = crate::formats::xml::load_scene(std::path::Path::new(entry))
+    let source = scene_source::load(SceneSource::File(std::path::Path::new(entry)))
         .map_err(|e| format!("--textures {entry}: {e}"))?;
     let from = source
         .materials

@@ -329,3 +329,21 @@ fn secant_sweep() -> Vec<Setting> {
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::model::material_params::param;
+
+    #[test]
+    fn every_setting_varies_only_rows_the_table_lets_sweeps_vary() {
+        for sweep in [false, true] {
+            for setting in settings_for(&Technique::COMPILED, sweep, &[]) {
+                for key in setting.values.keys() {
+                    let row = param(key).unwrap_or_else(|| panic!("{key} is no parameter"));
+                    assert!(row.sweep, "{key} is not marked for sweeps");
+                }
+            }
+        }
+    }
+}

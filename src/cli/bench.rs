@@ -6,7 +6,7 @@ use super::parse_size;
 use super::scene_args::base_scene;
 use super::Global;
 use crate::bench::run::BenchConfig;
-use crate::formats::overrides;
+use crate::formats::scene_source;
 use crate::permutation::Technique;
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
@@ -85,9 +85,7 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     if args.scene.is_some() || args.preset.is_some() {
         config.scene = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
     }
-    for s in &args.sets {
-        overrides::apply(&mut config.scene, s).map_err(|e| anyhow!(e))?;
-    }
+    scene_source::assign(&mut config.scene, None, &args.sets).map_err(|e| anyhow!(e))?;
     config.sets = args.sets.clone();
     if args.without_maps && !config.scene.settings.map_reads {
         bail!(

@@ -1,10 +1,7 @@
 //! Which scene a command draws: a scene file or a preset, then `--technique`, then each `--set`.
 
-use crate::formats::overrides;
-use crate::formats::presets;
-use crate::formats::xml;
+use crate::formats::scene_source::{self, SceneSource};
 use crate::model::Scene;
-use crate::permutation::Technique;
 use anyhow::{anyhow, Result};
 use clap::Args;
 use std::path::Path;
@@ -28,24 +25,11 @@ pub struct SceneArgs {
 }
 
 /// Where a command's scene comes from: `--scene FILE` or `--preset NAME` (clap makes them
-/// exclusive), `default` when neither is given.
+/// exclusive), `default` when neither is given; a file's warnings are printed.
 pub fn base_scene(file: Option<&Path>, preset: Option<&str>) -> Result<Scene> {
-    if let Some(path) = file {
-        let scene = xml::load_scene(path)?;
-        print_warnings(&scene);
-        return Ok(scene);
-    }
-    let preset = preset.unwrap_or("default");
-    presets::by_name(preset).ok_or_else(|| {
-        anyhow!(
-            "unknown preset `{preset}`; presets: {}",
-            presets::list()
-                .iter()
-                .map(|p| p.name)
-                .collect::<Vec<_>>()
-                .join(", ")
-        )
-    })
+    let scene = scene_source::load(SceneSource::of(file, preset)).map_err(|e| anyhow!(e))?;
+    print_warnings(&scene);
+    Ok(scene)
 }
 
 /// What was missing but did not stop the scene (an OBJ file's MTL or textures), one line each on
@@ -56,8 +40,6 @@ pub fn print_warnings(scene: &Scene) {
     }
 }
 
-/// The scene a command works on: the file or preset, then `--technique`, then each `--set` in
-/// order.
 /// The scene a command's scene arguments name: a file or a preset, then --technique, then each
 /// --set in order.
 pub fn load_scene_args(args: &SceneArgs) -> Result<Scene> {
@@ -65,19 +47,13 @@ pub fn load_scene_args(args: &SceneArgs) -> Result<Scene> {
     load_scene(base, args.technique.as_deref(), &args.sets)
 }
 
+/// `scene` with --technique and each --set applied, checked whole.
 pub fn load_scene(mut scene: Scene, technique: Option<&str>, sets: &[String]) -> Result<Scene> {
-    if let Some(name) = technique {
-        let t = Technique::from_name(name).ok_or_else(|| {
-            anyhow!(
-                "unknown technique `{name}`; techniques: {}",
-                Technique::COMPILED.map(|t| t.name()).join(", ")
-            )
-        })?;
-        scene.set_technique(t);
-    }
-    for s in sets {
-        overrides::apply(&mut scene, s).map_err(|e| anyhow!(e))?;
-    }
+    let technique = technique
+        .map(scene_source::technique)
+        .transpose()
+        .map_err(|e| anyhow!(e))?;
+    scene_source::assign(&mut scene, technique, sets).map_err(|e| anyhow!(e))?;
     scene.check().map_err(|e| anyhow!(e))?;
     Ok(scene)
 }

@@ -11,6 +11,7 @@ pub mod image;
 pub mod obj;
 pub mod overrides;
 pub mod presets;
+pub mod scene_source;
 pub mod shared_data;
 pub mod texture_set;
 pub mod xml;

@@ -7,6 +7,7 @@ pub mod params;
 pub mod ui;
 pub mod window_gpu;
 
+use crate::formats::scene_source::{self, SceneSource};
 use crate::formats::xml;
 use crate::model::material::{TextureFiles, TextureSource};
 use crate::model::Scene;
@@ -270,7 +271,7 @@ impl Viewer {
     /// Loads a scene (or model) file; one the renderer cannot draw (too large for the device,
     /// a map that fails to load) leaves the previous scene, its panels and camera as they were.
     fn load_scene(&mut self, path: PathBuf) {
-        match xml::load_scene(&path) {
+        match scene_source::load(SceneSource::File(&path)) {
             Ok(scene) => {
                 let controller = camera_controller::CameraController::new(&scene.camera);
                 let previous = std::mem::replace(&mut self.ui.scene, scene);
@@ -280,7 +281,7 @@ impl Viewer {
                     self.ui.controller = previous_controller;
                 }
             }
-            Err(e) => self.ui.message = Some(e.to_string()),
+            Err(e) => self.ui.message = Some(e),
         }
     }
 

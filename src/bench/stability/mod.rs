@@ -18,7 +18,7 @@ use crate::bench::report::outputs::write_error_map;
 use crate::bench::run::{default_scene, view_camera};
 use crate::bench::timing::stats::percentile_sorted;
 use crate::bench::truth::ground_truth::MeasuredPlane;
-use crate::formats::{overrides, xml};
+use crate::formats::scene_source::{self, SceneSource};
 use crate::model::Scene;
 use crate::permutation::Technique;
 use crate::render::headless::Headless;
@@ -72,13 +72,12 @@ pub struct CaseResult {
 const BASE: [&str; 2] = ["model.scale=20,20,20", "model.tiling=20"];
 
 fn scene_of(case: &Case) -> Result<Scene, String> {
-    let technique = Technique::COMPILED
-        .into_iter()
-        .find(|t| t.name() == case.technique)
-        .ok_or_else(|| format!("no technique `{}`", case.technique))?;
+    let technique = scene_source::technique(case.technique)
+        .map_err(|_| format!("no technique `{}`", case.technique))?;
     let (mut scene, base): (Scene, &[&str]) = match &case.scene {
         Some(path) => (
-            xml::load_scene(Path::new(path)).map_err(|e| format!("{}: {e}", case.name))?,
+            scene_source::load(SceneSource::File(Path::new(path)))
+                .map_err(|e| format!("{}: {e}", case.name))?,
             &[],
         ),
         None => {
@@ -88,14 +87,13 @@ fn scene_of(case: &Case) -> Result<Scene, String> {
             (scene, &BASE)
         }
     };
-    scene.set_technique(technique);
-    let assignments = base
+    let assignments: Vec<&str> = base
         .iter()
         .copied()
-        .chain(case.set.iter().map(String::as_str));
-    for a in assignments {
-        overrides::apply(&mut scene, a).map_err(|e| format!("{}: {a}: {e}", case.name))?;
-    }
+        .chain(case.set.iter().map(String::as_str))
+        .collect();
+    scene_source::assign(&mut scene, Some(technique), &assignments)
+        .map_err(|e| format!("{}: {}: {e}", case.name, e.assignment))?;
     Ok(scene)
 }
 
