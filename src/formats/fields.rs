@@ -23,14 +23,14 @@ use std::path::PathBuf;
 use std::sync::LazyLock;
 
 /// One named field of a `T`: how a text value is written into it.
-pub struct Field<T: 'static> {
+pub struct Field<T> {
     /// The name in `--set` keys and XML attributes.
     pub name: &'static str,
     pub set: Setter<T>,
 }
 
 /// How a field's text value reaches the object.
-pub enum Setter<T: 'static> {
+pub enum Setter<T> {
     /// Parses `value` and stores it; the error says what was expected (not which field: the
     /// caller knows and adds it).
     Text(fn(&mut T, &str) -> Result<(), String>),
@@ -44,6 +44,13 @@ impl<T> Clone for Setter<T> {
     }
 }
 impl<T> Copy for Setter<T> {}
+
+impl<T> Clone for Field<T> {
+    fn clone(&self) -> Self {
+        *self
+    }
+}
+impl<T> Copy for Field<T> {}
 
 impl<T> Field<T> {
     /// Parses `value` and writes it into `object`.
@@ -360,11 +367,7 @@ pub static MATERIAL: LazyLock<Vec<Field<Material>>> = LazyLock::new(|| {
         name: row.name,
         set: Setter::Param(row, |m: &mut Material| &mut m.params),
     });
-    let own = MATERIAL_OWN.iter().map(|f| Field {
-        name: f.name,
-        set: f.set,
-    });
-    own.chain(params).collect()
+    MATERIAL_OWN.iter().copied().chain(params).collect()
 });
 
 /// The fields of a material that are not parameters, and the spellings the table's names also

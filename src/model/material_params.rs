@@ -30,15 +30,15 @@ pub enum TessMode {
     Distance,
 }
 
+/// The modes' names, in the order of [`TessMode::ALL`].
+const TESS_MODE_NAMES: [&str; 2] = ["screen", "distance"];
+
 impl TessMode {
     /// Every mode, in the order of its value in the uniform block (`TESS_MODE_*` in GLSL).
     pub const ALL: [TessMode; 2] = [TessMode::Screen, TessMode::Distance];
 
     pub fn name(self) -> &'static str {
-        match self {
-            TessMode::Screen => "screen",
-            TessMode::Distance => "distance",
-        }
+        TESS_MODE_NAMES[self as usize]
     }
 }
 
@@ -484,7 +484,7 @@ material_params! {
     /// How tessellation picks its factors: from each edge's size on screen (the default) or from
     /// the camera distance (the thesis' way).
     tess_mode: TessMode = TessMode::Screen,
-        Range::Choice(&["screen", "distance"]), Uniform, HIDDEN, "tessellation mode",
+        Range::Choice(&TESS_MODE_NAMES), Uniform, HIDDEN, "tessellation mode",
         only_tessellation, false;
 }
 
@@ -511,12 +511,15 @@ mod tests {
     fn every_row_reads_back_what_it_writes_and_nothing_else() {
         for row in PARAMS {
             let mut p = MaterialParams::default();
+            let default = (row.get)(&p);
             let other = match row.range {
                 Range::Number { min, max } => Value::Number(min + 0.25 * (max - min)),
+                Range::Whole { min, max } if default == Value::Whole(max) => Value::Whole(min),
                 Range::Whole { max, .. } => Value::Whole(max),
-                Range::Switch => Value::Switch(!(row.get)(&p).eq(&Value::Switch(true))),
+                Range::Switch => Value::Switch(default != Value::Switch(true)),
                 Range::Choice(names) => Value::Choice(names.len() - 1),
             };
+            assert_ne!(other, default, "{}: the test writes its default", row.name);
             (row.set)(&mut p, other);
             assert_eq!((row.get)(&p), other, "{}", row.name);
             let moved: Vec<&str> = PARAMS
