@@ -3,7 +3,7 @@
 // `demote` leaves a discarded pixel running as a helper, so its quad's derivatives stay defined.
 #extension GL_EXT_demote_to_helper_invocation : require
 // Surface pass, fragment stage: the uber-shader of every technique. One of TECH_* selects the
-// technique; SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE, DEPTH_OFFSET, MIP_LOD,
+// technique (TECH_AUTO: the tuner's, per view band); SELF_SHADOW, SPECULAR_MAP, AO_MAP, ALPHA_TEST, MEASURE, DEPTH_OFFSET, MIP_LOD,
 // SILHOUETTE, CELL_WALK and UV_SHADING are options (src/permutation.rs).
 #include "frame.glsl"
 #include "material.glsl"
@@ -11,12 +11,15 @@
 #include "lighting.glsl"
 #include "cost.glsl"
 #if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
-    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP) || defined(TECH_CONE)
+    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP) || defined(TECH_CONE) || defined(TECH_AUTO)
 #define PARALLAX_FAMILY 1
 #include "parallax.glsl"
 #endif
-#ifdef TECH_MAXMIP
+#if defined(TECH_MAXMIP) || defined(TECH_AUTO)
 #include "maxmip.glsl"
+#endif
+#ifdef TECH_AUTO
+#include "auto.glsl"
 #endif
 #ifdef TECH_CONE
 #include "cone.glsl"
@@ -87,6 +90,27 @@ void main() {
     hit_depth = traced.layer;
     height_samples += traced.samples;
     loop_caps += traced.capped ? 1u : 0u;
+#elif defined(TECH_AUTO)
+    vec4 band = auto_band(view_ts);
+    int kind = int(band.x);
+    if (kind == AUTO_MAXMIP) {
+        MaxMipHit traced = maxmip_trace(v_uv, view_ts);
+        uv = traced.uv;
+        hit_depth = traced.layer;
+        height_samples += traced.samples;
+        loop_caps += traced.capped ? 1u : 0u;
+    } else if (kind == AUTO_PARALLAX) {
+        uv = parallax_uv(v_uv, view_ts, hit_depth_uv);
+    } else if (kind != AUTO_NORMAL) {
+        LayerHit hit = steep_search(v_uv, view_ts, auto_layer_count(band, view_ts));
+        if (kind == AUTO_RELIEF) {
+            hit = relief_refine(hit, int(band.w));
+        } else if (kind == AUTO_POM) {
+            hit = pom_refine(hit, int(band.w));
+        }
+        uv = hit_uv(hit);
+        hit_depth = hit.layer;
+    }
 #elif defined(TECH_CONE)
     LayerHit coned = cone_trace(v_uv, view_ts);
     uv = hit_uv(coned);
@@ -122,6 +146,10 @@ void main() {
 #endif
 #if defined(TECH_MAXMIP) || defined(TECH_CONE) || defined(LAYERED_SEARCH)
     hit_depth_uv = hit_depth * search_height_scale;
+#elif defined(TECH_AUTO)
+    if (kind != AUTO_PARALLAX && kind != AUTO_NORMAL) {
+        hit_depth_uv = hit_depth * search_height_scale;
+    }
 #endif
 #ifdef DEPTH_OFFSET
     write_hit_depth(v_world_pos, view_ts, hit_depth_uv, v_uv_length);

@@ -40,6 +40,11 @@ pub enum Technique {
     /// The benchmark's GPU reference: a very fine linear search and a long binary refinement. Not
     /// one of the thesis' techniques, so not in `ALL`.
     Reference,
+    /// The tuner's choice (docs/tuning.md): per pixel, by the view angle's band, the parallax,
+    /// layered-search or maxmip configuration that met the material's error budget cheapest there,
+    /// all in one pipeline, the bands' settings in the material's uniform block. Not in `NEW`: it
+    /// needs a tuning, so the default benchmark does not run it.
+    Auto,
 }
 
 impl Technique {
@@ -58,9 +63,9 @@ impl Technique {
     pub const NEW: [Technique; 2] = [Technique::MaxMip, Technique::Cone];
 
     /// Every technique that has shaders: the thesis' eight, the ones beyond them (`NEW`) and the
-    /// benchmark's reference (last).
-    pub const COMPILED: [Technique; 11] = {
-        let mut all = [Technique::Reference; 11];
+    /// tuner's choice (`Auto`) and the benchmark's reference (last).
+    pub const COMPILED: [Technique; 12] = {
+        let mut all = [Technique::Auto; 12];
         let mut i = 0;
         while i < Technique::ALL.len() {
             all[i] = Technique::ALL[i];
@@ -71,6 +76,7 @@ impl Technique {
             all[i + j] = Technique::NEW[j];
             j += 1;
         }
+        all[i + j] = Technique::Reference;
         all
     };
 
@@ -88,6 +94,7 @@ impl Technique {
             Technique::MaxMip => "maxmip",
             Technique::Cone => "cone",
             Technique::Reference => "reference",
+            Technique::Auto => "auto",
         }
     }
 
@@ -111,6 +118,9 @@ impl Technique {
             }
             Technique::Cone => "relaxed cone stepping over a cone map, then a binary search",
             Technique::Reference => "benchmark reference: 2048-layer search, 24 binary steps",
+            Technique::Auto => {
+                "the tuner's cheapest configuration within the error budget, per view band"
+            }
         }
     }
 
@@ -132,6 +142,7 @@ impl Technique {
             Technique::MaxMip => "TECH_MAXMIP",
             Technique::Cone => "TECH_CONE",
             Technique::Reference => "TECH_REFERENCE",
+            Technique::Auto => "TECH_AUTO",
         }
     }
 
@@ -140,7 +151,11 @@ impl Technique {
     pub fn supports_self_shadow(self) -> bool {
         matches!(
             self,
-            Technique::SteepParallax | Technique::Relief | Technique::Pom | Technique::MaxMip
+            Technique::SteepParallax
+                | Technique::Relief
+                | Technique::Pom
+                | Technique::MaxMip
+                | Technique::Auto
         )
     }
 
@@ -155,6 +170,7 @@ impl Technique {
                 | Technique::Pom
                 | Technique::MaxMip
                 | Technique::Cone
+                | Technique::Auto
         )
     }
 
@@ -207,7 +223,7 @@ impl Technique {
     /// Whether the technique reads the max-height mip hierarchy of the height map (built on load,
     /// only for such materials).
     pub fn reads_height_bounds(self) -> bool {
-        self == Technique::MaxMip
+        matches!(self, Technique::MaxMip | Technique::Auto)
     }
 
     /// Whether the technique reads the relaxed cone map of the height map (built on load, only

@@ -10,6 +10,7 @@ pub use crate::model::material_params::{
     MAX_MAXMIP_LEVELS,
 };
 use crate::model::material_params::{Range, Value, PARAMS};
+use crate::model::tuning::AutoBands;
 use crate::permutation::Technique;
 use std::path::{Path, PathBuf};
 
@@ -208,6 +209,9 @@ pub struct Material {
     pub normal_y: NormalY,
     /// Linear RGB multiplier of the colour map.
     pub base_colour: [f32; 3],
+    /// What `Technique::Auto` draws per view band, from the material's tuning (the drivers set it
+    /// before drawing: `bench::tune::resolve`); `None` elsewhere.
+    pub auto: Option<AutoBands>,
 }
 
 impl Material {
@@ -223,6 +227,7 @@ impl Material {
             },
             normal_y: NormalY::Dx,
             base_colour: [1.0, 1.0, 1.0],
+            auto: None,
         }
     }
 

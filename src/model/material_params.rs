@@ -19,6 +19,8 @@ pub const MAX_MAXMIP_ITERATIONS: u32 = 4096;
 /// The most `maxmip_levels`, the default: every level a map of the largest size (8192, padded to a
 /// power of two: 14 levels) has, and a margin.
 pub const MAX_MAXMIP_LEVELS: u32 = 16;
+/// The most view bands `auto` holds in the uniform block (src/model/tuning.rs).
+pub const MAX_AUTO_BANDS: usize = 8;
 
 /// How the tessellation control shader picks each edge's factor. Both depend on the edge's own end
 /// points only, so patches that share an edge agree on it and no cracks open.
@@ -223,6 +225,9 @@ const BLOCK_TAIL: &str =
     uvec4 flags;               // x: FLAG_* bits
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
     float cone_min_step;       // cone's shortest step, layer units (1 / cone_layers; 0 = no floor)
+    float auto_band_deg;       // auto: the view bands' width, degrees (src/model/tuning.rs)
+    float auto_band_count;     // auto: how many bands auto_bands holds
+    vec4 auto_bands[MAX_AUTO_BANDS]; // auto: per band kind, min_layers, max_layers, steps
 ";
 
 /// The GLSL of the material's uniform block (set 1, binding 0) with its `FLAG_*` bits and the
@@ -243,6 +248,7 @@ pub fn glsl_block() -> String {
             }
         }
     }
+    text += &format!("const int MAX_AUTO_BANDS = {MAX_AUTO_BANDS};\n");
     text += "\nlayout(std140, set = 1, binding = 0) uniform MaterialBlock {\n";
     let mut floats = 0;
     for row in in_slot(Slot::Uniform) {
@@ -346,6 +352,9 @@ fn geometric(t: Technique) -> bool {
 }
 fn only_tessellation(t: Technique) -> bool {
     t == Technique::Tessellation
+}
+fn only_auto(t: Technique) -> bool {
+    t == Technique::Auto
 }
 fn lod_fade(t: Technique) -> bool {
     t.supports_lod_fade()
@@ -486,6 +495,13 @@ material_params! {
     tess_mode: TessMode = TessMode::Screen,
         Range::Choice(&TESS_MODE_NAMES), Uniform, HIDDEN, "tessellation mode",
         only_tessellation, false;
+    /// `auto`'s error budget: the most mean texture-coordinate error, in texels, the tuner's
+    /// choice may have in any band of view angle (docs/tuning.md).
+    error_budget: f32 = 0.1,
+        number(1e-4, 1e3), Cpu, slider(0.01, 2.0), "error budget (texels)", only_auto, false;
+    /// `auto`'s limit on the share of pixels more than one texel off, percent (100: none).
+    budget_over_percent: f32 = 100.0,
+        number(0.0, 100.0), Cpu, slider(0.0, 100.0), "max. % over 1 texel", only_auto, false;
 }
 
 #[cfg(test)]

@@ -13,6 +13,7 @@ pub mod material_params;
 pub mod mesh;
 pub mod shape;
 pub mod texture;
+pub mod tuning;
 pub mod uv_transform;
 
 use crate::permutation::Technique;

@@ -4,7 +4,9 @@
 
 use crate::model::light::{Light, LightKind, MAX_LIGHTS};
 use crate::model::material::{Material, NormalY};
-use crate::model::material_params::{flag_bit, in_slot, Slot, Value, UNIFORM_FLOATS};
+use crate::model::material_params::{
+    flag_bit, in_slot, Slot, Value, MAX_AUTO_BANDS, UNIFORM_FLOATS,
+};
 use crate::model::Scene;
 use glam::{Mat4, Vec4};
 
@@ -105,8 +107,10 @@ pub struct MaterialUniforms {
     pub base_colour: [f32; 4],
     /// x: the `Slot::Flag` rows' bits.
     pub flags: [u32; 4],
-    /// x: `normal_y_sign`, y: `cone_min_step`, zw unused.
+    /// x: `normal_y_sign`, y: `cone_min_step`, z: `auto_band_deg`, w: `auto_band_count`.
     pub derived: [f32; 4],
+    /// `auto`'s bands (`model::tuning::AutoBands::uniforms`); zeros for other techniques.
+    pub auto_bands: [[f32; 4]; MAX_AUTO_BANDS],
 }
 
 impl MaterialUniforms {
@@ -128,12 +132,22 @@ impl MaterialUniforms {
             NormalY::Dx => 1.0,
             NormalY::Gl => -1.0,
         };
+        let (band_deg, band_count, auto_bands) = m
+            .auto
+            .as_ref()
+            .map_or((90.0, 1.0, [[0.0; 4]; MAX_AUTO_BANDS]), |a| a.uniforms());
         MaterialUniforms {
             params,
             uv_bounds,
             base_colour: [b[0], b[1], b[2], 1.0],
             flags: [flags, 0, 0, 0],
-            derived: [normal_y_sign, cone_min_step(p.cone_layers), 0.0, 0.0],
+            derived: [
+                normal_y_sign,
+                cone_min_step(p.cone_layers),
+                band_deg,
+                band_count,
+            ],
+            auto_bands,
         }
     }
 }
@@ -197,7 +211,7 @@ mod tests {
         );
         assert_eq!(
             std::mem::size_of::<MaterialUniforms>(),
-            UNIFORM_FLOATS * 4 + 4 * 16
+            UNIFORM_FLOATS * 4 + 4 * 16 + MAX_AUTO_BANDS * 16
         );
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }

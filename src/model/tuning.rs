@@ -1,0 +1,430 @@
+//! The tuner's measurements of one material and what `auto` draws from them (docs/tuning.md).
+//!
+//! A tuning holds, for every candidate configuration, per band of view angle, the mean texel error
+//! of its pixels at those angles against the exact oracle, the share of them over one texel, and
+//! its GPU time at the band's middle view. Choosing under a budget is pure arithmetic on that
+//! table, so a budget can change (the viewer's slider, `--set material.error_budget=`) without a
+//! new measurement; what the table depends on (`TuningKey`) cannot.
+
+use crate::model::material_params::MAX_AUTO_BANDS;
+use crate::permutation::Technique;
+use serde::{Deserialize, Serialize};
+
+/// One configuration the tuner measures and `auto` can draw in a band: a technique of the one
+/// `auto` pipeline and its numbers (layer counts and refinement steps for the layered searches).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Config {
+    #[serde(with = "technique_name")]
+    pub technique: Technique,
+    #[serde(default)]
+    pub min_layers: u32,
+    #[serde(default)]
+    pub max_layers: u32,
+    /// Relief's binary steps or POM's secant steps.
+    #[serde(default)]
+    pub steps: u32,
+}
+
+impl Config {
+    /// The techniques `auto`'s pipeline holds, in the order of `glsl/include/auto.glsl`'s kinds.
+    pub const KINDS: [Technique; 6] = [
+        Technique::Parallax,
+        Technique::SteepParallax,
+        Technique::Relief,
+        Technique::Pom,
+        Technique::MaxMip,
+        Technique::Normal,
+    ];
+
+    pub fn of(technique: Technique) -> Config {
+        Config {
+            technique,
+            min_layers: 0,
+            max_layers: 0,
+            steps: 0,
+        }
+    }
+
+    pub fn layered(technique: Technique, min_layers: u32, max_layers: u32, steps: u32) -> Config {
+        Config {
+            technique,
+            min_layers,
+            max_layers,
+            steps,
+        }
+    }
+
+    /// A short name: `pom 8-32 +2`, `relief 4-16 +5`, `maxmip`.
+    pub fn label(&self) -> String {
+        let name = self.technique.name();
+        if !self.technique.is_layered_search() {
+            return name.to_string();
+        }
+        let steps = match self.technique {
+            Technique::SteepParallax => String::new(),
+            _ => format!(" +{}", self.steps),
+        };
+        format!("{name} {}-{}{steps}", self.min_layers, self.max_layers)
+    }
+
+    /// The `material.FIELD=VALUE` settings that make a material draw this configuration alone.
+    pub fn settings(&self) -> Vec<(String, String)> {
+        if !self.technique.is_layered_search() {
+            return Vec::new();
+        }
+        let mut values = vec![
+            ("min_layers".to_string(), self.min_layers.to_string()),
+            ("max_layers".to_string(), self.max_layers.to_string()),
+        ];
+        match self.technique {
+            Technique::Relief => values.push(("binary_steps".into(), self.steps.to_string())),
+            Technique::Pom => values.push(("secant_steps".into(), self.steps.to_string())),
+            _ => {}
+        }
+        values
+    }
+
+    /// The band's vec4 in the uniform block: kind, min_layers, max_layers, steps.
+    pub fn uniform(&self) -> [f32; 4] {
+        let kind = Config::KINDS
+            .iter()
+            .position(|t| *t == self.technique)
+            .unwrap_or(0);
+        [
+            kind as f32,
+            self.min_layers as f32,
+            self.max_layers as f32,
+            self.steps as f32,
+        ]
+    }
+}
+
+/// A technique as its command-line name in the tuning file (permutation.rs stays free of serde:
+/// build.rs includes it).
+mod technique_name {
+    use crate::permutation::Technique;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(t: &Technique, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(t.name())
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Technique, D::Error> {
+        let name = String::deserialize(d)?;
+        Technique::from_name(&name)
+            .filter(|t| super::Config::KINDS.contains(t))
+            .ok_or_else(|| {
+                serde::de::Error::custom(format!("`{name}` is not a technique auto draws"))
+            })
+    }
+}
+
+/// What a tuning was measured for: a stale or foreign key is measured again, never reused.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct TuningKey {
+    /// FNV-1a 64 of the height map's size and texels, as drawn, in hex.
+    pub height_hash: String,
+    /// The height scale and the tiling, as written by `{}` of their f32 values.
+    pub height_scale: String,
+    pub tiling: String,
+    pub device: String,
+    pub driver: String,
+    pub tool: String,
+    /// The tuner's views (degrees from the normal) and image size, written as `0-85/9@160x120`.
+    pub grid: String,
+}
+
+/// One candidate's measurement in one band.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BandMeasure {
+    /// Mean texture-coordinate error, texels, over the band's pixels of every tuning view.
+    pub mean_texels: f64,
+    /// Share (0-1) of those pixels more than one texel off.
+    pub over_1_texel: f64,
+    /// How many pixels fell in the band.
+    pub pixels: u64,
+    /// Median GPU milliseconds of a frame at the band's middle view.
+    pub gpu_ms: f64,
+}
+
+/// A candidate configuration with its measurement in every band.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Candidate {
+    pub config: Config,
+    pub bands: Vec<BandMeasure>,
+}
+
+/// One material's tuning: its key, the bands (equal, `band_deg` wide from the normal, the last
+/// open to 90 degrees) and every candidate's measurements.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Tuning {
+    pub key: TuningKey,
+    pub band_deg: f64,
+    pub bands: usize,
+    pub candidates: Vec<Candidate>,
+}
+
+/// An error budget: the mean texel error, and optionally the largest share of pixels over one
+/// texel.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Budget {
+    pub mean_texels: f64,
+    /// 0-1; `None`: no limit.
+    pub max_over: Option<f64>,
+}
+
+impl Budget {
+    pub fn met_by(&self, m: &BandMeasure) -> bool {
+        m.pixels > 0
+            && m.mean_texels <= self.mean_texels
+            && self.max_over.is_none_or(|limit| m.over_1_texel <= limit)
+    }
+}
+
+/// What a band runs under a budget and why.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BandChoice {
+    pub config: Config,
+    pub measure: BandMeasure,
+    /// Whether the configuration meets the budget; false when none does (then it is the one with
+    /// the least error, the best reachable).
+    pub met: bool,
+    /// The next cheapest configuration meeting the budget.
+    pub runner_up: Option<(Config, BandMeasure)>,
+}
+
+impl Tuning {
+    /// Per band, the cheapest candidate that meets `budget`, or the least-error one where none
+    /// does. Bands no pixel fell in take the band below's choice.
+    pub fn choose(&self, budget: &Budget) -> Vec<BandChoice> {
+        let mut choices: Vec<BandChoice> = Vec::new();
+        for band in 0..self.bands {
+            let mut meeting: Vec<&Candidate> = self
+                .candidates
+                .iter()
+                .filter(|c| budget.met_by(&c.bands[band]))
+                .collect();
+            meeting.sort_by(|a, b| a.bands[band].gpu_ms.total_cmp(&b.bands[band].gpu_ms));
+            let choice = match meeting.first() {
+                Some(best) => BandChoice {
+                    config: best.config,
+                    measure: best.bands[band],
+                    met: true,
+                    runner_up: meeting.get(1).map(|c| (c.config, c.bands[band])),
+                },
+                None => match (self.least_error(band), choices.last()) {
+                    (Some(best), _) => BandChoice {
+                        config: best.config,
+                        measure: best.bands[band],
+                        met: false,
+                        runner_up: None,
+                    },
+                    (None, Some(below)) => *below,
+                    (None, None) => BandChoice {
+                        config: Config::of(Technique::MaxMip),
+                        measure: BandMeasure::default(),
+                        met: false,
+                        runner_up: None,
+                    },
+                },
+            };
+            choices.push(choice);
+        }
+        choices
+    }
+
+    /// The candidate with the least mean error in `band`, of those with pixels there.
+    fn least_error(&self, band: usize) -> Option<&Candidate> {
+        self.candidates
+            .iter()
+            .filter(|c| c.bands[band].pixels > 0)
+            .min_by(|a, b| {
+                a.bands[band]
+                    .mean_texels
+                    .total_cmp(&b.bands[band].mean_texels)
+            })
+    }
+
+    /// The cheapest single configuration (least time summed over the bands) that meets `budget`
+    /// in every band with pixels, if any does: what `auto` is compared against.
+    pub fn cheapest_fixed(&self, budget: &Budget) -> Option<&Candidate> {
+        self.candidates
+            .iter()
+            .filter(|c| c.bands.iter().all(|m| m.pixels == 0 || budget.met_by(m)))
+            .min_by(|a, b| total_ms(a).total_cmp(&total_ms(b)))
+    }
+
+    /// What a material with this tuning draws under `budget`.
+    pub fn auto_bands(&self, budget: &Budget) -> AutoBands {
+        AutoBands {
+            band_deg: self.band_deg as f32,
+            bands: self.choose(budget).iter().map(|c| c.config).collect(),
+        }
+    }
+}
+
+impl Default for BandMeasure {
+    fn default() -> Self {
+        BandMeasure {
+            mean_texels: f64::INFINITY,
+            over_1_texel: 1.0,
+            pixels: 0,
+            gpu_ms: 0.0,
+        }
+    }
+}
+
+fn total_ms(c: &Candidate) -> f64 {
+    c.bands.iter().map(|m| m.gpu_ms).sum()
+}
+
+/// What an `auto` material draws: a configuration per band of `band_deg` degrees from the normal
+/// (at most `MAX_AUTO_BANDS`; the last band is open to 90).
+#[derive(Clone, Debug, PartialEq)]
+pub struct AutoBands {
+    pub band_deg: f32,
+    pub bands: Vec<Config>,
+}
+
+impl AutoBands {
+    /// One configuration at every angle.
+    pub fn fixed(config: Config) -> AutoBands {
+        AutoBands {
+            band_deg: 90.0,
+            bands: vec![config],
+        }
+    }
+
+    /// The uniform block's part: band width, band count and the bands' vec4s.
+    pub fn uniforms(&self) -> (f32, f32, [[f32; 4]; MAX_AUTO_BANDS]) {
+        let mut bands = [[0.0; 4]; MAX_AUTO_BANDS];
+        for (dst, c) in bands.iter_mut().zip(&self.bands) {
+            *dst = c.uniform();
+        }
+        let count = self.bands.len().clamp(1, MAX_AUTO_BANDS);
+        (self.band_deg, count as f32, bands)
+    }
+
+    /// The band a view `deg` degrees from the normal falls in.
+    pub fn band_of(&self, deg: f64) -> usize {
+        let last = self.bands.len().saturating_sub(1);
+        ((deg / self.band_deg.max(1e-3) as f64).floor().max(0.0) as usize).min(last)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn measure(mean_texels: f64, gpu_ms: f64) -> BandMeasure {
+        BandMeasure {
+            mean_texels,
+            over_1_texel: 0.0,
+            pixels: 100,
+            gpu_ms,
+        }
+    }
+
+    /// Three candidates over two bands: cheap and coarse, middling, exact and dear.
+    fn tuning() -> Tuning {
+        let c = |config, bands| Candidate { config, bands };
+        Tuning {
+            key: TuningKey {
+                height_hash: "0".into(),
+                height_scale: "0.05".into(),
+                tiling: "1".into(),
+                device: "d".into(),
+                driver: "v".into(),
+                tool: "t".into(),
+                grid: "g".into(),
+            },
+            band_deg: 45.0,
+            bands: 2,
+            candidates: vec![
+                c(
+                    Config::of(Technique::Parallax),
+                    vec![measure(0.3, 1.0), measure(3.0, 1.0)],
+                ),
+                c(
+                    Config::layered(Technique::Pom, 8, 32, 0),
+                    vec![measure(0.08, 2.0), measure(0.4, 2.5)],
+                ),
+                c(
+                    Config::of(Technique::MaxMip),
+                    vec![measure(0.01, 3.0), measure(0.01, 4.0)],
+                ),
+            ],
+        }
+    }
+
+    fn budget(mean_texels: f64) -> Budget {
+        Budget {
+            mean_texels,
+            max_over: None,
+        }
+    }
+
+    #[test]
+    fn each_band_takes_the_cheapest_configuration_within_the_budget() {
+        let t = tuning();
+        let chosen = t.choose(&budget(0.5));
+        assert_eq!(chosen[0].config.technique, Technique::Parallax);
+        assert_eq!(chosen[1].config.technique, Technique::Pom);
+        assert_eq!(
+            chosen[0].runner_up.map(|r| r.0.technique),
+            Some(Technique::Pom)
+        );
+        assert!(chosen.iter().all(|c| c.met));
+        assert_eq!(
+            t.cheapest_fixed(&budget(0.5)).map(|c| c.config.technique),
+            Some(Technique::Pom)
+        );
+    }
+
+    #[test]
+    fn a_tighter_budget_never_costs_less() {
+        let t = tuning();
+        let mut last = vec![0.0; 2];
+        for b in [1.0, 0.5, 0.1, 0.05, 0.01] {
+            for (band, c) in t.choose(&budget(b)).iter().enumerate() {
+                assert!(c.measure.gpu_ms >= last[band], "budget {b} band {band}");
+                last[band] = c.measure.gpu_ms;
+            }
+        }
+    }
+
+    #[test]
+    fn an_unreachable_budget_is_reported_with_the_best_reachable_error() {
+        let chosen = tuning().choose(&budget(0.001));
+        assert!(chosen.iter().all(|c| !c.met));
+        assert!(chosen
+            .iter()
+            .all(|c| c.config.technique == Technique::MaxMip));
+        assert_eq!(chosen[1].measure.mean_texels, 0.01);
+        assert!(tuning().cheapest_fixed(&budget(0.001)).is_none());
+    }
+
+    #[test]
+    fn the_share_over_one_texel_can_rule_a_configuration_out() {
+        let mut t = tuning();
+        t.candidates[0].bands[0].over_1_texel = 0.2;
+        let strict = Budget {
+            mean_texels: 0.5,
+            max_over: Some(0.01),
+        };
+        assert_eq!(t.choose(&strict)[0].config.technique, Technique::Pom);
+    }
+
+    #[test]
+    fn bands_pack_into_the_uniform_block_and_views_find_their_band() {
+        let auto = tuning().auto_bands(&budget(0.5));
+        let (deg, count, bands) = auto.uniforms();
+        assert_eq!((deg, count), (45.0, 2.0));
+        assert_eq!(bands[0][0], 0.0);
+        assert_eq!(bands[1], [3.0, 8.0, 32.0, 0.0]);
+        assert_eq!(
+            (auto.band_of(10.0), auto.band_of(50.0), auto.band_of(89.0)),
+            (0, 1, 1)
+        );
+    }
+}
