@@ -106,6 +106,7 @@ fn each_pixel_takes_the_band_of_its_own_view_angle() {
     let bands = AutoBands {
         band_deg: split as f32,
         bands: vec![near, far],
+        tuning: None,
     };
     let auto_scene = auto_scene(bands, view);
     let auto = uv(&gpu, &auto_scene);

@@ -12,6 +12,7 @@ mod settings;
 pub mod stability;
 pub mod timing;
 pub mod truth;
+pub mod tune;
 
 use std::sync::Arc;
 

@@ -43,7 +43,7 @@ pub fn check_sets(sets: &[String]) -> Result<(), String> {
 
 /// Switches every material of `scene` to the set `entry` names; returns the set's name for the
 /// rows and its folder.
-fn apply_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
+pub fn apply_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
     if !is_scene_file(entry) {
         overrides::apply(scene, &format!("material.textures={entry}"))?;
         return Ok(entry.to_string());

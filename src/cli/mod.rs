@@ -9,6 +9,7 @@ mod render;
 mod scene_args;
 mod scene_info;
 mod stability;
+mod tune;
 mod view;
 
 pub use bench::BenchArgs;
@@ -18,6 +19,7 @@ pub use render::RenderArgs;
 pub use scene_args::SceneArgs;
 pub use scene_info::SceneInfoArgs;
 pub use stability::StabilityArgs;
+pub use tune::TuneArgs;
 pub use view::{parse_script_step, ViewArgs};
 
 use crate::vk::debug::MessageCounts;
@@ -46,6 +48,14 @@ pub struct Global {
     /// makes the command fail.
     #[arg(long, global = true)]
     pub validate: bool,
+    /// The tuning file `auto` materials read and `tune` writes (docs/tuning.md).
+    #[arg(
+        long,
+        global = true,
+        value_name = "FILE",
+        default_value = "target/tmtechs-tune/tuning.json"
+    )]
+    pub tuning: std::path::PathBuf,
 }
 
 #[derive(Subcommand)]
@@ -65,6 +75,9 @@ pub enum Command {
     /// Draw the extreme cases (grazing views, huge tilings, layer counts, budgets) with validation
     /// on, and judge each: NaN or Inf, empty pictures, errors, frames over budget (docs/stability.md).
     Stability(StabilityArgs),
+    /// Measure every candidate technique and setting per band of view angle on each height-mapped
+    /// material, keep it in the tuning file, and show what each error budget chooses (`auto`).
+    Tune(TuneArgs),
     /// List techniques, presets or the scene files in scenes/.
     List {
         #[arg(value_enum)]
@@ -85,6 +98,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::SceneInfo(args) => scene_info::scene_info(&cli.global, args),
         Command::CheckTextures(args) => check_textures::check_textures(&args),
         Command::Stability(args) => stability::stability(&cli.global, args),
+        Command::Tune(args) => tune::tune(&cli.global, args),
     }
 }
 

@@ -34,9 +34,10 @@ pub struct RenderArgs {
 
 pub fn render(global: &Global, args: RenderArgs) -> Result<()> {
     let start = Instant::now();
-    let scene = load_scene_args(&args.scene)?;
+    let mut scene = load_scene_args(&args.scene)?;
     let device = crate::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
+    super::tune::resolve_auto(global, &device, &mut scene)?;
     let (w, h) = args.size;
     let measure = args.uv_out.is_some() || args.error_out.is_some();
     let mut headless = Headless::new(&device, &scene, w, h, measure)?;

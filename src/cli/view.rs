@@ -5,6 +5,7 @@ use super::scene_args::load_scene_args;
 use super::Global;
 use super::SceneArgs;
 use crate::formats::overrides;
+use crate::permutation::Technique;
 use crate::viewer::ScriptAction;
 use crate::viewer::ViewerOptions;
 use anyhow::{anyhow, bail, Result};
@@ -56,7 +57,16 @@ pub fn parse_script_step(s: &str) -> Result<(u64, ScriptAction), String> {
 }
 
 pub fn view(global: &Global, args: ViewArgs) -> Result<()> {
-    let scene = load_scene_args(&args.scene)?;
+    let mut scene = load_scene_args(&args.scene)?;
+    if scene
+        .materials
+        .iter()
+        .any(|m| m.technique == Technique::Auto)
+    {
+        // The viewer opens its own device; the tuning is found or measured on a headless one.
+        let device = crate::gpu::open(global.validate, global.device.as_deref())?;
+        super::tune::resolve_auto(global, &device, &mut scene)?;
+    }
     for (_, action) in &args.script {
         if let ScriptAction::Set(assignment) = action {
             // Check the keys now, so a typo fails before the window opens.

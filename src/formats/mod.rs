@@ -1,6 +1,6 @@
 //! Everything that reads a file: scene XML with its fields and `--set` overrides, the built-in presets,
-//! OBJ/MTL and glTF models, image decoding, texture sets, and the texture-convention check. Each
-//! reader turns text or bytes into the model (`crate::model`) and names the file, line or field of
+//! OBJ/MTL and glTF models, image decoding, texture sets, the tuning file and the texture-convention
+//! check. Each reader turns text or bytes into the model (`crate::model`) and names the file, line or field of
 //! whatever it refuses.
 
 pub mod check_textures;
@@ -14,4 +14,5 @@ pub mod presets;
 pub mod scene_source;
 pub mod shared_data;
 pub mod texture_set;
+pub mod tuning_file;
 pub mod xml;

@@ -6,9 +6,10 @@
 //! table, so a budget can change (the viewer's slider, `--set material.error_budget=`) without a
 //! new measurement; what the table depends on (`TuningKey`) cannot.
 
-use crate::model::material_params::MAX_AUTO_BANDS;
+use crate::model::material_params::{MaterialParams, MAX_AUTO_BANDS};
 use crate::permutation::Technique;
 use serde::{Deserialize, Serialize};
+use std::sync::Arc;
 
 /// One configuration the tuner measures and `auto` can draw in a band: a technique of the one
 /// `auto` pipeline and its numbers (layer counts and refinement steps for the layered searches).
@@ -174,6 +175,16 @@ pub struct Budget {
 }
 
 impl Budget {
+    /// A material's budget: `error_budget`, and `budget_over_percent` below 100.
+    pub fn of(p: &MaterialParams) -> Budget {
+        Budget {
+            // Through the f32's shortest decimal, so a budget of 0.1 is 0.1 here too.
+            mean_texels: decimal(p.error_budget),
+            max_over: (p.budget_over_percent < 100.0)
+                .then(|| decimal(p.budget_over_percent) / 100.0),
+        }
+    }
+
     pub fn met_by(&self, m: &BandMeasure) -> bool {
         m.pixels > 0
             && m.mean_texels <= self.mean_texels
@@ -254,11 +265,13 @@ impl Tuning {
             .min_by(|a, b| total_ms(a).total_cmp(&total_ms(b)))
     }
 
-    /// What a material with this tuning draws under `budget`.
-    pub fn auto_bands(&self, budget: &Budget) -> AutoBands {
+    /// What a material with this tuning draws under `budget`; the bands keep the tuning, so a
+    /// new budget chooses again without a measurement (`AutoBands::rechoose`).
+    pub fn auto_bands(self: &Arc<Tuning>, budget: &Budget) -> AutoBands {
         AutoBands {
             band_deg: self.band_deg as f32,
             bands: self.choose(budget).iter().map(|c| c.config).collect(),
+            tuning: Some(self.clone()),
         }
     }
 }
@@ -274,16 +287,21 @@ impl Default for BandMeasure {
     }
 }
 
+fn decimal(x: f32) -> f64 {
+    format!("{x}").parse().unwrap_or(x as f64)
+}
+
 fn total_ms(c: &Candidate) -> f64 {
     c.bands.iter().map(|m| m.gpu_ms).sum()
 }
 
 /// What an `auto` material draws: a configuration per band of `band_deg` degrees from the normal
-/// (at most `MAX_AUTO_BANDS`; the last band is open to 90).
+/// (at most `MAX_AUTO_BANDS`; the last band is open to 90), and the tuning they were chosen from.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AutoBands {
     pub band_deg: f32,
     pub bands: Vec<Config>,
+    pub tuning: Option<Arc<Tuning>>,
 }
 
 impl AutoBands {
@@ -292,6 +310,15 @@ impl AutoBands {
         AutoBands {
             band_deg: 90.0,
             bands: vec![config],
+            tuning: None,
+        }
+    }
+
+    /// The bands `budget` chooses from the same tuning (unchanged without one).
+    pub fn rechoose(&self, budget: &Budget) -> AutoBands {
+        match &self.tuning {
+            Some(t) => t.auto_bands(budget),
+            None => self.clone(),
         }
     }
 
@@ -384,7 +411,7 @@ mod tests {
     #[test]
     fn a_tighter_budget_never_costs_less() {
         let t = tuning();
-        let mut last = vec![0.0; 2];
+        let mut last = [0.0; 2];
         for b in [1.0, 0.5, 0.1, 0.05, 0.01] {
             for (band, c) in t.choose(&budget(b)).iter().enumerate() {
                 assert!(c.measure.gpu_ms >= last[band], "budget {b} band {band}");
@@ -417,7 +444,7 @@ mod tests {
 
     #[test]
     fn bands_pack_into_the_uniform_block_and_views_find_their_band() {
-        let auto = tuning().auto_bands(&budget(0.5));
+        let auto = Arc::new(tuning()).auto_bands(&budget(0.5));
         let (deg, count, bands) = auto.uniforms();
         assert_eq!((deg, count), (45.0, 2.0));
         assert_eq!(bands[0][0], 0.0);

@@ -1,0 +1,190 @@
+//! The tuner's measurements of one material on its plane (docs/tuning.md): every candidate's
+//! texture coordinates at every tuning view against the exact oracle, each pixel's error pooled
+//! into the band of that pixel's own view angle (the angle `auto` switches on), then every
+//! candidate's GPU time at each band's middle view in interleaved rounds, as the benchmark takes
+//! it (`timing::rounds`).
+
+use super::TuneConfig;
+use crate::bench::metrics::uv_errors;
+use crate::bench::run::{progress_bar, view_camera, BenchError};
+use crate::bench::timing::rounds::{run_rounds, RoundPlan};
+use crate::bench::timing::stats::TimeStats;
+use crate::bench::truth::ground_truth::MeasuredPlane;
+use crate::model::camera::Camera;
+use crate::model::tuning::{BandMeasure, Candidate, Config};
+use crate::model::Scene;
+use crate::render::headless::Headless;
+use crate::vk::Device;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// Per band, the sums the band's mean and share over one texel come from.
+#[derive(Clone, Copy, Default)]
+struct BandSums {
+    error: f64,
+    over: u64,
+    pixels: u64,
+}
+
+/// The band of each pixel of `camera`'s picture of the plane (y = 0, normal +Y): its view angle
+/// from the normal over `band_deg`, the last band open; `None` off the plane.
+pub fn pixel_bands(camera: &Camera, config: &TuneConfig) -> Vec<Option<usize>> {
+    let (w, h) = (config.width, config.height);
+    let eye = camera.eye.as_dvec3();
+    let band_deg = config.band_deg();
+    let mut bands = Vec::with_capacity((w * h) as usize);
+    for y in 0..h {
+        for x in 0..w {
+            let ray = camera.pixel_ray(x, y, w, h);
+            bands.push((ray.y < 0.0 && eye.y > 0.0).then(|| {
+                let hit = eye + ray * (-eye.y / ray.y);
+                let angle = (eye - hit)
+                    .normalize()
+                    .y
+                    .clamp(-1.0, 1.0)
+                    .acos()
+                    .to_degrees();
+                ((angle / band_deg) as usize).min(config.bands - 1)
+            }));
+        }
+    }
+    bands
+}
+
+/// Every candidate's error per band: one measuring frame per candidate and tuning view.
+pub fn band_errors(
+    device: &Arc<Device>,
+    config: &TuneConfig,
+    plane: &MeasuredPlane,
+    scenes: &[Scene],
+    label: &str,
+) -> Result<Vec<Vec<BandMeasure>>, BenchError> {
+    let (w, h) = (config.width, config.height);
+    let cameras: Vec<Camera> = config
+        .views_deg
+        .iter()
+        .map(|v| view_camera(&scenes[0].camera, *v))
+        .collect();
+    let exact: Vec<_> = cameras.iter().map(|c| plane.exact(c, w, h)).collect();
+    let bands: Vec<_> = cameras.iter().map(|c| pixel_bands(c, config)).collect();
+    let progress = progress_bar(scenes.len() * cameras.len());
+    progress.set_message(format!("{label}: error of every candidate"));
+    let mut all = Vec::new();
+    for scene in scenes {
+        let mut scene = scene.clone();
+        let mut measuring = Headless::new(device, &scene, w, h, true)?;
+        let mut sums = vec![BandSums::default(); config.bands];
+        for (view, camera) in cameras.iter().enumerate() {
+            scene.camera = *camera;
+            measuring.render(&scene)?;
+            let measured = measuring.read_measure()?.expect("a measuring renderer");
+            let uv: Vec<[f32; 2]> = measured.iter().map(|m| m.uv).collect();
+            let (per_pixel, _) = uv_errors(&uv, &exact[view], plane.texture_size);
+            for (error, band) in per_pixel.iter().zip(&bands[view]) {
+                if let (Some(b), true) = (band, error.is_finite()) {
+                    sums[*b].error += error;
+                    sums[*b].over += u64::from(*error > 1.0);
+                    sums[*b].pixels += 1;
+                }
+            }
+            progress.inc(1);
+        }
+        all.push(sums.iter().map(measure_of).collect());
+    }
+    progress.finish_and_clear();
+    Ok(all)
+}
+
+fn measure_of(s: &BandSums) -> BandMeasure {
+    if s.pixels == 0 {
+        return BandMeasure::default();
+    }
+    BandMeasure {
+        mean_texels: s.error / s.pixels as f64,
+        over_1_texel: s.over as f64 / s.pixels as f64,
+        pixels: s.pixels,
+        gpu_ms: 0.0,
+    }
+}
+
+/// Every candidate's median GPU ms per band, at the band's middle view, in interleaved rounds
+/// (row `c * bands + b` is candidate `c` in band `b`); 0 where the device gives no timestamps.
+pub fn band_times(
+    device: &Arc<Device>,
+    config: &TuneConfig,
+    scenes: &[Scene],
+) -> Result<Vec<Vec<f64>>, BenchError> {
+    let (w, h) = (config.width, config.height);
+    let bands = config.bands;
+    let cameras: Vec<Camera> = (0..bands)
+        .map(|b| view_camera(&scenes[0].camera, config.band_middle(b)))
+        .collect();
+    let rows = scenes.len() * bands;
+    let mut scenes = scenes.to_vec();
+    let mut timers = scenes
+        .iter()
+        .map(|s| Headless::new(device, s, w, h, false))
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut frames = |row: usize, count: u32| -> Result<Vec<f64>, BenchError> {
+        let (c, b) = (row / bands, row % bands);
+        scenes[c].camera = cameras[b];
+        let mut ms = Vec::new();
+        for _ in 0..count {
+            if let Some(t) = timers[c].render(&scenes[c])? {
+                ms.push(t.scene_ms);
+            }
+        }
+        Ok(ms)
+    };
+    for row in 0..rows {
+        frames(row, config.warmup)?;
+    }
+    let plan = RoundPlan {
+        frames_per_visit: 3,
+        min_frames: config.frames,
+        target_half_width: 0.05,
+        max_seconds: config.max_seconds,
+        seed: 1,
+    };
+    let start = Instant::now();
+    let (samples, _) = run_rounds(
+        rows,
+        &plan,
+        |row, count| {
+            frames(row, 1)?;
+            frames(row, count)
+        },
+        || start.elapsed().as_secs_f64(),
+        |_, _| {},
+    )?;
+    Ok(samples
+        .chunks(bands)
+        .map(|rows| {
+            rows.iter()
+                .map(|s| TimeStats::of(s).map_or(0.0, |t| t.median))
+                .collect()
+        })
+        .collect())
+}
+
+/// The candidates with their errors and times.
+pub fn candidates_measured(
+    configs: &[Config],
+    errors: Vec<Vec<BandMeasure>>,
+    times: &[Vec<f64>],
+) -> Vec<Candidate> {
+    configs
+        .iter()
+        .zip(errors)
+        .zip(times)
+        .map(|((config, mut bands), ms)| {
+            for (band, t) in bands.iter_mut().zip(ms) {
+                band.gpu_ms = *t;
+            }
+            Candidate {
+                config: *config,
+                bands,
+            }
+        })
+        .collect()
+}
