@@ -55,6 +55,10 @@ pub struct BenchConfig {
     /// (`BenchResult::gpu_ms_without_maps`).
     pub without_maps: bool,
     pub out_dir: PathBuf,
+    /// The tuning file `auto` reads (docs/tuning.md).
+    pub tuning: PathBuf,
+    /// With `auto` among the techniques, what it was tuned for (`tune::bench_rows::prepare`).
+    pub tuned: Option<crate::bench::tune::bench_rows::TunedRun>,
 }
 
 impl BenchConfig {
@@ -81,6 +85,8 @@ impl BenchConfig {
             sets: Vec::new(),
             without_maps: false,
             out_dir,
+            tuning: PathBuf::from("target/tmtechs-tune/tuning.json"),
+            tuned: None,
         }
     }
 

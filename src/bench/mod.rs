@@ -18,14 +18,23 @@ use std::sync::Arc;
 
 /// Runs the benchmark `config` asks for and writes every output into `config.out_dir`: the scene
 /// benchmark (`scene_bench`) when the scene is not one plane model or names views, else the plane
-/// benchmark (`run`).
+/// benchmark (`run`); with `auto`, its tunings first and `tuned.md`, auto against the cheapest
+/// fixed configuration.
 pub fn benchmark(
     device: &Arc<crate::vk::Device>,
     config: &run::BenchConfig,
 ) -> Result<report::BenchReport, run::BenchError> {
-    if scene_bench::is_scene_run(config) {
-        scene_bench::run(device, config)
+    let mut config = config.clone();
+    tune::bench_rows::prepare(device, &mut config)?;
+    let report = if scene_bench::is_scene_run(&config) {
+        scene_bench::run(device, &config)
     } else {
-        run::run_plane(device, config)
+        run::run_plane(device, &config)
+    }?;
+    if let Some(tuned) = &config.tuned {
+        let path = config.out_dir.join("tuned.md");
+        std::fs::write(&path, tune::bench_rows::summary(&report.results, tuned))
+            .map_err(|e| run::BenchError::Setup(format!("cannot write {}: {e}", path.display())))?;
     }
+    Ok(report)
 }

@@ -13,6 +13,7 @@ use crate::bench::report::{BenchReport, BenchResult, ErrorKind};
 use crate::bench::timing::rounds::{run_rounds, RoundPlan, RoundsSummary};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
+use crate::bench::tune::bench_rows;
 use crate::formats::overrides;
 use crate::formats::texture_set::source_name;
 use crate::model::camera::Camera;
@@ -31,7 +32,8 @@ use std::time::Instant;
 pub use crate::bench::config::{
     default_scene, BenchConfig, BenchError, DEFAULT_MAX_SECONDS, VIEWS_DEG,
 };
-pub(super) use crate::bench::settings::{settings_for, Setting};
+pub(super) use crate::bench::settings::settings_for;
+pub use crate::bench::settings::Setting;
 
 /// The technique whose pictures the image metrics (RMSE, FLIP) are measured against, of those run:
 /// `maxmip`, the exact traversal (it matches the oracle more closely than the 2048-layer search,
@@ -154,7 +156,13 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
     let mut techniques = config.techniques.clone();
     let picture_reference = image_reference(&techniques);
     techniques.sort_by_key(|t| Some(*t) != picture_reference);
-    let settings = settings_for(&techniques, config.sweep, &config.sets);
+    let mut settings = settings_for(&techniques, config.sweep, &config.sets);
+    settings.extend(
+        config
+            .tuned
+            .as_ref()
+            .and_then(|t| bench_rows::fixed_setting(t, &settings)),
+    );
     let scenes = settings
         .iter()
         .map(|s| scene_for(base, s))
@@ -168,6 +176,9 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         .map(|v| view_camera(&base.camera, *v))
         .collect();
     let (rounds, _) = time_rows(device, config, &scenes, &cameras, &mut results, false)?;
+    if let Some(tuned) = &config.tuned {
+        bench_rows::mark(&mut results, tuned);
+    }
 
     let report = bench_report(
         device,
@@ -331,6 +342,7 @@ impl ErrorPhase<'_> {
             error: ErrorKind::UvOracle,
             flip_map: image.flip_map,
             materials: Vec::new(),
+            tuned: None,
             settings: setting.values.clone(),
             swept: setting.swept.map(str::to_string),
             gpu_ms: TimeStats::default(),

@@ -304,6 +304,7 @@ fn measure(
                 cost_map,
                 flip_map: Some(flip_path),
                 materials,
+                tuned: None,
             });
             progress.inc(1);
         }

@@ -7,8 +7,8 @@ use crate::permutation::Technique;
 use std::collections::BTreeMap;
 
 /// One point of the chart: a technique with the parameters that differ from its defaults.
-#[derive(Clone, Debug)]
-pub(super) struct Setting {
+#[derive(Clone, Debug, PartialEq)]
+pub struct Setting {
     pub(super) technique: Technique,
     pub(super) values: BTreeMap<String, f64>,
     /// In a sweep, the parameter this point's series varies (`max_layers`, `binary_steps`,

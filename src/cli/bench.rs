@@ -46,6 +46,10 @@ pub struct BenchArgs {
     /// every `<view>`. A scene run measures image error against the reference technique.
     #[arg(long, value_delimiter = ';', value_name = "VIEW;VIEW;...")]
     pub views: Vec<String>,
+    /// The plane run's view angles, degrees from the normal, comma-separated (default 0,45,70,80,85;
+    /// 0,70 with --quick).
+    #[arg(long, value_delimiter = ',', value_name = "DEG,DEG,...", value_parser = parse_angle)]
+    pub angles: Vec<f64>,
     /// Image size (default 320x240; 128x96 with --quick).
     #[arg(long, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
@@ -73,6 +77,14 @@ pub struct BenchArgs {
     pub out: PathBuf,
 }
 
+fn parse_angle(s: &str) -> Result<f64, String> {
+    s.trim()
+        .parse::<f64>()
+        .ok()
+        .filter(|a| (0.0..=89.0).contains(a))
+        .ok_or_else(|| format!("`{s}` is not an angle in [0, 89] degrees"))
+}
+
 pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     let out = args.out.clone();
     let mut config = if args.quick {
@@ -81,6 +93,7 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
         BenchConfig::full(out)
     };
     config.sweep = args.sweep;
+    config.tuning.clone_from(&global.tuning);
     config.views = args.views.clone();
     if args.scene.is_some() || args.preset.is_some() {
         config.scene = base_scene(args.scene.as_deref(), args.preset.as_deref())?;
@@ -117,6 +130,9 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
         scene.check().map_err(|e| anyhow!(e))?;
     }
     crate::bench::sets::check_sets(&args.textures).map_err(|e| anyhow!(e))?;
+    if !args.angles.is_empty() {
+        config.views_deg.clone_from(&args.angles);
+    }
     if let Some((w, h)) = args.size {
         (config.width, config.height) = (w, h);
     }

@@ -112,6 +112,9 @@ pub struct BenchResult {
     pub flip_map: Option<String>,
     /// Per material (scene benchmark): each height-mapped material, then `(others)`.
     pub materials: Vec<MaterialResult>,
+    /// `auto`'s rows and the fixed configuration compared with it: the budget, whether the view
+    /// was held out of the tuning, whether the error met the budget (docs/tuning.md).
+    pub tuned: Option<crate::bench::tune::bench_rows::TunedRow>,
 }
 
 /// The whole run.
@@ -540,6 +543,7 @@ pub(crate) mod tests {
             error: ErrorKind::UvOracle,
             flip_map: Some(format!("images/{technique}-45deg-flip.png")),
             materials: Vec::new(),
+            tuned: None,
             settings: BTreeMap::from([("max_layers".to_string(), 32.0)]),
             swept: None,
             gpu_ms: TimeStats::of(samples).unwrap(),

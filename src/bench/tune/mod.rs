@@ -4,6 +4,7 @@
 //! depends on. `resolve` gives every `auto` material of a scene its bands, measuring where the
 //! tuning file has no entry for its key.
 
+pub mod bench_rows;
 pub mod candidates;
 pub mod measure;
 pub mod resolve;
