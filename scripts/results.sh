@@ -4,13 +4,19 @@
 #   bench      tmtechs bench: the built-in benchmark scene, every technique at five views
 #   sets       the five texture sets (four generated, ground054) at five views
 #   stability  tmtechs stability: every extreme case with its verdict
-# Usage: scripts/results.sh [NAME...]   (default: all three; `make results`)
+#   tuner      auto against the cheapest fixed configuration, six sets, budgets 0.5, 0.1, 0.02,
+#              at views outside the tuning grid
+# Usage: scripts/results.sh [NAME...]   (default: all four; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --quiet --bin tmtechs
 bin=target/debug/tmtechs
 names=("$@")
-[ ${#names[@]} -gt 0 ] || names=(bench sets stability)
+# The tuner's sets (four generated, two real) and its held-out views (none within a degree of the
+# tuning's nine, 0 to 85 degrees).
+TUNER_SETS=bricks,spikes,terraces,noise,scenes/ground054.xml,scenes/bricks102.xml
+TUNER_ANGLES=5,16,26,37,48,58,69,80
+[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner)
 
 # The report without its per-row pictures, its charts copied beside it.
 publish_bench() {
@@ -41,8 +47,28 @@ for name in "${names[@]}"; do
                 echo "<!-- Written by scripts/results.sh stability; do not edit. -->"
                 sed -e 's/ !\[\]([^)]*)//g' "$out/stability.md"
             } > docs/results/stability.md ;;
+        tuner)
+            {
+                echo "<!-- Written by scripts/results.sh tuner; do not edit. -->"
+                echo "# auto against one configuration"
+                echo
+                echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F); per budget:"
+                echo "\`tmtechs bench --textures $TUNER_SETS --techniques auto --set material.error_budget=B --angles $TUNER_ANGLES --size 160x120 --frames 10 --warmup 3\`"
+                for budget in 0.5 0.1 0.02; do
+                    "$bin" bench --textures "$TUNER_SETS" --techniques auto \
+                        --set "material.error_budget=$budget" --angles "$TUNER_ANGLES" \
+                        --size 160x120 --frames 10 --warmup 3 --out "$out/$budget" >/dev/null
+                    echo
+                    echo "device: $(python3 -c 'import json,sys; d=json.load(open(sys.argv[1])); print(d["device"] + ", " + d["driver"])' "$out/$budget/results.json")"
+                    for set in "$out/$budget"/*/tuned.md; do
+                        echo
+                        echo "### budget $budget, $(basename "$(dirname "$set")")"
+                        tail -n +4 "$set"
+                    done
+                done
+            } > docs/results/tuner.md ;;
         *)
-            echo "results: unknown table \`$name\` (bench, sets, stability)" >&2
+            echo "results: unknown table \`$name\` (bench, sets, stability, tuner)" >&2
             exit 1 ;;
     esac
     echo "results: wrote docs/results/$name.md"
