@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-all}
 seconds=${2:-600}
-targets=(scene_xml obj texture set_assignment gltf)
+targets=(scene_xml obj texture set_assignment gltf tuning)
 if [ "$target" != all ]; then
     targets=("$target")
 fi

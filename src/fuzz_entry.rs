@@ -6,6 +6,7 @@
 //! stable Rust, so CI guards what the fuzzer found without nightly.
 
 use crate::formats::image::{load_height_from_alpha, load_map, MapKind};
+use crate::formats::tuning_file::TuningFile;
 use crate::formats::{gltf, obj, overrides, presets, xml};
 use crate::render::plan::Plan;
 use std::path::{Path, PathBuf};
@@ -14,12 +15,13 @@ use std::path::{Path, PathBuf};
 pub type Entry = fn(&[u8]);
 
 /// The fuzz targets, by name (`fuzz/fuzz_targets/NAME.rs`, `tests/fuzz/NAME/`).
-pub const TARGETS: [(&str, Entry); 5] = [
+pub const TARGETS: [(&str, Entry); 6] = [
     ("scene_xml", scene_xml),
     ("obj", obj_mtl),
     ("texture", texture),
     ("set_assignment", set_assignment),
     ("gltf", gltf_file),
+    ("tuning", tuning_file),
 ];
 
 /// The largest image side the texture target accepts (a real device's limit is of this order).
@@ -109,5 +111,20 @@ pub fn gltf_file(data: &[u8]) {
     let path = scratch().join(format!("g.{ext}"));
     if std::fs::write(&path, data).is_ok() {
         let _ = gltf::load_gltf(&path);
+    }
+}
+
+/// Any bytes as a tuning file, parsed and checked as `auto` reads it, then every tuning's choice
+/// under a budget packed as the uniform block takes it.
+pub fn tuning_file(data: &[u8]) {
+    let Ok(file) = TuningFile::parse(&String::from_utf8_lossy(data)) else {
+        return;
+    };
+    let budget = crate::model::tuning::Budget {
+        mean_texels: 0.1,
+        max_over: Some(0.01),
+    };
+    for tuning in file.tunings {
+        let _ = std::sync::Arc::new(tuning).auto_bands(&budget).uniforms();
     }
 }
