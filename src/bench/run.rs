@@ -10,7 +10,8 @@ use crate::bench::metrics::{image_rmse, uv_errors};
 use crate::bench::report::chart::write_chart;
 use crate::bench::report::outputs::write_error_map;
 use crate::bench::report::{BenchReport, BenchResult, ErrorKind};
-use crate::bench::timing::rounds::{run_rounds, RoundPlan, RoundsSummary};
+use crate::bench::timing::rounds::{run_rounds, Quantity, RoundPlan, RoundsSummary};
+use crate::bench::timing::rows::{baselines, fill_times, KeptFrames};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
 use crate::formats::overrides;
@@ -51,9 +52,8 @@ pub(super) fn bench_report(
     texture: (String, [u32; 2], f64),
     start: Instant,
     rounds: RoundsSummary,
-    mut results: Vec<BenchResult>,
+    results: Vec<BenchResult>,
 ) -> BenchReport {
-    set_over_normal(&mut results);
     let physical = &device.physical;
     BenchReport {
         tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
@@ -79,21 +79,6 @@ pub(super) fn bench_report(
         wall_seconds: start.elapsed().as_secs_f64(),
         rounds,
         results,
-    }
-}
-
-/// Each row's median GPU ms over normal mapping's at the same texture set and view, where the
-/// rows hold normal mapping there (`gpu_ms_over_normal`, docs/bench-format.md).
-fn set_over_normal(results: &mut [BenchResult]) {
-    let normal: BTreeMap<(String, String), f64> = results
-        .iter()
-        .filter(|r| r.technique == Technique::Normal.name() && r.gpu_ms.median > 0.0)
-        .map(|r| ((r.textures.clone(), r.view.clone()), r.gpu_ms.median))
-        .collect();
-    for r in results.iter_mut() {
-        r.gpu_ms_over_normal = normal
-            .get(&(r.textures.clone(), r.view.clone()))
-            .map(|n| r.gpu_ms.median / n);
     }
 }
 
@@ -336,8 +321,11 @@ impl ErrorPhase<'_> {
             gpu_ms: TimeStats::default(),
             gpu_ms_without_maps: None,
             gpu_ms_over_normal: None,
+            gpu_ratio: None,
+            ratio_baseline: None,
             post_ms: TimeStats::default(),
             converged: false,
+            converged_on: Quantity::default(),
             fragments: None,
             ns_per_fragment: None,
             samples_per_pixel: crate::bench::metrics::cost::sample_cost(
@@ -444,18 +432,11 @@ impl ErrorPhase<'_> {
 /// `per_material`; empty otherwise).
 pub(super) type MaterialSamples = Vec<Vec<Vec<f64>>>;
 
-/// What each row's kept frames measured besides the scene pass's time: the post-processing pass's
-/// milliseconds, the fragments drawn, and each material's milliseconds (`MaterialSamples`).
-struct KeptFrames {
-    post_ms: Vec<Vec<f64>>,
-    fragments: Vec<Option<u64>>,
-    material_ms: MaterialSamples,
-}
-
 /// The timing phase: a timing renderer per setting, the warm-up frames of every row, then the
-/// rounds. Fills in the times of `results` (setting-major, as `measure_errors` made them: row
-/// `s * cameras.len() + v` is setting `s` seen by camera `v`). With `per_material` the renderers
-/// also time each material's draws, returned per row.
+/// rounds, each row timed next to its baseline (`rows::baselines`: normal mapping's row at the same
+/// view where the run has it). Fills in the times of `results` (setting-major, as `measure_errors`
+/// made them: row `s * cameras.len() + v` is setting `s` seen by camera `v`). With `per_material`
+/// the renderers also time each material's draws, returned per row.
 pub(super) fn time_rows(
     device: &Arc<Device>,
     config: &BenchConfig,
@@ -486,6 +467,7 @@ pub(super) fn time_rows(
     };
     // One row's frames: its setting's renderer, its view's camera; warm-up frames are not kept.
     // Only the scene pass is kept of a row without the maps (row >= rows).
+    let baselines = baselines(results, views, config.without_maps);
     let mut frames = |row: usize, count: u32, keep: bool| -> Result<Vec<f64>, BenchError> {
         let (s, v) = (row / views, row % views);
         scenes[s].camera = cameras[v];
@@ -522,8 +504,8 @@ pub(super) fn time_rows(
     };
     let progress = rounds_spinner(timed_rows);
     let start = Instant::now();
-    let (samples, summary) = run_rounds(
-        timed_rows,
+    let (times, summary) = run_rounds(
+        &baselines,
         &plan,
         |row, count| {
             frames(row, config.settle_frames, false)?;
@@ -538,7 +520,7 @@ pub(super) fn time_rows(
         },
     )?;
     progress.finish_and_clear();
-    fill_times(results, &samples, &kept, &plan, config.without_maps);
+    fill_times(results, &baselines, &times, &kept, config.without_maps);
     Ok((summary, kept.material_ms))
 }
 
@@ -569,32 +551,4 @@ fn rounds_spinner(timed_rows: usize) -> indicatif::ProgressBar {
     );
     progress.set_message(format!("round 1, {timed_rows} rows"));
     progress
-}
-
-/// Each row's times from the rounds' `samples` and its `kept` frames: the scene pass's and the
-/// post-processing pass's statistics, whether the row converged (with `without_maps` its time
-/// without the maps too, rows `results.len()..` of `samples`), its fragments and the nanoseconds
-/// per fragment.
-fn fill_times(
-    results: &mut [BenchResult],
-    samples: &[Vec<f64>],
-    kept: &KeptFrames,
-    plan: &RoundPlan,
-    without_maps: bool,
-) {
-    let rows = results.len();
-    for (row, r) in results.iter_mut().enumerate() {
-        r.gpu_ms = TimeStats::of(&samples[row]).unwrap_or_default();
-        r.post_ms = TimeStats::of(&kept.post_ms[row]).unwrap_or_default();
-        r.converged = plan.converged(&samples[row]);
-        if without_maps {
-            let without = &samples[rows + row];
-            r.gpu_ms_without_maps = Some(TimeStats::of(without).unwrap_or_default());
-            r.converged &= plan.converged(without);
-        }
-        r.fragments = kept.fragments[row];
-        r.ns_per_fragment = kept.fragments[row]
-            .filter(|f| *f > 0)
-            .map(|f| r.gpu_ms.median * 1e6 / f as f64);
-    }
 }

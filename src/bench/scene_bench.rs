@@ -15,6 +15,7 @@ use crate::bench::run::{
     bench_report, progress_bar, settings_for, time_rows, write_outputs, BenchConfig, BenchError,
     Setting,
 };
+use crate::bench::timing::rounds::Quantity;
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::PlaneSurface;
 use crate::formats::fields;
@@ -288,8 +289,11 @@ fn measure(
                 gpu_ms: TimeStats::default(),
                 gpu_ms_without_maps: None,
                 gpu_ms_over_normal: None,
+                gpu_ratio: None,
+                ratio_baseline: None,
                 post_ms: TimeStats::default(),
                 converged: false,
+                converged_on: Quantity::default(),
                 fragments: None,
                 ns_per_fragment: None,
                 samples_per_pixel: sample_cost(&measured, w as usize),

@@ -2,13 +2,14 @@
 //! `results.csv` and `report.md`.
 
 pub mod chart;
+mod csv;
 pub mod font;
 pub mod html;
 pub mod outputs;
 
 use crate::bench::metrics::cost::SampleCost;
 use crate::bench::metrics::TexelError;
-use crate::bench::timing::rounds::RoundsSummary;
+use crate::bench::timing::rounds::{Quantity, RoundsSummary};
 use crate::bench::timing::stats::TimeStats;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -77,13 +78,21 @@ pub struct BenchResult {
     /// With `--without-maps`: the same row's scene pass without the maps' reads
     /// (`settings.map_reads` false), timed in the same rounds; `None` otherwise.
     pub gpu_ms_without_maps: Option<TimeStats>,
-    /// `gpu_ms`'s median over normal mapping's at the same texture set and view, when the run has
-    /// normal mapping (null otherwise).
+    /// `gpu_ratio`'s median where the baseline is normal mapping (the run has it at the row's
+    /// texture set and view; 1 for normal mapping itself), null otherwise.
     pub gpu_ms_over_normal: Option<f64>,
-    /// Whether `gpu_ms`'s median interval reached the target half-width (with enough frames),
-    /// and `gpu_ms_without_maps`'s too where there is one; a row that did not is marked in every
-    /// output.
+    /// The scene pass's time over the baseline's (`ratio_baseline`) timed next to it in the same
+    /// visits, frame by frame; all 1 for the baseline itself; `None` for a row without a baseline.
+    pub gpu_ratio: Option<TimeStats>,
+    /// The row `gpu_ratio` is over: its technique and settings (`normal`).
+    pub ratio_baseline: Option<String>,
+    /// Whether the median interval of `converged_on`'s quantity reached the target half-width
+    /// (with enough frames), and `gpu_ms_without_maps`'s too where there is one; a row that did
+    /// not is marked in every output.
     pub converged: bool,
+    /// What `converged` judges: `ratio` (`gpu_ratio`) for a row with a baseline, `ms` (`gpu_ms`)
+    /// for one without.
+    pub converged_on: Quantity,
     /// Post pass (tone map) GPU time per frame, ms.
     pub post_ms: TimeStats,
     /// Fragment shader invocations of the scene pass (pipeline statistics), if counted.
@@ -149,7 +158,7 @@ pub struct BenchReport {
     pub results: Vec<BenchResult>,
 }
 
-fn settings_text(settings: &BTreeMap<String, f64>) -> String {
+pub(crate) fn settings_text(settings: &BTreeMap<String, f64>) -> String {
     settings
         .iter()
         .map(|(k, v)| format!("{k}={v}"))
@@ -173,62 +182,8 @@ impl BenchReport {
         std::fs::write(path, text).map_err(|e| format!("cannot write {}: {e}", path.display()))
     }
 
-    pub fn write_csv(&self, path: &Path) -> Result<(), String> {
-        std::fs::write(path, self.csv())
-            .map_err(|e| format!("cannot write {}: {e}", path.display()))
-    }
-
-    /// The text of `results.csv`.
-    pub fn csv(&self) -> String {
-        let mut out = String::from(
-            "technique,textures,view_deg,settings,gpu_ms_median,gpu_ms_min,gpu_ms_p90,gpu_ms_max,gpu_ms_ci95_low,gpu_ms_ci95_high,gpu_frames,converged,post_ms_median,fragments,ns_per_fragment,samples_mean,samples_p95,samples_max,samples_lockstep_8,samples_lockstep_32,cap_hits,texel_error_mean,texel_error_p95,texel_error_max,over_1_texel,coverage_mismatch,image_rmse,image_flip,view,error,gpu_ms_without_maps_median,gpu_ms_over_normal\n",
-        );
-        for r in &self.results {
-            let opt = |v: Option<f64>| v.map(|v| format!("{v}")).unwrap_or_default();
-            let ci = r.gpu_ms.median_ci95;
-            writeln!(
-                out,
-                "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
-                r.technique,
-                r.textures,
-                r.view_deg,
-                settings_text(&r.settings),
-                r.gpu_ms.median,
-                r.gpu_ms.min,
-                r.gpu_ms.p90,
-                r.gpu_ms.max,
-                opt(ci.map(|c| c[0])),
-                opt(ci.map(|c| c[1])),
-                r.gpu_ms.samples,
-                r.converged,
-                r.post_ms.median,
-                r.fragments.map(|f| f.to_string()).unwrap_or_default(),
-                opt(r.ns_per_fragment),
-                r.samples_per_pixel.mean,
-                r.samples_per_pixel.p95,
-                r.samples_per_pixel.max,
-                r.samples_per_pixel.lockstep_8,
-                r.samples_per_pixel.lockstep_32,
-                r.samples_per_pixel.cap_hits,
-                r.uv_error_texels.mean,
-                r.uv_error_texels.p95,
-                r.uv_error_texels.max,
-                r.over_1_texel,
-                r.coverage_mismatch,
-                opt(r.image_rmse),
-                opt(r.image_flip),
-                r.view,
-                r.error.label(),
-                opt(r.gpu_ms_without_maps.as_ref().map(|t| t.median)),
-                opt(r.gpu_ms_over_normal),
-            )
-            .unwrap();
-        }
-        out
-    }
-
     /// The column names of `table`, also the columns of report.html's table.
-    pub const TABLE_COLUMNS: [&'static str; 23] = [
+    pub const TABLE_COLUMNS: [&'static str; 24] = [
         "technique",
         "textures",
         "view",
@@ -252,18 +207,20 @@ impl BenchReport {
         "FLIP",
         "GPU ms without maps",
         "x normal",
+        "x baseline (95% interval)",
     ];
 
     /// Each row of the table as its cells' text, in `TABLE_COLUMNS` order.
-    pub fn table_cells(&self) -> Vec<[String; 23]> {
+    pub fn table_cells(&self) -> Vec<[String; 24]> {
         let dash = |v: Option<String>| v.unwrap_or_else(|| "-".into());
         self.results
             .iter()
             .map(|r| {
-                let interval = match r.converged {
-                    true => format!("±{}", half_width_text(&r.gpu_ms)),
-                    false => format!("±{} {NOT_CONVERGED}", half_width_text(&r.gpu_ms)),
+                let mark = |judged: Quantity| match r.converged || r.converged_on != judged {
+                    true => String::new(),
+                    false => format!(" {NOT_CONVERGED}"),
                 };
+                let interval = format!("±{}{}", half_width_text(&r.gpu_ms), mark(Quantity::Ms));
                 // An image-error row has no texel error: its cells say so rather than 0.
                 let texels = |text: String| match r.error {
                     ErrorKind::UvOracle => text,
@@ -297,6 +254,11 @@ impl BenchReport {
                             .map(|t| format!("{:.3}", t.median)),
                     ),
                     dash(r.gpu_ms_over_normal.map(|x| format!("x{x:.2}"))),
+                    dash(r.gpu_ratio.as_ref().map(|t| {
+                        let base = r.ratio_baseline.as_deref().unwrap_or_default();
+                        let hw = half_width_text(t);
+                        format!("x{:.3} ±{hw} of {base}{}", t.median, mark(Quantity::Ratio))
+                    })),
                 ]
             })
             .collect()
@@ -424,14 +386,16 @@ impl BenchReport {
         out
     }
 
-    /// What the rounds did, one paragraph: how many ran, why they stopped, which rows converged.
+    /// What the rounds did, one paragraph: how many ran, why they stopped, which rows converged
+    /// and on what.
     pub fn rounds_text(&self) -> String {
         let r = &self.rounds;
         let mut text = format!(
             "Timing: {} interleaved rounds in {:.1} s ({} frames per row per round, order shuffled \
              with seed {}; a row leaves the rounds once converged), after {} warm-up frames per \
              row; stopped because {}. {} of {} rows converged (95% interval of the median within \
-             ±{}% of it, with at least {} frames; time cap {} s).",
+             ±{}% of it, with at least {} frames; time cap {} s): {} on their ratio to a baseline \
+             timed next to them in each visit, {} on their milliseconds.",
             r.rounds,
             r.seconds,
             r.frames_per_visit,
@@ -443,7 +407,14 @@ impl BenchReport {
             100.0 * r.target_half_width,
             r.min_frames,
             r.max_seconds,
+            r.converged_on_ratio,
+            r.converged_on_ms,
         );
+        if let Some(base) = self.results.iter().find_map(|r| r.ratio_baseline.as_ref()) {
+            text.push_str(&format!(
+                " The baseline is {base} at the same view; its own ratio is 1 by definition."
+            ));
+        }
         if self.timed_without_maps() {
             text.push_str(
                 " With --without-maps each row is timed twice, with and without the maps, and \
@@ -545,7 +516,10 @@ pub(crate) mod tests {
             gpu_ms: TimeStats::of(samples).unwrap(),
             gpu_ms_without_maps: None,
             gpu_ms_over_normal: None,
+            gpu_ratio: None,
+            ratio_baseline: None,
             converged,
+            converged_on: Quantity::Ms,
             post_ms: TimeStats::of(&[0.1]).unwrap(),
             fragments: Some(1000),
             ns_per_fragment: Some(1.0),
@@ -558,6 +532,10 @@ pub(crate) mod tests {
             picture: format!("images/{technique}-45deg.png"),
             error_map: format!("images/{technique}-45deg-error.png"),
         };
+        let mut pom = row("pom", &[1.0; 6], true);
+        pom.gpu_ratio = TimeStats::of(&[1.5; 6]);
+        pom.ratio_baseline = Some("normal".into());
+        pom.converged_on = Quantity::Ratio;
         BenchReport {
             tool: "tmtechs test".into(),
             commit: "0000000".into(),
@@ -588,11 +566,10 @@ pub(crate) mod tests {
                 seed: 1,
                 converged_rows: 1,
                 rows: 2,
+                converged_on_ratio: 1,
+                converged_on_ms: 0,
             },
-            results: vec![
-                row("pom", &[1.0; 6], true),
-                row("relief", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], false),
-            ],
+            results: vec![pom, row("relief", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], false)],
         }
     }
 
@@ -629,5 +606,23 @@ pub(crate) mod tests {
         let text = report.rounds_text();
         assert!(text.contains("3 interleaved rounds") && text.contains("time cap was reached"));
         assert!(text.contains("1 of 2 rows converged"), "{text}");
+        assert!(text.contains("1 on their ratio") && text.contains("baseline is normal"));
+    }
+
+    #[test]
+    fn the_ratio_to_the_baseline_is_in_every_output() {
+        let report = synthetic_report();
+        let json = serde_json::to_value(&report).unwrap();
+        let (pom, relief) = (&json["results"][0], &json["results"][1]);
+        assert_eq!(pom["gpu_ratio"]["median"], 1.5);
+        assert_eq!(
+            (&pom["ratio_baseline"], &pom["converged_on"]),
+            (&"normal".into(), &"ratio".into())
+        );
+        assert!(relief["gpu_ratio"].is_null() && relief["converged_on"] == "ms");
+        let csv = report.csv();
+        let line = csv.lines().nth(1).unwrap();
+        assert!(line.ends_with(",1.5,1.5,1.5,normal,ratio"), "{line}");
+        assert!(report.table().contains("x1.500 ±0.00% of normal |"));
     }
 }

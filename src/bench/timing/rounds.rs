@@ -1,14 +1,23 @@
-//! The round scheduler of the timing protocol: which row is timed when, and when to stop.
+//! The round scheduler of the timing protocol: which row is timed when, next to which baseline,
+//! and when to stop.
 //!
 //! A row (a technique at one setting and one view) is not timed in one block: a slow minute of a
 //! shared machine would then land on whichever row ran in it. Instead every round visits every
 //! row that has not converged yet once, in an order shuffled with a fixed seed, and times a few
-//! frames there; drift spreads over all rows alike. A row has converged when its 95% interval of
-//! the median is narrow enough (`RoundPlan::target_half_width`) with at least `min_frames` frames;
-//! it then leaves the rounds, so the time left goes to the rows that still need it (the slowest
-//! rows, which cost most per frame, are usually the steadiest). Rounds are added until every row
-//! has converged or the time cap is reached. This module knows nothing of Vulkan: a visit is a
-//! closure, so the rule is tested on synthetic samples.
+//! frames there; drift spreads over all rows alike.
+//!
+//! Whatever slows a visit (another process, the CPU's clock) slows every frame drawn then, so a
+//! row with a baseline (`run_rounds`'s `baselines`: another row at the same view) is timed as a
+//! ratio: each visit draws the baseline's frames and the row's back to back, the baseline first on
+//! one visit and second on the next so that a drift within a visit favours neither, and records
+//! each of the row's frames over the baseline's frame of the same index. Such a row converges on
+//! its ratio; a baseline's ratio to itself is 1 by definition, so a baseline converges once it has
+//! the minimum of frames (its milliseconds are all the frames drawn for its rows); a row without a
+//! baseline converges on its milliseconds. A quantity has converged when its 95% interval of the
+//! median is narrow enough (`RoundPlan::target_half_width`) with at least `min_frames` frames; the
+//! row then leaves the rounds, so the time left goes to the rows that still need it. Rounds are
+//! added until every row has converged or the time cap is reached. This module knows nothing of
+//! Vulkan: a visit is a closure, so the rule is tested on synthetic samples.
 
 use crate::bench::timing::stats::{SplitMix64, TimeStats};
 use serde::Serialize;
@@ -60,6 +69,26 @@ impl StopReason {
     }
 }
 
+/// The quantity a row's convergence is judged on: its ratio to a baseline timed in the same
+/// visits, or its milliseconds (a row with no baseline).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Quantity {
+    Ratio,
+    #[default]
+    Ms,
+}
+
+impl Quantity {
+    /// Its name in the outputs: `ratio` or `ms`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Quantity::Ratio => "ratio",
+            Quantity::Ms => "ms",
+        }
+    }
+}
+
 /// What the rounds did, for the report.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct RoundsSummary {
@@ -75,45 +104,149 @@ pub struct RoundsSummary {
     /// Rows that converged, of all rows.
     pub converged_rows: usize,
     pub rows: usize,
+    /// Of the converged rows, those judged on their ratio to a baseline and those judged on
+    /// their milliseconds.
+    pub converged_on_ratio: usize,
+    pub converged_on_ms: usize,
 }
 
-/// Runs rounds over `rows` rows. `visit(row, frames)` times `frames` frames of that row and
-/// returns their times (empty without timestamps); `elapsed()` is the seconds since the rounds
-/// began. Returns every row's frames, in the order taken, and the summary.
+/// Every row's frames as the rounds took them.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RoundsTimes {
+    /// Milliseconds of each frame, in the order taken (a baseline's include every frame drawn
+    /// next to its rows).
+    pub ms: Vec<Vec<f64>>,
+    /// Each frame's ratio to the baseline's frame of the same index in the same visit; 1 for each
+    /// of a baseline's own frames; empty for a row without a baseline.
+    pub ratios: Vec<Vec<f64>>,
+    /// What each row's convergence is judged on.
+    pub judged_on: Vec<Quantity>,
+    /// Whether each row converged.
+    pub converged: Vec<bool>,
+}
+
+/// A row's part in the rounds.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Role {
+    /// Timed on its own, judged on its milliseconds.
+    Alone,
+    /// Timed only next to the rows it is the baseline of.
+    Baseline,
+    /// Timed next to this baseline, judged on the ratio.
+    Paired(usize),
+}
+
+fn roles(baselines: &[Option<usize>]) -> Vec<Role> {
+    let mut roles: Vec<Role> = baselines
+        .iter()
+        .map(|b| b.map_or(Role::Alone, Role::Paired))
+        .collect();
+    for b in baselines.iter().flatten() {
+        debug_assert_eq!(baselines[*b], None, "a baseline has no baseline");
+        roles[*b] = Role::Baseline;
+    }
+    roles
+}
+
+impl RoundsTimes {
+    fn new(roles: &[Role]) -> RoundsTimes {
+        let rows = roles.len();
+        RoundsTimes {
+            ms: vec![Vec::new(); rows],
+            ratios: vec![Vec::new(); rows],
+            judged_on: roles
+                .iter()
+                .map(|r| match r {
+                    Role::Alone => Quantity::Ms,
+                    _ => Quantity::Ratio,
+                })
+                .collect(),
+            converged: vec![false; rows],
+        }
+    }
+
+    /// Records a paired visit: the row's frames and its baseline's, and their ratios.
+    fn record_pair(&mut self, row: usize, baseline: usize, row_ms: Vec<f64>, base_ms: Vec<f64>) {
+        let ratios = row_ms.iter().zip(&base_ms).filter(|(_, b)| **b > 0.0);
+        self.ratios[row].extend(ratios.map(|(r, b)| r / b));
+        self.ratios[baseline].extend(base_ms.iter().map(|_| 1.0));
+        self.ms[row].extend(row_ms);
+        self.ms[baseline].extend(base_ms);
+    }
+
+    /// Marks the rows whose judged quantity reached the plan's target; returns how many have.
+    fn update_converged(&mut self, plan: &RoundPlan) -> usize {
+        for row in 0..self.converged.len() {
+            let samples = match self.judged_on[row] {
+                Quantity::Ratio => &self.ratios[row],
+                Quantity::Ms => &self.ms[row],
+            };
+            self.converged[row] = self.converged[row] || plan.converged(samples);
+        }
+        self.converged.iter().filter(|c| **c).count()
+    }
+
+    /// How many rows converged judged on `quantity`.
+    fn converged_on(&self, quantity: Quantity) -> usize {
+        let judged = self.judged_on.iter().zip(&self.converged);
+        judged.filter(|(q, c)| **c && **q == quantity).count()
+    }
+}
+
+/// Runs rounds over the rows of `baselines`, which names each row's baseline (a row at the same
+/// view that has none itself) or `None`. `visit(row, frames)` times `frames` frames of that row
+/// and returns their times (empty without timestamps); `elapsed()` is the seconds since the
+/// rounds began; `after_round(round, converged rows)` follows each round. Returns every row's
+/// frames and ratios and the summary.
 pub fn run_rounds<E>(
-    rows: usize,
+    baselines: &[Option<usize>],
     plan: &RoundPlan,
     mut visit: impl FnMut(usize, u32) -> Result<Vec<f64>, E>,
     mut elapsed: impl FnMut() -> f64,
     mut after_round: impl FnMut(u32, usize),
-) -> Result<(Vec<Vec<f64>>, RoundsSummary), E> {
+) -> Result<(RoundsTimes, RoundsSummary), E> {
+    let rows = baselines.len();
+    let roles = roles(baselines);
     let mut rng = SplitMix64(plan.seed);
-    let mut samples: Vec<Vec<f64>> = vec![Vec::new(); rows];
-    let mut order: Vec<usize> = (0..rows).collect();
-    let mut done = vec![false; rows];
+    let mut times = RoundsTimes::new(&roles);
+    let mut order: Vec<usize> = (0..rows).filter(|r| roles[*r] != Role::Baseline).collect();
+    let mut visits = vec![0u32; rows];
+    let n = plan.frames_per_visit;
     let mut rounds = 0;
     let stop = loop {
         rng.shuffle(&mut order);
-        for &row in order.iter().filter(|row| !done[**row]) {
-            samples[row].extend(visit(row, plan.frames_per_visit)?);
+        for &row in &order {
+            if times.converged[row] {
+                continue;
+            }
+            if let Role::Paired(b) = roles[row] {
+                // The baseline first on even visits, second on odd ones.
+                let (base_ms, row_ms) = match visits[row] % 2 {
+                    0 => (visit(b, n)?, visit(row, n)?),
+                    _ => {
+                        let row_ms = visit(row, n)?;
+                        (visit(b, n)?, row_ms)
+                    }
+                };
+                times.record_pair(row, b, row_ms, base_ms);
+            } else {
+                times.ms[row].extend(visit(row, n)?);
+            }
+            visits[row] += 1;
         }
         rounds += 1;
-        for (row, done) in done.iter_mut().enumerate() {
-            *done = *done || plan.converged(&samples[row]);
-        }
-        let converged = done.iter().filter(|d| **d).count();
+        let converged = times.update_converged(plan);
         after_round(rounds, converged);
         if converged == rows {
             break StopReason::Converged;
         }
-        if samples.iter().all(Vec::is_empty) {
+        if times.ms.iter().all(Vec::is_empty) {
             break StopReason::NoTimestamps;
         }
         if elapsed() >= plan.max_seconds {
             break StopReason::TimeCap;
         }
     };
-    let converged_rows = done.iter().filter(|d| **d).count();
     let summary = RoundsSummary {
         rounds,
         stop,
@@ -123,10 +256,12 @@ pub fn run_rounds<E>(
         target_half_width: plan.target_half_width,
         max_seconds: plan.max_seconds,
         seed: plan.seed,
-        converged_rows,
+        converged_rows: times.converged.iter().filter(|c| **c).count(),
         rows,
+        converged_on_ratio: times.converged_on(Quantity::Ratio),
+        converged_on_ms: times.converged_on(Quantity::Ms),
     };
-    Ok((samples, summary))
+    Ok((times, summary))
 }
 
 #[cfg(test)]
@@ -152,8 +287,8 @@ mod tests {
         let clock = Cell::new(0.0);
         let mut rng = SplitMix64(99);
         let mut visits = Vec::new();
-        let (samples, summary) = run_rounds::<()>(
-            noise.len(),
+        let (times, summary) = run_rounds::<()>(
+            &vec![None; noise.len()],
             &plan(max_seconds),
             |row, frames| {
                 visits.push(row);
@@ -166,7 +301,7 @@ mod tests {
             |_, _| {},
         )
         .unwrap();
-        (samples, summary, visits)
+        (times.ms, summary, visits)
     }
 
     #[test]
@@ -208,8 +343,15 @@ mod tests {
 
     #[test]
     fn no_timestamps_stops_after_one_round() {
-        let (_, summary) =
-            run_rounds::<()>(2, &plan(1e9), |_, _| Ok(Vec::new()), || 0.0, |_, _| {}).unwrap();
+        let baselines = [None, Some(0)];
+        let (_, summary) = run_rounds::<()>(
+            &baselines,
+            &plan(1e9),
+            |_, _| Ok(Vec::new()),
+            || 0.0,
+            |_, _| {},
+        )
+        .unwrap();
         assert_eq!(
             (summary.stop, summary.rounds),
             (StopReason::NoTimestamps, 1)
@@ -221,5 +363,100 @@ mod tests {
         let p = plan(1.0);
         assert!(!p.converged(&[1.0; 19]));
         assert!(p.converged(&[1.0; 20]));
+    }
+
+    /// Rows of true times `truth` under common-mode noise: every frame of a round is scaled by
+    /// the same factor, uniform in [0.5, 2), drawn anew after each round, and each frame has its
+    /// own noise of +-`frame_noise / 2`. A fake clock: every frame costs a millisecond.
+    fn run_common_mode(
+        truth: &[f64],
+        baselines: &[Option<usize>],
+        frame_noise: f64,
+        seed: u64,
+        max_seconds: f64,
+    ) -> (RoundsTimes, RoundsSummary, Vec<usize>) {
+        let clock = Cell::new(0.0);
+        let factor = Cell::new(1.0);
+        let rng = std::cell::RefCell::new(SplitMix64(seed));
+        let mut visits = Vec::new();
+        let plan = RoundPlan {
+            seed,
+            ..plan(max_seconds)
+        };
+        let (times, summary) = run_rounds::<()>(
+            baselines,
+            &plan,
+            |row, frames| {
+                visits.push(row);
+                clock.set(clock.get() + 0.001 * frames as f64);
+                let mut rng = rng.borrow_mut();
+                Ok((0..frames)
+                    .map(|_| {
+                        truth[row] * factor.get() * (1.0 + frame_noise * (rng.next_f64() - 0.5))
+                    })
+                    .collect())
+            },
+            || clock.get(),
+            |_, _| factor.set(0.5 + 1.5 * rng.borrow_mut().next_f64()),
+        )
+        .unwrap();
+        (times, summary, visits)
+    }
+
+    #[test]
+    fn common_mode_noise_converges_on_the_ratio_and_not_on_milliseconds() {
+        let truth = [1.0, 1.2, 1.5, 2.0];
+        let paired = [None, Some(0), Some(0), Some(0)];
+        let (times, summary, _) = run_common_mode(&truth, &paired, 0.02, 3, 0.5);
+        assert_eq!(summary.stop, StopReason::Converged);
+        assert_eq!(
+            (summary.converged_on_ratio, summary.converged_on_ms),
+            (4, 0)
+        );
+        // At the minimum of frames, in as many rounds as that takes.
+        assert_eq!(summary.rounds as usize, plan(0.5).min_frames / 4);
+        for (row, t) in truth.iter().enumerate() {
+            let ratio = TimeStats::of(&times.ratios[row]).unwrap();
+            assert!(
+                (ratio.median / t - 1.0).abs() < 0.01,
+                "row {row}: {ratio:?}"
+            );
+            assert_eq!(times.judged_on[row], Quantity::Ratio);
+        }
+        // The baseline's milliseconds are every frame drawn next to its rows.
+        assert_eq!(times.ms[0].len(), 3 * times.ms[1].len());
+        // The same rows without baselines: their milliseconds carry the noise, and after the same
+        // frames and more none has converged.
+        let alone = [None; 4];
+        let (times, summary, _) = run_common_mode(&truth, &alone, 0.02, 3, 0.5);
+        assert_eq!(summary.stop, StopReason::TimeCap);
+        assert_eq!((summary.converged_rows, summary.converged_on_ms), (0, 0));
+        assert!(times.ms[1].len() > 2 * plan(0.5).min_frames);
+        assert!(times.ratios.iter().all(Vec::is_empty));
+    }
+
+    #[test]
+    fn a_paired_visit_alternates_which_comes_first() {
+        let (_, _, visits) = run_common_mode(&[1.0, 1.1], &[None, Some(0)], 0.02, 1, 1e9);
+        assert_eq!(&visits[..8], [0, 1, 1, 0, 0, 1, 1, 0]);
+    }
+
+    #[test]
+    fn two_close_ratios_rank_the_same_way_for_every_seed() {
+        // 4% apart, under noise of up to 2x a round and +-5% a frame.
+        let truth = [1.0, 1.10, 1.14, 1.0];
+        let paired = [None, Some(0), Some(0), None];
+        for seed in 1..=20 {
+            let (times, summary, _) = run_common_mode(&truth, &paired, 0.1, seed, 2.0);
+            let ratio = |row: usize| TimeStats::of(&times.ratios[row]).unwrap();
+            assert!(ratio(1).median < ratio(2).median, "seed {seed}");
+            // The rows converge on the ratio; the lone row's milliseconds do not.
+            assert!(times.converged[..3].iter().all(|c| *c), "seed {seed}");
+            assert_eq!(
+                (times.judged_on[3], times.converged[3]),
+                (Quantity::Ms, false)
+            );
+            assert_eq!(summary.converged_on_ratio, 3);
+        }
     }
 }
