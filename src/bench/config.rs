@@ -22,7 +22,10 @@ pub struct BenchConfig {
     pub views_deg: Vec<f64>,
     pub width: u32,
     pub height: u32,
-    /// Measured frames each row needs at least (more rounds run until the intervals converge).
+    /// Measured frames each row needs at least (more rounds run until the intervals converge). The
+    /// default, 15 (three visits), is what the time cap affords every row at 320x240 on lavapipe:
+    /// a round over every row and its baseline takes a sixth or more of the cap (`rounds` in
+    /// results.json), and the rows left after the first rounds need the rest.
     pub frames: u32,
     /// Discarded frames per row before the first round.
     pub warmup: u32,
@@ -69,7 +72,7 @@ impl BenchConfig {
             views_deg: VIEWS_DEG.to_vec(),
             width: 320,
             height: 240,
-            frames: 60,
+            frames: 15,
             warmup: 10,
             frames_per_visit: 5,
             settle_frames: 1,

@@ -50,7 +50,7 @@ pub struct BenchArgs {
     #[arg(long, value_parser = parse_size)]
     pub size: Option<(u32, u32)>,
     /// Measured frames each technique and view needs at least; rounds go on until the medians'
-    /// intervals converge (default 60; 6 with --quick).
+    /// intervals converge (default 15; 6 with --quick).
     #[arg(long)]
     pub frames: Option<u32>,
     /// Discarded warm-up frames per technique and view before the rounds (default 10; 2 with
