@@ -115,14 +115,26 @@ fn quick_run_writes_every_output_and_the_schema() {
     }
     let csv = std::fs::read_to_string(dir.join("results.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + report.results.len());
-    // A time cap of 0 s stops after one round of 1 frame per row: under the 2 frames every row
-    // needs, so every row is marked not converged, and the report says why it stopped.
+    // A time cap of 0 s stops after one round of 1 frame per row, next to 1 frame of normal
+    // mapping at its view: under the 2 samples every row needs, so every row but the baseline is
+    // marked not converged, and the report says why it stopped. The baseline has a frame for each
+    // other row at its view, and its ratio to itself is 1 by definition: it converged.
     assert_eq!(json["rounds"]["rounds"], 1);
     assert_eq!(json["rounds"]["stop"], "time_cap");
+    let others_at_view = Technique::COMPILED.len() - 1;
     for r in results {
-        assert_eq!(r["converged"], false);
-        assert_eq!(r["gpu_ms"]["samples"], 1);
+        let baseline = r["technique"] == "normal";
+        assert_eq!(r["converged"], baseline);
+        assert_eq!(
+            (&r["converged_on"], &r["ratio_baseline"]),
+            (&"ratio".into(), &"normal".into())
+        );
+        let samples = if baseline { others_at_view } else { 1 };
+        assert_eq!(r["gpu_ms"]["samples"], samples);
+        assert_eq!(r["gpu_ratio"]["samples"], samples);
+        assert_eq!(r["gpu_ms_over_normal"], r["gpu_ratio"]["median"]);
     }
+    assert_eq!(json["rounds"]["converged_rows"], 2);
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("1 interleaved rounds") && md.contains("not converged"));
     // report.html: well-formed, every image it names exists, every table row has every column.

@@ -285,15 +285,14 @@ fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
         report["rounds"]["rows"].as_u64().unwrap(),
         2 * rows.len() as u64
     );
-    // Each row's time over normal mapping's at its view: 1 for normal mapping itself.
-    let median = |r: &serde_json::Value| r["gpu_ms"]["median"].as_f64().unwrap();
+    // Each row's time over normal mapping's at its view, timed next to it: 1 for normal mapping
+    // itself.
     for r in rows {
-        let normal = rows
-            .iter()
-            .find(|n| n["technique"] == "normal" && n["view"] == r["view"])
-            .unwrap();
-        let over = r["gpu_ms_over_normal"].as_f64().unwrap();
-        assert!((over - median(r) / median(normal)).abs() < 1e-9, "{r}");
+        assert_eq!(r["ratio_baseline"], "normal");
+        assert_eq!(r["gpu_ms_over_normal"], r["gpu_ratio"]["median"], "{r}");
+        if r["technique"] == "normal" {
+            assert_eq!(r["gpu_ms_over_normal"], 1.0);
+        }
     }
     let md = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
@@ -306,9 +305,9 @@ fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
     assert!(lines
         .next()
         .unwrap()
-        .ends_with(",gpu_ms_without_maps_median,gpu_ms_over_normal"));
+        .ends_with(",gpu_ms_without_maps_median,gpu_ms_over_normal,gpu_ratio_median,gpu_ratio_ci95_low,gpu_ratio_ci95_high,ratio_baseline,converged_on"));
     assert!(
-        lines.all(|l| l.rsplit(',').take(2).all(|cell| !cell.is_empty())),
+        lines.all(|l| l.rsplit(',').take(7).all(|cell| !cell.is_empty())),
         "{csv}"
     );
 

@@ -66,3 +66,25 @@ impl BenchReport {
         out
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use crate::bench::report::tests::synthetic_report;
+
+    #[test]
+    fn the_ratio_to_the_baseline_is_in_every_output() {
+        let report = synthetic_report();
+        let json = serde_json::to_value(&report).unwrap();
+        let (pom, relief) = (&json["results"][0], &json["results"][1]);
+        assert_eq!(pom["gpu_ratio"]["median"], 1.5);
+        assert_eq!(
+            (&pom["ratio_baseline"], &pom["converged_on"]),
+            (&"normal".into(), &"ratio".into())
+        );
+        assert!(relief["gpu_ratio"].is_null() && relief["converged_on"] == "ms");
+        let csv = report.csv();
+        let line = csv.lines().nth(1).unwrap();
+        assert!(line.ends_with(",1.5,1.5,1.5,normal,ratio"), "{line}");
+        assert!(report.table().contains("x1.500 ±0.00% of normal |"));
+    }
+}
