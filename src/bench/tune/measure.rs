@@ -107,8 +107,9 @@ fn measure_of(s: &BandSums) -> BandMeasure {
     }
 }
 
-/// Every candidate's median GPU ms per band, at the band's middle view, in interleaved rounds
-/// (row `c * bands + b` is candidate `c` in band `b`); 0 where the device gives no timestamps.
+/// Every candidate's GPU ms per band, at the band's middle view, in interleaved rounds (row
+/// `c * bands + b` is candidate `c` in band `b`), each timed beside normal mapping (candidate 0)
+/// in the same band and taken as its median ratio to it; 0 where the device gives no timestamps.
 pub fn band_times(
     device: &Arc<Device>,
     config: &TuneConfig,
@@ -146,9 +147,14 @@ pub fn band_times(
         max_seconds: config.max_seconds,
         seed: 1,
     };
+    // Every candidate beside normal mapping (candidate 0) at the same band, so that what slows a
+    // round slows both.
+    let baselines: Vec<Option<usize>> = (0..rows)
+        .map(|row| (row >= bands).then_some(row % bands))
+        .collect();
     let start = Instant::now();
-    let (samples, _) = run_rounds(
-        rows,
+    let (times, _) = run_rounds(
+        &baselines,
         &plan,
         |row, count| {
             frames(row, 1)?;
@@ -157,11 +163,19 @@ pub fn band_times(
         || start.elapsed().as_secs_f64(),
         |_, _| {},
     )?;
-    Ok(samples
-        .chunks(bands)
-        .map(|rows| {
-            rows.iter()
-                .map(|s| TimeStats::of(s).map_or(0.0, |t| t.median))
+    let median = |s: &[f64]| TimeStats::of(s).map_or(0.0, |t| t.median);
+    // Milliseconds as normal mapping's median times the row's median ratio to it.
+    Ok((0..scenes.len())
+        .map(|c| {
+            (0..bands)
+                .map(|b| {
+                    let base = median(&times.ms[b]);
+                    if c == 0 {
+                        base
+                    } else {
+                        base * median(&times.ratios[c * bands + b])
+                    }
+                })
                 .collect()
         })
         .collect())
