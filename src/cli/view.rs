@@ -82,6 +82,8 @@ pub fn view(global: &Global, args: ViewArgs) -> Result<()> {
         screenshot: args.screenshot,
         memory_log: args.memory_log,
         script: args.script,
+        scene_file: args.scene.scene.clone(),
+        tuning: global.tuning.clone(),
     })?;
     if let Some(path) = &report.screenshot {
         println!("wrote {} after {} frames", path.display(), report.frames);

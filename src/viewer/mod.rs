@@ -2,6 +2,7 @@
 //! thesis' camera and panels. Thin: input goes to the camera controller and egui, edits go to the
 //! scene, and the renderer is told when the scene changed.
 
+pub mod auto_panel;
 pub mod camera_controller;
 pub mod params;
 pub mod ui;
@@ -78,6 +79,10 @@ pub struct ViewerOptions {
     /// column tells our own allocations from the driver's and the layer's.
     pub memory_log: Option<PathBuf>,
     pub script: Vec<(u64, ScriptAction)>,
+    /// The file the scene came from, if it did: "measure again" tunes it (`viewer::auto_panel`).
+    pub scene_file: Option<PathBuf>,
+    /// The tuning file (the global `--tuning`) "measure again" writes and reads.
+    pub tuning: PathBuf,
 }
 
 #[derive(thiserror::Error, Debug)]
@@ -112,8 +117,14 @@ pub struct ViewerReport {
 pub fn run(options: ViewerOptions) -> Result<ViewerReport, ViewerError> {
     let event_loop = EventLoop::new().map_err(|e| ViewerError::Window(e.to_string()))?;
     event_loop.set_control_flow(ControlFlow::Poll);
+    let mut ui = UiState::new(options.scene.clone(), PresentMode::Fifo);
+    ui.retune = auto_panel::Retune::new(
+        options.scene_file.clone(),
+        options.tuning.clone(),
+        options.device.clone(),
+    );
     let mut app = Viewer {
-        ui: UiState::new(options.scene.clone(), PresentMode::Fifo),
+        ui,
         options,
         window: None,
         gpu: None,
@@ -276,7 +287,9 @@ impl Viewer {
                 let controller = camera_controller::CameraController::new(&scene.camera);
                 let previous = std::mem::replace(&mut self.ui.scene, scene);
                 let previous_controller = std::mem::replace(&mut self.ui.controller, controller);
-                if !self.scene_changed() {
+                if self.scene_changed() {
+                    self.ui.retune.scene_file = Some(path);
+                } else {
                     self.ui.scene = previous;
                     self.ui.controller = previous_controller;
                 }

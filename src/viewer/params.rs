@@ -7,6 +7,7 @@ use crate::formats::overrides;
 use crate::model::light::Light;
 use crate::model::material::Material;
 use crate::model::material_params::{self, PARAMS};
+use crate::model::tuning::Budget;
 use crate::model::Scene;
 
 /// How a number is edited.
@@ -108,6 +109,17 @@ pub fn apply(scene: &mut Scene, object: &str, widget: &Widget, value: f32) -> Re
         scene,
         &format!("{object}.{}={}", widget.key, value_text(widget.kind, value)),
     )
+}
+
+/// Gives every `auto` material the bands its budget (`error_budget`, `budget_over_percent`)
+/// chooses from its stored tuning: a budget edit changes the picture without a measurement. The
+/// one step every panel edit and scripted `--at` assignment takes before the renderer sees it.
+pub fn rechoose_auto(scene: &mut Scene) {
+    for m in &mut scene.materials {
+        if let Some(a) = &m.auto {
+            m.auto = Some(a.rechoose(&Budget::of(&m.params)));
+        }
+    }
 }
 
 #[cfg(test)]

@@ -11,6 +11,7 @@ use crate::model::{Geometry, Scene, MAX_ANISOTROPY};
 use crate::permutation::Technique;
 use crate::render::tess_budget::BudgetFit;
 use crate::render::PassTimings;
+use crate::viewer::auto_panel::{self, Retune};
 use crate::viewer::camera_controller::CameraController;
 use crate::viewer::params::{self, Kind, Widget};
 use crate::vk::swapchain::PresentMode;
@@ -39,6 +40,8 @@ pub struct UiState {
     /// Per scene material, the share of its pixels whose loops stopped at their cap, as last read
     /// back (`viewer::LOOP_CAP_PROBE_EVERY`).
     pub loop_caps: BTreeMap<u32, f64>,
+    /// "Measure again" of `auto` materials: the scene file, the tuning file, a run under way.
+    pub retune: Retune,
 }
 
 /// What the panels asked for this frame.
@@ -68,6 +71,7 @@ impl UiState {
             frame_ms: VecDeque::new(),
             tess_budget: None,
             loop_caps: BTreeMap::new(),
+            retune: Retune::default(),
         }
     }
 
@@ -103,9 +107,10 @@ impl UiState {
         self.commit(scene, result, actions);
     }
 
-    fn commit(&mut self, scene: Scene, result: Result<(), String>, actions: &mut UiActions) {
+    fn commit(&mut self, mut scene: Scene, result: Result<(), String>, actions: &mut UiActions) {
         match result {
             Ok(()) => {
+                params::rechoose_auto(&mut scene);
                 self.scene = scene;
                 actions.scene_changed = true;
             }
@@ -117,6 +122,7 @@ impl UiState {
 /// Draws every panel into `ui`; returns what the user asked for.
 pub fn draw(ui: &mut egui::Ui, state: &mut UiState) -> UiActions {
     let mut actions = UiActions::default();
+    auto_panel::poll(state, &mut actions);
     egui::Panel::left("tmtechs panels")
         .default_size(300.0)
         .max_size(360.0)
@@ -160,6 +166,7 @@ fn main_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActions)
                     if ui.selectable_label(false, p.name).clicked() {
                         if let Some(scene) = presets::by_name(p.name) {
                             state.controller = CameraController::new(&scene.camera);
+                            state.retune.scene_file = None;
                             state.scene = scene;
                             actions.scene_changed = true;
                         }
@@ -335,6 +342,9 @@ fn material_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
                     if let Some(v) = param_widget(ui, &widget, value) {
                         state.set_param(&object, &widget, v, actions);
                     }
+                }
+                if m.technique == Technique::Auto {
+                    auto_panel::show(ui, state, i);
                 }
                 map_files(ui, state, i, actions);
                 ui.separator();
