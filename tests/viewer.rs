@@ -594,3 +594,95 @@ fn viewer_rejects_a_bad_script_before_opening() {
     let stderr = String::from_utf8_lossy(&output.stderr);
     assert!(stderr.contains("bogus"), "{stderr}");
 }
+
+/// An `auto` material on a hand-made tuning of one band (parallax cheap and coarse, maxmip exact
+/// and dear): a scripted budget edit chooses maxmip from the stored tuning at once, without a
+/// measurement or a wait for the GPU, and the picture beside the panel changes.
+#[test]
+fn viewer_auto_chooses_again_when_the_budget_changes() {
+    use tmtechs::bench::{truth::ground_truth::MeasuredPlane, tune};
+    use tmtechs::formats::tuning_file::{TuningFile, FORMAT};
+    use tmtechs::model::tuning::{BandMeasure, Candidate, Config, Tuning};
+    let path = Path::new(env!("CARGO_TARGET_TMPDIR")).join("viewer-auto-tuning.json");
+    let gpu = common::Gpu::open();
+    let mut scene = tmtechs::formats::presets::by_name("pom").unwrap();
+    scene.set_technique(Technique::Auto);
+    let tiling = tune::tiling_of(&scene, 0);
+    let max = gpu.device.physical.limits.max_image_dimension2_d;
+    let plane = MeasuredPlane::of_scene(&tune::plane_of(&scene.materials[0], tiling), max);
+    let config = tune::TuneConfig::standard();
+    let key = tune::key_of(&gpu.device, &plane.unwrap(), tiling, &config);
+    gpu.finish();
+    let candidate = |config, mean_texels, gpu_ms| Candidate {
+        config,
+        bands: vec![BandMeasure {
+            mean_texels,
+            over_1_texel: 0.0,
+            pixels: 100,
+            gpu_ms,
+        }],
+    };
+    let candidates = vec![
+        candidate(Config::of(Technique::Parallax), 0.3, 1.0),
+        candidate(Config::of(Technique::MaxMip), 0.01, 3.0),
+    ];
+    let tuning = Tuning {
+        key,
+        band_deg: 90.0,
+        bands: 1,
+        candidates,
+    };
+    let tunings = vec![tuning];
+    TuningFile {
+        format: FORMAT,
+        tunings,
+    }
+    .write(&path)
+    .unwrap();
+    let run = |name: &str, budget: &str| {
+        let at = format!("2:material.error_budget={budget}");
+        let tuning = path.to_str().unwrap();
+        view_validated(
+            name,
+            &[
+                "--tuning",
+                tuning,
+                "--preset",
+                "pom",
+                "--technique",
+                "auto",
+                "--set",
+                "material.error_budget=0.5",
+                "--size",
+                "640x480",
+                "--frames",
+                "6",
+                "--at",
+                &at,
+            ],
+        )
+    };
+    let (_, parallax) = run("viewer-auto-parallax", "0.4");
+    let (stdout, maxmip) = run("viewer-auto-maxmip", "0.02");
+    assert!(
+        stdout.contains("6 frames, 1 scene updates, 0 of them waited"),
+        "{stdout}"
+    );
+    let file = TuningFile::read(&path).unwrap();
+    assert_eq!(
+        file.tunings.len(),
+        1,
+        "the viewer measured: the key differs"
+    );
+    let changed = (0..480)
+        .flat_map(|y| (400..640).map(move |x| (x, y)))
+        .filter(|&(x, y)| {
+            let (a, b) = (parallax.get_pixel(x, y), maxmip.get_pixel(x, y));
+            (0..3).map(|c| a[c].abs_diff(b[c]) as u32).sum::<u32>() > 12
+        })
+        .count();
+    assert!(
+        changed > 240 * 480 / 100,
+        "{changed} pixels beside the panel changed"
+    );
+}
