@@ -112,7 +112,7 @@ pub fn show(ui: &mut egui::Ui, state: &mut UiState, i: usize) {
 pub fn poll(state: &mut UiState, actions: &mut UiActions) {
     match state.retune.poll(&mut state.scene) {
         Some(Ok(())) => {
-            state.message = Some("measured again: the bands come from the new tuning".into());
+            state.message = Some("measured again: the bands come from the measured tuning".into());
             actions.scene_changed = true;
         }
         Some(Err(e)) => state.message = Some(e),
@@ -191,7 +191,7 @@ impl Retune {
     }
 
     /// Once the measurement has finished: on success, every `auto` material of `scene` tuned under
-    /// its key takes the tuning the file holds now, under its own budget.
+    /// its key takes the tuning the file then holds, under its own budget.
     pub fn poll(&mut self, scene: &mut Scene) -> Option<Result<(), String>> {
         let running = self.running.as_mut()?;
         let status = match running.child.try_wait() {
