@@ -3,6 +3,7 @@
 //! (`BenchError`).
 
 use crate::formats::presets;
+use crate::model::tuning::{Budget, Config};
 use crate::model::Scene;
 use crate::permutation::Technique;
 use crate::render::RenderError;
@@ -61,7 +62,7 @@ pub struct BenchConfig {
     /// The tuning file `auto` reads (docs/tuning.md).
     pub tuning: PathBuf,
     /// With `auto` among the techniques, what it was tuned for (`tune::bench_rows::prepare`).
-    pub tuned: Option<crate::bench::tune::bench_rows::TunedRun>,
+    pub tuned: Option<TunedRun>,
 }
 
 impl BenchConfig {
@@ -114,6 +115,17 @@ pub fn default_scene() -> Scene {
     scene.source = "built-in benchmark scene (plane, generated bricks)".into();
     scene.materials[0].params.height_scale = 0.08;
     scene
+}
+
+/// What a run with `auto` was tuned for.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TunedRun {
+    /// The first tuned material's budget, the one the rows report.
+    pub budget: Budget,
+    /// The cheapest configuration that meets it in every band, if any.
+    pub fixed: Option<Config>,
+    /// The tuning's views, degrees.
+    pub grid_deg: Vec<f64>,
 }
 
 /// Why the benchmark could not run.

@@ -13,6 +13,7 @@ pub mod stability;
 pub mod timing;
 pub mod truth;
 pub mod tune;
+pub mod tuned_rows;
 
 use std::sync::Arc;
 
@@ -33,7 +34,7 @@ pub fn benchmark(
     }?;
     if let Some(tuned) = &config.tuned {
         let path = config.out_dir.join("tuned.md");
-        std::fs::write(&path, tune::bench_rows::summary(&report.results, tuned))
+        std::fs::write(&path, tuned_rows::summary(&report.results, tuned))
             .map_err(|e| run::BenchError::Setup(format!("cannot write {}: {e}", path.display())))?;
     }
     Ok(report)

@@ -14,7 +14,7 @@ use crate::bench::timing::rounds::{run_rounds, Quantity, RoundPlan, RoundsSummar
 use crate::bench::timing::rows::{baselines, fill_times, KeptFrames};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
-use crate::bench::tune::bench_rows;
+use crate::bench::tuned_rows;
 use crate::formats::overrides;
 use crate::formats::texture_set::source_name;
 use crate::model::camera::Camera;
@@ -146,7 +146,7 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         config
             .tuned
             .as_ref()
-            .and_then(|t| bench_rows::fixed_setting(t, &settings)),
+            .and_then(|t| tuned_rows::fixed_setting(t, &settings)),
     );
     let scenes = settings
         .iter()
@@ -162,7 +162,7 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         .collect();
     let (rounds, _) = time_rows(device, config, &scenes, &cameras, &mut results, false)?;
     if let Some(tuned) = &config.tuned {
-        bench_rows::mark(&mut results, tuned);
+        tuned_rows::mark(&mut results, tuned);
     }
 
     let report = bench_report(

@@ -3,7 +3,6 @@
 //! runner-up), and "measure again": `tmtechs tune` of the scene file in a child process, polled
 //! each frame, whose tuning under the material's key replaces the material's when it succeeds.
 
-use super::ui::{UiActions, UiState};
 use crate::formats::tuning_file::TuningFile;
 use crate::model::material::Material;
 use crate::model::tuning::{Budget, Tuning};
@@ -58,9 +57,15 @@ pub fn band_rows(m: &Material) -> Result<Vec<BandRow>, &'static str> {
     Ok(rows.collect())
 }
 
-/// Material `i`'s band table and the "measure again" button.
-pub fn show(ui: &mut egui::Ui, state: &mut UiState, i: usize) {
-    let m = &state.scene.materials[i];
+/// Material `i`'s (`m`) band table and the "measure again" button; a failure to start goes to
+/// `message`.
+pub fn show(
+    ui: &mut egui::Ui,
+    m: &Material,
+    i: usize,
+    retune: &mut Retune,
+    message: &mut Option<String>,
+) {
     let rows = match band_rows(m) {
         Ok(rows) => rows,
         Err(text) => {
@@ -97,26 +102,29 @@ pub fn show(ui: &mut egui::Ui, state: &mut UiState, i: usize) {
             }
         });
     let tuning = m.auto.as_ref().and_then(|a| a.tuning.clone());
-    let why_not = state.retune.why_not();
+    let why_not = retune.why_not();
     let button = ui.add_enabled(why_not.is_none(), egui::Button::new("measure again"));
     let button = button.on_disabled_hover_text(why_not.unwrap_or_default());
     if let (true, Some(tuning)) = (button.clicked(), tuning) {
-        if let Err(e) = state.retune.start(&tuning) {
-            state.message = Some(e);
+        if let Err(e) = retune.start(&tuning) {
+            *message = Some(e);
         }
     }
 }
 
-/// Takes the background measurement's result, once it has finished: the tunings replaced (and the
-/// renderer told), or why not on the panel.
-pub fn poll(state: &mut UiState, actions: &mut UiActions) {
-    match state.retune.poll(&mut state.scene) {
+/// Takes the background measurement's result, once it has finished: the tunings of `scene`
+/// replaced (returns true: the renderer must update), or why not in `message`.
+pub fn poll(retune: &mut Retune, scene: &mut Scene, message: &mut Option<String>) -> bool {
+    match retune.poll(scene) {
         Some(Ok(())) => {
-            state.message = Some("measured again: the bands come from the measured tuning".into());
-            actions.scene_changed = true;
+            *message = Some("measured again: the bands come from the measured tuning".into());
+            true
         }
-        Some(Err(e)) => state.message = Some(e),
-        None => {}
+        Some(Err(e)) => {
+            *message = Some(e);
+            false
+        }
+        None => false,
     }
 }
 

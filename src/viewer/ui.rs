@@ -122,7 +122,8 @@ impl UiState {
 /// Draws every panel into `ui`; returns what the user asked for.
 pub fn draw(ui: &mut egui::Ui, state: &mut UiState) -> UiActions {
     let mut actions = UiActions::default();
-    auto_panel::poll(state, &mut actions);
+    actions.scene_changed |=
+        auto_panel::poll(&mut state.retune, &mut state.scene, &mut state.message);
     egui::Panel::left("tmtechs panels")
         .default_size(300.0)
         .max_size(360.0)
@@ -344,7 +345,13 @@ fn material_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
                     }
                 }
                 if m.technique == Technique::Auto {
-                    auto_panel::show(ui, state, i);
+                    auto_panel::show(
+                        ui,
+                        &state.scene.materials[i],
+                        i,
+                        &mut state.retune,
+                        &mut state.message,
+                    );
                 }
                 map_files(ui, state, i, actions);
                 ui.separator();

@@ -123,7 +123,20 @@ pub struct BenchResult {
     pub materials: Vec<MaterialResult>,
     /// `auto`'s rows and the fixed configuration compared with it: the budget, whether the view
     /// was held out of the tuning, whether the error met the budget (docs/tuning.md).
-    pub tuned: Option<crate::bench::tune::bench_rows::TunedRow>,
+    pub tuned: Option<TunedRow>,
+}
+
+/// A tuned row's part of the results: `auto` or the fixed configuration it is compared with.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+pub struct TunedRow {
+    /// `auto` or `fixed`.
+    pub role: &'static str,
+    pub budget_texels: f64,
+    pub budget_over_1_texel: Option<f64>,
+    /// Whether the view was not one of the tuning's views.
+    pub held_out: bool,
+    /// Whether the row's measured mean error (and share over one texel) met the budget.
+    pub met: bool,
 }
 
 /// The whole run.
