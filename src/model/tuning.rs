@@ -138,11 +138,12 @@ pub struct TuningKey {
 /// One candidate's measurement in one band.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BandMeasure {
-    /// Mean texture-coordinate error, texels, over the band's pixels of every tuning view.
+    /// Mean texture-coordinate error, texels, of the band's pixels: the largest of the tuning
+    /// views' means there (of the views with enough pixels in the band).
     pub mean_texels: f64,
-    /// Share (0-1) of those pixels more than one texel off.
+    /// Share (0-1) of those pixels more than one texel off, likewise the largest of the views'.
     pub over_1_texel: f64,
-    /// How many pixels fell in the band.
+    /// How many pixels of those views fell in the band.
     pub pixels: u64,
     /// Median GPU milliseconds of a frame at the band's middle view.
     pub gpu_ms: f64,

@@ -1,6 +1,7 @@
 //! The tuner's measurements of one material on its plane (docs/tuning.md): every candidate's
-//! texture coordinates at every tuning view against the exact oracle, each pixel's error pooled
-//! into the band of that pixel's own view angle (the angle `auto` switches on), then every
+//! texture coordinates at every tuning view against the exact oracle, each pixel's error put into
+//! the band of that pixel's own view angle (the angle `auto` switches on), a band's error the
+//! worst of the views' means there, then every
 //! candidate's GPU time at each band's middle view in interleaved rounds, as the benchmark takes
 //! it (`timing::rounds`).
 
@@ -25,6 +26,10 @@ struct BandSums {
     over: u64,
     pixels: u64,
 }
+
+/// A view's band counts only with at least this many of its pixels in it: fewer are too few for
+/// their mean to say anything of the band.
+const MIN_BAND_PIXELS: u64 = 50;
 
 /// The band of each pixel of `camera`'s picture of the plane (y = 0, normal +Y): its view angle
 /// from the normal over `band_deg`, the last band open; `None` off the plane.
@@ -73,8 +78,9 @@ pub fn band_errors(
     for scene in scenes {
         let mut scene = scene.clone();
         let mut measuring = Headless::new(device, &scene, w, h, true)?;
-        let mut sums = vec![BandSums::default(); config.bands];
+        let mut worst = vec![BandMeasure::default(); config.bands];
         for (view, camera) in cameras.iter().enumerate() {
+            let mut sums = vec![BandSums::default(); config.bands];
             scene.camera = *camera;
             measuring.render(&scene)?;
             let measured = measuring.read_measure()?.expect("a measuring renderer");
@@ -87,22 +93,39 @@ pub fn band_errors(
                     sums[*b].pixels += 1;
                 }
             }
+            for (band, s) in worst.iter_mut().zip(&sums) {
+                *band = worse(band, s);
+            }
             progress.inc(1);
         }
-        all.push(sums.iter().map(measure_of).collect());
+        all.push(worst);
     }
     progress.finish_and_clear();
     Ok(all)
 }
 
-fn measure_of(s: &BandSums) -> BandMeasure {
-    if s.pixels == 0 {
-        return BandMeasure::default();
+/// A band's measure with one more view's pixels in it: the larger mean and share over one texel
+/// of the views with `MIN_BAND_PIXELS` there (so a budget met in a band is met at each of those
+/// views, not only on their pooled pixels), and their pixels counted.
+fn worse(band: &BandMeasure, s: &BandSums) -> BandMeasure {
+    if s.pixels < MIN_BAND_PIXELS {
+        return *band;
     }
+    let pixels = band.pixels + s.pixels;
+    let (mean, over) = (s.error / s.pixels as f64, s.over as f64 / s.pixels as f64);
+    let counted = band.mean_texels.is_finite();
     BandMeasure {
-        mean_texels: s.error / s.pixels as f64,
-        over_1_texel: s.over as f64 / s.pixels as f64,
-        pixels: s.pixels,
+        mean_texels: if counted {
+            band.mean_texels.max(mean)
+        } else {
+            mean
+        },
+        over_1_texel: if counted {
+            band.over_1_texel.max(over)
+        } else {
+            over
+        },
+        pixels,
         gpu_ms: 0.0,
     }
 }

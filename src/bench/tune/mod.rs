@@ -16,8 +16,9 @@ use crate::bench::truth::ground_truth::MeasuredPlane;
 use crate::formats::overrides;
 use crate::model::material::Material;
 use crate::model::material_params::MAX_AUTO_BANDS;
-use crate::model::tuning::{Config, Tuning, TuningKey};
+use crate::model::tuning::{AutoBands, Config, Tuning, TuningKey};
 use crate::model::{Model, Scene};
+use crate::permutation::Technique;
 use crate::vk::Device;
 use std::sync::Arc;
 
@@ -118,6 +119,16 @@ fn candidate_scene(plane: &Scene, config: &Config) -> Result<Scene, String> {
     Ok(scene)
 }
 
+/// The plane drawn by `auto` with `config` in every band.
+fn auto_scene(plane: &Scene, config: &Config) -> Scene {
+    let mut scene = plane.clone();
+    scene.set_technique(Technique::Auto);
+    for m in &mut scene.materials {
+        m.auto = Some(AutoBands::fixed(*config));
+    }
+    scene
+}
+
 /// The tiling of the first shape model that uses material `index` (1 where only meshes do).
 pub fn tiling_of(scene: &Scene, index: usize) -> f32 {
     scene
@@ -184,7 +195,13 @@ pub fn tune_material(
         .collect::<Result<Vec<_>, _>>()
         .map_err(setup)?;
     let errors = measure::band_errors(device, config, &plane, &scenes, &material.name)?;
-    let times = measure::band_times(device, config, &scenes)?;
+    // Timed as `auto` draws them: each alone in every band of auto's one pipeline, whose code
+    // holds every kind (the same texture coordinates as its own pipeline's: tests/auto.rs).
+    let in_auto: Vec<Scene> = configs
+        .iter()
+        .map(|c| auto_scene(&plane_scene, c))
+        .collect();
+    let times = measure::band_times(device, config, &in_auto)?;
     Ok(Tuning {
         key: key_of(device, &plane, tiling, config),
         band_deg: config.band_deg(),
