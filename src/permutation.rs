@@ -62,8 +62,8 @@ impl Technique {
     /// Techniques beyond the thesis' eight, offered wherever techniques are listed.
     pub const NEW: [Technique; 2] = [Technique::MaxMip, Technique::Cone];
 
-    /// Every technique that has shaders: the thesis' eight, the ones beyond them (`NEW`) and the
-    /// tuner's choice (`Auto`) and the benchmark's reference (last).
+    /// Every technique that has shaders: the thesis' eight, the ones beyond them (`NEW`), the
+    /// benchmark's reference and the tuner's choice (`Auto`, last).
     pub const COMPILED: [Technique; 12] = {
         let mut all = [Technique::Auto; 12];
         let mut i = 0;

@@ -70,8 +70,10 @@ fn quick_run_writes_every_output_and_the_schema() {
     };
     let report = run(&gpu.device, &config).unwrap();
     common::assert_bench_outputs(&dir);
-    // Every technique (the new ones and the reference too) at both quick views, each with its picture and heat map.
-    assert_eq!(report.results.len(), Technique::COMPILED.len() * 2);
+    // Every technique (the new ones and the reference too, not auto, which needs a tuning) at both
+    // quick views, each with its picture and heat map.
+    assert_eq!(report.results.len(), (Technique::COMPILED.len() - 1) * 2);
+    assert!(report.results.iter().all(|r| r.technique != "auto"));
     for r in &report.results {
         assert!(dir.join(&r.picture).exists() && dir.join(&r.error_map).exists());
         assert!(dir.join(&r.cost_map).exists(), "{}", r.cost_map);

@@ -131,7 +131,8 @@ fn list_and_devices() {
             "tessellation",
             "maxmip",
             "cone",
-            "reference"
+            "reference",
+            "auto"
         ]
     );
     let o = tmtechs(&["list", "presets"]);

@@ -47,7 +47,7 @@ fn a_flat_field_costs_the_fewest_samples() {
     // The layered searches and maxmip: the techniques that march toward a light too.
     for t in Technique::COMPILED
         .into_iter()
-        .filter(|t| t.supports_self_shadow())
+        .filter(|t| t.supports_self_shadow() && *t != Technique::Auto)
     {
         let flat = cost(&gpu, &scene_with(t, "flat", 70.0));
         for set in ["bricks", "noise"] {

@@ -369,7 +369,11 @@ fn inputs(args: &[String]) -> Vec<String> {
         };
         previous = "";
         let parts: Vec<&str> = match option {
-            o if OUTPUTS.contains(&o) || o == "--set" || o == "--views" => vec![],
+            o if OUTPUTS.contains(&o)
+                || ["--set", "--views", "--budget", "--max-over"].contains(&o) =>
+            {
+                vec![]
+            }
             "--at" => value
                 .split_once(":scene=")
                 .map(|(_, f)| vec![f])
