@@ -123,7 +123,7 @@ fn quick_run_writes_every_output_and_the_schema() {
     // other row at its view, and its ratio to itself is 1 by definition: it converged.
     assert_eq!(json["rounds"]["rounds"], 1);
     assert_eq!(json["rounds"]["stop"], "time_cap");
-    let others_at_view = Technique::COMPILED.len() - 1;
+    let others_at_view = report.results.len() / 2 - 1;
     for r in results {
         let baseline = r["technique"] == "normal";
         assert_eq!(r["converged"], baseline);

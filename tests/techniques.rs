@@ -10,6 +10,7 @@ use tmtechs::formats::presets;
 use tmtechs::model::light::Light;
 use tmtechs::model::material::TextureSource;
 use tmtechs::model::shape::Shape;
+use tmtechs::model::tuning::{AutoBands, Config};
 use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 
@@ -114,12 +115,15 @@ fn flat_normal_map_makes_normal_mapping_texture_mapping() {
 #[test]
 fn self_shadowing_never_brightens() {
     let gpu = Gpu::open();
-    // The layered searches and maxmip: the techniques that march toward a light too.
+    // The layered searches, maxmip and auto: the techniques that march toward a light too.
     for t in Technique::COMPILED
         .into_iter()
         .filter(|t| t.supports_self_shadow())
     {
         let mut lit = scene_with(t, "bricks");
+        // auto, as a tuning that chose POM at every angle would draw it.
+        lit.materials[0].auto = (t == Technique::Auto)
+            .then(|| AutoBands::fixed(Config::layered(Technique::Pom, 8, 32, 0)));
         // A low light makes long shadows.
         lit.lights = vec![Light::directional(Vec3::new(1.0, -0.35, 0.2))];
         lit.materials[0].params.height_scale = 0.08;
