@@ -85,20 +85,12 @@ void main() {
 #if defined(TECH_PARALLAX)
     uv = parallax_uv(v_uv, view_ts, hit_depth_uv);
 #elif defined(TECH_MAXMIP)
-    MaxMipHit traced = maxmip_trace(v_uv, view_ts);
-    uv = traced.uv;
-    hit_depth = traced.layer;
-    height_samples += traced.samples;
-    loop_caps += traced.capped ? 1u : 0u;
+    uv = maxmip_uv(v_uv, view_ts, hit_depth);
 #elif defined(TECH_AUTO)
     vec4 band = auto_band(view_ts);
     int kind = int(band.x);
     if (kind == AUTO_MAXMIP) {
-        MaxMipHit traced = maxmip_trace(v_uv, view_ts);
-        uv = traced.uv;
-        hit_depth = traced.layer;
-        height_samples += traced.samples;
-        loop_caps += traced.capped ? 1u : 0u;
+        uv = maxmip_uv(v_uv, view_ts, hit_depth);
     } else if (kind == AUTO_PARALLAX) {
         uv = parallax_uv(v_uv, view_ts, hit_depth_uv);
     } else if (kind != AUTO_NORMAL) {

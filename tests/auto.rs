@@ -22,12 +22,11 @@ fn scene(config: Config, view_deg: f64) -> Scene {
     let m = &mut scene.materials[0];
     m.params.height_scale = 0.08;
     for (key, value) in config.settings() {
-        let v: f32 = value.parse().unwrap();
-        match key.as_str() {
-            "min_layers" => m.params.min_layers = v,
-            "max_layers" => m.params.max_layers = v,
-            "binary_steps" => m.params.binary_steps = v as u32,
-            "secant_steps" => m.params.secant_steps = v as u32,
+        match key {
+            "min_layers" => m.params.min_layers = value as f32,
+            "max_layers" => m.params.max_layers = value as f32,
+            "binary_steps" => m.params.binary_steps = value,
+            "secant_steps" => m.params.secant_steps = value,
             _ => unreachable!("{key}"),
         }
     }

@@ -101,6 +101,14 @@ fn auto_meets_its_budget_at_views_outside_the_grid() {
     gpu.finish();
 }
 
+/// A budget on the mean error alone.
+fn mean_only(mean_texels: f64) -> Budget {
+    Budget {
+        mean_texels,
+        max_over: None,
+    }
+}
+
 #[test]
 fn a_tighter_budget_never_costs_less_and_an_unreachable_one_says_so() {
     let gpu = Gpu::open();
@@ -109,19 +117,12 @@ fn a_tighter_budget_never_costs_less_and_an_unreachable_one_says_so() {
     let t = &tuned.tuning;
     let mut last = vec![0.0; t.bands];
     for budget in [2.0, 0.5, 0.1, 0.05, 0.02] {
-        let b = Budget {
-            mean_texels: budget,
-            max_over: None,
-        };
-        for (band, c) in t.choose(&b).iter().enumerate() {
+        for (band, c) in t.choose(&mean_only(budget)).iter().enumerate() {
             assert!(c.measure.gpu_ms >= last[band], "band {band} at {budget}");
             last[band] = c.measure.gpu_ms;
         }
     }
-    let impossible = Budget {
-        mean_texels: 1e-9,
-        max_over: None,
-    };
+    let impossible = mean_only(1e-9);
     for (band, c) in t.choose(&impossible).iter().enumerate() {
         assert!(!c.met);
         let best = t

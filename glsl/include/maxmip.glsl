@@ -1,8 +1,8 @@
 // Maximum-mipmap (quadtree) tracing: a walk over the max-height hierarchy of the height map
 // (src/surface/maxmip.rs) that can never step over the bilinear surface (docs/architecture.md,
 // section 5), with the exact ray/bilinear-patch hit at the finest level (Tevs, Ihrke and Seidel,
-// I3D 2008). Requires material.glsl and parallax.glsl (MIN_VIEW_Z); the caller adds `samples` to
-// cost.glsl's count.
+// I3D 2008). Requires material.glsl, cost.glsl and parallax.glsl (MIN_VIEW_Z); `maxmip_uv` adds a
+// trace's reads and cap to cost.glsl's counts.
 //
 // The ray is walked in grid coordinates p = uv * size - 0.5, where hierarchy level 0 node (i, j) is
 // the bilinear cell between texel centres i..i+1, j..j+1 and a level-k node covers 2^k x 2^k cells,
@@ -381,4 +381,14 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
         maxmip_leave(w, exits, skip);
     }
     return 1.0 - clamp(occlusion, 0.0, 1.0);
+}
+
+// The fragment's traced texture coordinate, its depth (layer units) in `layer`; the trace's reads
+// and its cap counted in cost.glsl.
+vec2 maxmip_uv(vec2 uv0, vec3 v, out float layer) {
+    MaxMipHit traced = maxmip_trace(uv0, v);
+    layer = traced.layer;
+    height_samples += traced.samples;
+    loop_caps += traced.capped ? 1u : 0u;
+    return traced.uv;
 }

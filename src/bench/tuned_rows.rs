@@ -6,19 +6,23 @@
 use crate::bench::config::TunedRun;
 use crate::bench::report::{BenchResult, TunedRow};
 use crate::bench::settings::Setting;
+use crate::model::tuning::Config;
 use crate::permutation::Technique;
+use std::collections::BTreeMap;
 use std::fmt::Write;
+
+/// A configuration's settings as a row holds them.
+fn row_values(config: &Config) -> BTreeMap<String, f64> {
+    let values = config.settings().into_iter();
+    values.map(|(k, v)| (k.to_string(), f64::from(v))).collect()
+}
 
 /// The fixed configuration's setting, unless the settings already hold it.
 pub fn fixed_setting(tuned: &TunedRun, settings: &[Setting]) -> Option<Setting> {
     let fixed = tuned.fixed?;
     let setting = Setting {
         technique: fixed.technique,
-        values: fixed
-            .settings()
-            .into_iter()
-            .map(|(k, v)| (k, v.parse().unwrap_or(0.0)))
-            .collect(),
+        values: row_values(&fixed),
         swept: None,
     };
     (!settings.contains(&setting)).then_some(setting)
@@ -26,14 +30,7 @@ pub fn fixed_setting(tuned: &TunedRun, settings: &[Setting]) -> Option<Setting> 
 
 /// Marks the `auto` rows and the fixed configuration's rows.
 pub fn mark(results: &mut [BenchResult], tuned: &TunedRun) {
-    let fixed = tuned.fixed.map(|f| {
-        let values: Vec<(String, f64)> = f
-            .settings()
-            .into_iter()
-            .map(|(k, v)| (k, v.parse().unwrap_or(0.0)))
-            .collect();
-        (f.technique.name(), values)
-    });
+    let fixed = tuned.fixed.map(|f| (f.technique.name(), row_values(&f)));
     for r in results.iter_mut() {
         let is_fixed = fixed.as_ref().is_some_and(|(name, values)| {
             r.technique == *name && values.iter().all(|(k, v)| r.settings.get(k) == Some(v))

@@ -37,6 +37,9 @@ pub struct TuneArgs {
     /// The cap on each material's timing rounds, seconds.
     #[arg(long, value_name = "SECONDS", default_value_t = 20.0)]
     pub max_seconds: f64,
+    /// Measure every material again, even where the tuning file holds its key.
+    #[arg(long)]
+    pub again: bool,
 }
 
 fn parse_views(s: &str) -> Result<(f64, f64), String> {
@@ -89,6 +92,7 @@ pub fn tune(global: &Global, args: TuneArgs) -> Result<()> {
         bail!("--max-seconds must be a number of seconds, at least 0");
     }
     config.max_seconds = args.max_seconds;
+    config.again = args.again;
     let device = crate::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let tuned = resolve(

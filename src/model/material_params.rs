@@ -114,41 +114,26 @@ pub trait ParamValue: Sized {
     fn from_value(value: Value) -> Option<Self>;
 }
 
-impl ParamValue for f32 {
-    fn to_value(self) -> Value {
-        Value::Number(self)
-    }
-    fn from_value(value: Value) -> Option<Self> {
-        match value {
-            Value::Number(x) => Some(x),
-            _ => None,
+/// `ParamValue` for a type held as it is by one variant of `Value`.
+macro_rules! param_value {
+    ($ty:ty, $variant:ident) => {
+        impl ParamValue for $ty {
+            fn to_value(self) -> Value {
+                Value::$variant(self)
+            }
+            fn from_value(value: Value) -> Option<Self> {
+                match value {
+                    Value::$variant(x) => Some(x),
+                    _ => None,
+                }
+            }
         }
-    }
+    };
 }
 
-impl ParamValue for u32 {
-    fn to_value(self) -> Value {
-        Value::Whole(self)
-    }
-    fn from_value(value: Value) -> Option<Self> {
-        match value {
-            Value::Whole(n) => Some(n),
-            _ => None,
-        }
-    }
-}
-
-impl ParamValue for bool {
-    fn to_value(self) -> Value {
-        Value::Switch(self)
-    }
-    fn from_value(value: Value) -> Option<Self> {
-        match value {
-            Value::Switch(on) => Some(on),
-            _ => None,
-        }
-    }
-}
+param_value!(f32, Number);
+param_value!(u32, Whole);
+param_value!(bool, Switch);
 
 impl ParamValue for TessMode {
     fn to_value(self) -> Value {

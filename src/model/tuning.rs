@@ -68,18 +68,18 @@ impl Config {
         format!("{name} {}-{}{steps}", self.min_layers, self.max_layers)
     }
 
-    /// The `material.FIELD=VALUE` settings that make a material draw this configuration alone.
-    pub fn settings(&self) -> Vec<(String, String)> {
+    /// The material fields, with their values, that make a material draw this configuration alone.
+    pub fn settings(&self) -> Vec<(&'static str, u32)> {
         if !self.technique.is_layered_search() {
             return Vec::new();
         }
         let mut values = vec![
-            ("min_layers".to_string(), self.min_layers.to_string()),
-            ("max_layers".to_string(), self.max_layers.to_string()),
+            ("min_layers", self.min_layers),
+            ("max_layers", self.max_layers),
         ];
         match self.technique {
-            Technique::Relief => values.push(("binary_steps".into(), self.steps.to_string())),
-            Technique::Pom => values.push(("secant_steps".into(), self.steps.to_string())),
+            Technique::Relief => values.push(("binary_steps", self.steps)),
+            Technique::Pom => values.push(("secant_steps", self.steps)),
             _ => {}
         }
         values
@@ -332,11 +332,37 @@ impl AutoBands {
         let count = self.bands.len().clamp(1, MAX_AUTO_BANDS);
         (self.band_deg, count as f32, bands)
     }
+}
 
-    /// The band a view `deg` degrees from the normal falls in.
-    pub fn band_of(&self, deg: f64) -> usize {
-        let last = self.bands.len().saturating_sub(1);
-        ((deg / self.band_deg.max(1e-3) as f64).floor().max(0.0) as usize).min(last)
+/// A tuning for tests: two bands of 45 degrees, each candidate's (mean texels, GPU ms) per band,
+/// every band with 100 pixels and `over` of them over one texel.
+#[cfg(test)]
+pub(crate) fn example(over: f64, candidates: &[(Config, [(f64, f64); 2])]) -> Tuning {
+    let measure = |(mean_texels, gpu_ms): (f64, f64)| BandMeasure {
+        mean_texels,
+        over_1_texel: over,
+        pixels: 100,
+        gpu_ms,
+    };
+    Tuning {
+        key: TuningKey {
+            height_hash: "0".into(),
+            height_scale: "0.05".into(),
+            tiling: "1".into(),
+            device: "d".into(),
+            driver: "v".into(),
+            tool: "t".into(),
+            grid: "g".into(),
+        },
+        band_deg: 45.0,
+        bands: 2,
+        candidates: candidates
+            .iter()
+            .map(|(config, bands)| Candidate {
+                config: *config,
+                bands: bands.map(measure).to_vec(),
+            })
+            .collect(),
     }
 }
 
@@ -344,45 +370,19 @@ impl AutoBands {
 mod tests {
     use super::*;
 
-    fn measure(mean_texels: f64, gpu_ms: f64) -> BandMeasure {
-        BandMeasure {
-            mean_texels,
-            over_1_texel: 0.0,
-            pixels: 100,
-            gpu_ms,
-        }
-    }
-
     /// Three candidates over two bands: cheap and coarse, middling, exact and dear.
     fn tuning() -> Tuning {
-        let c = |config, bands| Candidate { config, bands };
-        Tuning {
-            key: TuningKey {
-                height_hash: "0".into(),
-                height_scale: "0.05".into(),
-                tiling: "1".into(),
-                device: "d".into(),
-                driver: "v".into(),
-                tool: "t".into(),
-                grid: "g".into(),
-            },
-            band_deg: 45.0,
-            bands: 2,
-            candidates: vec![
-                c(
-                    Config::of(Technique::Parallax),
-                    vec![measure(0.3, 1.0), measure(3.0, 1.0)],
-                ),
-                c(
+        example(
+            0.0,
+            &[
+                (Config::of(Technique::Parallax), [(0.3, 1.0), (3.0, 1.0)]),
+                (
                     Config::layered(Technique::Pom, 8, 32, 0),
-                    vec![measure(0.08, 2.0), measure(0.4, 2.5)],
+                    [(0.08, 2.0), (0.4, 2.5)],
                 ),
-                c(
-                    Config::of(Technique::MaxMip),
-                    vec![measure(0.01, 3.0), measure(0.01, 4.0)],
-                ),
+                (Config::of(Technique::MaxMip), [(0.01, 3.0), (0.01, 4.0)]),
             ],
-        }
+        )
     }
 
     fn budget(mean_texels: f64) -> Budget {
@@ -444,15 +444,11 @@ mod tests {
     }
 
     #[test]
-    fn bands_pack_into_the_uniform_block_and_views_find_their_band() {
+    fn bands_pack_into_the_uniform_block() {
         let auto = Arc::new(tuning()).auto_bands(&budget(0.5));
         let (deg, count, bands) = auto.uniforms();
         assert_eq!((deg, count), (45.0, 2.0));
         assert_eq!(bands[0][0], 0.0);
         assert_eq!(bands[1], [3.0, 8.0, 32.0, 0.0]);
-        assert_eq!(
-            (auto.band_of(10.0), auto.band_of(50.0), auto.band_of(89.0)),
-            (0, 1, 1)
-        );
     }
 }

@@ -5,7 +5,7 @@
 
 use crate::formats::tuning_file::TuningFile;
 use crate::model::material::Material;
-use crate::model::tuning::{Budget, Tuning};
+use crate::model::tuning::{Budget, Tuning, TuningKey};
 use crate::model::Scene;
 use std::path::PathBuf;
 use std::process::{Child, Command, Stdio};
@@ -140,11 +140,11 @@ pub struct Retune {
     running: Option<Running>,
 }
 
-/// A measurement under way, and the tuning it replaces (put back into the file if it fails).
+/// A measurement under way, and the key of the tuning it measures again.
 #[derive(Debug)]
 struct Running {
     child: Child,
-    previous: Tuning,
+    key: TuningKey,
 }
 
 impl Retune {
@@ -168,34 +168,31 @@ impl Retune {
         }
     }
 
-    /// Drops `previous`' entry from the tuning file (`tune` measures only what it lacks) and
-    /// starts `tmtechs tune --scene FILE --tuning FILE`.
+    /// Starts `tmtechs tune --again --scene FILE --tuning FILE`, which measures `previous`'
+    /// material again.
     pub fn start(&mut self, previous: &Tuning) -> Result<(), String> {
         let scene_file = self
             .scene_file
             .clone()
             .ok_or("the scene is not from a file")?;
-        let mut file = TuningFile::read(&self.tuning_file)?;
-        file.tunings.retain(|t| t.key != previous.key);
-        file.write(&self.tuning_file)?;
         let exe = std::env::current_exe().map_err(|e| format!("measure again: {e}"))?;
         let mut command = Command::new(exe);
-        command.arg("tune").arg("--scene").arg(&scene_file);
+        command
+            .args(["tune", "--again", "--scene"])
+            .arg(&scene_file);
         command.arg("--tuning").arg(&self.tuning_file);
         if let Some(device) = &self.device {
             command.args(["--device", device]);
         }
-        match command.stdout(Stdio::null()).spawn() {
-            Ok(child) => {
-                let previous = previous.clone();
-                self.running = Some(Running { child, previous });
-                Ok(())
-            }
-            Err(e) => {
-                self.put_back(previous.clone());
-                Err(format!("cannot run tmtechs tune: {e}"))
-            }
-        }
+        let child = command
+            .stdout(Stdio::null())
+            .spawn()
+            .map_err(|e| format!("cannot run tmtechs tune: {e}"))?;
+        self.running = Some(Running {
+            child,
+            key: previous.key.clone(),
+        });
+        Ok(())
     }
 
     /// Once the measurement has finished: on success, every `auto` material of `scene` tuned under
@@ -207,9 +204,8 @@ impl Retune {
             Ok(Some(status)) => status,
             Err(e) => return Some(Err(format!("measure again: {e}"))),
         };
-        let previous = self.running.take()?.previous;
+        let key = self.running.take()?.key;
         if !status.success() {
-            self.put_back(previous);
             return Some(Err(format!(
                 "tmtechs tune failed ({status}): see its output"
             )));
@@ -218,7 +214,7 @@ impl Retune {
             Ok(file) => file,
             Err(e) => return Some(Err(e)),
         };
-        let Some(tuning) = file.find(&previous.key) else {
+        let Some(tuning) = file.find(&key) else {
             return Some(Err(format!(
                 "{} holds no tuning under the material's key (edited since the file was read?)",
                 self.tuning_file.display()
@@ -227,27 +223,14 @@ impl Retune {
         replace_tuning(scene, &Arc::new(tuning.clone()));
         Some(Ok(()))
     }
-
-    /// Keeps `tuning` in the tuning file again; a failure goes to stderr (the panel shows the
-    /// measurement's).
-    fn put_back(&self, tuning: Tuning) {
-        let written = TuningFile::read(&self.tuning_file).and_then(|mut file| {
-            file.put(tuning);
-            file.write(&self.tuning_file)
-        });
-        if let Err(e) = written {
-            eprintln!("tmtechs: {e}");
-        }
-    }
 }
 
 impl Drop for Retune {
-    /// A measurement still running when the viewer closes is stopped, its tuning put back.
+    /// A measurement still running when the viewer closes is stopped.
     fn drop(&mut self) {
         if let Some(mut running) = self.running.take() {
             let _ = running.child.kill();
             let _ = running.child.wait();
-            self.put_back(running.previous);
         }
     }
 }
@@ -267,48 +250,22 @@ pub fn replace_tuning(scene: &mut Scene, tuning: &Arc<Tuning>) {
 mod tests {
     use super::*;
     use crate::formats::presets;
-    use crate::model::tuning::{BandMeasure, Candidate, Config, TuningKey};
+    use crate::model::tuning::{example, Config};
     use crate::permutation::Technique;
-
-    fn measure(mean_texels: f64, gpu_ms: f64) -> BandMeasure {
-        BandMeasure {
-            mean_texels,
-            over_1_texel: 0.25,
-            pixels: 100,
-            gpu_ms,
-        }
-    }
 
     /// Two bands of 45 degrees: parallax cheap and coarse, POM middling, maxmip exact and dear.
     fn tuning() -> Arc<Tuning> {
-        let c = |config, bands| Candidate { config, bands };
-        Arc::new(Tuning {
-            key: TuningKey {
-                height_hash: "0".into(),
-                height_scale: "0.05".into(),
-                tiling: "1".into(),
-                device: "d".into(),
-                driver: "v".into(),
-                tool: "t".into(),
-                grid: "g".into(),
-            },
-            band_deg: 45.0,
-            bands: 2,
-            candidates: vec![
-                c(
-                    Config::of(Technique::Parallax),
-                    vec![measure(0.3, 1.0), measure(3.0, 1.0)],
-                ),
-                c(
+        Arc::new(example(
+            0.25,
+            &[
+                (Config::of(Technique::Parallax), [(0.3, 1.0), (3.0, 1.0)]),
+                (
                     Config::layered(Technique::Pom, 8, 32, 2),
-                    vec![measure(0.08, 2.0), measure(0.4, 2.5)],
+                    [(0.08, 2.0), (0.4, 2.5)],
                 ),
-                c(
-                    Config::of(Technique::MaxMip),
-                    vec![measure(0.01, 3.0), measure(0.05, 4.0)],
-                ),
+                (Config::of(Technique::MaxMip), [(0.01, 3.0), (0.05, 4.0)]),
             ],
-        })
+        ))
     }
 
     /// The pom preset with its material on `auto`, tuned by `tuning()` under a budget of 0.5.

@@ -37,6 +37,8 @@ pub struct TuneConfig {
     pub warmup: u32,
     pub frames: usize,
     pub max_seconds: f64,
+    /// Measure every material again, even where the tuning file holds its key (`tune --again`).
+    pub again: bool,
 }
 
 impl TuneConfig {
@@ -57,6 +59,7 @@ impl TuneConfig {
             warmup: 2,
             frames: 9,
             max_seconds: 20.0,
+            again: false,
         }
     }
 
@@ -176,34 +179,30 @@ impl Fnv {
     }
 }
 
-/// Measures every candidate for `material` (its scene's `tiling`) and returns its tuning.
-pub fn tune_material(
+/// Measures every candidate on a material's tuning plane (`plane_of`, its height field loaded in
+/// `plane`) and returns its tuning under `key`; `label` names it on the progress bar.
+pub fn tune_plane(
     device: &Arc<Device>,
-    material: &Material,
-    tiling: f32,
+    plane_scene: &Scene,
+    plane: &MeasuredPlane,
+    key: TuningKey,
     config: &TuneConfig,
 ) -> Result<Tuning, BenchError> {
     let setup = BenchError::Setup;
-    let plane_scene = plane_of(material, tiling);
-    let max_size = device.physical.limits.max_image_dimension2_d;
-    let plane = MeasuredPlane::of_scene(&plane_scene, max_size)
-        .map_err(|e| setup(format!("material `{}`: {e}", material.name)))?;
+    let label = &plane_scene.materials[0].name;
     let configs = candidates::candidates();
     let scenes = configs
         .iter()
-        .map(|c| candidate_scene(&plane_scene, c))
+        .map(|c| candidate_scene(plane_scene, c))
         .collect::<Result<Vec<_>, _>>()
         .map_err(setup)?;
-    let errors = measure::band_errors(device, config, &plane, &scenes, &material.name)?;
+    let errors = measure::band_errors(device, config, plane, &scenes, label)?;
     // Timed as `auto` draws them: each alone in every band of auto's one pipeline, whose code
     // holds every kind (the same texture coordinates as its own pipeline's: tests/auto.rs).
-    let in_auto: Vec<Scene> = configs
-        .iter()
-        .map(|c| auto_scene(&plane_scene, c))
-        .collect();
+    let in_auto: Vec<Scene> = configs.iter().map(|c| auto_scene(plane_scene, c)).collect();
     let times = measure::band_times(device, config, &in_auto)?;
     Ok(Tuning {
-        key: key_of(device, &plane, tiling, config),
+        key,
         band_deg: config.band_deg(),
         bands: config.bands,
         candidates: measure::candidates_measured(&configs, errors, &times),

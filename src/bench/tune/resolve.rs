@@ -1,7 +1,7 @@
 //! Tunings for a scene's materials: each found in the tuning file under its key, or measured and
 //! kept there (`tune`); `auto` materials then take their bands under their own budget.
 
-use super::{key_of, plane_of, tiling_of, tune_material, TuneConfig};
+use super::{key_of, plane_of, tiling_of, tune_plane, TuneConfig};
 use crate::bench::run::BenchError;
 use crate::bench::scene_bench::has_height_map;
 use crate::bench::truth::ground_truth::MeasuredPlane;
@@ -44,7 +44,7 @@ impl Which {
 /// Finds or measures the tuning of every material `which` takes, keeps new ones in the file at
 /// `path`, and gives each `auto` material its bands. A tuning whose key differs in anything (the
 /// height map's texels, height scale, tiling, device, driver, tool version, grid) is not used:
-/// it is measured again.
+/// it is measured again; with `config.again` every one is.
 pub fn resolve(
     device: &Arc<Device>,
     scene: &mut Scene,
@@ -56,19 +56,26 @@ pub fn resolve(
     let mut file = TuningFile::read(path).map_err(setup)?;
     let max_size = device.physical.limits.max_image_dimension2_d;
     let mut tuned = Vec::new();
+    let mut measured_now = Vec::new();
     for index in 0..scene.materials.len() {
         let material = &scene.materials[index];
         if !which.takes(material) {
             continue;
         }
         let tiling = tiling_of(scene, index);
-        let plane = MeasuredPlane::of_scene(&plane_of(material, tiling), max_size)
+        let plane_scene = plane_of(material, tiling);
+        let plane = MeasuredPlane::of_scene(&plane_scene, max_size)
             .map_err(|e| setup(format!("material `{}`: {e}", material.name)))?;
         let key = key_of(device, &plane, tiling, config);
-        let (tuning, measured) = match file.find(&key) {
+        // With `again`, a key is measured once in this call, then found like any other.
+        let found = file
+            .find(&key)
+            .filter(|_| !config.again || measured_now.contains(&key));
+        let (tuning, measured) = match found {
             Some(t) => (Arc::new(t.clone()), false),
             None => {
-                let t = tune_material(device, material, tiling, config)?;
+                let t = tune_plane(device, &plane_scene, &plane, key.clone(), config)?;
+                measured_now.push(key);
                 file.put(t.clone());
                 file.write(path).map_err(setup)?;
                 (Arc::new(t), true)
