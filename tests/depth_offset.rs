@@ -64,7 +64,7 @@ fn depths(gpu: &Gpu, scene: &Scene) -> Vec<(f64, f64, f64)> {
             // The plane's position of the uv (docs/architecture.md, section 5), then the ray's
             // point above or below it: least squares over x and z (the ray is far from vertical at
             // 55 degrees).
-            let (px, pz) = (2.0 * u as f64 / k - 1.0, 1.0 - 2.0 * v as f64 / k);
+            let (px, pz) = (2.0 * u as f64 / k - 1.0, 2.0 * v as f64 / k - 1.0);
             let t = ((px - eye.x) * ray.x + (pz - eye.z) * ray.z) / (ray.x * ray.x + ray.z * ray.z);
             let polygon_t = -eye.y / ray.y;
             out.push((

@@ -9,6 +9,7 @@ use tmtechs::bench::run::view_camera;
 use tmtechs::bench::truth::ground_truth::MeasuredPlane;
 use tmtechs::formats::{overrides, presets};
 use tmtechs::model::material::{HeightKind, TextureFiles, TextureSource, MAX_MAXMIP_LEVELS};
+use tmtechs::model::shape::plane_tangent_space;
 use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
@@ -212,8 +213,8 @@ fn maxmip_shadows_agree_with_the_oracle() {
     headless.render(&scene).unwrap();
     let hdr = headless.read_hdr().unwrap();
     let measured = headless.read_measure().unwrap().unwrap();
-    // Tangent space of the plane: T = +X, B = -Z, N = +Y; l points to the light.
-    let l = [-travel.x as f64, travel.z as f64, -travel.y as f64];
+    // l points to the light.
+    let l = plane_tangent_space((-travel.as_dvec3()).to_array());
     let (du, dv) = (l[0] / l[2], l[1] / l[2]);
     let (mut compared, mut shadowed, mut disagree) = (0usize, 0usize, 0usize);
     for (i, (m, e)) in measured.iter().zip(&exact).enumerate() {

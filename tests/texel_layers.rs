@@ -10,6 +10,7 @@ use common::Gpu;
 use glam::DVec3;
 use tmtechs::formats::presets;
 use tmtechs::model::material::{HeightKind, TextureFiles, TextureSource};
+use tmtechs::model::shape::plane_tangent_space;
 use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
@@ -45,13 +46,13 @@ fn scene(size: u32, texels_per_layer: f32) -> Scene {
 }
 
 /// The texel rule's count for the ray of pixel (x, y), computed here in f64 from the camera: the
-/// tangent frame of the plane is T = +X, B = -Z, N = +Y (docs/architecture.md, section 5).
+/// tangent frame of the plane is T = +X, B = +Z, N = +Y (docs/architecture.md, section 5).
 fn expected_layers(scene: &Scene, x: u32, y: u32, size: u32, texels_per_layer: f64) -> f64 {
     let eye = scene.camera.eye.as_dvec3();
     let ray = scene.camera.pixel_ray(x, y, W, H);
     let hit = eye + ray * (-eye.y / ray.y);
     let v = (eye - hit).normalize();
-    let v_ts = DVec3::new(v.x, -v.z, v.y);
+    let v_ts = DVec3::from(plane_tangent_space(v.to_array()));
     let travel = (v_ts.x.abs() + v_ts.y.abs()) / v_ts.z * HEIGHT_SCALE * size as f64;
     (travel / texels_per_layer).ceil().clamp(1.0, 1024.0)
 }

@@ -4,15 +4,15 @@
 //! tiling factor; the tangent frame and `uv_length` then come from [`generate_tangents`], so built-in
 //! shapes and loaded models get their frames from the same code.
 //!
-//! Conventions (docs/architecture.md, section 5): right-handed, +Y up, Vulkan UVs (v = 0 on the top
-//! image row), triangles counter-clockwise seen from outside, `B = w * cross(N, T)` toward
-//! increasing v. The plane fixes the mapping: `u = k (x + 1) / 2`, `v = k (1 - z) / 2`, so
-//! `T = +X`, `B = -Z`, `w = +1`. Every shape here keeps that handedness (`dP/du x dP/dv` along the
-//! outward normal), so shaders see `w = +1` on all built-in shapes: each cube face and the
-//! cylinder's bottom cap are the plane rigidly rotated, and the curved surfaces are parametrised
-//! the same way round. Mirrored mappings (`w = -1`) only come from models. (With v pointing down
-//! the image, `w = +1` means an image reads mirrored seen from outside; that is the plane's
-//! convention, invisible with tiling materials.)
+//! Conventions (docs/architecture.md, section 5; docs/scene-format.md, "Texture coordinates"):
+//! right-handed, +Y up, Vulkan UVs (v = 0 on the top image row), triangles counter-clockwise seen
+//! from outside, `B = w * cross(N, T)` toward increasing v. Every shape shows an image the right
+//! way round seen from outside with +Y up: u runs to the viewer's right and v downward (on the
+//! plane and the top faces, seen from +Z, v runs toward the viewer). The plane fixes the mapping,
+//! [`plane_uv`]: `T = +X`, `B = +Z`, `w = -1`. Every shape here has that handedness (`dP/du x
+//! dP/dv` against the outward normal), so shaders see `w = -1` on all built-in shapes, as on an
+//! OBJ or glTF model that shows its image the right way round: each cube face is the plane rigidly
+//! rotated, and the curved surfaces are parametrised the same way round.
 //!
 //! On the curved shapes u covers a whole number of repeats chosen so that texels are roughly square
 //! (sphere: on the equator, cylinder: everywhere on the side, torus: along the middle of the tube),
@@ -121,7 +121,8 @@ fn surface(
 }
 
 /// The plane's mapping in the frame `(tangent, normal.cross(tangent), normal)` around `centre`:
-/// a 2 x 2 square of `n x n` quads with UVs 0..1 along the tangent and bitangent.
+/// a 2 x 2 square of `n x n` quads with u 0..1 along the tangent and v 1..0 along
+/// `normal.cross(tangent)`, so v runs down the image as the square is seen from outside.
 fn square(n: u32, centre: Vec3, tangent: Vec3, normal: Vec3) -> Mesh {
     let bitangent = normal.cross(tangent);
     // -1..1 from the integer lattice index as (2 i - n) / n, which is odd-symmetric in i, so that an
@@ -129,19 +130,19 @@ fn square(n: u32, centre: Vec3, tangent: Vec3, normal: Vec3) -> Mesh {
     let signed = |s: f32| (2.0 * (s * n as f32).round() - n as f32) / n as f32;
     surface(n, n, [false; 2], |s, t| {
         let position = centre + signed(s) * tangent + signed(t) * bitangent;
-        (position, normal, Vec2::new(s, t))
+        (position, normal, Vec2::new(s, 1.0 - t))
     })
 }
 
 /// A unit disk at height `y` facing `facing` (+1 up, -1 down), `segments` round and `rings` from the
 /// centre out, with the plane's UVs when facing up and the plane turned over about X when facing
-/// down. Both run round the Y axis the same way as the cylinder's side, so a cap's rim is bit-identical
+/// down (as the cube's bottom face: v = 0 along +Z). Both run round the Y axis the same way as the cylinder's side, so a cap's rim is bit-identical
 /// to the side's edge.
 fn disk(segments: u32, rings: u32, y: f32, facing: f32) -> Mesh {
     let mut mesh = surface(segments, rings, [true, false], |s, r| {
         let (sin, cos) = turn(s);
         let (x, z) = (r * cos, r * sin);
-        let uv = Vec2::new((x + 1.0) / 2.0, (1.0 - facing * z) / 2.0);
+        let uv = Vec2::new((x + 1.0) / 2.0, (1.0 + facing * z) / 2.0);
         (Vec3::new(x, y, z), Vec3::new(0.0, facing, 0.0), uv)
     });
     if facing < 0.0 {
@@ -154,15 +155,16 @@ fn disk(segments: u32, rings: u32, y: f32, facing: f32) -> Mesh {
 }
 
 fn cube(n: u32) -> Mesh {
-    // (outward normal, tangent); the bitangent normal x tangent is -Z on top (the plane itself) and -Y
-    // on the four sides, whose tangents run round the Y axis so that integer tilings wrap seamlessly.
+    // (outward normal, tangent): the top is the plane itself, the bottom the plane turned over about
+    // X; the four sides have v running down (-Y) and tangents that run round the Y axis, to the
+    // viewer's right on each, so that integer tilings wrap seamlessly.
     const FACES: [(Vec3, Vec3); 6] = [
         (Vec3::Y, Vec3::X),
         (Vec3::NEG_Y, Vec3::X),
-        (Vec3::X, Vec3::Z),
-        (Vec3::Z, Vec3::NEG_X),
-        (Vec3::NEG_X, Vec3::NEG_Z),
-        (Vec3::NEG_Z, Vec3::X),
+        (Vec3::X, Vec3::NEG_Z),
+        (Vec3::Z, Vec3::X),
+        (Vec3::NEG_X, Vec3::Z),
+        (Vec3::NEG_Z, Vec3::NEG_X),
     ];
     FACES
         .iter()
@@ -171,7 +173,9 @@ fn cube(n: u32) -> Mesh {
         })
 }
 
-/// `segments` round, half as many rings from the north pole (v = 0) to the south pole.
+/// `segments` round, half as many rings from the north pole (v = 0) to the south pole; u runs
+/// eastward (to the right seen from outside), two repeats round, so that a square image's texels
+/// are square on the equator.
 fn sphere(segments: u32) -> Mesh {
     surface(segments, (segments / 2).max(2), [true; 2], |s, t| {
         let (sin_phi, cos_phi) = turn(s);
@@ -183,7 +187,7 @@ fn sphere(segments: u32) -> Mesh {
             (PI * t).sin_cos()
         };
         let normal = Vec3::new(sin_theta * cos_phi, cos_theta, sin_theta * sin_phi);
-        (normal, normal, Vec2::new(2.0 * s, t))
+        (normal, normal, Vec2::new(2.0 * (1.0 - s), t))
     })
 }
 
@@ -196,7 +200,7 @@ fn cylinder(segments: u32) -> Mesh {
         (
             normal + Vec3::Y * (1.0 - 2.0 * t),
             normal,
-            Vec2::new(3.0 * s, t),
+            Vec2::new(3.0 * (1.0 - s), t),
         )
     });
     let rings = (segments / 4).max(1);
@@ -205,21 +209,24 @@ fn cylinder(segments: u32) -> Mesh {
     append(append(side, top), bottom)
 }
 
-/// `segments` (at least 6) round the Y axis, half as many round the tube; v starts on the outer
-/// equator and goes down the outside first.
+/// `segments` (at least 6) round the Y axis, half as many round the tube; u runs to the right seen
+/// from outside, and v once round the tube from the inner equator up over the top, so that the
+/// middle of the image lies on the outer equator and reads upright there.
 fn torus(segments: u32) -> Mesh {
     surface(segments, segments / 2, [false; 2], |s, t| {
         let (sin_phi, cos_phi) = turn(s);
-        let (sin_psi, cos_psi) = turn(t);
+        let (sin_psi, cos_psi) = turn(t + 0.5);
         let normal = Vec3::new(cos_psi * cos_phi, -sin_psi, cos_psi * sin_phi);
         let tube_centre = TORUS_MAJOR_RADIUS * Vec3::new(cos_phi, 0.0, sin_phi);
         let position = tube_centre + TORUS_MINOR_RADIUS * normal;
-        (position, normal, Vec2::new(3.0 * s, t))
+        (position, normal, Vec2::new(3.0 * (1.0 - s), t))
     })
 }
 
 /// 20 flat faces, each split into `n * n` coplanar triangles (so vertex displacement has something to
-/// move) that share the face's vertices and normal but nothing with other faces.
+/// move) that share the face's vertices and normal but nothing with other faces. Each face shows an
+/// equilateral triangle of the image, its apex at the top middle of the image on the face's highest
+/// corner, the right way round seen from outside.
 fn icosahedron(n: u32) -> Mesh {
     const G: f32 = 1.618_034; // golden ratio: the corners are the cyclic permutations of (0, +-1, +-G)
     const CORNERS: [[f32; 3]; 12] = [
@@ -259,11 +266,16 @@ fn icosahedron(n: u32) -> Mesh {
         [8, 6, 7],
         [9, 8, 1],
     ];
-    // Counter-clockwise in (u, v) as well, which is what makes w = +1 on a counter-clockwise face.
-    let uvs = [Vec2::ZERO, Vec2::X, Vec2::new(0.5, 3f32.sqrt() / 2.0)];
+    // Base left, base right, apex: counter-clockwise as the image is seen (v down), as the corners
+    // are from outside, which is what makes the image read the right way round (w = -1).
+    let uvs = [
+        Vec2::new(0.0, 3f32.sqrt() / 2.0),
+        Vec2::new(1.0, 3f32.sqrt() / 2.0),
+        Vec2::new(0.5, 0.0),
+    ];
     let mut mesh = Mesh::default();
     for face in FACES {
-        let [p0, p1, p2] = face.map(|i| Vec3::from(CORNERS[i]).normalize());
+        let [p0, p1, p2] = apex_last(face.map(|i| Vec3::from(CORNERS[i]).normalize()));
         let normal = (p1 - p0).cross(p2 - p0).normalize();
         let base = mesh.vertices.len() as u32;
         // Triangular lattice of barycentric weights ((n - i - j), i, j) / n, stored row by row (j),
@@ -295,6 +307,18 @@ fn icosahedron(n: u32) -> Mesh {
     mesh
 }
 
+/// A triangle's corners turned (keeping their order round it) so that the highest (+Y) comes last.
+fn apex_last(corners: [Vec3; 3]) -> [Vec3; 3] {
+    let top = (1..3).fold(0, |best, k| {
+        if corners[k].y > corners[best].y {
+            k
+        } else {
+            best
+        }
+    });
+    [corners[(top + 1) % 3], corners[(top + 2) % 3], corners[top]]
+}
+
 /// `sin_cos` of a fraction `s` of a full turn, with `s = 1` giving exactly the values of `s = 0`, so
 /// that the seam vertices of the closed shapes are bit-identical and the mesh stays watertight.
 fn turn(s: f32) -> (f32, f32) {
@@ -312,6 +336,7 @@ fn append(mut a: Mesh, b: Mesh) -> Mesh {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::model::shape::plane_uv;
 
     fn desc(shape: Shape, tiling: f32, subdivisions: u32) -> ShapeDesc {
         ShapeDesc {
@@ -362,8 +387,8 @@ mod tests {
                 n.dot(tangent(v)).abs() < 1e-4,
                 "{what}: not orthogonal {v:?}"
             );
-            // Built-in shapes are all parametrised with T x B = N (module doc).
-            assert_eq!(v.tangent[3], 1.0, "{what}: handedness {v:?}");
+            // Built-in shapes all show their image the right way round: T x B = -N (module doc).
+            assert_eq!(v.tangent[3], -1.0, "{what}: handedness {v:?}");
             assert!(v.uv_length > 0.0, "{what}: {v:?}");
         }
         for tri in mesh.indices.chunks_exact(3) {
@@ -428,11 +453,12 @@ mod tests {
             assert_eq!(corners, expected);
             for v in &mesh.vertices {
                 let [x, _, z] = v.position;
-                assert_eq!(v.uv, [k * (x + 1.0) / 2.0, k * (1.0 - z) / 2.0]);
+                let expected = plane_uv(x as f64, z as f64).map(|c| k * c as f32);
+                assert_eq!(v.uv, expected);
                 assert_eq!(v.normal, [0.0, 1.0, 0.0]);
                 assert!(Vec3::from_slice(&v.tangent[..3]).abs_diff_eq(Vec3::X, 1e-6));
-                assert_eq!(v.tangent[3], 1.0);
-                assert!(bitangent(v).abs_diff_eq(Vec3::NEG_Z, 1e-6));
+                assert_eq!(v.tangent[3], -1.0);
+                assert!(bitangent(v).abs_diff_eq(Vec3::Z, 1e-6));
                 assert!((v.uv_length - 2.0 / k).abs() < 1e-6, "{v:?}");
             }
         }
@@ -449,7 +475,7 @@ mod tests {
         for v in grid.vertices.iter().chain(&disk.vertices) {
             let [x, y, z] = v.position;
             assert!(y == 0.0 && x.abs() <= 1.0 && z.abs() <= 1.0, "{v:?}");
-            let expected = Vec2::new(k * (x + 1.0) / 2.0, k * (1.0 - z) / 2.0);
+            let expected = Vec2::from(plane_uv(x as f64, z as f64).map(|c| k * c as f32));
             assert!(Vec2::from(v.uv).abs_diff_eq(expected, 1e-5), "{v:?}");
             // 1e-4: rounding in the disk's small central triangles.
             assert!(tangent(v).abs_diff_eq(Vec3::X, 1e-4), "{v:?}");

@@ -9,6 +9,19 @@ pub const TORUS_MINOR_RADIUS: f32 = 0.25;
 /// from allocating gigabytes.
 pub const MAX_SUBDIVISIONS: u32 = 2048;
 
+/// The plane's texture coordinates at `(x, z)` for tiling 1 (docs/scene-format.md, "Texture
+/// coordinates"): u runs along +X and v along +Z, so from a camera on +Z looking toward -Z, the
+/// default, the image's first row lies along the far edge and it reads the right way round.
+/// Tangent space is then `T` = +X, `B` = `dP/dv` = +Z, `N` = +Y, handedness `w = -1`.
+pub fn plane_uv(x: f64, z: f64) -> [f64; 2] {
+    [(x + 1.0) / 2.0, (z + 1.0) / 2.0]
+}
+
+/// A world (object-space) vector of the plane in its tangent space `(T, B, N)` = (+X, +Z, +Y).
+pub fn plane_tangent_space(world: [f64; 3]) -> [f64; 3] {
+    [world[0], world[2], world[1]]
+}
+
 /// The built-in shapes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
 pub enum Shape {

@@ -4,7 +4,7 @@
 
 use crate::bench::truth::oracle::{self, HeightField};
 use crate::model::camera::Camera;
-use crate::model::shape::Shape;
+use crate::model::shape::{plane_tangent_space, plane_uv, Shape};
 use crate::model::Model;
 use glam::DVec3;
 
@@ -112,13 +112,12 @@ fn pixel(
         return None;
     }
     let uv0 = match start {
-        None => [k * (p.x + 1.0) * 0.5, k * (1.0 - p.z) * 0.5],
+        None => plane_uv(p.x, p.z).map(|c| k * c),
         Some(s) if s[0].is_finite() && s[1].is_finite() => [s[0] as f64, s[1] as f64],
         Some(_) => return None,
     };
-    // Tangent space of the plane: T = +X, B = -Z, N = +Y; V points to the eye.
-    let v = (-dir).normalize();
-    let view_ts = [v.x, -v.z, v.y];
+    // V points to the eye.
+    let view_ts = plane_tangent_space((-dir).normalize().to_array());
     oracle::intersect(surface.heights, surface.height_scale, uv0, view_ts, bounds).map(|h| h.uv)
 }
 
@@ -225,9 +224,9 @@ mod tests {
         // The centre pixel looks straight down at (0, 0, 0): uv (1, 1) with tiling 2, whatever the depth.
         let centre = uvs[16 * 33 + 16].unwrap();
         assert!((centre[0] - 1.0).abs() < 1e-9 && (centre[1] - 1.0).abs() < 1e-9);
-        // With -Z as up (looking down +Y's opposite), the top row sees -Z: v = k (1 - z) / 2 > 1.
+        // With -Z as up (looking down +Y's opposite), the top row sees -Z: v = k (z + 1) / 2 < 1.
         let top = uvs[16].unwrap();
-        assert!(top[1] > 1.0, "{top:?}");
+        assert!(top[1] < 1.0, "{top:?}");
         assert!(uvs[0].is_some());
         // From 3 units up, fov 60 sees 1.73 units each side: the corners look past the plane.
         camera.eye.y = 3.0;
@@ -251,10 +250,10 @@ mod tests {
             ..Camera::default()
         };
         let uvs = exact_uvs(&camera, &surface, 9, 9);
-        // The centre ray comes from +Z at 45 degrees and sinks 0.1 uv: it moves 0.1 toward -Z, +v.
+        // The centre ray comes from +Z at 45 degrees and sinks 0.1 uv: it moves 0.1 toward -Z, -v.
         let c = uvs[4 * 9 + 4].unwrap();
         assert!((c[0] - 0.5).abs() < 1e-9);
-        assert!((c[1] - 0.6).abs() < 1e-6, "{c:?}");
+        assert!((c[1] - 0.4).abs() < 1e-6, "{c:?}");
     }
 
     #[test]
