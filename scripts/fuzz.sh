@@ -31,10 +31,10 @@ seed() {
                  { printf '\377'; cat "$f"; } > "$dir/$(basename "$f").seed"
              done ;;
         texture) i=0
-             for f in tests/scenes/good/*.png tests/scenes/bad-images/images/* assets/ogre-rockwall/*.tga; do
-                 # The first byte picks the extension (0 png, 1 jpg, 2 tga, 3 bmp, 4 exr) and the map kind.
-                 case $f in *.tga) p=2 ;; *.jpg) p=1 ;; *) p=0 ;; esac
-                 { printf "\\$(printf '%03o' $(( p + 5 * (i % 6) )))"; cat "$f"; } > "$dir/seed$i"
+             for f in tests/scenes/good/*.png tests/scenes/good/*.webp tests/scenes/bad-images/images/* assets/ogre-rockwall/*.tga; do
+                 # The first byte picks the extension (0 png, 1 jpg, 2 tga, 3 bmp, 4 exr, 5 webp) and the map kind.
+                 case $f in *.tga) p=2 ;; *.jpg) p=1 ;; *.webp) p=5 ;; *) p=0 ;; esac
+                 { printf "\\$(printf '%03o' $(( p + 6 * (i % 6) )))"; cat "$f"; } > "$dir/seed$i"
                  i=$((i + 1))
              done ;;
         set_assignment) printf 'material.height_scale=0.08\ncamera.eye=0,1,2\n' > "$dir/seed0"

@@ -63,18 +63,19 @@ pub fn obj_mtl(data: &[u8]) {
     let _ = obj::load_obj(&obj_path);
 }
 
-/// Any bytes as an image file: the first byte picks the extension (PNG, JPEG, TGA, BMP, EXR) and
-/// how it is read (colour, normal, height, depth, grey data, or the height in a packed map's alpha).
+/// Any bytes as an image file: the first byte picks the extension (PNG, JPEG, TGA, BMP, EXR, WebP)
+/// and how it is read (colour, normal, height, depth, grey data, or the height in a packed map's alpha).
 pub fn texture(data: &[u8]) {
     let Some((&pick, bytes)) = data.split_first() else {
         return;
     };
-    let ext = ["png", "jpg", "tga", "bmp", "exr"][pick as usize % 5];
+    const EXTENSIONS: [&str; 6] = ["png", "jpg", "tga", "bmp", "exr", "webp"];
+    let ext = EXTENSIONS[pick as usize % EXTENSIONS.len()];
     let path = scratch().join(format!("t.{ext}"));
     if std::fs::write(&path, bytes).is_err() {
         return;
     }
-    match (pick / 5) % 6 {
+    match (pick as usize / EXTENSIONS.len()) % 6 {
         0 => drop(load_map(&path, MapKind::Colour, MAX_SIZE)),
         1 => drop(load_map(&path, MapKind::Normal, MAX_SIZE)),
         2 => drop(load_map(&path, MapKind::Height, MAX_SIZE)),

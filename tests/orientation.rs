@@ -1,6 +1,7 @@
 //! Images read the right way round on every shape: an orientation probe made here (an image whose
 //! four quadrants are red, green, blue and white, top left to bottom right) is drawn on every
-//! built-in shape, on each cube face, and on an OBJ and a glTF quad, each from a camera that looks
+//! built-in shape, on each cube face, and on an OBJ and a glTF quad (the latter also with a WebP
+//! image through `EXT_texture_webp`), each from a camera that looks
 //! straight at the middle of one repeat of the image with the image's top up. Around the middle of
 //! the screen the test must find red up and left, green up and right, blue down and left, white
 //! down and right: a picture flipped either way, or turned, puts another colour there.
@@ -263,8 +264,9 @@ fn write_obj(dir: &Path) -> PathBuf {
 }
 
 /// The same quad as a glTF file, its texture coordinates as glTF defines them: (0, 0) at the top
-/// left of the image, on the quad's top left corner.
-fn write_gltf(dir: &Path) -> PathBuf {
+/// left of the image, on the quad's top left corner. With `webp`, its texture is a WebP copy of the
+/// probe named by `EXT_texture_webp` alone (the extension required, no other source).
+fn write_gltf(dir: &Path, webp: bool) -> PathBuf {
     let floats: [[f32; 5]; 4] = [
         [-1.0, 1.0, 0.0, 0.0, 0.0],
         [-1.0, -1.0, 0.0, 0.0, 1.0],
@@ -278,7 +280,22 @@ fn write_gltf(dir: &Path) -> PathBuf {
         }
     }
     bin.extend([0u16, 1, 2, 0, 2, 3].iter().flat_map(|i| i.to_le_bytes()));
-    let gltf = json!({
+    let name = if webp {
+        "probe-quad-webp"
+    } else {
+        "probe-quad"
+    };
+    let mut image = probe().file_name().unwrap().to_str().unwrap().to_string();
+    let mut texture = json!({"source": 0});
+    if webp {
+        image = image.replace(".png", ".webp");
+        image::open(probe())
+            .unwrap()
+            .save(dir.join(&image))
+            .unwrap();
+        texture = json!({"extensions": {"EXT_texture_webp": {"source": 0}}});
+    }
+    let mut gltf = json!({
         "asset": {"version": "2.0"},
         "scene": 0,
         "scenes": [{"nodes": [0]}],
@@ -286,9 +303,9 @@ fn write_gltf(dir: &Path) -> PathBuf {
         "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
                                      "indices": 2, "material": 0}]}],
         "materials": [{"name": "probe", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
-        "textures": [{"source": 0}],
-        "images": [{"uri": probe().file_name().unwrap().to_str().unwrap()}],
-        "buffers": [{"uri": "probe-quad.bin", "byteLength": bin.len()}],
+        "textures": [texture],
+        "images": [{"uri": image}],
+        "buffers": [{"uri": format!("{name}.bin"), "byteLength": bin.len()}],
         "bufferViews": [
             {"buffer": 0, "byteOffset": 0, "byteLength": 48},
             {"buffer": 0, "byteOffset": 48, "byteLength": 32},
@@ -301,8 +318,12 @@ fn write_gltf(dir: &Path) -> PathBuf {
             {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}
         ]
     });
-    std::fs::write(dir.join("probe-quad.bin"), &bin).unwrap();
-    let path = dir.join("probe-quad.gltf");
+    if webp {
+        gltf["extensionsUsed"] = json!(["EXT_texture_webp"]);
+        gltf["extensionsRequired"] = json!(["EXT_texture_webp"]);
+    }
+    std::fs::write(dir.join(format!("{name}.bin")), &bin).unwrap();
+    let path = dir.join(format!("{name}.gltf"));
     std::fs::write(&path, serde_json::to_string(&gltf).unwrap()).unwrap();
     path
 }
@@ -312,14 +333,15 @@ fn the_probe_reads_the_right_way_round_on_obj_and_gltf_quads() {
     let gpu = Gpu::open();
     let dir = folder();
     let eye = Vec3::new(0.0, 0.0, 3.0);
-    for (attribute, path) in [("obj", write_obj(&dir)), ("gltf", write_gltf(&dir))] {
+    for (attribute, path) in [
+        ("obj", write_obj(&dir)),
+        ("gltf", write_gltf(&dir, false)),
+        ("gltf", write_gltf(&dir, true)),
+    ] {
         let model = format!(r#"<model {attribute}="{}"/>"#, path.display());
         let text = scene_text(&model, eye, Vec3::ZERO, Vec3::Y);
-        assert_eq!(
-            corners(&gpu, &text, attribute, 10),
-            QUADRANTS,
-            "{attribute}"
-        );
+        let name = path.display().to_string();
+        assert_eq!(corners(&gpu, &text, &name, 10), QUADRANTS, "{name}");
     }
     gpu.finish();
 }

@@ -29,8 +29,11 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The extensions a file may require: the ones this loader reads.
-pub const SUPPORTED_EXTENSIONS: [&str; 2] =
-    ["KHR_texture_transform", "KHR_materials_emissive_strength"];
+pub const SUPPORTED_EXTENSIONS: [&str; 3] = [
+    "KHR_texture_transform",
+    "KHR_materials_emissive_strength",
+    "EXT_texture_webp",
+];
 
 /// The largest buffer a file may name (bytes): a length field beyond it is an error, not an
 /// allocation.
@@ -396,11 +399,30 @@ impl ImageFiles {
                 }
             })
             .collect();
+        for texture in document.textures() {
+            let webp = texture.extension_value("EXT_texture_webp");
+            let webp = webp.and_then(|e| e.get("source")?.as_u64());
+            let in_range = |i: u64| i < document.images().len() as u64;
+            if texture.source().is_none() && !webp.is_some_and(in_range) {
+                warnings.push(format!(
+                    "textures[{}]: no image (no `source`, no EXT_texture_webp `source` in range); \
+                     the map is neutral",
+                    texture.index()
+                ));
+            }
+        }
         ImageFiles { paths }
     }
 
+    /// The texture's image file: its `EXT_texture_webp` source where it has one that could be
+    /// found (the extension's image is preferred where WebP is read), else its own source.
     fn of(&self, texture: &gltf::Texture) -> Option<PathBuf> {
-        self.paths.get(texture.source().index()).cloned().flatten()
+        let webp = texture
+            .extension_value("EXT_texture_webp")
+            .and_then(|e| e.get("source")?.as_u64());
+        let path = |index: usize| self.paths.get(index).cloned().flatten();
+        webp.and_then(|i| path(usize::try_from(i).ok()?))
+            .or_else(|| path(texture.source()?.index()))
     }
 }
 
@@ -416,6 +438,7 @@ fn cache_image(bytes: &[u8], mime_type: &str) -> Option<PathBuf> {
     let ext = match mime_type {
         "image/png" => "png",
         "image/jpeg" => "jpg",
+        "image/webp" => "webp",
         _ => return None,
     };
     let mut hasher = std::collections::hash_map::DefaultHasher::new();

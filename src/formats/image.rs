@@ -481,6 +481,30 @@ mod tests {
     }
 
     #[test]
+    fn webp_decodes_lossless_and_as_written_by_other_tools() {
+        let dir = temp_dir("webp");
+        let path = dir.0.join("c.webp");
+        let texels = vec![9, 8, 7, 255, 1, 2, 3, 255, 5, 6, 7, 255, 0, 0, 0, 255];
+        ImageBuffer::<Rgba<u8>, _>::from_raw(2, 2, texels.clone())
+            .unwrap()
+            .save(&path)
+            .unwrap();
+        let t = load(&path, MapKind::Colour);
+        assert_eq!((t.width, t.height, t.data.clone()), (2, 2, texels));
+        // A lossless file from another encoder (libwebp): 6 x 4, red 40 x, green 60 y, blue a
+        // checkerboard of 200 and 30.
+        let other =
+            Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/scenes/good/webp-colour.webp");
+        let t = load(&other, MapKind::Colour);
+        assert_eq!((t.width, t.height), (6, 4));
+        for (i, texel) in t.data.chunks_exact(4).enumerate() {
+            let (x, y) = (i as u8 % 6, i as u8 / 6);
+            let blue = if (x + y) % 2 == 1 { 200 } else { 30 };
+            assert_eq!(texel, [40 * x, 60 * y, blue, 255], "texel {x}, {y}");
+        }
+    }
+
+    #[test]
     fn content_decides_the_format_before_the_extension() {
         let dir = temp_dir("mislabelled");
         let path = dir.0.join("really-a-png.tga");
