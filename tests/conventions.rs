@@ -1,5 +1,6 @@
 //! The texture-convention check as a user meets it: `tmtechs check-textures` reads every set in
-//! `assets/` as its README declares it, and a scene that declares a set wrong warns once per
+//! `assets/` as its README declares it, maps named on the command line whatever their files are
+//! called, and a folder with files it cannot read (named, with why) beside a WebP map; and a scene that declares a set wrong warns once per
 //! material when drawn (validation on), while the same scene declared right says nothing.
 
 mod common;
@@ -49,8 +50,13 @@ fn check_textures_reads_every_asset_set_as_its_readme_declares() {
     let o = tmtechs(&args);
     assert!(o.status.success(), "{}", text(&o.stderr));
     let out = text(&o.stdout);
-    let lines: Vec<&str> = out.lines().collect();
+    let lines: Vec<&str> = out.lines().filter(|l| !l.starts_with("skipped ")).collect();
     assert_eq!(lines.len(), expected.len(), "{out}");
+    // Every other file of the folders is named with the reason it was not checked.
+    assert!(
+        out.contains("skipped assets/godot-bricks/texture_bricks_ao.jpg: its name says neither"),
+        "{out}"
+    );
     for (line, (folder, verdict)) in lines.iter().zip(expected) {
         assert!(
             line.starts_with(&format!("assets/{folder}/")) && line.ends_with(verdict),
@@ -87,6 +93,103 @@ fn check_textures_fails_a_wrong_declaration_and_names_it() {
         text(&o.stderr).contains("no normal map"),
         "{}",
         text(&o.stderr)
+    );
+}
+
+/// A folder of its own for a test, empty.
+fn folder(test: &str) -> std::path::PathBuf {
+    let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR")).join(format!("check-{test}"));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+const BRICKS_VERDICT: &str = r#"normal_y="gl" height_kind="depth""#;
+const ROCK_VERDICT: &str = r#"normal_y="gl" height_kind="normal-alpha""#;
+
+#[test]
+fn check_textures_checks_maps_named_on_the_command_line_whatever_they_are_called() {
+    let dir = folder("named");
+    let godot = std::path::Path::new("assets/godot-bricks");
+    let (normal, grey) = (dir.join("normal_map.jpg"), dir.join("surface.jpg"));
+    std::fs::copy(godot.join("texture_bricks_normal.jpg"), &normal).unwrap();
+    std::fs::copy(godot.join("texture_bricks_depth.jpg"), &grey).unwrap();
+    let rock = image::open("assets/ogre-rockwall/rockwall_NH.tga").unwrap();
+    let packed = dir.join("rock.png");
+    rock.save(&packed).unwrap();
+    let o = tmtechs(&[
+        "check-textures",
+        "--normal",
+        normal.to_str().unwrap(),
+        "--height",
+        grey.to_str().unwrap(),
+        "--packed",
+        packed.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 2, "{out}");
+    assert!(lines[0].starts_with(normal.to_str().unwrap()), "{out}");
+    assert!(lines[0].ends_with(BRICKS_VERDICT), "{out}");
+    assert!(lines[1].starts_with(packed.to_str().unwrap()), "{out}");
+    assert!(lines[1].ends_with(ROCK_VERDICT), "{out}");
+    // By name alone these are not a pair: the command says so, naming each file and why.
+    let o = tmtechs(&["check-textures", dir.to_str().unwrap()]);
+    assert!(!o.status.success());
+    let e = text(&o.stderr);
+    assert!(e.contains("no normal map with a grey map beside it"), "{e}");
+    assert!(e.contains("surface.jpg: its name says neither"), "{e}");
+    assert!(
+        e.contains("normal_map.jpg: a normal map with no grey map"),
+        "{e}"
+    );
+    // Named as texture libraries name them, a height map called elevation and a packed map
+    // called normheight are found in a folder.
+    std::fs::rename(&grey, dir.join("elevation_surface.jpg")).unwrap();
+    std::fs::rename(&packed, dir.join("rock_normheight.png")).unwrap();
+    let o = tmtechs(&["check-textures", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    let verdicts: Vec<&str> = out.lines().filter(|l| !l.starts_with("skipped")).collect();
+    assert_eq!(verdicts.len(), 2, "{out}");
+    assert!(verdicts[0].contains("elevation_surface.jpg") && verdicts[0].ends_with(BRICKS_VERDICT));
+    assert!(verdicts[1].contains("rock_normheight.png") && verdicts[1].ends_with(ROCK_VERDICT));
+}
+
+#[test]
+fn check_textures_reads_webp_and_names_the_files_it_skips() {
+    let dir = folder("skips");
+    let godot = std::path::Path::new("assets/godot-bricks");
+    let normal = image::open(godot.join("texture_bricks_normal.jpg")).unwrap();
+    normal.save(dir.join("bricks_normal.webp")).unwrap();
+    std::fs::copy(
+        godot.join("texture_bricks_depth.jpg"),
+        dir.join("bricks_depth.jpg"),
+    )
+    .unwrap();
+    // A DDS file (a header's magic and nothing more) and a text file.
+    std::fs::write(dir.join("bricks_height.dds"), b"DDS \x7c\0\0\0").unwrap();
+    std::fs::write(dir.join("notes.txt"), "from a texture library").unwrap();
+    let o = tmtechs(&["check-textures", dir.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", text(&o.stderr));
+    let out = text(&o.stdout);
+    let lines: Vec<&str> = out.lines().collect();
+    assert_eq!(lines.len(), 3, "{out}");
+    assert!(lines[0].contains("bricks_normal.webp with "), "{out}");
+    assert!(lines[0].ends_with(BRICKS_VERDICT), "{out}");
+    let dds = dir.join("bricks_height.dds");
+    let txt = dir.join("notes.txt");
+    assert!(
+        lines[1].starts_with(&format!(
+            "skipped {}: a block-compressed .dds file",
+            dds.display()
+        )),
+        "{out}"
+    );
+    assert!(
+        lines[2].starts_with(&format!("skipped {}: not an image file", txt.display())),
+        "{out}"
     );
 }
 

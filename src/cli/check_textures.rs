@@ -6,10 +6,19 @@ use std::path::PathBuf;
 
 #[derive(Args)]
 pub struct CheckTexturesArgs {
-    /// Image files or folders of a texture set (maps sorted by name: *normal*, *_nh*; *height*,
-    /// *depth*, *disp*, *bump*).
-    #[arg(required = true)]
+    /// Image files or folders of a texture set (maps sorted by name: *normal*, *_nh*,
+    /// *normheight*; *height*, *depth*, *disp*, *bump*, *elevation*).
+    #[arg(required_unless_present_any = ["normal", "packed"])]
     pub files: Vec<PathBuf>,
+    /// A normal map to check against --height, whatever its file is called.
+    #[arg(long, requires = "height")]
+    pub normal: Option<PathBuf>,
+    /// The grey map (height or depth) to check --normal against.
+    #[arg(long, requires = "normal")]
+    pub height: Option<PathBuf>,
+    /// A normal map with the height in its alpha channel, whatever its file is called.
+    #[arg(long)]
+    pub packed: Option<PathBuf>,
     /// The normal maps' declared green convention, to check (gl or dx).
     #[arg(long, value_parser = ["gl", "dx"])]
     pub normal_y: Option<String>,
@@ -18,12 +27,18 @@ pub struct CheckTexturesArgs {
     pub height_kind: Option<String>,
 }
 
-/// One line per normal/grey pair: the correlations and what they show; with a declaration, a
-/// `warning:` line for each pair that disagrees and a failure if any does.
+/// One line per normal/grey pair: the correlations and what they show; then a `skipped` line for
+/// each file looked at and not checked, with why; with a declaration, a `warning:` line for each
+/// pair that disagrees and a failure if any does.
 pub fn check_textures(args: &CheckTexturesArgs) -> Result<()> {
-    use crate::formats::check_textures::check_files;
+    use crate::formats::check_textures::{check_files, NamedMaps};
     use crate::model::material::{HeightKind, NormalY};
-    let checks = check_files(&args.files).map_err(|e| anyhow!(e))?;
+    let named = NamedMaps {
+        pair: args.normal.clone().zip(args.height.clone()),
+        packed: args.packed.clone(),
+    };
+    let report = check_files(&args.files, &named).map_err(|e| anyhow!(e))?;
+    let checks = &report.checks;
     let declared_y = args.normal_y.as_deref().map(|y| match y {
         "gl" => NormalY::Gl,
         _ => NormalY::Dx,
@@ -34,7 +49,7 @@ pub fn check_textures(args: &CheckTexturesArgs) -> Result<()> {
     });
     let declaring = declared_y.is_some() || declared_kind.is_some();
     let mut disagree = 0;
-    for c in &checks {
+    for c in checks {
         let grey = c
             .grey
             .as_ref()
@@ -65,6 +80,9 @@ pub fn check_textures(args: &CheckTexturesArgs) -> Result<()> {
                 disagree += 1;
             }
         }
+    }
+    for (file, why) in &report.skipped {
+        println!("skipped {}: {why}", file.display());
     }
     if disagree > 0 {
         bail!(
