@@ -10,6 +10,7 @@ pub mod gpu;
 pub mod heap;
 pub mod model;
 pub mod permutation;
+pub mod progress;
 pub mod provenance;
 pub mod render;
 pub mod shaders;

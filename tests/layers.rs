@@ -7,7 +7,14 @@ use std::path::{Path, PathBuf};
 /// The layers, bottom first: a folder (or top-level file) may import only from lower layers and
 /// from itself.
 const LAYERS: [&[&str]; 7] = [
-    &["vk", "permutation", "heap", "provenance", "test_dir"],
+    &[
+        "vk",
+        "permutation",
+        "heap",
+        "progress",
+        "provenance",
+        "test_dir",
+    ],
     &["model", "shaders", "gpu"],
     &["geometry", "surface"],
     &["formats"],

@@ -58,6 +58,9 @@ pub struct BenchConfig {
     /// interleaved rounds, so that each row also has its time without the maps' reads
     /// (`BenchResult::gpu_ms_without_maps`).
     pub without_maps: bool,
+    /// `--full-maps`: measure a plane run's file maps as they are, not at the level its views
+    /// resolve (`bench::view_level`).
+    pub full_maps: bool,
     pub out_dir: PathBuf,
     /// The tuning file `auto` reads (docs/tuning.md).
     pub tuning: PathBuf,
@@ -88,6 +91,7 @@ impl BenchConfig {
             views: Vec::new(),
             sets: Vec::new(),
             without_maps: false,
+            full_maps: false,
             out_dir,
             tuning: PathBuf::from("target/tmtechs-tune/tuning.json"),
             tuned: None,

@@ -14,6 +14,7 @@ pub mod timing;
 pub mod truth;
 pub mod tune;
 pub mod tuned_rows;
+pub mod view_level;
 
 use std::sync::Arc;
 

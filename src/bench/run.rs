@@ -15,6 +15,7 @@ use crate::bench::timing::rows::{baselines, fill_times, KeptFrames};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
 use crate::bench::tuned_rows;
+use crate::bench::view_level;
 use crate::formats::overrides;
 use crate::formats::texture_set::source_name;
 use crate::model::camera::Camera;
@@ -78,7 +79,9 @@ pub(super) fn bench_report(
             &SamplerDesc::material(config.scene.settings.anisotropy),
         ),
         map_reads: config.scene.settings.map_reads,
+        reduced_maps: Vec::new(),
         wall_seconds: start.elapsed().as_secs_f64(),
+        peak_resident_bytes: crate::heap::peak_resident_bytes(),
         rounds,
         results,
     }
@@ -131,8 +134,24 @@ pub fn textures_of(scene: &Scene) -> String {
 pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, BenchError> {
     let start = Instant::now();
     let setup = BenchError::Setup;
-    let base = &config.scene;
     let max_size = device.physical.limits.max_image_dimension2_d;
+    let cameras: Vec<Camera> = config
+        .views_deg
+        .iter()
+        .map(|v| view_camera(&config.scene.camera, *v))
+        .collect();
+    let (base, reduced_maps) = if config.full_maps {
+        (config.scene.clone(), Vec::new())
+    } else {
+        let size = [config.width, config.height];
+        let dir = config.out_dir.join("maps");
+        view_level::at_view_level(&config.scene, &cameras, size, &dir, max_size).map_err(setup)?
+    };
+    let config = &BenchConfig {
+        scene: base,
+        ..config.clone()
+    };
+    let base = &config.scene;
     let plane = MeasuredPlane::of_scene(base, max_size).map_err(setup)?;
     std::fs::create_dir_all(config.out_dir.join("images"))
         .map_err(|e| setup(format!("cannot create {}: {e}", config.out_dir.display())))?;
@@ -153,19 +172,19 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         .map(|s| scene_for(base, s))
         .collect::<Result<Vec<_>, _>>()
         .map_err(setup)?;
+    if config.full_maps {
+        if let Some(cost) = view_level::full_size_cost(base, scenes.len()) {
+            eprintln!("warning: {cost}");
+        }
+    }
 
     let mut results = measure_errors(device, config, &plane, &settings, &scenes)?;
-    let cameras: Vec<Camera> = config
-        .views_deg
-        .iter()
-        .map(|v| view_camera(&base.camera, *v))
-        .collect();
     let (rounds, _) = time_rows(device, config, &scenes, &cameras, &mut results, false)?;
     if let Some(tuned) = &config.tuned {
         tuned_rows::mark(&mut results, tuned);
     }
 
-    let report = bench_report(
+    let mut report = bench_report(
         device,
         config,
         (
@@ -177,6 +196,7 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         rounds,
         results,
     );
+    report.reduced_maps = reduced_maps;
     write_outputs(&report, config, &techniques)?;
     Ok(report)
 }
@@ -202,12 +222,7 @@ pub(super) fn write_outputs(
 }
 
 pub(super) fn progress_bar(len: usize) -> indicatif::ProgressBar {
-    let progress = indicatif::ProgressBar::new(len as u64);
-    progress.set_style(
-        indicatif::ProgressStyle::with_template("{bar:40} {pos}/{len} {msg} [{elapsed}]")
-            .expect("valid template"),
-    );
-    progress
+    crate::progress::bar(len, "")
 }
 
 /// The error phase: one measuring frame per setting and view, its pictures written, its errors

@@ -90,6 +90,8 @@ pub fn run_sets(
             Some(mut all) => {
                 all.texture = format!("{}, {}", all.texture, report.texture);
                 all.wall_seconds += report.wall_seconds;
+                all.peak_resident_bytes = report.peak_resident_bytes;
+                all.reduced_maps.extend(report.reduced_maps);
                 all.results.extend(report.results);
                 all
             }

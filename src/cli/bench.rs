@@ -72,6 +72,11 @@ pub struct BenchArgs {
     /// maps" (results.json gpu_ms_without_maps). Twice the timing work.
     #[arg(long)]
     pub without_maps: bool,
+    /// Measure a plane run's maps as they are. Without it, a map larger than the views resolve is
+    /// measured at the coarsest power-of-two level that keeps two texels across every pixel's
+    /// footprint (written to OUT/maps/, said in the report).
+    #[arg(long)]
+    pub full_maps: bool,
     /// Output folder.
     #[arg(long, default_value = "target/tmtechs-bench")]
     pub out: PathBuf,
@@ -107,6 +112,7 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
         );
     }
     config.without_maps = args.without_maps;
+    config.full_maps = args.full_maps;
     if !args.techniques.is_empty() {
         config.techniques = args
             .techniques

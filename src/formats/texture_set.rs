@@ -290,14 +290,29 @@ fn load_derived(
         return crate::surface::height_mips::averaged(map)
             .ok_or_else(|| "the height map is not 16-bit".into());
     }
-    let mip = MaxMip::of_texture(map).ok_or("the height map is not 16-bit")?;
+    // The build takes a second or more on a CPU from 4096 x 2048 texels, where it shows a bar over
+    // its three steps (corners, levels, texels).
+    let large = u64::from(map.width) * u64::from(map.height) >= 1 << 23;
+    let progress = large.then(|| {
+        let message = format!("max-height hierarchy of {}", map.label);
+        crate::progress::bar(3, message)
+    });
+    let step = || progress.iter().for_each(|p| p.inc(1));
+    let texels = map.heights_u16().ok_or("the height map is not 16-bit")?;
+    step();
+    let mip = MaxMip::build(map.width, map.height, &texels);
+    drop(texels);
+    step();
     if mip.padded[0].max(mip.padded[1]) > max_size {
         return Err(format!(
             "{}: its max-height hierarchy is padded to {}x{}, beyond this device's limit {max_size}",
             map.label, mip.padded[0], mip.padded[1]
         ));
     }
-    Ok(mip.to_texture(format!("{} max-height mips", map.label)))
+    let texture = mip.to_texture(format!("{} max-height mips", map.label));
+    step();
+    progress.iter().for_each(|p| p.finish_and_clear());
+    Ok(texture)
 }
 
 /// Takes map `role` out of a generated set (each role is taken at most once: keys are distinct).

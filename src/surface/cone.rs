@@ -39,6 +39,10 @@ pub const MAX_RATIO: f64 = 128.0;
 /// Bumped whenever the ratios a map gets change: part of the cache key.
 pub const ALGORITHM_VERSION: u32 = 1;
 
+/// The size from which a build shows a progress bar: 512 x 512 texels, where a CPU's build takes
+/// about a second.
+const PROGRESS_TEXELS: usize = 1 << 18;
+
 /// A cone map: `ratios[j * width + i]` is texel `(i, j)`'s ratio as `u16` (`ratio / MAX_RATIO`).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct ConeMap {
@@ -143,9 +147,11 @@ impl ConeMap {
             .collect();
         let tree = Tree::build(w, h, &depth);
         let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-        let rows_per_job = h.div_ceil(threads * 8).max(1);
+        let rows_per_job = h.div_ceil(threads * 32).max(1);
         let mut ratios = vec![0u16; w * h];
         let jobs: Vec<&mut [u16]> = ratios.chunks_mut(rows_per_job * w).collect();
+        let progress = (w * h >= PROGRESS_TEXELS)
+            .then(|| crate::progress::bar(jobs.len(), format!("cone map {w}x{h}")));
         let jobs = std::sync::Mutex::new(jobs.into_iter().enumerate().collect::<Vec<_>>());
         std::thread::scope(|scope| {
             for _ in 0..threads {
@@ -169,9 +175,11 @@ impl ConeMap {
                         hint = ratio;
                         *out = (ratio / MAX_RATIO * 65535.0).floor().clamp(0.0, 65535.0) as u16;
                     }
+                    progress.iter().for_each(|p| p.inc(1));
                 });
             }
         });
+        progress.iter().for_each(|p| p.finish_and_clear());
         ConeMap {
             width,
             height,

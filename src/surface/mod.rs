@@ -7,4 +7,5 @@ pub mod cone_cache;
 pub mod height_field;
 pub mod height_mips;
 pub mod maxmip;
+pub mod reduce;
 pub mod texgen;

@@ -168,7 +168,13 @@ pub struct BenchReport {
     /// The scene's `settings.map_reads`: false when the maps were not read and every time leaves
     /// their reads and filtering out (the `+uv` permutation), so that it is the search's.
     pub map_reads: bool,
+    /// The maps a plane run measured at the level its views resolve (`bench::view_level`); empty
+    /// where every map was measured as it is.
+    pub reduced_maps: Vec<crate::bench::view_level::ReducedMap>,
     pub wall_seconds: f64,
+    /// The most resident memory the process had held by the end of the run (`None` where the
+    /// system does not say).
+    pub peak_resident_bytes: Option<u64>,
     /// How the timing rounds ran and why they stopped.
     pub rounds: RoundsSummary,
     pub results: Vec<BenchResult>,
@@ -314,9 +320,40 @@ impl BenchReport {
             "maps not read (settings.map_reads false: the times leave their reads out)".to_string()
         };
         format!(
-            "Device {}, driver {}, Vulkan {}. {}x{} pixels, {maps}. {subject}.{sets} Wall time \
-             {:.1} s.",
-            self.device, self.driver, self.api, self.size[0], self.size[1], self.wall_seconds
+            "Device {}, driver {}, Vulkan {}. {}x{} pixels, {maps}. {subject}.{sets}{} Wall time \
+             {:.1} s{}.",
+            self.device,
+            self.driver,
+            self.api,
+            self.size[0],
+            self.size[1],
+            self.reduced_text(),
+            self.wall_seconds,
+            self.peak_resident_bytes.map_or(String::new(), |b| format!(
+                ", peak resident memory {:.0} MiB",
+                b as f64 / 1048576.0
+            ))
+        )
+    }
+
+    /// What the run reduced, in a sentence (empty if nothing).
+    fn reduced_text(&self) -> String {
+        if self.reduced_maps.is_empty() {
+            return String::new();
+        }
+        let maps: Vec<String> = self
+            .reduced_maps
+            .iter()
+            .map(|m| {
+                let ([w, h], [mw, mh]) = (m.size, m.measured);
+                format!("{} {} {w}x{h} at {mw}x{mh}", m.role, m.file)
+            })
+            .collect();
+        format!(
+            " Maps measured at the level the views resolve (at least {} texels across every \
+             pixel's footprint; `--full-maps` measures them whole): {}.",
+            crate::bench::view_level::MIN_TEXELS_PER_PIXEL,
+            maps.join(", ")
         )
     }
 
@@ -571,6 +608,8 @@ pub(crate) mod tests {
             height_scale: 0.1,
             anisotropy: 8.0,
             map_reads: true,
+            reduced_maps: Vec::new(),
+            peak_resident_bytes: None,
             wall_seconds: 1.0,
             rounds: RoundsSummary {
                 rounds: 3,
