@@ -378,32 +378,25 @@ fn the_fast_cone_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, cone steps, cone layers (the step's floor, 0 = none), binary steps, secant steps.
     let configurations = [
-        ("bricks", 70.0, 24, 0, 5, 0),
         ("bricks", 80.0, 12, 0, 6, 0),
         ("bricks", 85.0, 12, 0, 6, 0),
         ("terraces", 45.0, 12, 0, 5, 2),
         ("terraces", 70.0, 16, 0, 5, 0),
         ("terraces", 70.0, 20, 0, 5, 1),
         ("terraces", 80.0, 24, 0, 5, 2),
-        ("terraces", 85.0, 28, 0, 3, 0),
         // With the step floored (cone_layers).
-        ("bricks", 70.0, 64, 96, 5, 0),
         ("bricks", 80.0, 64, 96, 5, 0),
         ("bricks", 85.0, 64, 96, 5, 0),
+        ("bricks", 85.0, 24, 96, 4, 0),
         ("terraces", 0.0, 64, 128, 5, 1),
         ("terraces", 45.0, 64, 192, 5, 1),
-        ("terraces", 70.0, 64, 192, 5, 1),
-        ("terraces", 80.0, 64, 128, 5, 1),
-        ("terraces", 85.0, 64, 96, 5, 1),
+        ("terraces", 45.0, 64, 96, 5, 2),
         ("terraces", 45.0, 24, 128, 5, 1),
-        ("terraces", 85.0, 24, 128, 5, 1),
-        ("bricks", 80.0, 24, 96, 4, 0),
-        ("terraces", 45.0, 64, 96, 5, 1),
+        ("terraces", 70.0, 64, 192, 5, 1),
         ("terraces", 70.0, 64, 96, 5, 2),
-        ("terraces", 85.0, 64, 128, 5, 1),
-        ("bricks", 45.0, 64, 192, 5, 2),
-        ("bricks", 70.0, 24, 192, 4, 0),
-        ("bricks", 85.0, 24, 96, 4, 0),
+        ("terraces", 70.0, 24, 128, 5, 1),
+        ("terraces", 80.0, 64, 96, 5, 2),
+        ("terraces", 85.0, 64, 192, 5, 1),
     ];
     for (set, view, cone_steps, cone_layers, binary_steps, secant_steps) in configurations {
         // Two runs: `secant_steps` is POM's parameter too, and POM runs at its defaults.
@@ -442,9 +435,12 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     let gpu = Gpu::open();
     // Set, view, levels, iterations (cells for the cell walk).
     let configurations = [
+        ("bricks", 0.0, 1, 20),
         ("bricks", 0.0, 1, 24),
         ("bricks", 45.0, 1, 48),
+        ("bricks", 45.0, 16, 256),
         ("bricks", 70.0, 1, 64),
+        ("bricks", 80.0, 3, 24),
         ("terraces", 0.0, 1, 24),
         ("terraces", 45.0, 1, 48),
         ("terraces", 45.0, 4, 24),

@@ -115,8 +115,11 @@ fn more_layers_never_make_the_error_larger_at_any_view() {
 }
 
 /// The large-tiling view: the generated set at 2048 seen from here, 320x240 (the numbers of
-/// docs/techniques.md, "Precision at large tilings", come from this view).
-const LARGE_TILING_EYE: &str = "0,0.8,1.6";
+/// docs/techniques.md, "Precision at large tilings", come from this view). From -Z the nearest
+/// pixels, most of the picture, see the plane's small coordinates (v = k (z + 1) / 2 near 0): the
+/// precision held here is the tiling's, apart from the magnitude of the coordinates near the
+/// camera, which adds to the floor on its own (docs/techniques.md).
+const LARGE_TILING_EYE: &str = "0,0.8,-1.6";
 
 /// The large-tiling view and five eyes within 13 cm of it, fixed in advance rather than picked by
 /// their results. At tiling 1 the view holds about fifteen bricks and its mean error is a few wall
@@ -125,11 +128,11 @@ const LARGE_TILING_EYE: &str = "0,0.8,1.6";
 /// already, is compared with.
 const LARGE_TILING_EYES: [&str; 6] = [
     LARGE_TILING_EYE,
-    "0.05,0.8,1.6",
-    "0.1,0.8,1.55",
-    "-0.07,0.8,1.62",
-    "0.13,0.8,1.5",
-    "-0.11,0.8,1.57",
+    "0.05,0.8,-1.6",
+    "0.1,0.8,-1.55",
+    "-0.07,0.8,-1.62",
+    "0.13,0.8,-1.5",
+    "-0.11,0.8,-1.57",
 ];
 
 /// The large-tiling case from `LARGE_TILING_EYE`.

@@ -17,9 +17,11 @@ use tmtechs::model::Scene;
 use tmtechs::permutation::Technique;
 use tmtechs::render::headless::Headless;
 
+/// The standard tuning (9 views, 8 bands, 160x120) with short timing. Not smaller: at 96x72 a
+/// view's mean error on the bricks is a handful of wall pixels, and it swings several times over
+/// between views a few degrees apart, which no grid of views can bound.
 fn config() -> TuneConfig {
     let mut config = TuneConfig::standard();
-    (config.width, config.height) = (96, 72);
     config.max_seconds = 1.0;
     config.frames = 3;
     config

@@ -93,7 +93,7 @@ fn obj_text(kind: &str) -> String {
         }
     }
     // Texture coordinates per vertex; `mirrored-uv` flips u on the right half (its tangent frames
-    // turn left-handed there), `degenerate-uv` gives one corner quad a single uv.
+    // take the other handedness there), `degenerate-uv` gives one corner quad a single uv.
     for z in 0..3 {
         for x in 0..3 {
             let u = match kind {

@@ -163,10 +163,19 @@ pub fn key_of(
         tiling: format!("{tiling}"),
         device: physical.name.clone(),
         driver: format!("{} ({})", physical.driver_name, physical.driver_info),
-        tool: format!("tmtechs {}", env!("CARGO_PKG_VERSION")),
+        tool: format!(
+            "tmtechs {}, measurement {MEASUREMENT}",
+            env!("CARGO_PKG_VERSION")
+        ),
         grid: config.grid(),
     }
 }
+
+/// The revision of what the tuner measures, in every key's `tool`: raised when the measured
+/// surface or the candidates change without the version changing (revision 2: the plane's
+/// mapping that reads images the right way round), so that older tunings are measured again
+/// rather than reused.
+pub const MEASUREMENT: u32 = 2;
 
 /// FNV-1a, 64 bits: a content hash with no dependency, stable across runs and machines.
 struct Fnv(u64);
