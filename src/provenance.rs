@@ -1,7 +1,9 @@
 //! Where a result comes from: the source commit and the command line, recorded in every report.
 
 /// The commit of the source tree this binary was built from (`git rev-parse HEAD` there, when it
-/// runs), with `+dirty` when tracked files differ from it; `unknown` outside a git checkout.
+/// runs), with `+dirty` when tracked files other than the published tables (`docs/results/`,
+/// which `scripts/results.sh` rewrites as it goes) differ from it; `unknown` outside a git
+/// checkout.
 pub fn commit() -> String {
     let dir = env!("CARGO_MANIFEST_DIR");
     let git = |args: &[&str]| {
@@ -18,7 +20,14 @@ pub fn commit() -> String {
         return "unknown".into();
     };
     let head = String::from_utf8_lossy(&head.stdout).trim().to_string();
-    let dirty = git(&["status", "--porcelain", "--untracked-files=no"])
+    let dirty = git(&[
+        "status",
+        "--porcelain",
+        "--untracked-files=no",
+        "--",
+        ".",
+        ":(exclude)docs/results",
+    ])
         .is_some_and(|o| !o.stdout.is_empty());
     if dirty {
         format!("{head}+dirty")
