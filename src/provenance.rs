@@ -28,7 +28,7 @@ pub fn commit() -> String {
         ".",
         ":(exclude)docs/results",
     ])
-        .is_some_and(|o| !o.stdout.is_empty());
+    .is_some_and(|o| !o.stdout.is_empty());
     if dirty {
         format!("{head}+dirty")
     } else {
