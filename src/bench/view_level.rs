@@ -1,12 +1,13 @@
 //! The maps of a plane run at the level its views resolve. The GPU samples colour and normal maps
 //! at the mip level of each pixel's footprint, never finer, so a map far larger than the pixels it
 //! is drawn on costs every renderer of the run its decode, upload and precomputations for texels
-//! no pixel reads. Before anything else, a plane run reduces each map of its set to the coarsest
-//! power-of-two level that keeps at least [`MIN_TEXELS_PER_PIXEL`] texels across the smallest
-//! axis of every pixel's footprint in every view (`surface::reduce`: box means, colour in linear
-//! light), writes those maps into `OUT/maps/SET/` and measures them: the surface drawn, the
-//! oracle's field and the texel unit of the errors are those of the reduced height map, and the
-//! report says what was reduced. `bench --full-maps` measures the maps as they are.
+//! no pixel reads. Before anything else, a plane run reduces each map of its set that the views
+//! need at most an eighth of ([`MIN_FACTOR`]) to the coarsest power-of-two level that keeps at
+//! least [`MIN_TEXELS_PER_PIXEL`] texels across the smallest axis of every pixel's footprint in
+//! every view (`surface::reduce`: box means, colour in linear light), writes those maps into
+//! `OUT/maps/SET/` and measures them: the surface drawn, the oracle's field and the texel unit of
+//! the errors are those of the reduced height map, and the report says what was reduced.
+//! `bench --full-maps` measures the maps as they are.
 
 use crate::formats::texture_set::{keys, load_keys, TextureKey};
 use crate::model::camera::Camera;
