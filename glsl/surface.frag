@@ -53,9 +53,6 @@ layout(location = 1) out vec4 out_measure;
 layout(location = 2) out uint out_material;
 #endif
 
-// Masked materials keep the fragments whose colour-map alpha reaches this (the glTF default).
-const float ALPHA_CUTOFF = 0.5;
-
 // At a grazing view the parallax family's offset reaches tens of texture repeats from the
 // polygon's uv (V.z is clamped at MIN_VIEW_Z only), and llvmpipe reads a map at such coordinates
 // very slowly. Where the offset is more than a repeat the maps are read in the tile's frame
@@ -158,7 +155,7 @@ void main() {
 
 #ifdef ALPHA_TEST
     // At the final uv, so a parallax-shifted mask stays on the shifted colour.
-    if (SAMPLE_MAP(colour_map, uv).a < ALPHA_CUTOFF) {
+    if (SAMPLE_MAP(colour_map, uv).a < material.alpha_cutoff) {
         demote;
     }
 #endif

@@ -254,6 +254,82 @@ fn a_small_gltf_renders_validation_clean_with_the_expected_pixels() {
     gpu.finish();
 }
 
+/// Writes `cut.gltf` into `dir`: the unit quad with a MASK material at `cutoff` whose colour map's
+/// alpha grows from 0 at the left edge to 1 at the right.
+fn write_masked_quad(dir: &Path, cutoff: f32) -> PathBuf {
+    let ramp = image::RgbaImage::from_fn(64, 4, |x, _| image::Rgba([240, 240, 240, (x * 4) as u8]));
+    ramp.save(dir.join("ramp.png")).unwrap();
+    let (mut bin, mut views) = (Vec::new(), Vec::new());
+    let accessors = quad(&mut bin, &mut views, 2);
+    let gltf = json!({
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                     "indices": 2, "material": 0}]}],
+        "materials": [{"name": "cut", "alphaMode": "MASK", "alphaCutoff": cutoff,
+                       "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
+        "textures": [{"source": 0}],
+        "images": [{"uri": "ramp.png"}],
+        "buffers": [{"uri": "cut.bin", "byteLength": bin.len()}],
+        "bufferViews": views,
+        "accessors": accessors
+    });
+    std::fs::write(dir.join("cut.bin"), &bin).unwrap();
+    let path = dir.join("cut.gltf");
+    std::fs::write(&path, serde_json::to_string(&gltf).unwrap()).unwrap();
+    path
+}
+
+#[test]
+fn a_mask_cuts_at_its_alpha_cutoff() {
+    let gpu = Gpu::open();
+    let (w, h) = (160, 120);
+    // Seen from the front, the quad spans the middle half of the picture: a row across it is
+    // kept where the ramp's alpha reaches the cutoff, the right (1 - cutoff) of the quad.
+    let kept = |cutoff: f32| {
+        let dir = folder(&format!("cutoff-{cutoff}"));
+        let path = write_masked_quad(&dir, cutoff);
+        let view = dir.join("view.xml");
+        std::fs::write(
+            &view,
+            format!(
+                r#"<scene>
+  <settings background="0,0,0"/>
+  <camera eye="0,0,1.2" target="0,0,0"/>
+  <light ambient="1" diffuse="0" specular="0"/>
+  <model gltf="{}"/>
+</scene>"#,
+                path.display()
+            ),
+        )
+        .unwrap();
+        let scene = xml::load_scene(&view).unwrap_or_else(|e| panic!("{e}"));
+        assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+        assert_eq!(scene.materials[0].params.alpha_cutoff, cutoff);
+        let frame = render(&gpu, &scene, w, h);
+        let row: Vec<bool> = (0..w).map(|x| frame.luminance(x, h / 2) > 0.1).collect();
+        let first = row
+            .iter()
+            .position(|&c| c)
+            .expect("some of the quad is kept");
+        let last = row.iter().rposition(|&c| c).unwrap();
+        (first, last, row.iter().filter(|&&c| c).count())
+    };
+    let (first_low, last_low, low) = kept(0.25);
+    let (first_high, last_high, high) = kept(0.75);
+    // Both keep the quad's right edge; the lower cut keeps three times as much of it.
+    assert_eq!(last_low, last_high);
+    assert!(first_low < first_high, "{first_low} {first_high}");
+    let ratio = low as f64 / high as f64;
+    assert!(
+        (2.6..=3.4).contains(&ratio),
+        "{low} kept at 0.25, {high} at 0.75"
+    );
+    gpu.finish();
+}
+
 #[test]
 fn a_model_file_given_as_the_scene_is_framed_by_the_camera() {
     let dir = folder("direct");

@@ -491,11 +491,6 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
             (true, None)
         }
     };
-    if let Some(c) = cutoff.filter(|c| (c - 0.5).abs() > 1e-6) {
-        warnings.push(format!(
-            "material {name}: alphaCutoff {c} is drawn as 0.5 (the alpha test's fixed cut)"
-        ));
-    }
     let colour_map = colour.as_ref().and_then(|t| images.of(&t.texture()));
     ObjMaterial {
         name,
@@ -512,6 +507,7 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
         normal_scale: normal.as_ref().map_or(1.0, |n| n.scale()),
         double_sided: m.double_sided(),
         alpha_test,
+        alpha_cutoff: cutoff.unwrap_or(0.5),
         diffuse: [r, g, b],
         specular: [0.0; 3],
         shininess,

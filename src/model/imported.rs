@@ -34,8 +34,11 @@ pub struct ObjMaterial {
     pub ao_strength: f32,
     /// The normal map's x/y scale (glTF's `normalTexture.scale`); default 1.
     pub normal_scale: f32,
-    /// Discard where the colour alpha is below 0.5 (MTL: a `map_d` mask; glTF: MASK or BLEND).
+    /// Discard where the colour alpha is below `alpha_cutoff` (MTL: a `map_d` mask; glTF: MASK
+    /// or BLEND).
     pub alpha_test: bool,
+    /// The alpha test's cut: 0.5 for MTL masks, glTF's `alphaCutoff` (0.5 unless given).
+    pub alpha_cutoff: f32,
     /// Draw back faces too (MTL: with a `map_d` mask; glTF: `doubleSided`).
     pub double_sided: bool,
     /// `Kd`, linear RGB; default 1 (the colour map shows unchanged).
@@ -63,6 +66,7 @@ impl Default for ObjMaterial {
             ao_strength: 1.0,
             normal_scale: 1.0,
             alpha_test: false,
+            alpha_cutoff: 0.5,
             double_sided: false,
             diffuse: [1.0; 3],
             specular: [0.0; 3],
@@ -108,6 +112,11 @@ impl ObjMaterial {
             MaterialParams::default().shininess
         };
         material.params.alpha_test = self.alpha_test;
+        material.params.alpha_cutoff = if self.alpha_cutoff.is_finite() {
+            self.alpha_cutoff.clamp(0.0, 1.0)
+        } else {
+            0.5
+        };
         material.params.double_sided = self.double_sided;
         material.params.ao_strength = self.ao_strength.clamp(0.0, 1.0);
         material.params.normal_scale = if self.normal_scale.is_finite() {

@@ -355,9 +355,15 @@ material_params! {
         SWITCH, Flag, TOGGLE, "specular map", always, false;
     use_ao_map: bool = true,
         SWITCH, Flag, TOGGLE, "AO map", always, false;
-    /// Discard fragments whose colour-map alpha is below 0.5 (foliage, chains): a permutation.
+    /// Discard fragments whose colour-map alpha is below `alpha_cutoff` (foliage, chains): a
+    /// permutation.
     alpha_test: bool = false,
         SWITCH, Plan, TOGGLE, "alpha test", |t| t.supports_alpha_test(), false;
+    /// The alpha test's cut (glTF's `alphaCutoff`): a fragment is kept where the colour map's
+    /// alpha reaches it.
+    alpha_cutoff: f32 = 0.5,
+        number(0.0, 1.0), Uniform, slider(0.0, 1.0), "alpha cutoff",
+        |t| t.supports_alpha_test(), false;
     /// Draw back faces too, lit from their own side (thin foliage): a pipeline state.
     double_sided: bool = false,
         SWITCH, Plan, TOGGLE, "double-sided", always, false;
