@@ -221,10 +221,6 @@ pub(super) fn write_outputs(
     write_chart(&out.join("error_vs_time"), &report.results, &names).map_err(setup)
 }
 
-pub(super) fn progress_bar(len: usize) -> indicatif::ProgressBar {
-    crate::progress::bar(len, "")
-}
-
 /// The error phase: one measuring frame per setting and view, its pictures written, its errors
 /// against the oracle and the reference. Returns the rows, setting-major, without times yet.
 fn measure_errors(
@@ -235,7 +231,7 @@ fn measure_errors(
     scenes: &[Scene],
 ) -> Result<Vec<BenchResult>, BenchError> {
     let (w, h) = (config.width, config.height);
-    let progress = progress_bar(settings.len() * config.views_deg.len());
+    let progress = crate::progress::bar(settings.len() * config.views_deg.len(), "");
     // The exact uv of every pixel, per view, shared by all techniques.
     let exact: Vec<_> = config
         .views_deg

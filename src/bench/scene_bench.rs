@@ -12,8 +12,7 @@ use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
 use crate::bench::metrics::image_rmse;
 use crate::bench::report::{BenchReport, BenchResult, ErrorKind, MaterialResult};
 use crate::bench::run::{
-    bench_report, progress_bar, settings_for, time_rows, write_outputs, BenchConfig, BenchError,
-    Setting,
+    bench_report, settings_for, time_rows, write_outputs, BenchConfig, BenchError, Setting,
 };
 use crate::bench::timing::rounds::Quantity;
 use crate::bench::timing::stats::TimeStats;
@@ -235,7 +234,7 @@ fn measure(
     let setup = BenchError::Setup;
     let (w, h) = (config.width, config.height);
     let out = &config.out_dir;
-    let progress = progress_bar(settings.len() * views.len());
+    let progress = crate::progress::bar(settings.len() * views.len(), "");
     let mut references: Vec<Reference> = Vec::new();
     let mut results = Vec::new();
     for (setting, scene) in settings.iter().zip(scenes) {

@@ -200,6 +200,9 @@ pub fn reduce_maps(
     Ok(record)
 }
 
+/// A reduced map's file and size, or why it could not be made.
+type Written = Result<(PathBuf, [u32; 2]), String>;
+
 /// One set's maps reduced where their size allows, in parallel, a progress bar over them.
 fn reduce_files(
     files: &TextureFiles,
@@ -227,7 +230,7 @@ fn reduce_files(
     std::fs::create_dir_all(&dir).map_err(|e| format!("cannot create {}: {e}", dir.display()))?;
     let message = format!("maps of {set} reduced to the level the views resolve");
     let progress = crate::progress::bar(jobs.len(), message);
-    let written: Vec<Result<(PathBuf, [u32; 2]), String>> = std::thread::scope(|scope| {
+    let written: Vec<Option<Written>> = std::thread::scope(|scope| {
         let handles: Vec<_> = jobs
             .iter()
             .map(|(role, key, _, _, factor)| {
@@ -239,19 +242,14 @@ fn reduce_files(
                 })
             })
             .collect();
-        handles
-            .into_iter()
-            .map(|h| {
-                h.join()
-                    .unwrap_or_else(|_| Err("a map's reduction failed".into()))
-            })
-            .collect()
+        handles.into_iter().map(|h| h.join().ok()).collect()
     });
     progress.finish_and_clear();
     let mut to = files.clone();
     let mut record = Vec::new();
     for ((role, _, file, size, _), result) in jobs.iter().zip(written) {
-        let (path, measured) = result?;
+        let panicked = || Err(format!("{}: its reduction panicked", file.display()));
+        let (path, measured) = result.unwrap_or_else(panicked)?;
         point_at(&mut to, *role, path);
         record.push(ReducedMap {
             role: role.name().to_string(),

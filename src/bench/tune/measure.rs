@@ -7,7 +7,7 @@
 
 use super::TuneConfig;
 use crate::bench::metrics::uv_errors;
-use crate::bench::run::{progress_bar, view_camera, BenchError};
+use crate::bench::run::{view_camera, BenchError};
 use crate::bench::timing::rounds::{run_rounds, RoundPlan};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
@@ -72,7 +72,7 @@ pub fn band_errors(
         .collect();
     let exact: Vec<_> = cameras.iter().map(|c| plane.exact(c, w, h)).collect();
     let bands: Vec<_> = cameras.iter().map(|c| pixel_bands(c, config)).collect();
-    let progress = progress_bar(scenes.len() * cameras.len());
+    let progress = crate::progress::bar(scenes.len() * cameras.len(), "");
     progress.set_message(format!("{label}: error of every candidate"));
     let mut all = Vec::new();
     for scene in scenes {
