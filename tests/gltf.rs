@@ -1,7 +1,8 @@
 //! glTF 2.0 models end to end: a small file written here (two nodes, one with a child transform,
 //! one textured material and one MASK material, every index width) loads with the expected
 //! geometry, materials and tangent frames, and renders validation-clean with the expected pixels;
-//! a model file given directly as a scene is framed by the camera; and Sponza from its glTF copy
+//! a model file given directly as a scene is framed by the camera; images embedded in a `.glb` or a
+//! `data:` URI are decoded from memory, with nothing written to disk; and Sponza from its glTF copy
 //! draws what Sponza from its OBJ copy draws (skipped where Sponza is absent).
 
 mod common;
@@ -254,6 +255,31 @@ fn a_small_gltf_renders_validation_clean_with_the_expected_pixels() {
     gpu.finish();
 }
 
+/// A glTF file of one node drawing the quad (`quad`'s accessors) with `material`, whose colour
+/// texture is `image`.
+fn one_quad(
+    material: serde_json::Value,
+    image: serde_json::Value,
+    buffer: serde_json::Value,
+    views: Vec<serde_json::Value>,
+    accessors: [serde_json::Value; 3],
+) -> serde_json::Value {
+    json!({
+        "asset": {"version": "2.0"},
+        "scene": 0,
+        "scenes": [{"nodes": [0]}],
+        "nodes": [{"mesh": 0}],
+        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                     "indices": 2, "material": 0}]}],
+        "materials": [material],
+        "textures": [{"source": 0}],
+        "images": [image],
+        "buffers": [buffer],
+        "bufferViews": views,
+        "accessors": accessors
+    })
+}
+
 /// Writes `cut.gltf` into `dir`: the unit quad with a MASK material at `cutoff` whose colour map's
 /// alpha grows from 0 at the left edge to 1 at the right.
 fn write_masked_quad(dir: &Path, cutoff: f32) -> PathBuf {
@@ -261,25 +287,37 @@ fn write_masked_quad(dir: &Path, cutoff: f32) -> PathBuf {
     ramp.save(dir.join("ramp.png")).unwrap();
     let (mut bin, mut views) = (Vec::new(), Vec::new());
     let accessors = quad(&mut bin, &mut views, 2);
-    let gltf = json!({
-        "asset": {"version": "2.0"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
-                                     "indices": 2, "material": 0}]}],
-        "materials": [{"name": "cut", "alphaMode": "MASK", "alphaCutoff": cutoff,
-                       "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
-        "textures": [{"source": 0}],
-        "images": [{"uri": "ramp.png"}],
-        "buffers": [{"uri": "cut.bin", "byteLength": bin.len()}],
-        "bufferViews": views,
-        "accessors": accessors
-    });
+    let material = json!({"name": "cut", "alphaMode": "MASK", "alphaCutoff": cutoff,
+                          "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}});
+    let buffer = json!({"uri": "cut.bin", "byteLength": bin.len()});
+    let gltf = one_quad(
+        material,
+        json!({"uri": "ramp.png"}),
+        buffer,
+        views,
+        accessors,
+    );
     std::fs::write(dir.join("cut.bin"), &bin).unwrap();
     let path = dir.join("cut.gltf");
     std::fs::write(&path, serde_json::to_string(&gltf).unwrap()).unwrap();
     path
+}
+
+/// Writes `view.xml` into `dir`: `model` seen from the front at 1.2, lit by ambient light only
+/// on black, so each pixel shows the colour map as it is.
+fn write_front_view(dir: &Path, model: &Path) -> PathBuf {
+    let view = dir.join("view.xml");
+    let text = format!(
+        r#"<scene>
+  <settings background="0,0,0"/>
+  <camera eye="0,0,1.2" target="0,0,0"/>
+  <light ambient="1" diffuse="0" specular="0"/>
+  <model gltf="{}"/>
+</scene>"#,
+        model.display()
+    );
+    std::fs::write(&view, text).unwrap();
+    view
 }
 
 #[test]
@@ -291,20 +329,7 @@ fn a_mask_cuts_at_its_alpha_cutoff() {
     let kept = |cutoff: f32| {
         let dir = folder(&format!("cutoff-{cutoff}"));
         let path = write_masked_quad(&dir, cutoff);
-        let view = dir.join("view.xml");
-        std::fs::write(
-            &view,
-            format!(
-                r#"<scene>
-  <settings background="0,0,0"/>
-  <camera eye="0,0,1.2" target="0,0,0"/>
-  <light ambient="1" diffuse="0" specular="0"/>
-  <model gltf="{}"/>
-</scene>"#,
-                path.display()
-            ),
-        )
-        .unwrap();
+        let view = write_front_view(&dir, &path);
         let scene = xml::load_scene(&view).unwrap_or_else(|e| panic!("{e}"));
         assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
         assert_eq!(scene.materials[0].params.alpha_cutoff, cutoff);
@@ -392,4 +417,162 @@ fn sponza_from_gltf_draws_what_sponza_from_obj_draws() {
     b.save("sponza-gltf");
     drop((a, b));
     gpu.finish();
+}
+
+/// The texel colour of the embedded-image tests: a blue no neutral map gives.
+const EMBEDDED_BLUE: [u8; 3] = [20, 60, 230];
+
+/// The unit quad with a material whose colour map is a blue PNG, the image given by `image` (a
+/// JSON image object) and the PNG's bytes appended to `bin` where `image` is `None`; returns the
+/// glTF JSON and the binary chunk.
+fn embedded_image_quad(image: Option<serde_json::Value>) -> (serde_json::Value, Vec<u8>) {
+    let (mut bin, mut views) = (Vec::new(), Vec::new());
+    let accessors = quad(&mut bin, &mut views, 2);
+    let image = image.unwrap_or_else(|| {
+        while !bin.len().is_multiple_of(4) {
+            bin.push(0);
+        }
+        let png = blue_png();
+        views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": png.len()}));
+        bin.extend(png);
+        json!({"bufferView": views.len() - 1, "mimeType": "image/png"})
+    });
+    while !bin.len().is_multiple_of(4) {
+        bin.push(0);
+    }
+    let material =
+        json!({"name": "blue", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}});
+    let buffer = json!({"byteLength": bin.len()});
+    (one_quad(material, image, buffer, views, accessors), bin)
+}
+
+fn blue_png() -> Vec<u8> {
+    let [r, g, b] = EMBEDDED_BLUE;
+    let image = image::RgbaImage::from_pixel(4, 4, image::Rgba([r, g, b, 255]));
+    let mut png = Vec::new();
+    image
+        .write_to(&mut std::io::Cursor::new(&mut png), image::ImageFormat::Png)
+        .unwrap();
+    png
+}
+
+/// A binary glTF file: the 12-byte header, the JSON chunk (padded with spaces), the BIN chunk.
+fn glb(gltf: &serde_json::Value, bin: &[u8]) -> Vec<u8> {
+    let mut text = serde_json::to_vec(gltf).unwrap();
+    while !text.len().is_multiple_of(4) {
+        text.push(b' ');
+    }
+    let length = 12 + 8 + text.len() + 8 + bin.len();
+    let mut out = Vec::with_capacity(length);
+    out.extend(b"glTF");
+    out.extend(2u32.to_le_bytes());
+    out.extend((length as u32).to_le_bytes());
+    out.extend((text.len() as u32).to_le_bytes());
+    out.extend(b"JSON");
+    out.extend(text);
+    out.extend((bin.len() as u32).to_le_bytes());
+    out.extend(b"BIN\0");
+    out.extend(bin);
+    out
+}
+
+/// Every file under `dir`, as paths relative to it.
+fn files_under(dir: &Path) -> Vec<PathBuf> {
+    let mut found = Vec::new();
+    let mut folders = vec![dir.to_path_buf()];
+    while let Some(folder) = folders.pop() {
+        for entry in std::fs::read_dir(&folder).unwrap() {
+            let path = entry.unwrap().path();
+            if path.is_dir() {
+                folders.push(path);
+            } else {
+                found.push(path.strip_prefix(dir).unwrap().to_path_buf());
+            }
+        }
+    }
+    found
+}
+
+#[test]
+fn a_glb_image_is_decoded_from_memory_and_nothing_is_written_beside_the_output() {
+    let dir = folder("glb-image");
+    let (gltf, bin) = embedded_image_quad(None);
+    let model = dir.join("quad.glb");
+    std::fs::write(&model, glb(&gltf, &bin)).unwrap();
+    let view = write_front_view(&dir, &model);
+    // The places a run could write to besides its output: the temporary folder and the user's
+    // home and cache, all pointed into folders of this test's own, empty at the start.
+    let (tmp, home, out) = (dir.join("tmp"), dir.join("home"), dir.join("out"));
+    let cache = dir.join("cache");
+    for folder in [&tmp, &home, &out, &cache] {
+        std::fs::create_dir_all(folder).unwrap();
+    }
+    let picture = out.join("quad.png");
+    let o = std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+        .args(["render", "--validate", "--scene", view.to_str().unwrap()])
+        .args(["--size", "48x36", "--out", picture.to_str().unwrap()])
+        .env("TMPDIR", &tmp)
+        .env("HOME", &home)
+        .env("XDG_CACHE_HOME", &cache)
+        .env_remove("TMTECHS_CONE_CACHE")
+        .current_dir(&out)
+        .output()
+        .expect("the tmtechs binary runs");
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let image = image::open(&picture).unwrap().into_rgb8();
+    let centre = image.get_pixel(24, 18).0;
+    let [r, g, b] = centre.map(i32::from);
+    assert!(
+        b > 150 && b > r + 100 && b > g + 80,
+        "the embedded blue: {centre:?}"
+    );
+    assert!(files_under(&tmp).is_empty(), "{:?}", files_under(&tmp));
+    assert!(files_under(&home).is_empty(), "{:?}", files_under(&home));
+    // The Vulkan driver's and the validation layer's shader caches are theirs; nothing else.
+    let ours: Vec<PathBuf> = files_under(&cache)
+        .into_iter()
+        .filter(|f| {
+            let f = f.to_string_lossy();
+            !(f.starts_with("mesa_shader_cache") || f.starts_with("shader_validation_cache"))
+        })
+        .collect();
+    assert!(ours.is_empty(), "{ours:?}");
+    assert_eq!(files_under(&out), [PathBuf::from("quad.png")]);
+}
+
+#[test]
+fn a_data_uri_image_loads_under_the_model_s_name_and_a_bad_one_is_a_warning() {
+    use tmtechs::formats::image::{load_map, MapKind};
+    let dir = folder("data-uri");
+    let png = blue_png();
+    let uri = format!("data:image/png;base64,{}", base64::encode(&png));
+    for (image, good) in [
+        (json!({"uri": uri}), true),
+        (json!({"uri": "data:image/png;base64,@@"}), false),
+    ] {
+        let (mut gltf, bin) = embedded_image_quad(Some(image));
+        gltf["buffers"][0]["uri"] = json!("quad.bin");
+        std::fs::write(dir.join("quad.bin"), &bin).unwrap();
+        let path = dir.join("quad.gltf");
+        std::fs::write(&path, serde_json::to_string(&gltf).unwrap()).unwrap();
+        let scene = load_gltf(&path).unwrap_or_else(|e| panic!("{e}"));
+        let map = scene.materials[0].colour_map.clone();
+        if good {
+            let map = map.expect("a colour map");
+            assert_eq!(map, dir.join("quad.gltf#images[0].png"));
+            let data = load_map(&map, MapKind::Colour, 4096).unwrap_or_else(|e| panic!("{e}"));
+            assert_eq!(&data.data[..3], &EMBEDDED_BLUE);
+            assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+        } else {
+            assert!(map.is_none());
+            assert!(
+                scene
+                    .warnings
+                    .iter()
+                    .any(|w| w.contains(": images[0]: the data: URI")),
+                "{:?}",
+                scene.warnings
+            );
+        }
+    }
 }

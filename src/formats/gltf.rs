@@ -21,6 +21,7 @@
 //! section 5), so a file's tangent `w` is negated. MikkTSpace run on our UVs gives our convention
 //! directly.
 
+use super::embedded_images;
 use crate::model::imported::{LoadStats, ObjMaterial, ObjMesh, ObjScene};
 use crate::model::uv_transform::UvTransform;
 use glam::Mat4;
@@ -80,7 +81,7 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
         gltf::import_buffers(&document, Some(base), gltf.blob).map_err(|e| describe(&e))?;
     let data: Vec<&[u8]> = buffers.iter().map(|b| &b.0[..]).collect();
     let mut warnings = Vec::new();
-    let images = ImageFiles::new(&document, base, &data, &mut warnings);
+    let images = ImageFiles::new(&document, path, &data, &mut warnings);
     let mut materials: Vec<ObjMaterial> = document
         .materials()
         .map(|m| material_of(&m, &images, &mut warnings))
@@ -347,9 +348,9 @@ fn decode_uri(uri: &str) -> String {
     String::from_utf8_lossy(&out).into_owned()
 }
 
-/// Where each image of the file is on disk: its URI's file, or for an image embedded in a buffer
-/// view (as `.glb` files have them), a copy written once to a cache folder named by its content,
-/// so the texture loader reads every image by path.
+/// The path each image of the file is read by: its URI's file, or for an image embedded in a
+/// buffer view (as `.glb` files have them) the name it is held in memory under
+/// (`formats::embedded_images`), so the texture loader reads every image by path.
 struct ImageFiles {
     paths: Vec<Option<PathBuf>>,
 }
@@ -357,20 +358,26 @@ struct ImageFiles {
 impl ImageFiles {
     fn new(
         document: &gltf::Document,
-        base: &Path,
+        path: &Path,
         buffers: &[&[u8]],
         warnings: &mut Vec<String>,
     ) -> ImageFiles {
+        let base = path.parent().unwrap_or(Path::new("."));
         let paths = document
             .images()
             .map(|image| {
                 let at = format!("images[{}]", image.index());
                 match image.source() {
                     gltf::image::Source::Uri { uri, .. } if uri.starts_with("data:") => {
-                        warnings.push(format!(
-                            "{at}: data: URI images are not read; the map is neutral"
-                        ));
-                        None
+                        let held = data_uri(uri)
+                            .and_then(|(mime, b)| hold_image(path, image.index(), &b, &mime));
+                        if held.is_none() {
+                            warnings.push(format!(
+                                "{at}: the data: URI is not a base64 PNG, JPEG or WebP image; \
+                                 the map is neutral"
+                            ));
+                        }
+                        held
                     }
                     gltf::image::Source::Uri { uri, .. } => {
                         let file = base.join(decode_uri(uri));
@@ -386,7 +393,9 @@ impl ImageFiles {
                     }
                     gltf::image::Source::View { view, mime_type } => {
                         let bytes = view_bytes(&view, buffers);
-                        match bytes.and_then(|b| cache_image(b, mime_type)) {
+                        let held =
+                            bytes.and_then(|b| hold_image(path, image.index(), b, mime_type));
+                        match held {
                             Some(file) => Some(file),
                             None => {
                                 warnings.push(format!(
@@ -432,26 +441,25 @@ fn view_bytes<'a>(view: &gltf::buffer::View, buffers: &[&'a [u8]]) -> Option<&'a
     buffer.get(view.offset()..view.offset().checked_add(view.length())?)
 }
 
-/// Writes an embedded image to `$TMPDIR/tmtechs-gltf-images/HASH.EXT` (once per content).
-fn cache_image(bytes: &[u8], mime_type: &str) -> Option<PathBuf> {
-    use std::hash::{Hash, Hasher};
-    let ext = match mime_type {
+/// The MIME type and bytes of a base64 `data:` URI (`data:image/png;base64,...`).
+fn data_uri(uri: &str) -> Option<(String, Vec<u8>)> {
+    let (header, data) = uri.strip_prefix("data:")?.split_once(',')?;
+    let mime = header.strip_suffix(";base64")?;
+    Some((mime.to_string(), base64::decode(data).ok()?))
+}
+
+/// Holds an embedded image in memory (`formats::embedded_images`) and gives the name a material
+/// reads it by; `None` for a MIME type glTF does not allow for images.
+fn hold_image(model: &Path, index: usize, bytes: &[u8], mime_type: &str) -> Option<PathBuf> {
+    let extension = match mime_type {
         "image/png" => "png",
         "image/jpeg" => "jpg",
         "image/webp" => "webp",
         _ => return None,
     };
-    let mut hasher = std::collections::hash_map::DefaultHasher::new();
-    bytes.hash(&mut hasher);
-    let dir = std::env::temp_dir().join("tmtechs-gltf-images");
-    std::fs::create_dir_all(&dir).ok()?;
-    let file = dir.join(format!("{:016x}-{}.{ext}", hasher.finish(), bytes.len()));
-    if !file.is_file() {
-        let part = file.with_extension(format!("{ext}.part{}", std::process::id()));
-        std::fs::write(&part, bytes).ok()?;
-        std::fs::rename(&part, &file).ok()?;
-    }
-    Some(file)
+    let name = embedded_images::name(model, index, extension);
+    embedded_images::hold(name.clone(), bytes);
+    Some(name)
 }
 
 /// The Phong material that stands for a glTF material. The rule:

@@ -1,4 +1,5 @@
-//! Decoded CPU textures, and loading them from image files.
+//! Decoded CPU textures, and loading them from image files (or from images embedded in a model,
+//! held in memory by `formats::embedded_images`).
 //!
 //! This module owns the one in-memory texture type the renderer uploads ([`TextureData`]) and the
 //! conversion of whatever a file holds (PNG, JPEG, TGA or BMP; 8 or 16 bits; grey, grey+alpha, RGB,
@@ -12,6 +13,7 @@
 //!
 //! Loading never panics on a bad file; every failure is a [`TextureError`] that names the file.
 
+use super::embedded_images;
 use crate::model::texture::Mask;
 use crate::model::texture::TextureData;
 use std::io::Cursor;
@@ -165,10 +167,13 @@ pub fn load_mask(path: &Path, max_size: u32) -> Result<Mask, TextureError> {
     })
 }
 
-/// Reads and decodes a file.
 /// An image file's size from its header alone (no pixels decoded), for estimates made before
 /// loading; `None` where the header cannot be read (the decoder reports why when it loads).
 pub fn dimensions(path: &Path) -> Option<(u32, u32)> {
+    if let Some(bytes) = embedded_images::bytes(path) {
+        let reader = ImageReader::new(Cursor::new(&bytes[..]));
+        return reader.with_guessed_format().ok()?.into_dimensions().ok();
+    }
     let mut reader = ImageReader::open(path).ok()?;
     if let Ok(format) = ImageFormat::from_path(path) {
         reader.set_format(format);
@@ -176,11 +181,18 @@ pub fn dimensions(path: &Path) -> Option<(u32, u32)> {
     reader.with_guessed_format().ok()?.into_dimensions().ok()
 }
 
+/// Reads and decodes a map: an image held in memory (`formats::embedded_images`) under `path`, else
+/// the file.
 fn decode(path: &Path, max_size: u32) -> Result<DynamicImage, TextureError> {
-    let bytes = std::fs::read(path).map_err(|source| TextureError::Io {
-        path: path.into(),
-        source,
-    })?;
+    let bytes = match embedded_images::bytes(path) {
+        Some(bytes) => bytes,
+        None => std::fs::read(path)
+            .map_err(|source| TextureError::Io {
+                path: path.into(),
+                source,
+            })?
+            .into(),
+    };
     if bytes.is_empty() {
         return Err(TextureError::EmptyFile { path: path.into() });
     }

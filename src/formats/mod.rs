@@ -5,6 +5,7 @@
 
 pub mod check_textures;
 pub mod convention;
+pub mod embedded_images;
 pub mod fields;
 pub mod gltf;
 pub mod image;

@@ -4,7 +4,8 @@
 //! `$TMTECHS_CONE_CACHE` if set (empty: no cache), else `$XDG_CACHE_HOME/tmtechs/cone-maps`, else
 //! `$HOME/.cache/tmtechs/cone-maps`. Every file can be deleted at any time (it is rebuilt on the
 //! next load). A file that cannot be read, or does not match its key, is rebuilt; a cache that
-//! cannot be written costs the next load the build again, nothing else.
+//! cannot be written costs the next load the build again, nothing else. Folders the cache makes
+//! and the files it writes are its owner's alone (modes 700 and 600).
 
 use crate::surface::cone::{self, ConeMap};
 use std::path::PathBuf;
@@ -94,9 +95,13 @@ fn read(path: &std::path::Path, key: u64, width: u32, height: u32) -> Option<Con
 }
 
 /// Writes the file whole under a temporary name, then renames it: a reader never sees half a file.
+/// The folder is made owner-only and the temporary file is created exclusively, readable and
+/// writable by its owner alone, so nothing already at that name (a link put there by someone
+/// else) is followed or overwritten.
 fn write(path: &std::path::Path, key: u64, map: &ConeMap) -> std::io::Result<()> {
+    use std::io::Write;
     if let Some(parent) = path.parent() {
-        std::fs::create_dir_all(parent)?;
+        private_dir(parent)?;
     }
     let mut bytes = Vec::with_capacity(MAGIC.len() + 16 + map.ratios.len() * 2);
     bytes.extend_from_slice(MAGIC);
@@ -104,7 +109,68 @@ fn write(path: &std::path::Path, key: u64, map: &ConeMap) -> std::io::Result<()>
     bytes.extend_from_slice(&map.width.to_le_bytes());
     bytes.extend_from_slice(&map.height.to_le_bytes());
     bytes.extend(map.ratios.iter().flat_map(|r| r.to_le_bytes()));
-    let tmp = path.with_extension(format!("tmp{}", std::process::id()));
-    std::fs::write(&tmp, &bytes)?;
-    std::fs::rename(&tmp, path)
+    let nanos = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.subsec_nanos());
+    let tmp = path.with_extension(format!("tmp{}-{nanos}", std::process::id()));
+    let written = private_file(&tmp).and_then(|mut file| file.write_all(&bytes));
+    let renamed = written.and_then(|()| std::fs::rename(&tmp, path));
+    if renamed.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    renamed
+}
+
+/// Creates `dir` and the folders above it that are missing, owner-only where the system has
+/// permissions.
+fn private_dir(dir: &std::path::Path) -> std::io::Result<()> {
+    let mut builder = std::fs::DirBuilder::new();
+    builder.recursive(true);
+    #[cfg(unix)]
+    std::os::unix::fs::DirBuilderExt::mode(&mut builder, 0o700);
+    builder.create(dir)
+}
+
+/// Creates a new file at `path` (an error if anything is there), owner-only where the system has
+/// permissions.
+fn private_file(path: &std::path::Path) -> std::io::Result<std::fs::File> {
+    let mut options = std::fs::OpenOptions::new();
+    options.write(true).create_new(true);
+    #[cfg(unix)]
+    std::os::unix::fs::OpenOptionsExt::mode(&mut options, 0o600);
+    options.open(path)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_dir::TempDir;
+
+    #[test]
+    fn a_written_map_reads_back_from_owner_only_files() {
+        let dir = TempDir::new("cone_cache", "owner_only");
+        let map = ConeMap {
+            width: 2,
+            height: 1,
+            ratios: vec![7, 65535],
+        };
+        let path = dir.0.join("cache").join("maps").join("0001.cone");
+        write(&path, 1, &map).unwrap();
+        let back = read(&path, 1, 2, 1).expect("the file reads back");
+        assert_eq!(back.ratios, map.ratios);
+        assert!(
+            read(&path, 2, 2, 1).is_none(),
+            "another key is not this file"
+        );
+        #[cfg(unix)]
+        {
+            use std::os::unix::fs::PermissionsExt;
+            let mode = |p: &std::path::Path| std::fs::metadata(p).unwrap().permissions().mode();
+            assert_eq!(mode(&path) & 0o777, 0o600);
+            assert_eq!(mode(path.parent().unwrap()) & 0o777, 0o700);
+            assert_eq!(mode(&dir.0.join("cache")) & 0o777, 0o700);
+        }
+        let left: Vec<_> = std::fs::read_dir(path.parent().unwrap()).unwrap().collect();
+        assert_eq!(left.len(), 1, "no temporary file is left");
+    }
 }
