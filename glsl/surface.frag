@@ -194,6 +194,19 @@ void main() {
         s.ambient_occlusion = mix(1.0, SAMPLE_MAP(ao_map, uv).r, material.ao_strength);
     }
 #endif
+    bool metallic_roughness = material.shading == SHADING_METALLIC_ROUGHNESS;
+    s.metallic = material.metallic;
+    s.roughness = material.roughness;
+    vec3 emission = vec3(0.0);
+    if (metallic_roughness) {
+#ifndef UV_SHADING
+        vec4 metal_roughness = SAMPLE_MAP(metal_roughness_map, uv);
+        s.roughness *= metal_roughness.g;
+        s.metallic *= metal_roughness.b;
+        emission = SAMPLE_MAP(emissive_map, uv).rgb;
+#endif
+        emission *= material.emissive.rgb * material.emissive_strength;
+    }
 
     vec3 colour = vec3(0.0);
     float shadow_sum = 0.0;
@@ -215,8 +228,11 @@ void main() {
         shadow = self_shadow(uv, hit_depth, to_light_ts);
 #endif
         shadow_sum += shadow;
-        colour += phong_light(light, s, to_light_ts, falloff, shadow);
+        colour += metallic_roughness
+            ? metallic_roughness_light(light, s, to_light_ts, falloff, shadow)
+            : phong_light(light, s, to_light_ts, falloff, shadow);
     }
+    colour += emission;
 #ifdef SELF_SHADOW
     if (material_flag(FLAG_SHOW_SHADOW_ONLY)) {
         colour = vec3(light_count > 0 ? shadow_sum / float(light_count) : 1.0);

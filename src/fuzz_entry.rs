@@ -75,12 +75,13 @@ pub fn texture(data: &[u8]) {
     if std::fs::write(&path, bytes).is_err() {
         return;
     }
-    match (pick as usize / EXTENSIONS.len()) % 6 {
+    match (pick as usize / EXTENSIONS.len()) % 7 {
         0 => drop(load_map(&path, MapKind::Colour, MAX_SIZE)),
         1 => drop(load_map(&path, MapKind::Normal, MAX_SIZE)),
         2 => drop(load_map(&path, MapKind::Height, MAX_SIZE)),
         3 => drop(load_map(&path, MapKind::Depth, MAX_SIZE)),
         4 => drop(load_map(&path, MapKind::Linear, MAX_SIZE)),
+        5 => drop(load_map(&path, MapKind::Data, MAX_SIZE)),
         _ => drop(load_height_from_alpha(&path, MAX_SIZE)),
     }
 }

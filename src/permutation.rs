@@ -102,7 +102,7 @@ impl Technique {
     pub fn description(self) -> &'static str {
         match self {
             Technique::Texture => "colour map only, lit with the vertex normal",
-            Technique::Normal => "normal map, Phong lighting in tangent space",
+            Technique::Normal => "normal map, lit in tangent space",
             Technique::Parallax => {
                 "one height sample shifts the uv along the view (offset limiting optional)"
             }

@@ -13,6 +13,7 @@ use std::path::{Path, PathBuf};
 use tmtechs::bench::metrics::{image_flip, image_rmse};
 use tmtechs::formats::gltf::load_gltf;
 use tmtechs::formats::{shared_data, xml};
+use tmtechs::model::material_params::Shading;
 
 /// A folder of its own for each test.
 fn folder(test: &str) -> PathBuf {
@@ -398,7 +399,12 @@ fn sponza_from_gltf_draws_what_sponza_from_obj_draws() {
     }
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes");
     let obj = xml::load_scene(&root.join("sponza.xml")).unwrap_or_else(|e| panic!("{e}"));
-    let gltf = xml::load_scene(&root.join("sponza-gltf.xml")).unwrap_or_else(|e| panic!("{e}"));
+    let mut gltf = xml::load_scene(&root.join("sponza-gltf.xml")).unwrap_or_else(|e| panic!("{e}"));
+    // Lit with Phong, as the OBJ file's materials are: the comparison is of geometry, uvs, maps
+    // and tangent frames (metallic-roughness shading has tests of its own).
+    for material in &mut gltf.materials {
+        material.params.shading = Shading::Phong;
+    }
     let gpu = Gpu::open();
     let (w, h) = (160, 120);
     let a = render(&gpu, &obj, w, h);

@@ -1,4 +1,5 @@
-// Phong lighting with up to MAX_LIGHTS directional, point and spot lights, evaluated in tangent space.
+// Lighting with up to MAX_LIGHTS directional, point and spot lights, evaluated in tangent space:
+// the thesis' Phong model, or glTF's metallic-roughness model (material.shading).
 // Requires frame.glsl and tangent_space.glsl.
 
 struct SurfacePoint {
@@ -9,7 +10,11 @@ struct SurfacePoint {
     mat3 tbn;         // tangent space to world
     float specular_mask;
     float ambient_occlusion;
+    float metallic;   // metallic-roughness shading: metalness, 0..1
+    float roughness;  // metallic-roughness shading: perceptual roughness, 0..1
 };
+
+const float PI = 3.14159265358979;
 
 // Direction to the light (world space, unit) and the light's falloff (attenuation times spot cone).
 void light_incidence(Light light, vec3 world_pos, out vec3 to_light, out float falloff) {
@@ -51,4 +56,39 @@ vec3 phong_light(Light light, SurfacePoint s, vec3 to_light_ts, float falloff, f
     }
     vec3 specular = light.terms.z * frame.term_switches.z * spec * s.specular_mask * colour;
     return (ambient + (diffuse + specular) * shadow) * falloff;
+}
+
+// One light's contribution under glTF's metallic-roughness model (the glTF 2.0 specification,
+// appendix B): GGX distribution D, the separable Smith-GGX visibility V, Schlick's Fresnel F with
+// F0 = mix(0.04, base colour, metallic), a Lambert diffuse of mix(base colour, 0, metallic)
+// weighted by 1 - F. The BRDF is scaled by pi, so that a white dielectric's diffuse term equals
+// Phong's under the same light (the lights keep their meaning across the two models). The ambient
+// term is Phong's, constant: ambient times base colour times occlusion (no image-based light).
+vec3 metallic_roughness_light(Light light, SurfacePoint s, vec3 to_light_ts, float falloff,
+                              float shadow) {
+    vec3 colour = light.colour_enabled.rgb;
+    vec3 n = s.normal_ts;
+    vec3 ambient = light.terms.x * frame.term_switches.x * colour * s.albedo * s.ambient_occlusion;
+    float n_dot_l = dot(n, to_light_ts);
+    float n_dot_v = dot(n, s.view_ts);
+    if (n_dot_l <= 0.0 || n_dot_v <= 0.0) {
+        return ambient * falloff;
+    }
+    vec3 h = normalize_or(to_light_ts + s.view_ts, n);
+    float n_dot_h = max(dot(n, h), 0.0);
+    float v_dot_h = max(dot(s.view_ts, h), 0.0);
+    // alpha = roughness^2, kept above 1e-3 so that a mirror's highlight stays finite.
+    float alpha = max(s.roughness * s.roughness, 1e-3);
+    float a2 = alpha * alpha;
+    float d_denominator = n_dot_h * n_dot_h * (a2 - 1.0) + 1.0;
+    float d = a2 / (PI * d_denominator * d_denominator);
+    float g_l = 2.0 * n_dot_l / (n_dot_l + sqrt(a2 + (1.0 - a2) * n_dot_l * n_dot_l));
+    float g_v = 2.0 * n_dot_v / (n_dot_v + sqrt(a2 + (1.0 - a2) * n_dot_v * n_dot_v));
+    float v = g_l * g_v / (4.0 * n_dot_l * n_dot_v);
+    vec3 f0 = mix(vec3(0.04), s.albedo, s.metallic);
+    vec3 f = f0 + (1.0 - f0) * pow(1.0 - v_dot_h, 5.0);
+    vec3 diffuse_colour = mix(s.albedo, vec3(0.0), s.metallic);
+    vec3 diffuse = (1.0 - f) * diffuse_colour * light.terms.y * frame.term_switches.y;
+    vec3 specular = f * (PI * d * v) * light.terms.z * frame.term_switches.z;
+    return (ambient + (diffuse + specular) * colour * n_dot_l * shadow) * falloff;
 }

@@ -2,8 +2,8 @@
 // bound to 1x1 neutral textures, so every permutation shares one descriptor set layout.
 
 // The parameter block: one float per uniform row of src/model/material_params.rs, in its order,
-// then uv_bounds, base_colour, flags, normal_y_sign and cone_min_step; the FLAG_* bits and the
-// TESS_MODE_* values.
+// then uv_bounds, base_colour, flags, normal_y_sign, cone_min_step, auto's bands and the emissive
+// colour; the FLAG_* bits and the choices' values (TESS_MODE_*, SHADING_*).
 #include "material_block.glsl"
 
 layout(set = 1, binding = 1) uniform sampler2D colour_map;
@@ -20,6 +20,10 @@ layout(set = 1, binding = 6) uniform sampler2D height_bounds;
 // The averaged mip chain of the height map (src/surface/height_mips.rs), read with textureLod by
 // materials with mip_lod only; a 1x1 stand-in otherwise. The oracle's field stays height_map.
 layout(set = 1, binding = 7) uniform sampler2D height_mips;
+// Metallic-roughness shading's maps (material.shading): roughness in green, metalness in blue,
+// linear; the emissive colour, sRGB. White stand-ins where a material has none.
+layout(set = 1, binding = 8) uniform sampler2D metal_roughness_map;
+layout(set = 1, binding = 9) uniform sampler2D emissive_map;
 
 bool material_flag(uint bit) {
     return (material.flags.x & bit) != 0u;

@@ -127,13 +127,17 @@ pub fn full_size_cost(scene: &Scene, renderers: usize) -> Option<String> {
             continue;
         }
         for (role, key) in keys(&material.textures, &MapNeeds::ALL) {
-            let Some((w, h)) = key.and_then(|k| image::image_dimensions(key_file(&k)).ok()) else {
+            let Some((w, h)) = key.and_then(|k| crate::formats::image::dimensions(&key_file(&k)))
+            else {
                 continue;
             };
             let texels = f64::from(w) * f64::from(h);
             bytes += texels
                 * match role {
-                    MapRole::Colour | MapRole::Normal => 4.0 * 4.0 / 3.0,
+                    MapRole::Colour
+                    | MapRole::Normal
+                    | MapRole::MetalRoughness
+                    | MapRole::Emissive => 4.0 * 4.0 / 3.0,
                     MapRole::Height => 2.0 + 8.0 * 4.0 / 3.0,
                     _ => 4.0 / 3.0,
                 };
@@ -331,6 +335,8 @@ fn point_at(files: &mut TextureFiles, role: MapRole, path: PathBuf) {
         }
         MapRole::Specular => files.specular = Some(path),
         MapRole::Ao => files.ao = Some(path),
+        MapRole::MetalRoughness => files.metal_roughness = Some(path),
+        MapRole::Emissive => files.emissive = Some(path),
         MapRole::HeightBounds | MapRole::HeightMips => {}
     }
 }

@@ -408,6 +408,12 @@ const MATERIAL_OWN: &[Field<Material>] = &[
     }),
     field("ao", |m, v| store(&mut files_mut(m).ao, map_path(v))),
     field("alpha", |m, v| store(&mut files_mut(m).alpha, map_path(v))),
+    field("metal_roughness", |m, v| {
+        store(&mut files_mut(m).metal_roughness, map_path(v))
+    }),
+    field("emissive", |m, v| {
+        store(&mut files_mut(m).emissive, map_path(v))
+    }),
     field("height_kind", |m, v| {
         choice(
             v,
@@ -427,6 +433,12 @@ const MATERIAL_OWN: &[Field<Material>] = &[
     }),
     field("base_color", |m, v| {
         parse_vec3(v).map(|x| m.base_colour = x.to_array())
+    }),
+    field("emissive_colour", |m, v| {
+        parse_vec3(v).map(|x| m.emissive_colour = x.to_array())
+    }),
+    field("emissive_color", |m, v| {
+        parse_vec3(v).map(|x| m.emissive_colour = x.to_array())
     }),
     field("use_color_map", |m, v| {
         parse_bool(v).map(|x| m.params.use_colour_map = x)

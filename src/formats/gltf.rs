@@ -9,7 +9,7 @@
 //! - every triangle primitive with positions, normals (generated where absent), UV set 0, and
 //!   tangents from the file or, where absent, from MikkTSpace (`bevy_mikktspace`), as glTF
 //!   requires; indices of every width (`gltf_mesh.rs`);
-//! - materials mapped onto the project's Phong materials (the rule is on [`material_of`]);
+//! - materials drawn with metallic-roughness shading (the rule is on [`material_of`]);
 //! - checks before anything is read: unknown required extensions, buffers that are missing or
 //!   shorter than they claim, accessors outside their buffer views, indices out of range. Each error
 //!   names the file and the JSON path or accessor; nothing here panics on malformed input (the
@@ -22,7 +22,7 @@
 //! directly.
 
 use super::embedded_images;
-use crate::model::imported::{LoadStats, ObjMaterial, ObjMesh, ObjScene};
+use crate::model::imported::{LoadStats, MetallicRoughness, ObjMaterial, ObjMesh, ObjScene};
 use crate::model::uv_transform::UvTransform;
 use glam::Mat4;
 use mesh::primitive_mesh;
@@ -91,6 +91,7 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     materials.push(ObjMaterial {
         name: "default".into(),
         shininess: 1.0,
+        metallic_roughness: Some(MetallicRoughness::default()),
         ..ObjMaterial::default()
     });
 
@@ -462,19 +463,21 @@ fn hold_image(model: &Path, index: usize, bytes: &[u8], mime_type: &str) -> Opti
     Some(name)
 }
 
-/// The Phong material that stands for a glTF material. The rule:
+/// The material that draws a glTF material, with metallic-roughness shading. The rule:
 /// - base colour: `baseColorFactor.rgb` times the base colour texture (sRGB);
 /// - normal: the normal texture (green up: `normal_y = gl`), its `scale` kept as `normal_scale`;
 /// - occlusion: the occlusion texture (its red channel) as the AO map, `strength` as `ao_strength`;
-/// - metallic-roughness: the Phong exponent from the roughness factor `r` by the usual
+/// - metallic-roughness: the factors and the texture as they are; for Phong shading (where a
+///   scene asks for it) the exponent comes from the roughness factor `r` by the usual
 ///   Blinn-Phong/microfacet correspondence `shininess = 2 / a^2 - 2` with `a = r^2` (clamped to
-///   [1, 10000]); metalness and the metallic-roughness texture are not used (Phong has no metals);
-/// - alpha: MASK turns on the alpha test (the shader cuts at 0.5: another cutoff is a warning);
-///   BLEND is drawn as MASK with a warning, until blending exists; double-sided is kept;
+///   [1, 10000]);
+/// - emission: `emissiveFactor` times the emissive texture, times
+///   `KHR_materials_emissive_strength`'s strength;
+/// - alpha: MASK turns on the alpha test at `alphaCutoff`; BLEND is drawn as MASK with a warning;
+///   double-sided is kept;
 /// - `KHR_texture_transform` on the base colour texture is baked into the UVs of the primitives
 ///   that use the material, so every map of the material shares it (the crate exposes the
-///   extension on base colour textures only);
-/// - emission (`KHR_materials_emissive_strength` included) is not drawn.
+///   extension on base colour textures only).
 fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<String>) -> ObjMaterial {
     let name = m
         .name()
@@ -520,6 +523,16 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
         specular: [0.0; 3],
         shininess,
         uv_transform,
+        metallic_roughness: Some(MetallicRoughness {
+            metallic: pbr.metallic_factor(),
+            roughness,
+            map: pbr
+                .metallic_roughness_texture()
+                .and_then(|t| images.of(&t.texture())),
+            emissive: m.emissive_factor(),
+            emissive_strength: m.emissive_strength().unwrap_or(1.0),
+            emissive_map: m.emissive_texture().and_then(|t| images.of(&t.texture())),
+        }),
     }
 }
 

@@ -30,6 +30,9 @@ pub enum MapKind {
     /// a packed normal+height map carries its height there. The DX/GL green convention is not converted
     /// here: the shader flips green for GL maps.
     Normal,
+    /// Linear RGBA data read by channel (the metal-roughness map: roughness in green, metalness
+    /// in blue): `Rgba8Unorm`, channels unchanged.
+    Data,
     /// Height, white = high: `R16Unorm`.
     Height,
     /// Depth, white = deep: `R16Unorm` of `1 - value`, so that it reads as a height.
@@ -111,7 +114,7 @@ pub fn load_map(path: &Path, kind: MapKind, max_size: u32) -> Result<TextureData
         MapKind::Colour => {
             TextureData::rgba8(width, height, image.into_rgba8().into_raw(), true, label)
         }
-        MapKind::Normal => {
+        MapKind::Normal | MapKind::Data => {
             TextureData::rgba8(width, height, image.into_rgba8().into_raw(), false, label)
         }
         MapKind::Linear => {

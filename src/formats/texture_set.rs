@@ -79,7 +79,10 @@ impl TextureKey {
 
 /// Per role, the key of the map `source` has for it among those `needs` asks for; `None` where the
 /// source has no such map or it is not needed (the renderer binds the neutral stand-in).
-pub fn keys(source: &TextureSource, needs: &MapNeeds) -> [(MapRole, Option<TextureKey>); 7] {
+pub fn keys(
+    source: &TextureSource,
+    needs: &MapNeeds,
+) -> [(MapRole, Option<TextureKey>); MapRole::ALL.len()] {
     MapRole::ALL.map(|role| {
         let key = if needs.reads(role) {
             let key = key_of(source, role);
@@ -120,6 +123,9 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
     }
     let files = match source {
         TextureSource::Generated { name, size } => {
+            if matches!(role, MapRole::MetalRoughness | MapRole::Emissive) {
+                return None;
+            }
             let optional = matches!(role, MapRole::Specular | MapRole::Ao);
             return (!optional || generated_sets::has_ao_specular(name)).then(|| {
                 TextureKey::Generated {
@@ -152,6 +158,8 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
         },
         MapRole::Specular => file(&files.specular, MapKind::Linear),
         MapRole::Ao => file(&files.ao, MapKind::Linear),
+        MapRole::MetalRoughness => file(&files.metal_roughness, MapKind::Data),
+        MapRole::Emissive => file(&files.emissive, MapKind::Colour),
         MapRole::HeightBounds | MapRole::HeightMips => unreachable!("derived above"),
     }
 }
@@ -324,7 +332,10 @@ fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureDa
         MapRole::Height => Some(std::mem::replace(&mut set.height, placeholder())),
         MapRole::Specular => set.specular.take(),
         MapRole::Ao => set.ao.take(),
-        MapRole::HeightBounds | MapRole::HeightMips => None,
+        MapRole::HeightBounds
+        | MapRole::HeightMips
+        | MapRole::MetalRoughness
+        | MapRole::Emissive => None,
     };
     map.ok_or_else(|| format!("generated set `{name}` has no {} map", role.name()))
 }
@@ -404,6 +415,12 @@ pub fn neutral(role: MapRole) -> TextureData {
             .to_texture("neutral height bounds"),
         MapRole::HeightMips => crate::surface::height_mips::averaged(&neutral_height())
             .expect("the neutral height map is 16-bit"),
+        // Roughness and metalness as their factors give them.
+        MapRole::MetalRoughness => {
+            TextureData::rgba8(1, 1, vec![255; 4], false, "neutral metal-roughness")
+        }
+        // The emissive colour as it is.
+        MapRole::Emissive => neutral_colour(),
     }
 }
 

@@ -57,7 +57,7 @@ const ELEMENTS: [&str; 7] = [
 ];
 
 /// The `<material>` attributes that make its textures a file set.
-const FILE_ATTRIBUTES: [&str; 8] = [
+const FILE_ATTRIBUTES: [&str; 10] = [
     "colour",
     "color",
     "normal",
@@ -66,6 +66,8 @@ const FILE_ATTRIBUTES: [&str; 8] = [
     "specular",
     "ao",
     "alpha",
+    "metal_roughness",
+    "emissive",
 ];
 
 /// Reads and parses the scene file at `path`; its relative paths are relative to its folder.

@@ -6,6 +6,7 @@ use crate::model::material::MaterialParams;
 use crate::model::material::NormalY;
 use crate::model::material::TextureFiles;
 use crate::model::material::TextureSource;
+use crate::model::material_params::Shading;
 use crate::model::mesh::Mesh;
 use crate::model::Material;
 use crate::permutation::Technique;
@@ -50,6 +51,39 @@ pub struct ObjMaterial {
     /// A glTF `KHR_texture_transform`, already baked into the UVs of the meshes that use it
     /// (kept for reports); `None` for MTL.
     pub uv_transform: Option<crate::model::uv_transform::UvTransform>,
+    /// glTF's metallic-roughness material, drawn with metallic-roughness shading; `None` for MTL
+    /// (Phong).
+    pub metallic_roughness: Option<MetallicRoughness>,
+}
+
+/// A glTF material's metallic-roughness terms; the defaults are glTF's.
+#[derive(Clone, Debug, PartialEq)]
+pub struct MetallicRoughness {
+    /// `metallicFactor`, default 1.
+    pub metallic: f32,
+    /// `roughnessFactor`, default 1.
+    pub roughness: f32,
+    /// `metallicRoughnessTexture` (roughness in green, metalness in blue), linear.
+    pub map: Option<PathBuf>,
+    /// `emissiveFactor`, linear RGB, default black.
+    pub emissive: [f32; 3],
+    /// `KHR_materials_emissive_strength`'s `emissiveStrength`, default 1.
+    pub emissive_strength: f32,
+    /// `emissiveTexture`, sRGB.
+    pub emissive_map: Option<PathBuf>,
+}
+
+impl Default for MetallicRoughness {
+    fn default() -> Self {
+        MetallicRoughness {
+            metallic: 1.0,
+            roughness: 1.0,
+            map: None,
+            emissive: [0.0; 3],
+            emissive_strength: 1.0,
+            emissive_map: None,
+        }
+    }
 }
 
 impl Default for ObjMaterial {
@@ -72,6 +106,7 @@ impl Default for ObjMaterial {
             specular: [0.0; 3],
             shininess: 32.0,
             uv_transform: None,
+            metallic_roughness: None,
         }
     }
 }
@@ -103,6 +138,11 @@ impl ObjMaterial {
                 .alpha_map
                 .clone()
                 .filter(|a| Some(a) != self.colour_map.as_ref()),
+            metal_roughness: self.metallic_roughness.as_ref().and_then(|m| m.map.clone()),
+            emissive: self
+                .metallic_roughness
+                .as_ref()
+                .and_then(|m| m.emissive_map.clone()),
         });
         material.normal_y = NormalY::Gl;
         material.base_colour = self.diffuse.map(|c| c.max(0.0));
@@ -119,6 +159,26 @@ impl ObjMaterial {
         };
         material.params.double_sided = self.double_sided;
         material.params.ao_strength = self.ao_strength.clamp(0.0, 1.0);
+        if let Some(m) = &self.metallic_roughness {
+            let unit = |x: f32, default: f32| {
+                if x.is_finite() {
+                    x.clamp(0.0, 1.0)
+                } else {
+                    default
+                }
+            };
+            material.params.shading = Shading::MetallicRoughness;
+            material.params.metallic = unit(m.metallic, 1.0);
+            material.params.roughness = unit(m.roughness, 1.0);
+            material.params.emissive_strength = if m.emissive_strength.is_finite() {
+                m.emissive_strength.clamp(0.0, 1e4)
+            } else {
+                1.0
+            };
+            material.emissive_colour = m
+                .emissive
+                .map(|c| if c.is_finite() { c.max(0.0) } else { 0.0 });
+        }
         material.params.normal_scale = if self.normal_scale.is_finite() {
             self.normal_scale.clamp(0.0, 10.0)
         } else {

@@ -1,6 +1,7 @@
 //! The maps a material reads: their roles in binding order, and which of them a material's technique
 //! and switches need ([`MapNeeds`]), decided before anything is loaded.
 
+use crate::model::material_params::Shading;
 use crate::model::Material;
 /// Which maps a material reads, decided by the plan before anything is loaded.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
@@ -17,6 +18,9 @@ pub struct MapNeeds {
     pub cone_map: bool,
     /// The averaged mip chain of the height map (`surface::height_mips`), for `mip_lod`.
     pub height_mips: bool,
+    /// Metallic-roughness shading's maps.
+    pub metal_roughness: bool,
+    pub emissive: bool,
 }
 
 impl MapNeeds {
@@ -30,6 +34,8 @@ impl MapNeeds {
         height_bounds: false,
         cone_map: false,
         height_mips: false,
+        metal_roughness: true,
+        emissive: true,
     };
 
     /// What `material`'s technique and switches read of what its texture set offers: texture
@@ -39,6 +45,8 @@ impl MapNeeds {
         let t = material.technique;
         let p = &material.params;
         let (has_specular, has_ao) = material.textures.offers();
+        let (has_metal_roughness, has_emissive) = material.textures.offers_metallic_roughness();
+        let metallic_roughness = p.shading == Shading::MetallicRoughness;
         MapNeeds {
             colour: p.use_colour_map || p.alpha_test,
             normal: t.reads_normal_map(),
@@ -48,6 +56,8 @@ impl MapNeeds {
             height_bounds: t.reads_height_bounds(),
             cone_map: t.reads_cone_map(),
             height_mips: p.mip_lod && t.supports_lod_fade(),
+            metal_roughness: has_metal_roughness && metallic_roughness,
+            emissive: has_emissive && metallic_roughness,
         }
     }
 
@@ -62,6 +72,8 @@ impl MapNeeds {
             height_bounds: self.height_bounds || other.height_bounds,
             cone_map: self.cone_map || other.cone_map,
             height_mips: self.height_mips || other.height_mips,
+            metal_roughness: self.metal_roughness || other.metal_roughness,
+            emissive: self.emissive || other.emissive,
         }
     }
 
@@ -75,6 +87,8 @@ impl MapNeeds {
             MapRole::Ao => self.ao,
             MapRole::HeightBounds => self.height_bounds || self.cone_map,
             MapRole::HeightMips => self.height_mips,
+            MapRole::MetalRoughness => self.metal_roughness,
+            MapRole::Emissive => self.emissive,
         }
     }
 }
@@ -95,10 +109,14 @@ pub enum MapRole {
     /// Derived from the height map: its averaged mip chain (`mip_lod`).
     #[serde(rename = "height_mips")]
     HeightMips,
+    /// Metallic-roughness shading's: roughness in green, metalness in blue.
+    #[serde(rename = "metal_roughness")]
+    MetalRoughness,
+    Emissive,
 }
 
 impl MapRole {
-    pub const ALL: [MapRole; 7] = [
+    pub const ALL: [MapRole; 9] = [
         MapRole::Colour,
         MapRole::Normal,
         MapRole::Height,
@@ -106,6 +124,8 @@ impl MapRole {
         MapRole::Ao,
         MapRole::HeightBounds,
         MapRole::HeightMips,
+        MapRole::MetalRoughness,
+        MapRole::Emissive,
     ];
 
     /// Whether the role is made from the height map rather than being a map a set has.
@@ -122,6 +142,8 @@ impl MapRole {
             MapRole::Ao => "ao",
             MapRole::HeightBounds => "height bounds",
             MapRole::HeightMips => "height mips",
+            MapRole::MetalRoughness => "metal-roughness",
+            MapRole::Emissive => "emissive",
         }
     }
 }

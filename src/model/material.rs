@@ -27,6 +27,16 @@ pub enum TextureSource {
 }
 
 impl TextureSource {
+    /// Whether the set has a metal-roughness and an emissive map (generated sets have neither).
+    pub fn offers_metallic_roughness(&self) -> (bool, bool) {
+        match self {
+            TextureSource::Generated { .. } => (false, false),
+            TextureSource::Files(files) => {
+                (files.metal_roughness.is_some(), files.emissive.is_some())
+            }
+        }
+    }
+
     /// Whether the set has (specular, AO) maps, known without loading it: their presence picks the
     /// permutation.
     pub fn offers(&self) -> (bool, bool) {
@@ -83,11 +93,16 @@ pub struct TextureFiles {
     /// An alpha mask for the colour map (MTL `map_d`): its alpha channel if it has one, else its
     /// grey level, becomes the colour map's alpha. `None`: the colour map's own alpha.
     pub alpha: Option<PathBuf>,
+    /// Metallic-roughness shading's map, linear: roughness in green, metalness in blue (glTF's
+    /// `metallicRoughnessTexture`).
+    pub metal_roughness: Option<PathBuf>,
+    /// Metallic-roughness shading's emissive map, sRGB, times the emissive colour.
+    pub emissive: Option<PathBuf>,
 }
 
 impl TextureFiles {
     /// Every map with its field name, in a fixed order.
-    pub fn maps(&self) -> [(&'static str, Option<&Path>); 6] {
+    pub fn maps(&self) -> [(&'static str, Option<&Path>); 8] {
         [
             ("colour", self.colour.as_deref()),
             ("normal", self.normal.as_deref()),
@@ -95,11 +110,13 @@ impl TextureFiles {
             ("specular", self.specular.as_deref()),
             ("ao", self.ao.as_deref()),
             ("alpha", self.alpha.as_deref()),
+            ("metal_roughness", self.metal_roughness.as_deref()),
+            ("emissive", self.emissive.as_deref()),
         ]
     }
 
     /// Every map slot with its field name, in the order of [`TextureFiles::maps`].
-    pub fn maps_mut(&mut self) -> [(&'static str, &mut Option<PathBuf>); 6] {
+    pub fn maps_mut(&mut self) -> [(&'static str, &mut Option<PathBuf>); 8] {
         [
             ("colour", &mut self.colour),
             ("normal", &mut self.normal),
@@ -107,6 +124,8 @@ impl TextureFiles {
             ("specular", &mut self.specular),
             ("ao", &mut self.ao),
             ("alpha", &mut self.alpha),
+            ("metal_roughness", &mut self.metal_roughness),
+            ("emissive", &mut self.emissive),
         ]
     }
 
@@ -209,6 +228,9 @@ pub struct Material {
     pub normal_y: NormalY,
     /// Linear RGB multiplier of the colour map.
     pub base_colour: [f32; 3],
+    /// Linear RGB light the surface gives off (metallic-roughness shading), times the emissive map
+    /// and `emissive_strength`; default black.
+    pub emissive_colour: [f32; 3],
     /// What `Technique::Auto` draws per view band, from the material's tuning (the drivers set it
     /// before drawing: `bench::tune::resolve`); `None` elsewhere.
     pub auto: Option<AutoBands>,
@@ -227,6 +249,7 @@ impl Material {
             },
             normal_y: NormalY::Dx,
             base_colour: [1.0, 1.0, 1.0],
+            emissive_colour: [0.0, 0.0, 0.0],
             auto: None,
         }
     }

@@ -44,6 +44,29 @@ impl TessMode {
     }
 }
 
+/// The lighting model a material is shaded with.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Shading {
+    /// The thesis' Phong model: `shininess`, the specular map, the lights' specular factor.
+    Phong,
+    /// glTF's metallic-roughness model (its specification's appendix B): GGX distribution, Smith
+    /// visibility, Schlick Fresnel with the dielectric F0 of 0.04; `metallic`, `roughness`, the
+    /// metal-roughness map and emission.
+    MetallicRoughness,
+}
+
+/// The models' names, in the order of [`Shading::ALL`].
+const SHADING_NAMES: [&str; 2] = ["phong", "metallic_roughness"];
+
+impl Shading {
+    /// Every model, in the order of its value in the uniform block (`SHADING_*` in GLSL).
+    pub const ALL: [Shading; 2] = [Shading::Phong, Shading::MetallicRoughness];
+
+    pub fn name(self) -> &'static str {
+        SHADING_NAMES[self as usize]
+    }
+}
+
 /// A parameter's type with its valid values.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Range {
@@ -135,17 +158,25 @@ param_value!(f32, Number);
 param_value!(u32, Whole);
 param_value!(bool, Switch);
 
-impl ParamValue for TessMode {
-    fn to_value(self) -> Value {
-        Value::Choice(TessMode::ALL.iter().position(|m| *m == self).unwrap_or(0))
-    }
-    fn from_value(value: Value) -> Option<Self> {
-        match value {
-            Value::Choice(i) => TessMode::ALL.get(i).copied(),
-            _ => None,
+/// `ParamValue` for a choice type with an `ALL` list, held as its index.
+macro_rules! param_choice {
+    ($ty:ty) => {
+        impl ParamValue for $ty {
+            fn to_value(self) -> Value {
+                Value::Choice(<$ty>::ALL.iter().position(|m| *m == self).unwrap_or(0))
+            }
+            fn from_value(value: Value) -> Option<Self> {
+                match value {
+                    Value::Choice(i) => <$ty>::ALL.get(i).copied(),
+                    _ => None,
+                }
+            }
         }
-    }
+    };
 }
+
+param_choice!(TessMode);
+param_choice!(Shading);
 
 /// One row of the table.
 pub struct Param {
@@ -212,6 +243,7 @@ const BLOCK_TAIL: &str =
     float cone_min_step;       // cone's shortest step, layer units (1 / cone_layers; 0 = no floor)
     float auto_band_deg;       // auto: the view bands' width, degrees (src/model/tuning.rs)
     float auto_band_count;     // auto: how many bands auto_bands holds
+    vec4 emissive;             // rgb: the emissive colour, linear (glTF's emissiveFactor)
     vec4 auto_bands[MAX_AUTO_BANDS]; // auto: per band kind, min_layers, max_layers, steps
 ";
 
@@ -347,8 +379,26 @@ fn lod_fade(t: Technique) -> bool {
 
 // name: type = default, range, slot, widget, label, shown for, sweep;
 material_params! {
+    /// The lighting model: the thesis' Phong (scene files' default) or glTF's metallic-roughness
+    /// (glTF materials'). Every technique and the self-shadows work with either; the uv search,
+    /// and so the error measured, is the same.
+    shading: Shading = Shading::Phong,
+        Range::Choice(&SHADING_NAMES), Uniform, HIDDEN, "shading", always, false;
+    /// The Phong exponent (Phong shading).
     shininess: f32 = 32.0,
         number(0.0, 10000.0), Uniform, slider(0.0, 256.0), "shininess", always, false;
+    /// Metalness, 0 (dielectric) .. 1 (metal), times the metal-roughness map's blue channel
+    /// (metallic-roughness shading; glTF's `metallicFactor`, default 1).
+    metallic: f32 = 1.0,
+        number(0.0, 1.0), Uniform, slider(0.0, 1.0), "metallic", always, false;
+    /// Perceptual roughness, 0 (mirror) .. 1, times the map's green channel (metallic-roughness
+    /// shading; glTF's `roughnessFactor`, default 1).
+    roughness: f32 = 1.0,
+        number(0.0, 1.0), Uniform, slider(0.0, 1.0), "roughness", always, false;
+    /// Scales the emissive colour and map (metallic-roughness shading;
+    /// `KHR_materials_emissive_strength`, default 1).
+    emissive_strength: f32 = 1.0,
+        number(0.0, 1e4), Uniform, slider(0.0, 10.0), "emissive strength", always, false;
     use_colour_map: bool = true,
         SWITCH, Flag, TOGGLE, "colour map", always, false;
     use_specular_map: bool = true,

@@ -18,7 +18,7 @@ use ash::vk;
 use std::sync::Arc;
 
 /// The material set's bindings, in order (glsl/include/material.glsl).
-pub const MATERIAL_BINDINGS: [vk::DescriptorType; 8] = [
+pub const MATERIAL_BINDINGS: [vk::DescriptorType; 10] = [
     vk::DescriptorType::UNIFORM_BUFFER,
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // colour
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // normal
@@ -27,6 +27,8 @@ pub const MATERIAL_BINDINGS: [vk::DescriptorType; 8] = [
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // ambient occlusion
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height bounds (max-height mips)
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height mips (averaged, for mip_lod)
+    vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // metal-roughness
+    vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // emissive
 ];
 
 /// 1x1 neutral maps bound where a material has no map of that kind.
@@ -35,6 +37,7 @@ pub struct Fallbacks {
     pub flat_normal: Image,
     pub height_top: Image,
     pub white_linear: Image,
+    pub white_data: Image,
 }
 
 impl Fallbacks {
@@ -47,6 +50,7 @@ impl Fallbacks {
             flat_normal: upload(MapRole::Normal)?,
             height_top: upload(MapRole::Height)?,
             white_linear: upload(MapRole::Specular)?,
+            white_data: upload(MapRole::MetalRoughness)?,
         })
     }
 }
@@ -55,7 +59,7 @@ impl Fallbacks {
 /// sets (one per frame slot) live in the scene's pool.
 pub struct GpuMaterial {
     /// Per role (`MapRole::ALL` order), the texture bound there; `None`: the neutral fallback.
-    pub maps: [Option<Arc<GpuTexture>>; 7],
+    pub maps: [Option<Arc<GpuTexture>>; MapRole::ALL.len()],
     /// Per frame slot: its parameter block and the set that binds it with the maps.
     slots: Vec<MaterialSlot>,
     /// The newest parameter values, written into each slot's block before its next frame.
@@ -82,7 +86,8 @@ impl Fallbacks {
     /// The stand-in bound for a missing map of `role`.
     pub fn of(&self, role: MapRole) -> &Image {
         match role {
-            MapRole::Colour => &self.white_srgb,
+            MapRole::Colour | MapRole::Emissive => &self.white_srgb,
+            MapRole::MetalRoughness => &self.white_data,
             MapRole::Normal => &self.flat_normal,
             // One level at the top: the hierarchy (and the chain) of the neutral height map.
             MapRole::Height | MapRole::HeightBounds | MapRole::HeightMips => &self.height_top,
@@ -97,7 +102,7 @@ impl GpuMaterial {
     #[allow(clippy::too_many_arguments)]
     pub fn new(
         device: &Arc<Device>,
-        maps: [Option<Arc<GpuTexture>>; 7],
+        maps: [Option<Arc<GpuTexture>>; MapRole::ALL.len()],
         needs: MapNeeds,
         uniforms: &MaterialUniforms,
         frames: usize,

@@ -48,6 +48,8 @@ pub struct SceneInfo {
 pub struct MaterialInfo {
     pub name: String,
     pub technique: String,
+    /// The lighting model (`phong`, `metallic_roughness`).
+    pub shading: String,
     /// Some model draws it; an unused material loads nothing.
     pub used: bool,
     /// The pipeline it is drawn with (empty when unused).
@@ -218,7 +220,7 @@ impl SceneInfo {
         out
     }
 
-    /// The materials section: each material's technique, pipeline and loaded maps.
+    /// The materials section: each material's technique, shading, pipeline and loaded maps.
     fn write_materials(&self, out: &mut String) {
         let _ = writeln!(out, "\nmaterials ({}):", self.materials.len());
         for m in &self.materials {
@@ -230,14 +232,14 @@ impl SceneInfo {
                 };
                 let _ = writeln!(
                     out,
-                    "  {:<28} {:<15} {} [{maps}]",
-                    m.name, m.technique, m.pipeline
+                    "  {:<28} {:<15} {:<18} {} [{maps}]",
+                    m.name, m.technique, m.shading, m.pipeline
                 );
             } else {
                 let _ = writeln!(
                     out,
-                    "  {:<28} {:<15} (unused: nothing loaded)",
-                    m.name, m.technique
+                    "  {:<28} {:<15} {:<18} (unused: nothing loaded)",
+                    m.name, m.technique, m.shading
                 );
             }
         }
@@ -343,6 +345,7 @@ fn material_infos(scene: &Scene, content: &SceneGpu) -> Vec<MaterialInfo> {
         .map(|(i, ((m, mp), gpu))| MaterialInfo {
             name: m.name.clone(),
             technique: m.technique.name().into(),
+            shading: m.params.shading.name().into(),
             used: mp.used,
             pipeline: if mp.used {
                 plan.pipeline_of(i).label()

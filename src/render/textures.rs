@@ -107,7 +107,7 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             match kind {
                 MapKind::Height | MapKind::Depth => 2,
                 MapKind::Linear => 1,
-                MapKind::Colour | MapKind::Normal => 4,
+                MapKind::Colour | MapKind::Normal | MapKind::Data => 4,
             },
             !matches!(kind, MapKind::Height | MapKind::Depth),
         ),
@@ -140,7 +140,9 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
                 MapRole::Height | MapRole::HeightMips => 2,
                 MapRole::HeightBounds => 8,
                 MapRole::Specular | MapRole::Ao => 1,
-                MapRole::Colour | MapRole::Normal => 4,
+                MapRole::Colour | MapRole::Normal | MapRole::MetalRoughness | MapRole::Emissive => {
+                    4
+                }
             };
             ((*size, *size), texel, *role != MapRole::Height)
         }

@@ -109,6 +109,8 @@ pub struct MaterialUniforms {
     pub flags: [u32; 4],
     /// x: `normal_y_sign`, y: `cone_min_step`, z: `auto_band_deg`, w: `auto_band_count`.
     pub derived: [f32; 4],
+    /// rgb: the emissive colour (linear).
+    pub emissive: [f32; 4],
     /// `auto`'s bands (`model::tuning::AutoBands::uniforms`); zeros for other techniques.
     pub auto_bands: [[f32; 4]; MAX_AUTO_BANDS],
 }
@@ -128,6 +130,7 @@ impl MaterialUniforms {
             }
         }
         let b = m.base_colour;
+        let e = m.emissive_colour;
         let normal_y_sign = match m.normal_y {
             NormalY::Dx => 1.0,
             NormalY::Gl => -1.0,
@@ -147,6 +150,7 @@ impl MaterialUniforms {
                 band_deg,
                 band_count,
             ],
+            emissive: [e[0], e[1], e[2], 0.0],
             auto_bands,
         }
     }
@@ -211,7 +215,7 @@ mod tests {
         );
         assert_eq!(
             std::mem::size_of::<MaterialUniforms>(),
-            UNIFORM_FLOATS * 4 + 4 * 16 + MAX_AUTO_BANDS * 16
+            UNIFORM_FLOATS * 4 + 5 * 16 + MAX_AUTO_BANDS * 16
         );
         assert_eq!(std::mem::size_of::<DrawPush>(), 128);
     }
