@@ -161,6 +161,9 @@ void main() {
 #endif
 
     SurfacePoint s;
+    // The surface's opacity, the colour map's alpha: what an alpha_blend pipeline blends by (the
+    // others do not blend, so the value is unused there).
+    float alpha = 1.0;
 #ifdef UV_SHADING
     // settings.map_reads off: the final uv as the colour, the polygon's normal; the search above
     // is the same and its uv is used, so only the maps' reads and their filtering are left out.
@@ -169,7 +172,9 @@ void main() {
 #else
     s.albedo = material.base_colour.rgb;
     if (material_flag(FLAG_USE_COLOUR_MAP)) {
-        s.albedo *= SAMPLE_MAP(colour_map, uv).rgb;
+        vec4 base = SAMPLE_MAP(colour_map, uv);
+        s.albedo *= base.rgb;
+        alpha = base.a;
     }
 #ifdef TECH_TEXTURE
     s.normal_ts = vec3(0.0, 0.0, 1.0);
@@ -242,7 +247,7 @@ void main() {
         colour = cost_heat(float(height_samples));
     }
     // + 0: the host writes NaN there only to test that the stability suite catches a NaN pixel.
-    out_colour = vec4(colour + frame.limits.w, 1.0);
+    out_colour = vec4(colour + frame.limits.w, alpha);
 #ifdef MEASURE
     out_measure = vec4(uv, float(height_samples), float(loop_caps));
     out_material = uint(draw.normal_matrix[3].x);

@@ -582,3 +582,90 @@ fn a_data_uri_image_loads_under_the_model_s_name_and_a_bad_one_is_a_warning() {
         }
     }
 }
+
+/// The quad with a second UV set (TEXCOORD_1, the first mirrored left to right) and a material
+/// whose textures name `sets` (base colour, then occlusion), `extras` merged into the file's top
+/// level; returns the path of `uvsets.gltf`.
+fn write_two_uv_sets(dir: &Path, sets: [u32; 2], extras: serde_json::Value) -> PathBuf {
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([200, 200, 200, 255]))
+        .save(dir.join("grey.png"))
+        .unwrap();
+    let (mut bin, mut views) = (Vec::new(), Vec::new());
+    let accessors = quad(&mut bin, &mut views, 2);
+    let mirrored: Vec<u8> = [[1.0f32, 0.0], [0.0, 0.0], [0.0, 1.0], [1.0, 1.0]]
+        .iter()
+        .flat_map(|uv| uv.iter().flat_map(|x| x.to_le_bytes()))
+        .collect();
+    views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": mirrored.len()}));
+    bin.extend(mirrored);
+    let mut gltf = one_quad(
+        json!({"name": "two", "pbrMetallicRoughness": {
+                   "baseColorTexture": {"index": 0, "texCoord": sets[0]}},
+               "occlusionTexture": {"index": 0, "texCoord": sets[1]}}),
+        json!({"uri": "grey.png"}),
+        json!({"uri": "uvsets.bin", "byteLength": bin.len()}),
+        views,
+        accessors,
+    );
+    let second = gltf["bufferViews"].as_array().unwrap().len() - 1;
+    gltf["accessors"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"bufferView": second, "componentType": 5126, "count": 4, "type": "VEC2"}));
+    gltf["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = json!(3);
+    for (key, value) in extras.as_object().unwrap() {
+        gltf[key] = value.clone();
+    }
+    std::fs::write(dir.join("uvsets.bin"), &bin).unwrap();
+    let path = dir.join("uvsets.gltf");
+    std::fs::write(&path, serde_json::to_string(&gltf).unwrap()).unwrap();
+    path
+}
+
+#[test]
+fn a_material_on_texcoord_1_reads_that_set_and_mixed_sets_are_a_warning() {
+    let dir = folder("uv-sets");
+    let first_u = |sets: [u32; 2]| {
+        let path = write_two_uv_sets(&dir, sets, json!({}));
+        let scene = load_gltf(&path).unwrap_or_else(|e| panic!("{e}"));
+        (scene.meshes[0].mesh.vertices[0].uv[0], scene.warnings)
+    };
+    let (u, warnings) = first_u([0, 0]);
+    assert_eq!((u, warnings.len()), (0.0, 0), "{warnings:?}");
+    let (u, warnings) = first_u([1, 1]);
+    assert_eq!((u, warnings.len()), (1.0, 0), "{warnings:?}");
+    let (u, warnings) = first_u([1, 0]);
+    assert_eq!(u, 1.0);
+    assert_eq!(warnings.len(), 1, "{warnings:?}");
+    assert!(
+        warnings[0].contains("material two")
+            && warnings[0].contains("TEXCOORD_1")
+            && warnings[0].contains("occlusionTexture (TEXCOORD_0)"),
+        "{warnings:?}"
+    );
+}
+
+#[test]
+fn what_is_not_drawn_is_one_warning_naming_it() {
+    let dir = folder("unsupported");
+    let extras = json!({
+        "cameras": [{"type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1}}],
+        "animations": [],
+        "extensionsUsed": ["KHR_materials_clearcoat", "KHR_texture_transform"]
+    });
+    let path = write_two_uv_sets(&dir, [0, 0], extras);
+    let scene = load_gltf(&path).unwrap_or_else(|e| panic!("{e}"));
+    let named: Vec<&String> = scene
+        .warnings
+        .iter()
+        .filter(|w| w.contains("not drawn"))
+        .collect();
+    assert_eq!(named.len(), 1, "{:?}", scene.warnings);
+    assert!(
+        named[0].contains("1 cameras")
+            && named[0].contains("KHR_materials_clearcoat")
+            && !named[0].contains("KHR_texture_transform")
+            && !named[0].contains("animations"),
+        "{named:?}"
+    );
+}

@@ -104,17 +104,28 @@ fn every_permutation_builds_a_pipeline() {
         let key = PipelineKey {
             permutation: *key,
             double_sided: false,
+            alpha_blend: false,
             wireframe: false,
         };
         let pipeline = surface_pipeline(&gpu.device, &layouts, &key)
             .unwrap_or_else(|e| panic!("{}: {e}", key.label()));
         drop(pipeline);
     }
-    // Wireframe and double-sided are pipeline states, not permutations: one check each is enough.
-    for (double_sided, wireframe) in [(false, true), (true, false)] {
+    // Wireframe, double-sided and blending are pipeline states, not permutations: one check
+    // each is enough, and blending once more with the measurement's integer attachment (which
+    // does not blend).
+    let mut measured = PermutationKey::plain(Technique::Pom);
+    measured.measure = true;
+    for (permutation, double_sided, alpha_blend, wireframe) in [
+        (PermutationKey::plain(Technique::Pom), false, false, true),
+        (PermutationKey::plain(Technique::Pom), true, false, false),
+        (PermutationKey::plain(Technique::Pom), false, true, false),
+        (measured, false, true, false),
+    ] {
         let key = PipelineKey {
-            permutation: PermutationKey::plain(Technique::Pom),
+            permutation,
             double_sided,
+            alpha_blend,
             wireframe,
         };
         drop(surface_pipeline(&gpu.device, &layouts, &key).unwrap());

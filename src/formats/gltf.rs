@@ -80,7 +80,7 @@ fn load_bytes(path: &Path, bytes: Vec<u8>) -> Result<(ObjScene, f64), String> {
     let buffers =
         gltf::import_buffers(&document, Some(base), gltf.blob).map_err(|e| describe(&e))?;
     let data: Vec<&[u8]> = buffers.iter().map(|b| &b.0[..]).collect();
-    let mut warnings = Vec::new();
+    let mut warnings: Vec<String> = unsupported(&document).into_iter().collect();
     let images = ImageFiles::new(&document, path, &data, &mut warnings);
     let mut materials: Vec<ObjMaterial> = document
         .materials()
@@ -178,8 +178,9 @@ fn scene_meshes(
                 let at = format!("meshes[{}].primitives[{}]", mesh.index(), primitive.index());
                 let material = primitive.material().index().unwrap_or(default_material);
                 let uv_transform = materials.get(material).and_then(|m| m.uv_transform);
+                let uv_set = materials.get(material).map_or(0, |m| m.uv_set);
                 let (mesh_data, seconds) =
-                    primitive_mesh(&primitive, data, transform, uv_transform, &at)?;
+                    primitive_mesh(&primitive, data, transform, uv_transform, uv_set, &at)?;
                 tangent_seconds += seconds;
                 let name = match (mesh.name(), node.name()) {
                     (Some(m), _) => format!("{m}/{}", primitive.index()),
@@ -473,7 +474,7 @@ fn hold_image(model: &Path, index: usize, bytes: &[u8], mime_type: &str) -> Opti
 ///   [1, 10000]);
 /// - emission: `emissiveFactor` times the emissive texture, times
 ///   `KHR_materials_emissive_strength`'s strength;
-/// - alpha: MASK turns on the alpha test at `alphaCutoff`; BLEND is drawn as MASK with a warning;
+/// - alpha: MASK turns on the alpha test at `alphaCutoff`; BLEND turns on `alpha_blend`;
 ///   double-sided is kept;
 /// - `KHR_texture_transform` on the base colour texture is baked into the UVs of the primitives
 ///   that use the material, so every map of the material shares it (the crate exposes the
@@ -492,17 +493,13 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
     let roughness = pbr.roughness_factor().clamp(0.0, 1.0);
     let a = (roughness * roughness).max(1e-3);
     let shininess = (2.0 / (a * a) - 2.0).clamp(1.0, 10000.0);
-    let (alpha_test, cutoff) = match m.alpha_mode() {
-        gltf::material::AlphaMode::Opaque => (false, None),
-        gltf::material::AlphaMode::Mask => (true, m.alpha_cutoff()),
-        gltf::material::AlphaMode::Blend => {
-            warnings.push(format!(
-                "material {name}: alphaMode BLEND is drawn as MASK (blending is not implemented)"
-            ));
-            (true, None)
-        }
+    let (alpha_test, alpha_blend, cutoff) = match m.alpha_mode() {
+        gltf::material::AlphaMode::Opaque => (false, false, None),
+        gltf::material::AlphaMode::Mask => (true, false, m.alpha_cutoff()),
+        gltf::material::AlphaMode::Blend => (false, true, None),
     };
     let colour_map = colour.as_ref().and_then(|t| images.of(&t.texture()));
+    let uv_set = uv_set_of(m, &name, warnings);
     ObjMaterial {
         name,
         colour_map: colour_map.clone(),
@@ -510,7 +507,11 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
         height_map: None,
         specular_map: None,
         // The colour map's own alpha is the mask (`to_material` reads it from there).
-        alpha_map: if alpha_test { colour_map } else { None },
+        alpha_map: if alpha_test || alpha_blend {
+            colour_map
+        } else {
+            None
+        },
         ao_map: occlusion.as_ref().and_then(|o| images.of(&o.texture())),
         ao_strength: occlusion
             .as_ref()
@@ -518,6 +519,8 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
         normal_scale: normal.as_ref().map_or(1.0, |n| n.scale()),
         double_sided: m.double_sided(),
         alpha_test,
+        alpha_blend,
+        uv_set,
         alpha_cutoff: cutoff.unwrap_or(0.5),
         diffuse: [r, g, b],
         specular: [0.0; 3],
@@ -534,6 +537,79 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
             emissive_map: m.emissive_texture().and_then(|t| images.of(&t.texture())),
         }),
     }
+}
+
+/// The UV set (`TEXCOORD_n`) a material's maps are read with: the one its textures name (the base
+/// colour texture's first, then the normal, occlusion, metal-roughness and emissive textures');
+/// where they name different sets, a warning says which are read with it instead of their own.
+fn uv_set_of(m: &gltf::Material, name: &str, warnings: &mut Vec<String>) -> u32 {
+    let pbr = m.pbr_metallic_roughness();
+    let sets = [
+        (
+            "baseColorTexture",
+            pbr.base_color_texture().map(|t| t.tex_coord()),
+        ),
+        ("normalTexture", m.normal_texture().map(|t| t.tex_coord())),
+        (
+            "occlusionTexture",
+            m.occlusion_texture().map(|t| t.tex_coord()),
+        ),
+        (
+            "metallicRoughnessTexture",
+            pbr.metallic_roughness_texture().map(|t| t.tex_coord()),
+        ),
+        (
+            "emissiveTexture",
+            m.emissive_texture().map(|t| t.tex_coord()),
+        ),
+    ];
+    let Some(chosen) = sets.iter().find_map(|(_, set)| *set) else {
+        return 0;
+    };
+    let others: Vec<String> = sets
+        .iter()
+        .filter_map(|(texture, set)| {
+            set.filter(|s| *s != chosen)
+                .map(|s| format!("{texture} (TEXCOORD_{s})"))
+        })
+        .collect();
+    if !others.is_empty() {
+        warnings.push(format!(
+            "material {name}: its maps share one UV set, TEXCOORD_{chosen}; {} read with it",
+            others.join(", ")
+        ));
+    }
+    chosen
+}
+
+/// One warning naming what the file holds that is not drawn: skins, morph targets, animations,
+/// cameras and the extensions it uses that are not supported; `None` when it holds none.
+fn unsupported(document: &gltf::Document) -> Option<String> {
+    let count = |n: usize, what: &str| (n > 0).then(|| format!("{n} {what}"));
+    let morphed = document
+        .meshes()
+        .filter(|m| m.primitives().any(|p| p.morph_targets().next().is_some()))
+        .count();
+    let extensions: Vec<&str> = document
+        .extensions_used()
+        .filter(|e| !SUPPORTED_EXTENSIONS.contains(e))
+        .collect();
+    let parts: Vec<String> = [
+        count(document.skins().count(), "skins"),
+        count(morphed, "meshes with morph targets"),
+        count(document.animations().count(), "animations"),
+        count(document.cameras().count(), "cameras"),
+        (!extensions.is_empty()).then(|| format!("extensions {}", extensions.join(", "))),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    (!parts.is_empty()).then(|| {
+        format!(
+            "not drawn: {} (the meshes are drawn in their rest pose, from the scene camera)",
+            parts.join(", ")
+        )
+    })
 }
 
 /// A texture's `KHR_texture_transform`, if it has one.

@@ -14,6 +14,7 @@ pub(super) fn primitive_mesh(
     buffers: &[&[u8]],
     transform: Mat4,
     uv_transform: Option<UvTransform>,
+    uv_set: u32,
     at: &str,
 ) -> Result<(Mesh, f64), String> {
     check_primitive(primitive, buffers, at)?;
@@ -23,7 +24,7 @@ pub(super) fn primitive_mesh(
         uvs,
         tangents,
         mut indices,
-    } = read_attributes(primitive, buffers, at)?;
+    } = read_attributes(primitive, buffers, uv_set, at)?;
     let count = positions.len();
     let normal_matrix = Mat3::from_mat4(transform).inverse().transpose();
     let linear = Mat3::from_mat4(transform);
@@ -100,8 +101,8 @@ fn check_primitive(primitive: &gltf::Primitive, buffers: &[&[u8]], at: &str) -> 
     Ok(())
 }
 
-/// A primitive's vertex attributes as the file holds them (UV set 0) and its triangles' indices
-/// (the vertices in order where it has none).
+/// A primitive's vertex attributes as the file holds them (the UV set its material's textures
+/// name) and its triangles' indices (the vertices in order where it has none).
 struct Attributes {
     positions: Vec<[f32; 3]>,
     normals: Option<Vec<[f32; 3]>>,
@@ -115,6 +116,7 @@ struct Attributes {
 fn read_attributes(
     primitive: &gltf::Primitive,
     buffers: &[&[u8]],
+    uv_set: u32,
     at: &str,
 ) -> Result<Attributes, String> {
     let reader = primitive.reader(|b| buffers.get(b.index()).copied());
@@ -124,11 +126,14 @@ fn read_attributes(
         .collect();
     let count = positions.len();
     let normals: Option<Vec<[f32; 3]>> = reader.read_normals().map(|n| n.collect());
-    let uvs: Option<Vec<[f32; 2]>> = reader.read_tex_coords(0).map(|t| t.into_f32().collect());
+    let uvs: Option<Vec<[f32; 2]>> = reader
+        .read_tex_coords(uv_set)
+        .map(|t| t.into_f32().collect());
+    let uv_name = format!("TEXCOORD_{uv_set}");
     let tangents: Option<Vec<[f32; 4]>> = reader.read_tangents().map(|t| t.collect());
     for (what, n) in [
         ("NORMAL", normals.as_ref().map(Vec::len)),
-        ("TEXCOORD_0", uvs.as_ref().map(Vec::len)),
+        (uv_name.as_str(), uvs.as_ref().map(Vec::len)),
         ("TANGENT", tangents.as_ref().map(Vec::len)),
     ] {
         if n.is_some_and(|n| n != count) {

@@ -35,9 +35,12 @@ pub struct ObjMaterial {
     pub ao_strength: f32,
     /// The normal map's x/y scale (glTF's `normalTexture.scale`); default 1.
     pub normal_scale: f32,
-    /// Discard where the colour alpha is below `alpha_cutoff` (MTL: a `map_d` mask; glTF: MASK
-    /// or BLEND).
+    /// Discard where the colour alpha is below `alpha_cutoff` (MTL: a `map_d` mask; glTF: MASK).
     pub alpha_test: bool,
+    /// Blend by the colour map's alpha (glTF: BLEND).
+    pub alpha_blend: bool,
+    /// The UV set the maps are read with (glTF's `TEXCOORD_n`; MTL: 0).
+    pub uv_set: u32,
     /// The alpha test's cut: 0.5 for MTL masks, glTF's `alphaCutoff` (0.5 unless given).
     pub alpha_cutoff: f32,
     /// Draw back faces too (MTL: with a `map_d` mask; glTF: `doubleSided`).
@@ -100,6 +103,8 @@ impl Default for ObjMaterial {
             ao_strength: 1.0,
             normal_scale: 1.0,
             alpha_test: false,
+            alpha_blend: false,
+            uv_set: 0,
             alpha_cutoff: 0.5,
             double_sided: false,
             diffuse: [1.0; 3],
@@ -152,6 +157,7 @@ impl ObjMaterial {
             MaterialParams::default().shininess
         };
         material.params.alpha_test = self.alpha_test;
+        material.params.alpha_blend = self.alpha_blend;
         material.params.alpha_cutoff = if self.alpha_cutoff.is_finite() {
             self.alpha_cutoff.clamp(0.0, 1.0)
         } else {

@@ -414,6 +414,10 @@ material_params! {
     alpha_cutoff: f32 = 0.5,
         number(0.0, 1.0), Uniform, slider(0.0, 1.0), "alpha cutoff",
         |t| t.supports_alpha_test(), false;
+    /// Blend over what is behind by the colour map's alpha (glTF's BLEND): drawn after the opaque
+    /// draws, back to front, without depth writes (a pipeline state).
+    alpha_blend: bool = false,
+        SWITCH, Plan, TOGGLE, "alpha blend", always, false;
     /// Draw back faces too, lit from their own side (thin foliage): a pipeline state.
     double_sided: bool = false,
         SWITCH, Plan, TOGGLE, "double-sided", always, false;

@@ -50,7 +50,8 @@ impl SurfaceLayouts {
 }
 
 /// The pipeline of `key`: its permutation's shaders, colour attachments following
-/// `measure`, back faces culled unless double-sided.
+/// `measure`, back faces culled unless double-sided, blended without depth writes where
+/// `alpha_blend`.
 pub fn surface_pipeline(
     device: &Arc<Device>,
     layouts: &SurfaceLayouts,
@@ -78,6 +79,7 @@ pub fn surface_pipeline(
                 vk::CullModeFlags::BACK
             },
             colour_formats: SceneTargets::colour_formats(permutation.measure),
+            alpha_blend: key.alpha_blend,
             depth_format: Some(DEPTH_FORMAT),
             layout: layouts.pipeline.raw,
         },

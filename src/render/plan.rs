@@ -40,6 +40,8 @@ pub struct PipelineKey {
     pub permutation: PermutationKey,
     /// No back-face culling (the material's `double_sided`).
     pub double_sided: bool,
+    /// Blended over what is behind, without depth writes (the material's `alpha_blend`).
+    pub alpha_blend: bool,
     /// Lines instead of filled triangles (the scene's `wireframe`).
     pub wireframe: bool,
 }
@@ -50,6 +52,9 @@ impl PipelineKey {
         let mut label = self.permutation.label();
         if self.double_sided {
             label.push_str(" double-sided");
+        }
+        if self.alpha_blend {
+            label.push_str(" blended");
         }
         if self.wireframe {
             label.push_str(" wireframe");
@@ -69,6 +74,8 @@ pub struct MaterialPlan {
     /// With a split view (`settings.split`): the permutation of the right half.
     pub split: Option<PermutationKey>,
     pub double_sided: bool,
+    /// Drawn after the opaque materials, back to front (`alpha_blend`).
+    pub alpha_blend: bool,
 }
 
 /// What the renderer builds for a scene.
@@ -113,6 +120,7 @@ impl Plan {
                     permutation: permutation_of(m, &maps, measure, map_reads),
                     split: other.map(|o| permutation_of(&o, &maps, measure, map_reads)),
                     double_sided: m.params.double_sided,
+                    alpha_blend: m.params.alpha_blend,
                 }
             })
             .collect();
@@ -139,6 +147,7 @@ impl Plan {
         PipelineKey {
             permutation: m.permutation,
             double_sided: m.double_sided,
+            alpha_blend: m.alpha_blend,
             wireframe: self.wireframe,
         }
     }
@@ -149,6 +158,7 @@ impl Plan {
         m.split.map(|permutation| PipelineKey {
             permutation,
             double_sided: m.double_sided,
+            alpha_blend: m.alpha_blend,
             wireframe: self.wireframe,
         })
     }

@@ -49,6 +49,7 @@ impl FullscreenPass {
         let pipeline = Pipeline::graphics(
             device,
             &GraphicsPipelineDesc {
+                alpha_blend: false,
                 name,
                 vertex: shaders::POST_VERT,
                 tessellation: None,

@@ -23,6 +23,7 @@ impl Renderer {
     ) {
         let extent = self.desc.extent;
         let area = clamp_area(target.area, extent);
+        self.content.order_blended(scene.camera.eye);
         self.write_frame_uniforms(slot, scene, area);
         let material_sets: Vec<vk::DescriptorSet> = self
             .content

@@ -37,6 +37,8 @@ pub struct DrawItem {
     /// The model it draws (for its transform).
     pub model: usize,
     pub push: DrawPush,
+    /// The world-space centre of its mesh's bounds: blended draws are ordered by its distance.
+    pub centre: glam::Vec3,
 }
 
 /// A mesh in device memory and what it is.
@@ -47,6 +49,8 @@ pub struct SceneMesh {
     pub triangles: usize,
     /// The uv range of its vertices (umin, vmin, umax, vmax).
     pub uv_bounds: [f32; 4],
+    /// The centre of its vertices' bounding box, in the model's space.
+    pub centre: glam::Vec3,
     /// Its triangles on the CPU, for the triangle budget, when the scene tessellates anything.
     pub patches: Option<Patches>,
 }
@@ -89,6 +93,17 @@ enum MeshKey {
 const EMPTY_BOUNDS: [f32; 4] = [f32::MAX, f32::MAX, f32::MIN, f32::MIN];
 
 impl SceneGpu {
+    /// Orders the blended draws (the last ones) back to front from `eye`, by the distance of
+    /// their centres, so that each blends over what lies behind it.
+    pub fn order_blended(&mut self, eye: glam::Vec3) {
+        let plan = &self.plan;
+        let first = self
+            .draws
+            .partition_point(|d| !plan.materials[d.material].alpha_blend);
+        let distance = |d: &DrawItem| d.centre.distance_squared(eye);
+        self.draws[first..].sort_by(|a, b| distance(b).total_cmp(&distance(a)));
+    }
+
     /// The draws of `scene` that tessellate, with their patches, for the triangle budget.
     pub fn tess_draws<'a>(&'a self, scene: &'a Scene) -> Vec<TessDraw<'a>> {
         let tessellated = self.draws.iter().filter(|d| tessellates(scene, d.material));
@@ -127,7 +142,16 @@ impl SceneGpu {
         let mut stats = LoadStats::default();
 
         let (meshes, mut draws) = build_meshes(device, commands, scene, &plan, &mut stats)?;
-        draws.sort_by_key(|d| (plan.pipeline_of(d.material), d.material));
+        for d in &mut draws {
+            d.centre = scene.models[d.model]
+                .transform()
+                .transform_point3(meshes[d.mesh].centre);
+        }
+        // The blended draws last (`order_blended` orders them per frame).
+        draws.sort_by_key(|d| {
+            let blended = plan.materials[d.material].alpha_blend;
+            (blended, plan.pipeline_of(d.material), d.material)
+        });
         let uv_bounds = material_uv_bounds(scene, &meshes, &draws);
 
         let MaterialMaps {
@@ -325,6 +349,22 @@ fn convention_warnings(
         .collect()
 }
 
+/// The centre of a mesh's bounding box (the origin for an empty mesh).
+fn box_centre(mesh: &Mesh) -> glam::Vec3 {
+    let positions = mesh.vertices.iter().map(|v| glam::Vec3::from(v.position));
+    let (low, high) = positions.fold(
+        (
+            glam::Vec3::splat(f32::INFINITY),
+            glam::Vec3::splat(f32::NEG_INFINITY),
+        ),
+        |(low, high), p| (low.min(p), high.max(p)),
+    );
+    if low.cmpgt(high).any() {
+        return glam::Vec3::ZERO;
+    }
+    (low + high) * 0.5
+}
+
 /// Builds and uploads every distinct mesh the models draw, and one draw per (model, mesh).
 fn build_meshes(
     device: &Arc<Device>,
@@ -350,6 +390,7 @@ fn build_meshes(
             label,
             triangles: mesh.triangle_count(),
             uv_bounds: uv_bounds(mesh),
+            centre: box_centre(mesh),
             patches: keep_patches.then(|| Patches {
                 positions: mesh.vertices.iter().map(|v| v.position.into()).collect(),
                 indices: mesh.indices.clone(),
@@ -365,6 +406,7 @@ fn build_meshes(
             material,
             model: i,
             push: DrawPush::new(transform, material),
+            centre: glam::Vec3::ZERO,
         };
         match &model.geometry {
             Geometry::Shape(desc) => {

@@ -188,6 +188,9 @@ pub struct EnabledFeatures {
     pub wireframe: bool,
     pub pipeline_statistics: bool,
     pub anisotropy: bool,
+    /// Colour attachments with blend states of their own (a blended pipeline that also writes the
+    /// measurement's integer attachments, which cannot blend).
+    pub independent_blend: bool,
 }
 
 /// Owns the `VkDevice` and the allocator.
@@ -218,12 +221,14 @@ impl Device {
             wireframe: supported.fill_mode_non_solid == vk::TRUE,
             pipeline_statistics: supported.pipeline_statistics_query == vk::TRUE,
             anisotropy: supported.sampler_anisotropy == vk::TRUE,
+            independent_blend: supported.independent_blend == vk::TRUE,
         };
         let core = vk::PhysicalDeviceFeatures::default()
             .tessellation_shader(features.tessellation)
             .fill_mode_non_solid(features.wireframe)
             .pipeline_statistics_query(features.pipeline_statistics)
-            .sampler_anisotropy(features.anisotropy);
+            .sampler_anisotropy(features.anisotropy)
+            .independent_blend(features.independent_blend);
         let mut v13 = vk::PhysicalDeviceVulkan13Features::default()
             .dynamic_rendering(true)
             .synchronization2(true)

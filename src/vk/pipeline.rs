@@ -91,6 +91,9 @@ pub struct GraphicsPipelineDesc<'a> {
     pub cull_mode: vk::CullModeFlags,
     pub colour_formats: &'a [vk::Format],
     pub depth_format: Option<vk::Format>,
+    /// The first colour attachment blends the fragment over what is there by its alpha
+    /// (`src_alpha`, `1 - src_alpha`), and depth is tested but not written.
+    pub alpha_blend: bool,
     pub layout: vk::PipelineLayout,
 }
 
@@ -142,7 +145,7 @@ impl Pipeline {
             .rasterization_samples(vk::SampleCountFlags::TYPE_1);
         let depth = vk::PipelineDepthStencilStateCreateInfo::default()
             .depth_test_enable(desc.depth_format.is_some())
-            .depth_write_enable(desc.depth_format.is_some())
+            .depth_write_enable(desc.depth_format.is_some() && !desc.alpha_blend)
             .depth_compare_op(vk::CompareOp::LESS_OR_EQUAL);
         let blend_attachments = blend_attachments(desc);
         let blend =
@@ -189,6 +192,13 @@ fn check_features(device: &Device, desc: &GraphicsPipelineDesc<'_>) -> VkResult<
     if desc.tessellation.is_some() && !device.features.tessellation {
         return Err(VkError::Unsupported(format!(
             "pipeline `{}` needs tessellation shaders, which device `{}` does not support",
+            desc.name, device.physical.name
+        )));
+    }
+    if desc.alpha_blend && desc.colour_formats.len() > 1 && !device.features.independent_blend {
+        return Err(VkError::Unsupported(format!(
+            "pipeline `{}` blends its first attachment only, which needs independentBlend, which \
+             device `{}` does not support",
             desc.name, device.physical.name
         )));
     }
@@ -261,15 +271,29 @@ fn rasterization(
         .line_width(1.0)
 }
 
-/// One blend attachment per colour attachment: no blending, all four channels written.
+/// One blend attachment per colour attachment, all four channels written: no blending, but for
+/// the first attachment of an `alpha_blend` pipeline, which blends over by the source alpha (the
+/// others, the measurement's, may be integer formats, which cannot blend).
 fn blend_attachments(
     desc: &GraphicsPipelineDesc<'_>,
 ) -> Vec<vk::PipelineColorBlendAttachmentState> {
     desc.colour_formats
         .iter()
-        .map(|_| {
-            vk::PipelineColorBlendAttachmentState::default()
-                .color_write_mask(vk::ColorComponentFlags::RGBA)
+        .enumerate()
+        .map(|(i, _)| {
+            let state = vk::PipelineColorBlendAttachmentState::default()
+                .color_write_mask(vk::ColorComponentFlags::RGBA);
+            if i > 0 || !desc.alpha_blend {
+                return state;
+            }
+            state
+                .blend_enable(true)
+                .src_color_blend_factor(vk::BlendFactor::SRC_ALPHA)
+                .dst_color_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+                .color_blend_op(vk::BlendOp::ADD)
+                .src_alpha_blend_factor(vk::BlendFactor::ONE)
+                .dst_alpha_blend_factor(vk::BlendFactor::ONE_MINUS_SRC_ALPHA)
+                .alpha_blend_op(vk::BlendOp::ADD)
         })
         .collect()
 }
