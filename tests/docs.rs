@@ -252,7 +252,9 @@ fn cited_files_exist_in_the_repository() {
                 let exists = normalised
                     .as_ref()
                     .is_some_and(|p| root().join(p).exists() || written_by_a_script(p, &files));
-                if !exists && !is_placeholder(&text) && !text.contains("/sponza") {
+                // Sponza and the glTF samples are third-party data kept out of the repository.
+                let outside = text.contains("/sponza") || text.contains("/gltf-samples");
+                if !exists && !is_placeholder(&text) && !outside {
                     missing.push(format!(
                         "{}:{}: `{text}` does not exist",
                         path.display(),

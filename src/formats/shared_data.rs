@@ -92,20 +92,45 @@ pub fn sponza_for_test(test: &str) -> Option<PathBuf> {
         Err(why) if std::env::var("CI").is_ok_and(|v| v == "true") => {
             panic!("{test}: {why} (CI=true: tests that need Sponza must run)")
         }
-        Err(why) => {
-            eprintln!("skipped {test}: {why}");
-            if let Some(log) = std::env::var_os(SKIP_LOG_VAR) {
-                if let Ok(mut file) = std::fs::OpenOptions::new()
-                    .create(true)
-                    .append(true)
-                    .open(log)
-                {
-                    let _ = writeln!(file, "{test}");
-                }
-            }
-            None
+        Err(why) => skipped(test, &why),
+    }
+}
+
+/// Records that `test` is skipped, and why (on stderr and in `$TMTECHS_SKIP_LOG`).
+fn skipped(test: &str, why: &str) -> Option<PathBuf> {
+    eprintln!("skipped {test}: {why}");
+    if let Some(log) = std::env::var_os(SKIP_LOG_VAR) {
+        if let Ok(mut file) = std::fs::OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(log)
+        {
+            let _ = writeln!(file, "{test}");
         }
     }
+    None
+}
+
+/// For a test that reads Khronos glTF sample model `name`: its file (`NAME/NAME.glb` or
+/// `NAME/NAME.gltf` in `assets/gltf-samples/`, else in the shared folder's `gltf-samples/`), or
+/// `None` after recording that `test` is skipped. Third-party files that the repository never
+/// holds, so their tests skip without them, under CI too.
+pub fn gltf_sample_for_test(name: &str, test: &str) -> Option<PathBuf> {
+    let mut folders = vec![assets_dir().join("gltf-samples")];
+    folders.extend(shared_dir().ok().map(|d| d.join("gltf-samples")));
+    let found = folders.iter().find_map(|folder| {
+        ["glb", "gltf"]
+            .iter()
+            .map(|ext| folder.join(name).join(format!("{name}.{ext}")))
+            .find(|file| file.is_file())
+    });
+    found.or_else(|| {
+        let looked: Vec<String> = folders.iter().map(|f| f.display().to_string()).collect();
+        skipped(
+            test,
+            &format!("glTF sample {name} not found in {}", looked.join(", ")),
+        )
+    })
 }
 
 /// A path a scene file names: relative to the file's folder `base` (or absolute). A relative path
