@@ -43,6 +43,7 @@ layout(location = 1) in vec3 v_normal;
 layout(location = 2) in vec4 v_tangent;
 layout(location = 3) in vec2 v_uv;
 layout(location = 4) in float v_uv_length;
+layout(location = 8) in vec4 v_colour;  // the vertex colour, multiplied into the base colour
 
 layout(location = 0) out vec4 out_colour;
 #ifdef MEASURE
@@ -170,11 +171,12 @@ void main() {
     s.albedo = vec3(fract(uv), 0.5);
     s.normal_ts = vec3(0.0, 0.0, 1.0);
 #else
-    s.albedo = material.base_colour.rgb;
+    s.albedo = material.base_colour.rgb * v_colour.rgb;
+    alpha = v_colour.a;
     if (material_flag(FLAG_USE_COLOUR_MAP)) {
         vec4 base = SAMPLE_MAP(colour_map, uv);
         s.albedo *= base.rgb;
-        alpha = base.a;
+        alpha *= base.a;
     }
 #ifdef TECH_TEXTURE
     s.normal_ts = vec3(0.0, 0.0, 1.0);

@@ -19,6 +19,7 @@ layout(location = 4) in float v_uv_length[];
 layout(location = 5) in vec3 v_weld_dir[];
 layout(location = 6) in vec2 v_weld_uv[];
 layout(location = 7) in float v_seam[];
+layout(location = 8) in vec4 v_colour[];
 
 layout(location = 0) out vec3 c_world_pos[];
 layout(location = 1) out vec3 c_normal[];
@@ -28,6 +29,7 @@ layout(location = 4) out float c_uv_length[];
 layout(location = 5) out vec3 c_weld_dir[];
 layout(location = 6) out vec2 c_weld_uv[];
 layout(location = 7) out float c_seam[];
+layout(location = 8) out vec4 c_colour[];
 
 // Near-zero distances (the eye on an edge) stay finite; the cap below bounds the factor anyway.
 const float MIN_EDGE_DISTANCE = 1e-6;
@@ -53,6 +55,7 @@ void main() {
     c_normal[gl_InvocationID] = v_normal[gl_InvocationID];
     c_tangent[gl_InvocationID] = v_tangent[gl_InvocationID];
     c_uv[gl_InvocationID] = v_uv[gl_InvocationID];
+    c_colour[gl_InvocationID] = v_colour[gl_InvocationID];
     c_uv_length[gl_InvocationID] = v_uv_length[gl_InvocationID];
     c_weld_dir[gl_InvocationID] = v_weld_dir[gl_InvocationID];
     c_weld_uv[gl_InvocationID] = v_weld_uv[gl_InvocationID];

@@ -22,12 +22,14 @@ layout(location = 4) in float c_uv_length[];
 layout(location = 5) in vec3 c_weld_dir[];
 layout(location = 6) in vec2 c_weld_uv[];
 layout(location = 7) in float c_seam[];
+layout(location = 8) in vec4 c_colour[];
 
 layout(location = 0) out vec3 v_world_pos;
 layout(location = 1) out vec3 v_normal;
 layout(location = 2) out vec4 v_tangent;
 layout(location = 3) out vec2 v_uv;
 layout(location = 4) out float v_uv_length;
+layout(location = 8) out vec4 v_colour;
 
 // A barycentric coordinate this close to 0 is on the patch's edge (the tessellator makes the third
 // coordinate as 1 - u - v, which may miss 0 by a rounding error; interior points are >= 1/64 away).
@@ -70,6 +72,7 @@ void main() {
     v_normal = n;
     v_tangent = vec4(normalize_or(t, perpendicular(n)), c_tangent[0].w);
     v_uv = uv;
+    v_colour = w.x * c_colour[0] + w.y * c_colour[1] + w.z * c_colour[2];
     v_uv_length = uv_length;
     gl_Position = frame.view_proj * vec4(pos, 1.0);
 }

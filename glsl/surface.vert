@@ -15,6 +15,7 @@ layout(location = 4) in float in_uv_length;
 layout(location = 5) in vec3 in_weld_normal;
 layout(location = 6) in vec2 in_weld_uv;
 layout(location = 7) in vec2 in_weld;  // x = the weld's uv_length, y = 1 on a seam
+layout(location = 8) in vec4 in_colour; // the vertex colour (glTF's COLOR_0), white where none
 
 layout(location = 0) out vec3 v_world_pos;
 layout(location = 1) out vec3 v_normal;
@@ -26,6 +27,7 @@ layout(location = 5) out vec3 v_weld_dir;  // world displacement per unit of dep
 layout(location = 6) out vec2 v_weld_uv;
 layout(location = 7) out float v_seam;
 #endif
+layout(location = 8) out vec4 v_colour;
 
 // World displacement per unit of depth: along the normal times the world length of a uv unit.
 // Off seams the vertex's own frame (as before welding); on a seam the position's welded one, in
@@ -52,6 +54,7 @@ void main() {
     v_normal = n;
     v_tangent = vec4(normalize_or(t, perpendicular(n)), in_tangent.w);
     v_uv = in_uv;
+    v_colour = in_colour;
     v_uv_length = uv_length;
     gl_Position = frame.view_proj * vec4(world, 1.0);
 }

@@ -669,3 +669,50 @@ fn what_is_not_drawn_is_one_warning_naming_it() {
         "{named:?}"
     );
 }
+
+#[test]
+fn vertex_colours_multiply_the_base_colour() {
+    let dir = folder("vertex-colours");
+    image::RgbaImage::from_pixel(4, 4, image::Rgba([255, 255, 255, 255]))
+        .save(dir.join("white.png"))
+        .unwrap();
+    let (mut bin, mut views) = (Vec::new(), Vec::new());
+    let accessors = quad(&mut bin, &mut views, 2);
+    let colours: Vec<u8> = (0..4)
+        .flat_map(|_| [0.5f32, 1.0, 0.25].into_iter().flat_map(f32::to_le_bytes))
+        .collect();
+    views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": colours.len()}));
+    bin.extend(colours);
+    let material = json!({"name": "tinted", "pbrMetallicRoughness": {
+        "baseColorTexture": {"index": 0}, "baseColorFactor": [1.0, 0.5, 1.0, 1.0]}});
+    let buffer = json!({"uri": "tinted.bin", "byteLength": bin.len()});
+    let mut gltf = one_quad(
+        material,
+        json!({"uri": "white.png"}),
+        buffer,
+        views,
+        accessors,
+    );
+    let view = gltf["bufferViews"].as_array().unwrap().len() - 1;
+    gltf["accessors"]
+        .as_array_mut()
+        .unwrap()
+        .push(json!({"bufferView": view, "componentType": 5126, "count": 4, "type": "VEC3"}));
+    gltf["meshes"][0]["primitives"][0]["attributes"]["COLOR_0"] = json!(3);
+    std::fs::write(dir.join("tinted.bin"), &bin).unwrap();
+    let model = dir.join("tinted.gltf");
+    std::fs::write(&model, serde_json::to_string(&gltf).unwrap()).unwrap();
+    let scene = xml::load_scene(&write_front_view(&dir, &model)).unwrap_or_else(|e| panic!("{e}"));
+    assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+    let gpu = Gpu::open();
+    let frame = render(&gpu, &scene, 64, 48);
+    let i = ((24 * 64 + 32) * 4) as usize;
+    let got = [frame.hdr[i], frame.hdr[i + 1], frame.hdr[i + 2]];
+    // Vertex colour (0.5, 1, 0.25) times the base colour factor (1, 0.5, 1), under ambient 1.
+    let expected = [0.5, 0.5, 0.25];
+    for (g, e) in got.iter().zip(expected) {
+        assert!((g - e).abs() < 0.02, "{got:?}, expected {expected:?}");
+    }
+    drop(frame);
+    gpu.finish();
+}

@@ -3,7 +3,7 @@
 //! in the model's space, and its tangent frames from the file or from MikkTSpace.
 
 use crate::geometry::tangents::{generate_normals, generate_tangents};
-use crate::model::mesh::{Mesh, Vertex};
+use crate::model::mesh::{Mesh, Vertex, WHITE};
 use crate::model::uv_transform::UvTransform;
 use glam::{Mat3, Mat4, Vec3};
 use std::time::Instant;
@@ -23,6 +23,7 @@ pub(super) fn primitive_mesh(
         normals,
         uvs,
         tangents,
+        colours,
         mut indices,
     } = read_attributes(primitive, buffers, uv_set, at)?;
     let count = positions.len();
@@ -40,6 +41,7 @@ pub(super) fn primitive_mesh(
                 position: p.into(),
                 normal: n.into(),
                 uv: uv_transform.map_or(uv, |t| t.apply(uv)),
+                colour: colours.as_ref().map_or(WHITE, |c| c[i]),
                 ..Vertex::default()
             }
         })
@@ -108,6 +110,8 @@ struct Attributes {
     normals: Option<Vec<[f32; 3]>>,
     uvs: Option<Vec<[f32; 2]>>,
     tangents: Option<Vec<[f32; 4]>>,
+    /// `COLOR_0` as linear RGBA (RGB files get alpha 1).
+    colours: Option<Vec<[f32; 4]>>,
     indices: Vec<u32>,
 }
 
@@ -131,10 +135,12 @@ fn read_attributes(
         .map(|t| t.into_f32().collect());
     let uv_name = format!("TEXCOORD_{uv_set}");
     let tangents: Option<Vec<[f32; 4]>> = reader.read_tangents().map(|t| t.collect());
+    let colours: Option<Vec<[f32; 4]>> = reader.read_colors(0).map(|c| c.into_rgba_f32().collect());
     for (what, n) in [
         ("NORMAL", normals.as_ref().map(Vec::len)),
         (uv_name.as_str(), uvs.as_ref().map(Vec::len)),
         ("TANGENT", tangents.as_ref().map(Vec::len)),
+        ("COLOR_0", colours.as_ref().map(Vec::len)),
     ] {
         if n.is_some_and(|n| n != count) {
             return Err(format!(
@@ -163,6 +169,7 @@ fn read_attributes(
         normals,
         uvs,
         tangents,
+        colours,
         indices,
     })
 }

@@ -96,6 +96,7 @@ mod tests {
             uv,
             tangent: [1.0, 0.0, 0.0, 1.0],
             uv_length: 1.0,
+            ..Vertex::default()
         }
     }
 

@@ -8,7 +8,7 @@
 /// The tangent frame follows docs/architecture.md, section 5: `tangent.xyz` is the unit `T = dP/du`
 /// (orthogonalised against `normal`), `tangent.w` the handedness so that `B = w * cross(N, T)`.
 #[repr(C)]
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Vertex {
     /// Object-space position.
     pub position: [f32; 3],
@@ -22,6 +22,25 @@ pub struct Vertex {
     /// `dP/du`), in object space units. Displacement techniques move vertices by
     /// `height_scale * (1 - h) * uv_length` so that they build the same surface as the parallax family.
     pub uv_length: f32,
+    /// Linear RGBA multiplied into the material's base colour and alpha (glTF's `COLOR_0`);
+    /// [`WHITE`] where the model has none.
+    pub colour: [f32; 4],
+}
+
+/// The vertex colour of a model without vertex colours: the material's colour as it is.
+pub const WHITE: [f32; 4] = [1.0; 4];
+
+impl Default for Vertex {
+    fn default() -> Self {
+        Vertex {
+            position: [0.0; 3],
+            normal: [0.0; 3],
+            uv: [0.0; 2],
+            tangent: [0.0; 4],
+            uv_length: 0.0,
+            colour: WHITE,
+        }
+    }
 }
 
 /// An indexed triangle list.

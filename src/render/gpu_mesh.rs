@@ -134,6 +134,11 @@ pub fn vertex_layout() -> VertexLayout {
                 weld(std::mem::offset_of!(Weld, uv)),
             ),
             (
+                8,
+                vk::Format::R32G32B32A32_SFLOAT,
+                offset(std::mem::offset_of!(Vertex, colour)),
+            ),
+            (
                 7,
                 vk::Format::R32G32_SFLOAT,
                 weld(std::mem::offset_of!(Weld, uv_length)),
