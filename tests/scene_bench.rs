@@ -53,6 +53,8 @@ fn check_outputs(report: &BenchReport, dir: &Path, mapped: &[&str], views: usize
         let names: Vec<&str> = r.materials.iter().map(|m| m.material.as_str()).collect();
         assert_eq!(names[..names.len() - 1], *mapped);
         assert_eq!(names.last(), Some(&OTHERS));
+        let (others, own) = r.materials.split_last().unwrap();
+        assert!(own.iter().all(|m| m.shading.is_some()) && others.shading.is_none());
         assert!(r.materials.iter().map(|m| m.pixels).sum::<usize>() <= pixels);
         // Timestamps around each material's draws, on a device with timestamps.
         assert!(r.materials.iter().all(|m| m.gpu_ms.is_some()), "{names:?}");
@@ -87,6 +89,7 @@ fn check_outputs(report: &BenchReport, dir: &Path, mapped: &[&str], views: usize
         assert_eq!(r["error"], "image_vs_reference");
         assert!(r["view"].is_string() && r["view_deg"].is_null());
         assert!(r["materials"][0]["gpu_ms"]["median"].is_number());
+        assert!(r["materials"][0]["shading"].is_string());
     }
     let md = std::fs::read_to_string(dir.join("report.md")).unwrap();
     assert!(md.contains("## Per material") && md.contains(mapped[0]));

@@ -2,7 +2,8 @@
 //! sphere per material, lit by one directional light with no ambient term, drawn validation-clean.
 //! Across a roughness ramp the highlight's peak falls and its spread grows; across a metalness
 //! ramp the diffuse body darkens and the highlight takes on the base colour; emission adds the
-//! emissive colour times its strength; and a scene-file material stays Phong unless it asks.
+//! emissive colour times its strength; a scene-file material stays Phong unless it asks; and the
+//! lighting model changes the colour but not the uv a technique's search finds.
 
 mod common;
 
@@ -162,4 +163,59 @@ fn a_scene_material_is_phong_unless_it_asks() {
     let bad = r#"<scene><material name="m" shading="pbr"/></scene>"#;
     let error = xml::parse_scene(bad, "bad.xml", Path::new(".")).unwrap_err();
     assert!(error.to_string().contains("shading"), "{error}");
+}
+
+#[test]
+fn the_lighting_model_changes_the_colour_and_not_the_uv_search() {
+    use tmtechs::render::headless::Headless;
+    let gpu = Gpu::open();
+    let draw = |shading: &str| {
+        let text = format!(
+            r#"<scene>
+  <settings background="0,0,0"/>
+  <camera eye="0,1.2,1.6" target="0,0,0" fov_y="50"/>
+  <light kind="directional" direction="0.3,-0.8,-0.5" ambient="0.1" diffuse="1" specular="1"/>
+  <material name="floor" technique="pom" textures="bricks" height_scale="0.06"
+            self_shadow="true" shading="{shading}" metallic="0.3" roughness="0.5"/>
+  <model shape="plane" material="floor" tiling="2"/>
+</scene>"#
+        );
+        let scene =
+            xml::parse_scene(&text, "floor.xml", Path::new(".")).unwrap_or_else(|e| panic!("{e}"));
+        let mut headless = Headless::new(&gpu.device, &scene, 96, 72, true).unwrap();
+        headless.render(&scene).unwrap();
+        let uv = headless
+            .read_uv()
+            .unwrap()
+            .expect("a measuring renderer reads uv");
+        (uv, headless.read_hdr().unwrap())
+    };
+    let (phong_uv, phong) = draw("phong");
+    let (mr_uv, mr) = draw("metallic_roughness");
+    // Bit for bit (the background's uv is NaN in both).
+    let same = |a: &[f32; 2], b: &[f32; 2]| a.map(f32::to_bits) == b.map(f32::to_bits);
+    let moved = phong_uv
+        .iter()
+        .zip(&mr_uv)
+        .filter(|(a, b)| !same(a, b))
+        .count();
+    assert_eq!(
+        moved, 0,
+        "pixels whose uv differs between the lighting models"
+    );
+    let surface = mr_uv.iter().filter(|uv| uv[0].is_finite()).count();
+    assert!(
+        surface > 3000,
+        "the floor fills the picture: {surface} pixels"
+    );
+    assert!(mr.iter().all(|x| x.is_finite()));
+    let differ = phong
+        .chunks(4)
+        .zip(mr.chunks(4))
+        .filter(|(a, b)| (a[0] - b[0]).abs() > 0.01);
+    assert!(
+        differ.count() > 1000,
+        "the lighting model changed the colour"
+    );
+    gpu.finish();
 }

@@ -328,7 +328,7 @@ fn material_rows(
 ) -> Vec<MaterialResult> {
     let ids = &reference.materials;
     let is_mapped = |id: u32| mapped.iter().any(|m| *m as u32 == id);
-    let row = |name: &str, of: &dyn Fn(u32) -> bool| {
+    let row = |name: &str, shading: Option<String>, of: &dyn Fn(u32) -> bool| {
         let pixels: Vec<usize> = (0..ids.len()).filter(|i| of(ids[*i])).collect();
         let rgba = |image: &[u8]| -> Vec<u8> {
             pixels
@@ -344,6 +344,7 @@ fn material_rows(
         let some = !pixels.is_empty();
         MaterialResult {
             material: name.to_string(),
+            shading,
             pixels: pixels.len(),
             image_rmse: some.then(|| image_rmse(&rgba(&reference.picture), &rgba(picture))),
             image_flip: some.then(|| mean_where(flip, |i| of(ids[i]))),
@@ -353,9 +354,13 @@ fn material_rows(
     };
     let mut rows: Vec<MaterialResult> = mapped
         .iter()
-        .map(|m| row(&scene.materials[*m].name, &|id| id == *m as u32))
+        .map(|m| {
+            let material = &scene.materials[*m];
+            let shading = Some(material.params.shading.name().to_string());
+            row(&material.name, shading, &|id| id == *m as u32)
+        })
         .collect();
-    rows.push(row(OTHERS, &|id| id != NO_MATERIAL && !is_mapped(id)));
+    rows.push(row(OTHERS, None, &|id| id != NO_MATERIAL && !is_mapped(id)));
     rows
 }
 

@@ -45,6 +45,8 @@ impl ErrorKind {
 pub struct MaterialResult {
     /// The scene material's name, or `(others)` for every material without a height map.
     pub material: String,
+    /// Its lighting model (`phong`, `metallic_roughness`); `None` for `(others)`.
+    pub shading: Option<String>,
     /// Pixels the reference picture shows it on (its material-id output).
     pub pixels: usize,
     /// RMSE over those pixels, in [0, 1].
