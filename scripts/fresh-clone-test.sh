@@ -2,9 +2,8 @@
 # Runs README's test command in a fresh clone of this repository's committed HEAD, in an empty
 # folder with no `shared/` beside it and TMTECHS_SHARED_DIR unset: what a new user gets (the tests
 # that need Sponza or the glTF samples are reported as skipped; CI=true would make the Sponza ones
-# fail). It
-# times the build of every test target (`cargo test --no-run`, from an empty target folder) and
-# the tests apart, and prints both.
+# fail). It times the build of every test target (`cargo test --no-run`, from an empty target
+# folder) and the tests apart, and prints both.
 # Usage: scripts/fresh-clone-test.sh [--record] [WORKDIR]   (default: a new temporary folder,
 # removed after). --record writes the times to docs/results/build.md, stamped with the commit,
 # the machine, the day and the command.
