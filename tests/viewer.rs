@@ -498,6 +498,7 @@ fn random_value(kind: tmtechs::viewer::params::Kind, next: &mut impl FnMut() -> 
         }
         Kind::Whole { min, max } => format!("{}", min + (next() % u64::from(max - min + 1)) as u32),
         Kind::Toggle => format!("{}", next().is_multiple_of(2)),
+        Kind::Choice { names } => names[(next() % names.len() as u64) as usize].to_string(),
     }
 }
 

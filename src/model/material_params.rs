@@ -105,6 +105,8 @@ pub enum Widget {
         max: u32,
     },
     Toggle,
+    /// One of the row's choices (`Range::Choice`), by name.
+    Choice,
     /// Not on the panel.
     None,
 }
@@ -332,7 +334,7 @@ const fn count(min: u32, max: u32) -> Widget {
 }
 const SWITCH: Range = Range::Switch;
 const TOGGLE: Widget = Widget::Toggle;
-const HIDDEN: Widget = Widget::None;
+const CHOICE: Widget = Widget::Choice;
 
 fn always(_: Technique) -> bool {
     true
@@ -383,7 +385,7 @@ material_params! {
     /// (glTF materials'). Every technique and the self-shadows work with either; the uv search,
     /// and so the error measured, is the same.
     shading: Shading = Shading::Phong,
-        Range::Choice(&SHADING_NAMES), Uniform, HIDDEN, "shading", always, false;
+        Range::Choice(&SHADING_NAMES), Uniform, CHOICE, "shading", always, false;
     /// The Phong exponent (Phong shading).
     shininess: f32 = 32.0,
         number(0.0, 10000.0), Uniform, slider(0.0, 256.0), "shininess", always, false;
@@ -538,7 +540,7 @@ material_params! {
     /// How tessellation picks its factors: from each edge's size on screen (the default) or from
     /// the camera distance (the thesis' way).
     tess_mode: TessMode = TessMode::Screen,
-        Range::Choice(&TESS_MODE_NAMES), Uniform, HIDDEN, "tessellation mode",
+        Range::Choice(&TESS_MODE_NAMES), Uniform, CHOICE, "tessellation mode",
         only_tessellation, false;
     /// `auto`'s error budget: the most mean texture-coordinate error, in texels, the tuner's
     /// choice may have in any band of view angle (docs/tuning.md).

@@ -13,9 +13,19 @@ use crate::model::Scene;
 /// How a number is edited.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum Kind {
-    Slider { min: f32, max: f32 },
-    Whole { min: u32, max: u32 },
+    Slider {
+        min: f32,
+        max: f32,
+    },
+    Whole {
+        min: u32,
+        max: u32,
+    },
     Toggle,
+    /// One of `names`, the value its index.
+    Choice {
+        names: &'static [&'static str],
+    },
 }
 
 /// One widget: a label, its key under the object (`material0.` + key), and how it is edited.
@@ -55,6 +65,10 @@ pub fn material_widget(row: &'static material_params::Param) -> Option<Widget> {
         material_params::Widget::Slider { min, max } => Kind::Slider { min, max },
         material_params::Widget::Whole { min, max } => Kind::Whole { min, max },
         material_params::Widget::Toggle => Kind::Toggle,
+        material_params::Widget::Choice => match row.range {
+            material_params::Range::Choice(names) => Kind::Choice { names },
+            _ => return None,
+        },
         material_params::Widget::None => return None,
     };
     Some(Widget {
@@ -100,6 +114,10 @@ pub fn value_text(kind: Kind, value: f32) -> String {
         Kind::Toggle => (value != 0.0).to_string(),
         Kind::Whole { .. } => (value.round().max(0.0) as u32).to_string(),
         Kind::Slider { .. } => format!("{value}"),
+        Kind::Choice { names } => {
+            let index = (value.round().max(0.0) as usize).min(names.len().saturating_sub(1));
+            names.get(index).copied().unwrap_or_default().to_string()
+        }
     }
 }
 
@@ -132,6 +150,7 @@ mod tests {
     fn other_value(kind: Kind, current: f32) -> f32 {
         match kind {
             Kind::Toggle => 1.0 - current.min(1.0),
+            Kind::Choice { names } => ((current as usize + 1) % names.len()) as f32,
             Kind::Whole { min, max } => {
                 if current as u32 == max {
                     min as f32

@@ -305,6 +305,19 @@ fn param_widget(ui: &mut egui::Ui, param: &Widget, current: f32) -> Option<f32> 
             v = if on { 1.0 } else { 0.0 };
             r.changed()
         }
+        Kind::Choice { names } => {
+            let mut index = v as usize;
+            egui::ComboBox::from_label(param.label)
+                .selected_text(names.get(index).copied().unwrap_or_default())
+                .show_ui(ui, |ui| {
+                    for (i, name) in names.iter().enumerate() {
+                        ui.selectable_value(&mut index, i, *name);
+                    }
+                });
+            let changed = index != v as usize;
+            v = index as f32;
+            changed
+        }
     };
     changed.then_some(v)
 }
@@ -339,11 +352,15 @@ fn material_section(ui: &mut egui::Ui, state: &mut UiState, actions: &mut UiActi
                             }
                         }
                     });
-                for (widget, value) in params::material_widgets(&m) {
-                    if let Some(v) = param_widget(ui, &widget, value) {
-                        state.set_param(&object, &widget, v, actions);
+                // Each material's widgets under an id of its own (its choices' combo boxes share
+                // their labels with the other materials').
+                ui.push_id(i, |ui| {
+                    for (widget, value) in params::material_widgets(&m) {
+                        if let Some(v) = param_widget(ui, &widget, value) {
+                            state.set_param(&object, &widget, v, actions);
+                        }
                     }
-                }
+                });
                 if m.technique == Technique::Auto {
                     auto_panel::show(
                         ui,
