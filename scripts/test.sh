@@ -19,7 +19,7 @@ totals=$(awk -v skipped="$skipped" '/^test result:/ {
 } END { printf "%d passed, %d failed, %d skipped", p - skipped, f, skipped }' "$log")
 echo
 if [ "$skipped" -gt 0 ]; then
-    echo "skipped (Sponza not found; see assets/README.md): $(sort -u "$TMTECHS_SKIP_LOG" | paste -sd ' ')"
+    echo "skipped (Sponza or a glTF sample not found; see assets/README.md): $(sort -u "$TMTECHS_SKIP_LOG" | paste -sd ' ')"
 fi
 rm -f "$log" "$TMTECHS_SKIP_LOG"
 echo "tests: $totals"
