@@ -155,8 +155,10 @@ void main() {
 #endif
 
 #ifdef ALPHA_TEST
-    // At the final uv, so a parallax-shifted mask stays on the shifted colour.
-    if (SAMPLE_MAP(colour_map, uv).a < material.alpha_cutoff) {
+    // At the final uv, so a parallax-shifted mask stays on the shifted colour; the alpha glTF
+    // defines: the colour map's times the base colour's times the vertex colour's.
+    float coverage = SAMPLE_MAP(colour_map, uv).a * material.base_colour.a * v_colour.a;
+    if (coverage < material.alpha_cutoff) {
         demote;
     }
 #endif
@@ -172,7 +174,7 @@ void main() {
     s.normal_ts = vec3(0.0, 0.0, 1.0);
 #else
     s.albedo = material.base_colour.rgb * v_colour.rgb;
-    alpha = v_colour.a;
+    alpha = material.base_colour.a * v_colour.a;
     if (material_flag(FLAG_USE_COLOUR_MAP)) {
         vec4 base = SAMPLE_MAP(colour_map, uv);
         s.albedo *= base.rgb;

@@ -1,7 +1,8 @@
 //! Alpha blending (`alpha_blend`, glTF's BLEND): blended materials are drawn after the opaque
 //! ones, back to front from the eye, without depth writes, each over what is behind it by its
 //! colour map's alpha. Two half-transparent quads in front of an opaque one give the colour that
-//! compositing them far to near gives, whichever of the two is nearer.
+//! compositing them far to near gives, whichever of the two is nearer. A glTF material's base
+//! colour alpha blends (BLEND) and cuts (MASK) as its texture's alpha does.
 
 mod common;
 
@@ -83,5 +84,83 @@ fn blended_quads_composite_back_to_front_whichever_is_nearer() {
             );
         }
     }
+    gpu.finish();
+}
+
+#[test]
+fn a_gltf_base_colour_alpha_blends_and_masks() {
+    use serde_json::json;
+    let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("blend-factor");
+    std::fs::create_dir_all(&dir).unwrap();
+    swatch(&dir, "white", [255, 255, 255, 255]);
+    // A quad facing +Z at z = 0, uv over the whole image.
+    let corners: [[f32; 5]; 4] = [
+        [-1.0, 1.0, 0.0, 0.0, 0.0],
+        [1.0, 1.0, 0.0, 1.0, 0.0],
+        [1.0, -1.0, 0.0, 1.0, 1.0],
+        [-1.0, -1.0, 0.0, 0.0, 1.0],
+    ];
+    let mut bin: Vec<u8> = corners
+        .iter()
+        .flat_map(|c| c[..3].iter().flat_map(|x| x.to_le_bytes()))
+        .collect();
+    bin.extend(
+        corners
+            .iter()
+            .flat_map(|c| c[3..].iter().flat_map(|x| x.to_le_bytes())),
+    );
+    bin.extend([0u16, 3, 2, 0, 2, 1].iter().flat_map(|i| i.to_le_bytes()));
+    std::fs::write(dir.join("quad.bin"), &bin).unwrap();
+    let gpu = Gpu::open();
+    let centre = |mode: &str, alpha: f32| {
+        let gltf = json!({
+            "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+            "nodes": [{"mesh": 0}],
+            "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                         "indices": 2, "material": 0}]}],
+            "materials": [{"alphaMode": mode, "alphaCutoff": 0.5,
+                           "pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+                                                    "baseColorFactor": [0.0, 1.0, 0.0, alpha]}}],
+            "textures": [{"source": 0}], "images": [{"uri": "white.png"}],
+            "buffers": [{"uri": "quad.bin", "byteLength": bin.len()}],
+            "bufferViews": [
+                {"buffer": 0, "byteOffset": 0, "byteLength": 48},
+                {"buffer": 0, "byteOffset": 48, "byteLength": 32},
+                {"buffer": 0, "byteOffset": 80, "byteLength": 12}
+            ],
+            "accessors": [
+                {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+                 "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
+                {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
+                {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}
+            ]
+        });
+        let model = dir.join("quad.gltf");
+        std::fs::write(&model, serde_json::to_string(&gltf).unwrap()).unwrap();
+        let text = format!(
+            r#"<scene>
+  <settings background="1,0,0"/>
+  <camera eye="0,0,3" target="0,0,0" fov_y="40"/>
+  <light ambient="1" diffuse="0" specular="0"/>
+  <model gltf="{}"/>
+</scene>"#,
+            model.display()
+        );
+        let scene = xml::parse_scene(&text, "factor.xml", &dir).unwrap_or_else(|e| panic!("{e}"));
+        let frame = render(&gpu, &scene, 64, 48);
+        let i = ((24 * 64 + 32) * 4) as usize;
+        [frame.hdr[i], frame.hdr[i + 1], frame.hdr[i + 2]]
+    };
+    // Blended at a quarter: a quarter green over the red background.
+    let blended = centre("BLEND", 0.25);
+    assert!(
+        (blended[0] - 0.75).abs() < 0.02 && (blended[1] - 0.25).abs() < 0.02,
+        "{blended:?}"
+    );
+    // Masked at 0.5: an alpha of 0.4 is cut, 0.6 kept.
+    let cut = centre("MASK", 0.4);
+    assert!(cut[0] > 0.95 && cut[1] < 0.02, "{cut:?}");
+    let kept = centre("MASK", 0.6);
+    assert!(kept[0] < 0.02 && kept[1] > 0.95, "{kept:?}");
     gpu.finish();
 }

@@ -465,7 +465,7 @@ fn hold_image(model: &Path, index: usize, bytes: &[u8], mime_type: &str) -> Opti
 }
 
 /// The material that draws a glTF material, with metallic-roughness shading. The rule:
-/// - base colour: `baseColorFactor.rgb` times the base colour texture (sRGB);
+/// - base colour: `baseColorFactor` times the base colour texture (sRGB), its alpha too;
 /// - normal: the normal texture (green up: `normal_y = gl`), its `scale` kept as `normal_scale`;
 /// - occlusion: the occlusion texture (its red channel) as the AO map, `strength` as `ao_strength`;
 /// - metallic-roughness: the factors and the texture as they are; for Phong shading (where a
@@ -485,7 +485,7 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
         .map(str::to_string)
         .unwrap_or_else(|| format!("material{}", m.index().unwrap_or(0)));
     let pbr = m.pbr_metallic_roughness();
-    let [r, g, b, _] = pbr.base_color_factor();
+    let [r, g, b, opacity] = pbr.base_color_factor();
     let colour = pbr.base_color_texture();
     let uv_transform = transform_of(colour.as_ref().and_then(|t| t.texture_transform()));
     let normal = m.normal_texture();
@@ -523,6 +523,7 @@ fn material_of(m: &gltf::Material, images: &ImageFiles, warnings: &mut Vec<Strin
         uv_set,
         alpha_cutoff: cutoff.unwrap_or(0.5),
         diffuse: [r, g, b],
+        alpha: opacity,
         specular: [0.0; 3],
         shininess,
         uv_transform,

@@ -47,6 +47,8 @@ pub struct ObjMaterial {
     pub double_sided: bool,
     /// `Kd`, linear RGB; default 1 (the colour map shows unchanged).
     pub diffuse: [f32; 3],
+    /// Multiplies the colour map's alpha (glTF's `baseColorFactor` alpha; MTL: 1).
+    pub alpha: f32,
     /// `Ks`, linear RGB; default 0 (no highlight unless the file asks for one).
     pub specular: [f32; 3],
     /// `Ns`, the Phong exponent; default 32 (as `MaterialParams`).
@@ -108,6 +110,7 @@ impl Default for ObjMaterial {
             alpha_cutoff: 0.5,
             double_sided: false,
             diffuse: [1.0; 3],
+            alpha: 1.0,
             specular: [0.0; 3],
             shininess: 32.0,
             uv_transform: None,
@@ -151,6 +154,11 @@ impl ObjMaterial {
         });
         material.normal_y = NormalY::Gl;
         material.base_colour = self.diffuse.map(|c| c.max(0.0));
+        material.base_alpha = if self.alpha.is_finite() {
+            self.alpha.clamp(0.0, 1.0)
+        } else {
+            1.0
+        };
         material.params.shininess = if self.shininess.is_finite() {
             self.shininess.clamp(0.0, 10000.0)
         } else {

@@ -228,6 +228,9 @@ pub struct Material {
     pub normal_y: NormalY,
     /// Linear RGB multiplier of the colour map.
     pub base_colour: [f32; 3],
+    /// Multiplies the colour map's alpha, which the alpha test and blending read (glTF's
+    /// `baseColorFactor` alpha); default 1.
+    pub base_alpha: f32,
     /// Linear RGB light the surface gives off (metallic-roughness shading), times the emissive map
     /// and `emissive_strength`; default black.
     pub emissive_colour: [f32; 3],
@@ -249,6 +252,7 @@ impl Material {
             },
             normal_y: NormalY::Dx,
             base_colour: [1.0, 1.0, 1.0],
+            base_alpha: 1.0,
             emissive_colour: [0.0, 0.0, 0.0],
             auto: None,
         }

@@ -239,7 +239,7 @@ pub fn flag_bit(row: &Param) -> Option<u32> {
 /// `MaterialUniforms` in `render::uniforms`.
 const BLOCK_TAIL: &str =
     "    vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
-    vec4 base_colour;          // multiplies the colour map (the colour when the map is off)
+    vec4 base_colour;          // multiplies the colour map (the colour when the map is off), alpha too
     uvec4 flags;               // x: FLAG_* bits
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
     float cone_min_step;       // cone's shortest step, layer units (1 / cone_layers; 0 = no floor)

@@ -142,7 +142,7 @@ impl MaterialUniforms {
         MaterialUniforms {
             params,
             uv_bounds,
-            base_colour: [b[0], b[1], b[2], 1.0],
+            base_colour: [b[0], b[1], b[2], m.base_alpha],
             flags: [flags, 0, 0, 0],
             derived: [
                 normal_y_sign,
