@@ -6,6 +6,7 @@
 
 mod common;
 
+use common::gltf::{one_quad, quad};
 use common::{render, Gpu};
 use std::path::{Path, PathBuf};
 use tmtechs::formats::xml;
@@ -93,48 +94,17 @@ fn a_gltf_base_colour_alpha_blends_and_masks() {
     let dir = Path::new(env!("CARGO_TARGET_TMPDIR")).join("blend-factor");
     std::fs::create_dir_all(&dir).unwrap();
     swatch(&dir, "white", [255, 255, 255, 255]);
-    // A quad facing +Z at z = 0, uv over the whole image.
-    let corners: [[f32; 5]; 4] = [
-        [-1.0, 1.0, 0.0, 0.0, 0.0],
-        [1.0, 1.0, 0.0, 1.0, 0.0],
-        [1.0, -1.0, 0.0, 1.0, 1.0],
-        [-1.0, -1.0, 0.0, 0.0, 1.0],
-    ];
-    let mut bin: Vec<u8> = corners
-        .iter()
-        .flat_map(|c| c[..3].iter().flat_map(|x| x.to_le_bytes()))
-        .collect();
-    bin.extend(
-        corners
-            .iter()
-            .flat_map(|c| c[3..].iter().flat_map(|x| x.to_le_bytes())),
-    );
-    bin.extend([0u16, 3, 2, 0, 2, 1].iter().flat_map(|i| i.to_le_bytes()));
+    let (mut bin, mut views) = (Vec::new(), Vec::new());
+    let accessors = quad(&mut bin, &mut views, 2);
     std::fs::write(dir.join("quad.bin"), &bin).unwrap();
     let gpu = Gpu::open();
     let centre = |mode: &str, alpha: f32| {
-        let gltf = json!({
-            "asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
-            "nodes": [{"mesh": 0}],
-            "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
-                                         "indices": 2, "material": 0}]}],
-            "materials": [{"alphaMode": mode, "alphaCutoff": 0.5,
-                           "pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
-                                                    "baseColorFactor": [0.0, 1.0, 0.0, alpha]}}],
-            "textures": [{"source": 0}], "images": [{"uri": "white.png"}],
-            "buffers": [{"uri": "quad.bin", "byteLength": bin.len()}],
-            "bufferViews": [
-                {"buffer": 0, "byteOffset": 0, "byteLength": 48},
-                {"buffer": 0, "byteOffset": 48, "byteLength": 32},
-                {"buffer": 0, "byteOffset": 80, "byteLength": 12}
-            ],
-            "accessors": [
-                {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-                 "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
-                {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
-                {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}
-            ]
-        });
+        let material = json!({"alphaMode": mode, "alphaCutoff": 0.5,
+                              "pbrMetallicRoughness": {"baseColorTexture": {"index": 0},
+                                                       "baseColorFactor": [0.0, 1.0, 0.0, alpha]}});
+        let buffer = json!({"uri": "quad.bin", "byteLength": bin.len()});
+        let image = json!({"uri": "white.png"});
+        let gltf = one_quad(material, image, buffer, views.clone(), accessors.clone());
         let model = dir.join("quad.gltf");
         std::fs::write(&model, serde_json::to_string(&gltf).unwrap()).unwrap();
         let text = format!(

@@ -40,12 +40,19 @@ void light_incidence(Light light, vec3 world_pos, out vec3 to_light, out float f
     }
 }
 
+// One light's constant ambient term, the same under both lighting models: ambient times base
+// colour times occlusion (no image-based light).
+vec3 ambient_light(Light light, SurfacePoint s) {
+    return light.terms.x * frame.term_switches.x * light.colour_enabled.rgb * s.albedo
+        * s.ambient_occlusion;
+}
+
 // One light's contribution; `shadow` in [0, 1] scales the diffuse and specular terms.
 vec3 phong_light(Light light, SurfacePoint s, vec3 to_light_ts, float falloff, float shadow) {
     vec3 colour = light.colour_enabled.rgb;
     vec3 n = s.normal_ts;
     float n_dot_l = dot(n, to_light_ts);
-    vec3 ambient = light.terms.x * frame.term_switches.x * colour * s.albedo * s.ambient_occlusion;
+    vec3 ambient = ambient_light(light, s);
     vec3 diffuse = light.terms.y * frame.term_switches.y * max(n_dot_l, 0.0) * colour * s.albedo;
     float spec = 0.0;
     if (n_dot_l > 0.0) {
@@ -68,7 +75,7 @@ vec3 metallic_roughness_light(Light light, SurfacePoint s, vec3 to_light_ts, flo
                               float shadow) {
     vec3 colour = light.colour_enabled.rgb;
     vec3 n = s.normal_ts;
-    vec3 ambient = light.terms.x * frame.term_switches.x * colour * s.albedo * s.ambient_occlusion;
+    vec3 ambient = ambient_light(light, s);
     float n_dot_l = dot(n, to_light_ts);
     float n_dot_v = dot(n, s.view_ts);
     if (n_dot_l <= 0.0 || n_dot_v <= 0.0) {

@@ -55,6 +55,18 @@ impl Mesh {
     pub fn triangle_count(&self) -> usize {
         self.indices.len() / 3
     }
+
+    /// The smallest and largest corner of its vertices' bounding box (infinite and negative
+    /// infinite, so that folding boxes works, for a mesh without vertices).
+    pub fn bounds(&self) -> (glam::Vec3, glam::Vec3) {
+        self.vertices
+            .iter()
+            .map(|v| glam::Vec3::from(v.position))
+            .fold(
+                (glam::Vec3::INFINITY, glam::Vec3::NEG_INFINITY),
+                |(low, high), p| (low.min(p), high.max(p)),
+            )
+    }
 }
 
 impl Vertex {

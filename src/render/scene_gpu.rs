@@ -351,14 +351,7 @@ fn convention_warnings(
 
 /// The centre of a mesh's bounding box (the origin for an empty mesh).
 fn box_centre(mesh: &Mesh) -> glam::Vec3 {
-    let positions = mesh.vertices.iter().map(|v| glam::Vec3::from(v.position));
-    let (low, high) = positions.fold(
-        (
-            glam::Vec3::splat(f32::INFINITY),
-            glam::Vec3::splat(f32::NEG_INFINITY),
-        ),
-        |(low, high), p| (low.min(p), high.max(p)),
-    );
+    let (low, high) = mesh.bounds();
     if low.cmpgt(high).any() {
         return glam::Vec3::ZERO;
     }

@@ -3,6 +3,8 @@
 //! down and fails on any validation error or warning, leak reports at device destruction included.
 #![allow(dead_code)]
 
+pub mod gltf;
+
 use std::sync::Arc;
 use tmtechs::model::Scene;
 use tmtechs::render::headless::Headless;

@@ -340,13 +340,9 @@ fn part(m: &tobj::Mesh, object: &str, warnings: &mut Vec<String>) -> Part {
 }
 
 pub(crate) fn bounds(meshes: &[ObjMesh]) -> ([f32; 3], [f32; 3]) {
-    let positions = meshes
-        .iter()
-        .flat_map(|m| &m.mesh.vertices)
-        .map(|v| glam::Vec3::from(v.position));
-    let (min, max) = positions.fold(
+    let (min, max) = meshes.iter().map(|m| m.mesh.bounds()).fold(
         (glam::Vec3::INFINITY, glam::Vec3::NEG_INFINITY),
-        |(min, max), p| (min.min(p), max.max(p)),
+        |(min, max), (low, high)| (min.min(low), max.max(high)),
     );
     (min.into(), max.into())
 }
