@@ -184,6 +184,9 @@ void main() {
     s.normal_ts = vec3(0.0, 0.0, 1.0);
 #else
     vec3 n = SAMPLE_MAP(normal_map, uv).xyz * 2.0 - 1.0;
+    if ((material.flags.y & MAP_FLAG_NORMAL_XY) != 0u) {
+        n.z = sqrt(max(0.0, 1.0 - dot(n.xy, n.xy)));
+    }
     n.xy *= vec2(material.normal_scale, material.normal_y_sign * material.normal_scale);
     s.normal_ts = normalize_or(n, vec3(0.0, 0.0, 1.0));
 #endif

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Runs the loaders' fuzz targets (fuzz/, cargo fuzz with libFuzzer on the nightly toolchain):
 #   scripts/fuzz.sh [TARGET|all] [SECONDS]      (default: all, 600 seconds each)
-# Targets: scene_xml obj texture set_assignment gltf. Corpora start from the repository's own
+# Targets: scene_xml obj texture block_texture set_assignment gltf tuning. Corpora start from the repository's own
 # files (tests/scenes, assets, the kept regression inputs in tests/fuzz/TARGET); a crash, a hang
 # (over 1 s per input) or an out-of-memory (over 2 GB) stops the target and leaves its input in
 # fuzz/artifacts/TARGET/. Fix it, then copy the input into tests/fuzz/TARGET/, which
@@ -11,7 +11,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 target=${1:-all}
 seconds=${2:-600}
-targets=(scene_xml obj texture set_assignment gltf tuning)
+targets=(scene_xml obj texture block_texture set_assignment gltf tuning)
 if [ "$target" != all ]; then
     targets=("$target")
 fi
@@ -39,6 +39,7 @@ seed() {
              done ;;
         set_assignment) printf 'material.height_scale=0.08\ncamera.eye=0,1,2\n' > "$dir/seed0"
              printf 'material.technique=pom\nmaterial.max_layers=64\n' > "$dir/seed1" ;;
+        # block_texture: its seeds are the KTX2 and DDS files kept in tests/fuzz/block_texture.
         gltf) cp tests/scenes/bad/models/*.gltf tests/scenes/bad/models/*.glb "$dir"/ ;;
     esac
     if [ -d "tests/fuzz/$name" ]; then cp tests/fuzz/"$name"/* "$dir"/ 2>/dev/null || true; fi

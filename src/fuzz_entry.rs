@@ -15,10 +15,11 @@ use std::path::{Path, PathBuf};
 pub type Entry = fn(&[u8]);
 
 /// The fuzz targets, by name (`fuzz/fuzz_targets/NAME.rs`, `tests/fuzz/NAME/`).
-pub const TARGETS: [(&str, Entry); 6] = [
+pub const TARGETS: [(&str, Entry); 7] = [
     ("scene_xml", scene_xml),
     ("obj", obj_mtl),
     ("texture", texture),
+    ("block_texture", block_texture),
     ("set_assignment", set_assignment),
     ("gltf", gltf_file),
     ("tuning", tuning_file),
@@ -82,6 +83,30 @@ pub fn texture(data: &[u8]) {
         3 => drop(load_map(&path, MapKind::Depth, MAX_SIZE)),
         4 => drop(load_map(&path, MapKind::Linear, MAX_SIZE)),
         5 => drop(load_map(&path, MapKind::Data, MAX_SIZE)),
+        _ => drop(load_height_from_alpha(&path, MAX_SIZE)),
+    }
+}
+
+/// Any bytes as a block-compressed file: the first byte picks the container's extension (KTX2 or
+/// DDS; content decides) and how it is read (each map kind, a packed height, an alpha mask).
+pub fn block_texture(data: &[u8]) {
+    let Some((&pick, bytes)) = data.split_first() else {
+        return;
+    };
+    let ext = if pick % 2 == 0 { "ktx2" } else { "dds" };
+    let path = scratch().join(format!("b.{ext}"));
+    if std::fs::write(&path, bytes).is_err() {
+        return;
+    }
+    let _ = crate::formats::image::dimensions(&path);
+    match (pick as usize / 2) % 8 {
+        0 => drop(load_map(&path, MapKind::Colour, MAX_SIZE)),
+        1 => drop(load_map(&path, MapKind::Normal, MAX_SIZE)),
+        2 => drop(load_map(&path, MapKind::Height, MAX_SIZE).map(|t| t.heights())),
+        3 => drop(load_map(&path, MapKind::Depth, MAX_SIZE)),
+        4 => drop(load_map(&path, MapKind::Linear, MAX_SIZE)),
+        5 => drop(load_map(&path, MapKind::Data, MAX_SIZE)),
+        6 => drop(crate::formats::image::load_mask(&path, MAX_SIZE)),
         _ => drop(load_height_from_alpha(&path, MAX_SIZE)),
     }
 }

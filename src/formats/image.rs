@@ -13,7 +13,7 @@
 //!
 //! Loading never panics on a bad file; every failure is a [`TextureError`] that names the file.
 
-use super::embedded_images;
+use super::{block, embedded_images};
 use crate::model::texture::Mask;
 use crate::model::texture::TextureData;
 use std::io::Cursor;
@@ -90,6 +90,10 @@ pub enum TextureError {
         height: u32,
         max_size: u32,
     },
+    /// A KTX2 or DDS file that cannot be read, or whose codec does not suit the map
+    /// (`formats::block`).
+    #[error("cannot load block-compressed texture {}: {reason}", .path.display())]
+    Block { path: PathBuf, reason: String },
     /// [`load_height_from_alpha`] on a file without alpha.
     #[error("texture {} has no alpha channel to read a packed height from", .path.display())]
     NoAlpha { path: PathBuf },
@@ -106,8 +110,15 @@ pub enum TextureError {
 /// become `v * 257`, 16-bit values are kept exactly. Colour and normal maps are `Rgba8`, linear grey
 /// maps `R8`; a 16-bit source is rounded to 8 bits (AO and specular only scale lighting terms, where
 /// 1/255 steps do not show, so they do not earn 16 bits).
+///
+/// A KTX2 or DDS file keeps its blocks (`formats::block::load_map` says which codec suits which
+/// role).
 pub fn load_map(path: &Path, kind: MapKind, max_size: u32) -> Result<TextureData, TextureError> {
-    let image = decode(path, max_size)?;
+    let bytes = read_bytes(path)?;
+    if block::is_block_file(&bytes) {
+        return block::load_map(path, &bytes, kind, max_size);
+    }
+    let image = decode_read(path, &bytes, max_size)?;
     let (width, height) = (image.width(), image.height());
     let label = path.display().to_string();
     Ok(match kind {
@@ -138,7 +149,11 @@ pub fn load_map(path: &Path, kind: MapKind, max_size: u32) -> Result<TextureData
 /// Loads the height of a packed normal+height RGBA map from its alpha channel (white = high), as
 /// `R16Unorm` (8-bit alpha `a` becomes `a * 257`, 16-bit alpha is kept).
 pub fn load_height_from_alpha(path: &Path, max_size: u32) -> Result<TextureData, TextureError> {
-    let image = decode(path, max_size)?;
+    let bytes = read_bytes(path)?;
+    if block::is_block_file(&bytes) {
+        return block::load_height_from_alpha(path, &bytes, max_size);
+    }
+    let image = decode_read(path, &bytes, max_size)?;
     if !image.color().has_alpha() {
         return Err(TextureError::NoAlpha { path: path.into() });
     }
@@ -156,7 +171,11 @@ pub fn load_height_from_alpha(path: &Path, max_size: u32) -> Result<TextureData,
 /// Loads an alpha mask (MTL `map_d`): the file's alpha channel if it has one, else its grey level
 /// (Rec. 709 luma), one byte per texel.
 pub fn load_mask(path: &Path, max_size: u32) -> Result<Mask, TextureError> {
-    let image = decode(path, max_size)?;
+    let bytes = read_bytes(path)?;
+    if block::is_block_file(&bytes) {
+        return block::load_mask(path, &bytes, max_size);
+    }
+    let image = decode_read(path, &bytes, max_size)?;
     let (width, height) = (image.width(), image.height());
     let values = if image.color().has_alpha() {
         image.into_rgba8().pixels().map(|p| p.0[3]).collect()
@@ -173,6 +192,9 @@ pub fn load_mask(path: &Path, max_size: u32) -> Result<Mask, TextureError> {
 /// An image file's size from its header alone (no pixels decoded), for estimates made before
 /// loading; `None` where the header cannot be read (the decoder reports why when it loads).
 pub fn dimensions(path: &Path) -> Option<(u32, u32)> {
+    if is_block_path(path) {
+        return block::dimensions(&std::fs::read(path).ok()?);
+    }
     if let Some(bytes) = embedded_images::bytes(path) {
         let reader = ImageReader::new(Cursor::new(&bytes[..]));
         return reader.with_guessed_format().ok()?.into_dimensions().ok();
@@ -184,10 +206,16 @@ pub fn dimensions(path: &Path) -> Option<(u32, u32)> {
     reader.with_guessed_format().ok()?.into_dimensions().ok()
 }
 
-/// Reads and decodes a map: an image held in memory (`formats::embedded_images`) under `path`, else
-/// the file.
-fn decode(path: &Path, max_size: u32) -> Result<DynamicImage, TextureError> {
-    let bytes = match embedded_images::bytes(path) {
+/// Whether `path` names a KTX2 or DDS file by its extension (for the header-only size).
+fn is_block_path(path: &Path) -> bool {
+    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
+    ext.eq_ignore_ascii_case("ktx2") || ext.eq_ignore_ascii_case("dds")
+}
+
+/// A map's bytes: an image held in memory (`formats::embedded_images`) under `path`, else the
+/// file's; an empty file is an error.
+fn read_bytes(path: &Path) -> Result<std::sync::Arc<[u8]>, TextureError> {
+    let bytes: std::sync::Arc<[u8]> = match embedded_images::bytes(path) {
         Some(bytes) => bytes,
         None => std::fs::read(path)
             .map_err(|source| TextureError::Io {
@@ -199,9 +227,13 @@ fn decode(path: &Path, max_size: u32) -> Result<DynamicImage, TextureError> {
     if bytes.is_empty() {
         return Err(TextureError::EmptyFile { path: path.into() });
     }
-    // The decoders are meant never to panic, but a file is untrusted input and a texture is not worth
-    // the whole program: a panic inside one becomes an error naming the file.
-    std::panic::catch_unwind(|| decode_bytes(path, &bytes, max_size))
+    Ok(bytes)
+}
+
+/// Decodes a map's bytes. The decoders are meant never to panic, but a file is untrusted input and
+/// a texture is not worth the whole program: a panic inside one becomes an error naming the file.
+fn decode_read(path: &Path, bytes: &[u8], max_size: u32) -> Result<DynamicImage, TextureError> {
+    std::panic::catch_unwind(|| decode_bytes(path, bytes, max_size))
         .unwrap_or_else(|_| Err(TextureError::DecoderPanic { path: path.into() }))
 }
 
@@ -816,8 +848,8 @@ mod tests {
         assert_eq!(h.heights().unwrap()[2], 1234.0 / 65535.0);
         assert_eq!(&h.data[4..6], &1234u16.to_le_bytes());
         assert_eq!(t.heights(), None);
-        assert_eq!(TexelFormat::R16Unorm.bytes_per_texel(), 2);
-        assert_eq!(TexelFormat::Rgba8Unorm.bytes_per_texel(), 4);
+        assert_eq!(TexelFormat::R16Unorm.level_bytes(3, 2), 12);
+        assert_eq!(TexelFormat::Rgba8Unorm.level_bytes(3, 2), 24);
         let g = TextureData::grey8(3, 1, vec![0, 128, 255], "g");
         assert_eq!((g.format, g.byte_len()), (TexelFormat::R8Unorm, 3));
         assert_eq!(g.heights(), None);

@@ -3,6 +3,7 @@
 //! check. Each reader turns text or bytes into the model (`crate::model`) and names the file, line or field of
 //! whatever it refuses.
 
+pub mod block;
 pub mod check_textures;
 pub mod convention;
 pub mod embedded_images;

@@ -240,7 +240,7 @@ pub fn flag_bit(row: &Param) -> Option<u32> {
 const BLOCK_TAIL: &str =
     "    vec4 uv_bounds;            // umin, vmin, umax, vmax of the model, for edge discard
     vec4 base_colour;          // multiplies the colour map (the colour when the map is off), alpha too
-    uvec4 flags;               // x: FLAG_* bits
+    uvec4 flags;               // x: FLAG_* bits; y: MAP_FLAG_* bits (what the bound maps are)
     float normal_y_sign;       // +1 for DX normal maps (green = +B), -1 for GL maps
     float cone_min_step;       // cone's shortest step, layer units (1 / cone_layers; 0 = no floor)
     float auto_band_deg;       // auto: the view bands' width, degrees (src/model/tuning.rs)
@@ -267,6 +267,7 @@ pub fn glsl_block() -> String {
             }
         }
     }
+    text += "const uint MAP_FLAG_NORMAL_XY = 1u; // flags.y: a two-channel normal map (BC5)\n";
     text += &format!("const int MAX_AUTO_BANDS = {MAX_AUTO_BANDS};\n");
     text += "\nlayout(std140, set = 1, binding = 0) uniform MaterialBlock {\n";
     let mut floats = 0;

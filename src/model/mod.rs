@@ -2,6 +2,7 @@
 //! 2). A `Scene` holds what is drawn (models with materials), how it is lit and seen, and global
 //! settings; the renderer's plan decides from it what to build.
 
+pub mod block;
 pub mod camera;
 pub mod field_error;
 pub mod generated_sets;

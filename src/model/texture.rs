@@ -2,6 +2,7 @@
 //! ([`TexelFormat`]), the one type the decoders produce, the surface data is computed from and the
 //! renderer uploads.
 
+use crate::model::block::{decode_bc4_channel, BlockCodec};
 use std::fmt;
 
 /// The texel formats the renderer uploads.
@@ -25,16 +26,35 @@ pub enum TexelFormat {
     /// `R16UnormChain` (the max-height hierarchy, `surface::maxmip`: each level-0 texel holds its
     /// cell's four corner heights, so that one read gives a visit everything it needs).
     Rgba16UnormChain { levels: u32 },
+    /// Block-compressed (`model::block`), `levels` levels of a chain laid out as
+    /// `R16UnormChain`'s, each level whole blocks, row of blocks 0 first; `srgb` for a colour map.
+    Block {
+        codec: BlockCodec,
+        srgb: bool,
+        levels: u32,
+    },
 }
 
 impl TexelFormat {
-    /// Bytes one texel occupies in [`TextureData::data`].
-    pub fn bytes_per_texel(self) -> usize {
+    /// Bytes one level of `width` x `height` texels occupies in [`TextureData::data`].
+    pub fn level_bytes(self, width: u32, height: u32) -> usize {
+        let texels = texel_count(width, height);
         match self {
-            TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm | TexelFormat::Rg16Unorm => 4,
-            TexelFormat::R16Unorm | TexelFormat::R16UnormChain { .. } => 2,
-            TexelFormat::R8Unorm => 1,
-            TexelFormat::Rgba16UnormChain { .. } => 8,
+            TexelFormat::Rgba8Srgb | TexelFormat::Rgba8Unorm | TexelFormat::Rg16Unorm => 4 * texels,
+            TexelFormat::R16Unorm | TexelFormat::R16UnormChain { .. } => 2 * texels,
+            TexelFormat::R8Unorm => texels,
+            TexelFormat::Rgba16UnormChain { .. } => 8 * texels,
+            TexelFormat::Block { codec, .. } => codec.level_bytes(width, height),
+        }
+    }
+
+    /// The levels the data holds (1 for a format without a chain).
+    pub fn levels(self) -> u32 {
+        match self {
+            TexelFormat::R16UnormChain { levels }
+            | TexelFormat::Rgba16UnormChain { levels }
+            | TexelFormat::Block { levels, .. } => levels,
+            _ => 1,
         }
     }
 }
@@ -47,7 +67,8 @@ pub struct TextureData {
     /// Rows.
     pub height: u32,
     pub format: TexelFormat,
-    /// `width * height * format.bytes_per_texel()` bytes; `R16Unorm` texels are little-endian `u16`.
+    /// `format.level_bytes(width, height)` bytes per level, the levels one after another;
+    /// `R16Unorm` texels are little-endian `u16`.
     pub data: Vec<u8>,
     /// Where the texture came from (a file path or a generator's name), for messages and debug names.
     pub label: String,
@@ -134,8 +155,18 @@ impl TextureData {
         Self::from_u16(width, height, texels, label.into())
     }
 
-    /// The texels of an `R16Unorm` texture as raw `u16`s; `None` for other formats.
+    /// The texels of a height map as `u16`s: an `R16Unorm` texture's as they are, a BC4 one's
+    /// decoded heights rounded to the nearest (what the max-height hierarchy and the cone map,
+    /// 16-bit textures, are built from); `None` for other formats.
     pub fn heights_u16(&self) -> Option<Vec<u16>> {
+        if let Some(decoded) = self.decoded_bc4() {
+            return Some(
+                decoded
+                    .into_iter()
+                    .map(|h| (f64::from(h) * 65535.0).round() as u16)
+                    .collect(),
+            );
+        }
         (self.format == TexelFormat::R16Unorm).then(|| {
             self.data
                 .chunks_exact(2)
@@ -144,11 +175,26 @@ impl TextureData {
         })
     }
 
-    /// The heights of an `R16Unorm` texture as `value / 65535`, exactly what the shaders sample;
-    /// `None` for other formats.
+    /// The heights of a height map, exactly what the shaders sample at texel centres: an
+    /// `R16Unorm` texture's `value / 65535`, a BC4 one's level 0 decoded as the specification
+    /// defines it (`model::block`); `None` for other formats.
     pub fn heights(&self) -> Option<Vec<f32>> {
+        if let Some(decoded) = self.decoded_bc4() {
+            return Some(decoded);
+        }
         self.heights_u16()
             .map(|v| v.into_iter().map(|t| f32::from(t) / 65535.0).collect())
+    }
+
+    /// Level 0 of a BC4 texture, decoded.
+    fn decoded_bc4(&self) -> Option<Vec<f32>> {
+        match self.format {
+            TexelFormat::Block {
+                codec: BlockCodec::Bc4,
+                ..
+            } => decode_bc4_channel(BlockCodec::Bc4, self.width, self.height, &self.data),
+            _ => None,
+        }
     }
 
     /// Size of the texel data in bytes (what the upload copies).

@@ -64,6 +64,8 @@ pub struct GpuMaterial {
     slots: Vec<MaterialSlot>,
     /// The newest parameter values, written into each slot's block before its next frame.
     values: MaterialUniforms,
+    /// The block's `flags.y`: what the bound maps are (`MAP_FLAG_*`), not a parameter.
+    map_flags: u32,
     pub needs: MapNeeds,
 }
 
@@ -111,6 +113,10 @@ impl GpuMaterial {
         fallbacks: &Fallbacks,
         samplers: &MaterialSamplers,
     ) -> VkResult<Self> {
+        let map_flags = map_flags(&maps);
+        let mut uniforms = *uniforms;
+        uniforms.flags[1] = map_flags;
+        let uniforms = &uniforms;
         let size = std::mem::size_of::<MaterialUniforms>() as u64;
         let binding = |role: MapRole| {
             let texture = maps[role as usize].as_ref();
@@ -144,6 +150,7 @@ impl GpuMaterial {
             maps,
             slots,
             values: *uniforms,
+            map_flags,
             needs,
         })
     }
@@ -152,6 +159,7 @@ impl GpuMaterial {
     /// slot's block is rewritten by [`GpuMaterial::set_for`] when that slot is recorded next.
     pub fn update(&mut self, uniforms: &MaterialUniforms) {
         self.values = *uniforms;
+        self.values.flags[1] = self.map_flags;
         for slot in &mut self.slots {
             slot.current = false;
         }
@@ -168,4 +176,11 @@ impl GpuMaterial {
         }
         slot.set
     }
+}
+
+/// `MAP_FLAG_NORMAL_XY` (glsl/include/material.glsl) where the normal map is two-channel (BC5).
+fn map_flags(maps: &[Option<Arc<GpuTexture>>; MapRole::ALL.len()]) -> u32 {
+    let normal = maps[MapRole::Normal as usize].as_ref();
+    let two_channel = normal.is_some_and(|t| t.image.desc.format == vk::Format::BC5_UNORM_BLOCK);
+    u32::from(two_channel)
 }

@@ -9,6 +9,7 @@ use super::{LoadStats, RenderError};
 use crate::formats::convention::Probe;
 use crate::formats::image::{dimensions, MapKind};
 use crate::formats::texture_set::{load_keys_counted, TextureKey};
+use crate::model::block::BlockCodec;
 use crate::model::maps::MapRole;
 use crate::model::texture::{TexelFormat, TextureData};
 use crate::vk::image::require_features;
@@ -67,6 +68,11 @@ pub fn upload_texture(
         TexelFormat::Rgba16UnormChain { .. } => {
             (vk::Format::R16G16B16A16_UNORM, Levels::Uploaded, false)
         }
+        // A block-compressed file's chain, as the file holds it.
+        TexelFormat::Block { codec, srgb, .. } => {
+            require_block_compression(device, codec, &texture.label)?;
+            (block_format(codec, srgb), Levels::Uploaded, true)
+        }
     };
     let sampled = vk::FormatFeatureFlags::SAMPLED_IMAGE;
     let (needed, purpose) = if filtered {
@@ -78,23 +84,45 @@ pub fn upload_texture(
         (sampled, "a sampled texture")
     };
     require_features(device, format, needed, &texture.label, purpose)?;
-    let image = Image::new(
-        device,
-        &ImageDesc::texture(
-            texture.width,
-            texture.height,
-            format,
-            levels != Levels::One,
-            &texture.label,
-        ),
-    )?;
+    let mut desc = ImageDesc::texture(
+        texture.width,
+        texture.height,
+        format,
+        levels != Levels::One,
+        &texture.label,
+    );
     if levels == Levels::Uploaded {
-        let texel_bytes = texture.format.bytes_per_texel() as u64;
-        image.upload_levels(commands, &texture.data, texel_bytes)?;
+        desc.mip_levels = texture.format.levels();
+    }
+    let image = Image::new(device, &desc)?;
+    if levels == Levels::Uploaded {
+        let level_bytes = |w, h| texture.format.level_bytes(w, h) as u64;
+        image.upload_levels(commands, &texture.data, level_bytes)?;
     } else {
         image.upload(commands, &texture.data)?;
     }
     Ok(image)
+}
+
+/// The Vulkan format of a block codec (the one a KTX2 file names); sRGB for a colour map (BC4 and
+/// BC5 have no sRGB form).
+pub fn block_format(codec: BlockCodec, srgb: bool) -> vk::Format {
+    let format = crate::formats::block::ktx2::format_of(codec, srgb);
+    vk::Format::from_raw(format.value() as i32)
+}
+
+/// An error naming the texture and its codec where the device cannot sample BC formats: tmtechs
+/// does not decode them on the CPU for the GPU, so that what is measured is what the file holds.
+fn require_block_compression(device: &Device, codec: BlockCodec, label: &str) -> VkResult<()> {
+    if device.features.texture_compression_bc {
+        return Ok(());
+    }
+    Err(crate::vk::VkError::Unsupported(format!(
+        "texture {label} is {} block-compressed, but `{}` does not support \
+         textureCompressionBC; use an uncompressed copy of it",
+        codec.name(),
+        device.physical.name
+    )))
 }
 
 /// The device memory a texture of `key` will take, estimated from the file headers or the

@@ -402,10 +402,7 @@ mod tests {
                 maps.extend(set.ao.iter().chain(&set.specular));
                 for map in maps {
                     assert_eq!((map.width, map.height), (size, size), "{}", map.label);
-                    assert_eq!(
-                        map.byte_len(),
-                        (size * size) as usize * map.format.bytes_per_texel()
-                    );
+                    assert_eq!(map.byte_len(), map.format.level_bytes(size, size));
                 }
                 assert_eq!(set.colour.format, TexelFormat::Rgba8Srgb);
                 assert_eq!(set.normal.format, TexelFormat::Rgba8Unorm);

@@ -191,6 +191,8 @@ pub struct EnabledFeatures {
     /// Colour attachments with blend states of their own (a blended pipeline that also writes the
     /// measurement's integer attachments, which cannot blend).
     pub independent_blend: bool,
+    /// BC1-BC7 block-compressed textures (`textureCompressionBC`).
+    pub texture_compression_bc: bool,
 }
 
 /// Owns the `VkDevice` and the allocator.
@@ -222,13 +224,15 @@ impl Device {
             pipeline_statistics: supported.pipeline_statistics_query == vk::TRUE,
             anisotropy: supported.sampler_anisotropy == vk::TRUE,
             independent_blend: supported.independent_blend == vk::TRUE,
+            texture_compression_bc: supported.texture_compression_bc == vk::TRUE,
         };
         let core = vk::PhysicalDeviceFeatures::default()
             .tessellation_shader(features.tessellation)
             .fill_mode_non_solid(features.wireframe)
             .pipeline_statistics_query(features.pipeline_statistics)
             .sampler_anisotropy(features.anisotropy)
-            .independent_blend(features.independent_blend);
+            .independent_blend(features.independent_blend)
+            .texture_compression_bc(features.texture_compression_bc);
         let mut v13 = vk::PhysicalDeviceVulkan13Features::default()
             .dynamic_rendering(true)
             .synchronization2(true)

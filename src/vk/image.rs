@@ -289,14 +289,15 @@ impl Image {
         })
     }
 
-    /// Uploads every mip level from `texels`: the levels one after another, level 0 first, each
-    /// tightly packed at `texel_bytes` per texel (a chain computed on the CPU, such as the
-    /// max-height hierarchy, which blits cannot make). Leaves the image in SHADER_READ_ONLY_OPTIMAL.
+    /// Uploads every mip level from `texels`: the levels one after another, level 0 first, a
+    /// level of `w` x `h` texels taking `level_bytes(w, h)` bytes, tightly packed (a chain computed
+    /// on the CPU, such as the max-height hierarchy, which blits cannot make, or a
+    /// block-compressed file's, in whole blocks). Leaves the image in SHADER_READ_ONLY_OPTIMAL.
     pub fn upload_levels(
         &self,
         commands: &mut Commands,
         texels: &[u8],
-        texel_bytes: u64,
+        level_bytes: impl Fn(u32, u32) -> u64,
     ) -> VkResult<()> {
         let device = &self.device;
         let (w, h, mips) = (self.desc.width, self.desc.height, self.desc.mip_levels);
@@ -315,7 +316,7 @@ impl Image {
                     .image_subresource(colour_layers(level))
                     .image_extent(extent),
             );
-            offset += u64::from(extent.width) * u64::from(extent.height) * texel_bytes;
+            offset += level_bytes(extent.width, extent.height);
         }
         if offset != texels.len() as u64 {
             return Err(VkError::Unsupported(format!(

@@ -1,0 +1,96 @@
+//! KTX2 files (the `ktx2` crate parses them): a BC1, BC3, BC4, BC5 or BC7 image and its levels.
+
+use super::{checked, BlockImage};
+use crate::model::block::BlockCodec;
+use ktx2::Format;
+
+/// The KTX2 file identifier.
+const MAGIC: [u8; 12] = [
+    0xAB, 0x4B, 0x54, 0x58, 0x20, 0x32, 0x30, 0xBB, 0x0D, 0x0A, 0x1A, 0x0A,
+];
+
+pub fn is_ktx2(bytes: &[u8]) -> bool {
+    bytes.starts_with(&MAGIC)
+}
+
+/// The codec of a Vulkan format, and whether it is an sRGB one.
+pub fn codec_of(format: Format) -> Option<(BlockCodec, bool)> {
+    Some(match format {
+        Format::BC1_RGB_UNORM_BLOCK | Format::BC1_RGBA_UNORM_BLOCK => (BlockCodec::Bc1, false),
+        Format::BC1_RGB_SRGB_BLOCK | Format::BC1_RGBA_SRGB_BLOCK => (BlockCodec::Bc1, true),
+        Format::BC3_UNORM_BLOCK => (BlockCodec::Bc3, false),
+        Format::BC3_SRGB_BLOCK => (BlockCodec::Bc3, true),
+        Format::BC4_UNORM_BLOCK => (BlockCodec::Bc4, false),
+        Format::BC5_UNORM_BLOCK => (BlockCodec::Bc5, false),
+        Format::BC7_UNORM_BLOCK => (BlockCodec::Bc7, false),
+        Format::BC7_SRGB_BLOCK => (BlockCodec::Bc7, true),
+        _ => return None,
+    })
+}
+
+/// The Vulkan format a codec is written as.
+pub fn format_of(codec: BlockCodec, srgb: bool) -> Format {
+    match (codec, srgb) {
+        (BlockCodec::Bc1, false) => Format::BC1_RGBA_UNORM_BLOCK,
+        (BlockCodec::Bc1, true) => Format::BC1_RGBA_SRGB_BLOCK,
+        (BlockCodec::Bc3, false) => Format::BC3_UNORM_BLOCK,
+        (BlockCodec::Bc3, true) => Format::BC3_SRGB_BLOCK,
+        (BlockCodec::Bc4, _) => Format::BC4_UNORM_BLOCK,
+        (BlockCodec::Bc5, _) => Format::BC5_UNORM_BLOCK,
+        (BlockCodec::Bc7, false) => Format::BC7_UNORM_BLOCK,
+        (BlockCodec::Bc7, true) => Format::BC7_SRGB_BLOCK,
+    }
+}
+
+pub fn dimensions(bytes: &[u8]) -> Option<(u32, u32)> {
+    let header = ktx2::Reader::new(bytes).ok()?.header();
+    Some((header.pixel_width, header.pixel_height.max(1)))
+}
+
+pub fn parse(bytes: &[u8]) -> Result<BlockImage, String> {
+    let reader = ktx2::Reader::new(bytes).map_err(|e| format!("not a valid KTX2 file: {e}"))?;
+    let header = reader.header();
+    let Some(format) = header.format else {
+        return Err(
+            "its format is VK_FORMAT_UNDEFINED (a Basis Universal file); tmtechs reads BC1, \
+             BC3, BC4, BC5 and BC7"
+                .into(),
+        );
+    };
+    let (codec, _) = codec_of(format)
+        .ok_or_else(|| format!("its format {format:?} is not BC1, BC3, BC4, BC5 or BC7"))?;
+    if let Some(scheme) = header.supercompression_scheme {
+        return Err(format!(
+            "it is supercompressed ({scheme:?}), which tmtechs does not read"
+        ));
+    }
+    if header.pixel_depth > 1 || header.layer_count > 1 || header.face_count != 1 {
+        return Err(format!(
+            "it is not one 2D image (depth {}, {} layers, {} faces)",
+            header.pixel_depth, header.layer_count, header.face_count
+        ));
+    }
+    if header.pixel_height == 0 {
+        return Err("it is a 1D image (height 0)".into());
+    }
+    super::check_size(header.pixel_width, header.pixel_height)?;
+    let levels = header.level_count.max(1);
+    super::check_levels(header.pixel_width, header.pixel_height, levels)?;
+    let mut data = Vec::new();
+    for (k, level) in reader.levels().enumerate() {
+        let (w, h) = (
+            (header.pixel_width >> k).max(1),
+            (header.pixel_height >> k).max(1),
+        );
+        let expected = codec.level_bytes(w, h);
+        if level.data.len() != expected {
+            return Err(format!(
+                "level {k} holds {} bytes, but {w}x{h} texels of {} take {expected}",
+                level.data.len(),
+                codec.name()
+            ));
+        }
+        data.extend_from_slice(level.data);
+    }
+    checked(header.pixel_width, header.pixel_height, codec, levels, data)
+}
