@@ -6,7 +6,9 @@
 #   stability  tmtechs stability: every extreme case with its verdict
 #   tuner      auto against the cheapest fixed configuration, six sets, budgets 0.5, 0.1, 0.02,
 #              at views outside the tuning grid
-# Usage: scripts/results.sh [NAME...]   (default: all four; `make results`)
+#   compression  what block compression adds: six sets drawn as they are and BC-compressed
+#              (`SET:bc`) at five views, and Sponza's memory, load time and per-material FLIP
+# Usage: scripts/results.sh [NAME...]   (default: all five; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --quiet --bin tmtechs
@@ -16,7 +18,11 @@ names=("$@")
 # tuning's nine, 0 to 85 degrees).
 TUNER_SETS=bricks,spikes,terraces,noise,scenes/ground054.xml,scenes/bricks102.xml
 TUNER_ANGLES=5,16,26,37,48,58,69,80
-[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner)
+[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression)
+# The compression table's sets, each as it is and block-compressed.
+COMPRESSION_SETS=$(for s in bricks spikes terraces noise scenes/ground054.xml scenes/bricks102.xml; do
+    printf '%s,%s:bc,' "$s" "$s"; done)
+COMPRESSION_SETS=${COMPRESSION_SETS%,}
 
 # The report without its per-row pictures, its charts copied beside it.
 publish_bench() {
@@ -67,8 +73,46 @@ for name in "${names[@]}"; do
                     done
                 done
             } > docs/results/tuner.md ;;
+        compression)
+            "$bin" bench --textures "$COMPRESSION_SETS" \
+                --techniques parallax,steep-parallax,relief,pom,maxmip,cone \
+                --size 160x120 --frames 10 --warmup 3 --max-seconds 20 --out "$out/sets"
+            sponza=scenes/sponza.xml
+            "$bin" compress --scene "$sponza" > "$out/compress.txt"
+            for c in none bc; do
+                "$bin" scene-info "$sponza" --set "material.texture_compression=$c" > "$out/info-$c.txt"
+            done
+            "$bin" bench --scene "$sponza" --set material.texture_compression=bc --techniques pom \
+                --quick --out "$out/sponza"
+            {
+                echo "<!-- Written by scripts/results.sh compression; do not edit. -->"
+                echo "# What block compression adds"
+                echo
+                echo "## Sponza"
+                echo
+                echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1)."
+                echo "\`tmtechs compress --scene $sponza\` (its last line; the cache was cold or warm as it found it):"
+                echo
+                echo "    $(tail -n 2 "$out/compress.txt" | head -n 1)"
+                echo
+                echo "\`tmtechs scene-info $sponza --set material.texture_compression=none\` and \`=bc\` (the cache warm):"
+                echo
+                for c in none bc; do
+                    echo "- $c: $(grep -E '^GPU memory' "$out/info-$c.txt"); $(grep -E '^load time' "$out/info-$c.txt")"
+                done
+                echo
+                echo "Per material, FLIP against the same technique and view drawn uncompressed:"
+                echo "\`tmtechs bench --scene $sponza --set material.texture_compression=bc --techniques pom --quick\`"
+                echo
+                sed -n '/^## Block compression/,/^## Pictures/p' "$out/sponza/report.md" | sed -e '1,3d' -e '/^## Pictures/d'
+                echo
+                echo "## Six sets, as they are and block-compressed"
+                echo
+                sed -e '1,2d' -e '/^!\[/d' -e '/^| technique | textures | view | error against/,/^$/d' \
+                    -e '/^## Pictures/,$d' "$out/sets/report.md"
+            } > docs/results/compression.md ;;
         *)
-            echo "results: unknown table \`$name\` (bench, sets, stability, tuner)" >&2
+            echo "results: unknown table \`$name\` (bench, sets, stability, tuner, compression)" >&2
             exit 1 ;;
     esac
     echo "results: wrote docs/results/$name.md"

@@ -306,9 +306,10 @@ fn bench_without_maps_times_each_row_twice_in_the_same_rounds() {
     assert!(lines
         .next()
         .unwrap()
-        .ends_with(",gpu_ms_without_maps_median,gpu_ms_over_normal,gpu_ratio_median,gpu_ratio_ci95_low,gpu_ratio_ci95_high,ratio_baseline,converged_on"));
+        .ends_with(",gpu_ms_without_maps_median,gpu_ms_over_normal,gpu_ratio_median,gpu_ratio_ci95_low,gpu_ratio_ci95_high,ratio_baseline,converged_on,compression_uv_error_texels,compression_over_1_texel,compression_flip,texture_bytes,uncompressed_texture_bytes"));
     assert!(
-        lines.all(|l| l.rsplit(',').take(7).all(|cell| !cell.is_empty())),
+        // The seven timing columns before the compression columns (empty: nothing compressed).
+        lines.all(|l| l.rsplit(',').skip(5).take(7).all(|cell| !cell.is_empty())),
         "{csv}"
     );
 

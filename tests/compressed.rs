@@ -186,3 +186,91 @@ fn maxmip_on_a_bc4_height_map_finds_the_oracle_s_hit_on_the_decoded_heights() {
     }
     gpu.finish();
 }
+
+/// Runs the binary with the block-compressed maps' cache in `cache`.
+fn tmtechs_with_cache(cache: &Path, args: &[&str]) -> std::process::Output {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_tmtechs"))
+        .args(args)
+        .current_dir(env!("CARGO_MANIFEST_DIR"))
+        .env(tmtechs::formats::block::cache::ENV, cache)
+        .env(tmtechs::surface::cone_cache::ENV, "")
+        .output()
+        .expect("the tmtechs binary runs");
+    assert!(
+        out.status.success(),
+        "tmtechs {args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    out
+}
+
+fn modified(dir: &Path) -> Vec<(PathBuf, std::time::SystemTime)> {
+    let mut files: Vec<_> = std::fs::read_dir(dir)
+        .unwrap()
+        .flatten()
+        .map(|e| (e.path(), e.metadata().unwrap().modified().unwrap()))
+        .collect();
+    files.sort();
+    files
+}
+
+#[test]
+fn compress_fills_the_cache_that_bc_materials_draw_from_and_writes_the_files_asked_for() {
+    let cache = dir().join("cli-cache");
+    let out = dir().join("cli-out");
+    let _ = std::fs::remove_dir_all(&cache);
+    let _ = std::fs::remove_dir_all(&out);
+    let set = [
+        "--set",
+        "material.textures=bricks",
+        "--set",
+        "material.texture_size=64",
+    ];
+    let mut args = vec!["compress"];
+    args.extend(set);
+    args.extend(["--out", out.to_str().unwrap()]);
+    let run = tmtechs_with_cache(&cache, &args);
+    let text = String::from_utf8_lossy(&run.stdout);
+    // bricks: colour, normal, height, specular and AO.
+    assert!(
+        text.contains("5 maps:") && text.contains("block-compressed"),
+        "{text}"
+    );
+    for (role, codec) in [
+        ("colour", "BC7"),
+        ("normal", "BC5"),
+        ("height", "BC4"),
+        ("ao", "BC4"),
+        ("specular", "BC4"),
+    ] {
+        assert!(
+            text.lines().any(|l| l.contains(role) && l.contains(codec)),
+            "{role} as {codec}: {text}"
+        );
+    }
+    let written = modified(&out);
+    assert_eq!(written.len(), 5, "{written:?}");
+    for (path, _) in &written {
+        let bytes = std::fs::read(path).unwrap();
+        let image = tmtechs::formats::block::parse(&bytes).unwrap();
+        assert_eq!((image.width, image.height), (64, 64), "{}", path.display());
+    }
+    let cached = modified(&cache);
+    assert_eq!(cached.len(), 5);
+    // A BC material draws from the cache: nothing is encoded (written) again.
+    let picture = dir().join("cli-bc.png");
+    let mut args = vec![
+        "--validate",
+        "render",
+        "--technique",
+        "pom",
+        "--size",
+        "64x48",
+    ];
+    args.extend(set);
+    args.extend(["--set", "material.texture_compression=bc"]);
+    args.extend(["--out", picture.to_str().unwrap()]);
+    tmtechs_with_cache(&cache, &args);
+    assert_eq!(modified(&cache), cached, "the cache is read, not written");
+    assert!(picture.exists());
+}

@@ -2,6 +2,7 @@
 //! truth, error metrics, timing statistics, and the benchmark that runs them and writes its
 //! reports.
 
+pub mod compression;
 pub mod config;
 pub mod metrics;
 pub mod report;

@@ -5,11 +5,12 @@
 //! until the medians are known well enough (`rounds.rs`), so a slow stretch of the machine spreads
 //! over all rows alike.
 
+use crate::bench::compression::{flip_against, Twin};
 use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
 use crate::bench::metrics::{image_rmse, uv_errors};
 use crate::bench::report::chart::write_chart;
 use crate::bench::report::outputs::write_error_map;
-use crate::bench::report::{BenchReport, BenchResult, ErrorKind};
+use crate::bench::report::{BenchReport, BenchResult, CompressionCost, ErrorKind};
 use crate::bench::timing::rounds::{run_rounds, Quantity, RoundPlan, RoundsSummary};
 use crate::bench::timing::rows::{baselines, fill_times, KeptFrames};
 use crate::bench::timing::stats::TimeStats;
@@ -122,11 +123,16 @@ pub fn view_camera(base: &Camera, view_deg: f64) -> Camera {
 }
 
 /// The name of the texture set a benchmark scene measures (its first material's), as rows name it.
+/// A set drawn block-compressed is `SET:bc`.
 pub fn textures_of(scene: &Scene) -> String {
-    scene
-        .materials
-        .first()
-        .map_or_else(|| "none".into(), |m| source_name(&m.textures))
+    let Some(m) = scene.materials.first() else {
+        return "none".into();
+    };
+    let compression = m.params.texture_compression;
+    match compression {
+        crate::model::material_params::TextureCompression::None => source_name(&m.textures),
+        _ => format!("{}:{}", source_name(&m.textures), compression.name()),
+    }
 }
 
 /// Runs the plane benchmark (the scene's one plane, measured against the exact oracle) and writes
@@ -153,6 +159,7 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
     };
     let base = &config.scene;
     let plane = MeasuredPlane::of_scene(base, max_size).map_err(setup)?;
+    let uncompressed = MeasuredPlane::uncompressed_of(base, max_size).map_err(setup)?;
     std::fs::create_dir_all(config.out_dir.join("images"))
         .map_err(|e| setup(format!("cannot create {}: {e}", config.out_dir.display())))?;
 
@@ -178,7 +185,8 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         }
     }
 
-    let mut results = measure_errors(device, config, &plane, &settings, &scenes)?;
+    let planes = (&plane, uncompressed.as_ref());
+    let mut results = measure_errors(device, config, planes, &settings, &scenes)?;
     let (rounds, _) = time_rows(device, config, &scenes, &cameras, &mut results, false)?;
     if let Some(tuned) = &config.tuned {
         tuned_rows::mark(&mut results, tuned);
@@ -223,31 +231,41 @@ pub(super) fn write_outputs(
 
 /// The error phase: one measuring frame per setting and view, its pictures written, its errors
 /// against the oracle and the reference. Returns the rows, setting-major, without times yet.
+/// The error phase of a plane run: one measuring frame per setting and view against the exact uv
+/// of `planes.0`, the surface drawn; with block-compressed maps also against `planes.1`, the
+/// uncompressed surface, and the uncompressed picture (`compression`).
 fn measure_errors(
     device: &Arc<Device>,
     config: &BenchConfig,
-    plane: &MeasuredPlane,
+    planes: (&MeasuredPlane, Option<&MeasuredPlane>),
     settings: &[Setting],
     scenes: &[Scene],
 ) -> Result<Vec<BenchResult>, BenchError> {
     let (w, h) = (config.width, config.height);
+    let (plane, uncompressed) = planes;
     let progress = crate::progress::bar(settings.len() * config.views_deg.len(), "");
     // The exact uv of every pixel, per view, shared by all techniques.
-    let exact: Vec<_> = config
-        .views_deg
-        .iter()
-        .map(|v| plane.exact(&view_camera(&config.scene.camera, *v), w, h))
-        .collect();
+    let exact_of = |plane: &MeasuredPlane| -> Vec<_> {
+        config
+            .views_deg
+            .iter()
+            .map(|v| plane.exact(&view_camera(&config.scene.camera, *v), w, h))
+            .collect()
+    };
+    let exact = exact_of(plane);
+    let exact_uncompressed = uncompressed.map(exact_of);
     let mut phase = ErrorPhase {
         config,
         texture_size: plane.texture_size,
         picture_reference: image_reference(&config.techniques),
         reference_pictures: BTreeMap::new(),
+        texture_bytes: uncompressed.map(|u| (plane.texture_bytes, u.texture_bytes)),
     };
     let mut results = Vec::new();
     for (setting, scene) in settings.iter().zip(scenes) {
         let mut scene = scene.clone();
         let mut measuring = Headless::new(device, &scene, w, h, true)?;
+        let mut twin = Twin::of(device, &scene, w, h)?;
         for (view_index, view_deg) in config.views_deg.iter().enumerate() {
             progress.set_message(format!(
                 "error of {} at {view_deg} degrees",
@@ -260,6 +278,7 @@ fn measure_errors(
                 .expect("measuring renderer has a uv target");
             let uv: Vec<[f32; 2]> = measured.iter().map(|m| m.uv).collect();
             let picture = measuring.read_output()?;
+            let twin_picture = twin.as_mut().map(|t| t.picture(scene.camera)).transpose()?;
             let frame = Frame {
                 setting,
                 view_deg: *view_deg,
@@ -268,6 +287,9 @@ fn measure_errors(
                 uv,
                 picture,
                 exact: &exact[view_index],
+                uncompressed: exact_uncompressed
+                    .as_ref()
+                    .map(|e| (e[view_index].as_slice(), twin_picture.unwrap_or_default())),
             };
             results.push(phase.row(&frame)?);
             progress.inc(1);
@@ -302,7 +324,12 @@ struct Frame<'a> {
     uv: Vec<[f32; 2]>,
     picture: Vec<u8>,
     exact: &'a [Option<[f64; 2]>],
+    /// With block-compressed maps: the uncompressed surface's exact uv and picture.
+    uncompressed: Option<UncompressedFrame<'a>>,
 }
+
+/// The uncompressed surface's exact uv at a frame's view, and the uncompressed picture.
+type UncompressedFrame<'a> = (&'a [Option<[f64; 2]>], Vec<u8>);
 
 /// What the error phase's frames share: the run, the texture's size in texels, and the technique
 /// whose pictures the image errors are measured against with its pictures so far, by view.
@@ -311,6 +338,8 @@ struct ErrorPhase<'a> {
     texture_size: [u32; 2],
     picture_reference: Option<Technique>,
     reference_pictures: BTreeMap<u64, Vec<u8>>,
+    /// With block-compressed maps: their GPU memory, and uncompressed.
+    texture_bytes: Option<(u64, u64)>,
 }
 
 /// A frame's errors against the image reference's picture at its view: RMSE, mean FLIP and the
@@ -364,6 +393,23 @@ impl ErrorPhase<'_> {
             picture: picture_path,
             error_map: error_path,
             cost_map,
+            compression: self.compression_cost(frame),
+        })
+    }
+
+    /// What compression adds to a frame drawn with block-compressed maps.
+    fn compression_cost(&self, frame: &Frame) -> Option<CompressionCost> {
+        let (exact, twin) = frame.uncompressed.as_ref()?;
+        let (_, errors) = uv_errors(&frame.uv, exact, self.texture_size);
+        let (w, h) = (self.config.width, self.config.height);
+        let flip = (!twin.is_empty()).then(|| flip_against(twin, &frame.picture, w, h).1);
+        let bytes = self.texture_bytes;
+        Some(CompressionCost {
+            uv_error_texels: Some(errors.texels.mean),
+            over_1_texel: Some(errors.over_1_texel),
+            flip,
+            texture_bytes: bytes.map(|b| b.0),
+            uncompressed_texture_bytes: bytes.map(|b| b.1),
         })
     }
 

@@ -7,10 +7,11 @@
 //! scene's camera, its `<view>` elements, or `--views`. Timing is the plane benchmark's rounds,
 //! with timestamps around each material's draws besides the pass's.
 
+use crate::bench::compression::{flip_against, Twin};
 use crate::bench::metrics::cost::{pixel_cost, sample_cost, write_cost_map};
 use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
 use crate::bench::metrics::image_rmse;
-use crate::bench::report::{BenchReport, BenchResult, ErrorKind, MaterialResult};
+use crate::bench::report::{BenchReport, BenchResult, CompressionCost, ErrorKind, MaterialResult};
 use crate::bench::run::{
     bench_report, settings_for, time_rows, write_outputs, BenchConfig, BenchError, Setting,
 };
@@ -240,6 +241,7 @@ fn measure(
     for (setting, scene) in settings.iter().zip(scenes) {
         let mut scene = scene.clone();
         let mut measuring = Headless::new(device, &scene, w, h, true)?;
+        let mut twin = Twin::of(device, &scene, w, h)?;
         for (v, view) in views.iter().enumerate() {
             let technique = setting.technique.name();
             progress.set_message(format!("error of {technique} at view {}", view.name));
@@ -275,8 +277,13 @@ fn measure(
             let flip = flip_map(&reference.picture, &picture, w, h);
             let flip_path = format!("images/{name}-flip.png");
             write_flip_map(&out.join(&flip_path), &flip, w, h).map_err(setup)?;
+            let twin_flip = match twin.as_mut() {
+                Some(t) => Some(flip_against(&t.picture(view.camera)?, &picture, w, h)),
+                None => None,
+            };
+            let flips = (flip.as_slice(), twin_flip.as_ref().map(|f| f.0.as_slice()));
             let materials =
-                material_rows(&config.scene, mapped, reference, &picture, &flip, &measured);
+                material_rows(&config.scene, mapped, reference, &picture, flips, &measured);
             results.push(BenchResult {
                 technique: technique.into(),
                 textures: scene_label(&config.scene),
@@ -308,6 +315,10 @@ fn measure(
                 flip_map: Some(flip_path),
                 materials,
                 tuned: None,
+                compression: twin_flip.map(|(_, mean)| CompressionCost {
+                    flip: Some(mean),
+                    ..CompressionCost::default()
+                }),
             });
             progress.inc(1);
         }
@@ -317,15 +328,17 @@ fn measure(
 }
 
 /// Per height-mapped material, then the others together: the pixels the reference shows it on
-/// and the errors over them, and the technique's own reads per pixel of it.
+/// and the errors over them, and the technique's own reads per pixel of it. `flips`: the FLIP
+/// maps against the reference's picture and, with compressed maps, against the uncompressed one.
 fn material_rows(
     scene: &Scene,
     mapped: &[usize],
     reference: &Reference,
     picture: &[u8],
-    flip: &[f32],
+    flips: (&[f32], Option<&[f32]>),
     measured: &[Measured],
 ) -> Vec<MaterialResult> {
+    let (flip, twin_flip) = flips;
     let ids = &reference.materials;
     let is_mapped = |id: u32| mapped.iter().any(|m| *m as u32 == id);
     let row = |name: &str, shading: Option<String>, of: &dyn Fn(u32) -> bool| {
@@ -350,6 +363,9 @@ fn material_rows(
             image_flip: some.then(|| mean_where(flip, |i| of(ids[i]))),
             samples_mean: pixel_cost(&own).mean,
             gpu_ms: None,
+            compression_flip: twin_flip
+                .filter(|_| some)
+                .map(|f| mean_where(f, |i| of(ids[i]))),
         }
     };
     let mut rows: Vec<MaterialResult> = mapped

@@ -25,25 +25,47 @@ fn is_scene_file(entry: &str) -> bool {
     entry.ends_with(".xml")
 }
 
-/// Checks a `--textures` list: every entry a generated set or a scene file, no repeats.
+/// A `--textures` entry split into the set and its variant: `bricks:bc` is the generated bricks
+/// drawn with `texture_compression="bc"`.
+fn variant(entry: &str) -> (&str, Option<&str>) {
+    match entry.rsplit_once(':') {
+        Some((set, "bc")) => (set, Some("bc")),
+        _ => (entry, None),
+    }
+}
+
+/// Checks a `--textures` list: every entry a generated set or a scene file, with or without the
+/// `:bc` variant, no repeats.
 pub fn check_sets(sets: &[String]) -> Result<(), String> {
-    for (i, set) in sets.iter().enumerate() {
-        if !is_scene_file(set) && !generated_sets::NAMES.contains(&set.as_str()) {
+    for (i, entry) in sets.iter().enumerate() {
+        let (set, _) = variant(entry);
+        if !is_scene_file(set) && !generated_sets::NAMES.contains(&set) {
             return Err(format!(
                 "--textures: unknown generated set `{set}` (and not a scene FILE.xml); sets: {}",
                 generated_sets::NAMES.join(", ")
             ));
         }
-        if sets[..i].contains(set) {
-            return Err(format!("--textures: `{set}` is named twice"));
+        if sets[..i].contains(entry) {
+            return Err(format!("--textures: `{entry}` is named twice"));
         }
     }
     Ok(())
 }
 
-/// Switches every material of `scene` to the set `entry` names; returns the set's name for the
-/// rows and its folder.
+/// Switches every material of `scene` to the set `entry` names, drawn block-compressed for the
+/// `:bc` variant; returns the set's folder name (`bricks`, `bricks-bc`).
 pub fn apply_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
+    let (set, variant) = variant(entry);
+    let name = switch_set(scene, set)?;
+    let Some(variant) = variant else {
+        return Ok(name);
+    };
+    overrides::apply(scene, &format!("material.texture_compression={variant}"))?;
+    Ok(format!("{name}-{variant}"))
+}
+
+/// Switches every material of `scene` to the set `entry` names; returns the set's name.
+fn switch_set(scene: &mut Scene, entry: &str) -> Result<String, String> {
     if !is_scene_file(entry) {
         overrides::apply(scene, &format!("material.textures={entry}"))?;
         return Ok(entry.to_string());
@@ -130,5 +152,9 @@ mod tests {
             .unwrap_err()
             .contains("twice"));
         assert!(check_sets(&list(&["bricks", "scenes/real.xml"])).is_ok());
+        assert!(check_sets(&list(&["bricks", "bricks:bc", "scenes/real.xml:bc"])).is_ok());
+        assert!(check_sets(&list(&["bricks:zip"]))
+            .unwrap_err()
+            .contains("bricks:zip"));
     }
 }

@@ -4,6 +4,7 @@
 
 mod bench;
 mod check_textures;
+mod compress;
 mod list;
 mod render;
 mod scene_args;
@@ -14,6 +15,7 @@ mod view;
 
 pub use bench::BenchArgs;
 pub use check_textures::CheckTexturesArgs;
+pub use compress::CompressArgs;
 pub use list::ListWhat;
 pub use render::RenderArgs;
 pub use scene_args::SceneArgs;
@@ -78,6 +80,10 @@ pub enum Command {
     /// Measure every candidate technique and setting per band of view angle on each height-mapped
     /// material, keep it in the tuning file, and show what each error budget chooses (`auto`).
     Tune(TuneArgs),
+    /// Block-compress every map of a scene (or a generated set) by role into the cache that
+    /// `texture_compression=bc` reads, and print each map's GPU memory before and after
+    /// (docs/textures.md).
+    Compress(CompressArgs),
     /// List techniques, presets or the scene files in scenes/.
     List {
         #[arg(value_enum)]
@@ -99,6 +105,7 @@ pub fn run(cli: Cli) -> Result<()> {
         Command::CheckTextures(args) => check_textures::check_textures(&args),
         Command::Stability(args) => stability::stability(&cli.global, args),
         Command::Tune(args) => tune::tune(&cli.global, args),
+        Command::Compress(args) => compress::run(&args),
     }
 }
 

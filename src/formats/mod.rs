@@ -10,6 +10,7 @@ pub mod embedded_images;
 pub mod fields;
 pub mod gltf;
 pub mod image;
+pub mod map_kind;
 pub mod obj;
 pub mod overrides;
 pub mod presets;

@@ -12,12 +12,13 @@
 //! oracle and the tests. Also here: [`real_sets_dir`], the one place that finds the real
 //! texture sets in the repository's `assets/`, for tests and scenes that use them.
 
+use crate::formats::block;
 use crate::formats::image::{load_height_from_alpha, load_map, load_mask, MapKind};
 use crate::model::generated_sets;
 use crate::model::maps::MapNeeds;
 use crate::model::maps::MapRole;
 use crate::model::material::{HeightKind, TextureFiles, TextureSource};
-use crate::model::texture::TextureData;
+use crate::model::texture::{TexelFormat, TextureData};
 use crate::surface::cone_cache;
 use crate::surface::maxmip::MaxMip;
 use crate::surface::texgen::{self, TextureSet};
@@ -48,6 +49,8 @@ pub enum TextureKey {
     ConeMap { height: Box<TextureKey> },
     /// The averaged mip chain built from the height map `height` (shared like it).
     HeightMips { height: Box<TextureKey> },
+    /// The map `source` block-compressed by its role (`formats::block::cache`).
+    Compressed { source: Box<TextureKey> },
 }
 
 impl TextureKey {
@@ -73,6 +76,53 @@ impl TextureKey {
             TextureKey::HeightMips { height } => {
                 format!("averaged mips of {}", height.describe())
             }
+            TextureKey::Compressed { source } => {
+                let kind = source.kind().unwrap_or(MapKind::Colour);
+                let codec = block::cache::codec_for(kind).0;
+                format!("{} as {}", source.describe(), codec.name())
+            }
+        }
+    }
+
+    /// What the texture is read as; `None` for the derived maps.
+    pub fn kind(&self) -> Option<MapKind> {
+        match self {
+            TextureKey::File { kind, .. } => Some(*kind),
+            TextureKey::MaskedColour { .. } => Some(MapKind::Colour),
+            TextureKey::PackedHeight { .. } => Some(MapKind::Height),
+            TextureKey::Generated { role, .. } => match role {
+                MapRole::Colour | MapRole::Emissive => Some(MapKind::Colour),
+                MapRole::Normal => Some(MapKind::Normal),
+                MapRole::Height => Some(MapKind::Height),
+                MapRole::Specular | MapRole::Ao => Some(MapKind::Linear),
+                MapRole::MetalRoughness => Some(MapKind::Data),
+                MapRole::HeightBounds | MapRole::HeightMips => None,
+            },
+            TextureKey::Compressed { source } => source.kind(),
+            TextureKey::HeightBounds { .. }
+            | TextureKey::ConeMap { .. }
+            | TextureKey::HeightMips { .. } => None,
+        }
+    }
+
+    /// This key drawn block-compressed: a map wrapped, a derived map built from its compressed
+    /// height map.
+    fn compressed(self) -> TextureKey {
+        let wrap = |height: Box<TextureKey>| Box::new(height.compressed());
+        match self {
+            TextureKey::HeightBounds { height } => TextureKey::HeightBounds {
+                height: wrap(height),
+            },
+            TextureKey::ConeMap { height } => TextureKey::ConeMap {
+                height: wrap(height),
+            },
+            TextureKey::HeightMips { height } => TextureKey::HeightMips {
+                height: wrap(height),
+            },
+            TextureKey::Compressed { .. } => self,
+            source => TextureKey::Compressed {
+                source: Box::new(source),
+            },
         }
     }
 }
@@ -86,13 +136,14 @@ pub fn keys(
     MapRole::ALL.map(|role| {
         let key = if needs.reads(role) {
             let key = key_of(source, role);
-            match key {
+            let key = match key {
                 // A split view of maxmip and cone binds the hierarchy (maxmip's answer is exact).
                 Some(TextureKey::HeightBounds { height }) if !needs.height_bounds => {
                     Some(TextureKey::ConeMap { height })
                 }
                 key => key,
-            }
+            };
+            key.map(|k| if needs.compressed { k.compressed() } else { k })
         } else {
             None
         };
@@ -189,6 +240,7 @@ pub fn load_keys_counted(
     let mut sets: BTreeMap<(&str, u32), Vec<usize>> = BTreeMap::new();
     let mut files = Vec::new();
     let mut bounds = Vec::new();
+    let mut compressed = Vec::new();
     for (i, key) in keys.iter().enumerate() {
         match key {
             TextureKey::Generated { set, size, .. } => {
@@ -197,6 +249,7 @@ pub fn load_keys_counted(
             TextureKey::HeightBounds { .. }
             | TextureKey::ConeMap { .. }
             | TextureKey::HeightMips { .. } => bounds.push(i),
+            TextureKey::Compressed { .. } => compressed.push(i),
             _ => files.push(i),
         }
     }
@@ -216,23 +269,34 @@ pub fn load_keys_counted(
                 .for_each(|i| results[i] = Some(Err(e.clone()))),
         }
     }
-    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
-    let next = std::sync::atomic::AtomicUsize::new(0);
-    let decoded = std::sync::Mutex::new(Vec::new());
-    std::thread::scope(|scope| {
-        for _ in 0..threads.min(files.len()) {
-            scope.spawn(|| loop {
-                let n = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                let Some(&i) = files.get(n) else { break };
-                let result = load_file_key(&keys[i], max_size);
-                decoded.lock().expect("no loader panics").push((i, result));
-            });
-        }
-    });
-    for (i, result) in decoded.into_inner().expect("no loader panics") {
+    for (i, result) in on_all_cores(&files, |i| load_file_key(&keys[i], max_size)) {
         results[i] = Some(result);
     }
     let mut cones = ConeStats::default();
+    if !compressed.is_empty() {
+        let sources: Vec<TextureKey> = compressed
+            .iter()
+            .map(|&i| match &keys[i] {
+                TextureKey::Compressed { source } => source.as_ref().clone(),
+                _ => unreachable!("grouped as compressed"),
+            })
+            .collect();
+        let (maps, source_cones) = load_keys_counted(&sources, max_size);
+        cones.seconds += source_cones.seconds;
+        let maps: Vec<_> = maps.into_iter().map(std::sync::Mutex::new).collect();
+        let encode = |k: usize| {
+            let map = std::mem::replace(
+                &mut *maps[k].lock().expect("no encoder panics"),
+                Err(String::new()),
+            );
+            let kind = sources[k].kind().unwrap_or(MapKind::Colour);
+            map.and_then(|m| block::cache::compressed(m, kind).map(|(t, _)| t))
+        };
+        let order: Vec<usize> = (0..compressed.len()).collect();
+        for (k, result) in on_all_cores(&order, encode) {
+            results[compressed[k]] = Some(result);
+        }
+    }
     for i in bounds {
         results[i] = Some(load_derived(keys, &results, i, max_size, &mut cones));
     }
@@ -241,6 +305,24 @@ pub fn load_keys_counted(
         .map(|r| r.expect("every key was loaded"))
         .collect();
     (results, cones)
+}
+
+/// `work` of every item, on all cores; the results in the order they were done.
+fn on_all_cores<T: Send>(items: &[usize], work: impl Fn(usize) -> T + Sync) -> Vec<(usize, T)> {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let next = std::sync::atomic::AtomicUsize::new(0);
+    let done = std::sync::Mutex::new(Vec::new());
+    std::thread::scope(|scope| {
+        for _ in 0..threads.min(items.len()) {
+            scope.spawn(|| loop {
+                let n = next.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
+                let Some(&i) = items.get(n) else { break };
+                let result = work(i);
+                done.lock().expect("no loader panics").push((i, result));
+            });
+        }
+    });
+    done.into_inner().expect("no loader panics")
 }
 
 fn generate(name: &str, size: u32, max_size: u32) -> Result<TextureSet, String> {
@@ -357,6 +439,13 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
                     mask.display().to_string(),
                 ),
             };
+            if matches!(texture.format, TexelFormat::Block { .. }) {
+                return Err(format!(
+                    "{}: a colour map given an alpha mask must be uncompressed (its alpha is \
+                     replaced)",
+                    texture.label
+                ));
+            }
             texture.set_alpha(&alpha);
             Ok(texture)
         }
@@ -365,8 +454,9 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
         TextureKey::Generated { .. }
         | TextureKey::HeightBounds { .. }
         | TextureKey::ConeMap { .. }
-        | TextureKey::HeightMips { .. } => {
-            unreachable!("generated and derived keys are not files")
+        | TextureKey::HeightMips { .. }
+        | TextureKey::Compressed { .. } => {
+            unreachable!("generated, derived and compressed keys are not files")
         }
     }
 }
@@ -374,10 +464,24 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
 /// The CPU maps of `source`, every one of them (neutral where the source has none).
 /// `max_size` is the device's largest image side.
 pub fn load(source: &TextureSource, max_size: u32) -> Result<TextureSet, String> {
+    load_as(source, false, max_size)
+}
+
+/// [`load`], block-compressed by role where `compressed` (`texture_compression="bc"`): the set as
+/// such a material draws it.
+pub fn load_as(
+    source: &TextureSource,
+    compressed: bool,
+    max_size: u32,
+) -> Result<TextureSet, String> {
     if let TextureSource::Files(files) = source {
         files.check().map_err(|e| e.to_string())?;
     }
-    let roles = keys(source, &MapNeeds::ALL);
+    let needs = MapNeeds {
+        compressed,
+        ..MapNeeds::ALL
+    };
+    let roles = keys(source, &needs);
     let wanted: Vec<TextureKey> = roles.iter().filter_map(|(_, k)| k.clone()).collect();
     let mut loaded = load_keys(&wanted, max_size).into_iter();
     let mut maps: BTreeMap<MapRole, TextureData> = BTreeMap::new();

@@ -367,3 +367,43 @@ fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_
         .iter()
         .all(|(role, _)| *role != MapRole::HeightBounds));
 }
+
+#[test]
+fn compressed_materials_wrap_their_maps_and_build_the_hierarchy_from_the_compressed_height() {
+    let dir = Path::new("/sets/x");
+    let source = TextureSource::Files(files(dir, "c.png", "n.png", "h.png", HeightKind::Height));
+    let mut material = crate::model::material::Material::generated("m", Technique::MaxMip, "flat");
+    material.textures = source.clone();
+    material.params.texture_compression = crate::model::material_params::TextureCompression::Bc;
+    let needs = MapNeeds::of(&material);
+    assert!(needs.compressed);
+    let by_role: BTreeMap<MapRole, TextureKey> = keys(&source, &needs)
+        .into_iter()
+        .filter_map(|(role, key)| key.map(|k| (role, k)))
+        .collect();
+    let file = |name: &str, kind| TextureKey::File {
+        path: dir.join(name),
+        kind,
+    };
+    let wrapped = |key: TextureKey| TextureKey::Compressed {
+        source: Box::new(key),
+    };
+    assert_eq!(
+        by_role[&MapRole::Colour],
+        wrapped(file("c.png", MapKind::Colour))
+    );
+    assert_eq!(
+        by_role[&MapRole::Height],
+        wrapped(file("h.png", MapKind::Height))
+    );
+    assert_eq!(
+        by_role[&MapRole::HeightBounds],
+        TextureKey::HeightBounds {
+            height: Box::new(wrapped(file("h.png", MapKind::Height)))
+        }
+    );
+    assert_eq!(by_role[&MapRole::Height].kind(), Some(MapKind::Height));
+    assert!(by_role[&MapRole::Normal]
+        .describe()
+        .ends_with("n.png as BC5"));
+}

@@ -1,7 +1,7 @@
 //! The maps a material reads: their roles in binding order, and which of them a material's technique
 //! and switches need ([`MapNeeds`]), decided before anything is loaded.
 
-use crate::model::material_params::Shading;
+use crate::model::material_params::{Shading, TextureCompression};
 use crate::model::Material;
 /// Which maps a material reads, decided by the plan before anything is loaded.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, serde::Serialize)]
@@ -21,6 +21,9 @@ pub struct MapNeeds {
     /// Metallic-roughness shading's maps.
     pub metal_roughness: bool,
     pub emissive: bool,
+    /// The maps are drawn block-compressed (`texture_compression`); the derived ones are built
+    /// from the decoded heights and stay uncompressed.
+    pub compressed: bool,
 }
 
 impl MapNeeds {
@@ -36,6 +39,7 @@ impl MapNeeds {
         height_mips: false,
         metal_roughness: true,
         emissive: true,
+        compressed: false,
     };
 
     /// What `material`'s technique and switches read of what its texture set offers: texture
@@ -58,6 +62,7 @@ impl MapNeeds {
             height_mips: p.mip_lod && t.supports_lod_fade(),
             metal_roughness: has_metal_roughness && metallic_roughness,
             emissive: has_emissive && metallic_roughness,
+            compressed: p.texture_compression == TextureCompression::Bc,
         }
     }
 
@@ -74,6 +79,7 @@ impl MapNeeds {
             height_mips: self.height_mips || other.height_mips,
             metal_roughness: self.metal_roughness || other.metal_roughness,
             emissive: self.emissive || other.emissive,
+            compressed: self.compressed || other.compressed,
         }
     }
 

@@ -22,48 +22,78 @@ pub const MAX_MAXMIP_LEVELS: u32 = 16;
 /// The most view bands `auto` holds in the uniform block (src/model/tuning.rs).
 pub const MAX_AUTO_BANDS: usize = 8;
 
-/// How the tessellation control shader picks each edge's factor. Both depend on the edge's own end
-/// points only, so patches that share an edge agree on it and no cracks open.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum TessMode {
-    /// Edge length on screen over `tess_edge_px`, capped at `tess_factor`: bounded by the screen.
-    Screen,
-    /// `tess_factor` near the camera, falling to 1 between `tess_dist_min` and `tess_dist_max`.
-    Distance,
+/// A choice parameter's type, from one list of variants and their names: the enum, `NAMES` and
+/// `ALL` in the order of the values (the uniform block's `ROW_NAME` constants count from 0),
+/// `name`, and `ParamValue` by index.
+macro_rules! choice {
+    (
+        $(#[doc = $doc:literal])*
+        $ty:ident { $($(#[doc = $vdoc:literal])* $variant:ident = $name:literal,)* }
+    ) => {
+        $(#[doc = $doc])*
+        #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, PartialOrd, Ord)]
+        pub enum $ty {
+            $($(#[doc = $vdoc])* $variant,)*
+        }
+
+        impl $ty {
+            /// Every choice, in the order of its value.
+            pub const ALL: &'static [$ty] = &[$($ty::$variant,)*];
+            /// The names in scene files and `--set`, in the order of [`Self::ALL`].
+            pub const NAMES: &'static [&'static str] = &[$($name,)*];
+
+            pub fn name(self) -> &'static str {
+                Self::NAMES[self as usize]
+            }
+        }
+
+        impl ParamValue for $ty {
+            fn to_value(self) -> Value {
+                Value::Choice(self as usize)
+            }
+            fn from_value(value: Value) -> Option<Self> {
+                match value {
+                    Value::Choice(i) => <$ty>::ALL.get(i).copied(),
+                    _ => None,
+                }
+            }
+        }
+    };
 }
 
-/// The modes' names, in the order of [`TessMode::ALL`].
-const TESS_MODE_NAMES: [&str; 2] = ["screen", "distance"];
-
-impl TessMode {
-    /// Every mode, in the order of its value in the uniform block (`TESS_MODE_*` in GLSL).
-    pub const ALL: [TessMode; 2] = [TessMode::Screen, TessMode::Distance];
-
-    pub fn name(self) -> &'static str {
-        TESS_MODE_NAMES[self as usize]
+choice! {
+    /// How the tessellation control shader picks each edge's factor. Both depend on the edge's own
+    /// end points only, so patches that share an edge agree on it and no cracks open.
+    TessMode {
+        /// Edge length on screen over `tess_edge_px`, capped at `tess_factor`: bounded by the
+        /// screen.
+        Screen = "screen",
+        /// `tess_factor` near the camera, falling to 1 between `tess_dist_min` and
+        /// `tess_dist_max`.
+        Distance = "distance",
     }
 }
 
-/// The lighting model a material is shaded with.
-#[derive(Clone, Copy, Debug, PartialEq, Eq)]
-pub enum Shading {
-    /// The thesis' Phong model: `shininess`, the specular map, the lights' specular factor.
-    Phong,
-    /// glTF's metallic-roughness model (its specification's appendix B): GGX distribution, Smith
-    /// visibility, Schlick Fresnel with the dielectric F0 of 0.04; `metallic`, `roughness`, the
-    /// metal-roughness map and emission.
-    MetallicRoughness,
+choice! {
+    /// The lighting model a material is shaded with.
+    Shading {
+        /// The thesis' Phong model: `shininess`, the specular map, the lights' specular factor.
+        Phong = "phong",
+        /// glTF's metallic-roughness model (its specification's appendix B): GGX distribution,
+        /// Smith visibility, Schlick Fresnel with the dielectric F0 of 0.04; `metallic`,
+        /// `roughness`, the metal-roughness map and emission.
+        MetallicRoughness = "metallic_roughness",
+    }
 }
 
-/// The models' names, in the order of [`Shading::ALL`].
-const SHADING_NAMES: [&str; 2] = ["phong", "metallic_roughness"];
-
-impl Shading {
-    /// Every model, in the order of its value in the uniform block (`SHADING_*` in GLSL).
-    pub const ALL: [Shading; 2] = [Shading::Phong, Shading::MetallicRoughness];
-
-    pub fn name(self) -> &'static str {
-        SHADING_NAMES[self as usize]
+choice! {
+    /// How a material's maps are stored on the GPU.
+    TextureCompression {
+        /// As the files decode: RGBA8, R8 and R16 (block-compressed files stay as they are).
+        None = "none",
+        /// Block-compressed by role, encoded once and cached (`formats::block::cache`): colour
+        /// and metal-roughness BC7, normals BC5, heights and grey maps BC4.
+        Bc = "bc",
     }
 }
 
@@ -159,26 +189,6 @@ macro_rules! param_value {
 param_value!(f32, Number);
 param_value!(u32, Whole);
 param_value!(bool, Switch);
-
-/// `ParamValue` for a choice type with an `ALL` list, held as its index.
-macro_rules! param_choice {
-    ($ty:ty) => {
-        impl ParamValue for $ty {
-            fn to_value(self) -> Value {
-                Value::Choice(<$ty>::ALL.iter().position(|m| *m == self).unwrap_or(0))
-            }
-            fn from_value(value: Value) -> Option<Self> {
-                match value {
-                    Value::Choice(i) => <$ty>::ALL.get(i).copied(),
-                    _ => None,
-                }
-            }
-        }
-    };
-}
-
-param_choice!(TessMode);
-param_choice!(Shading);
 
 /// One row of the table.
 pub struct Param {
@@ -386,7 +396,7 @@ material_params! {
     /// (glTF materials'). Every technique and the self-shadows work with either; the uv search,
     /// and so the error measured, is the same.
     shading: Shading = Shading::Phong,
-        Range::Choice(&SHADING_NAMES), Uniform, CHOICE, "shading", always, false;
+        Range::Choice(Shading::NAMES), Uniform, CHOICE, "shading", always, false;
     /// The Phong exponent (Phong shading).
     shininess: f32 = 32.0,
         number(0.0, 10000.0), Uniform, slider(0.0, 256.0), "shininess", always, false;
@@ -417,6 +427,11 @@ material_params! {
     alpha_cutoff: f32 = 0.5,
         number(0.0, 1.0), Uniform, slider(0.0, 1.0), "alpha cutoff",
         |t| t.supports_alpha_test(), false;
+    /// Draw the maps block-compressed (`bc`: colour BC7, normals BC5, heights and grey maps BC4),
+    /// to see what compression costs: the oracle then intersects the decoded heights.
+    texture_compression: TextureCompression = TextureCompression::None,
+        Range::Choice(TextureCompression::NAMES), Plan, CHOICE, "texture compression", always,
+        false;
     /// Blend over what is behind by the colour map's alpha (glTF's BLEND): drawn after the opaque
     /// draws, back to front, without depth writes (a pipeline state).
     alpha_blend: bool = false,
@@ -541,7 +556,7 @@ material_params! {
     /// How tessellation picks its factors: from each edge's size on screen (the default) or from
     /// the camera distance (the thesis' way).
     tess_mode: TessMode = TessMode::Screen,
-        Range::Choice(&TESS_MODE_NAMES), Uniform, CHOICE, "tessellation mode",
+        Range::Choice(TessMode::NAMES), Uniform, CHOICE, "tessellation mode",
         only_tessellation, false;
     /// `auto`'s error budget: the most mean texture-coordinate error, in texels, the tuner's
     /// choice may have in any band of view angle (docs/tuning.md).
@@ -558,13 +573,13 @@ mod tests {
 
     #[test]
     fn the_tessellation_modes_are_the_rows_choices() {
-        let names = TessMode::ALL.map(TessMode::name);
+        let names: Vec<&str> = TessMode::ALL.iter().map(|m| m.name()).collect();
         let row = param("tess_mode").unwrap();
         let Range::Choice(choices) = row.range else {
             panic!("tess_mode is a choice")
         };
         assert_eq!(choices, names);
-        for mode in TessMode::ALL {
+        for &mode in TessMode::ALL {
             let mut p = MaterialParams::default();
             (row.set)(&mut p, mode.to_value());
             assert_eq!(p.tess_mode, mode);

@@ -163,6 +163,14 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             let padded = side.next_power_of_two();
             ((padded, padded), 8, true)
         }
+        // Block-compressed: a quarter of the texels' RGBA8 or R16, half of R8 (BC4 of a grey map).
+        TextureKey::Compressed { source } => {
+            let bytes = estimate_bytes(source)?;
+            return Some(match source.kind() {
+                Some(MapKind::Linear) => bytes / 2,
+                _ => bytes / 4,
+            });
+        }
         TextureKey::Generated { size, role, .. } => {
             let texel = match role {
                 MapRole::Height | MapRole::HeightMips => 2,

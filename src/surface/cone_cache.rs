@@ -8,6 +8,7 @@
 //! and the files it writes are its owner's alone (modes 700 and 600).
 
 use crate::surface::cone::{self, ConeMap};
+use crate::surface::disk_cache;
 use std::path::PathBuf;
 
 /// The environment variable that overrides the cache's folder (an empty value turns it off).
@@ -25,25 +26,13 @@ pub enum Origin {
 
 /// The cache's folder; `None` when it is turned off or no home is known.
 pub fn dir() -> Option<PathBuf> {
-    let var = |name| std::env::var_os(name).filter(|v| !v.is_empty());
-    if let Some(path) = std::env::var_os(ENV) {
-        return (!path.is_empty()).then(|| PathBuf::from(path));
-    }
-    let base = var("XDG_CACHE_HOME")
-        .map(PathBuf::from)
-        .or_else(|| var("HOME").map(|home| PathBuf::from(home).join(".cache")))?;
-    Some(base.join("tmtechs").join("cone-maps"))
+    disk_cache::dir(ENV, "cone-maps")
 }
 
 /// The cache key of a height map's cone map: FNV-1a (64-bit) of everything its ratios depend on.
 pub fn key(width: u32, height: u32, texels: &[u16]) -> u64 {
-    let mut hash: u64 = 0xcbf2_9ce4_8422_2325;
-    let mut eat = |bytes: &[u8]| {
-        for &b in bytes {
-            hash ^= u64::from(b);
-            hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
-        }
-    };
+    let mut hash = disk_cache::FNV_START;
+    let mut eat = |bytes: &[u8]| hash = disk_cache::fnv1a(hash, bytes);
     eat(&cone::ALGORITHM_VERSION.to_le_bytes());
     eat(&cone::MAX_RATIO.to_le_bytes());
     eat(&width.to_le_bytes());
@@ -94,51 +83,15 @@ fn read(path: &std::path::Path, key: u64, width: u32, height: u32) -> Option<Con
     })
 }
 
-/// Writes the file whole under a temporary name, then renames it: a reader never sees half a file.
-/// The folder is made owner-only and the temporary file is created exclusively, readable and
-/// writable by its owner alone, so nothing already at that name (a link put there by someone
-/// else) is followed or overwritten.
+/// Writes the file whole and owner-only (`disk_cache::write`).
 fn write(path: &std::path::Path, key: u64, map: &ConeMap) -> std::io::Result<()> {
-    use std::io::Write;
-    if let Some(parent) = path.parent() {
-        private_dir(parent)?;
-    }
     let mut bytes = Vec::with_capacity(MAGIC.len() + 16 + map.ratios.len() * 2);
     bytes.extend_from_slice(MAGIC);
     bytes.extend_from_slice(&key.to_le_bytes());
     bytes.extend_from_slice(&map.width.to_le_bytes());
     bytes.extend_from_slice(&map.height.to_le_bytes());
     bytes.extend(map.ratios.iter().flat_map(|r| r.to_le_bytes()));
-    let nanos = std::time::SystemTime::now()
-        .duration_since(std::time::UNIX_EPOCH)
-        .map_or(0, |d| d.subsec_nanos());
-    let tmp = path.with_extension(format!("tmp{}-{nanos}", std::process::id()));
-    let written = private_file(&tmp).and_then(|mut file| file.write_all(&bytes));
-    let renamed = written.and_then(|()| std::fs::rename(&tmp, path));
-    if renamed.is_err() {
-        let _ = std::fs::remove_file(&tmp);
-    }
-    renamed
-}
-
-/// Creates `dir` and the folders above it that are missing, owner-only where the system has
-/// permissions.
-fn private_dir(dir: &std::path::Path) -> std::io::Result<()> {
-    let mut builder = std::fs::DirBuilder::new();
-    builder.recursive(true);
-    #[cfg(unix)]
-    std::os::unix::fs::DirBuilderExt::mode(&mut builder, 0o700);
-    builder.create(dir)
-}
-
-/// Creates a new file at `path` (an error if anything is there), owner-only where the system has
-/// permissions.
-fn private_file(path: &std::path::Path) -> std::io::Result<std::fs::File> {
-    let mut options = std::fs::OpenOptions::new();
-    options.write(true).create_new(true);
-    #[cfg(unix)]
-    std::os::unix::fs::OpenOptionsExt::mode(&mut options, 0o600);
-    options.open(path)
+    disk_cache::write(path, &bytes)
 }
 
 #[cfg(test)]

@@ -2,6 +2,7 @@
 //! `results.csv` and `report.md`.
 
 pub mod chart;
+mod compression;
 mod csv;
 pub mod font;
 pub mod html;
@@ -57,6 +58,9 @@ pub struct MaterialResult {
     pub samples_mean: f64,
     /// GPU time of its draws per frame (timestamps around them), ms; `None` without timestamps.
     pub gpu_ms: Option<TimeStats>,
+    /// With block-compressed maps: the mean FLIP over its pixels against the scene drawn
+    /// uncompressed (docs/textures.md).
+    pub compression_flip: Option<f64>,
 }
 
 /// One technique, at one setting, at one view.
@@ -126,6 +130,25 @@ pub struct BenchResult {
     /// `auto`'s rows and the fixed configuration compared with it: the budget, whether the view
     /// was held out of the tuning, whether the error met the budget (docs/tuning.md).
     pub tuned: Option<TunedRow>,
+    /// A row drawn with block-compressed maps: what compression adds (docs/textures.md).
+    pub compression: Option<CompressionCost>,
+}
+
+/// What block compression (`texture_compression="bc"`) adds to a row, against the same scene drawn
+/// uncompressed.
+#[derive(Clone, Debug, Default, PartialEq, Serialize)]
+pub struct CompressionCost {
+    /// Mean distance in texels of the row's uv from the uncompressed surface's exact uv (plane
+    /// runs; the row's own error is against the decoded surface's).
+    pub uv_error_texels: Option<f64>,
+    /// Share of the compared pixels more than one texel from it.
+    pub over_1_texel: Option<f64>,
+    /// Mean FLIP of the picture against the same technique's, setting's and view's picture drawn
+    /// uncompressed; `None` where that picture was not drawn.
+    pub flip: Option<f64>,
+    /// The texture memory the maps take on the GPU compressed, and uncompressed (plane runs).
+    pub texture_bytes: Option<u64>,
+    pub uncompressed_texture_bytes: Option<u64>,
 }
 
 /// A tuned row's part of the results: `auto` or the fixed configuration it is compared with.
@@ -180,6 +203,22 @@ pub struct BenchReport {
     /// How the timing rounds ran and why they stopped.
     pub rounds: RoundsSummary,
     pub results: Vec<BenchResult>,
+}
+
+/// A Markdown table of `columns` and one line per row of cells.
+pub(crate) fn markdown_table<R: AsRef<[String]>>(
+    columns: &[&str],
+    rows: impl IntoIterator<Item = R>,
+) -> String {
+    let mut out = format!(
+        "| {} |\n|{}\n",
+        columns.join(" | "),
+        "---|".repeat(columns.len())
+    );
+    for cells in rows {
+        writeln!(out, "| {} |", cells.as_ref().join(" | ")).unwrap();
+    }
+    out
 }
 
 pub(crate) fn settings_text(settings: &BTreeMap<String, f64>) -> String {
@@ -417,28 +456,12 @@ impl BenchReport {
         if cells.is_empty() {
             return String::new();
         }
-        let mut out = format!(
-            "| {} |\n|{}\n",
-            Self::MATERIAL_COLUMNS.join(" | "),
-            "---|".repeat(Self::MATERIAL_COLUMNS.len())
-        );
-        for row in cells {
-            writeln!(out, "| {} |", row.join(" | ")).unwrap();
-        }
-        out
+        markdown_table(&Self::MATERIAL_COLUMNS, cells)
     }
 
     /// The table of `report.md`, also printed at the end of a run.
     pub fn table(&self) -> String {
-        let mut out = format!(
-            "| {} |\n|{}\n",
-            Self::TABLE_COLUMNS.join(" | "),
-            "---|".repeat(Self::TABLE_COLUMNS.len())
-        );
-        for cells in self.table_cells() {
-            writeln!(out, "| {} |", cells.join(" | ")).unwrap();
-        }
-        out
+        markdown_table(&Self::TABLE_COLUMNS, self.table_cells())
     }
 
     /// What the rounds did, one paragraph: how many ran, why they stopped, which rows converged
@@ -528,6 +551,20 @@ impl BenchReport {
             .unwrap();
             out.push_str(&materials);
         }
+        let compression = self.compression_table();
+        if !compression.is_empty() {
+            writeln!(
+                out,
+                "\n## Block compression\n\nRows drawn with `texture_compression=\"bc\"` \
+                 (docs/textures.md): the texel error against the decoded surface (the row's own, \
+                 the oracle on the BC4 heights) and against the uncompressed surface's exact uv, \
+                 beside the uncompressed row's; FLIP against the same technique, setting and view \
+                 drawn uncompressed; GPU ms and the maps' GPU memory, the uncompressed row's in \
+                 parentheses. A scene run adds a line per material.\n"
+            )
+            .unwrap();
+            out.push_str(&compression);
+        }
         writeln!(out, "\n## Pictures\n").unwrap();
         for r in &self.results {
             let flip = match &r.flip_map {
@@ -567,6 +604,7 @@ pub(crate) mod tests {
             flip_map: Some(format!("images/{technique}-45deg-flip.png")),
             materials: Vec::new(),
             tuned: None,
+            compression: None,
             settings: BTreeMap::from([("max_layers".to_string(), 32.0)]),
             swept: None,
             gpu_ms: TimeStats::of(samples).unwrap(),

@@ -3,9 +3,14 @@
 //! bilinear height field. Multithreaded over rows; f64 throughout.
 
 use crate::bench::truth::oracle::{self, HeightField};
+use crate::formats::block::compress::uncompressed_bytes;
+use crate::formats::image::MapKind;
 use crate::model::camera::Camera;
+use crate::model::material_params::TextureCompression;
 use crate::model::shape::{plane_tangent_space, plane_uv, Shape};
+use crate::model::texture::{TexelFormat, TextureData};
 use crate::model::Model;
+use crate::surface::texgen::TextureSet;
 use glam::DVec3;
 
 /// What the oracle needs to know about the measured surface.
@@ -130,6 +135,8 @@ pub struct MeasuredPlane {
     pub texture_label: String,
     pub height_scale: f64,
     pub edge_discard: bool,
+    /// The GPU memory the material's maps take as it draws them (`texture_compression`).
+    pub texture_bytes: u64,
 }
 
 impl MeasuredPlane {
@@ -146,11 +153,12 @@ impl MeasuredPlane {
         let model = scene.models[0].clone();
         PlaneSurface::check(&model)?;
         let material = &scene.materials[model.material];
-        let set = crate::formats::texture_set::load(&material.textures, max_size)?;
+        let compressed = material.params.texture_compression == TextureCompression::Bc;
+        let set = crate::formats::texture_set::load_as(&material.textures, compressed, max_size)?;
         let heights = set
             .height
             .heights()
-            .ok_or("the texture set's height map is not 16-bit")?;
+            .ok_or("the texture set's height map is neither 16-bit nor BC4")?;
         Ok(MeasuredPlane {
             field: HeightField::new(
                 set.height.width as usize,
@@ -161,8 +169,28 @@ impl MeasuredPlane {
             texture_label: set.height.label.clone(),
             height_scale: material.params.height_scale as f64,
             edge_discard: material.params.edge_discard,
+            texture_bytes: set_bytes(&set),
             model,
         })
+    }
+
+    /// The measured plane of `scene` drawn uncompressed, for a scene whose material is drawn
+    /// block-compressed (what compression adds is measured against it); `None` otherwise.
+    pub fn uncompressed_of(
+        scene: &crate::model::Scene,
+        max_size: u32,
+    ) -> Result<Option<Self>, String> {
+        let Some(material) = scene.materials.first() else {
+            return Ok(None);
+        };
+        if material.params.texture_compression != TextureCompression::Bc {
+            return Ok(None);
+        }
+        let mut plain = scene.clone();
+        for m in &mut plain.materials {
+            m.params.texture_compression = TextureCompression::None;
+        }
+        Self::of_scene(&plain, max_size).map(Some)
     }
 
     fn surface(&self) -> PlaneSurface<'_> {
@@ -189,6 +217,20 @@ impl MeasuredPlane {
     ) -> Vec<Option<[f64; 2]>> {
         exact_uvs_from(camera, &self.surface(), width, height, Some(starts))
     }
+}
+
+/// The GPU memory of a set's maps as drawn: a block-compressed map's blocks, an uncompressed one's
+/// upload (`uncompressed_bytes`).
+fn set_bytes(set: &TextureSet) -> u64 {
+    let bytes = |map: &TextureData, kind| match map.format {
+        TexelFormat::Block { .. } => map.byte_len() as u64,
+        _ => uncompressed_bytes(kind, map.width, map.height),
+    };
+    let grey = set.specular.iter().chain(&set.ao);
+    bytes(&set.colour, MapKind::Colour)
+        + bytes(&set.normal, MapKind::Normal)
+        + bytes(&set.height, MapKind::Height)
+        + grey.map(|m| bytes(m, MapKind::Linear)).sum::<u64>()
 }
 
 #[cfg(test)]

@@ -9,12 +9,14 @@
 //! (level 0 only: the height map has one level), grey maps any codec (their red is read). A height
 //! packed in a normal map's alpha is read from BC3 (its alpha is BC4-coded).
 
+pub mod cache;
+pub mod compress;
 pub mod dds;
 pub mod encode;
 pub mod ktx2;
 pub mod write;
 
-use super::image::{MapKind, TextureError};
+use super::map_kind::{MapKind, TextureError};
 use crate::model::block::{decode_bc4_channel, full_chain_levels, BlockCodec};
 use crate::model::texture::{Mask, TexelFormat, TextureData};
 use std::path::Path;
@@ -242,7 +244,8 @@ fn decoded_alpha(
     Ok((image.width, image.height, values))
 }
 
-fn kind_name(kind: MapKind) -> &'static str {
+/// A map kind's name in messages and file names.
+pub fn kind_name(kind: MapKind) -> &'static str {
     match kind {
         MapKind::Colour => "colour",
         MapKind::Normal => "normal",

@@ -2,7 +2,7 @@ use super::encode::encode;
 use super::write::{dds_bytes, ktx2_bytes};
 use super::*;
 use crate::model::block::decode_bc4_channel;
-use crate::model::texture::TextureData;
+use crate::model::texture::{TexelFormat, TextureData};
 use crate::test_dir::TempDir;
 
 /// A smooth height field with a cliff, `w` x `h`, in [0, 1].
@@ -131,7 +131,7 @@ fn bad_files_are_errors_that_say_why() {
         "{}",
         reason(&lying)
     );
-    // A header that lies about the size: the data no longer matches.
+    // A header that lies about the size: the data does not match it.
     let mut wide = dds.clone();
     wide[16..20].copy_from_slice(&16u32.to_le_bytes());
     assert!(
@@ -162,4 +162,51 @@ fn bad_files_are_errors_that_say_why() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("device limit"), "{e}");
+}
+
+#[test]
+fn a_map_is_encoded_once_then_read_from_the_cache_and_a_bad_file_is_encoded_again() {
+    use super::cache::{compressed_in, Origin};
+    let dir = TempDir::new("block", "cache");
+    let cache = dir.0.join("bc");
+    let map = rgba(24, 16);
+    let (first, origin) = compressed_in(Some(&cache), map.clone(), MapKind::Colour).unwrap();
+    assert_eq!(origin, Origin::Encoded);
+    assert_eq!(
+        first.format,
+        TexelFormat::Block {
+            codec: BlockCodec::Bc7,
+            srgb: true,
+            levels: 5
+        }
+    );
+    let (again, origin) = compressed_in(Some(&cache), map.clone(), MapKind::Colour).unwrap();
+    assert_eq!((origin, &again.data), (Origin::Cached, &first.data));
+    // Another role of the same texels is another file: a normal map is BC5.
+    let (normal, origin) = compressed_in(Some(&cache), map.clone(), MapKind::Normal).unwrap();
+    assert_eq!(origin, Origin::Encoded);
+    assert!(matches!(
+        normal.format,
+        TexelFormat::Block {
+            codec: BlockCodec::Bc5,
+            ..
+        }
+    ));
+    // A damaged file is encoded again, and replaced.
+    let files: Vec<_> = std::fs::read_dir(&cache)
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .collect();
+    assert_eq!(files.len(), 2);
+    for f in &files {
+        std::fs::write(f, b"DDS damaged").unwrap();
+    }
+    let (_, origin) = compressed_in(Some(&cache), map.clone(), MapKind::Colour).unwrap();
+    assert_eq!(origin, Origin::Encoded);
+    let (_, origin) = compressed_in(Some(&cache), map, MapKind::Colour).unwrap();
+    assert_eq!(origin, Origin::Cached);
+    // A file already block-compressed is kept as it is.
+    let (kept, origin) = compressed_in(Some(&cache), first.clone(), MapKind::Colour).unwrap();
+    assert_eq!((origin, kept), (Origin::AsIs, first));
 }
