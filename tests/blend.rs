@@ -6,7 +6,7 @@
 
 mod common;
 
-use common::gltf::{one_quad, quad};
+use common::gltf::{ambient_scene, one_quad, quad};
 use common::{render, Gpu};
 use std::path::{Path, PathBuf};
 use tmtechs::formats::xml;
@@ -107,15 +107,7 @@ fn a_gltf_base_colour_alpha_blends_and_masks() {
         let gltf = one_quad(material, image, buffer, views.clone(), accessors.clone());
         let model = dir.join("quad.gltf");
         std::fs::write(&model, serde_json::to_string(&gltf).unwrap()).unwrap();
-        let text = format!(
-            r#"<scene>
-  <settings background="1,0,0"/>
-  <camera eye="0,0,3" target="0,0,0" fov_y="40"/>
-  <light ambient="1" diffuse="0" specular="0"/>
-  <model gltf="{}"/>
-</scene>"#,
-            model.display()
-        );
+        let text = ambient_scene(&model, Some("1,0,0"));
         let scene = xml::parse_scene(&text, "factor.xml", &dir).unwrap_or_else(|e| panic!("{e}"));
         let frame = render(&gpu, &scene, 64, 48);
         let i = ((24 * 64 + 32) * 4) as usize;

@@ -274,3 +274,65 @@ fn compress_fills_the_cache_that_bc_materials_draw_from_and_writes_the_files_ask
     assert_eq!(modified(&cache), cached, "the cache is read, not written");
     assert!(picture.exists());
 }
+
+#[test]
+fn a_gltf_texture_draws_its_msft_texture_dds_image_and_an_embedded_ktx2_one() {
+    use common::gltf::{ambient_scene, one_quad, quad};
+    use serde_json::json;
+    let dir = dir().join("gltf");
+    std::fs::create_dir_all(&dir).unwrap();
+    let solid = |rgba: [u8; 4]| TextureData::rgba8(8, 8, rgba.repeat(64), true, "solid");
+    image::RgbaImage::from_pixel(8, 8, image::Rgba([255, 0, 0, 255]))
+        .save(dir.join("red.png"))
+        .unwrap();
+    let green = encode(&solid([0, 255, 0, 255]), BlockCodec::Bc1, true).unwrap();
+    std::fs::write(dir.join("green.dds"), write::dds_bytes(&green, true)).unwrap();
+    let blue = encode(&solid([0, 0, 255, 255]), BlockCodec::Bc7, true).unwrap();
+    let blue = write::ktx2_bytes(&blue, true);
+    let gpu = Gpu::open();
+    let centre = |embedded: bool| {
+        let (mut bin, mut views) = (Vec::new(), Vec::new());
+        let accessors = quad(&mut bin, &mut views, 2);
+        let mut image = json!({"uri": "green.dds"});
+        if embedded {
+            while bin.len() % 4 != 0 {
+                bin.push(0);
+            }
+            views.push(json!({"buffer": 0, "byteOffset": bin.len(), "byteLength": blue.len()}));
+            bin.extend(&blue);
+            image = json!({"bufferView": views.len() - 1, "mimeType": "image/ktx2"});
+        }
+        std::fs::write(dir.join("quad.bin"), &bin).unwrap();
+        let material = json!({"pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}});
+        let buffer = json!({"uri": "quad.bin", "byteLength": bin.len()});
+        let mut gltf = one_quad(
+            material,
+            json!({"uri": "red.png"}),
+            buffer,
+            views,
+            accessors,
+        );
+        gltf["images"].as_array_mut().unwrap().push(image);
+        gltf["textures"][0]["extensions"] = json!({"MSFT_texture_dds": {"source": 1}});
+        gltf["extensionsUsed"] = json!(["MSFT_texture_dds"]);
+        let model = dir.join("quad.gltf");
+        std::fs::write(&model, serde_json::to_string(&gltf).unwrap()).unwrap();
+        let text = ambient_scene(&model, None);
+        let scene = xml::parse_scene(&text, "dds.xml", &dir).unwrap_or_else(|e| panic!("{e}"));
+        assert!(scene.warnings.is_empty(), "{:?}", scene.warnings);
+        let frame = render(&gpu, &scene, 64, 48);
+        let i = ((24 * 64 + 32) * 4) as usize;
+        [frame.hdr[i], frame.hdr[i + 1], frame.hdr[i + 2]]
+    };
+    let from_file = centre(false);
+    assert!(
+        from_file[1] > 0.9 && from_file[0] < 0.05,
+        "the DDS image's green: {from_file:?}"
+    );
+    let embedded = centre(true);
+    assert!(
+        embedded[2] > 0.9 && embedded[0] < 0.05,
+        "the embedded KTX2's blue: {embedded:?}"
+    );
+    gpu.finish();
+}

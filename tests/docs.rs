@@ -380,7 +380,11 @@ fn inputs(args: &[String]) -> Vec<String> {
                 .split_once(":scene=")
                 .map(|(_, f)| vec![f])
                 .unwrap_or_default(),
-            "--textures" => value.split(',').collect(),
+            // A set's `:bc` variant names the same file.
+            "--textures" => value
+                .split(',')
+                .map(|p| p.strip_suffix(":bc").unwrap_or(p))
+                .collect(),
             _ => vec![value],
         };
         let file_like = |p: &&str| p.contains('/') || Path::new(p).extension().is_some();

@@ -30,11 +30,23 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// The extensions a file may require: the ones this loader reads.
-pub const SUPPORTED_EXTENSIONS: [&str; 3] = [
+pub const SUPPORTED_EXTENSIONS: [&str; 4] = [
     "KHR_texture_transform",
     "KHR_materials_emissive_strength",
     "EXT_texture_webp",
+    "MSFT_texture_dds",
 ];
+
+/// The texture extensions that name an image in place of the texture's `source`, preferred in
+/// this order where a texture has several (each is a format this loader reads).
+const IMAGE_EXTENSIONS: [&str; 2] = ["MSFT_texture_dds", "EXT_texture_webp"];
+
+/// The image index a texture's image extensions name, the first of [`IMAGE_EXTENSIONS`] it has.
+fn extension_source(texture: &gltf::Texture) -> Option<u64> {
+    IMAGE_EXTENSIONS
+        .iter()
+        .find_map(|name| texture.extension_value(name)?.get("source")?.as_u64())
+}
 
 /// The largest buffer a file may name (bytes): a length field beyond it is an error, not an
 /// allocation.
@@ -375,8 +387,8 @@ impl ImageFiles {
                             .and_then(|(mime, b)| hold_image(path, image.index(), &b, &mime));
                         if held.is_none() {
                             warnings.push(format!(
-                                "{at}: the data: URI is not a base64 PNG, JPEG or WebP image; \
-                                 the map is neutral"
+                                "{at}: the data: URI is not a base64 PNG, JPEG, WebP, DDS or \
+                                 KTX2 image; the map is neutral"
                             ));
                         }
                         held
@@ -411,13 +423,12 @@ impl ImageFiles {
             })
             .collect();
         for texture in document.textures() {
-            let webp = texture.extension_value("EXT_texture_webp");
-            let webp = webp.and_then(|e| e.get("source")?.as_u64());
+            let named = extension_source(&texture);
             let in_range = |i: u64| i < document.images().len() as u64;
-            if texture.source().is_none() && !webp.is_some_and(in_range) {
+            if texture.source().is_none() && !named.is_some_and(in_range) {
                 warnings.push(format!(
-                    "textures[{}]: no image (no `source`, no EXT_texture_webp `source` in range); \
-                     the map is neutral",
+                    "textures[{}]: no image (no `source`, no MSFT_texture_dds or \
+                     EXT_texture_webp `source` in range); the map is neutral",
                     texture.index()
                 ));
             }
@@ -425,14 +436,13 @@ impl ImageFiles {
         ImageFiles { paths }
     }
 
-    /// The texture's image file: its `EXT_texture_webp` source where it has one that could be
-    /// found (the extension's image is preferred where WebP is read), else its own source.
+    /// The texture's image file: its `MSFT_texture_dds` or `EXT_texture_webp` source where it
+    /// has one that could be found (an extension's image is preferred where its format is
+    /// read), else its own source.
     fn of(&self, texture: &gltf::Texture) -> Option<PathBuf> {
-        let webp = texture
-            .extension_value("EXT_texture_webp")
-            .and_then(|e| e.get("source")?.as_u64());
         let path = |index: usize| self.paths.get(index).cloned().flatten();
-        webp.and_then(|i| path(usize::try_from(i).ok()?))
+        extension_source(texture)
+            .and_then(|i| path(usize::try_from(i).ok()?))
             .or_else(|| path(texture.source()?.index()))
     }
 }
@@ -457,6 +467,10 @@ fn hold_image(model: &Path, index: usize, bytes: &[u8], mime_type: &str) -> Opti
         "image/png" => "png",
         "image/jpeg" => "jpg",
         "image/webp" => "webp",
+        // MSFT_texture_dds's and KHR_texture_basisu's; a KTX2 file is drawn where it holds BC
+        // blocks (formats::block).
+        "image/vnd-ms.dds" => "dds",
+        "image/ktx2" => "ktx2",
         _ => return None,
     };
     let name = embedded_images::name(model, index, extension);

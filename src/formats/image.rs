@@ -130,8 +130,9 @@ pub fn dimensions(path: &Path) -> Option<(u32, u32)> {
     reader.with_guessed_format().ok()?.into_dimensions().ok()
 }
 
-/// Whether `path` names a KTX2 or DDS file by its extension (for the header-only size).
-fn is_block_path(path: &Path) -> bool {
+/// Whether `path` names a KTX2 or DDS file by its extension (for the header-only size and the
+/// memory estimate).
+pub fn is_block_path(path: &Path) -> bool {
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
     ext.eq_ignore_ascii_case("ktx2") || ext.eq_ignore_ascii_case("dds")
 }

@@ -7,7 +7,7 @@
 
 use super::{LoadStats, RenderError};
 use crate::formats::convention::Probe;
-use crate::formats::image::{dimensions, MapKind};
+use crate::formats::image::{dimensions, is_block_path, MapKind};
 use crate::formats::texture_set::{load_keys_counted, TextureKey};
 use crate::model::block::BlockCodec;
 use crate::model::maps::MapRole;
@@ -130,6 +130,10 @@ fn require_block_compression(device: &Device, codec: BlockCodec, label: &str) ->
 /// mip chain. `None` where a header cannot be read (loading then reports why).
 pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
     let (size, texel, mips) = match key {
+        // A block-compressed file uploads its blocks: about its size.
+        TextureKey::File { path, .. } if is_block_path(path) => {
+            return std::fs::metadata(path).ok().map(|m| m.len());
+        }
         TextureKey::File { path, kind } => (
             dimensions(path)?,
             match kind {

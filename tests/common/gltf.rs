@@ -76,3 +76,20 @@ pub fn one_quad(
         "accessors": accessors
     })
 }
+
+/// A scene that draws the glTF file `model` seen from z = 3 under ambient light only, so that a
+/// pixel shows the base colour as it is; `background` as `settings.background` where given.
+pub fn ambient_scene(model: &std::path::Path, background: Option<&str>) -> String {
+    let settings = background.map_or(String::new(), |b| {
+        format!(r#"<settings background="{b}"/>"#)
+    });
+    format!(
+        r#"<scene>
+  {settings}
+  <camera eye="0,0,3" target="0,0,0" fov_y="40"/>
+  <light ambient="1" diffuse="0" specular="0"/>
+  <model gltf="{}"/>
+</scene>"#,
+        model.display()
+    )
+}

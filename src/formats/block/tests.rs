@@ -210,3 +210,41 @@ fn a_map_is_encoded_once_then_read_from_the_cache_and_a_bad_file_is_encoded_agai
     let (kept, origin) = compressed_in(Some(&cache), first.clone(), MapKind::Colour).unwrap();
     assert_eq!((origin, kept), (Origin::AsIs, first));
 }
+
+#[test]
+fn a_bad_file_s_error_names_it() {
+    let image = encode(&rgba(8, 8), BlockCodec::Bc3, true).unwrap();
+    let dir = TempDir::new("block", "named");
+    let cases = [
+        ("truncated.ktx2", ktx2_bytes(&image, false)[..90].to_vec()),
+        ("truncated.dds", dds_bytes(&image, false)[..150].to_vec()),
+        ("lying.dds", {
+            let mut d = dds_bytes(&image, false);
+            d[12..16].copy_from_slice(&64u32.to_le_bytes());
+            d
+        }),
+    ];
+    for (name, bytes) in cases {
+        let path = dir.0.join(name);
+        std::fs::write(&path, bytes).unwrap();
+        let e = crate::formats::image::load_map(&path, MapKind::Colour, 4096)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains(name) && e.contains("block-compressed"), "{e}");
+    }
+    // A packed height and a mask come from BC3's alpha; BC7's alpha is not BC4-coded.
+    let path = dir.0.join("packed.dds");
+    std::fs::write(&path, dds_bytes(&image, false)).unwrap();
+    let h = crate::formats::image::load_height_from_alpha(&path, 4096).unwrap();
+    assert_eq!(
+        h.heights_u16().unwrap(),
+        vec![65535; 64],
+        "opaque alpha is the top"
+    );
+    let mask = crate::formats::image::load_mask(&path, 4096).unwrap();
+    assert_eq!(mask.values, vec![255; 64]);
+    let bc7 = encode(&rgba(8, 8), BlockCodec::Bc7, true).unwrap();
+    std::fs::write(&path, dds_bytes(&bc7, false)).unwrap();
+    let e = crate::formats::image::load_height_from_alpha(&path, 4096).unwrap_err();
+    assert!(e.to_string().contains("BC3"), "{e}");
+}
