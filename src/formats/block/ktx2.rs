@@ -1,4 +1,5 @@
-//! KTX2 files (the `ktx2` crate parses them): a BC1, BC3, BC4, BC5 or BC7 image and its levels.
+//! KTX2 files (the `ktx2` crate's header and level index types read them): a BC1, BC3, BC4, BC5 or
+//! BC7 image and its levels.
 
 use super::{checked, BlockImage};
 use crate::model::block::BlockCodec;
@@ -43,13 +44,42 @@ pub fn format_of(codec: BlockCodec, srgb: bool) -> Format {
 }
 
 pub fn dimensions(bytes: &[u8]) -> Option<(u32, u32)> {
-    let header = ktx2::Reader::new(bytes).ok()?.header();
+    let header = header(bytes).ok()?;
     Some((header.pixel_width, header.pixel_height.max(1)))
 }
 
+/// The file's header (the `ktx2` crate's type, read from the first 80 bytes).
+fn header(bytes: &[u8]) -> Result<ktx2::Header, String> {
+    let first = bytes
+        .get(..ktx2::Header::LENGTH)
+        .and_then(|b| <&[u8; ktx2::Header::LENGTH]>::try_from(b).ok())
+        .ok_or("not a valid KTX2 file: it ends inside its header")?;
+    ktx2::Header::from_bytes(first).map_err(|e| format!("not a valid KTX2 file: {e}"))
+}
+
+/// The level index's entries, level 0 first, each checked to lie inside the file.
+fn level_data<'a>(bytes: &'a [u8], levels: u32) -> Result<Vec<&'a [u8]>, String> {
+    (0..levels as usize)
+        .map(|k| {
+            let at = ktx2::Header::LENGTH + k * ktx2::LevelIndex::LENGTH;
+            let entry = bytes
+                .get(at..at + ktx2::LevelIndex::LENGTH)
+                .and_then(|b| <&[u8; ktx2::LevelIndex::LENGTH]>::try_from(b).ok())
+                .ok_or("not a valid KTX2 file: it ends inside its level index")?;
+            let level = ktx2::LevelIndex::from_bytes(entry);
+            let start = usize::try_from(level.byte_offset).ok();
+            let end = start.zip(usize::try_from(level.byte_length).ok());
+            end.and_then(|(s, n)| bytes.get(s..s.checked_add(n)?))
+                .ok_or_else(|| format!("level {k}'s data lies outside the file"))
+        })
+        .collect()
+}
+
+/// Reads the header and the level index only (the data format descriptor is not needed: the
+/// header's Vulkan format says everything tmtechs reads, and a malformed descriptor cannot
+/// stop a file whose levels are sound).
 pub fn parse(bytes: &[u8]) -> Result<BlockImage, String> {
-    let reader = ktx2::Reader::new(bytes).map_err(|e| format!("not a valid KTX2 file: {e}"))?;
-    let header = reader.header();
+    let header = header(bytes)?;
     let Some(format) = header.format else {
         return Err(
             "its format is VK_FORMAT_UNDEFINED (a Basis Universal file); tmtechs reads BC1, \
@@ -77,20 +107,20 @@ pub fn parse(bytes: &[u8]) -> Result<BlockImage, String> {
     let levels = header.level_count.max(1);
     super::check_levels(header.pixel_width, header.pixel_height, levels)?;
     let mut data = Vec::new();
-    for (k, level) in reader.levels().enumerate() {
+    for (k, level) in level_data(bytes, levels)?.into_iter().enumerate() {
         let (w, h) = (
             (header.pixel_width >> k).max(1),
             (header.pixel_height >> k).max(1),
         );
         let expected = codec.level_bytes(w, h);
-        if level.data.len() != expected {
+        if level.len() != expected {
             return Err(format!(
                 "level {k} holds {} bytes, but {w}x{h} texels of {} take {expected}",
-                level.data.len(),
+                level.len(),
                 codec.name()
             ));
         }
-        data.extend_from_slice(level.data);
+        data.extend_from_slice(level);
     }
     checked(header.pixel_width, header.pixel_height, codec, levels, data)
 }

@@ -143,6 +143,12 @@ fn bad_files_are_errors_that_say_why() {
     let mut bc2 = dds.clone();
     bc2[84..88].copy_from_slice(b"DXT3");
     assert!(reason(&bc2).contains("DXT3"), "{}", reason(&bc2));
+    // A malformed data format descriptor (a texel block dimension of 255, which the ktx2
+    // crate's parser cannot hold) does not matter: the header's format is what is read.
+    let mut dfd = ktx2.clone();
+    let at = u32::from_le_bytes(dfd[48..52].try_into().unwrap()) as usize + 16;
+    dfd[at] = 255;
+    assert_eq!(parse(&dfd).unwrap(), image);
     // KTX2 of an uncompressed format (R8G8B8A8_UNORM = 37).
     let mut plain = ktx2.clone();
     plain[12..16].copy_from_slice(&37u32.to_le_bytes());
