@@ -58,7 +58,7 @@ fn header(bytes: &[u8]) -> Result<ktx2::Header, String> {
 }
 
 /// The level index's entries, level 0 first, each checked to lie inside the file.
-fn level_data<'a>(bytes: &'a [u8], levels: u32) -> Result<Vec<&'a [u8]>, String> {
+fn level_data(bytes: &[u8], levels: u32) -> Result<Vec<&[u8]>, String> {
     (0..levels as usize)
         .map(|k| {
             let at = ktx2::Header::LENGTH + k * ktx2::LevelIndex::LENGTH;
