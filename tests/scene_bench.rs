@@ -154,3 +154,38 @@ fn a_scene_of_shapes_with_command_line_views() {
     assert!(report.results[4].image_flip.unwrap() > 0.0);
     gpu.finish();
 }
+
+#[test]
+fn a_compressed_scene_run_compares_each_material_with_its_uncompressed_picture() {
+    common::cold_cone_cache();
+    let gpu = Gpu::open();
+    let mut config = quick(
+        "scenes/geometry-pack.xml",
+        "scene-bench-compressed",
+        Some(&[Technique::Pom]),
+    );
+    tmtechs::formats::overrides::apply(&mut config.scene, "material.texture_compression=bc")
+        .unwrap();
+    let report = run(&gpu.device, &config).unwrap();
+    for r in &report.results {
+        let c = r.compression.as_ref().expect("every row is compressed");
+        assert!(c.flip.is_some_and(|f| f > 0.0 && f < 0.2), "{:?}", c.flip);
+        let (bytes, plain) = (
+            c.texture_bytes.unwrap(),
+            c.uncompressed_texture_bytes.unwrap(),
+        );
+        assert!(bytes * 2 < plain, "{bytes} of {plain}");
+        for m in r.materials.iter().filter(|m| m.pixels > 0) {
+            let mc = m.compression.as_ref().expect("per material");
+            assert!(mc.flip.is_some(), "{}", m.material);
+            assert!(
+                mc.texture_bytes.unwrap() < mc.uncompressed_texture_bytes.unwrap(),
+                "{}",
+                m.material
+            );
+        }
+    }
+    let md = std::fs::read_to_string(config.out_dir.join("report.md")).unwrap();
+    assert!(md.contains("## Block compression"), "{md}");
+    gpu.finish();
+}

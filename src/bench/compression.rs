@@ -51,6 +51,12 @@ impl Twin {
         Ok(Some(Twin { headless, scene }))
     }
 
+    /// The GPU memory of the twin's textures: per material, and of the distinct ones.
+    pub fn texture_bytes(&self) -> (Vec<u64>, u64) {
+        let content = self.headless.renderer.content();
+        (content.material_texture_bytes(), content.texture_bytes())
+    }
+
     /// The uncompressed picture from `camera`.
     pub fn picture(&mut self, camera: Camera) -> Result<Vec<u8>, RenderError> {
         self.scene.camera = camera;
@@ -64,4 +70,13 @@ pub fn flip_against(twin: &[u8], picture: &[u8], width: u32, height: u32) -> (Ve
     let map = flip_map(twin, picture, width, height);
     let mean = mean_where(&map, |_| true);
     (map, mean)
+}
+
+/// What a scene run's compressed pictures are compared with, per setting and view: the FLIP map
+/// against the uncompressed picture, and the textures' GPU memory per material drawn and
+/// uncompressed.
+pub struct TwinMaps<'a> {
+    pub flip: &'a [f32],
+    pub bytes: &'a [u64],
+    pub uncompressed_bytes: &'a [u64],
 }

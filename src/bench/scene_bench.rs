@@ -7,7 +7,7 @@
 //! scene's camera, its `<view>` elements, or `--views`. Timing is the plane benchmark's rounds,
 //! with timestamps around each material's draws besides the pass's.
 
-use crate::bench::compression::{flip_against, Twin};
+use crate::bench::compression::{flip_against, Twin, TwinMaps};
 use crate::bench::metrics::cost::{pixel_cost, sample_cost, write_cost_map};
 use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
 use crate::bench::metrics::image_rmse;
@@ -242,6 +242,9 @@ fn measure(
         let mut scene = scene.clone();
         let mut measuring = Headless::new(device, &scene, w, h, true)?;
         let mut twin = Twin::of(device, &scene, w, h)?;
+        let content = measuring.renderer.content();
+        let drawn_bytes = (content.material_texture_bytes(), content.texture_bytes());
+        let twin_bytes = twin.as_ref().map(Twin::texture_bytes);
         for (v, view) in views.iter().enumerate() {
             let technique = setting.technique.name();
             progress.set_message(format!("error of {technique} at view {}", view.name));
@@ -281,7 +284,15 @@ fn measure(
                 Some(t) => Some(flip_against(&t.picture(view.camera)?, &picture, w, h)),
                 None => None,
             };
-            let flips = (flip.as_slice(), twin_flip.as_ref().map(|f| f.0.as_slice()));
+            let twin_maps = twin_flip
+                .as_ref()
+                .zip(twin_bytes.as_ref())
+                .map(|(f, b)| TwinMaps {
+                    flip: &f.0,
+                    bytes: &drawn_bytes.0,
+                    uncompressed_bytes: &b.0,
+                });
+            let flips = (flip.as_slice(), twin_maps);
             let materials =
                 material_rows(&config.scene, mapped, reference, &picture, flips, &measured);
             results.push(BenchResult {
@@ -317,6 +328,8 @@ fn measure(
                 tuned: None,
                 compression: twin_flip.map(|(_, mean)| CompressionCost {
                     flip: Some(mean),
+                    texture_bytes: Some(drawn_bytes.1),
+                    uncompressed_texture_bytes: twin_bytes.as_ref().map(|b| b.1),
                     ..CompressionCost::default()
                 }),
             });
@@ -329,16 +342,17 @@ fn measure(
 
 /// Per height-mapped material, then the others together: the pixels the reference shows it on
 /// and the errors over them, and the technique's own reads per pixel of it. `flips`: the FLIP
-/// maps against the reference's picture and, with compressed maps, against the uncompressed one.
+/// map against the reference's picture and, with compressed maps, what the uncompressed twin
+/// gives (`compression::TwinMaps`).
 fn material_rows(
     scene: &Scene,
     mapped: &[usize],
     reference: &Reference,
     picture: &[u8],
-    flips: (&[f32], Option<&[f32]>),
+    flips: (&[f32], Option<TwinMaps>),
     measured: &[Measured],
 ) -> Vec<MaterialResult> {
-    let (flip, twin_flip) = flips;
+    let (flip, twin) = flips;
     let ids = &reference.materials;
     let is_mapped = |id: u32| mapped.iter().any(|m| *m as u32 == id);
     let row = |name: &str, shading: Option<String>, of: &dyn Fn(u32) -> bool| {
@@ -363,9 +377,20 @@ fn material_rows(
             image_flip: some.then(|| mean_where(flip, |i| of(ids[i]))),
             samples_mean: pixel_cost(&own).mean,
             gpu_ms: None,
-            compression_flip: twin_flip
-                .filter(|_| some)
-                .map(|f| mean_where(f, |i| of(ids[i]))),
+            compression: twin.as_ref().map(|t| {
+                let bytes = |per: &[u64]| -> u64 {
+                    (0..per.len())
+                        .filter(|m| of(*m as u32))
+                        .map(|m| per[m])
+                        .sum()
+                };
+                CompressionCost {
+                    flip: some.then(|| mean_where(t.flip, |i| of(ids[i]))),
+                    texture_bytes: Some(bytes(t.bytes)),
+                    uncompressed_texture_bytes: Some(bytes(t.uncompressed_bytes)),
+                    ..CompressionCost::default()
+                }
+            }),
         }
     };
     let mut rows: Vec<MaterialResult> = mapped

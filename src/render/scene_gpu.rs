@@ -207,6 +207,24 @@ impl SceneGpu {
         })
     }
 
+    /// Per scene material, the GPU memory of the textures it binds (a texture that several
+    /// materials bind counts in each); the stand-ins for missing maps are not counted.
+    pub fn material_texture_bytes(&self) -> Vec<u64> {
+        let bytes = |m: &GpuMaterial| {
+            m.maps
+                .iter()
+                .flatten()
+                .map(|t| t.image.memory_bytes())
+                .sum()
+        };
+        self.materials.iter().map(bytes).collect()
+    }
+
+    /// The GPU memory of every distinct texture the materials bind.
+    pub fn texture_bytes(&self) -> u64 {
+        self.textures.iter().map(|t| t.image.memory_bytes()).sum()
+    }
+
     /// Whether `scene` can be drawn with these resources after `update_parameters`: the same
     /// models, texture sets and plan (maps, permutations, pipeline state).
     pub fn fits(&self, scene: &Scene, previous: &Scene) -> bool {

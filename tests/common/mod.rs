@@ -49,16 +49,22 @@ pub struct Frame {
 }
 
 /// Runs the `tmtechs` binary with `args` in the crate's folder (so `tests/...` paths work).
-/// Points the cone-map cache (`surface::cone_cache`) of this test process, and of the binaries it
-/// runs, at a folder of its own, empty at the start: no test depends on (or fills) a user's cache.
+/// Points the cone-map cache (`surface::cone_cache`) and the block-compressed maps' cache
+/// (`formats::block::cache`) of this test process, and of the binaries it runs, at folders of its
+/// own, empty at the start: no test depends on (or fills) a user's cache.
 pub fn cold_cone_cache() {
     static ONCE: std::sync::Once = std::sync::Once::new();
     ONCE.call_once(|| {
-        let dir = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
-            .join("cone-cache")
-            .join(std::process::id().to_string());
-        let _ = std::fs::remove_dir_all(&dir);
-        std::env::set_var(tmtechs::surface::cone_cache::ENV, dir);
+        let root = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"));
+        let id = std::process::id().to_string();
+        for (name, env) in [
+            ("cone-cache", tmtechs::surface::cone_cache::ENV),
+            ("bc-cache", tmtechs::formats::block::cache::ENV),
+        ] {
+            let dir = root.join(name).join(&id);
+            let _ = std::fs::remove_dir_all(&dir);
+            std::env::set_var(env, dir);
+        }
     });
 }
 

@@ -66,9 +66,15 @@ impl BenchReport {
                 ),
             ];
             lines.push(cells.clone());
-            for m in r.materials.iter().filter(|m| m.compression_flip.is_some()) {
+            for m in &r.materials {
+                let Some(mc) = &m.compression else { continue };
                 cells[1] = format!("{} / {}", r.textures, m.material);
-                cells[8] = f(m.compression_flip, 4);
+                cells[8] = f(mc.flip, 4);
+                cells[10] = format!(
+                    "{} ({})",
+                    f(mib(mc.texture_bytes), 2),
+                    f(mib(mc.uncompressed_texture_bytes), 2)
+                );
                 cells[9] = m
                     .gpu_ms
                     .as_ref()

@@ -59,8 +59,8 @@ pub struct MaterialResult {
     /// GPU time of its draws per frame (timestamps around them), ms; `None` without timestamps.
     pub gpu_ms: Option<TimeStats>,
     /// With block-compressed maps: the mean FLIP over its pixels against the scene drawn
-    /// uncompressed (docs/textures.md).
-    pub compression_flip: Option<f64>,
+    /// uncompressed, and its textures' GPU memory drawn and uncompressed (docs/textures.md).
+    pub compression: Option<CompressionCost>,
 }
 
 /// One technique, at one setting, at one view.
