@@ -11,6 +11,7 @@
 //! different sizes line up, and so the renderer can keep the probe of every texture it uploads
 //! (a few tens of KiB) and check a material whichever of its maps was loaded first.
 
+use crate::model::block::{decode_bc5, BlockCodec};
 use crate::model::material::{HeightKind, NormalY};
 use crate::model::texture::{TexelFormat, TextureData};
 
@@ -33,7 +34,8 @@ pub enum Probe {
 }
 
 impl Probe {
-    /// The probe of a normal map (RGBA8) or height map (R16); `None` for other formats.
+    /// The probe of a normal map (RGBA8 or BC5) or height map (R16 or BC4); `None` for other
+    /// formats.
     pub fn of(texture: &TextureData, normal: bool) -> Option<Probe> {
         let (w, h) = (texture.width as usize, texture.height as usize);
         if w == 0 || h == 0 {
@@ -51,7 +53,29 @@ impl Probe {
                     y: channel(1),
                 })
             }
-            (false, TexelFormat::R16Unorm) => {
+            // A BC5 normal map: its decoded x and y.
+            (
+                true,
+                TexelFormat::Block {
+                    codec: BlockCodec::Bc5,
+                    ..
+                },
+            ) => {
+                let [x, y] = decode_bc5(texture.width, texture.height, &texture.data)?;
+                let channel = |c: &[f32]| reduce(w, h, |i, j| c[j * w + i] * 2.0 - 1.0);
+                Some(Probe::Normal {
+                    x: channel(&x),
+                    y: channel(&y),
+                })
+            }
+            (
+                false,
+                TexelFormat::R16Unorm
+                | TexelFormat::Block {
+                    codec: BlockCodec::Bc4,
+                    ..
+                },
+            ) => {
                 let heights = texture.heights()?;
                 Some(Probe::Height {
                     h: reduce(w, h, |i, j| heights[j * w + i]),

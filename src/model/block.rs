@@ -99,6 +99,24 @@ pub fn decode_bc4_channel(
     if !matches!(codec, BlockCodec::Bc4 | BlockCodec::Bc3) {
         return None;
     }
+    decode_bc4_blocks(codec, 0, width, height, data)
+}
+
+/// The red and green channels of level 0 of a BC5 chain (each a BC4 block: red's first), decoded.
+pub fn decode_bc5(width: u32, height: u32, data: &[u8]) -> Option<[Vec<f32>; 2]> {
+    let red = decode_bc4_blocks(BlockCodec::Bc5, 0, width, height, data)?;
+    let green = decode_bc4_blocks(BlockCodec::Bc5, 8, width, height, data)?;
+    Some([red, green])
+}
+
+/// The BC4-coded channel at byte `offset` of each of level 0's blocks of `codec`.
+fn decode_bc4_blocks(
+    codec: BlockCodec,
+    offset: usize,
+    width: u32,
+    height: u32,
+    data: &[u8],
+) -> Option<Vec<f32>> {
     let (w, h) = (width as usize, height as usize);
     let blocks_x = w.div_ceil(4);
     let stride = codec.block_bytes();
@@ -108,7 +126,7 @@ pub fn decode_bc4_channel(
     let mut out = vec![0.0; w * h];
     for by in 0..h.div_ceil(4) {
         for bx in 0..blocks_x {
-            let at = (by * blocks_x + bx) * stride;
+            let at = (by * blocks_x + bx) * stride + offset;
             let values = decode_bc4_block(&data[at..at + 8]);
             for y in 0..4 {
                 for x in 0..4 {

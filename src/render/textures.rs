@@ -230,6 +230,24 @@ fn check_fits(
     )))
 }
 
+/// Whether a texture of `key` gets a convention probe, a normal map's (`true`) or a height map's
+/// (`false`): the ones made from a file, block-compressed or not.
+fn probed(key: &TextureKey) -> Option<bool> {
+    match key {
+        TextureKey::File {
+            kind: MapKind::Normal,
+            ..
+        } => Some(true),
+        TextureKey::File {
+            kind: MapKind::Height | MapKind::Depth,
+            ..
+        }
+        | TextureKey::PackedHeight { .. } => Some(false),
+        TextureKey::Compressed { source } => probed(source),
+        _ => None,
+    }
+}
+
 /// Every texture uploaded so far, by key.
 #[derive(Default)]
 pub struct TextureCache {
@@ -264,17 +282,9 @@ impl TextureCache {
         for (i, data) in missing.into_iter().zip(loaded) {
             let data = data.map_err(|e| RenderError::Scene(format!("{}: {e}", users[i])))?;
             let image = upload_texture(device, commands, &data)?;
-            let probe = match &keys[i] {
-                TextureKey::File {
-                    kind: MapKind::Normal,
-                    ..
-                } => Probe::of(&data, true),
-                TextureKey::File {
-                    kind: MapKind::Height | MapKind::Depth,
-                    ..
-                }
-                | TextureKey::PackedHeight { .. } => Probe::of(&data, false),
-                _ => None,
+            let probe = match probed(&keys[i]) {
+                Some(normal) => Probe::of(&data, normal),
+                None => None,
             };
             let texture = GpuTexture {
                 image,

@@ -254,3 +254,35 @@ fn a_bad_file_s_error_names_it() {
     let e = crate::formats::image::load_height_from_alpha(&path, 4096).unwrap_err();
     assert!(e.to_string().contains("BC3"), "{e}");
 }
+
+#[test]
+fn compressed_normal_and_height_maps_show_the_conventions_their_sources_show() {
+    use crate::formats::convention::{agreement, Probe};
+    let set = crate::surface::texgen::by_name("bricks", 64).unwrap();
+    let as_block = |map: &TextureData, codec| {
+        let image = encode(map, codec, false).unwrap();
+        TextureData {
+            format: TexelFormat::Block {
+                codec,
+                srgb: false,
+                levels: 1,
+            },
+            data: image.data,
+            ..map.clone()
+        }
+    };
+    let plain = agreement(
+        &Probe::of(&set.normal, true).unwrap(),
+        &Probe::of(&set.height, false).unwrap(),
+    )
+    .unwrap();
+    let compressed = agreement(
+        &Probe::of(&as_block(&set.normal, BlockCodec::Bc5), true).unwrap(),
+        &Probe::of(&as_block(&set.height, BlockCodec::Bc4), false).unwrap(),
+    )
+    .unwrap();
+    assert!(plain.detected().is_some());
+    assert_eq!(compressed.detected(), plain.detected());
+    // A BC7 normal map has no decoder here: no probe, no verdict.
+    assert!(Probe::of(&as_block(&set.normal, BlockCodec::Bc7), true).is_none());
+}
