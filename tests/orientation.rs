@@ -8,6 +8,7 @@
 
 mod common;
 
+use common::gltf::one_quad;
 use common::{render, Frame, Gpu};
 use glam::Vec3;
 use serde_json::json;
@@ -295,29 +296,22 @@ fn write_gltf(dir: &Path, webp: bool) -> PathBuf {
             .unwrap();
         texture = json!({"extensions": {"EXT_texture_webp": {"source": 0}}});
     }
-    let mut gltf = json!({
-        "asset": {"version": "2.0"},
-        "scene": 0,
-        "scenes": [{"nodes": [0]}],
-        "nodes": [{"mesh": 0}],
-        "meshes": [{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
-                                     "indices": 2, "material": 0}]}],
-        "materials": [{"name": "probe", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}}],
-        "textures": [texture],
-        "images": [{"uri": image}],
-        "buffers": [{"uri": format!("{name}.bin"), "byteLength": bin.len()}],
-        "bufferViews": [
-            {"buffer": 0, "byteOffset": 0, "byteLength": 48},
-            {"buffer": 0, "byteOffset": 48, "byteLength": 32},
-            {"buffer": 0, "byteOffset": 80, "byteLength": 12}
-        ],
-        "accessors": [
-            {"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
-             "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]},
-            {"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"},
-            {"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}
-        ]
-    });
+    let material =
+        json!({"name": "probe", "pbrMetallicRoughness": {"baseColorTexture": {"index": 0}}});
+    let buffer = json!({"uri": format!("{name}.bin"), "byteLength": bin.len()});
+    let views = vec![
+        json!({"buffer": 0, "byteOffset": 0, "byteLength": 48}),
+        json!({"buffer": 0, "byteOffset": 48, "byteLength": 32}),
+        json!({"buffer": 0, "byteOffset": 80, "byteLength": 12}),
+    ];
+    let accessors = [
+        json!({"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3",
+               "min": [-1.0, -1.0, 0.0], "max": [1.0, 1.0, 0.0]}),
+        json!({"bufferView": 1, "componentType": 5126, "count": 4, "type": "VEC2"}),
+        json!({"bufferView": 2, "componentType": 5123, "count": 6, "type": "SCALAR"}),
+    ];
+    let mut gltf = one_quad(material, json!({"uri": image}), buffer, views, accessors);
+    gltf["textures"][0] = texture;
     if webp {
         gltf["extensionsUsed"] = json!(["EXT_texture_webp"]);
         gltf["extensionsRequired"] = json!(["EXT_texture_webp"]);

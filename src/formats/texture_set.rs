@@ -283,12 +283,14 @@ pub fn load_keys_counted(
             .collect();
         let (maps, source_cones) = load_keys_counted(&sources, max_size);
         cones.seconds += source_cones.seconds;
-        let maps: Vec<_> = maps.into_iter().map(std::sync::Mutex::new).collect();
+        // Each source map is taken once, by the job that encodes it.
+        let maps: Vec<_> = maps
+            .into_iter()
+            .map(|m| std::sync::Mutex::new(Some(m)))
+            .collect();
         let encode = |k: usize| {
-            let map = std::mem::replace(
-                &mut *maps[k].lock().expect("no encoder panics"),
-                Err(String::new()),
-            );
+            let map = maps[k].lock().expect("no encoder panics").take();
+            let map = map.expect("each source is encoded once");
             let kind = sources[k].kind().unwrap_or(MapKind::Colour);
             map.and_then(|m| block::cache::compressed(m, kind).map(|(t, _)| t))
         };

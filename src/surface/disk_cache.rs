@@ -21,10 +21,24 @@ pub fn dir(env: &str, name: &str) -> Option<PathBuf> {
 pub fn fnv1a(mut hash: u64, bytes: &[u8]) -> u64 {
     for &b in bytes {
         hash ^= u64::from(b);
-        hash = hash.wrapping_mul(0x0000_0100_0000_01b3);
+        hash = hash.wrapping_mul(FNV_PRIME);
     }
     hash
 }
+
+/// FNV-1a over `bytes` eight at a time (each little-endian word one step, the tail byte by
+/// byte), continuing from `hash`: a hash of megabytes of texels in milliseconds.
+pub fn fnv1a_words(hash: u64, bytes: &[u8]) -> u64 {
+    let mut words = bytes.chunks_exact(8);
+    let mut hash = hash;
+    for w in &mut words {
+        hash = (hash ^ u64::from_le_bytes(w.try_into().expect("8 bytes"))).wrapping_mul(FNV_PRIME);
+    }
+    fnv1a(hash, words.remainder())
+}
+
+/// FNV-1a's 64-bit prime.
+const FNV_PRIME: u64 = 0x0000_0100_0000_01b3;
 
 /// FNV-1a's offset basis.
 pub const FNV_START: u64 = 0xcbf2_9ce4_8422_2325;

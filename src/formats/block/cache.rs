@@ -55,14 +55,7 @@ pub fn key(map: &TextureData, codec: BlockCodec, mips: bool) -> u64 {
     eat(format!("{:?}", map.format).as_bytes());
     eat(&map.width.to_le_bytes());
     eat(&map.height.to_le_bytes());
-    // Eight bytes a step: a 4K colour map hashes in a few milliseconds.
-    let mut words = map.data.chunks_exact(8);
-    let mut h = hash;
-    for w in &mut words {
-        h = (h ^ u64::from_le_bytes(w.try_into().expect("8 bytes")))
-            .wrapping_mul(0x0000_0100_0000_01b3);
-    }
-    disk_cache::fnv1a(h, words.remainder())
+    disk_cache::fnv1a_words(hash, &map.data)
 }
 
 /// `map` (decoded for `kind`) block-compressed: from the cache when it has it, else encoded (and

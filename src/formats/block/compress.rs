@@ -145,18 +145,21 @@ fn write_out(
 }
 
 fn stem(key: &TextureKey) -> String {
+    let of_file = |path: &Path| {
+        path.file_stem()
+            .map_or("map".into(), |s| s.to_string_lossy().into_owned())
+    };
     match key {
         TextureKey::Compressed { source } => stem(source),
         TextureKey::File { path, .. }
         | TextureKey::PackedHeight { path }
         | TextureKey::MaskedColour {
             colour: Some(path), ..
-        } => path
-            .file_stem()
-            .map_or("map".into(), |s| s.to_string_lossy().into_owned()),
-        TextureKey::MaskedColour { mask, .. } => {
-            stem(&TextureKey::PackedHeight { path: mask.clone() })
         }
+        | TextureKey::MaskedColour {
+            colour: None,
+            mask: path,
+        } => of_file(path),
         TextureKey::Generated { set, size, .. } => format!("{set}-{size}"),
         _ => "map".into(),
     }

@@ -10,33 +10,26 @@ pub fn is_dds(bytes: &[u8]) -> bool {
     bytes.starts_with(b"DDS ")
 }
 
+/// The DXGI formats read and written, with their codec and whether they are sRGB.
+const FORMATS: [(BlockCodec, bool, DxgiFormat); 8] = [
+    (BlockCodec::Bc1, false, DxgiFormat::BC1_UNorm),
+    (BlockCodec::Bc1, true, DxgiFormat::BC1_UNorm_sRGB),
+    (BlockCodec::Bc3, false, DxgiFormat::BC3_UNorm),
+    (BlockCodec::Bc3, true, DxgiFormat::BC3_UNorm_sRGB),
+    (BlockCodec::Bc4, false, DxgiFormat::BC4_UNorm),
+    (BlockCodec::Bc5, false, DxgiFormat::BC5_UNorm),
+    (BlockCodec::Bc7, false, DxgiFormat::BC7_UNorm),
+    (BlockCodec::Bc7, true, DxgiFormat::BC7_UNorm_sRGB),
+];
+
 /// The codec of a DXGI format, and whether it is an sRGB one.
 pub fn codec_of(format: DxgiFormat) -> Option<(BlockCodec, bool)> {
-    Some(match format {
-        DxgiFormat::BC1_UNorm => (BlockCodec::Bc1, false),
-        DxgiFormat::BC1_UNorm_sRGB => (BlockCodec::Bc1, true),
-        DxgiFormat::BC3_UNorm => (BlockCodec::Bc3, false),
-        DxgiFormat::BC3_UNorm_sRGB => (BlockCodec::Bc3, true),
-        DxgiFormat::BC4_UNorm => (BlockCodec::Bc4, false),
-        DxgiFormat::BC5_UNorm => (BlockCodec::Bc5, false),
-        DxgiFormat::BC7_UNorm => (BlockCodec::Bc7, false),
-        DxgiFormat::BC7_UNorm_sRGB => (BlockCodec::Bc7, true),
-        _ => return None,
-    })
+    super::codec_in(&FORMATS, &format)
 }
 
 /// The DXGI format a codec is written as.
 pub fn format_of(codec: BlockCodec, srgb: bool) -> DxgiFormat {
-    match (codec, srgb) {
-        (BlockCodec::Bc1, false) => DxgiFormat::BC1_UNorm,
-        (BlockCodec::Bc1, true) => DxgiFormat::BC1_UNorm_sRGB,
-        (BlockCodec::Bc3, false) => DxgiFormat::BC3_UNorm,
-        (BlockCodec::Bc3, true) => DxgiFormat::BC3_UNorm_sRGB,
-        (BlockCodec::Bc4, _) => DxgiFormat::BC4_UNorm,
-        (BlockCodec::Bc5, _) => DxgiFormat::BC5_UNorm,
-        (BlockCodec::Bc7, false) => DxgiFormat::BC7_UNorm,
-        (BlockCodec::Bc7, true) => DxgiFormat::BC7_UNorm_sRGB,
-    }
+    super::format_in(&FORMATS, codec, srgb)
 }
 
 /// The codec of a legacy four-character code.

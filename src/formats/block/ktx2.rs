@@ -14,33 +14,29 @@ pub fn is_ktx2(bytes: &[u8]) -> bool {
     bytes.starts_with(&MAGIC)
 }
 
+/// The Vulkan formats read and written, with their codec and whether they are sRGB; BC1's RGB
+/// forms are read only (a codec is written as its first entry).
+const FORMATS: [(BlockCodec, bool, Format); 10] = [
+    (BlockCodec::Bc1, false, Format::BC1_RGBA_UNORM_BLOCK),
+    (BlockCodec::Bc1, true, Format::BC1_RGBA_SRGB_BLOCK),
+    (BlockCodec::Bc1, false, Format::BC1_RGB_UNORM_BLOCK),
+    (BlockCodec::Bc1, true, Format::BC1_RGB_SRGB_BLOCK),
+    (BlockCodec::Bc3, false, Format::BC3_UNORM_BLOCK),
+    (BlockCodec::Bc3, true, Format::BC3_SRGB_BLOCK),
+    (BlockCodec::Bc4, false, Format::BC4_UNORM_BLOCK),
+    (BlockCodec::Bc5, false, Format::BC5_UNORM_BLOCK),
+    (BlockCodec::Bc7, false, Format::BC7_UNORM_BLOCK),
+    (BlockCodec::Bc7, true, Format::BC7_SRGB_BLOCK),
+];
+
 /// The codec of a Vulkan format, and whether it is an sRGB one.
 pub fn codec_of(format: Format) -> Option<(BlockCodec, bool)> {
-    Some(match format {
-        Format::BC1_RGB_UNORM_BLOCK | Format::BC1_RGBA_UNORM_BLOCK => (BlockCodec::Bc1, false),
-        Format::BC1_RGB_SRGB_BLOCK | Format::BC1_RGBA_SRGB_BLOCK => (BlockCodec::Bc1, true),
-        Format::BC3_UNORM_BLOCK => (BlockCodec::Bc3, false),
-        Format::BC3_SRGB_BLOCK => (BlockCodec::Bc3, true),
-        Format::BC4_UNORM_BLOCK => (BlockCodec::Bc4, false),
-        Format::BC5_UNORM_BLOCK => (BlockCodec::Bc5, false),
-        Format::BC7_UNORM_BLOCK => (BlockCodec::Bc7, false),
-        Format::BC7_SRGB_BLOCK => (BlockCodec::Bc7, true),
-        _ => return None,
-    })
+    super::codec_in(&FORMATS, &format)
 }
 
-/// The Vulkan format a codec is written as.
+/// The Vulkan format a codec is written as (BC4 and BC5 have no sRGB form).
 pub fn format_of(codec: BlockCodec, srgb: bool) -> Format {
-    match (codec, srgb) {
-        (BlockCodec::Bc1, false) => Format::BC1_RGBA_UNORM_BLOCK,
-        (BlockCodec::Bc1, true) => Format::BC1_RGBA_SRGB_BLOCK,
-        (BlockCodec::Bc3, false) => Format::BC3_UNORM_BLOCK,
-        (BlockCodec::Bc3, true) => Format::BC3_SRGB_BLOCK,
-        (BlockCodec::Bc4, _) => Format::BC4_UNORM_BLOCK,
-        (BlockCodec::Bc5, _) => Format::BC5_UNORM_BLOCK,
-        (BlockCodec::Bc7, false) => Format::BC7_UNORM_BLOCK,
-        (BlockCodec::Bc7, true) => Format::BC7_SRGB_BLOCK,
-    }
+    super::format_in(&FORMATS, codec, srgb)
 }
 
 pub fn dimensions(bytes: &[u8]) -> Option<(u32, u32)> {

@@ -54,6 +54,22 @@ pub fn dimensions(bytes: &[u8]) -> Option<(u32, u32)> {
     }
 }
 
+/// The codec of `format` in a container's table of formats, and whether it is an sRGB one.
+fn codec_in<F: PartialEq>(
+    table: &[(BlockCodec, bool, F)],
+    format: &F,
+) -> Option<(BlockCodec, bool)> {
+    table.iter().find(|e| e.2 == *format).map(|e| (e.0, e.1))
+}
+
+/// The format a codec is written as in a container's table: its first entry of that sRGB-ness,
+/// else its first (BC4 and BC5 have no sRGB form).
+fn format_in<F: Copy>(table: &[(BlockCodec, bool, F)], codec: BlockCodec, srgb: bool) -> F {
+    let entry = table.iter().find(|e| (e.0, e.1) == (codec, srgb));
+    let entry = entry.or_else(|| table.iter().find(|e| e.0 == codec));
+    entry.expect("every codec has a format").2
+}
+
 /// The largest side a container may state: beyond any device's limit, and small enough that a
 /// chain's size cannot overflow.
 const MAX_SIDE: u32 = 1 << 16;
@@ -244,8 +260,8 @@ fn decoded_alpha(
     Ok((image.width, image.height, values))
 }
 
-/// A map kind's name in messages and file names.
-pub fn kind_name(kind: MapKind) -> &'static str {
+/// A map kind's name in messages.
+fn kind_name(kind: MapKind) -> &'static str {
     match kind {
         MapKind::Colour => "colour",
         MapKind::Normal => "normal",
