@@ -499,6 +499,13 @@ impl BenchReport {
                  both count here.",
             );
         }
+        if r.set_aside_rows > 0 {
+            text.push_str(&format!(
+                " The last round left out {} rows whose projected frames would have taken longer \
+                 than the time left, so that the rows needing least of it could converge.",
+                r.set_aside_rows
+            ));
+        }
         if r.converged_rows < r.rows {
             text.push_str(&format!(
                 " Rows marked \"{NOT_CONVERGED}\" have a median known less well than that."
@@ -664,6 +671,7 @@ pub(crate) mod tests {
                 rows: 2,
                 converged_on_ratio: 1,
                 converged_on_ms: 0,
+                set_aside_rows: 1,
             },
             results: vec![pom, row("relief", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], false)],
         }

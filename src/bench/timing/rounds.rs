@@ -15,7 +15,9 @@
 //! the minimum of frames (its milliseconds are all the frames drawn for its rows); a row without a
 //! baseline converges on its milliseconds. A quantity has converged when its 95% interval of the
 //! median is narrow enough (`RoundPlan::target_half_width`) with at least `min_frames` frames; the
-//! row then leaves the rounds, so the time left goes to the rows that still need it. Rounds are
+//! row then leaves the rounds, so the time left goes to the rows that still need it; when the time
+//! left cannot converge every row, the rows whose projected frames cost most sit out
+//! (`RoundsTimes::set_aside`), so it goes to the rows it can converge. Rounds are
 //! added until every row has converged or the time cap is reached. This module knows nothing of
 //! Vulkan: a visit is a closure, so the rule is tested on synthetic samples.
 
@@ -108,6 +110,9 @@ pub struct RoundsSummary {
     /// their milliseconds.
     pub converged_on_ratio: usize,
     pub converged_on_ms: usize,
+    /// Rows the last round left out because the frames they still needed would take longer than
+    /// the time left (`RoundsTimes::set_aside`).
+    pub set_aside_rows: usize,
 }
 
 /// Every row's frames as the rounds took them.
@@ -186,6 +191,46 @@ impl RoundsTimes {
         self.converged.iter().filter(|c| **c).count()
     }
 
+    /// The rows a round leaves out when the time `left` cannot converge every row: each row's
+    /// frames still needed are projected from its interval (the half-width shrinks as one over the
+    /// square root of the frames), costed at its visits' mean wall time so far, and the rows are
+    /// taken cheapest first while their total fits in `left`. The cheapest is always taken, and
+    /// a row with no interval yet (or never visited) is never left out. Rows left out stay
+    /// unconverged; converging the most rows within the cap is what the rounds are for.
+    fn set_aside(
+        &self,
+        plan: &RoundPlan,
+        visits: &[u32],
+        visit_seconds: &[f64],
+        left: f64,
+    ) -> Vec<bool> {
+        let mut costs: Vec<(usize, f64)> = (0..self.converged.len())
+            .filter(|row| !self.converged[*row] && visits[*row] > 0)
+            .filter_map(|row| {
+                let samples = match self.judged_on[row] {
+                    Quantity::Ratio => &self.ratios[row],
+                    Quantity::Ms => &self.ms[row],
+                };
+                let half_width = TimeStats::of(samples)?.ci_half_width()?;
+                let have = samples.len() as f64;
+                let need = (have * (half_width / plan.target_half_width).powi(2))
+                    .max(plan.min_frames as f64)
+                    - have;
+                let per_visit = visit_seconds[row] / visits[row] as f64;
+                let visits_needed = (need / plan.frames_per_visit.max(1) as f64).ceil();
+                Some((row, visits_needed.max(1.0) * per_visit))
+            })
+            .collect();
+        costs.sort_by(|a, b| a.1.total_cmp(&b.1));
+        let mut aside = vec![false; self.converged.len()];
+        let mut total = 0.0;
+        for (i, (row, cost)) in costs.into_iter().enumerate() {
+            total += cost;
+            aside[row] = i > 0 && total > left;
+        }
+        aside
+    }
+
     /// How many rows converged judged on `quantity`.
     fn converged_on(&self, quantity: Quantity) -> usize {
         let judged = self.judged_on.iter().zip(&self.converged);
@@ -211,14 +256,19 @@ pub fn run_rounds<E>(
     let mut times = RoundsTimes::new(&roles);
     let mut order: Vec<usize> = (0..rows).filter(|r| roles[*r] != Role::Baseline).collect();
     let mut visits = vec![0u32; rows];
+    let mut visit_seconds = vec![0.0; rows];
     let n = plan.frames_per_visit;
     let mut rounds = 0;
+    let mut set_aside = vec![false; rows];
     let stop = loop {
         rng.shuffle(&mut order);
+        let left = plan.max_seconds - elapsed();
+        set_aside = times.set_aside(plan, &visits, &visit_seconds, left);
         for &row in &order {
-            if times.converged[row] {
+            if times.converged[row] || set_aside[row] {
                 continue;
             }
+            let visit_start = elapsed();
             if let Role::Paired(b) = roles[row] {
                 // The baseline first on even visits, second on odd ones.
                 let (base_ms, row_ms) = match visits[row] % 2 {
@@ -233,6 +283,7 @@ pub fn run_rounds<E>(
                 times.ms[row].extend(visit(row, n)?);
             }
             visits[row] += 1;
+            visit_seconds[row] += elapsed() - visit_start;
         }
         rounds += 1;
         let converged = times.update_converged(plan);
@@ -260,6 +311,7 @@ pub fn run_rounds<E>(
         rows,
         converged_on_ratio: times.converged_on(Quantity::Ratio),
         converged_on_ms: times.converged_on(Quantity::Ms),
+        set_aside_rows: set_aside.iter().filter(|s| **s).count(),
     };
     Ok((times, summary))
 }
@@ -284,15 +336,28 @@ mod tests {
         noise: &[f64],
         max_seconds: f64,
     ) -> (Vec<Vec<f64>>, RoundsSummary, Vec<usize>) {
+        let cost = vec![0.001; noise.len()];
+        let (times, summary, visits) = run_costed(noise, &cost, 99, max_seconds);
+        (times.ms, summary, visits.iter().map(|v| v.0).collect())
+    }
+
+    /// Rows of uniform noise of +-`noise / 2` around 1 whose frames cost `cost` seconds each on
+    /// a fake clock; returns each visit's row and the clock after it.
+    fn run_costed(
+        noise: &[f64],
+        cost: &[f64],
+        seed: u64,
+        max_seconds: f64,
+    ) -> (RoundsTimes, RoundsSummary, Vec<(usize, f64)>) {
         let clock = Cell::new(0.0);
-        let mut rng = SplitMix64(99);
+        let mut rng = SplitMix64(seed);
         let mut visits = Vec::new();
         let (times, summary) = run_rounds::<()>(
             &vec![None; noise.len()],
             &plan(max_seconds),
             |row, frames| {
-                visits.push(row);
-                clock.set(clock.get() + 0.001 * frames as f64);
+                clock.set(clock.get() + cost[row] * frames as f64);
+                visits.push((row, clock.get()));
                 Ok((0..frames)
                     .map(|_| 1.0 + noise[row] * (rng.next_f64() - 0.5))
                     .collect())
@@ -301,7 +366,7 @@ mod tests {
             |_, _| {},
         )
         .unwrap();
-        (times.ms, summary, visits)
+        (times, summary, visits)
     }
 
     #[test]
@@ -338,6 +403,42 @@ mod tests {
             summary.seconds < 0.5 + 2.0 * 0.004 + 1e-9,
             "{}",
             summary.seconds
+        );
+    }
+
+    #[test]
+    fn when_time_runs_short_the_rows_needing_least_of_it_are_visited() {
+        // Rows 0-2 draw a frame in 50 ms with noise of +-100%; rows 3-5 in 1 ms with +-10%, which
+        // needs about a hundred frames. In 3 s, rounds that visit every row (0.61 s each) would
+        // give each cheap row 20 frames; leaving out the expensive rows once they cannot make it
+        // converges the cheap ones.
+        let cost = [0.05, 0.05, 0.05, 0.001, 0.001, 0.001];
+        let noise = [2.0, 2.0, 2.0, 0.2, 0.2, 0.2];
+        let (times, summary, visited_last) = run_costed(&noise, &cost, 7, 3.0);
+        assert!(times.converged[3..].iter().all(|c| *c), "{summary:?}");
+        assert!(times.converged[..3].iter().all(|c| !c));
+        assert_eq!(summary.stop, StopReason::TimeCap);
+        assert!(summary.set_aside_rows >= 2, "{summary:?}");
+        // Once set aside, an expensive row is not visited again while a cheap row still needs
+        // frames.
+        let cheap_done = visited_last
+            .iter()
+            .filter(|(row, _)| *row >= 3)
+            .map(|(_, t)| *t)
+            .fold(0.0, f64::max);
+        let expensive_late = visited_last
+            .iter()
+            .filter(|(row, t)| *row < 3 && *t < cheap_done)
+            .count();
+        let expensive_all = visited_last.iter().filter(|(row, _)| *row < 3).count();
+        assert!(
+            expensive_late < expensive_all,
+            "{expensive_late} {expensive_all}"
+        );
+        assert!(
+            times.ms[3..].iter().all(|s| s.len() > 20),
+            "{:?}",
+            times.ms[3].len()
         );
     }
 
