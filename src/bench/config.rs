@@ -3,6 +3,7 @@
 //! (`BenchError`).
 
 use crate::formats::presets;
+use crate::model::camera_path::CameraPath;
 use crate::model::tuning::{Budget, Config};
 use crate::model::Scene;
 use crate::permutation::Technique;
@@ -66,6 +67,12 @@ pub struct BenchConfig {
     pub tuning: PathBuf,
     /// With `auto` among the techniques, what it was tuned for (`tune::bench_rows::prepare`).
     pub tuned: Option<TunedRun>,
+    /// `--path`: the camera path along which every setting's shimmer is measured
+    /// (`bench::temporal`).
+    pub path: Option<CameraPath>,
+    /// `--supersampling`: the path's reference is drawn at this many samples per pixel along
+    /// each side.
+    pub supersampling: u32,
 }
 
 impl BenchConfig {
@@ -95,6 +102,8 @@ impl BenchConfig {
             out_dir,
             tuning: PathBuf::from("target/tmtechs-tune/tuning.json"),
             tuned: None,
+            path: None,
+            supersampling: 4,
         }
     }
 
@@ -119,6 +128,25 @@ pub fn default_scene() -> Scene {
     scene.source = "built-in benchmark scene (plane, generated bricks)".into();
     scene.materials[0].params.height_scale = 0.08;
     scene
+}
+
+/// The name of the texture set a benchmark scene measures (its first material's), as rows name it.
+/// A set drawn block-compressed is `SET:bc`.
+pub fn textures_of(scene: &Scene) -> String {
+    let Some(m) = scene.materials.first() else {
+        return "none".into();
+    };
+    let compression = m.params.texture_compression;
+    match compression {
+        crate::model::material_params::TextureCompression::None => {
+            crate::formats::texture_set::source_name(&m.textures)
+        }
+        _ => format!(
+            "{}:{}",
+            crate::formats::texture_set::source_name(&m.textures),
+            compression.name()
+        ),
+    }
 }
 
 /// What a run with `auto` was tuned for.

@@ -11,6 +11,7 @@ pub mod scene_bench;
 pub mod sets;
 mod settings;
 pub mod stability;
+pub mod temporal;
 pub mod timing;
 pub mod truth;
 pub mod tune;

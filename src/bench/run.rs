@@ -11,6 +11,7 @@ use crate::bench::metrics::{image_rmse, uv_errors};
 use crate::bench::report::chart::write_chart;
 use crate::bench::report::outputs::write_error_map;
 use crate::bench::report::{BenchReport, BenchResult, CompressionCost, ErrorKind};
+use crate::bench::temporal;
 use crate::bench::timing::rounds::{run_rounds, Quantity, RoundPlan, RoundsSummary};
 use crate::bench::timing::rows::{baselines, fill_times, KeptFrames};
 use crate::bench::timing::stats::TimeStats;
@@ -18,7 +19,6 @@ use crate::bench::truth::ground_truth::MeasuredPlane;
 use crate::bench::tuned_rows;
 use crate::bench::view_level;
 use crate::formats::overrides;
-use crate::formats::texture_set::source_name;
 use crate::model::camera::Camera;
 use crate::model::shape::Shape;
 use crate::model::{Model, Scene};
@@ -33,7 +33,7 @@ use std::time::Instant;
 
 // The run's configuration, errors and settings, named here with the run that uses them.
 pub use crate::bench::config::{
-    default_scene, BenchConfig, BenchError, DEFAULT_MAX_SECONDS, VIEWS_DEG,
+    default_scene, textures_of, BenchConfig, BenchError, DEFAULT_MAX_SECONDS, VIEWS_DEG,
 };
 pub(super) use crate::bench::settings::settings_for;
 pub use crate::bench::settings::Setting;
@@ -85,6 +85,7 @@ pub(super) fn bench_report(
         peak_resident_bytes: crate::heap::peak_resident_bytes(),
         rounds,
         results,
+        temporal: Vec::new(),
     }
 }
 
@@ -122,19 +123,6 @@ pub fn view_camera(base: &Camera, view_deg: f64) -> Camera {
     }
 }
 
-/// The name of the texture set a benchmark scene measures (its first material's), as rows name it.
-/// A set drawn block-compressed is `SET:bc`.
-pub fn textures_of(scene: &Scene) -> String {
-    let Some(m) = scene.materials.first() else {
-        return "none".into();
-    };
-    let compression = m.params.texture_compression;
-    match compression {
-        crate::model::material_params::TextureCompression::None => source_name(&m.textures),
-        _ => format!("{}:{}", source_name(&m.textures), compression.name()),
-    }
-}
-
 /// Runs the plane benchmark (the scene's one plane, measured against the exact oracle) and writes
 /// every output into `config.out_dir`.
 pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, BenchError> {
@@ -151,7 +139,11 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
     } else {
         let size = [config.width, config.height];
         let dir = config.out_dir.join("maps");
-        view_level::at_view_level(&config.scene, &cameras, size, &dir, max_size).map_err(setup)?
+        let mut seen = cameras.clone();
+        if let Some(path) = &config.path {
+            seen.extend(path.cameras(&config.scene.camera));
+        }
+        view_level::at_view_level(&config.scene, &seen, size, &dir, max_size).map_err(setup)?
     };
     let config = &BenchConfig {
         scene: base,
@@ -191,6 +183,10 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
     if let Some(tuned) = &config.tuned {
         tuned_rows::mark(&mut results, tuned);
     }
+    let temporal = match &config.path {
+        Some(path) => temporal::measure(device, config, path, &settings, &scenes)?,
+        None => Vec::new(),
+    };
 
     let mut report = bench_report(
         device,
@@ -205,6 +201,7 @@ pub fn run_plane(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchRepo
         results,
     );
     report.reduced_maps = reduced_maps;
+    report.temporal = temporal;
     write_outputs(&report, config, &techniques)?;
     Ok(report)
 }
@@ -226,6 +223,17 @@ pub(super) fn write_outputs(
         .map_err(setup)?;
     report.write_html(&out.join("report.html")).map_err(setup)?;
     let names: Vec<String> = techniques.iter().map(|t| t.name().to_string()).collect();
+    if !report.temporal.is_empty() {
+        let csv = out.join("temporal.csv");
+        std::fs::write(&csv, report.temporal_csv())
+            .map_err(|e| setup(format!("cannot write {}: {e}", csv.display())))?;
+        crate::bench::report::shimmer_chart::write_shimmer_chart(
+            &out.join("shimmer_vs_time"),
+            &report.temporal,
+            &names,
+        )
+        .map_err(setup)?;
+    }
     write_chart(&out.join("error_vs_time"), &report.results, &names).map_err(setup)
 }
 
@@ -302,16 +310,7 @@ fn measure_errors(
 /// The file stem of a setting's images at a view: the technique, each parameter with its value,
 /// and the view (`pom-max_layers32-min_layers8-70deg`).
 fn frame_name(setting: &Setting, view_deg: f64) -> String {
-    format!(
-        "{}{}-{}deg",
-        setting.technique.name(),
-        setting
-            .values
-            .iter()
-            .map(|(k, v)| format!("-{k}{v}"))
-            .collect::<String>(),
-        view_deg
-    )
+    format!("{}-{view_deg}deg", setting.stem())
 }
 
 /// One measuring frame of a setting at a view, as read back: its images' file stem, each pixel's

@@ -16,6 +16,15 @@ pub struct Setting {
     pub(super) swept: Option<&'static str>,
 }
 
+impl Setting {
+    /// The setting's part of its files' stems: the technique and each parameter with its value
+    /// (`pom-max_layers32-min_layers8`).
+    pub fn stem(&self) -> String {
+        let values = self.values.iter().map(|(k, v)| format!("-{k}{v}"));
+        format!("{}{}", self.technique.name(), values.collect::<String>())
+    }
+}
+
 /// Every setting of `techniques` in order (each one's sweep when `sweep`); outside a sweep with
 /// the values that `sets` assigns to every material (BenchConfig::sets).
 pub(super) fn settings_for(techniques: &[Technique], sweep: bool, sets: &[String]) -> Vec<Setting> {

@@ -6,7 +6,9 @@ use super::parse_size;
 use super::scene_args::base_scene;
 use super::Global;
 use crate::bench::run::BenchConfig;
+use crate::bench::scene_bench;
 use crate::formats::scene_source;
+use crate::model::camera_path::{self, CameraPath};
 use crate::permutation::Technique;
 use anyhow::{anyhow, bail, Result};
 use clap::Args;
@@ -77,9 +79,57 @@ pub struct BenchArgs {
     /// footprint (written to OUT/maps/, said in the report).
     #[arg(long)]
     pub full_maps: bool,
+    /// Also measure shimmer along a camera path: a built-in one of the plane run (orbit, dolly,
+    /// strafe, static), a `<path>` of the scene by name, or a scene file whose `<path>` to take.
+    /// Every technique is drawn at each frame against maxmip supersampled (docs/bench-format.md,
+    /// "Shimmer"): temporal.csv, flipbooks/, shimmer_vs_time.png/.svg
+    #[arg(long, value_name = "PATH")]
+    pub path: Option<String>,
+    /// Frames along the path (default: the path's own; 60 for the built-in ones)
+    #[arg(long, value_name = "N")]
+    pub path_frames: Option<u32>,
+    /// The path's reference samples per pixel along each side (default 4: 16 samples)
+    #[arg(long, value_name = "K", default_value_t = 4)]
+    pub supersampling: u32,
     /// Output folder.
     #[arg(long, default_value = "target/tmtechs-bench")]
     pub out: PathBuf,
+}
+
+/// The camera path `--path` names: the scene's `<path>` of that name, a built-in one, or the
+/// `<path>` of the scene file it names; with `--path-frames`' frame count.
+fn camera_path(config: &BenchConfig, args: &BenchArgs) -> Result<Option<CameraPath>> {
+    let Some(name) = &args.path else {
+        return Ok(None);
+    };
+    let frames = args.path_frames;
+    if frames.is_some_and(|f| !(1..=camera_path::MAX_FRAMES).contains(&f)) {
+        bail!("--path-frames must be in [1, {}]", camera_path::MAX_FRAMES);
+    }
+    if !(1..=8).contains(&args.supersampling) {
+        bail!("--supersampling must be in [1, 8] (samples per pixel along each side)");
+    }
+    let own = config.scene.paths.iter().find(|p| p.name == *name).cloned();
+    let frames_or = |default| frames.unwrap_or(default);
+    let mut path = match own {
+        Some(p) => p,
+        None => match camera_path::built_in(name, frames_or(camera_path::DEFAULT_FRAMES)) {
+            Some(p) => p,
+            None if std::path::Path::new(name).is_file() => {
+                let scene = crate::formats::xml::load_scene(std::path::Path::new(name))?;
+                scene.paths.into_iter().next().ok_or_else(|| {
+                    anyhow!("--path {name}: the file has no <path> (docs/scene-format.md)")
+                })?
+            }
+            None => bail!(
+                "--path: `{name}` is not a built-in path ({}), a <path> of the scene or a scene \
+                 file",
+                camera_path::BUILT_IN.join(", ")
+            ),
+        },
+    };
+    path.frames = frames_or(path.frames);
+    Ok(Some(path))
 }
 
 fn parse_angle(s: &str) -> Result<f64, String> {
@@ -162,6 +212,11 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
             bail!("--max-seconds must be a number of seconds, at least 0 (got {s})");
         }
         config.max_seconds = s;
+    }
+    config.path = camera_path(&config, &args)?;
+    config.supersampling = args.supersampling;
+    if config.path.is_some() && (!args.textures.is_empty() || scene_bench::is_scene_run(&config)) {
+        bail!("--path measures the plane run: give it neither --textures nor a scene's views");
     }
     let device = crate::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();

@@ -201,7 +201,10 @@ pub fn choice<K: Copy>(value: &str, options: &[(&str, K)]) -> Result<K, String> 
 }
 
 /// A table entry (a `const fn`, so that the tables are constants and each entry fits on one line).
-const fn field<T>(name: &'static str, set: fn(&mut T, &str) -> Result<(), String>) -> Field<T> {
+pub(crate) const fn field<T>(
+    name: &'static str,
+    set: fn(&mut T, &str) -> Result<(), String>,
+) -> Field<T> {
     Field {
         name,
         set: Setter::Text(set),

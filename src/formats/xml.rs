@@ -52,8 +52,8 @@ pub enum SceneError {
 }
 
 /// The child elements of `<scene>`.
-const ELEMENTS: [&str; 7] = [
-    "settings", "camera", "view", "light", "material", "model", "stress",
+const ELEMENTS: [&str; 8] = [
+    "settings", "camera", "view", "path", "light", "material", "model", "stress",
 ];
 
 /// The `<material>` attributes that make its textures a file set.
@@ -213,6 +213,7 @@ impl Reader<'_, '_> {
             settings: Settings::default(),
             camera: Camera::default(),
             views: Vec::new(),
+            paths: Vec::new(),
             lights: Vec::new(),
             materials: Vec::new(),
             models: Vec::new(),
@@ -224,7 +225,7 @@ impl Reader<'_, '_> {
         // material and a material may refine one that an OBJ file brings.
         let (mut material_nodes, mut placed) = (Vec::new(), Vec::new());
         // Views after the camera, whose lens (field of view, near, far) they start from.
-        let mut view_nodes = Vec::new();
+        let (mut view_nodes, mut path_nodes) = (Vec::new(), Vec::new());
         for node in self.children(root)? {
             match node.tag_name().name() {
                 "settings" => {
@@ -248,6 +249,10 @@ impl Reader<'_, '_> {
                     scene.lights.push(self.light(node)?);
                 }
                 "view" => view_nodes.push(node),
+                "path" => {
+                    path_nodes.push(node);
+                    continue;
+                }
                 "material" => material_nodes.push(node),
                 "model" | "stress" => placed.push(node),
                 other => {
@@ -264,6 +269,10 @@ impl Reader<'_, '_> {
         for node in view_nodes {
             let view = self.view(node, &scene)?;
             scene.views.push(view);
+        }
+        for node in path_nodes {
+            let path = self.path(node, &scene)?;
+            scene.paths.push(path);
         }
         let mut objs = self.obj_files(&placed)?;
         // The file's own materials first, then those of its OBJ files, then refinements of those.
@@ -527,6 +536,8 @@ impl Reader<'_, '_> {
 
 #[path = "xml_models.rs"]
 mod models;
+#[path = "xml_paths.rs"]
+mod paths;
 #[cfg(test)]
 #[path = "xml_tests.rs"]
 mod tests;

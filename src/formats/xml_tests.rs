@@ -398,6 +398,34 @@ fn stress_elements_make_grids_and_dense_meshes() {
 }
 
 #[test]
+fn a_path_reads_its_keys_and_frames() {
+    let scene = parse(
+        r#"<scene>
+             <camera eye="0,1,2" target="0,0.5,0"/>
+             <path name="low" frames="24">
+               <key eye="0,0.2,3"/>
+               <key eye="1,0.2,3" target="1,0,0"/>
+             </path>
+             <path name="default-frames"><key eye="0,1,1"/></path>
+             <material name="m"/>
+             <model shape="plane"/>
+           </scene>"#,
+    )
+    .unwrap();
+    let (low, other) = (&scene.paths[0], &scene.paths[1]);
+    assert_eq!((low.name.as_str(), low.frames), ("low", 24));
+    // A key's target defaults to the camera's.
+    assert_eq!(low.keys[0].target, Vec3::new(0.0, 0.5, 0.0));
+    assert_eq!(low.keys[1].target, Vec3::X);
+    assert_eq!(other.frames, crate::model::camera_path::DEFAULT_FRAMES);
+    let twice = parse(
+        r#"<scene><path name="a"><key eye="0,1,1"/></path><path name="a"><key eye="0,1,1"/></path></scene>"#,
+    )
+    .unwrap_err();
+    assert!(twice.to_string().contains("used twice"), "{twice}");
+}
+
+#[test]
 fn views_start_from_the_camera_whatever_the_order() {
     let scene = parse(
         r#"<scene>

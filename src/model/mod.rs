@@ -4,6 +4,7 @@
 
 pub mod block;
 pub mod camera;
+pub mod camera_path;
 pub mod field_error;
 pub mod generated_sets;
 pub mod imported;
@@ -265,6 +266,8 @@ pub struct Scene {
     pub camera: Camera,
     /// Further named cameras (`<view>` elements), for the benchmark; drawing uses `camera`.
     pub views: Vec<camera::NamedView>,
+    /// Camera paths (`<path>` elements), for the benchmark's shimmer measurement.
+    pub paths: Vec<camera_path::CameraPath>,
     pub lights: Vec<Light>,
     pub materials: Vec<Material>,
     pub models: Vec<Model>,

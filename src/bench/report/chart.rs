@@ -21,7 +21,7 @@ const ERROR_FLOOR: f64 = 1e-3;
 
 /// One colour per technique (eleven with maxmip and cone): a repeated colour would make two
 /// techniques one.
-const PALETTE: [RGBColor; 12] = [
+pub(crate) const PALETTE: [RGBColor; 12] = [
     RGBColor(120, 120, 120),
     RGBColor(31, 119, 180),
     RGBColor(255, 127, 14),
@@ -412,7 +412,7 @@ fn split_panels<DB: DrawingBackend>(
 }
 
 /// Log-axis bounds with a margin; never empty.
-fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
+pub(crate) fn bounds(values: impl Iterator<Item = f64>) -> (f64, f64) {
     let (lo, hi) = values
         .filter(|v| v.is_finite() && *v > 0.0)
         .fold((f64::MAX, f64::MIN), |(lo, hi), v| (lo.min(v), hi.max(v)));

@@ -20,11 +20,23 @@ figure img{image-rendering:pixelated;vertical-align:top}\
 figcaption{font-size:12px}";
 
 /// Escapes text for an XHTML element or attribute.
-fn escape(text: &str) -> String {
+pub(super) fn escape(text: &str) -> String {
     text.replace('&', "&amp;")
         .replace('<', "&lt;")
         .replace('>', "&gt;")
         .replace('"', "&quot;")
+}
+
+/// A table of `columns` and a row per entry of `rows`, every cell escaped.
+pub(super) fn html_table<R: AsRef<[String]>>(w: &mut String, columns: &[&str], rows: Vec<R>) {
+    let cell = |tag: &str, text: &str| format!("<{tag}>{}</{tag}>", escape(text));
+    let header: Vec<String> = columns.iter().map(|c| cell("th", c)).collect();
+    writeln!(w, "<table>\n<tr>{}</tr>", header.concat()).unwrap();
+    for cells in rows {
+        let cells: Vec<String> = cells.as_ref().iter().map(|c| cell("td", c)).collect();
+        writeln!(w, "<tr>{}</tr>", cells.concat()).unwrap();
+    }
+    writeln!(w, "</table>").unwrap();
 }
 
 /// The name of a row's technique and setting, as the gallery's captions show it.
@@ -44,6 +56,7 @@ impl BenchReport {
         self.write_head(w);
         self.write_results_table(w);
         self.write_material_table(w);
+        self.write_temporal_html(w);
         self.write_gallery(w);
         writeln!(w, "</body>\n</html>").unwrap();
         out
@@ -110,20 +123,8 @@ impl BenchReport {
     /// The per-material table, where the rows have materials (a scene run).
     fn write_material_table(&self, w: &mut String) {
         if self.results.iter().any(|r| !r.materials.is_empty()) {
-            writeln!(w, "<h2>Per material</h2>\n<table>").unwrap();
-            let header: Vec<String> = Self::MATERIAL_COLUMNS
-                .iter()
-                .map(|c| format!("<th>{}</th>", escape(c)))
-                .collect();
-            writeln!(w, "<tr>{}</tr>", header.concat()).unwrap();
-            for cells in self.material_cells() {
-                let cells: Vec<String> = cells
-                    .iter()
-                    .map(|c| format!("<td>{}</td>", escape(c)))
-                    .collect();
-                writeln!(w, "<tr>{}</tr>", cells.concat()).unwrap();
-            }
-            writeln!(w, "</table>").unwrap();
+            writeln!(w, "<h2>Per material</h2>").unwrap();
+            html_table(w, &Self::MATERIAL_COLUMNS, self.material_cells());
         }
     }
 

@@ -7,6 +7,8 @@ mod csv;
 pub mod font;
 pub mod html;
 pub mod outputs;
+pub mod shimmer_chart;
+mod temporal;
 
 use crate::bench::metrics::cost::SampleCost;
 use crate::bench::metrics::TexelError;
@@ -203,6 +205,8 @@ pub struct BenchReport {
     /// How the timing rounds ran and why they stopped.
     pub rounds: RoundsSummary,
     pub results: Vec<BenchResult>,
+    /// With a camera path (`bench --path`): each setting's shimmer along it.
+    pub temporal: Vec<crate::bench::temporal::TemporalResult>,
 }
 
 /// A Markdown table of `columns` and one line per row of cells.
@@ -572,6 +576,7 @@ impl BenchReport {
             .unwrap();
             out.push_str(&compression);
         }
+        out.push_str(&self.temporal_section());
         writeln!(out, "\n## Pictures\n").unwrap();
         for r in &self.results {
             let flip = match &r.flip_map {
@@ -674,6 +679,7 @@ pub(crate) mod tests {
                 set_aside_rows: 1,
             },
             results: vec![pom, row("relief", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], false)],
+            temporal: Vec::new(),
         }
     }
 
