@@ -8,7 +8,9 @@
 #              at views outside the tuning grid
 #   compression  what block compression adds: six sets drawn as they are and BC-compressed
 #              (`SET:bc`) at five views, and Sponza's memory, load time and per-material FLIP
-# Usage: scripts/results.sh [NAME...]   (default: all five; `make results`)
+#   shimmer    every technique along the three built-in camera paths, and POM and steep parallax
+#              at 8 layers along each with the options that change what a moving camera sees
+# Usage: scripts/results.sh [NAME...]   (default: all six; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --quiet --bin tmtechs
@@ -18,7 +20,11 @@ names=("$@")
 # tuning's nine, 0 to 85 degrees).
 TUNER_SETS=bricks,spikes,terraces,noise,scenes/ground054.xml,scenes/bricks102.xml
 TUNER_ANGLES=5,16,26,37,48,58,69,80
-[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression)
+[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression shimmer)
+# The shimmer table's options, each a name and its --set assignments (none: as they are).
+SHIMMER_OPTIONS=("as-is:" "mip_lod:material.mip_lod=true"
+    "fade:material.fade_start=1.5 material.fade_end=2.5" "layer_texels:material.layer_texels=1"
+    "fxaa:settings.fxaa=true" "self_shadow:material.self_shadow=true")
 # The compression table's sets, each as it is and block-compressed.
 COMPRESSION_SETS=$(for s in bricks spikes terraces noise scenes/ground054.xml scenes/bricks102.xml; do
     printf '%s,%s:bc,' "$s" "$s"; done)
@@ -111,8 +117,42 @@ for name in "${names[@]}"; do
                 sed -e '1,2d' -e '/^!\[/d' -e '/^| technique | textures | view | error against/,/^$/d' \
                     -e '/^## Pictures/,$d' "$out/sets/report.md"
             } > docs/results/compression.md ;;
+        shimmer)
+            for path in orbit strafe dolly; do
+                "$bin" bench --path "$path" --size 160x120 --out "$out/$path" >/dev/null
+            done
+            for path in orbit strafe dolly; do
+                for option in "${SHIMMER_OPTIONS[@]}"; do
+                    sets=(--set material.max_layers=8 --set material.min_layers=8)
+                    for a in ${option#*:}; do sets+=(--set "$a"); done
+                    "$bin" bench --quick --techniques pom,steep-parallax "${sets[@]}" --path "$path" \
+                        --size 160x120 --out "$out/options/$path-${option%%:*}" >/dev/null
+                done
+            done
+            mkdir -p docs/results/shimmer
+            for path in orbit strafe dolly; do
+                cp "$out/$path/shimmer_vs_time.png" "docs/results/shimmer/$path.png"
+            done
+            {
+                echo "<!-- Written by scripts/results.sh shimmer; do not edit. -->"
+                echo "# Shimmer along the camera paths"
+                echo
+                echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1)."
+                for path in orbit strafe dolly; do
+                    echo
+                    echo "## $path: \`tmtechs bench --path $path --size 160x120\`"
+                    sed -n '/^## Shimmer/,/^## /p' "$out/$path/report.md" | sed -e '1,2d' -e '/^## /d' \
+                        -e "s#](shimmer_vs_time.png)#](shimmer/$path.png)#"
+                done
+                echo
+                echo "## Options along each path"
+                echo
+                echo "\`tmtechs bench --quick --techniques pom,steep-parallax --set material.max_layers=8 --set material.min_layers=8 [OPTION] --path PATH --size 160x120\`, OPTION one of: ${SHIMMER_OPTIONS[*]}"
+                echo
+                python3 scripts/shimmer_options.py "$out/options" "${SHIMMER_OPTIONS[@]%%:*}"
+            } > docs/results/shimmer.md ;;
         *)
-            echo "results: unknown table \`$name\` (bench, sets, stability, tuner, compression)" >&2
+            echo "results: unknown table \`$name\` (bench, sets, stability, tuner, compression, shimmer)" >&2
             exit 1 ;;
     esac
     echo "results: wrote docs/results/$name.md"

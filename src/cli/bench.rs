@@ -228,8 +228,12 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     drop(device);
     print!("{}", report.table());
     println!("{}", report.rounds_text());
+    let temporal = match config.path {
+        Some(_) => ", temporal.csv, flipbooks/, shimmer_vs_time.png/.svg",
+        None => "",
+    };
     println!(
-        "wrote {} (results.json, results.csv, report.md, error_vs_time.png/.svg, error_vs_samples.png/.svg, images/) in {:.1} s",
+        "wrote {} (results.json, results.csv, report.md, error_vs_time.png/.svg, error_vs_samples.png/.svg, images/{temporal}) in {:.1} s",
         config.out_dir.display(),
         report.wall_seconds
     );
