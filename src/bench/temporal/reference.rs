@@ -148,8 +148,11 @@ mod tests {
 
     #[test]
     fn a_pixel_is_covered_when_any_of_its_samples_shows_a_surface() {
-        // 2 x 1 pixels of 2 x 2 samples: the first has one sample nearer than the far plane.
+        // 2 x 1 pixels of 2 x 2 samples (4 x 2 samples, rows top to bottom): the first pixel's
+        // bottom right sample is nearer than the far plane.
         let depth = [1.0, 1.0, 1.0, 1.0, 1.0, 0.5, 1.0, 1.0];
+        assert_eq!(coverage(&depth, (2, 1), 2), [true, false]);
+        let depth = [1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0, 0.9];
         assert_eq!(coverage(&depth, (2, 1), 2), [false, true]);
     }
 }
