@@ -92,7 +92,7 @@ void main() {
     } else if (kind == AUTO_PARALLAX) {
         uv = parallax_uv(v_uv, view_ts, hit_depth_uv);
     } else if (kind != AUTO_NORMAL) {
-        LayerHit hit = steep_search(v_uv, view_ts, auto_layer_count(band, view_ts));
+        LayerHit hit = steep_search(v_uv, view_ts, auto_layer_count(band, view_ts), false);
         if (kind == AUTO_RELIEF) {
             hit = relief_refine(hit, int(band.w));
         } else if (kind == AUTO_POM) {
@@ -106,7 +106,8 @@ void main() {
     uv = hit_uv(coned);
     hit_depth = coned.layer;
 #elif defined(TECH_REFERENCE)
-    LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS), REFERENCE_BINARY_STEPS);
+    LayerHit hit = relief_refine(steep_search(v_uv, view_ts, REFERENCE_LAYERS, false),
+                                 REFERENCE_BINARY_STEPS);
     uv = hit_uv(hit);
 #elif defined(LAYERED_SEARCH)
 #ifdef SILHOUETTE
@@ -123,7 +124,8 @@ void main() {
             demote;
         }
 #else
-        LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts));
+        LayerHit hit = steep_search(v_uv, view_ts, layer_count(view_ts),
+                                    material_flag(FLAG_LAYER_JITTER));
 #endif
 #if defined(TECH_RELIEF)
         hit = relief_refine(hit, int(material.binary_steps));

@@ -10,6 +10,7 @@
 #              (`SET:bc`) at five views, and Sponza's memory, load time and per-material FLIP
 #   shimmer    every technique along the three built-in camera paths, and POM and steep parallax
 #              at 8 layers along each with the options that change what a moving camera sees
+#              (mip-aware sampling, a distance fade, texel-sized layers, FXAA, self-shadows, layer jitter)
 # Usage: scripts/results.sh [NAME...]   (default: all six; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -24,7 +25,8 @@ TUNER_ANGLES=5,16,26,37,48,58,69,80
 # The shimmer table's options, each a name and its --set assignments (none: as they are).
 SHIMMER_OPTIONS=("as-is:" "mip_lod:material.mip_lod=true"
     "fade:material.fade_start=1.5 material.fade_end=2.5" "layer_texels:material.layer_texels=1"
-    "fxaa:settings.fxaa=true" "self_shadow:material.self_shadow=true")
+    "fxaa:settings.fxaa=true" "self_shadow:material.self_shadow=true"
+    "layer_jitter:material.layer_jitter=true")
 # The compression table's sets, each as it is and block-compressed.
 COMPRESSION_SETS=$(for s in bricks spikes terraces noise scenes/ground054.xml scenes/bricks102.xml; do
     printf '%s,%s:bc,' "$s" "$s"; done)

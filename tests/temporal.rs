@@ -219,3 +219,28 @@ fn a_path_that_is_not_there_is_refused_by_name() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains(&format!("{scene}:3:")), "{stderr}");
 }
+
+#[test]
+fn layer_jitter_breaks_poms_bands_along_the_strafe() {
+    let gpu = Gpu::open();
+    let run = |name: &str, jitter: &str| {
+        let jitter = format!("material.layer_jitter={jitter}");
+        let sets = [EIGHT_LAYERS[0], EIGHT_LAYERS[1], &jitter];
+        let path = built_in("strafe", 60).unwrap();
+        along(&gpu, name, path, &[Technique::Pom], &sets, (160, 120))
+    };
+    let (banded, jittered) = (
+        run("temporal-bands", "false"),
+        run("temporal-jitter", "true"),
+    );
+    let (b, j) = (
+        &row(&banded, "pom").measures,
+        &row(&jittered, "pom").measures,
+    );
+    // The largest frame-to-frame jumps (bands sliding over the surface) shrink.
+    assert!(j.residual_p99 < b.residual_p99, "{j:?} {b:?}");
+    // And the still frame at 85 degrees is nearer the exact surface.
+    let error = |r: &BenchReport| r.results[0].uv_error_texels.mean;
+    assert!(error(&jittered) < error(&banded));
+    gpu.finish();
+}

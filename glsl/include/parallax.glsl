@@ -107,9 +107,23 @@ LayerHit search_start(vec2 uv0, vec3 v, float n) {
     return hit;
 }
 
-// Steep parallax: march layer by layer until the ray is below the surface.
-LayerHit steep_search(vec2 uv0, vec3 v, float n) {
+// Interleaved gradient noise (Jimenez 2014) of the pixel: a fraction in [0, 1) that differs
+// between neighbours and repeats no pattern a layer band could line up with.
+float pixel_noise() {
+    return fract(52.9829189 * fract(dot(gl_FragCoord.xy, vec2(0.06711056, 0.00583715))));
+}
+
+// Steep parallax: march layer by layer until the ray is below the surface. With `jitter` the
+// march starts a fraction j of a layer above the polygon (depth -j), where the ray cannot be
+// below the surface, so every layer moves up by j * step and each bracket keeps one step's length.
+LayerHit steep_search(vec2 uv0, vec3 v, float n, bool jitter) {
     LayerHit hit = search_start(uv0, v, n);
+    if (jitter) {
+        float j = pixel_noise();
+        hit.layer = -j * hit.step_depth;
+        hit.uv += j * hit.step_uv;
+        hit.surface = depth_at(hit.uv);
+    }
     // The ray reaches depth 1 (the field's bottom) after n layers; the cap only guards rounding.
     int max_steps = min(int(ceil(n)) + 1, MAX_LAYER_STEPS);
     for (int i = 0; i < max_steps && hit.layer < hit.surface; i++) {

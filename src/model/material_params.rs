@@ -469,6 +469,11 @@ material_params! {
     layer_texels: f32 = 0.0,
         number(0.0, 64.0), Uniform, slider(0.0, 8.0), "texels per layer (0 = by view angle)",
         layered, true;
+    /// Start each pixel's layered search a fraction of a layer above the polygon, the fraction
+    /// from interleaved gradient noise on the pixel's position (steep, relief, pom): the layers'
+    /// bands become fine noise, for one height read more.
+    layer_jitter: bool = false,
+        SWITCH, Flag, TOGGLE, "layer jitter (per-pixel start)", layered, false;
     /// Discard where the view ray leaves the curved base surface before it meets the relief
     /// (steep, relief, pom; the surface's curvature from the normal's screen derivatives): the
     /// relief gets a silhouette on curved meshes.
