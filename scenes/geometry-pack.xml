@@ -7,6 +7,12 @@
 <scene description="every shape, techniques side by side (the thesis' GeometryPack)">
   <settings tone_map="aces"/>
   <camera eye="0,4.2,10" target="0,-0.2,0.2" fov_y="42"/>
+  <!-- A slow pass along the front row: tmtechs bench with this scene and the path pass. -->
+  <path name="pass" frames="60">
+    <key eye="-3,3,9"/>
+    <key eye="0,2.6,8.5"/>
+    <key eye="3,3,9"/>
+  </path>
   <light kind="directional" direction="-0.4,-0.8,-0.6"/>
   <light kind="point" position="0,2.5,3" linear="0.05" quadratic="0.01" ambient="0"/>
 

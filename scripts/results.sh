@@ -24,7 +24,7 @@ TUNER_ANGLES=5,16,26,37,48,58,69,80
 [ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression shimmer)
 # The shimmer table's options, each a name and its --set assignments (none: as they are).
 SHIMMER_OPTIONS=("as-is:" "mip_lod:material.mip_lod=true"
-    "fade:material.fade_start=1.5 material.fade_end=2.5" "layer_texels:material.layer_texels=1"
+    "fade:material.fade_start=1.5 material.fade_end=2.5" "layer_texels:material.layer_texels=2 material.min_layers=4 material.max_layers=64"
     "fxaa:settings.fxaa=true" "self_shadow:material.self_shadow=true"
     "layer_jitter:material.layer_jitter=true")
 # The compression table's sets, each as it is and block-compressed.
@@ -135,11 +135,18 @@ for name in "${names[@]}"; do
             for path in orbit strafe dolly; do
                 cp "$out/$path/shimmer_vs_time.png" "docs/results/shimmer/$path.png"
             done
+            # report.html's shimmer section as Chromium shows it (skipped without a browser).
+            shot=""
+            if scripts/report-screenshot.sh "$out/orbit/report.html" shimmer \
+                docs/results/shimmer/report.png; then
+                shot="![report.html's shimmer section, orbit path, in headless Chromium](shimmer/report.png)"
+            fi
             {
                 echo "<!-- Written by scripts/results.sh shimmer; do not edit. -->"
                 echo "# Shimmer along the camera paths"
                 echo
                 echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1)."
+                [ -z "$shot" ] || { echo; echo "$shot"; }
                 for path in orbit strafe dolly; do
                     echo
                     echo "## $path: \`tmtechs bench --path $path --size 160x120\`"
@@ -149,7 +156,11 @@ for name in "${names[@]}"; do
                 echo
                 echo "## Options along each path"
                 echo
-                echo "\`tmtechs bench --quick --techniques pom,steep-parallax --set material.max_layers=8 --set material.min_layers=8 [OPTION] --path PATH --size 160x120\`, OPTION one of: ${SHIMMER_OPTIONS[*]}"
+                echo "\`tmtechs bench --quick --techniques pom,steep-parallax --set material.max_layers=8 --set material.min_layers=8 [OPTION] --path PATH --size 160x120\`, OPTION (each assignment a \`--set\`, after the layer counts):"
+                echo
+                for option in "${SHIMMER_OPTIONS[@]}"; do
+                    echo "- ${option%%:*}: ${option#*:}"
+                done
                 echo
                 python3 scripts/shimmer_options.py "$out/options" "${SHIMMER_OPTIONS[@]%%:*}"
             } > docs/results/shimmer.md ;;

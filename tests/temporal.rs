@@ -244,3 +244,48 @@ fn layer_jitter_breaks_poms_bands_along_the_strafe() {
     assert!(error(&jittered) < error(&banded));
     gpu.finish();
 }
+
+#[test]
+fn a_scene_runs_along_its_own_path() {
+    let gpu = Gpu::open();
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("scenes/geometry-pack.xml");
+    let scene = tmtechs::formats::xml::load_scene(&path).unwrap();
+    let mut pass = scene
+        .paths
+        .iter()
+        .find(|p| p.name == "pass")
+        .unwrap()
+        .clone();
+    pass.frames = 3;
+    let config = BenchConfig {
+        scene,
+        techniques: vec![Technique::Pom],
+        width: 64,
+        height: 48,
+        frames: 1,
+        warmup: 0,
+        frames_per_visit: 1,
+        max_seconds: 0.0,
+        path: Some(pass),
+        ..BenchConfig::quick(out_dir("temporal-scene"))
+    };
+    let report = benchmark(&gpu.device, &config).unwrap();
+    // The scene run adds its reference technique; both are measured along the path.
+    let names: Vec<&str> = report
+        .temporal
+        .iter()
+        .map(|t| t.technique.as_str())
+        .collect();
+    assert_eq!(names, ["reference", "pom"]);
+    for t in &report.temporal {
+        assert_eq!((t.path.as_str(), t.measures.frames), ("pass", 3));
+        assert!(
+            t.measures.residual_mean > 0.0,
+            "{}: the camera moves",
+            t.technique
+        );
+        let book = config.out_dir.join(&t.flipbook);
+        assert_eq!(flipbook_frames(&book), 3);
+    }
+    gpu.finish();
+}

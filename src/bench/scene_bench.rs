@@ -20,7 +20,7 @@ use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::PlaneSurface;
 use crate::formats::fields;
 use crate::model::camera::{NamedView, SCENE_CAMERA_VIEW};
-use crate::model::material::{Material, TextureSource};
+use crate::model::material::Material;
 use crate::model::shape::Shape;
 use crate::model::Scene;
 use crate::permutation::Technique;
@@ -43,11 +43,7 @@ pub fn is_scene_run(config: &BenchConfig) -> bool {
 
 /// Whether the material has a height field for the parallax family (a generated set always has).
 pub fn has_height_map(material: &Material) -> bool {
-    use crate::model::material::HeightKind;
-    match &material.textures {
-        TextureSource::Generated { .. } => true,
-        TextureSource::Files(f) => f.height.is_some() || f.height_kind == HeightKind::NormalAlpha,
-    }
+    material.has_height_map()
 }
 
 /// The views a run measures. `spec` empty: the scene's camera (`camera`) and every `<view>`.
@@ -210,7 +206,11 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         .map(|m| base.materials[*m].name.as_str())
         .collect();
     let texture = format!("height-mapped materials: {}", names.join(", "));
-    let report = bench_report(
+    let temporal = match &config.path {
+        Some(path) => crate::bench::temporal::measure(device, config, path, &settings, &scenes)?,
+        None => Vec::new(),
+    };
+    let mut report = bench_report(
         device,
         config,
         (texture, [0, 0], 0.0),
@@ -218,6 +218,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
         rounds,
         results,
     );
+    report.temporal = temporal;
     write_outputs(&report, config, &techniques)?;
     Ok(report)
 }

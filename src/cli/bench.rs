@@ -6,7 +6,6 @@ use super::parse_size;
 use super::scene_args::base_scene;
 use super::Global;
 use crate::bench::run::BenchConfig;
-use crate::bench::scene_bench;
 use crate::formats::scene_source;
 use crate::model::camera_path::{self, CameraPath};
 use crate::permutation::Technique;
@@ -215,8 +214,8 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
     }
     config.path = camera_path(&config, &args)?;
     config.supersampling = args.supersampling;
-    if config.path.is_some() && (!args.textures.is_empty() || scene_bench::is_scene_run(&config)) {
-        bail!("--path measures the plane run: give it neither --textures nor a scene's views");
+    if config.path.is_some() && !args.textures.is_empty() {
+        bail!("--path measures one scene or the plane: give it no --textures");
     }
     let device = crate::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();

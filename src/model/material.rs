@@ -240,6 +240,17 @@ pub struct Material {
 }
 
 impl Material {
+    /// Whether the material has a height field for the parallax family (a generated set always
+    /// has).
+    pub fn has_height_map(&self) -> bool {
+        match &self.textures {
+            TextureSource::Generated { .. } => true,
+            TextureSource::Files(f) => {
+                f.height.is_some() || f.height_kind == HeightKind::NormalAlpha
+            }
+        }
+    }
+
     /// A material on generated set `set` (DX normals, as every generated set is built).
     pub fn generated(name: &str, technique: Technique, set: &str) -> Material {
         Material {

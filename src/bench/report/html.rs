@@ -86,6 +86,15 @@ impl BenchReport {
              style=\"max-width:100%\"/></p>"
         )
         .unwrap();
+        if !self.temporal.is_empty() {
+            writeln!(
+                w,
+                "<p><img src=\"shimmer_vs_time.png\" alt=\"shimmer against GPU time\" \
+                 style=\"max-width:100%\"/> (<a href=\"#shimmer\">the shimmer table and \
+                 flipbooks</a>)</p>"
+            )
+            .unwrap();
+        }
     }
 
     /// The results table, a row per result (the rows that did not converge marked), and what its

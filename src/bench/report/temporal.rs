@@ -79,20 +79,16 @@ impl BenchReport {
         )
     }
 
-    /// The HTML section: the table, the chart and the flipbooks; nothing without a path.
+    /// The HTML section: the table and the flipbooks; nothing without a path.
     pub(super) fn write_temporal_html(&self, w: &mut String) {
         if self.temporal.is_empty() {
             return;
         }
-        writeln!(w, "<h2>Shimmer along the camera path</h2>").unwrap();
+        writeln!(w, "<h2 id=\"shimmer\">Shimmer along the camera path</h2>").unwrap();
         writeln!(w, "<p>{}</p>", escape(&self.temporal_text())).unwrap();
         html_table(w, &Self::TEMPORAL_COLUMNS, self.temporal_cells());
-        writeln!(
-            w,
-            "<p><img src=\"shimmer_vs_time.png\" alt=\"shimmer against GPU time\" \
-             style=\"max-width:100%\"/></p>\n<div class=\"gallery\">"
-        )
-        .unwrap();
+        // The chart stands beside the error chart at the page's top (`write_head`).
+        writeln!(w, "<div class=\"view\">").unwrap();
         for t in &self.temporal {
             let label = format!("{} {}", t.technique, settings_text(&t.settings));
             writeln!(

@@ -1,4 +1,5 @@
-//! The supersampled exact reference of a camera path: the exact technique (`maxmip`) drawn at
+//! The supersampled exact reference of a camera path: the exact technique (`maxmip`, on every
+//! height-mapped material) drawn at
 //! k x k samples per pixel and resolved with a box filter in linear light before the tone map,
 //! shaded as the technique under test is (its lights, settings and material switches), without
 //! what only approximates (a distance fade, mip-aware height sampling) and without FXAA.
@@ -14,9 +15,15 @@ use std::sync::Arc;
 /// The scene whose supersampled pictures are `scene`'s reference.
 pub fn reference_scene(scene: &Scene) -> Scene {
     let mut reference = scene.clone();
-    reference.set_technique(Technique::MaxMip);
     reference.settings.fxaa = false;
-    for m in &mut reference.materials {
+    // Every height-mapped material (the others are drawn as they are, in the setting too).
+    for m in reference
+        .materials
+        .iter_mut()
+        .filter(|m| m.has_height_map())
+    {
+        m.technique = Technique::MaxMip;
+        m.params.alpha_test &= Technique::MaxMip.supports_alpha_test();
         m.params.fade_end = 0.0;
         m.params.mip_lod = false;
     }
