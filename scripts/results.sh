@@ -159,7 +159,8 @@ for name in "${names[@]}"; do
                 echo "\`tmtechs bench --quick --techniques pom,steep-parallax --set material.max_layers=8 --set material.min_layers=8 [OPTION] --path PATH --size 160x120\`, OPTION (each assignment a \`--set\`, after the layer counts):"
                 echo
                 for option in "${SHIMMER_OPTIONS[@]}"; do
-                    echo "- ${option%%:*}: ${option#*:}"
+                    sets=${option#*:}
+                    echo "- ${option%%:*}: ${sets:-none}"
                 done
                 echo
                 python3 scripts/shimmer_options.py "$out/options" "${SHIMMER_OPTIONS[@]%%:*}"
