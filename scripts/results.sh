@@ -156,7 +156,7 @@ for name in "${names[@]}"; do
                 echo
                 echo "## Options along each path"
                 echo
-                echo "\`tmtechs bench --quick --techniques pom,steep-parallax --set material.max_layers=8 --set material.min_layers=8 [OPTION] --path PATH --size 160x120\`, OPTION (each assignment a \`--set\`, after the layer counts):"
+                echo "\`tmtechs bench --quick --techniques pom,steep-parallax --set material.max_layers=8 --set material.min_layers=8 --path orbit --size 160x120\`, and the same along strafe and dolly, each with the assignments of one option as more \`--set\`s after the layer counts:"
                 echo
                 for option in "${SHIMMER_OPTIONS[@]}"; do
                     sets=${option#*:}
