@@ -289,3 +289,27 @@ fn a_scene_runs_along_its_own_path() {
     }
     gpu.finish();
 }
+
+#[test]
+fn a_path_too_long_for_its_references_is_refused_before_drawing() {
+    let out = common::tmtechs(&[
+        "bench",
+        "--quick",
+        "--path",
+        "orbit",
+        "--path-frames",
+        "10000",
+        "--size",
+        "320x240",
+        "--techniques",
+        "normal",
+        "--out",
+        "target/tmtechs-temporal-long",
+    ]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("10000 frames at 320x240 would keep 2.9 GiB of reference pictures"),
+        "{stderr}"
+    );
+}

@@ -28,6 +28,7 @@ pub fn benchmark(
     device: &Arc<crate::vk::Device>,
     config: &run::BenchConfig,
 ) -> Result<report::BenchReport, run::BenchError> {
+    temporal::check(config)?;
     let mut config = config.clone();
     tune::bench_rows::prepare(device, &mut config)?;
     let report = if scene_bench::is_scene_run(&config) {

@@ -11,6 +11,10 @@ pub const HEAT_FULL: f32 = 0.1;
 /// Frames per second the flipbook plays at.
 pub const FPS: u16 = 15;
 
+/// A flipbook shows at most this many frames, the path's first (16 s at `FPS`): a longer path is
+/// measured whole, its flipbook stays small enough to open.
+pub const MAX_FRAMES: usize = 240;
+
 /// Collects a path's frames, each three panels wide.
 pub struct Flipbook {
     width: u32,
@@ -27,8 +31,12 @@ impl Flipbook {
         }
     }
 
-    /// Adds a frame: the technique's and the reference's pictures (RGBA8) and |D_t| per pixel.
+    /// Adds a frame: the technique's and the reference's pictures (RGBA8) and |D_t| per pixel;
+    /// past `MAX_FRAMES`, nothing.
     pub fn add(&mut self, picture: &[u8], reference: &[u8], residual: &[f32]) {
+        if self.frames.len() >= MAX_FRAMES {
+            return;
+        }
         let w = self.width as usize;
         let mut frame = Vec::with_capacity(3 * picture.len());
         for y in 0..self.height as usize {

@@ -26,6 +26,10 @@ use std::sync::Arc;
 /// another renderer ran are slower.
 const WARMUP_FRAMES: u32 = 2;
 
+/// The most memory the reference's pictures of a path may take (they are kept for every setting):
+/// a longer path or a larger image is refused before anything is drawn.
+pub const MAX_REFERENCE_BYTES: u64 = 2 << 30;
+
 /// One setting's shimmer along the path.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct TemporalResult {
@@ -40,6 +44,27 @@ pub struct TemporalResult {
     pub gpu_ms: TimeStats,
     /// The flipbook, relative to the output folder.
     pub flipbook: String,
+}
+
+/// Refuses a run whose path's reference pictures would take more than `MAX_REFERENCE_BYTES`,
+/// before anything is drawn.
+pub fn check(config: &BenchConfig) -> Result<(), BenchError> {
+    let Some(path) = &config.path else {
+        return Ok(());
+    };
+    let (w, h) = (config.width, config.height);
+    let bytes = path.frames as u64 * w as u64 * h as u64 * 4;
+    if bytes <= MAX_REFERENCE_BYTES {
+        return Ok(());
+    }
+    Err(BenchError::Setup(format!(
+        "--path {}: {} frames at {w}x{h} would keep {:.1} GiB of reference pictures (at most {} \
+         GiB): fewer --path-frames or a smaller --size",
+        path.name,
+        path.frames,
+        bytes as f64 / (1u64 << 30) as f64,
+        MAX_REFERENCE_BYTES >> 30
+    )))
 }
 
 /// Measures every setting (`scenes[i]` draws `settings[i]`) along `path` against the reference
