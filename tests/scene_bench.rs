@@ -27,15 +27,7 @@ fn quick(scene: &str, name: &str, techniques: Option<&[Technique]>) -> BenchConf
     if let Some(t) = techniques {
         config.techniques = t.to_vec();
     }
-    BenchConfig {
-        width: 64,
-        height: 48,
-        frames: 1,
-        warmup: 0,
-        frames_per_visit: 1,
-        max_seconds: 0.0,
-        ..config
-    }
+    common::one_frame_rows(config, (64, 48))
 }
 
 /// What every scene run must have: its files, image-error rows with FLIP maps, per-material rows
@@ -137,7 +129,7 @@ fn a_scene_of_shapes_with_command_line_views() {
         .scene
         .materials
         .iter()
-        .filter(|m| tmtechs::bench::scene_bench::has_height_map(m))
+        .filter(|m| m.has_height_map())
         .map(|m| m.name.as_str())
         .collect();
     check_outputs(&report, &config.out_dir, &mapped, 2);

@@ -39,15 +39,9 @@ fn along(
     let config = BenchConfig {
         techniques: techniques.to_vec(),
         views_deg: vec![85.0],
-        width: size.0,
-        height: size.1,
-        frames: 1,
-        warmup: 0,
-        frames_per_visit: 1,
-        max_seconds: 0.0,
         sets,
         path: Some(path),
-        ..config
+        ..common::one_frame_rows(config, size)
     };
     benchmark(&gpu.device, &config).unwrap()
 }
@@ -260,14 +254,8 @@ fn a_scene_runs_along_its_own_path() {
     let config = BenchConfig {
         scene,
         techniques: vec![Technique::Pom],
-        width: 64,
-        height: 48,
-        frames: 1,
-        warmup: 0,
-        frames_per_visit: 1,
-        max_seconds: 0.0,
         path: Some(pass),
-        ..BenchConfig::quick(out_dir("temporal-scene"))
+        ..common::one_frame_rows(BenchConfig::quick(out_dir("temporal-scene")), (64, 48))
     };
     let report = benchmark(&gpu.device, &config).unwrap();
     // The scene run adds its reference technique; both are measured along the path.

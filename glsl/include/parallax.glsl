@@ -93,15 +93,15 @@ float layer_count(vec3 v) {
     return search_fade < 1.0 ? max(ceil(n * search_fade), 1.0) : n;
 }
 
-// A layered search's start: at the polygon (layer 0), in the frame of the tile, with the steps of
-// `n` layers down to the field's bottom and the surface's depth there read.
-LayerHit search_start(vec2 uv0, vec3 v, float n) {
+// A layered search's start: `lift` layers above the polygon (0: at it), in the frame of the tile,
+// with the steps of `n` layers down to the field's bottom and the surface's depth there read.
+LayerHit search_start(vec2 uv0, vec3 v, float n, float lift) {
     LayerHit hit;
     hit.step_depth = 1.0 / n;
     hit.step_uv = v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale / n;
     hit.tile = floor(uv0);
-    hit.uv = uv0 - hit.tile;
-    hit.layer = 0.0;
+    hit.uv = uv0 - hit.tile + lift * hit.step_uv;
+    hit.layer = -lift * hit.step_depth;
     hit.surface = depth_at(hit.uv);
     hit.above = 0.0;
     return hit;
@@ -117,13 +117,7 @@ float pixel_noise() {
 // march starts a fraction j of a layer above the polygon (depth -j), where the ray cannot be
 // below the surface, so every layer moves up by j * step and each bracket keeps one step's length.
 LayerHit steep_search(vec2 uv0, vec3 v, float n, bool jitter) {
-    LayerHit hit = search_start(uv0, v, n);
-    if (jitter) {
-        float j = pixel_noise();
-        hit.layer = -j * hit.step_depth;
-        hit.uv += j * hit.step_uv;
-        hit.surface = depth_at(hit.uv);
-    }
+    LayerHit hit = search_start(uv0, v, n, jitter ? pixel_noise() : 0.0);
     // The ray reaches depth 1 (the field's bottom) after n layers; the cap only guards rounding.
     int max_steps = min(int(ceil(n)) + 1, MAX_LAYER_STEPS);
     for (int i = 0; i < max_steps && hit.layer < hit.surface; i++) {

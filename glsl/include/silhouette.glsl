@@ -65,7 +65,7 @@ MeshFrame mesh_frame(vec3 world_pos, vec3 normal, mat3 tbn, vec2 uv, float uv_le
 // `left` is set when the ray rises above the surface before it meets the relief (the fragment is
 // past the silhouette).
 LayerHit silhouette_search(vec2 uv0, vec3 v, float n, MeshFrame mesh, out bool left) {
-    LayerHit hit = search_start(uv0, v, n);
+    LayerHit hit = search_start(uv0, v, n, 0.0);
     left = false;
     float scale = max(search_height_scale, 1e-20);
     vec2 dir = v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;

@@ -10,7 +10,7 @@
 use crate::bench::compression::{flip_against, Twin, TwinMaps};
 use crate::bench::metrics::cost::{pixel_cost, sample_cost, write_cost_map};
 use crate::bench::metrics::flip::{flip_map, mean_where, write_flip_map};
-use crate::bench::metrics::image_rmse;
+use crate::bench::metrics::{image_rmse, image_rmse_where};
 use crate::bench::report::{BenchReport, BenchResult, CompressionCost, ErrorKind, MaterialResult};
 use crate::bench::run::{
     bench_report, settings_for, time_rows, write_outputs, BenchConfig, BenchError, Setting,
@@ -20,7 +20,6 @@ use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::PlaneSurface;
 use crate::formats::fields;
 use crate::model::camera::{NamedView, SCENE_CAMERA_VIEW};
-use crate::model::material::Material;
 use crate::model::shape::Shape;
 use crate::model::Scene;
 use crate::permutation::Technique;
@@ -39,11 +38,6 @@ pub fn is_scene_run(config: &BenchConfig) -> bool {
     let scene = &config.scene;
     let one_plane = scene.models.len() == 1 && PlaneSurface::check(&scene.models[0]).is_ok();
     !one_plane || !config.views.is_empty() || !scene.views.is_empty()
-}
-
-/// Whether the material has a height field for the parallax family (a generated set always has).
-pub fn has_height_map(material: &Material) -> bool {
-    material.has_height_map()
 }
 
 /// The views a run measures. `spec` empty: the scene's camera (`camera`) and every `<view>`.
@@ -156,7 +150,7 @@ pub fn run(device: &Arc<Device>, config: &BenchConfig) -> Result<BenchReport, Be
     let base = &config.scene;
     let views = views_of(base, &config.views).map_err(setup)?;
     let mapped: Vec<usize> = (0..base.materials.len())
-        .filter(|m| has_height_map(&base.materials[*m]))
+        .filter(|m| base.materials[*m].has_height_map())
         .collect();
     if mapped.is_empty() {
         return Err(setup(format!(
@@ -357,24 +351,18 @@ fn material_rows(
     let ids = &reference.materials;
     let is_mapped = |id: u32| mapped.iter().any(|m| *m as u32 == id);
     let row = |name: &str, shading: Option<String>, of: &dyn Fn(u32) -> bool| {
-        let pixels: Vec<usize> = (0..ids.len()).filter(|i| of(ids[*i])).collect();
-        let rgba = |image: &[u8]| -> Vec<u8> {
-            pixels
-                .iter()
-                .flat_map(|i| image[4 * i..4 * i + 4].to_vec())
-                .collect()
-        };
+        let pixels = (0..ids.len()).filter(|i| of(ids[*i])).count();
         let own: Vec<Measured> = measured
             .iter()
             .filter(|m| of(m.material))
             .copied()
             .collect();
-        let some = !pixels.is_empty();
+        let some = pixels > 0;
         MaterialResult {
             material: name.to_string(),
             shading,
-            pixels: pixels.len(),
-            image_rmse: some.then(|| image_rmse(&rgba(&reference.picture), &rgba(picture))),
+            pixels,
+            image_rmse: some.then(|| image_rmse_where(&reference.picture, picture, |i| of(ids[i]))),
             image_flip: some.then(|| mean_where(flip, |i| of(ids[i]))),
             samples_mean: pixel_cost(&own).mean,
             gpu_ms: None,

@@ -57,6 +57,7 @@ impl Reader<'_, '_> {
                 target: scene.camera.target,
             };
             self.fill(child, KEY, &mut key, &[])?;
+            self.checked(child, key.check())?;
             path.keys.push(key);
         }
         self.checked(node, path.check())?;

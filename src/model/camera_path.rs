@@ -14,6 +14,22 @@ pub struct PathKey {
     pub target: Vec3,
 }
 
+impl PathKey {
+    /// Rejects an eye at its target or a coordinate that is not finite, naming the field.
+    pub fn check(&self) -> Result<(), FieldError> {
+        if !self.eye.is_finite() || self.eye == self.target {
+            return Err(FieldError::new(
+                "eye",
+                "eye must be finite and differ from target",
+            ));
+        }
+        if !self.target.is_finite() {
+            return Err(FieldError::new("target", "target must be finite"));
+        }
+        Ok(())
+    }
+}
+
 /// A named camera path.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CameraPath {
@@ -43,13 +59,7 @@ impl CameraPath {
             let message = format!("frames = {} is outside [1, {MAX_FRAMES}]", self.frames);
             return Err(FieldError::new("frames", message));
         }
-        for (i, key) in self.keys.iter().enumerate() {
-            if !(key.eye.is_finite() && key.target.is_finite()) || key.eye == key.target {
-                let message = format!("key {}: eye and target must differ and be finite", i + 1);
-                return Err(FieldError::new("eye", message));
-            }
-        }
-        Ok(())
+        self.keys.iter().try_for_each(PathKey::check)
     }
 
     /// The camera of frame `frame` (0-based): `base` (its field of view, planes and up) at the

@@ -471,7 +471,7 @@ material_params! {
         layered, true;
     /// Start each pixel's layered search a fraction of a layer above the polygon, the fraction
     /// from interleaved gradient noise on the pixel's position (steep, relief, pom): the layers'
-    /// bands become fine noise, for one height read more.
+    /// bands become fine noise; a pixel reads at most one step more (its layers moved up).
     layer_jitter: bool = false,
         SWITCH, Flag, TOGGLE, "layer jitter (per-pixel start)", layered, false;
     /// Discard where the view ray leaves the curved base surface before it meets the relief

@@ -48,6 +48,23 @@ pub struct Frame {
     pub output: Vec<u8>,
 }
 
+/// A benchmark configuration for correctness, not times: `config` at `size` with one measured
+/// frame per row, no warm-up frames and a single round.
+pub fn one_frame_rows(
+    config: tmtechs::bench::run::BenchConfig,
+    (width, height): (u32, u32),
+) -> tmtechs::bench::run::BenchConfig {
+    tmtechs::bench::run::BenchConfig {
+        width,
+        height,
+        frames: 1,
+        warmup: 0,
+        frames_per_visit: 1,
+        max_seconds: 0.0,
+        ..config
+    }
+}
+
 /// Runs the `tmtechs` binary with `args` in the crate's folder (so `tests/...` paths work).
 /// Points the cone-map cache (`surface::cone_cache`) and the block-compressed maps' cache
 /// (`formats::block::cache`) of this test process, and of the binaries it runs, at folders of its

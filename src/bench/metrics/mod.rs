@@ -87,10 +87,16 @@ pub fn uv_errors(
 
 /// RMSE of two RGBA8 images' RGB, in [0, 1] units of the encoded values.
 pub fn image_rmse(a: &[u8], b: &[u8]) -> f64 {
+    image_rmse_where(a, b, |_| true)
+}
+
+/// `image_rmse` over the pixels (indices) `keep` accepts; 0 without any.
+pub fn image_rmse_where(a: &[u8], b: &[u8], keep: impl Fn(usize) -> bool) -> f64 {
     assert_eq!(a.len(), b.len());
     let mut sum = 0.0;
     let mut n = 0usize;
-    for (pa, pb) in a.chunks_exact(4).zip(b.chunks_exact(4)) {
+    let pixels = a.chunks_exact(4).zip(b.chunks_exact(4)).enumerate();
+    for (_, (pa, pb)) in pixels.filter(|(i, _)| keep(*i)) {
         for c in 0..3 {
             let d = (pa[c] as f64 - pb[c] as f64) / 255.0;
             sum += d * d;

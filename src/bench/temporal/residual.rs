@@ -10,6 +10,7 @@
 //! a grazing angle would otherwise dilute every measure.
 
 use crate::bench::metrics::flip::{flip_map, mean_where};
+use crate::bench::metrics::image_rmse_where;
 
 /// A residual over this (in display luma, 0 to 1) counts as visible: 5 of 255 code values, a step
 /// plainly seen between two frames of a still surface.
@@ -76,7 +77,7 @@ impl TemporalAccumulator {
         assert_eq!(picture.len(), reference.len());
         assert_eq!(picture.len(), 4 * covered.len());
         self.frames += 1;
-        self.rmse_sum += masked_rmse(reference, picture, covered);
+        self.rmse_sum += image_rmse_where(reference, picture, |i| covered[i]);
         if self.width >= 2 && self.height >= 2 && covered.contains(&true) {
             let map = flip_map(reference, picture, self.width, self.height);
             self.flip_sum += mean_where(&map, |i| covered[i]);
@@ -123,23 +124,6 @@ impl TemporalAccumulator {
             residual_p99: p99,
             residual_visible: visible,
         }
-    }
-}
-
-/// The RMSE of two RGBA8 pictures' RGB (0 to 1) over the pixels `covered`; 0 without any.
-fn masked_rmse(a: &[u8], b: &[u8], covered: &[bool]) -> f64 {
-    let (mut sum, mut n) = (0.0, 0usize);
-    for (i, _) in covered.iter().enumerate().filter(|(_, c)| **c) {
-        for c in 0..3 {
-            let d = (a[4 * i + c] as f64 - b[4 * i + c] as f64) / 255.0;
-            sum += d * d;
-        }
-        n += 3;
-    }
-    if n == 0 {
-        0.0
-    } else {
-        (sum / n as f64).sqrt()
     }
 }
 

@@ -3,7 +3,6 @@
 
 use super::{key_of, plane_of, tiling_of, tune_plane, TuneConfig};
 use crate::bench::run::BenchError;
-use crate::bench::scene_bench::has_height_map;
 use crate::bench::truth::ground_truth::MeasuredPlane;
 use crate::formats::tuning_file::TuningFile;
 use crate::model::material::Material;
@@ -36,7 +35,7 @@ impl Which {
     fn takes(self, m: &Material) -> bool {
         match self {
             Which::Auto => m.technique == Technique::Auto,
-            Which::HeightMapped => has_height_map(m),
+            Which::HeightMapped => m.has_height_map(),
         }
     }
 }
