@@ -11,7 +11,9 @@
 #   shimmer    every technique along the three built-in camera paths, and POM and steep parallax
 #              at 8 layers along each with the options that change what a moving camera sees
 #              (mip-aware sampling, a distance fade, texel-sized layers, FXAA, self-shadows, layer jitter)
-# Usage: scripts/results.sh [NAME...]   (default: all six; `make results`)
+#   ranking    two default runs of tmtechs bench back to back, and two with --keep-renderers, each
+#              pair's order of the rows per view compared (scripts/compare_runs.py)
+# Usage: scripts/results.sh [NAME...]   (default: all seven; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --quiet --bin tmtechs
@@ -21,7 +23,7 @@ names=("$@")
 # tuning's nine, 0 to 85 degrees).
 TUNER_SETS=bricks,spikes,terraces,noise,scenes/ground054.xml,scenes/bricks102.xml
 TUNER_ANGLES=5,16,26,37,48,58,69,80
-[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression shimmer)
+[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression shimmer ranking)
 # The shimmer table's options, each a name and its --set assignments (none: as they are).
 SHIMMER_OPTIONS=("as-is:" "mip_lod:material.mip_lod=true"
     "fade:material.fade_start=1.5 material.fade_end=2.5" "layer_texels:material.layer_texels=2 material.min_layers=4 material.max_layers=64"
@@ -165,8 +167,30 @@ for name in "${names[@]}"; do
                 echo
                 python3 scripts/shimmer_options.py "$out/options" "${SHIMMER_OPTIONS[@]%%:*}"
             } > docs/results/shimmer.md ;;
+        ranking)
+            for renderers in fresh keep; do
+                flag=()
+                [ "$renderers" = fresh ] || flag=(--keep-renderers)
+                for run in first second; do
+                    "$bin" bench "${flag[@]}" --out "$out/$renderers-$run" >/dev/null
+                done
+            done
+            {
+                echo "<!-- Written by scripts/results.sh ranking; do not edit. -->"
+                echo "# Two default runs back to back"
+                echo
+                echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1). Each pair is two runs, one right after the other, compared by \`scripts/compare_runs.py FIRST SECOND\`."
+                echo
+                echo "## \`tmtechs bench\`: a renderer per round"
+                echo
+                python3 scripts/compare_runs.py "$out/fresh-first" "$out/fresh-second"
+                echo
+                echo "## \`tmtechs bench --keep-renderers\`: one renderer per setting"
+                echo
+                python3 scripts/compare_runs.py "$out/keep-first" "$out/keep-second"
+            } > docs/results/ranking.md ;;
         *)
-            echo "results: unknown table \`$name\` (bench, sets, stability, tuner, compression, shimmer)" >&2
+            echo "results: unknown table \`$name\` (bench, sets, stability, tuner, compression, shimmer, ranking)" >&2
             exit 1 ;;
     esac
     echo "results: wrote docs/results/$name.md"

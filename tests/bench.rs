@@ -473,3 +473,27 @@ fn the_fast_maxmip_configurations_have_a_quarter_of_poms_error() {
     }
     gpu.finish();
 }
+
+#[test]
+fn every_round_draws_with_renderers_made_for_it_unless_they_are_kept() {
+    // Two settings at one view, 2 frames a visit and 6 needed: at least three rounds. A round
+    // visits the one row (POM) next to its baseline (normal mapping), so each round after the
+    // first makes both renderers again.
+    let gpu = Gpu::open();
+    for fresh in [true, false] {
+        let mut config = small(
+            &format!("renderers-{fresh}"),
+            &[Technique::Normal, Technique::Pom],
+            &[0.0],
+        );
+        (config.frames, config.frames_per_visit, config.max_seconds) = (6, 2, 2.0);
+        config.fresh_renderers = fresh;
+        let report = run(&gpu.device, &config).unwrap();
+        let rounds = &report.rounds;
+        assert!(rounds.rounds >= 3, "{rounds:?}");
+        assert_eq!(rounds.fresh_renderers, fresh);
+        let made = if fresh { 2 * rounds.rounds as usize } else { 2 };
+        assert_eq!(rounds.renderers_made, made, "{rounds:?}");
+    }
+    gpu.finish();
+}

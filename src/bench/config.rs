@@ -14,7 +14,7 @@ use std::path::PathBuf;
 pub const VIEWS_DEG: [f64; 5] = [0.0, 45.0, 70.0, 80.0, 85.0];
 
 /// The default cap on the timing rounds, seconds.
-pub const DEFAULT_MAX_SECONDS: f64 = 90.0;
+pub const DEFAULT_MAX_SECONDS: f64 = 150.0;
 
 /// What to run.
 #[derive(Clone, Debug)]
@@ -36,6 +36,11 @@ pub struct BenchConfig {
     /// Discarded frames at the start of each visit: on lavapipe the first frame after another
     /// renderer ran is several times slower (its threads and caches are cold).
     pub settle_frames: u32,
+    /// Whether each round draws a setting with a renderer made for that round (its own pipelines,
+    /// textures and targets, so its own memory placement): on lavapipe one renderer's frames can
+    /// run markedly slower than an identical renderer's for as long as it lives, so a row timed on
+    /// one renderer carries that renderer's luck into its median.
+    pub fresh_renderers: bool,
     /// No round starts after this many seconds of timing rounds.
     pub max_seconds: f64,
     /// A row has converged when its median's 95% interval has a half-width of at most this share
@@ -91,6 +96,7 @@ impl BenchConfig {
             warmup: 10,
             frames_per_visit: 5,
             settle_frames: 1,
+            fresh_renderers: true,
             max_seconds: DEFAULT_MAX_SECONDS,
             target_half_width: 0.02,
             seed: 1,

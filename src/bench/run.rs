@@ -27,6 +27,7 @@ use crate::render::headless::{Headless, Measured};
 use crate::vk::sampler::{effective_anisotropy, SamplerDesc};
 use crate::vk::Device;
 use glam::Vec3;
+use std::cell::Cell;
 use std::collections::BTreeMap;
 use std::sync::Arc;
 use std::time::Instant;
@@ -520,13 +521,17 @@ pub(super) fn time_rows(
     // With --without-maps every setting has a second renderer without the map reads, and its rows
     // (rows..2 * rows, in the same order) are timed in the same rounds as the first.
     let mut scenes = timed_scenes(scenes, config.without_maps);
-    let mut timers = scenes
-        .iter()
-        .map(|scene| Headless::new(device, scene, w, h, false))
-        .collect::<Result<Vec<_>, _>>()?;
-    for timer in &mut timers {
+    let timer = |scene: &Scene| -> Result<Headless, BenchError> {
+        let mut timer = Headless::new(device, scene, w, h, false)?;
         timer.renderer.time_materials(per_material);
-    }
+        Ok(timer)
+    };
+    let mut timers = scenes.iter().map(timer).collect::<Result<Vec<_>, _>>()?;
+    // The round each renderer was made for: with `fresh_renderers` a setting's renderer is made
+    // again in every round that visits it.
+    let round = Cell::new(0u32);
+    let mut made_for = vec![0u32; timers.len()];
+    let mut made = timers.len();
     let timed_rows = scenes.len() * views;
     let mut kept = KeptFrames {
         post_ms: vec![Vec::new(); rows],
@@ -539,6 +544,13 @@ pub(super) fn time_rows(
     let mut frames = |row: usize, count: u32, keep: bool| -> Result<Vec<f64>, BenchError> {
         let (s, v) = (row / views, row % views);
         scenes[s].camera = cameras[v];
+        if config.fresh_renderers && made_for[s] != round.get() {
+            // Made before the old one is dropped, so its memory lies elsewhere.
+            let fresh = timer(&scenes[s])?;
+            timers[s] = fresh;
+            made_for[s] = round.get();
+            made += 1;
+        }
         let mut scene_ms = Vec::new();
         for _ in 0..count {
             if let (Some(t), true) = (timers[s].render(&scenes[s])?, keep) {
@@ -572,7 +584,7 @@ pub(super) fn time_rows(
     };
     let progress = rounds_spinner(timed_rows);
     let start = Instant::now();
-    let (times, summary) = run_rounds(
+    let (times, mut summary) = run_rounds(
         &baselines,
         &plan,
         |row, count| {
@@ -580,14 +592,17 @@ pub(super) fn time_rows(
             frames(row, count, true)
         },
         || start.elapsed().as_secs_f64(),
-        |round, converged| {
+        |finished, converged| {
+            round.set(finished);
             progress.set_message(format!(
-                "round {round}: {converged} of {timed_rows} rows converged"
+                "round {finished}: {converged} of {timed_rows} rows converged"
             ));
             progress.tick();
         },
     )?;
     progress.finish_and_clear();
+    summary.renderers_made = made;
+    summary.fresh_renderers = config.fresh_renderers;
     fill_times(results, &baselines, &times, &kept, config.without_maps);
     Ok((summary, kept.material_ms))
 }

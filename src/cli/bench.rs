@@ -65,7 +65,7 @@ pub struct BenchArgs {
     /// Measured frames per technique and view in each round (default 5; 3 with --quick).
     #[arg(long, value_name = "N")]
     pub frames_per_round: Option<u32>,
-    /// No timing round starts after this many seconds of rounds (default 90; 5 with --quick).
+    /// No timing round starts after this many seconds of rounds (default 150; 5 with --quick).
     #[arg(long, value_name = "SECONDS")]
     pub max_seconds: Option<f64>,
     /// Also time every row without the colour, normal, specular and AO maps' reads
@@ -73,6 +73,12 @@ pub struct BenchArgs {
     /// maps" (results.json gpu_ms_without_maps). Twice the timing work.
     #[arg(long)]
     pub without_maps: bool,
+    /// Time each setting on one renderer for the whole run. Without it every round draws with
+    /// renderers made for that round: on lavapipe one renderer can run markedly slower than an
+    /// identical one for as long as it lives (its memory placement), which one renderer per run
+    /// would carry into the run's medians.
+    #[arg(long)]
+    pub keep_renderers: bool,
     /// Measure a plane run's maps as they are. Without it, a map larger than the views resolve is
     /// measured at the coarsest power-of-two level that keeps two texels across every pixel's
     /// footprint (written to OUT/maps/, said in the report).
@@ -161,6 +167,7 @@ pub fn bench(global: &Global, args: BenchArgs) -> Result<()> {
         );
     }
     config.without_maps = args.without_maps;
+    config.fresh_renderers = !args.keep_renderers;
     config.full_maps = args.full_maps;
     if !args.techniques.is_empty() {
         config.techniques = args

@@ -503,6 +503,14 @@ impl BenchReport {
                  both count here.",
             );
         }
+        if r.fresh_renderers {
+            text.push_str(&format!(
+                " Each round drew every setting it visited with a timing renderer made for that \
+                 round ({} made in all), so no row's median rests on one renderer's memory \
+                 placement.",
+                r.renderers_made
+            ));
+        }
         if r.set_aside_rows > 0 {
             text.push_str(&format!(
                 " The last round left out {} rows whose projected frames would have taken longer \
@@ -677,6 +685,8 @@ pub(crate) mod tests {
                 converged_on_ratio: 1,
                 converged_on_ms: 0,
                 set_aside_rows: 1,
+                renderers_made: 2,
+                fresh_renderers: false,
             },
             results: vec![pom, row("relief", &[1.0, 2.0, 3.0, 4.0, 5.0, 6.0], false)],
             temporal: Vec::new(),

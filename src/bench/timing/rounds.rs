@@ -113,6 +113,12 @@ pub struct RoundsSummary {
     /// Rows the last round left out because the frames they still needed would take longer than
     /// the time left (`RoundsTimes::set_aside`).
     pub set_aside_rows: usize,
+    /// The timing renderers made: one per setting before the rounds, and one more for each round
+    /// that visits a setting where every round draws with a fresh one (the bench's
+    /// `fresh_renderers`); filled in by whoever makes them, 0 from `run_rounds` itself.
+    pub renderers_made: usize,
+    /// Whether every round drew with renderers made for it (set with `renderers_made`).
+    pub fresh_renderers: bool,
 }
 
 /// Every row's frames as the rounds took them.
@@ -195,7 +201,7 @@ impl RoundsTimes {
     /// frames still needed are projected from its interval (the half-width shrinks as one over the
     /// square root of the frames), costed at its visits' mean wall time so far, and the rows are
     /// taken cheapest first while their total fits in `left`. The cheapest is always taken, and
-    /// a row with no interval yet (or never visited) is never left out. Rows left out stay
+    /// a row with fewer than twice the plan's least frames is never left out. Rows left out stay
     /// unconverged; converging the most rows within the cap is what the rounds are for.
     fn set_aside(
         &self,
@@ -211,11 +217,14 @@ impl RoundsTimes {
                     Quantity::Ratio => &self.ratios[row],
                     Quantity::Ms => &self.ms[row],
                 };
+                // A few visits' interval says little of what the row needs: each visit draws on
+                // a renderer of its own, and two or three of them can be far apart.
+                if samples.len() < 2 * plan.min_frames {
+                    return None;
+                }
                 let half_width = TimeStats::of(samples)?.ci_half_width()?;
                 let have = samples.len() as f64;
-                let need = (have * (half_width / plan.target_half_width).powi(2))
-                    .max(plan.min_frames as f64)
-                    - have;
+                let need = have * (half_width / plan.target_half_width).powi(2) - have;
                 let per_visit = visit_seconds[row] / visits[row] as f64;
                 let visits_needed = (need / plan.frames_per_visit.max(1) as f64).ceil();
                 Some((row, visits_needed.max(1.0) * per_visit))
@@ -312,6 +321,8 @@ pub fn run_rounds<E>(
         converged_on_ratio: times.converged_on(Quantity::Ratio),
         converged_on_ms: times.converged_on(Quantity::Ms),
         set_aside_rows: set_aside.iter().filter(|s| **s).count(),
+        renderers_made: 0,
+        fresh_renderers: false,
     };
     Ok((times, summary))
 }
@@ -337,7 +348,7 @@ mod tests {
         max_seconds: f64,
     ) -> (Vec<Vec<f64>>, RoundsSummary, Vec<usize>) {
         let cost = vec![0.001; noise.len()];
-        let (times, summary, visits) = run_costed(noise, &cost, 99, max_seconds);
+        let (times, summary, visits) = run_costed(noise, &cost, 99, &plan(max_seconds));
         (times.ms, summary, visits.iter().map(|v| v.0).collect())
     }
 
@@ -347,14 +358,14 @@ mod tests {
         noise: &[f64],
         cost: &[f64],
         seed: u64,
-        max_seconds: f64,
+        plan: &RoundPlan,
     ) -> (RoundsTimes, RoundsSummary, Vec<(usize, f64)>) {
         let clock = Cell::new(0.0);
         let mut rng = SplitMix64(seed);
         let mut visits = Vec::new();
         let (times, summary) = run_rounds::<()>(
             &vec![None; noise.len()],
-            &plan(max_seconds),
+            plan,
             |row, frames| {
                 clock.set(clock.get() + cost[row] * frames as f64);
                 visits.push((row, clock.get()));
@@ -407,14 +418,38 @@ mod tests {
     }
 
     #[test]
+    fn a_row_with_few_visits_is_never_left_out() {
+        // Three rows timed alone, each visit 1 s: one of 60 frames within +-5%, and two of
+        // +-100%, one of 12 frames (3 visits) and one of 60. With 2 s left only the first fits;
+        // the wild row with three visits is kept all the same (fewer than twice the 20 frames a
+        // row needs), the one with fifteen is left out.
+        let p = plan(10.0);
+        let mut times = RoundsTimes::new(&[Role::Alone; 3]);
+        let mut rng = SplitMix64(3);
+        let mut draw = |n: usize, noise: f64| -> Vec<f64> {
+            (0..n)
+                .map(|_| 1.0 + noise * (rng.next_f64() - 0.5))
+                .collect()
+        };
+        times.ms = vec![draw(60, 0.1), draw(12, 2.0), draw(60, 2.0)];
+        let aside = times.set_aside(&p, &[15, 3, 15], &[15.0, 3.0, 15.0], 2.0);
+        assert_eq!(aside, vec![false, false, true]);
+    }
+
+    #[test]
     fn when_time_runs_short_the_rows_needing_least_of_it_are_visited() {
         // Rows 0-2 draw a frame in 50 ms with noise of +-100%; rows 3-5 in 1 ms with +-10%, which
         // needs about a hundred frames. In 3 s, rounds that visit every row (0.61 s each) would
         // give each cheap row 20 frames; leaving out the expensive rows once they cannot make it
-        // converges the cheap ones.
+        // (after the 12 frames, twice the 6 a row needs, that let a row be judged) converges the
+        // cheap ones.
         let cost = [0.05, 0.05, 0.05, 0.001, 0.001, 0.001];
         let noise = [2.0, 2.0, 2.0, 0.2, 0.2, 0.2];
-        let (times, summary, visited_last) = run_costed(&noise, &cost, 7, 3.0);
+        let plan = RoundPlan {
+            min_frames: 6,
+            ..plan(3.0)
+        };
+        let (times, summary, visited_last) = run_costed(&noise, &cost, 7, &plan);
         assert!(times.converged[3..].iter().all(|c| *c), "{summary:?}");
         assert!(times.converged[..3].iter().all(|c| !c));
         assert_eq!(summary.stop, StopReason::TimeCap);
@@ -551,11 +586,17 @@ mod tests {
             let (times, summary, _) = run_common_mode(&truth, &paired, 0.1, seed, 2.0);
             let ratio = |row: usize| TimeStats::of(&times.ratios[row]).unwrap();
             assert!(ratio(1).median < ratio(2).median, "seed {seed}");
-            // The rows converge on the ratio; the lone row's milliseconds do not.
+            // The rows converge on the ratio; the lone row's milliseconds, if at all, only on
+            // many times their frames.
             assert!(times.converged[..3].iter().all(|c| *c), "seed {seed}");
-            assert_eq!(
-                (times.judged_on[3], times.converged[3]),
-                (Quantity::Ms, false)
+            assert_eq!(times.judged_on[3], Quantity::Ms);
+            let frames = |row: usize| times.ms[row].len();
+            assert!(
+                !times.converged[3] || frames(3) > 4 * frames(1).max(frames(2)),
+                "seed {seed}: {} {} {}",
+                frames(1),
+                frames(2),
+                frames(3)
             );
             assert_eq!(summary.converged_on_ratio, 3);
         }
