@@ -20,7 +20,8 @@ def rows(out):
     for r in run["results"]:
         stats = r.get("gpu_ratio") or r["gpu_ms"]
         low, high = stats["median_ci95"] or (stats["median"], stats["median"])
-        settings = "".join(f" {k}={v}" for k, v in sorted(r["settings"].items()))
+        value = lambda v: f"{v:g}" if isinstance(v, float) else str(v)
+        settings = "".join(f" {k}={value(v)}" for k, v in sorted(r["settings"].items()))
         name = f"{r['technique']}{settings} ({r['textures']})"
         table[(r["view"], name)] = (stats["median"], low, high)
     return run, table
