@@ -12,6 +12,7 @@ pub mod sets;
 mod settings;
 pub mod stability;
 pub mod temporal;
+pub mod timers;
 pub mod timing;
 pub mod truth;
 pub mod tune;

@@ -12,6 +12,7 @@ use crate::bench::report::chart::write_chart;
 use crate::bench::report::outputs::write_error_map;
 use crate::bench::report::{BenchReport, BenchResult, CompressionCost, ErrorKind};
 use crate::bench::temporal;
+use crate::bench::timers::Timers;
 use crate::bench::timing::rounds::{run_rounds, Quantity, RoundPlan, RoundsSummary};
 use crate::bench::timing::rows::{baselines, fill_times, KeptFrames};
 use crate::bench::timing::stats::TimeStats;
@@ -521,17 +522,15 @@ pub(super) fn time_rows(
     // With --without-maps every setting has a second renderer without the map reads, and its rows
     // (rows..2 * rows, in the same order) are timed in the same rounds as the first.
     let mut scenes = timed_scenes(scenes, config.without_maps);
-    let timer = |scene: &Scene| -> Result<Headless, BenchError> {
-        let mut timer = Headless::new(device, scene, w, h, false)?;
-        timer.renderer.time_materials(per_material);
-        Ok(timer)
-    };
-    let mut timers = scenes.iter().map(timer).collect::<Result<Vec<_>, _>>()?;
-    // The round each renderer was made for: with `fresh_renderers` a setting's renderer is made
-    // again in every round that visits it.
+    let mut timers = Timers::new(
+        device,
+        &scenes,
+        (w, h),
+        per_material,
+        config.fresh_renderers,
+    )?;
+    // The round the rounds are in (0: the warm-up frames), for the renderers it draws with.
     let round = Cell::new(0u32);
-    let mut made_for = vec![0u32; timers.len()];
-    let mut made = timers.len();
     let timed_rows = scenes.len() * views;
     let mut kept = KeptFrames {
         post_ms: vec![Vec::new(); rows],
@@ -544,23 +543,17 @@ pub(super) fn time_rows(
     let mut frames = |row: usize, count: u32, keep: bool| -> Result<Vec<f64>, BenchError> {
         let (s, v) = (row / views, row % views);
         scenes[s].camera = cameras[v];
-        if config.fresh_renderers && made_for[s] != round.get() {
-            // Made before the old one is dropped, so its memory lies elsewhere.
-            let fresh = timer(&scenes[s])?;
-            timers[s] = fresh;
-            made_for[s] = round.get();
-            made += 1;
-        }
+        let timer = timers.for_round(s, &scenes[s], round.get())?;
         let mut scene_ms = Vec::new();
         for _ in 0..count {
-            if let (Some(t), true) = (timers[s].render(&scenes[s])?, keep) {
+            if let (Some(t), true) = (timer.render(&scenes[s])?, keep) {
                 scene_ms.push(t.scene_ms);
                 if row >= rows {
                     continue;
                 }
                 kept.post_ms[row].push(t.post_ms);
                 kept.fragments[row] = t.fragments;
-                if let Some(ms) = timers[s].renderer.material_timings(0)? {
+                if let Some(ms) = timer.renderer.material_timings(0)? {
                     let row_ms = &mut kept.material_ms[row];
                     row_ms.resize(ms.len(), Vec::new());
                     for (samples, m) in row_ms.iter_mut().zip(ms) {
@@ -601,7 +594,7 @@ pub(super) fn time_rows(
         },
     )?;
     progress.finish_and_clear();
-    summary.renderers_made = made;
+    summary.renderers_made = timers.made;
     summary.fresh_renderers = config.fresh_renderers;
     fill_times(results, &baselines, &times, &kept, config.without_maps);
     Ok((summary, kept.material_ms))

@@ -40,6 +40,10 @@ pub struct TuneArgs {
     /// Measure every material again, even where the tuning file holds its key.
     #[arg(long)]
     pub again: bool,
+    /// Time each candidate on one renderer for the whole run instead of one made for each round
+    /// (as `bench --keep-renderers`).
+    #[arg(long)]
+    pub keep_renderers: bool,
 }
 
 fn parse_views(s: &str) -> Result<(f64, f64), String> {
@@ -93,6 +97,7 @@ pub fn tune(global: &Global, args: TuneArgs) -> Result<()> {
     }
     config.max_seconds = args.max_seconds;
     config.again = args.again;
+    config.fresh_renderers = !args.keep_renderers;
     let device = crate::gpu::open(global.validate, global.device.as_deref())?;
     let counts = device.instance.validation_counts();
     let tuned = resolve(

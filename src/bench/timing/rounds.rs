@@ -10,8 +10,8 @@
 //! row with a baseline (`run_rounds`'s `baselines`: another row at the same view) is timed as a
 //! ratio: each visit draws the baseline's frames and the row's back to back, the baseline first on
 //! one visit and second on the next so that a drift within a visit favours neither, and records
-//! each of the row's frames over the baseline's frame of the same index. Such a row converges on
-//! its ratio; a baseline's ratio to itself is 1 by definition, so a baseline converges once it has
+//! each of the row's frames over the median of the baseline's frames of that visit. Such a row
+//! converges on its ratio, or on its milliseconds where those reach the target first; a baseline's ratio to itself is 1 by definition, so a baseline converges once it has
 //! the minimum of frames (its milliseconds are all the frames drawn for its rows); a row without a
 //! baseline converges on its milliseconds. A quantity has converged when its 95% interval of the
 //! median is narrow enough (`RoundPlan::target_half_width`) with at least `min_frames` frames; the
@@ -127,7 +127,7 @@ pub struct RoundsTimes {
     /// Milliseconds of each frame, in the order taken (a baseline's include every frame drawn
     /// next to its rows).
     pub ms: Vec<Vec<f64>>,
-    /// Each frame's ratio to the baseline's frame of the same index in the same visit; 1 for each
+    /// Each frame's ratio to the median of the baseline's frames of the same visit; 1 for each
     /// of a baseline's own frames; empty for a row without a baseline.
     pub ratios: Vec<Vec<f64>>,
     /// What each row's convergence is judged on.
@@ -176,23 +176,41 @@ impl RoundsTimes {
         }
     }
 
-    /// Records a paired visit: the row's frames and its baseline's, and their ratios.
+    /// Records a paired visit: the row's frames and its baseline's, and the row's ratios: each of
+    /// its frames over the median of the baseline's frames of the visit, so what slowed the whole
+    /// visit cancels and no single baseline frame's own noise enters a ratio.
     fn record_pair(&mut self, row: usize, baseline: usize, row_ms: Vec<f64>, base_ms: Vec<f64>) {
-        let ratios = row_ms.iter().zip(&base_ms).filter(|(_, b)| **b > 0.0);
-        self.ratios[row].extend(ratios.map(|(r, b)| r / b));
+        let base = TimeStats::of(&base_ms).map(|t| t.median);
+        if let Some(base) = base.filter(|b| *b > 0.0) {
+            self.ratios[row].extend(row_ms.iter().map(|r| r / base));
+        }
         self.ratios[baseline].extend(base_ms.iter().map(|_| 1.0));
         self.ms[row].extend(row_ms);
         self.ms[baseline].extend(base_ms);
     }
 
-    /// Marks the rows whose judged quantity reached the plan's target; returns how many have.
+    /// The samples a row is judged on now.
+    fn judged(&self, row: usize) -> &[f64] {
+        match self.judged_on[row] {
+            Quantity::Ratio => &self.ratios[row],
+            Quantity::Ms => &self.ms[row],
+        }
+    }
+
+    /// Marks the rows whose judged quantity reached the plan's target; returns how many have. A
+    /// row judged on its ratio converges on its milliseconds instead where those reach the target
+    /// first: a row of long frames, whose own spread is small beside its short baseline's.
     fn update_converged(&mut self, plan: &RoundPlan) -> usize {
         for row in 0..self.converged.len() {
-            let samples = match self.judged_on[row] {
-                Quantity::Ratio => &self.ratios[row],
-                Quantity::Ms => &self.ms[row],
-            };
-            self.converged[row] = self.converged[row] || plan.converged(samples);
+            if self.converged[row] {
+                continue;
+            }
+            if plan.converged(self.judged(row)) {
+                self.converged[row] = true;
+            } else if self.judged_on[row] == Quantity::Ratio && plan.converged(&self.ms[row]) {
+                self.converged[row] = true;
+                self.judged_on[row] = Quantity::Ms;
+            }
         }
         self.converged.iter().filter(|c| **c).count()
     }
@@ -213,18 +231,21 @@ impl RoundsTimes {
         let mut costs: Vec<(usize, f64)> = (0..self.converged.len())
             .filter(|row| !self.converged[*row] && visits[*row] > 0)
             .filter_map(|row| {
-                let samples = match self.judged_on[row] {
-                    Quantity::Ratio => &self.ratios[row],
-                    Quantity::Ms => &self.ms[row],
-                };
                 // A few visits' interval says little of what the row needs: each visit draws on
                 // a renderer of its own, and two or three of them can be far apart.
-                if samples.len() < 2 * plan.min_frames {
+                if self.ms[row].len() < 2 * plan.min_frames {
                     return None;
                 }
-                let half_width = TimeStats::of(samples)?.ci_half_width()?;
-                let have = samples.len() as f64;
-                let need = have * (half_width / plan.target_half_width).powi(2) - have;
+                // Frames still needed on the quantity that needs fewer (`update_converged`).
+                let need = |samples: &[f64]| -> Option<f64> {
+                    let half_width = TimeStats::of(samples)?.ci_half_width()?;
+                    let have = samples.len() as f64;
+                    Some(have * (half_width / plan.target_half_width).powi(2) - have)
+                };
+                let need = match (need(self.judged(row)), need(&self.ms[row])) {
+                    (Some(a), Some(b)) => a.min(b),
+                    (a, b) => a.or(b)?,
+                };
                 let per_visit = visit_seconds[row] / visits[row] as f64;
                 let visits_needed = (need / plan.frames_per_visit.max(1) as f64).ceil();
                 Some((row, visits_needed.max(1.0) * per_visit))
@@ -415,6 +436,42 @@ mod tests {
             "{}",
             summary.seconds
         );
+    }
+
+    #[test]
+    fn a_ratio_is_over_the_median_of_the_visits_baseline_frames() {
+        let mut times = RoundsTimes::new(&[Role::Baseline, Role::Paired(0)]);
+        times.record_pair(1, 0, vec![2.0, 4.0, 6.0], vec![1.0, 2.0, 30.0]);
+        assert_eq!(times.ratios[1], vec![1.0, 2.0, 3.0]);
+        assert_eq!(times.ratios[0], vec![1.0; 3]);
+        assert_eq!(times.ms[0], vec![1.0, 2.0, 30.0]);
+    }
+
+    #[test]
+    fn a_row_of_long_frames_converges_on_its_milliseconds() {
+        // The baseline's frames vary +-50%, the row's +-0.5%: the row's ratio carries the
+        // baseline visits' spread, its milliseconds reach the target first.
+        let truth = [1.0, 20.0];
+        let noise = [1.0, 0.01];
+        let clock = Cell::new(0.0);
+        let mut rng = SplitMix64(5);
+        let (times, summary) = run_rounds::<()>(
+            &[None, Some(0)],
+            &plan(10.0),
+            |row, frames| {
+                clock.set(clock.get() + 0.001 * frames as f64);
+                Ok((0..frames)
+                    .map(|_| truth[row] * (1.0 + noise[row] * (rng.next_f64() - 0.5)))
+                    .collect())
+            },
+            || clock.get(),
+            |_, _| {},
+        )
+        .unwrap();
+        assert!(times.converged[1], "{summary:?}");
+        assert_eq!(times.judged_on[1], Quantity::Ms);
+        assert!(!plan(10.0).converged(&times.ratios[1]));
+        assert_eq!(summary.converged_on_ms, 1);
     }
 
     #[test]

@@ -8,6 +8,7 @@
 use super::TuneConfig;
 use crate::bench::metrics::uv_errors;
 use crate::bench::run::{view_camera, BenchError};
+use crate::bench::timers::Timers;
 use crate::bench::timing::rounds::{run_rounds, RoundPlan};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
@@ -16,6 +17,7 @@ use crate::model::tuning::{BandMeasure, Candidate, Config};
 use crate::model::Scene;
 use crate::render::headless::Headless;
 use crate::vk::Device;
+use std::cell::Cell;
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -145,16 +147,16 @@ pub fn band_times(
         .collect();
     let rows = scenes.len() * bands;
     let mut scenes = scenes.to_vec();
-    let mut timers = scenes
-        .iter()
-        .map(|s| Headless::new(device, s, w, h, false))
-        .collect::<Result<Vec<_>, _>>()?;
+    let mut timers = Timers::new(device, &scenes, (w, h), false, config.fresh_renderers)?;
+    // The round the rounds are in (0: the warm-up frames), for the renderers it draws with.
+    let round = Cell::new(0u32);
     let mut frames = |row: usize, count: u32| -> Result<Vec<f64>, BenchError> {
         let (c, b) = (row / bands, row % bands);
         scenes[c].camera = cameras[b];
+        let timer = timers.for_round(c, &scenes[c], round.get())?;
         let mut ms = Vec::new();
         for _ in 0..count {
-            if let Some(t) = timers[c].render(&scenes[c])? {
+            if let Some(t) = timer.render(&scenes[c])? {
                 ms.push(t.scene_ms);
             }
         }
@@ -184,7 +186,7 @@ pub fn band_times(
             frames(row, count)
         },
         || start.elapsed().as_secs_f64(),
-        |_, _| {},
+        |finished, _| round.set(finished),
     )?;
     let median = |s: &[f64]| TimeStats::of(s).map_or(0.0, |t| t.median);
     // Milliseconds as normal mapping's median times the row's median ratio to it.

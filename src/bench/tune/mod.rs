@@ -39,6 +39,9 @@ pub struct TuneConfig {
     pub max_seconds: f64,
     /// Measure every material again, even where the tuning file holds its key (`tune --again`).
     pub again: bool,
+    /// Time each candidate on a renderer made for each round, as the benchmark does
+    /// (`BenchConfig::fresh_renderers`; `tune --keep-renderers`: one for the whole run).
+    pub fresh_renderers: bool,
 }
 
 impl TuneConfig {
@@ -60,6 +63,7 @@ impl TuneConfig {
             frames: 9,
             max_seconds: 20.0,
             again: false,
+            fresh_renderers: true,
         }
     }
 
