@@ -621,6 +621,7 @@ fn viewer_auto_chooses_again_when_the_budget_changes() {
             over_1_texel: 0.0,
             pixels: 100,
             gpu_ms,
+            gpu_ms_ci95: None,
         }],
     };
     let candidates = vec![

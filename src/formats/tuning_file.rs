@@ -95,9 +95,14 @@ fn check(t: &Tuning) -> Result<(), String> {
                 || m.mean_texels.is_nan()
                 || m.mean_texels < 0.0
                 || !(0.0..=1.0).contains(&m.over_1_texel)
+                || m.gpu_ms_ci95
+                    .is_some_and(|[low, high]| !(0.0 <= low && low <= high))
         });
         if bad {
-            return Err(format!("candidates[{i}]: a negative or NaN measurement"));
+            return Err(format!(
+                "candidates[{i}]: a negative or NaN measurement, or an interval whose low end \
+                 is above its high end"
+            ));
         }
     }
     Ok(())
@@ -121,6 +126,23 @@ mod tests {
         let foreign = bands_zero.replace("\"bands\": 0, \"candidates\": []", "\"bands\": 1, \"candidates\": [{\"config\": {\"technique\": \"cone\"}, \"bands\": []}]");
         let e = TuningFile::parse(&foreign).unwrap_err();
         assert!(e.contains("`cone` is not a technique auto draws"), "{e}");
+        // An interval whose low end is above its high end.
+        let measure = r#"{"mean_texels": 0.1, "over_1_texel": 0.0, "pixels": 9, "gpu_ms": 2.0"#;
+        let band = |extra: &str| {
+            bands_zero.replace(
+                "\"bands\": 0, \"candidates\": []",
+                &format!(
+                    "\"bands\": 1, \"candidates\": [{{\"config\": {{\"technique\": \"pom\", \
+                     \"min_layers\": 8, \"max_layers\": 32, \"steps\": 0}}, \"bands\": [{measure}{extra}}}]}}]"
+                ),
+            )
+        };
+        assert!(TuningFile::parse(&band(", \"gpu_ms_ci95\": [1.9, 2.1]")).is_ok());
+        let e = TuningFile::parse(&band(", \"gpu_ms_ci95\": [2.1, 1.9]")).unwrap_err();
+        assert!(
+            e.contains("candidates[0]: a negative or NaN measurement"),
+            "{e}"
+        );
     }
 
     #[test]

@@ -147,6 +147,10 @@ pub struct BandMeasure {
     pub pixels: u64,
     /// Median GPU milliseconds of a frame at the band's middle view.
     pub gpu_ms: f64,
+    /// The 95% interval of that median, `[low, high]` (normal mapping's median milliseconds
+    /// times the interval of the candidate's ratio to it); `None` where it is not known.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gpu_ms_ci95: Option<[f64; 2]>,
 }
 
 /// A candidate configuration with its measurement in every band.
@@ -193,6 +197,10 @@ impl Budget {
     }
 }
 
+/// The share of the cheapest's time within which the tuner takes candidates' times as equal: its
+/// rounds' target, each median's 95% interval within this share of it (`bench::tune::measure`).
+pub const TIME_TIE: f64 = 0.05;
+
 /// What a band runs under a budget and why.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct BandChoice {
@@ -207,7 +215,11 @@ pub struct BandChoice {
 
 impl Tuning {
     /// Per band, the cheapest candidate that meets `budget`, or the least-error one where none
-    /// does. Bands no pixel fell in take the band below's choice.
+    /// does. Of the candidates meeting it whose median time is within `TIME_TIE` of the
+    /// cheapest's (what the tuner's rounds cannot tell apart), the one with the least error: so
+    /// two runs choose alike where their times differ only by noise, and a tighter budget still
+    /// never chooses a cheaper one (the window grows with the cheapest's time). Bands no pixel
+    /// fell in take the band below's choice.
     pub fn choose(&self, budget: &Budget) -> Vec<BandChoice> {
         let mut choices: Vec<BandChoice> = Vec::new();
         for band in 0..self.bands {
@@ -217,6 +229,18 @@ impl Tuning {
                 .filter(|c| budget.met_by(&c.bands[band]))
                 .collect();
             meeting.sort_by(|a, b| a.bands[band].gpu_ms.total_cmp(&b.bands[band].gpu_ms));
+            if let Some(cheapest) = meeting.first().map(|c| c.bands[band].gpu_ms) {
+                let high = cheapest * (1.0 + TIME_TIE);
+                let tied = meeting.iter().take_while(|c| c.bands[band].gpu_ms <= high);
+                let error = |c: &&&Candidate| c.bands[band].mean_texels;
+                let best = tied
+                    .enumerate()
+                    .min_by(|a, b| error(&a.1).total_cmp(&error(&b.1)));
+                if let Some((i, _)) = best {
+                    let chosen = meeting.remove(i);
+                    meeting.insert(0, chosen);
+                }
+            }
             let choice = match meeting.first() {
                 Some(best) => BandChoice {
                     config: best.config,
@@ -284,6 +308,7 @@ impl Default for BandMeasure {
             over_1_texel: 1.0,
             pixels: 0,
             gpu_ms: 0.0,
+            gpu_ms_ci95: None,
         }
     }
 }
@@ -343,6 +368,7 @@ pub(crate) fn example(over: f64, candidates: &[(Config, [(f64, f64); 2])]) -> Tu
         over_1_texel: over,
         pixels: 100,
         gpu_ms,
+        gpu_ms_ci95: None,
     };
     Tuning {
         key: TuningKey {
@@ -407,6 +433,30 @@ mod tests {
             t.cheapest_fixed(&budget(0.5)).map(|c| c.config.technique),
             Some(Technique::Pom)
         );
+    }
+
+    #[test]
+    fn of_times_within_the_tie_the_least_error_is_chosen() {
+        // Band 0: POM 3% slower than parallax with less error is chosen, maxmip 10% slower is
+        // not; band 1: POM 20% slower is not.
+        let t = example(
+            0.0,
+            &[
+                (Config::of(Technique::Parallax), [(0.3, 1.0), (0.3, 1.0)]),
+                (
+                    Config::layered(Technique::Pom, 8, 32, 0),
+                    [(0.08, 1.03), (0.08, 1.2)],
+                ),
+                (Config::of(Technique::MaxMip), [(0.01, 1.1), (0.01, 1.3)]),
+            ],
+        );
+        let chosen = t.choose(&budget(0.5));
+        assert_eq!(chosen[0].config.technique, Technique::Pom);
+        assert_eq!(
+            chosen[0].runner_up.map(|r| r.0.technique),
+            Some(Technique::Parallax)
+        );
+        assert_eq!(chosen[1].config.technique, Technique::Parallax);
     }
 
     #[test]

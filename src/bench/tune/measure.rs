@@ -13,7 +13,7 @@ use crate::bench::timing::rounds::{run_rounds, RoundPlan};
 use crate::bench::timing::stats::TimeStats;
 use crate::bench::truth::ground_truth::MeasuredPlane;
 use crate::model::camera::Camera;
-use crate::model::tuning::{BandMeasure, Candidate, Config};
+use crate::model::tuning::{BandMeasure, Candidate, Config, TIME_TIE};
 use crate::model::Scene;
 use crate::render::headless::Headless;
 use crate::vk::Device;
@@ -129,17 +129,22 @@ fn worse(band: &BandMeasure, s: &BandSums) -> BandMeasure {
         },
         pixels,
         gpu_ms: 0.0,
+        gpu_ms_ci95: None,
     }
 }
 
+/// A candidate's GPU milliseconds in a band: the median and its 95% interval, if known.
+pub type BandTime = (f64, Option<[f64; 2]>);
+
 /// Every candidate's GPU ms per band, at the band's middle view, in interleaved rounds (row
 /// `c * bands + b` is candidate `c` in band `b`), each timed beside normal mapping (candidate 0)
-/// in the same band and taken as its median ratio to it; 0 where the device gives no timestamps.
+/// in the same band and taken as normal mapping's median times its ratio to it (the ratio's
+/// interval likewise); 0 where the device gives no timestamps.
 pub fn band_times(
     device: &Arc<Device>,
     config: &TuneConfig,
     scenes: &[Scene],
-) -> Result<Vec<Vec<f64>>, BenchError> {
+) -> Result<Vec<Vec<BandTime>>, BenchError> {
     let (w, h) = (config.width, config.height);
     let bands = config.bands;
     let cameras: Vec<Camera> = (0..bands)
@@ -168,7 +173,7 @@ pub fn band_times(
     let plan = RoundPlan {
         frames_per_visit: 3,
         min_frames: config.frames,
-        target_half_width: 0.05,
+        target_half_width: TIME_TIE,
         max_seconds: config.max_seconds,
         seed: 1,
     };
@@ -188,18 +193,23 @@ pub fn band_times(
         || start.elapsed().as_secs_f64(),
         |finished, _| round.set(finished),
     )?;
-    let median = |s: &[f64]| TimeStats::of(s).map_or(0.0, |t| t.median);
-    // Milliseconds as normal mapping's median times the row's median ratio to it.
+    let stats = |s: &[f64]| -> BandTime {
+        TimeStats::of(s).map_or((0.0, None), |t| (t.median, t.median_ci95))
+    };
+    // Milliseconds as normal mapping's median times the row's ratio to it.
     Ok((0..scenes.len())
         .map(|c| {
             (0..bands)
                 .map(|b| {
-                    let base = median(&times.ms[b]);
+                    let (base, base_ci) = stats(&times.ms[b]);
                     if c == 0 {
-                        base
-                    } else {
-                        base * median(&times.ratios[c * bands + b])
+                        return (base, base_ci);
                     }
+                    let (ratio, ci) = stats(&times.ratios[c * bands + b]);
+                    (
+                        base * ratio,
+                        ci.map(|[low, high]| [base * low, base * high]),
+                    )
                 })
                 .collect()
         })
@@ -210,15 +220,15 @@ pub fn band_times(
 pub fn candidates_measured(
     configs: &[Config],
     errors: Vec<Vec<BandMeasure>>,
-    times: &[Vec<f64>],
+    times: &[Vec<BandTime>],
 ) -> Vec<Candidate> {
     configs
         .iter()
         .zip(errors)
         .zip(times)
         .map(|((config, mut bands), ms)| {
-            for (band, t) in bands.iter_mut().zip(ms) {
-                band.gpu_ms = *t;
+            for (band, (t, ci)) in bands.iter_mut().zip(ms) {
+                (band.gpu_ms, band.gpu_ms_ci95) = (*t, *ci);
             }
             Candidate {
                 config: *config,

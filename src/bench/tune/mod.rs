@@ -176,10 +176,10 @@ pub fn key_of(
 }
 
 /// The revision of what the tuner measures, in every key's `tool`: raised when the measured
-/// surface or the candidates change without the version changing (revision 2: the plane's
-/// mapping that reads images the right way round), so that older tunings are measured again
-/// rather than reused.
-pub const MEASUREMENT: u32 = 2;
+/// surface, the candidates or their timing change without the version changing (revision 2: the
+/// plane's mapping that reads images the right way round; 3: renderers made for each round and
+/// the times' intervals kept), so that older tunings are measured again rather than reused.
+pub const MEASUREMENT: u32 = 3;
 
 /// FNV-1a, 64 bits: a content hash with no dependency, stable across runs and machines.
 struct Fnv(u64);
