@@ -12,7 +12,8 @@
 #              at 8 layers along each with the options that change what a moving camera sees
 #              (mip-aware sampling, a distance fade, texel-sized layers, FXAA, self-shadows, layer jitter)
 #   ranking    two default runs of tmtechs bench back to back, and two with --keep-renderers, each
-#              pair's order of the rows per view compared (scripts/compare_runs.py)
+#              pair's order of the rows per view compared (scripts/compare_runs.py); and two
+#              tunings of the bricks, their choices per band compared (scripts/compare_tunings.py)
 # Usage: scripts/results.sh [NAME...]   (default: all seven; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -175,6 +176,9 @@ for name in "${names[@]}"; do
                     "$bin" bench "${flag[@]}" --out "$out/$renderers-$run" >/dev/null
                 done
             done
+            for run in first second; do
+                "$bin" --tuning "$out/tuning-$run.json" tune --textures bricks --again >/dev/null
+            done
             {
                 echo "<!-- Written by scripts/results.sh ranking; do not edit. -->"
                 echo "# Two default runs back to back"
@@ -188,6 +192,10 @@ for name in "${names[@]}"; do
                 echo "## \`tmtechs bench --keep-renderers\`: one renderer per setting"
                 echo
                 python3 scripts/compare_runs.py "$out/keep-first" "$out/keep-second"
+                echo
+                echo "## \`tmtechs tune --textures bricks --again\`, twice"
+                echo
+                python3 scripts/compare_tunings.py "$out/tuning-first.json" "$out/tuning-second.json" 0.1
             } > docs/results/ranking.md ;;
         *)
             echo "results: unknown table \`$name\` (bench, sets, stability, tuner, compression, shimmer, ranking)" >&2
