@@ -86,22 +86,109 @@ pub fn write_chart_of(
     techniques: &[String],
     x: XAxis,
 ) -> Result<(), String> {
+    let chart = ErrorChart {
+        results,
+        techniques,
+        x,
+    };
+    write_png_and_svg(stem, (1400, 900), &chart)
+}
+
+/// A chart that draws onto any plotters backend, so one drawing makes both files.
+pub(crate) trait Figure {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), Box<dyn std::error::Error + 'static>>
+    where
+        DB::ErrorType: 'static;
+}
+
+/// Writes `figure` at `size` pixels as PNG and SVG next to each other (`stem.png`, `stem.svg`).
+pub(crate) fn write_png_and_svg(
+    stem: &Path,
+    size: (u32, u32),
+    figure: &impl Figure,
+) -> Result<(), String> {
     register_font();
-    let size = (1400u32, 900u32);
     let png = stem.with_extension("png");
     let mut buffer = vec![255u8; (size.0 * size.1 * 3) as usize];
     {
         let root = BitMapBackend::with_buffer(&mut buffer, size).into_drawing_area();
-        draw(&root, results, techniques, x).map_err(|e| format!("chart: {e}"))?;
+        figure.draw(&root).map_err(|e| format!("chart: {e}"))?;
         root.present().map_err(|e| format!("chart: {e}"))?;
     }
     image::save_buffer(&png, &buffer, size.0, size.1, image::ColorType::Rgb8)
         .map_err(|e| format!("cannot write {}: {e}", png.display()))?;
     let svg = stem.with_extension("svg");
     let root = SVGBackend::new(&svg, size).into_drawing_area();
-    draw(&root, results, techniques, x).map_err(|e| format!("chart: {e}"))?;
+    figure.draw(&root).map_err(|e| format!("chart: {e}"))?;
     root.present()
         .map_err(|e| format!("cannot write {}: {e}", svg.display()))
+}
+
+/// The error against the time or the reads: the rows, the legend's techniques and the axis.
+struct ErrorChart<'a> {
+    results: &'a [BenchResult],
+    techniques: &'a [String],
+    x: XAxis,
+}
+
+impl Figure for ErrorChart<'_> {
+    fn draw<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+    ) -> Result<(), Box<dyn std::error::Error + 'static>>
+    where
+        DB::ErrorType: 'static,
+    {
+        let (results, techniques, x) = (self.results, self.techniques, self.x);
+        root.fill(&WHITE)?;
+        // Views in the order the rows name them (the plane's angles come in order).
+        let mut views: Vec<&str> = Vec::new();
+        for r in results {
+            if !views.contains(&r.view.as_str()) {
+                views.push(&r.view);
+            }
+        }
+        let image_error = results
+            .iter()
+            .any(|r| r.error == ErrorKind::ImageVsReference);
+        // A scene run's error is FLIP against the reference, not texel error: the title says so.
+        let title = match image_error {
+            true => x
+                .title
+                .replace("mean texel error", "mean FLIP against the reference"),
+            false => x.title.to_string(),
+        };
+        let titled = root.titled(&title, ("sans-serif", 24))?;
+        // The legend gets a strip of its own on the right, so it never hides a point.
+        let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
+        draw_legend(&legend, techniques)?;
+
+        let panels_of = panel_keys(results, &views);
+        let panels = split_panels(&plots, &panels_of, views.len());
+        let (tmin, tmax) = bounds(results.iter().flat_map(|r| {
+            let v = (x.value)(r);
+            let [lo, hi] = (x.interval)(r).unwrap_or([v; 2]);
+            [lo, v, hi]
+        }));
+        let (emin, emax) = bounds(results.iter().map(error_of));
+        let shared = Panels {
+            results,
+            techniques,
+            x,
+            image_error,
+            x_range: (tmin, tmax),
+            y_range: (emin, emax),
+            x_ticks: log_ticks(tmin, tmax),
+            y_ticks: log_ticks(emin, emax),
+        };
+        for (panel, (set, view)) in panels.iter().zip(&panels_of) {
+            draw_panel(panel, &shared, set.as_ref(), view)?;
+        }
+        Ok(())
+    }
 }
 
 /// A panel's coordinates: the horizontal axis' value against the error, both on log axes with the
@@ -120,62 +207,6 @@ struct Panels<'a> {
     y_range: (f64, f64),
     x_ticks: (Vec<f64>, usize),
     y_ticks: (Vec<f64>, usize),
-}
-
-fn draw<DB: DrawingBackend>(
-    root: &DrawingArea<DB, Shift>,
-    results: &[BenchResult],
-    techniques: &[String],
-    x: XAxis,
-) -> Result<(), Box<dyn std::error::Error + 'static>>
-where
-    DB::ErrorType: 'static,
-{
-    root.fill(&WHITE)?;
-    // Views in the order the rows name them (the plane's angles come in order).
-    let mut views: Vec<&str> = Vec::new();
-    for r in results {
-        if !views.contains(&r.view.as_str()) {
-            views.push(&r.view);
-        }
-    }
-    let image_error = results
-        .iter()
-        .any(|r| r.error == ErrorKind::ImageVsReference);
-    // A scene run's error is FLIP against the reference, not texel error: the title says so.
-    let title = match image_error {
-        true => x
-            .title
-            .replace("mean texel error", "mean FLIP against the reference"),
-        false => x.title.to_string(),
-    };
-    let titled = root.titled(&title, ("sans-serif", 24))?;
-    // The legend gets a strip of its own on the right, so it never hides a point.
-    let (plots, legend) = titled.split_horizontally(titled.dim_in_pixel().0 as i32 - 170);
-    draw_legend(&legend, techniques)?;
-
-    let panels_of = panel_keys(results, &views);
-    let panels = split_panels(&plots, &panels_of, views.len());
-    let (tmin, tmax) = bounds(results.iter().flat_map(|r| {
-        let v = (x.value)(r);
-        let [lo, hi] = (x.interval)(r).unwrap_or([v; 2]);
-        [lo, v, hi]
-    }));
-    let (emin, emax) = bounds(results.iter().map(error_of));
-    let shared = Panels {
-        results,
-        techniques,
-        x,
-        image_error,
-        x_range: (tmin, tmax),
-        y_range: (emin, emax),
-        x_ticks: log_ticks(tmin, tmax),
-        y_ticks: log_ticks(emin, emax),
-    };
-    for (panel, (set, view)) in panels.iter().zip(&panels_of) {
-        draw_panel(panel, &shared, set.as_ref(), view)?;
-    }
-    Ok(())
 }
 
 /// The legend: a filled point per technique in its colour, a hollow one for "not converged", and

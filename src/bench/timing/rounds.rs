@@ -11,9 +11,10 @@
 //! ratio: each visit draws the baseline's frames and the row's back to back, the baseline first on
 //! one visit and second on the next so that a drift within a visit favours neither, and records
 //! each of the row's frames over the median of the baseline's frames of that visit. Such a row
-//! converges on its ratio, or on its milliseconds where those reach the target first; a baseline's ratio to itself is 1 by definition, so a baseline converges once it has
-//! the minimum of frames (its milliseconds are all the frames drawn for its rows); a row without a
-//! baseline converges on its milliseconds. A quantity has converged when its 95% interval of the
+//! converges on its ratio, or on its milliseconds where those reach the target first; a
+//! baseline's ratio to itself is 1 by definition, so a baseline converges once it has the minimum
+//! of frames (its milliseconds are all the frames drawn for its rows); a row without a baseline
+//! converges on its milliseconds. A quantity has converged when its 95% interval of the
 //! median is narrow enough (`RoundPlan::target_half_width`) with at least `min_frames` frames; the
 //! row then leaves the rounds, so the time left goes to the rows that still need it; when the time
 //! left cannot converge every row, the rows whose projected frames cost most sit out
