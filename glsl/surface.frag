@@ -11,12 +11,19 @@
 #include "lighting.glsl"
 #include "cost.glsl"
 #if defined(TECH_PARALLAX) || defined(TECH_STEEP) || defined(TECH_RELIEF) || defined(TECH_POM) \
-    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP) || defined(TECH_CONE) || defined(TECH_AUTO)
+    || defined(TECH_REFERENCE) || defined(TECH_MAXMIP) || defined(TECH_PACKED_MAXMIP)         \
+    || defined(TECH_CONE) || defined(TECH_AUTO)
 #define PARALLAX_FAMILY 1
 #include "parallax.glsl"
 #endif
+#if defined(TECH_MAXMIP) || defined(TECH_PACKED_MAXMIP) || defined(TECH_AUTO)
+#include "maxmip_walk.glsl"
+#endif
 #if defined(TECH_MAXMIP) || defined(TECH_AUTO)
 #include "maxmip.glsl"
+#endif
+#ifdef TECH_PACKED_MAXMIP
+#include "packed_maxmip.glsl"
 #endif
 #ifdef TECH_AUTO
 #include "auto.glsl"
@@ -84,6 +91,8 @@ void main() {
     uv = parallax_uv(v_uv, view_ts, hit_depth_uv);
 #elif defined(TECH_MAXMIP)
     uv = maxmip_uv(v_uv, view_ts, hit_depth);
+#elif defined(TECH_PACKED_MAXMIP)
+    uv = packed_maxmip_uv(v_uv, view_ts, hit_depth);
 #elif defined(TECH_AUTO)
     vec4 band = auto_band(view_ts);
     int kind = int(band.x);
@@ -136,7 +145,7 @@ void main() {
         hit_depth = hit.layer;
     }
 #endif
-#if defined(TECH_MAXMIP) || defined(TECH_CONE) || defined(LAYERED_SEARCH)
+#if defined(TECH_MAXMIP) || defined(TECH_PACKED_MAXMIP) || defined(TECH_CONE) || defined(LAYERED_SEARCH)
     hit_depth_uv = hit_depth * search_height_scale;
 #elif defined(TECH_AUTO)
     if (kind != AUTO_PARALLAX && kind != AUTO_NORMAL) {

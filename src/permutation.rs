@@ -34,6 +34,10 @@ pub enum Technique {
     /// Conservative traversal of a max-height mip hierarchy, exact ray/bilinear-patch hit at the
     /// finest level. Not one of the thesis' techniques, so not in `ALL`.
     MaxMip,
+    /// maxmip's exact walk over packed bounds: each read gives a 4 x 4 block of one level's node
+    /// bounds (8 bits each, rounded up) and a cell's corners come from one gather of the height
+    /// map, so nodes skipped within a block cost no read. Not one of the thesis' techniques.
+    PackedMaxMip,
     /// Relaxed cone step mapping with a binary refinement (Policarpo and Oliveira, GPU Gems 3
     /// ch. 18), its cone map built on load. Not one of the thesis' techniques.
     Cone,
@@ -60,12 +64,12 @@ impl Technique {
     ];
 
     /// Techniques beyond the thesis' eight, offered wherever techniques are listed.
-    pub const NEW: [Technique; 2] = [Technique::MaxMip, Technique::Cone];
+    pub const NEW: [Technique; 3] = [Technique::MaxMip, Technique::PackedMaxMip, Technique::Cone];
 
     /// Every technique that has shaders: the thesis' eight, the ones beyond them (`NEW`), the
     /// benchmark's reference and the tuner's choice (`Auto`, last).
-    pub const COMPILED: [Technique; 12] = {
-        let mut all = [Technique::Auto; 12];
+    pub const COMPILED: [Technique; 13] = {
+        let mut all = [Technique::Auto; 13];
         let mut i = 0;
         while i < Technique::ALL.len() {
             all[i] = Technique::ALL[i];
@@ -92,6 +96,7 @@ impl Technique {
             Technique::Displacement => "displacement",
             Technique::Tessellation => "tessellation",
             Technique::MaxMip => "maxmip",
+            Technique::PackedMaxMip => "packed-maxmip",
             Technique::Cone => "cone",
             Technique::Reference => "reference",
             Technique::Auto => "auto",
@@ -115,6 +120,9 @@ impl Technique {
             }
             Technique::MaxMip => {
                 "conservative max-height mip traversal, exact bilinear hit at the finest level"
+            }
+            Technique::PackedMaxMip => {
+                "maxmip's exact walk, 4 x 4 node bounds per read, a cell's corners in one gather"
             }
             Technique::Cone => "relaxed cone stepping over a cone map, then a binary search",
             Technique::Reference => "benchmark reference: 2048-layer search, 24 binary steps",
@@ -140,6 +148,7 @@ impl Technique {
             Technique::Displacement => "TECH_DISPLACEMENT",
             Technique::Tessellation => "TECH_TESSELLATION",
             Technique::MaxMip => "TECH_MAXMIP",
+            Technique::PackedMaxMip => "TECH_PACKED_MAXMIP",
             Technique::Cone => "TECH_CONE",
             Technique::Reference => "TECH_REFERENCE",
             Technique::Auto => "TECH_AUTO",
@@ -169,6 +178,7 @@ impl Technique {
                 | Technique::Relief
                 | Technique::Pom
                 | Technique::MaxMip
+                | Technique::PackedMaxMip
                 | Technique::Cone
                 | Technique::Auto
         )
@@ -224,6 +234,12 @@ impl Technique {
     /// only for such materials).
     pub fn reads_height_bounds(self) -> bool {
         matches!(self, Technique::MaxMip | Technique::Auto)
+    }
+
+    /// Whether the technique reads the packed bounds of the height map (`surface::packed_maxmip`,
+    /// built on load, bound where the height bounds are).
+    pub fn reads_packed_bounds(self) -> bool {
+        self == Technique::PackedMaxMip
     }
 
     /// Whether the technique reads the relaxed cone map of the height map (built on load, only

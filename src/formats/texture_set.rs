@@ -21,6 +21,7 @@ use crate::model::material::{HeightKind, TextureFiles, TextureSource};
 use crate::model::texture::{TexelFormat, TextureData};
 use crate::surface::cone_cache;
 use crate::surface::maxmip::MaxMip;
+use crate::surface::packed_maxmip::PackedBounds;
 use crate::surface::texgen::{self, TextureSet};
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -45,6 +46,8 @@ pub enum TextureKey {
     },
     /// The max-height hierarchy built from the height map `height` (shared like it).
     HeightBounds { height: Box<TextureKey> },
+    /// The packed bounds of the hierarchy of the height map `height` (shared like it).
+    PackedBounds { height: Box<TextureKey> },
     /// The relaxed cone map built from the height map `height` (shared like it).
     ConeMap { height: Box<TextureKey> },
     /// The averaged mip chain built from the height map `height` (shared like it).
@@ -71,6 +74,9 @@ impl TextureKey {
             }
             TextureKey::HeightBounds { height } => {
                 format!("max-height mips of {}", height.describe())
+            }
+            TextureKey::PackedBounds { height } => {
+                format!("packed bounds of {}", height.describe())
             }
             TextureKey::ConeMap { height } => format!("cone map of {}", height.describe()),
             TextureKey::HeightMips { height } => {
@@ -100,6 +106,7 @@ impl TextureKey {
             },
             TextureKey::Compressed { source } => source.kind(),
             TextureKey::HeightBounds { .. }
+            | TextureKey::PackedBounds { .. }
             | TextureKey::ConeMap { .. }
             | TextureKey::HeightMips { .. } => None,
         }
@@ -111,6 +118,9 @@ impl TextureKey {
         let wrap = |height: Box<TextureKey>| Box::new(height.compressed());
         match self {
             TextureKey::HeightBounds { height } => TextureKey::HeightBounds {
+                height: wrap(height),
+            },
+            TextureKey::PackedBounds { height } => TextureKey::PackedBounds {
                 height: wrap(height),
             },
             TextureKey::ConeMap { height } => TextureKey::ConeMap {
@@ -139,7 +149,11 @@ pub fn keys(
             let key = match key {
                 // A split view of maxmip and cone binds the hierarchy (maxmip's answer is exact).
                 Some(TextureKey::HeightBounds { height }) if !needs.height_bounds => {
-                    Some(TextureKey::ConeMap { height })
+                    Some(if needs.packed_bounds {
+                        TextureKey::PackedBounds { height }
+                    } else {
+                        TextureKey::ConeMap { height }
+                    })
                 }
                 key => key,
             };
@@ -247,6 +261,7 @@ pub fn load_keys_counted(
                 sets.entry((set, *size)).or_default().push(i)
             }
             TextureKey::HeightBounds { .. }
+            | TextureKey::PackedBounds { .. }
             | TextureKey::ConeMap { .. }
             | TextureKey::HeightMips { .. } => bounds.push(i),
             TextureKey::Compressed { .. } => compressed.push(i),
@@ -351,6 +366,7 @@ fn load_derived(
     cones: &mut ConeStats,
 ) -> Result<TextureData, String> {
     let (TextureKey::HeightBounds { height }
+    | TextureKey::PackedBounds { height }
     | TextureKey::ConeMap { height }
     | TextureKey::HeightMips { height }) = &keys[i]
     else {
@@ -395,13 +411,17 @@ fn load_derived(
     let mip = MaxMip::build(map.width, map.height, &texels);
     drop(texels);
     step();
-    if mip.padded[0].max(mip.padded[1]) > max_size {
+    let texture = if let TextureKey::PackedBounds { .. } = &keys[i] {
+        PackedBounds::of(&mip).to_texture(format!("{} packed bounds", map.label))
+    } else {
+        mip.to_texture(format!("{} max-height mips", map.label))
+    };
+    if texture.width.max(texture.height) > max_size {
         return Err(format!(
             "{}: its max-height hierarchy is padded to {}x{}, beyond this device's limit {max_size}",
             map.label, mip.padded[0], mip.padded[1]
         ));
     }
-    let texture = mip.to_texture(format!("{} max-height mips", map.label));
     step();
     progress.iter().for_each(|p| p.finish_and_clear());
     Ok(texture)
@@ -455,6 +475,7 @@ fn load_file_key(key: &TextureKey, max_size: u32) -> Result<TextureData, String>
             .map_err(|e| format!("the normal map's alpha: {e}")),
         TextureKey::Generated { .. }
         | TextureKey::HeightBounds { .. }
+        | TextureKey::PackedBounds { .. }
         | TextureKey::ConeMap { .. }
         | TextureKey::HeightMips { .. }
         | TextureKey::Compressed { .. } => {

@@ -16,6 +16,9 @@ pub struct MapNeeds {
     /// The relaxed cone map of the height map (`surface::cone`), built on load or read from its
     /// cache, bound where the height bounds are (`MapRole::HeightBounds`).
     pub cone_map: bool,
+    /// The packed bounds of the height map's hierarchy (`surface::packed_maxmip`), built on load,
+    /// bound where the height bounds are (`MapRole::HeightBounds`).
+    pub packed_bounds: bool,
     /// The averaged mip chain of the height map (`surface::height_mips`), for `mip_lod`.
     pub height_mips: bool,
     /// Metallic-roughness shading's maps.
@@ -36,6 +39,7 @@ impl MapNeeds {
         ao: true,
         height_bounds: false,
         cone_map: false,
+        packed_bounds: false,
         height_mips: false,
         metal_roughness: true,
         emissive: true,
@@ -59,6 +63,7 @@ impl MapNeeds {
             ao: has_ao && p.use_ao_map,
             height_bounds: t.reads_height_bounds(),
             cone_map: t.reads_cone_map(),
+            packed_bounds: t.reads_packed_bounds(),
             height_mips: p.mip_lod && t.supports_lod_fade(),
             metal_roughness: has_metal_roughness && metallic_roughness,
             emissive: has_emissive && metallic_roughness,
@@ -76,6 +81,7 @@ impl MapNeeds {
             ao: self.ao || other.ao,
             height_bounds: self.height_bounds || other.height_bounds,
             cone_map: self.cone_map || other.cone_map,
+            packed_bounds: self.packed_bounds || other.packed_bounds,
             height_mips: self.height_mips || other.height_mips,
             metal_roughness: self.metal_roughness || other.metal_roughness,
             emissive: self.emissive || other.emissive,
@@ -91,7 +97,7 @@ impl MapNeeds {
             MapRole::Height => self.height,
             MapRole::Specular => self.specular,
             MapRole::Ao => self.ao,
-            MapRole::HeightBounds => self.height_bounds || self.cone_map,
+            MapRole::HeightBounds => self.height_bounds || self.cone_map || self.packed_bounds,
             MapRole::HeightMips => self.height_mips,
             MapRole::MetalRoughness => self.metal_roughness,
             MapRole::Emissive => self.emissive,
@@ -108,7 +114,7 @@ pub enum MapRole {
     Height,
     Specular,
     Ao,
-    /// Derived from the height map: its max-height hierarchy, or its cone map (the auxiliary
+    /// Derived from the height map: its max-height hierarchy, its packed bounds or its cone map (the auxiliary
     /// height data of the one technique a material runs).
     #[serde(rename = "height_bounds")]
     HeightBounds,

@@ -26,6 +26,10 @@ pub enum TexelFormat {
     /// `R16UnormChain` (the max-height hierarchy, `surface::maxmip`: each level-0 texel holds its
     /// cell's four corner heights, so that one read gives a visit everything it needs).
     Rgba16UnormChain { levels: u32 },
+    /// Four 32-bit unsigned channels per texel with a mip chain of `levels` levels, laid out as
+    /// `R16UnormChain` (the packed bounds, `surface::packed_maxmip`: each texel a 4 x 4 block of
+    /// 8-bit node bounds, a row per channel), read with texelFetch only.
+    Rgba32UintChain { levels: u32 },
     /// Block-compressed (`model::block`), `levels` levels of a chain laid out as
     /// `R16UnormChain`'s, each level whole blocks, row of blocks 0 first; `srgb` for a colour map.
     Block {
@@ -44,6 +48,7 @@ impl TexelFormat {
             TexelFormat::R16Unorm | TexelFormat::R16UnormChain { .. } => 2 * texels,
             TexelFormat::R8Unorm => texels,
             TexelFormat::Rgba16UnormChain { .. } => 8 * texels,
+            TexelFormat::Rgba32UintChain { .. } => 16 * texels,
             TexelFormat::Block { codec, .. } => codec.level_bytes(width, height),
         }
     }
@@ -53,6 +58,7 @@ impl TexelFormat {
         match self {
             TexelFormat::R16UnormChain { levels }
             | TexelFormat::Rgba16UnormChain { levels }
+            | TexelFormat::Rgba32UintChain { levels }
             | TexelFormat::Block { levels, .. } => levels,
             _ => 1,
         }

@@ -9,7 +9,7 @@
 
 use super::textures::{upload_texture, GpuTexture};
 use super::uniforms::MaterialUniforms;
-use crate::formats::texture_set;
+use crate::formats::texture_set::{self, TextureKey};
 use crate::model::maps::MapNeeds;
 use crate::model::maps::MapRole;
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
@@ -82,6 +82,8 @@ pub struct MaterialSamplers {
     pub maps: vk::Sampler,
     pub height: vk::Sampler,
     pub height_mips: vk::Sampler,
+    /// For integer textures read with texelFetch only (the packed bounds).
+    pub texels: vk::Sampler,
 }
 
 impl Fallbacks {
@@ -121,7 +123,9 @@ impl GpuMaterial {
         let binding = |role: MapRole| {
             let texture = maps[role as usize].as_ref();
             let view = texture.map_or(fallbacks.of(role).view, |t| t.image.view);
+            let packed = texture.is_some_and(|t| matches!(t.key, TextureKey::PackedBounds { .. }));
             let sampler = match role {
+                MapRole::HeightBounds if packed => samplers.texels,
                 MapRole::Height | MapRole::HeightBounds => samplers.height,
                 MapRole::HeightMips => samplers.height_mips,
                 _ => samplers.maps,

@@ -135,7 +135,7 @@ pub struct Renderer {
     layouts: SurfaceLayouts,
     fallbacks: Fallbacks,
     /// Material maps, height, post, height mips (`SamplerDesc`'s of those names).
-    samplers: [Sampler; 4],
+    samplers: [Sampler; 5],
     desc: RendererDesc,
     /// The scene the content was built or last updated from.
     built_from: Scene,
@@ -153,12 +153,13 @@ pub struct Renderer {
 }
 
 /// What a material's descriptor set names from the renderer's samplers (maps, height, post, height
-/// mips): `maps` in place of the renderer's maps sampler where given (a new anisotropy's).
-fn material_samplers(samplers: &[Sampler; 4], maps: Option<&Sampler>) -> MaterialSamplers {
+/// mips, texels): `maps` in place of the renderer's maps sampler where given (a new anisotropy's).
+fn material_samplers(samplers: &[Sampler; 5], maps: Option<&Sampler>) -> MaterialSamplers {
     MaterialSamplers {
         maps: maps.unwrap_or(&samplers[0]).raw,
         height: samplers[1].raw,
         height_mips: samplers[3].raw,
+        texels: samplers[4].raw,
     }
 }
 
@@ -175,6 +176,7 @@ impl Renderer {
             Sampler::new(device, &SamplerDesc::HEIGHT)?,
             Sampler::new(device, &SamplerDesc::POST)?,
             Sampler::new(device, &SamplerDesc::HEIGHT_MIPS)?,
+            Sampler::new(device, &SamplerDesc::TEXELS)?,
         ];
         let fallbacks = Fallbacks::new(device, commands)?;
         let layouts = SurfaceLayouts::new(device)?;

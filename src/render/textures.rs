@@ -55,7 +55,7 @@ pub fn upload_texture(
     }
     // Format, levels, and whether it is sampled bilinearly: every map is, the 16-bit height and
     // cone maps too (the oracle's field is their bilinear interpolation); the max-height
-    // hierarchy is read with texelFetch only.
+    // hierarchy and its packed bounds are read with texelFetch only.
     let (format, levels, filtered) = match texture.format {
         TexelFormat::Rgba8Srgb => (vk::Format::R8G8B8A8_SRGB, Levels::Blitted, true),
         TexelFormat::Rgba8Unorm => (vk::Format::R8G8B8A8_UNORM, Levels::Blitted, true),
@@ -67,6 +67,10 @@ pub fn upload_texture(
         TexelFormat::R16UnormChain { .. } => (vk::Format::R16_UNORM, Levels::Uploaded, true),
         TexelFormat::Rgba16UnormChain { .. } => {
             (vk::Format::R16G16B16A16_UNORM, Levels::Uploaded, false)
+        }
+        // The packed bounds, integers read with texelFetch.
+        TexelFormat::Rgba32UintChain { .. } => {
+            (vk::Format::R32G32B32A32_UINT, Levels::Uploaded, false)
         }
         // A block-compressed file's chain, as the file holds it.
         TexelFormat::Block { codec, srgb, .. } => {
@@ -166,6 +170,12 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
             let side = (texels as f64).sqrt().ceil() as u32;
             let padded = side.next_power_of_two();
             ((padded, padded), 8, true)
+        }
+        // The packed bounds: a byte per padded cell, a third more for the levels above.
+        TextureKey::PackedBounds { height } => {
+            let texels = estimate_bytes(height)? / 2;
+            let side = (texels as f64).sqrt().ceil() as u32;
+            ((side.next_power_of_two(), side.next_power_of_two()), 1, true)
         }
         // Block-compressed: a quarter of the texels' RGBA8 or R16, half of R8 (BC4 of a grey map).
         TextureKey::Compressed { source } => {

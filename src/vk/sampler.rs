@@ -42,6 +42,14 @@ impl SamplerDesc {
         address: vk::SamplerAddressMode::REPEAT,
         anisotropy: None,
     };
+    /// Integer textures read with texelFetch only (the packed bounds): nearest, as integer formats
+    /// are never filtered.
+    pub const TEXELS: SamplerDesc = SamplerDesc {
+        filter: vk::Filter::NEAREST,
+        mipmaps: false,
+        address: vk::SamplerAddressMode::CLAMP_TO_EDGE,
+        anisotropy: None,
+    };
     /// Full-screen passes reading a same-sized image.
     pub const POST: SamplerDesc = SamplerDesc {
         filter: vk::Filter::LINEAR,
@@ -74,7 +82,11 @@ impl Sampler {
         let info = vk::SamplerCreateInfo::default()
             .mag_filter(desc.filter)
             .min_filter(desc.filter)
-            .mipmap_mode(vk::SamplerMipmapMode::LINEAR)
+            .mipmap_mode(if desc.filter == vk::Filter::NEAREST {
+                vk::SamplerMipmapMode::NEAREST
+            } else {
+                vk::SamplerMipmapMode::LINEAR
+            })
             .address_mode_u(desc.address)
             .address_mode_v(desc.address)
             .address_mode_w(desc.address)

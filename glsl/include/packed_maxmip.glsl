@@ -1,0 +1,91 @@
+// Packed max-mip tracing: maxmip's exact walk (maxmip_walk.glsl) over packed bounds
+// (src/surface/packed_maxmip.rs). A texel of level k of the packed chain holds the bounds of a
+// 4 x 4 block of level-k nodes, each the node's highest height rounded up to 8 bits, so that one
+// read answers every node of the block; the walk keeps the last block it read per level and reads
+// again only when it steps into another block. A cell's four corners are one gather of the height
+// map itself (the field the oracle intersects). Requires maxmip_walk.glsl, material.glsl (with
+// height_bounds the packed chain), cost.glsl and parallax.glsl; `packed_maxmip_uv` adds a trace's
+// reads and cap to cost.glsl's counts.
+//
+// A read is one texel fetch (a block of 16 bounds) or one gather (a cell's four corners), so a
+// visit costs a read only where it enters a block not held, or tests a cell.
+
+// Levels a block is kept for: the packed chain of a 16384-texel side has 13.
+const int PACKED_LEVELS_MAX = 14;
+// Taken off every bound so that the 8-bit bound can never lie below the 16-bit surface through
+// the float conversions' rounding (a bound is conservative where it is smaller).
+const float PACKED_BOUND_MARGIN = 1.0 / 65536.0;
+
+// Node `node`'s bound, its least depth, from the block that holds it: row node.y & 3 is one
+// component, column node.x & 3 one byte of it (src/surface/packed_maxmip.rs).
+float packed_bound(uvec4 block, ivec2 node) {
+    uint row = block[node.y & 3];
+    uint highest = (row >> uint(8 * (node.x & 3))) & 255u;
+    return 1.0 - float(highest) / 255.0 - PACKED_BOUND_MARGIN;
+}
+
+// The current cell's four corners in maxmip's order (r: (i, j), g: (i + 1, j), b: (i, j + 1),
+// a: (i + 1, j + 1)): one gather at the point between their centres, whose footprint is those
+// four texels (the repeat wrap gives the last column's and row's cells theirs). A gather returns
+// (i, j + 1), (i + 1, j + 1), (i + 1, j), (i, j).
+vec4 packed_corners(MaxMipWalk w) {
+    return textureGather(height_map, (vec2(w.node) + 1.0) / vec2(w.size), 0).wzxy;
+}
+
+MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
+    MaxMipHit hit;
+    hit.samples = 0u;
+    hit.capped = true;
+    vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;
+    vec2 dp = duv * vec2(textureSize(height_map, 0));
+    int top = min(textureQueryLevels(height_bounds), PACKED_LEVELS_MAX) - 1;
+    MaxMipWalk w = maxmip_walk_from(uv0, dp, top, maxmip_travel_level(dp));
+    // Per level, the block last read and which it is (-1: none yet). Blocks are the tile's, the
+    // same in every repeat.
+    uvec4 blocks[PACKED_LEVELS_MAX];
+    ivec2 held[PACKED_LEVELS_MAX];
+    for (int k = 0; k < PACKED_LEVELS_MAX; k++) {
+        held[k] = ivec2(-1);
+    }
+    float t = 0.0;
+    MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
+    for (int i = 0; i < int(material.maxmip_iterations); i++) {
+        vec2 exits = maxmip_exits(w);
+        float t_exit = min(exits.x, exits.y);
+        ivec2 block = w.node >> 2;
+        if (held[w.level] != block) {
+            blocks[w.level] = texelFetch(height_bounds, block, w.level);
+            held[w.level] = block;
+            hit.samples += 1u;
+        }
+        float bound = packed_bound(blocks[w.level], w.node);
+        // The ray leaves the node before it gets as deep as the node's bound: skip it.
+        bool skip = bound >= t_exit;
+        if (!skip) {
+            t = max(t, bound);
+            if (w.level > 0) {
+                maxmip_descend(w, t);
+                continue;
+            }
+            hit.samples += 1u;
+            c = maxmip_meet(w, packed_corners(w), t, t_exit);
+            if (c.reached || t_exit >= 1.0) {
+                hit.capped = false;
+                break;
+            }
+        }
+        t = t_exit;
+        maxmip_leave(w, exits, skip);
+    }
+    return maxmip_hit(hit, uv0, duv, t, c);
+}
+
+// The fragment's traced texture coordinate, its depth (layer units) in `layer`; the trace's reads
+// and its cap counted in cost.glsl.
+vec2 packed_maxmip_uv(vec2 uv0, vec3 v, out float layer) {
+    MaxMipHit traced = packed_maxmip_trace(uv0, v);
+    layer = traced.layer;
+    height_samples += traced.samples;
+    loop_caps += traced.capped ? 1u : 0u;
+    return traced.uv;
+}
