@@ -39,31 +39,39 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;
     vec2 dp = duv * vec2(textureSize(height_map, 0));
     int top = min(textureQueryLevels(height_bounds), PACKED_LEVELS_MAX) - 1;
-    MaxMipWalk w = maxmip_walk_from(uv0, dp, top, maxmip_travel_level(dp));
+    MaxMipWalk w = maxmip_walk_from(uv0, dp, top, 0);
     // Per level, the block last read and which it is (-1: none yet). Blocks are the tile's, the
     // same in every repeat.
-    uvec4 blocks[PACKED_LEVELS_MAX];
-    ivec2 held[PACKED_LEVELS_MAX];
-    for (int k = 0; k < PACKED_LEVELS_MAX; k++) {
-        held[k] = ivec2(-1);
-    }
+    // The block of the current level last read and the one of the level above (kept from before
+    // the descent, for the climb back), with which they are: (block, level), -1 where none.
+    uvec4 here = uvec4(0u);
+    uvec4 above = uvec4(0u);
+    ivec3 here_is = ivec3(-1);
+    ivec3 above_is = ivec3(-1);
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
         vec2 exits = maxmip_exits(w);
         float t_exit = min(exits.x, exits.y);
         ivec2 block = w.node >> 2;
-        if (held[w.level] != block) {
-            blocks[w.level] = texelFetch(height_bounds, block, w.level);
-            held[w.level] = block;
+        ivec3 wanted = ivec3(block, w.level);
+        if (above_is == wanted) {
+            here = above;
+            here_is = wanted;
+            above_is = ivec3(-1);
+        } else if (here_is != wanted) {
+            here = texelFetch(height_bounds, block, w.level);
+            here_is = wanted;
             hit.samples += 1u;
         }
-        float bound = packed_bound(blocks[w.level], w.node);
+        float bound = packed_bound(here, w.node);
         // The ray leaves the node before it gets as deep as the node's bound: skip it.
         bool skip = bound >= t_exit;
         if (!skip) {
             t = max(t, bound);
             if (w.level > 0) {
+                above = here;
+                above_is = here_is;
                 maxmip_descend(w, t);
                 continue;
             }
