@@ -19,7 +19,7 @@ here=$(cd "$(dirname "$0")" && pwd)
 command=${1:-}
 [ $# -gt 0 ] && shift
 sets=bricks,spikes,terraces,noise,scenes/ground054.xml
-techniques=normal,pom,relief,maxmip,cone
+techniques=normal,pom,relief,maxmip,packed-maxmip,cone
 limit=$((64 * 1024 * 1024))
 
 case $command in

@@ -3,6 +3,8 @@
 # starts with a line naming the command, the commit, the device, the driver and the day.
 #   bench      tmtechs bench: the built-in benchmark scene, every technique at five views
 #   sets       the five texture sets (four generated, ground054) at five views
+#   exact      the exact searches (maxmip, packed-maxmip) beside POM 8-32 and relief on the five
+#              sets at five views, timed with and without the maps' reads (scripts/exact_table.py)
 #   stability  tmtechs stability: every extreme case with its verdict
 #   tuner      auto against the cheapest fixed configuration, six sets, budgets 0.5, 0.1, 0.02,
 #              at views outside the tuning grid
@@ -14,7 +16,7 @@
 #   ranking    two default runs of tmtechs bench back to back, and two with --keep-renderers, each
 #              pair's order of the rows per view compared (scripts/compare_runs.py); and two
 #              tunings of the bricks, their choices per band compared (scripts/compare_tunings.py)
-# Usage: scripts/results.sh [NAME...]   (default: all seven; `make results`)
+# Usage: scripts/results.sh [NAME...]   (default: all eight; `make results`)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --quiet --bin tmtechs
@@ -24,7 +26,7 @@ names=("$@")
 # tuning's nine, 0 to 85 degrees).
 TUNER_SETS=bricks,spikes,terraces,noise,scenes/ground054.xml,scenes/bricks102.xml
 TUNER_ANGLES=5,16,26,37,48,58,69,80
-[ ${#names[@]} -gt 0 ] || names=(bench sets stability tuner compression shimmer ranking)
+[ ${#names[@]} -gt 0 ] || names=(bench sets exact stability tuner compression shimmer ranking)
 # The shimmer table's options, each a name and its --set assignments (none: as they are).
 SHIMMER_OPTIONS=("as-is:" "mip_lod:material.mip_lod=true"
     "fade:material.fade_start=1.5 material.fade_end=2.5" "layer_texels:material.layer_texels=2 material.min_layers=4 material.max_layers=64"
@@ -58,6 +60,20 @@ for name in "${names[@]}"; do
                 --techniques normal,parallax,steep-parallax,relief,pom,maxmip,cone,reference \
                 --size 160x120 --frames 10 --warmup 3 --out "$out"
             publish_bench sets "$out" ;;
+        exact)
+            command="tmtechs bench --textures bricks,spikes,terraces,noise,scenes/ground054.xml --techniques normal,pom,relief,maxmip,packed-maxmip --without-maps --size 160x120 --frames 10 --warmup 3"
+            "$bin" bench --textures bricks,spikes,terraces,noise,scenes/ground054.xml \
+                --techniques normal,pom,relief,maxmip,packed-maxmip --without-maps \
+                --size 160x120 --frames 10 --warmup 3 --out "$out" >/dev/null
+            {
+                echo "<!-- Written by scripts/results.sh exact; do not edit. -->"
+                echo "# The exact searches beside POM 8-32"
+                echo
+                echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1)."
+                echo "\`$command\`, the table by \`scripts/exact_table.py\`:"
+                echo
+                python3 scripts/exact_table.py "$out"
+            } > docs/results/exact.md ;;
         stability)
             "$bin" stability --validate --out "$out" || true
             {

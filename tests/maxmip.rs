@@ -1,6 +1,7 @@
-//! The `maxmip` technique against the exact oracle on fields whose surface is known in closed form
-//! (constant, tilted plane, a single one-texel spike, a step): it must find the same first hit as
-//! the oracle on every pixel, at views from the normal to nearly edge-on. Validation on.
+//! The exact traversals, `maxmip` and `packed-maxmip`, against the exact oracle on fields whose
+//! surface is known in closed form (constant, tilted plane, a single one-texel spike, a step): they
+//! must find the same first hit as the oracle on every pixel, at views from the normal to nearly
+//! edge-on. Validation on.
 
 mod common;
 
@@ -103,14 +104,20 @@ fn assert_agrees(name: &str, h: impl Fn(u32, u32) -> f64) {
     assert_agrees_on(name, height_file(name, h));
 }
 
-/// Every walk agrees: the whole hierarchy (the default), the hierarchy's lowest two levels, and
-/// the cell walk (`maxmip_levels` = 1, its own loop).
+/// Every walk agrees: the whole hierarchy (the default), the hierarchy's lowest two levels, the
+/// cell walk (`maxmip_levels` = 1, its own loop), and packed-maxmip's walk over packed bounds.
 fn assert_agrees_on(name: &str, path: std::path::PathBuf) {
     let gpu = Gpu::open();
-    for levels in [MAX_MAXMIP_LEVELS, 2, 1] {
-        let mut scene = scene_on(Technique::MaxMip, path.clone());
+    let walks = [
+        (Technique::MaxMip, MAX_MAXMIP_LEVELS),
+        (Technique::MaxMip, 2),
+        (Technique::MaxMip, 1),
+        (Technique::PackedMaxMip, MAX_MAXMIP_LEVELS),
+    ];
+    for (technique, levels) in walks {
+        let mut scene = scene_on(technique, path.clone());
         scene.materials[0].params.maxmip_levels = levels;
-        let name = format!("{name}, {levels} levels");
+        let name = format!("{name}, {} with {levels} levels", technique.name());
         for (view, worst, mismatched) in compare_with_oracle(&gpu, &scene, &name) {
             assert!(
                 worst <= TOLERANCE_TEXELS,
@@ -127,23 +134,23 @@ fn assert_agrees_on(name: &str, path: std::path::PathBuf) {
 }
 
 #[test]
-fn maxmip_matches_the_oracle_on_a_constant_field() {
+fn the_exact_walks_match_the_oracle_on_a_constant_field() {
     assert_agrees("constant", |_, _| 0.4);
 }
 
 #[test]
-fn maxmip_matches_the_oracle_on_a_tilted_plane() {
+fn the_exact_walks_match_the_oracle_on_a_tilted_plane() {
     // A ramp across u (it wraps back down in the last cell, as the repeat says).
     assert_agrees("tilted", |i, _| f64::from(i) / f64::from(N - 1));
 }
 
 #[test]
-fn maxmip_matches_the_oracle_on_a_single_spike() {
+fn the_exact_walks_match_the_oracle_on_a_single_spike() {
     assert_agrees("spike", |i, j| if (i, j) == (5, 9) { 1.0 } else { 0.0 });
 }
 
 #[test]
-fn maxmip_matches_the_oracle_on_a_step() {
+fn the_exact_walks_match_the_oracle_on_a_step() {
     assert_agrees("step", |i, _| if i < N / 2 { 0.2 } else { 0.9 });
 }
 
@@ -157,7 +164,7 @@ fn hash(i: u32, j: u32) -> f64 {
 }
 
 #[test]
-fn maxmip_matches_the_oracle_on_non_power_of_two_white_noise() {
+fn the_exact_walks_match_the_oracle_on_non_power_of_two_white_noise() {
     // 12 x 10 texels pad to 16 x 16; the rays cross the tile's edges (tiling 2) at every view.
     assert_agrees_on(
         "noise-12x10",
@@ -293,9 +300,10 @@ fn widen(uv: &[[f32; 2]]) -> Vec<Option<[f64; 2]>> {
 // with that search everywhere. Rounding the exact start to f32 once moves no pixel over one texel,
 // so what is left is the interpolation, which no shader controls. This holds maxmip to the target
 // against the exact search from its own start, and prints the split (docs/techniques.md, maxmip);
-// its cell walk (maxmip_levels 1, with cells enough for any hit) is held to the same.
+// its cell walk (maxmip_levels 1, with cells enough for any hit) and packed-maxmip are held to the
+// same.
 #[test]
-fn maxmip_is_exact_from_the_rasterizers_start() {
+fn maxmip_and_packed_maxmip_are_exact_from_the_rasterizers_start() {
     let gpu = Gpu::open();
     let (w, h) = (160, 120);
     let max_size = gpu.device.physical.limits.max_image_dimension2_d;
@@ -359,6 +367,16 @@ fn maxmip_is_exact_from_the_rasterizers_start() {
                  {:.3}% of pixels over one texel",
                 own.0,
                 100.0 * own.1
+            );
+            // packed-maxmip is held to the same.
+            let packed = widen(&draw_uv(&gpu, Technique::PackedMaxMip, &scene, w, h));
+            let packed = compare_answers(&packed, &from_start, size);
+            assert!(
+                packed.0 <= 0.02 && packed.1 <= 0.0005,
+                "{set} at {view} deg: packed-maxmip {:.4} texels from the exact search from its \
+                 start, {:.3}% of pixels over one texel",
+                packed.0,
+                100.0 * packed.1
             );
         }
     }
