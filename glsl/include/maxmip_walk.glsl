@@ -149,7 +149,6 @@ int maxmip_travel_level(vec2 dp) {
     return int(ceil(log2(travel)));
 }
 
-
 // The parameter at which the ray leaves the current node, per axis (clipped at the tile's edge).
 vec2 maxmip_exits(MaxMipWalk w) {
     ivec2 lo = w.node << w.level;
@@ -158,21 +157,26 @@ vec2 maxmip_exits(MaxMipWalk w) {
     return maxmip_crossing(far_side, w.p0, w.dp);
 }
 
-
-// Into the child the ray is in at parameter t: the one holding the level-0 cell under the ray's
-// position, clamped into the node (the position rounds; the node's range does not).
-void maxmip_descend(inout MaxMipWalk w, float t) {
+// Into the descendant `step` levels down the ray is in at parameter t: the one holding the level-0
+// cell under the ray's position, clamped into the node (the position rounds; the node's range does
+// not).
+void maxmip_descend_by(inout MaxMipWalk w, float t, int step) {
     ivec2 lo = w.node << w.level;
     ivec2 hi = min((w.node + 1) << w.level, w.size) - 1;
     ivec2 cell = clamp(ivec2(floor(w.p0 + w.dp * t)) - w.origin, lo, hi);
-    w.level -= 1;
+    w.level -= step;
     w.node = cell >> w.level;
 }
 
+// Into the child the ray is in at parameter t.
+void maxmip_descend(inout MaxMipWalk w, float t) {
+    maxmip_descend_by(w, t, 1);
+}
+
 // Out of the current node through the boundary crossed first (x on a tie: the node between is empty
-// and only evaluated at that corner); after a skipped node, up a level when that boundary is also
-// the parent's.
-void maxmip_leave(inout MaxMipWalk w, vec2 exits, bool skipped) {
+// and only evaluated at that corner); after a skipped node, up `step` levels when that boundary is
+// also the boundary of the node there (and the walk may climb that high).
+void maxmip_leave_by(inout MaxMipWalk w, vec2 exits, bool skipped, int step) {
     bool x_first = exits.x <= exits.y;
     ivec2 axis = x_first ? ivec2(1, 0) : ivec2(0, 1);
     ivec2 node = w.node + axis * w.dir;
@@ -183,11 +187,17 @@ void maxmip_leave(inout MaxMipWalk w, vec2 exits, bool skipped) {
     w.origin += w.size * (over - under);
     int moved = x_first ? w.node.x : w.node.y;
     int dir = x_first ? w.dir.x : w.dir.y;
-    bool parent = (over.x + over.y + under.x + under.y) > 0 || (moved & 1) == (dir > 0 ? 0 : 1);
-    if (skipped && parent && w.level < w.top) {
-        w.level += 1;
-        w.node >>= 1;
+    int span = (1 << step) - 1;
+    bool parent = (over.x + over.y + under.x + under.y) > 0 || (moved & span) == (dir > 0 ? 0 : span);
+    if (skipped && parent && w.level + step <= w.top) {
+        w.level += step;
+        w.node >>= step;
     }
+}
+
+// Out of the current node, up a level after a skipped node when the boundary is the parent's.
+void maxmip_leave(inout MaxMipWalk w, vec2 exits, bool skipped) {
+    maxmip_leave_by(w, exits, skipped, 1);
 }
 
 // The ray's position in the current level-0 cell at parameter t.

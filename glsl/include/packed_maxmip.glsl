@@ -38,7 +38,8 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
     hit.capped = true;
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;
     vec2 dp = duv * vec2(textureSize(height_map, 0));
-    int top = min(textureQueryLevels(height_bounds), PACKED_LEVELS_MAX) - 1;
+    // The walk keeps to the even levels: a node's descendants two levels down are one block.
+    int top = (min(textureQueryLevels(height_bounds), PACKED_LEVELS_MAX) - 1) & ~1;
     MaxMipWalk w = maxmip_walk_from(uv0, dp, top, 0);
     // Per level, the block last read and which it is (-1: none yet). Blocks are the tile's, the
     // same in every repeat.
@@ -72,7 +73,7 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
             if (w.level > 0) {
                 above = here;
                 above_is = here_is;
-                maxmip_descend(w, t);
+                maxmip_descend_by(w, t, 2);
                 continue;
             }
             hit.samples += 1u;
@@ -83,7 +84,7 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
             }
         }
         t = t_exit;
-        maxmip_leave(w, exits, skip);
+        maxmip_leave_by(w, exits, skip, 2);
     }
     return maxmip_hit(hit, uv0, duv, t, c);
 }
