@@ -130,6 +130,7 @@ fn list_and_devices() {
             "displacement",
             "tessellation",
             "maxmip",
+            "packed-maxmip",
             "cone",
             "reference",
             "auto"

@@ -14,21 +14,21 @@ use tmtechs::shaders::SURFACE_PERMUTATIONS;
 fn table_holds_exactly_the_valid_keys() {
     let table: BTreeSet<PermutationKey> = SURFACE_PERMUTATIONS.iter().map(|(k, _)| *k).collect();
     assert_eq!(table.len(), SURFACE_PERMUTATIONS.len(), "duplicate keys");
-    // Counted independently of `all_valid`: 12 techniques (the thesis' 8, maxmip, cone, auto and
-    // the reference) x spec x AO x measure, an alpha-test variant of each for all but the
-    // reference, and a self-shadow variant (with and without the alpha test) only for the three
-    // layered searches, maxmip and auto; then a depth-offset variant of every unmeasured key of
-    // parallax, the three layered searches, maxmip, cone and auto (7 x 2 x 4, and the 5 x 2 x 4
-    // self-shadowed ones);
+    // Counted independently of `all_valid`: 13 techniques (the thesis' 8, maxmip, packed-maxmip,
+    // cone, auto and the reference) x spec x AO x measure, an alpha-test variant of each for all
+    // but the reference, and a self-shadow variant (with and without the alpha test) only for the
+    // three layered searches, maxmip and auto; then a depth-offset variant of every unmeasured key
+    // of parallax, the three layered searches, maxmip, packed-maxmip, cone and auto (8 x 2 x 4,
+    // and the 5 x 2 x 4 self-shadowed ones);
     // then a mip_lod variant of every key of parallax and the three layered searches (parallax:
     // 2 x 8 and its 2 x 4 depth-offset keys; each layered search: 4 x 8 and its 4 x 4); then a
     // silhouette variant of every key of the three layered searches (each: twice 4 x 8 + 4 x 4);
     // then a cell-walk variant of every maxmip key (4 x 8 and its 4 x 4 depth-offset keys); then a
     // uv-view variant (no map reads) of every key so far without the specular and AO maps: a
     // quarter of them, as spec x AO are a factor of every term.
-    let without_uv_view = (12 + 11) * 8
+    let without_uv_view = (13 + 12) * 8
         + 5 * 2 * 8
-        + 7 * 2 * 4
+        + 8 * 2 * 4
         + 5 * 2 * 4
         + (2 * 8 + 2 * 4)
         + 3 * (4 * 8 + 4 * 4)

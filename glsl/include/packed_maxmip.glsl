@@ -1,17 +1,18 @@
 // Packed max-mip tracing: maxmip's exact walk (maxmip_walk.glsl) over packed bounds
 // (src/surface/packed_maxmip.rs). A texel of level k of the packed chain holds the bounds of a
 // 4 x 4 block of level-k nodes, each the node's highest height rounded up to 8 bits, so that one
-// read answers every node of the block; the walk keeps the last block it read per level and reads
-// again only when it steps into another block. A cell's four corners are one gather of the height
-// map itself (the field the oracle intersects). Requires maxmip_walk.glsl, material.glsl (with
+// read answers every node of the block. The walk keeps to the even levels, where a node's
+// descendants two levels down are exactly one block: a descent reads that block and skips a
+// level. It holds the block of its level it read last and, across a descent, the one of the level
+// above for the climb back, and reads again only when it steps into a block it does not hold. It
+// starts at level 0 and climbs as it skips. A cell's four corners are one gather of the height map
+// itself (the field the oracle intersects). Requires maxmip_walk.glsl, material.glsl (with
 // height_bounds the packed chain), cost.glsl and parallax.glsl; `packed_maxmip_uv` adds a trace's
 // reads and cap to cost.glsl's counts.
 //
 // A read is one texel fetch (a block of 16 bounds) or one gather (a cell's four corners), so a
 // visit costs a read only where it enters a block not held, or tests a cell.
 
-// Levels a block is kept for: the packed chain of a 16384-texel side has 13.
-const int PACKED_LEVELS_MAX = 14;
 // Taken off every bound so that the 8-bit bound can never lie below the 16-bit surface through
 // the float conversions' rounding (a bound is conservative where it is smaller).
 const float PACKED_BOUND_MARGIN = 1.0 / 65536.0;
@@ -38,13 +39,12 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
     hit.capped = true;
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;
     vec2 dp = duv * vec2(textureSize(height_map, 0));
-    // The walk keeps to the even levels: a node's descendants two levels down are one block.
-    int top = (min(textureQueryLevels(height_bounds), PACKED_LEVELS_MAX) - 1) & ~1;
+    // The highest even level of the chain: the walk's levels are 0, 2, 4, ...
+    int top = (textureQueryLevels(height_bounds) - 1) & ~1;
     MaxMipWalk w = maxmip_walk_from(uv0, dp, top, 0);
-    // Per level, the block last read and which it is (-1: none yet). Blocks are the tile's, the
-    // same in every repeat.
     // The block of the current level last read and the one of the level above (kept from before
     // the descent, for the climb back), with which they are: (block, level), -1 where none.
+    // Blocks are the tile's, the same in every repeat.
     uvec4 here = uvec4(0u);
     uvec4 above = uvec4(0u);
     ivec3 here_is = ivec3(-1);

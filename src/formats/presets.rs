@@ -25,7 +25,7 @@ macro_rules! preset {
 }
 
 /// Every preset: name and file contents, in the order `list` gives them.
-const PRESETS: [(&str, &str); 16] = [
+const PRESETS: [(&str, &str); 17] = [
     preset!("default"),
     preset!("texture"),
     preset!("normal"),
@@ -36,6 +36,7 @@ const PRESETS: [(&str, &str); 16] = [
     preset!("displacement"),
     preset!("tessellation"),
     preset!("maxmip"),
+    preset!("packed-maxmip"),
     preset!("cone"),
     preset!("texture-map"),
     preset!("normal-map"),

@@ -377,6 +377,9 @@ fn only_cone(t: Technique) -> bool {
 fn only_maxmip(t: Technique) -> bool {
     t == Technique::MaxMip
 }
+fn exact_walks(t: Technique) -> bool {
+    matches!(t, Technique::MaxMip | Technique::PackedMaxMip)
+}
 fn geometric(t: Technique) -> bool {
     matches!(t, Technique::Displacement | Technique::Tessellation)
 }
@@ -503,10 +506,11 @@ material_params! {
     /// block holds its inverse, `cone_min_step`.
     cone_layers: u32 = 0,
         whole(0, MAX_CONE_LAYERS), Cpu, count(0, 256), "cone layers", only_cone, true;
-    /// The cap of maxmip's traversal loops (its trace and its shadow march), in node visits.
+    /// The cap of the exact walks' loops (maxmip's trace and its shadow march, packed-maxmip's
+    /// trace), in node visits.
     maxmip_iterations: u32 = 2048,
         whole(1, MAX_MAXMIP_ITERATIONS), Uniform, count(1, MAX_MAXMIP_ITERATIONS),
-        "maxmip iterations", only_maxmip, true;
+        "maxmip iterations", exact_walks, true;
     /// The hierarchy levels maxmip's walk uses, from level 0 up (more than the map has = all);
     /// 1 is the cell walk, over level 0 only (`glsl/include/maxmip.glsl`, `maxmip_cells`).
     maxmip_levels: u32 = MAX_MAXMIP_LEVELS,

@@ -175,7 +175,11 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
         TextureKey::PackedBounds { height } => {
             let texels = estimate_bytes(height)? / 2;
             let side = (texels as f64).sqrt().ceil() as u32;
-            ((side.next_power_of_two(), side.next_power_of_two()), 1, true)
+            (
+                (side.next_power_of_two(), side.next_power_of_two()),
+                1,
+                true,
+            )
         }
         // Block-compressed: a quarter of the texels' RGBA8 or R16, half of R8 (BC4 of a grey map).
         TextureKey::Compressed { source } => {

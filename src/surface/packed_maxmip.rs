@@ -151,7 +151,11 @@ mod tests {
     }
 
     fn generated(name: &str, size: u32) -> Vec<u16> {
-        texgen::by_name(name, size).unwrap().height.heights_u16().unwrap()
+        texgen::by_name(name, size)
+            .unwrap()
+            .height
+            .heights_u16()
+            .unwrap()
     }
 
     #[test]
@@ -175,7 +179,10 @@ mod tests {
         for h in 0..=u16::MAX {
             let b = bound_byte(h);
             assert!(u32::from(b) * 65535 >= u32::from(h) * 255, "{h} -> {b}");
-            assert!(b == 0 || (u32::from(b) - 1) * 65535 < u32::from(h) * 255, "{h} -> {b}");
+            assert!(
+                b == 0 || (u32::from(b) - 1) * 65535 < u32::from(h) * 255,
+                "{h} -> {b}"
+            );
         }
         assert_eq!(bound_byte(0), 0);
         assert_eq!(bound_byte(65535), 255);
@@ -199,7 +206,10 @@ mod tests {
         }
         // Texel (1, 0), row 2, byte 3: cell (7, 2).
         let texel = packed.levels[0][1];
-        assert_eq!((texel[2] >> 24) & 255, u32::from(bound_byte(mip.levels[0][2 * 8 + 7])));
+        assert_eq!(
+            (texel[2] >> 24) & 255,
+            u32::from(bound_byte(mip.levels[0][2 * 8 + 7]))
+        );
         // Level 1 (4 x 4 nodes) fits one texel whole.
         for j in 0..4 {
             for i in 0..4 {

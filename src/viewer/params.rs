@@ -241,6 +241,9 @@ mod tests {
         assert!(shown(Technique::MaxMip).contains(&"edge_discard"));
         assert!(!shown(Technique::MaxMip).contains(&"max_layers"));
         assert!(shown(Technique::MaxMip).contains(&"self_shadow"));
+        assert!(shown(Technique::PackedMaxMip).contains(&"maxmip_iterations"));
+        assert!(!shown(Technique::PackedMaxMip).contains(&"maxmip_levels"));
+        assert!(!shown(Technique::PackedMaxMip).contains(&"self_shadow"));
         assert!(shown(Technique::Cone).contains(&"cone_steps"));
         assert!(shown(Technique::Cone).contains(&"cone_layers"));
         assert!(shown(Technique::Cone).contains(&"binary_steps"));

@@ -248,7 +248,7 @@ pub fn loop_cap_warning(m: &Material, share: f64) -> Option<String> {
     }
     let what = match m.technique {
         Technique::Cone => "raise cone steps (its march ends where they run out)",
-        Technique::MaxMip => "raise maxmip iterations",
+        Technique::MaxMip | Technique::PackedMaxMip => "raise maxmip iterations",
         _ => "lower max layers or the height scale",
     };
     Some(format!(
