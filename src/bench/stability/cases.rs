@@ -189,7 +189,7 @@ pub fn cases(quick: bool) -> Vec<Case> {
 }
 
 /// Every technique, then maxmip's cell walk (maxmip_levels 1), a shader of its own (the
-/// `+cells` permutation), on every field at every view: the quick suite's two views on the
+/// `+cells` permutation), and packed-maxmip, on every field at every view: the quick suite's two views on the
 /// bricks, the full suite's on every generated set and the extra fields.
 fn field_cases(quick: bool) -> Vec<Case> {
     let (views, fields): (&[f64], &[&str]) = match quick {
@@ -203,11 +203,14 @@ fn field_cases(quick: bool) -> Vec<Case> {
     if !quick {
         fields.extend(extra_fields());
     }
-    let shaders = Technique::ALL.iter().map(|&t| (t.name(), t, None)).chain([(
-        "maxmip cells",
-        Technique::MaxMip,
-        Some("material.maxmip_levels=1"),
-    )]);
+    let shaders = Technique::ALL.iter().map(|&t| (t.name(), t, None)).chain([
+        (
+            "maxmip cells",
+            Technique::MaxMip,
+            Some("material.maxmip_levels=1"),
+        ),
+        ("packed-maxmip", Technique::PackedMaxMip, None),
+    ]);
     let mut all = Vec::new();
     for (label, t, extra) in shaders {
         for (field, set) in &fields {
