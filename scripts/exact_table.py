@@ -31,8 +31,9 @@ def main():
     views = sorted({k[1] for k in rows})
     num = lambda r, k: float(r[k]) if r and r.get(k) not in (None, "") else float("nan")
     print(f"| set | view | POM ms | maxmip ms | {technique} ms | x POM | without maps: POM ms | "
-          f"{technique} ms | x POM | reads: POM | maxmip | {technique} | texel error mean | > 1 texel |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+          f"maxmip ms | {technique} ms | x POM | reads: POM | maxmip | {technique} | "
+          f"texel error mean | > 1 texel |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     count = {"n": 0, "exact": 0, "time": 0, "time12": 0, "bare": 0, "reads": 0}
     for s in sets:
         for v in views:
@@ -51,6 +52,7 @@ def main():
             print(f"| {s} | {v:g} | {num(pom, 'gpu_ms_median'):.3f} | {num(mm, 'gpu_ms_median'):.3f} | "
                   f"{num(new, 'gpu_ms_median'):.3f} | {ratio:.2f} | "
                   f"{num(pom, 'gpu_ms_without_maps_median'):.3f} | "
+                  f"{num(mm, 'gpu_ms_without_maps_median'):.3f} | "
                   f"{num(new, 'gpu_ms_without_maps_median'):.3f} | {bare:.2f} | "
                   f"{num(pom, 'samples_mean'):.1f} | {num(mm, 'samples_mean'):.1f} | "
                   f"{num(new, 'samples_mean'):.1f} | {error:.4f} | {100 * over:.3f}% |")

@@ -4,8 +4,9 @@
 // read answers every node of the block. The walk keeps to the even levels, where a node's
 // descendants two levels down are exactly one block: a descent reads that block and skips a
 // level. It holds the block of its level it read last and, across a descent, the one of the level
-// above for the climb back, and reads again only when it steps into a block it does not hold. It
-// starts at level 0 and climbs as it skips. A cell's four corners are one gather of the height map
+// above for the climb back, and reads again only when it steps into a block it does not hold;
+// skipped nodes within the held block are stepped in an inner loop with incremental crossings (no
+// read, no division). It starts at level 0 and climbs as it skips. A cell's four corners are one gather of the height map
 // itself (the field the oracle intersects). Requires maxmip_walk.glsl, material.glsl (with
 // height_bounds the packed chain), cost.glsl and parallax.glsl; `packed_maxmip_uv` adds a trace's
 // reads and cap to cost.glsl's counts.
@@ -49,6 +50,8 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
     uvec4 above = uvec4(0u);
     ivec3 here_is = ivec3(-1);
     ivec3 above_is = ivec3(-1);
+    // Per axis, the ray's parameter across one cell (0 where it runs parallel: never stepped).
+    vec2 cell_t = vec2(dp.x != 0.0 ? 1.0 / abs(dp.x) : 0.0, dp.y != 0.0 ? 1.0 / abs(dp.y) : 0.0);
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
@@ -66,8 +69,26 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
             hit.samples += 1u;
         }
         float bound = packed_bound(here, w.node);
-        // The ray leaves the node before it gets as deep as the node's bound: skip it.
+        // The ray leaves the node before it gets as deep as the node's bound: skip it. Skipped
+        // nodes are stepped past here while the next one lies in the held block: no read, its
+        // crossings one node's t further (an add where maxmip_exits divides).
         bool skip = bound >= t_exit;
+        vec2 node_t = cell_t * float(1 << w.level);
+        ivec2 last = (w.size - 1) >> w.level;
+        while (skip && i < int(material.maxmip_iterations)) {
+            ivec2 axis = exits.x <= exits.y ? ivec2(1, 0) : ivec2(0, 1);
+            ivec2 next = w.node + axis * w.dir;
+            if (next >> 2 != block || any(lessThan(next, ivec2(0))) || any(greaterThan(next, last))) {
+                break;
+            }
+            i++;
+            t = t_exit;
+            w.node = next;
+            exits += vec2(axis) * node_t;
+            t_exit = min(exits.x, exits.y);
+            bound = packed_bound(here, w.node);
+            skip = bound >= t_exit;
+        }
         if (!skip) {
             t = max(t, bound);
             if (w.level > 0) {
