@@ -101,12 +101,17 @@ mod tests {
     use crate::surface::maxmip::tests::random_texels;
     use crate::surface::texgen;
 
-    /// Every stored bound is at least the bilinear field over its node's whole footprint: at the
-    /// corners of every cell in it (where a bilinear patch peaks) and at 8 x 8 samples per cell
-    /// between them, wrap-around cells included. A violation anywhere fails.
+    /// Every stored bound, packed and the hierarchy's it comes from, is at least the bilinear field
+    /// over its node's whole footprint: at the corners of every cell in it (where a bilinear patch
+    /// peaks) and at 8 x 8 samples per cell between them, wrap-around cells included. A violation
+    /// anywhere fails.
     fn assert_conservative(width: u32, height: u32, texels: &[u16]) {
         let mip = MaxMip::build(width, height, texels);
-        let packed = PackedBounds::of(&mip);
+        assert_holds(&PackedBounds::of(&mip), &mip, texels);
+    }
+
+    fn assert_holds(packed: &PackedBounds, mip: &MaxMip, texels: &[u16]) {
+        let [width, height] = mip.field;
         let field = HeightField::new(
             width as usize,
             height as usize,
@@ -126,11 +131,16 @@ mod tests {
                     let x1 = ((a + 1) << k).min(width);
                     let y1 = ((b + 1) << k).min(height);
                     let bound = packed.bound(k, a, b);
+                    assert!(
+                        bound >= mip.bound(k, a, b) - 1e-12, // two divisions of one value
+                        "{width}x{height} level {k} node ({a}, {b}): packed {bound} below the hierarchy's {}",
+                        mip.bound(k, a, b)
+                    );
                     for j in y0..=y1 {
                         for i in x0..=x1 {
                             assert!(
-                                bound * 65535.0 >= at(i, j),
-                                "{width}x{height} level {k} node ({a}, {b}): bound {bound} below texel ({i}, {j})"
+                                mip.bound(k, a, b) * 65535.0 >= at(i, j) - 1e-6,
+                                "{width}x{height} level {k} node ({a}, {b}): the hierarchy's bound below texel ({i}, {j})"
                             );
                         }
                     }
@@ -159,7 +169,7 @@ mod tests {
     }
 
     #[test]
-    fn bounds_hold_over_every_footprint_on_the_stiff_fields_and_noise() {
+    fn packed_and_hierarchy_bounds_hold_on_the_stiff_fields_and_noise() {
         for name in ["spikes", "terraces", "noise", "bricks"] {
             assert_conservative(64, 64, &generated(name, 64));
         }
@@ -172,6 +182,22 @@ mod tests {
         assert_conservative(12, 10, &random_texels(3, 120));
         assert_conservative(7, 5, &random_texels(4, 35));
         assert_conservative(1, 3, &random_texels(5, 3));
+    }
+
+    #[test]
+    #[should_panic(expected = "below the hierarchy's")]
+    fn a_bound_one_step_too_low_fails_the_check() {
+        let texels = generated("spikes", 32);
+        let mip = MaxMip::build(32, 32, &texels);
+        let mut packed = PackedBounds::of(&mip);
+        // The highest cell of the first block, one 8-bit step lower.
+        let texel = &mut packed.levels[0][0];
+        let (row, byte) = (0..16)
+            .map(|n| (n / 4, n % 4))
+            .max_by_key(|&(y, x)| (texel[y] >> (8 * x)) & 255)
+            .unwrap();
+        texel[row] -= 1 << (8 * byte);
+        assert_holds(&packed, &mip, &texels);
     }
 
     #[test]
