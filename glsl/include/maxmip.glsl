@@ -178,9 +178,5 @@ float maxmip_shadow(vec2 uv, float t0, vec3 l, inout uint samples) {
 // The fragment's traced texture coordinate, its depth (layer units) in `layer`; the trace's reads
 // and its cap counted in cost.glsl.
 vec2 maxmip_uv(vec2 uv0, vec3 v, out float layer) {
-    MaxMipHit traced = maxmip_trace(uv0, v);
-    layer = traced.layer;
-    height_samples += traced.samples;
-    loop_caps += traced.capped ? 1u : 0u;
-    return traced.uv;
+    return maxmip_take(maxmip_trace(uv0, v), layer);
 }

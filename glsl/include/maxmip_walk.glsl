@@ -1,7 +1,7 @@
 // The walk shared by the exact hierarchy traversals (maxmip.glsl, packed_maxmip.glsl): the ray in
 // the height map's cell grid, the nodes of a quadtree over it, the exact ray/bilinear-patch test of
 // one cell, and the hit. The traversals differ only in where a node's bound and a cell's corners
-// are read from. Requires material.glsl and parallax.glsl (MIN_VIEW_Z).
+// are read from. Requires material.glsl, cost.glsl and parallax.glsl (MIN_VIEW_Z).
 //
 // The ray is walked in grid coordinates p = uv * size - 0.5, where hierarchy level 0 node (i, j) is
 // the bilinear cell between texel centres i..i+1, j..j+1 and a level-k node covers 2^k x 2^k cells,
@@ -231,4 +231,13 @@ MaxMipHit maxmip_hit(MaxMipHit hit, vec2 uv0, vec2 duv, float t, MaxMipCell c) {
     hit.layer = clamp(t, 0.0, 1.0);
     hit.uv = uv0 + duv * hit.layer;
     return hit;
+}
+
+// A trace's hit as the fragment's: its texture coordinate, its depth (layer units) in `layer`, and
+// its reads and cap added to cost.glsl's counts.
+vec2 maxmip_take(MaxMipHit traced, out float layer) {
+    layer = traced.layer;
+    height_samples += traced.samples;
+    loop_caps += traced.capped ? 1u : 0u;
+    return traced.uv;
 }

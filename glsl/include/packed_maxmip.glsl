@@ -113,9 +113,5 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
 // The fragment's traced texture coordinate, its depth (layer units) in `layer`; the trace's reads
 // and its cap counted in cost.glsl.
 vec2 packed_maxmip_uv(vec2 uv0, vec3 v, out float layer) {
-    MaxMipHit traced = packed_maxmip_trace(uv0, v);
-    layer = traced.layer;
-    height_samples += traced.samples;
-    loop_caps += traced.capped ? 1u : 0u;
-    return traced.uv;
+    return maxmip_take(packed_maxmip_trace(uv0, v), layer);
 }

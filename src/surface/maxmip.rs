@@ -170,6 +170,20 @@ pub(crate) mod tests {
     fn assert_conservative(width: u32, height: u32, seed: u64) {
         let texels = random_texels(seed, (width * height) as usize);
         let mip = MaxMip::build(width, height, &texels);
+        let levels = mip.levels.len() as u32;
+        assert_footprints_bounded(&mip, &texels, levels, |k, a, b| mip.bound(k, a, b));
+    }
+
+    /// `bound(k, a, b)` (a height in [0, 1]) is at least the bilinear field of `texels` at every
+    /// sample of node `(a, b)`'s footprint at levels `0..levels` of `mip`'s grid (clipped at the
+    /// tile), sampled 8 times per cell and on the far edges, wrap-around cells included.
+    pub(crate) fn assert_footprints_bounded(
+        mip: &MaxMip,
+        texels: &[u16],
+        levels: u32,
+        bound: impl Fn(u32, u32, u32) -> f64,
+    ) {
+        let [width, height] = mip.field;
         let field = HeightField::new(
             width as usize,
             height as usize,
@@ -177,7 +191,7 @@ pub(crate) mod tests {
         );
         let (w, h) = (f64::from(width), f64::from(height));
         let per_cell = 8u32;
-        for k in 0..mip.levels.len() as u32 {
+        for k in 0..levels {
             let [lw, lh] = mip.level_size(k);
             for b in 0..lh {
                 for a in 0..lw {
@@ -187,7 +201,7 @@ pub(crate) mod tests {
                     }
                     let x1 = ((a + 1) << k).min(width);
                     let y1 = ((b + 1) << k).min(height);
-                    let bound = mip.bound(k, a, b);
+                    let bound = bound(k, a, b);
                     for sy in 0..=(y1 - y0) * per_cell {
                         for sx in 0..=(x1 - x0) * per_cell {
                             let x = f64::from(x0) + f64::from(sx) / f64::from(per_cell);

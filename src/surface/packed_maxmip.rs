@@ -97,8 +97,7 @@ fn chain_size(base: [u32; 2], k: u32) -> [u32; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::surface::height_field::HeightField;
-    use crate::surface::maxmip::tests::random_texels;
+    use crate::surface::maxmip::tests::{assert_footprints_bounded, random_texels};
     use crate::surface::texgen;
 
     /// Every stored bound, packed and the hierarchy's it comes from, is at least the bilinear field
@@ -112,52 +111,30 @@ mod tests {
 
     fn assert_holds(packed: &PackedBounds, mip: &MaxMip, texels: &[u16]) {
         let [width, height] = mip.field;
-        let field = HeightField::new(
-            width as usize,
-            height as usize,
-            texels.iter().map(|&t| f32::from(t) / 65535.0).collect(),
-        );
-        let (w, h) = (f64::from(width), f64::from(height));
         let at = |i: u32, j: u32| f64::from(texels[((j % height) * width + i % width) as usize]);
-        let per_cell = 8u32;
-        for k in 0..packed.levels.len() as u32 {
+        let levels = packed.levels.len() as u32;
+        for k in 0..levels {
             let [lw, lh] = mip.level_size(k);
-            for b in 0..lh {
-                for a in 0..lw {
-                    let (x0, y0) = (a << k, b << k);
-                    if x0 >= width || y0 >= height {
-                        continue; // padding only: the traversal never enters it
-                    }
-                    let x1 = ((a + 1) << k).min(width);
-                    let y1 = ((b + 1) << k).min(height);
-                    let bound = packed.bound(k, a, b);
+            for (a, b) in (0..lh).flat_map(|b| (0..lw).map(move |a| (a, b))) {
+                let (x0, y0) = (a << k, b << k);
+                if x0 >= width || y0 >= height {
+                    continue; // padding only: the traversal never enters it
+                }
+                let (packed, exact) = (packed.bound(k, a, b), mip.bound(k, a, b));
+                assert!(
+                    packed >= exact - 1e-12, // two divisions of one value
+                    "{width}x{height} level {k} node ({a}, {b}): packed {packed} below the hierarchy's {exact}"
+                );
+                let (x1, y1) = (((a + 1) << k).min(width), ((b + 1) << k).min(height));
+                for (i, j) in (y0..=y1).flat_map(|j| (x0..=x1).map(move |i| (i, j))) {
                     assert!(
-                        bound >= mip.bound(k, a, b) - 1e-12, // two divisions of one value
-                        "{width}x{height} level {k} node ({a}, {b}): packed {bound} below the hierarchy's {}",
-                        mip.bound(k, a, b)
+                        exact * 65535.0 >= at(i, j) - 1e-6,
+                        "{width}x{height} level {k} node ({a}, {b}): the hierarchy's bound below texel ({i}, {j})"
                     );
-                    for j in y0..=y1 {
-                        for i in x0..=x1 {
-                            assert!(
-                                mip.bound(k, a, b) * 65535.0 >= at(i, j) - 1e-6,
-                                "{width}x{height} level {k} node ({a}, {b}): the hierarchy's bound below texel ({i}, {j})"
-                            );
-                        }
-                    }
-                    for sy in 0..=(y1 - y0) * per_cell {
-                        for sx in 0..=(x1 - x0) * per_cell {
-                            let x = f64::from(x0) + f64::from(sx) / f64::from(per_cell);
-                            let y = f64::from(y0) + f64::from(sy) / f64::from(per_cell);
-                            let hf = field.sample((x + 0.5) / w, (y + 0.5) / h);
-                            assert!(
-                                bound >= hf - 1e-7, // f32 texels against f64 bounds
-                                "{width}x{height} level {k} node ({a}, {b}): bound {bound} < field {hf} at ({x}, {y})"
-                            );
-                        }
-                    }
                 }
             }
         }
+        assert_footprints_bounded(mip, texels, levels, |k, a, b| packed.bound(k, a, b));
     }
 
     fn generated(name: &str, size: u32) -> Vec<u16> {
