@@ -326,3 +326,42 @@ fn split_view_draws_each_half_with_its_technique() {
     assert!(a.max_diff(&b) > 0.01);
     gpu.finish();
 }
+
+/// Techniques whose derived maps differ (maxmip's hierarchy, cone's cone map, packed-maxmip's
+/// packed bounds) share a split view: each half is what its technique draws alone, and the
+/// validation layer sees every binding in the form its shader reads it.
+#[test]
+fn split_views_of_techniques_with_different_derived_maps_draw_both_halves() {
+    let gpu = Gpu::open();
+    let (w, h) = (64u32, 48u32);
+    for (left, right) in [
+        (Technique::MaxMip, Technique::PackedMaxMip),
+        (Technique::PackedMaxMip, Technique::Cone),
+    ] {
+        let mut a = presets::by_name("pom").unwrap();
+        a.set_technique(left);
+        let mut b = a.clone();
+        b.set_technique(right);
+        let mut split = a.clone();
+        split.settings.split = Some(right);
+        let (a, b, s) = (
+            render(&gpu, &a, w, h),
+            render(&gpu, &b, w, h),
+            render(&gpu, &split, w, h),
+        );
+        for y in 0..h {
+            for x in 0..w {
+                let i = ((y * w + x) * 4) as usize;
+                let expected = if x < w / 2 { &a.hdr } else { &b.hdr };
+                assert_eq!(
+                    &s.hdr[i..i + 4],
+                    &expected[i..i + 4],
+                    "{} | {}: pixel ({x}, {y})",
+                    left.name(),
+                    right.name()
+                );
+            }
+        }
+    }
+    gpu.finish();
+}

@@ -14,14 +14,9 @@ layout(set = 1, binding = 3) uniform sampler2D height_map;
 layout(set = 1, binding = 4) uniform sampler2D specular_map;
 layout(set = 1, binding = 5) uniform sampler2D ao_map;
 // The max-height hierarchy of the height map (src/surface/maxmip.rs), read with texelFetch only, for
-// maxmip; its packed bounds (src/surface/packed_maxmip.rs), unsigned integers read with texelFetch,
-// for packed-maxmip; the relaxed cone map (src/surface/cone.rs), read bilinearly, for cone; a 1x1
-// stand-in for techniques that read none of them.
-#ifdef TECH_PACKED_MAXMIP
-layout(set = 1, binding = 6) uniform usampler2D height_bounds;
-#else
+// maxmip; the relaxed cone map (src/surface/cone.rs), read bilinearly, for cone; a 1x1 stand-in for
+// techniques that read neither.
 layout(set = 1, binding = 6) uniform sampler2D height_bounds;
-#endif
 // The averaged mip chain of the height map (src/surface/height_mips.rs), read with textureLod by
 // materials with mip_lod only; a 1x1 stand-in otherwise. The oracle's field stays height_map.
 layout(set = 1, binding = 7) uniform sampler2D height_mips;
@@ -29,6 +24,9 @@ layout(set = 1, binding = 7) uniform sampler2D height_mips;
 // linear; the emissive colour, sRGB. White stand-ins where a material has none.
 layout(set = 1, binding = 8) uniform sampler2D metal_roughness_map;
 layout(set = 1, binding = 9) uniform sampler2D emissive_map;
+// The hierarchy's bounds packed 16 to a texel (src/surface/packed_maxmip.rs), unsigned integers
+// read with texelFetch only, for packed-maxmip; a 1x1 stand-in otherwise.
+layout(set = 1, binding = 10) uniform usampler2D packed_bounds;
 
 bool material_flag(uint bit) {
     return (material.flags.x & bit) != 0u;

@@ -1,14 +1,14 @@
 // Packed max-mip tracing: maxmip's exact walk (maxmip_walk.glsl) over packed bounds
-// (src/surface/packed_maxmip.rs). A texel of level k of the packed chain holds the bounds of a
-// 4 x 4 block of level-k nodes, each the node's highest height rounded up to 8 bits, so that one
-// read answers every node of the block. The walk keeps to the even levels, where a node's
-// descendants two levels down are exactly one block: a descent reads that block and skips a
-// level. It holds the block of its level it read last and, across a descent, the one of the level
-// above for the climb back, and reads again only when it steps into a block it does not hold;
-// skipped nodes within the held block are stepped in an inner loop with incremental crossings (no
-// read, no division). It starts at level 0 and climbs as it skips. A cell's four corners are one gather of the height map
-// itself (the field the oracle intersects). Requires maxmip_walk.glsl, material.glsl (with
-// height_bounds the packed chain), cost.glsl and parallax.glsl; `packed_maxmip_uv` adds a trace's
+// (src/surface/packed_maxmip.rs, material.glsl's packed_bounds). A texel of level k of the packed
+// chain holds the bounds of a 4 x 4 block of level-k nodes, each the node's highest height rounded
+// up to 8 bits, so that one read answers every node of the block. The walk keeps to the even
+// levels, where a node's descendants two levels down are exactly one block: a descent reads that
+// block and skips a level. It holds the block of its level it read last and, across a descent, the
+// one of the level above for the climb back, and reads again only when it steps into a block it
+// does not hold; skipped nodes within the held block are stepped in an inner loop with incremental
+// crossings (no read, no division). It starts at level 0 and climbs as it skips. A cell's four
+// corners are one gather of the height map itself (the field the oracle intersects). Requires
+// maxmip_walk.glsl, material.glsl, cost.glsl and parallax.glsl; `packed_maxmip_uv` adds a trace's
 // reads and cap to cost.glsl's counts.
 //
 // A read is one texel fetch (a block of 16 bounds) or one gather (a cell's four corners), so a
@@ -41,7 +41,7 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
     vec2 duv = -v.xy / max(v.z, MIN_VIEW_Z) * search_height_scale;
     vec2 dp = duv * vec2(textureSize(height_map, 0));
     // The highest even level of the chain: the walk's levels are 0, 2, 4, ...
-    int top = (textureQueryLevels(height_bounds) - 1) & ~1;
+    int top = (textureQueryLevels(packed_bounds) - 1) & ~1;
     MaxMipWalk w = maxmip_walk_from(uv0, dp, top, 0);
     // The block of the current level last read and the one of the level above (kept from before
     // the descent, for the climb back), with which they are: (block, level), -1 where none.
@@ -64,7 +64,7 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
             here_is = wanted;
             above_is = ivec3(-1);
         } else if (here_is != wanted) {
-            here = texelFetch(height_bounds, block, w.level);
+            here = texelFetch(packed_bounds, block, w.level);
             here_is = wanted;
             hit.samples += 1u;
         }

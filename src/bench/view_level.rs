@@ -337,7 +337,7 @@ fn point_at(files: &mut TextureFiles, role: MapRole, path: PathBuf) {
         MapRole::Ao => files.ao = Some(path),
         MapRole::MetalRoughness => files.metal_roughness = Some(path),
         MapRole::Emissive => files.emissive = Some(path),
-        MapRole::HeightBounds | MapRole::HeightMips => {}
+        MapRole::HeightBounds | MapRole::HeightMips | MapRole::PackedBounds => {}
     }
 }
 

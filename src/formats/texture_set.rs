@@ -102,7 +102,7 @@ impl TextureKey {
                 MapRole::Height => Some(MapKind::Height),
                 MapRole::Specular | MapRole::Ao => Some(MapKind::Linear),
                 MapRole::MetalRoughness => Some(MapKind::Data),
-                MapRole::HeightBounds | MapRole::HeightMips => None,
+                MapRole::HeightBounds | MapRole::HeightMips | MapRole::PackedBounds => None,
             },
             TextureKey::Compressed { source } => source.kind(),
             TextureKey::HeightBounds { .. }
@@ -149,11 +149,7 @@ pub fn keys(
             let key = match key {
                 // A split view of maxmip and cone binds the hierarchy (maxmip's answer is exact).
                 Some(TextureKey::HeightBounds { height }) if !needs.height_bounds => {
-                    Some(if needs.packed_bounds {
-                        TextureKey::PackedBounds { height }
-                    } else {
-                        TextureKey::ConeMap { height }
-                    })
+                    Some(TextureKey::ConeMap { height })
                 }
                 key => key,
             };
@@ -179,10 +175,10 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
     if role.is_derived() {
         return key_of(source, MapRole::Height).map(|height| {
             let height = Box::new(height);
-            if role == MapRole::HeightBounds {
-                TextureKey::HeightBounds { height }
-            } else {
-                TextureKey::HeightMips { height }
+            match role {
+                MapRole::HeightBounds => TextureKey::HeightBounds { height },
+                MapRole::PackedBounds => TextureKey::PackedBounds { height },
+                _ => TextureKey::HeightMips { height },
             }
         });
     }
@@ -225,7 +221,9 @@ fn key_of(source: &TextureSource, role: MapRole) -> Option<TextureKey> {
         MapRole::Ao => file(&files.ao, MapKind::Linear),
         MapRole::MetalRoughness => file(&files.metal_roughness, MapKind::Data),
         MapRole::Emissive => file(&files.emissive, MapKind::Colour),
-        MapRole::HeightBounds | MapRole::HeightMips => unreachable!("derived above"),
+        MapRole::HeightBounds | MapRole::HeightMips | MapRole::PackedBounds => {
+            unreachable!("derived above")
+        }
     }
 }
 
@@ -438,6 +436,7 @@ fn take_map(set: &mut TextureSet, role: MapRole, name: &str) -> Result<TextureDa
         MapRole::Ao => set.ao.take(),
         MapRole::HeightBounds
         | MapRole::HeightMips
+        | MapRole::PackedBounds
         | MapRole::MetalRoughness
         | MapRole::Emissive => None,
     };
@@ -540,6 +539,11 @@ pub fn neutral(role: MapRole) -> TextureData {
         MapRole::HeightBounds => MaxMip::of_texture(&neutral_height())
             .expect("the neutral height map is 16-bit")
             .to_texture("neutral height bounds"),
+        MapRole::PackedBounds => {
+            let mip =
+                MaxMip::of_texture(&neutral_height()).expect("the neutral height map is 16-bit");
+            PackedBounds::of(&mip).to_texture("neutral packed bounds")
+        }
         MapRole::HeightMips => crate::surface::height_mips::averaged(&neutral_height())
             .expect("the neutral height map is 16-bit"),
         // Roughness and metalness as their factors give them.

@@ -16,8 +16,7 @@ pub struct MapNeeds {
     /// The relaxed cone map of the height map (`surface::cone`), built on load or read from its
     /// cache, bound where the height bounds are (`MapRole::HeightBounds`).
     pub cone_map: bool,
-    /// The packed bounds of the height map's hierarchy (`surface::packed_maxmip`), built on load,
-    /// bound where the height bounds are (`MapRole::HeightBounds`).
+    /// The packed bounds of the height map's hierarchy (`surface::packed_maxmip`), built on load.
     pub packed_bounds: bool,
     /// The averaged mip chain of the height map (`surface::height_mips`), for `mip_lod`.
     pub height_mips: bool,
@@ -97,7 +96,8 @@ impl MapNeeds {
             MapRole::Height => self.height,
             MapRole::Specular => self.specular,
             MapRole::Ao => self.ao,
-            MapRole::HeightBounds => self.height_bounds || self.cone_map || self.packed_bounds,
+            MapRole::HeightBounds => self.height_bounds || self.cone_map,
+            MapRole::PackedBounds => self.packed_bounds,
             MapRole::HeightMips => self.height_mips,
             MapRole::MetalRoughness => self.metal_roughness,
             MapRole::Emissive => self.emissive,
@@ -114,7 +114,7 @@ pub enum MapRole {
     Height,
     Specular,
     Ao,
-    /// Derived from the height map: its max-height hierarchy, its packed bounds or its cone map (the auxiliary
+    /// Derived from the height map: its max-height hierarchy or its cone map (the auxiliary
     /// height data of the one technique a material runs).
     #[serde(rename = "height_bounds")]
     HeightBounds,
@@ -125,10 +125,14 @@ pub enum MapRole {
     #[serde(rename = "metal_roughness")]
     MetalRoughness,
     Emissive,
+    /// Derived from the height map: its hierarchy's bounds packed 16 to a texel
+    /// (`surface::packed_maxmip`), unsigned integers.
+    #[serde(rename = "packed_bounds")]
+    PackedBounds,
 }
 
 impl MapRole {
-    pub const ALL: [MapRole; 9] = [
+    pub const ALL: [MapRole; 10] = [
         MapRole::Colour,
         MapRole::Normal,
         MapRole::Height,
@@ -138,11 +142,15 @@ impl MapRole {
         MapRole::HeightMips,
         MapRole::MetalRoughness,
         MapRole::Emissive,
+        MapRole::PackedBounds,
     ];
 
     /// Whether the role is made from the height map rather than being a map a set has.
     pub fn is_derived(self) -> bool {
-        matches!(self, MapRole::HeightBounds | MapRole::HeightMips)
+        matches!(
+            self,
+            MapRole::HeightBounds | MapRole::HeightMips | MapRole::PackedBounds
+        )
     }
 
     pub fn name(self) -> &'static str {
@@ -156,6 +164,7 @@ impl MapRole {
             MapRole::HeightMips => "height mips",
             MapRole::MetalRoughness => "metal-roughness",
             MapRole::Emissive => "emissive",
+            MapRole::PackedBounds => "packed bounds",
         }
     }
 }

@@ -9,7 +9,7 @@
 
 use super::textures::{upload_texture, GpuTexture};
 use super::uniforms::MaterialUniforms;
-use crate::formats::texture_set::{self, TextureKey};
+use crate::formats::texture_set;
 use crate::model::maps::MapNeeds;
 use crate::model::maps::MapRole;
 use crate::vk::descriptors::{write_set, Binding, DescriptorPool, DescriptorSetLayout};
@@ -18,7 +18,7 @@ use ash::vk;
 use std::sync::Arc;
 
 /// The material set's bindings, in order (glsl/include/material.glsl).
-pub const MATERIAL_BINDINGS: [vk::DescriptorType; 10] = [
+pub const MATERIAL_BINDINGS: [vk::DescriptorType; 11] = [
     vk::DescriptorType::UNIFORM_BUFFER,
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // colour
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // normal
@@ -29,6 +29,7 @@ pub const MATERIAL_BINDINGS: [vk::DescriptorType; 10] = [
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // height mips (averaged, for mip_lod)
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // metal-roughness
     vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // emissive
+    vk::DescriptorType::COMBINED_IMAGE_SAMPLER, // packed bounds (integers)
 ];
 
 /// 1x1 neutral maps bound where a material has no map of that kind.
@@ -38,6 +39,7 @@ pub struct Fallbacks {
     pub height_top: Image,
     pub white_linear: Image,
     pub white_data: Image,
+    pub packed_top: Image,
 }
 
 impl Fallbacks {
@@ -51,6 +53,7 @@ impl Fallbacks {
             height_top: upload(MapRole::Height)?,
             white_linear: upload(MapRole::Specular)?,
             white_data: upload(MapRole::MetalRoughness)?,
+            packed_top: upload(MapRole::PackedBounds)?,
         })
     }
 }
@@ -96,6 +99,7 @@ impl Fallbacks {
             // One level at the top: the hierarchy (and the chain) of the neutral height map.
             MapRole::Height | MapRole::HeightBounds | MapRole::HeightMips => &self.height_top,
             MapRole::Specular | MapRole::Ao => &self.white_linear,
+            MapRole::PackedBounds => &self.packed_top,
         }
     }
 }
@@ -123,9 +127,8 @@ impl GpuMaterial {
         let binding = |role: MapRole| {
             let texture = maps[role as usize].as_ref();
             let view = texture.map_or(fallbacks.of(role).view, |t| t.image.view);
-            let packed = texture.is_some_and(|t| matches!(t.key, TextureKey::PackedBounds { .. }));
             let sampler = match role {
-                MapRole::HeightBounds if packed => samplers.texels,
+                MapRole::PackedBounds => samplers.texels,
                 MapRole::Height | MapRole::HeightBounds => samplers.height,
                 MapRole::HeightMips => samplers.height_mips,
                 _ => samplers.maps,

@@ -192,6 +192,7 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
         TextureKey::Generated { size, role, .. } => {
             let texel = match role {
                 MapRole::Height | MapRole::HeightMips => 2,
+                MapRole::PackedBounds => 1,
                 MapRole::HeightBounds => 8,
                 MapRole::Specular | MapRole::Ao => 1,
                 MapRole::Colour | MapRole::Normal | MapRole::MetalRoughness | MapRole::Emissive => {
