@@ -369,6 +369,39 @@ fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_
 }
 
 #[test]
+fn packed_bounds_have_a_role_of_their_own_a_quarter_of_the_padded_size() {
+    let source = TextureSource::Generated {
+        name: "noise".into(),
+        size: 48,
+    };
+    // A split view of maxmip and packed-maxmip needs both derived maps, each at its own role.
+    let needs = MapNeeds {
+        height: true,
+        height_bounds: true,
+        packed_bounds: true,
+        ..MapNeeds::default()
+    };
+    let by_role: BTreeMap<MapRole, TextureKey> = keys(&source, &needs)
+        .into_iter()
+        .filter_map(|(role, key)| key.map(|k| (role, k)))
+        .collect();
+    assert!(matches!(
+        by_role[&MapRole::HeightBounds],
+        TextureKey::HeightBounds { .. }
+    ));
+    let packed = by_role[&MapRole::PackedBounds].clone();
+    assert!(
+        matches!(packed, TextureKey::PackedBounds { .. }),
+        "{packed:?}"
+    );
+    let texture = load_keys(&[packed], 4096).pop().unwrap().unwrap();
+    // 48 pads to 64 cells: 16 x 16 blocks, then 8, 4, 2 and 1 per side.
+    assert_eq!((texture.width, texture.height), (16, 16));
+    assert_eq!(texture.format, TexelFormat::Rgba32UintChain { levels: 5 });
+    assert_eq!(texture.data.len(), 16 * (256 + 64 + 16 + 4 + 1));
+}
+
+#[test]
 fn compressed_materials_wrap_their_maps_and_build_the_hierarchy_from_the_compressed_height() {
     let dir = Path::new("/sets/x");
     let source = TextureSource::Files(files(dir, "c.png", "n.png", "h.png", HeightKind::Height));
