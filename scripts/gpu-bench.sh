@@ -13,7 +13,8 @@
 #   scripts/gpu-bench.sh publish DIR        here: copies a run's report into docs/results/gpu.md
 #                                           and its charts into docs/results/gpu/
 # The benchmark: the five sets (four generated, ground054) at 0-85 degrees, normal mapping, POM
-# 8-32, relief, maxmip and cone, each timed with and without the maps' reads (--without-maps).
+# 8-32, relief, maxmip, packed-maxmip and cone, each timed with and without the maps' reads
+# (--without-maps); publish adds the exact searches' table (scripts/exact_table.py).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 command=${1:-}
@@ -73,6 +74,10 @@ case $command in
             echo "<!-- Written by scripts/gpu-bench.sh publish; do not edit. -->"
             echo "Commit of the packed binary: \`$(cat "$from/COMMIT" 2>/dev/null || echo unknown)\`;"
             echo "devices: $(tr '\n' ';' < "$from/devices.txt")"
+            echo
+            echo "## The exact searches beside POM 8-32 (\`scripts/exact_table.py\`)"
+            echo
+            python3 scripts/exact_table.py "$from"
             echo
             sed -e '/^## Pictures/,$d' -e 's#](error_vs_#](gpu/error_vs_#g' "$from/report.md"
         } > docs/results/gpu.md
