@@ -75,7 +75,7 @@ case $command in
             echo "Commit of the packed binary: \`$(cat "$from/COMMIT" 2>/dev/null || echo unknown)\`;"
             echo "devices: $(tr '\n' ';' < "$from/devices.txt")"
             echo
-            echo "## The exact searches beside POM 8-32 (\`scripts/exact_table.py\`)"
+            echo "## The exact searches beside POM 8-32, by scripts/exact_table.py"
             echo
             python3 scripts/exact_table.py "$from"
             echo
