@@ -61,16 +61,16 @@ for name in "${names[@]}"; do
                 --size 160x120 --frames 10 --warmup 3 --out "$out"
             publish_bench sets "$out" ;;
         exact)
-            command="tmtechs bench --textures bricks,spikes,terraces,noise,scenes/ground054.xml --techniques normal,pom,relief,maxmip,packed-maxmip --without-maps --size 160x120 --frames 10 --warmup 3"
-            "$bin" bench --textures bricks,spikes,terraces,noise,scenes/ground054.xml \
-                --techniques normal,pom,relief,maxmip,packed-maxmip --without-maps \
-                --size 160x120 --frames 10 --warmup 3 --out "$out" >/dev/null
+            args=(--textures bricks,spikes,terraces,noise,scenes/ground054.xml
+                --techniques normal,pom,relief,maxmip,packed-maxmip --without-maps
+                --size 160x120 --frames 10 --warmup 3)
+            "$bin" bench "${args[@]}" --out "$out" >/dev/null
             {
                 echo "<!-- Written by scripts/results.sh exact; do not edit. -->"
                 echo "# The exact searches beside POM 8-32"
                 echo
                 echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1)."
-                echo "\`$command\`, the table by \`scripts/exact_table.py\`:"
+                echo "\`tmtechs bench ${args[*]}\`, the table by \`scripts/exact_table.py\`:"
                 echo
                 python3 scripts/exact_table.py "$out"
             } > docs/results/exact.md ;;

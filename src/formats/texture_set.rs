@@ -406,18 +406,23 @@ fn load_derived(
     let step = || progress.iter().for_each(|p| p.inc(1));
     let texels = map.heights_u16().ok_or("the height map is not 16-bit")?;
     step();
-    let mip = MaxMip::build(map.width, map.height, &texels);
-    drop(texels);
-    step();
-    let texture = if let TextureKey::PackedBounds { .. } = &keys[i] {
-        PackedBounds::of(&mip).to_texture(format!("{} packed bounds", map.label))
+    // Packed bounds need no cells' corners: built from the heights without them.
+    let (texture, what) = if let TextureKey::PackedBounds { .. } = &keys[i] {
+        let packed = PackedBounds::of_heights(map.width, map.height, &texels);
+        step();
+        let label = format!("{} packed bounds", map.label);
+        (packed.to_texture(label), "packed bounds are")
     } else {
-        mip.to_texture(format!("{} max-height mips", map.label))
+        let mip = MaxMip::build(map.width, map.height, &texels);
+        step();
+        let label = format!("{} max-height mips", map.label);
+        (mip.to_texture(label), "max-height hierarchy is padded to")
     };
+    drop(texels);
     if texture.width.max(texture.height) > max_size {
         return Err(format!(
-            "{}: its max-height hierarchy is padded to {}x{}, beyond this device's limit {max_size}",
-            map.label, mip.padded[0], mip.padded[1]
+            "{}: its {what} {}x{}, beyond this device's limit {max_size}",
+            map.label, texture.width, texture.height
         ));
     }
     step();

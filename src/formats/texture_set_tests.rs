@@ -336,12 +336,17 @@ fn generated_size_limits() {
     assert!(load(&source, 64).is_ok());
 }
 
-#[test]
-fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_limit() {
-    let source = TextureSource::Generated {
+/// White noise at 48 texels: a size that pads to 64.
+fn noise_48() -> TextureSource {
+    TextureSource::Generated {
         name: "noise".into(),
         size: 48,
-    };
+    }
+}
+
+#[test]
+fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_limit() {
+    let source = noise_48();
     let needs = MapNeeds {
         height: true,
         height_bounds: true,
@@ -370,10 +375,7 @@ fn height_bounds_are_derived_from_the_height_map_and_checked_against_the_device_
 
 #[test]
 fn packed_bounds_have_a_role_of_their_own_a_quarter_of_the_padded_size() {
-    let source = TextureSource::Generated {
-        name: "noise".into(),
-        size: 48,
-    };
+    let source = noise_48();
     // A split view of maxmip and packed-maxmip needs both derived maps, each at its own role.
     let needs = MapNeeds {
         height: true,

@@ -43,24 +43,17 @@ impl MaxMip {
     /// # Panics
     /// If the size is zero or `texels.len() != width * height`.
     pub fn build(width: u32, height: u32, texels: &[u16]) -> MaxMip {
-        assert!(width > 0 && height > 0, "empty height map");
+        let (padded, levels) = bound_levels(width, height, texels);
         let (w, h) = (width as usize, height as usize);
-        assert_eq!(texels.len(), w * h, "texel count");
-        let padded = [width.next_power_of_two(), height.next_power_of_two()];
-        let (pw, ph) = (padded[0] as usize, padded[1] as usize);
+        let pw = padded[0] as usize;
         let lowest = texels.iter().copied().min().unwrap_or(0);
         let at = |i: usize, j: usize| texels[(j % h) * w + i % w];
-        let mut corners = vec![[lowest; 4]; pw * ph];
+        let mut corners = vec![[lowest; 4]; pw * padded[1] as usize];
         for j in 0..h {
             for i in 0..w {
                 corners[j * pw + i] = [at(i, j), at(i + 1, j), at(i, j + 1), at(i + 1, j + 1)];
             }
         }
-        let level0 = corners
-            .iter()
-            .map(|c| c[0].max(c[1]).max(c[2]).max(c[3]))
-            .collect();
-        let levels = reduce_levels(padded, level0, lowest, u16::max);
         MaxMip {
             field: [width, height],
             padded,
@@ -107,6 +100,32 @@ impl MaxMip {
             label: label.into(),
         }
     }
+}
+
+/// The bounds alone of the hierarchy of a `width` x `height` map of raw `u16` heights: the padded
+/// size and, per level, row-major, each node's highest height (`MaxMip::levels`), without the
+/// cells' corners.
+///
+/// # Panics
+/// If the size is zero or `texels.len() != width * height`.
+pub fn bound_levels(width: u32, height: u32, texels: &[u16]) -> ([u32; 2], Vec<Vec<u16>>) {
+    assert!(width > 0 && height > 0, "empty height map");
+    let (w, h) = (width as usize, height as usize);
+    assert_eq!(texels.len(), w * h, "texel count");
+    let padded = [width.next_power_of_two(), height.next_power_of_two()];
+    let (pw, ph) = (padded[0] as usize, padded[1] as usize);
+    let lowest = texels.iter().copied().min().unwrap_or(0);
+    let at = |i: usize, j: usize| texels[(j % h) * w + i % w];
+    let mut level0 = vec![lowest; pw * ph];
+    for j in 0..h {
+        for i in 0..w {
+            level0[j * pw + i] = at(i, j)
+                .max(at(i + 1, j))
+                .max(at(i, j + 1))
+                .max(at(i + 1, j + 1));
+        }
+    }
+    (padded, reduce_levels(padded, level0, lowest, u16::max))
 }
 
 pub(crate) fn level_size(padded: [u32; 2], k: u32) -> [u32; 2] {

@@ -13,7 +13,7 @@
 //! byte per cell at level 0, a third more for the levels above. The cells' corners are not here:
 //! the technique gathers them from the height map.
 
-use super::maxmip::MaxMip;
+use super::maxmip::{bound_levels, level_size, MaxMip};
 use crate::model::texture::{TexelFormat, TextureData};
 
 /// The bounds of a hierarchy packed 16 to a texel, per level.
@@ -33,13 +33,25 @@ pub fn bound_byte(h: u16) -> u8 {
 impl PackedBounds {
     /// The packed bounds of a hierarchy.
     pub fn of(mip: &MaxMip) -> PackedBounds {
-        let base = [mip.padded[0].div_ceil(4), mip.padded[1].div_ceil(4)];
+        PackedBounds::from_levels(mip.padded, &mip.levels)
+    }
+
+    /// The packed bounds of a `width` x `height` map of raw `u16` heights, without the cells'
+    /// corners a whole `MaxMip` holds (what the technique never reads).
+    pub fn of_heights(width: u32, height: u32, texels: &[u16]) -> PackedBounds {
+        let (padded, levels) = bound_levels(width, height, texels);
+        PackedBounds::from_levels(padded, &levels)
+    }
+
+    /// The packed form of the hierarchy's `node_levels` over the `padded` cell grid.
+    fn from_levels(padded: [u32; 2], node_levels: &[Vec<u16>]) -> PackedBounds {
+        let base = [padded[0].div_ceil(4), padded[1].div_ceil(4)];
         let count = 32 - base[0].max(base[1]).leading_zeros();
         let levels = (0..count)
             .map(|k| {
-                let [nw, nh] = mip.level_size(k);
-                let [tw, th] = chain_size(base, k);
-                let nodes = &mip.levels[k as usize];
+                let [nw, nh] = level_size(padded, k);
+                let [tw, th] = level_size(base, k);
+                let nodes = &node_levels[k as usize];
                 let byte = |i: u32, j: u32| -> u32 {
                     if i < nw && j < nh {
                         u32::from(bound_byte(nodes[(j * nw + i) as usize]))
@@ -65,7 +77,7 @@ impl PackedBounds {
 
     /// The bound of node `(i, j)` of level `k` as stored, a height in [0, 1].
     pub fn bound(&self, k: u32, i: u32, j: u32) -> f64 {
-        let [w, _] = chain_size(self.base, k);
+        let [w, _] = level_size(self.base, k);
         let texel = self.levels[k as usize][((j / 4) * w + i / 4) as usize];
         f64::from((texel[(j % 4) as usize] >> (8 * (i % 4))) & 255) / 255.0
     }
@@ -88,10 +100,6 @@ impl PackedBounds {
             label: label.into(),
         }
     }
-}
-
-fn chain_size(base: [u32; 2], k: u32) -> [u32; 2] {
-    [(base[0] >> k).max(1), (base[1] >> k).max(1)]
 }
 
 #[cfg(test)]
@@ -159,6 +167,15 @@ mod tests {
         assert_conservative(12, 10, &random_texels(3, 120));
         assert_conservative(7, 5, &random_texels(4, 35));
         assert_conservative(1, 3, &random_texels(5, 3));
+    }
+
+    #[test]
+    fn built_from_the_heights_they_are_the_hierarchys_packed() {
+        for (w, h, seed) in [(48, 48, 6), (12, 10, 7), (1, 3, 8)] {
+            let texels = random_texels(seed, (w * h) as usize);
+            let whole = PackedBounds::of(&MaxMip::build(w, h, &texels));
+            assert_eq!(PackedBounds::of_heights(w, h, &texels), whole, "{w}x{h}");
+        }
     }
 
     #[test]
