@@ -23,6 +23,8 @@ fi
 git clone --quiet "$repo" "$work/tmtechs"
 cd "$work/tmtechs"
 unset TMTECHS_SHARED_DIR CARGO_TARGET_DIR
+# As .ci/run builds.
+export CARGO_INCREMENTAL=0
 make setup
 start=$(date +%s)
 env -u CI cargo test --no-run

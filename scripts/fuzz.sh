@@ -5,7 +5,7 @@
 # files (tests/scenes, assets, the kept regression inputs in tests/fuzz/TARGET); a crash, a hang
 # (over 1 s per input) or an out-of-memory (over 2 GB) stops the target and leaves its input in
 # fuzz/artifacts/TARGET/. Fix it, then copy the input into tests/fuzz/TARGET/, which
-# `cargo test --test fuzz_regressions` replays on stable in CI.
+# `cargo test --test integration fuzz_regressions` replays on stable in CI.
 # Needs: rustup toolchain nightly, and `cargo install cargo-fuzz`.
 set -euo pipefail
 cd "$(dirname "$0")/.."

@@ -2,7 +2,7 @@
 //! the same texture coordinate at every pixel, for each kind its pipeline holds, and the band
 //! switch follows each pixel's own view angle. Validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use glam::DVec3;

@@ -1,7 +1,7 @@
 //! The benchmark's correctness: its outputs and schema, the reference against the exact oracle,
 //! and the ordering of the techniques' errors. No test here asserts a time.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use std::path::PathBuf;

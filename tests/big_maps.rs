@@ -2,7 +2,7 @@
 //! `bench --quick` (validation on) is measured at the level its views resolve, says so, and
 //! stays under 1 GiB of resident memory; its time is the benchmark's to report, not this test's.
 
-mod common;
+use crate::common;
 
 use common::tmtechs;
 use image::codecs::png::{CompressionType, FilterType, PngEncoder};

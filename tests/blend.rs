@@ -4,7 +4,7 @@
 //! compositing them far to near gives, whichever of the two is nearer. A glTF material's base
 //! colour alpha blends (BLEND) and cuts (MASK) as its texture's alpha does.
 
-mod common;
+use crate::common;
 
 use common::gltf::{ambient_scene, one_quad, quad};
 use common::{render, Gpu};

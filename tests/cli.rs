@@ -1,6 +1,6 @@
 //! The command line as a user meets it: exit codes, one-line errors that name the field, outputs.
 
-mod common;
+use crate::common;
 
 use std::process::Command;
 

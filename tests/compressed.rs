@@ -2,7 +2,7 @@
 //! map can be named and render validation-clean, near the uncompressed render; maxmip on a BC4
 //! height map finds the oracle's hit on the decoded heights.
 
-mod common;
+use crate::common;
 
 use common::{render, Gpu};
 use std::path::{Path, PathBuf};

@@ -3,7 +3,7 @@
 //! called, and a folder with files it cannot read (named, with why) beside a WebP map; and a scene that declares a set wrong warns once per
 //! material when drawn (validation on), while the same scene declared right says nothing.
 
-mod common;
+use crate::common;
 
 use common::tmtechs;
 

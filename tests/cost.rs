@@ -3,7 +3,7 @@
 //! them all, and are the same on every run; the lockstep counts wait for each block's slowest
 //! pixel. Validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use tmtechs::bench::metrics::cost::{sample_cost, SampleCost};

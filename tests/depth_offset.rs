@@ -4,7 +4,7 @@
 //! `scenes/depth-offset.xml` against the same floor drawn as geometry by tessellation. Validation
 //! on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use glam::{DVec3, DVec4};

@@ -1,7 +1,7 @@
 //! The foundation's end-to-end checks: a validated headless render that is lit, a clean teardown,
 //! and a leak that the validation layer is shown to catch (so the clean checks can fail).
 
-mod common;
+use crate::common;
 
 use common::{render, Gpu};
 use glam::Vec3;

@@ -5,7 +5,7 @@
 //! `data:` URI are decoded from memory, with nothing written to disk; and Sponza from its glTF copy
 //! draws what Sponza from its OBJ copy draws (skipped where Sponza is absent).
 
-mod common;
+use crate::common;
 
 use common::gltf::{one_quad, quad};
 use common::{render, Gpu};

@@ -7,7 +7,7 @@
 //! whole; each MASK panel is filled to its cutoff's line, a lower cutoff higher, with a hard edge;
 //! the blended panel fades smoothly instead of cutting.
 
-mod common;
+use crate::common;
 
 use common::{render, Frame, Gpu};
 use tmtechs::formats::{shared_data, xml};

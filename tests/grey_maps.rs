@@ -6,7 +6,7 @@
 //! with these maps uploaded as RGBA8. `TMTECHS_BLESS=1 cargo test --test grey_maps` rewrites it
 //! from the current build; only do that for a change that is meant to alter the picture.
 
-mod common;
+use crate::common;
 
 use common::{render, tmtechs, Gpu};
 use std::path::Path;

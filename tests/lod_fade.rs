@@ -3,7 +3,7 @@
 //! the technique's without the fade; where the height map is magnified, `mip_lod` reads mip 0 and
 //! changes nothing. Validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use tmtechs::formats::presets;

@@ -9,7 +9,7 @@
 //! - `fallback/*.xml`: what is missing inside an OBJ model (its MTL file, its textures) is a
 //!   documented fallback: the scene renders, and stderr warns about each (`<!-- warns: words -->`).
 
-mod common;
+use crate::common;
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};

@@ -2,7 +2,7 @@
 //! technique that has it, and a double-sided material shows its back face where a one-sided one is
 //! culled.
 
-mod common;
+use crate::common;
 
 use common::{render, Gpu};
 use tmtechs::formats::presets;

@@ -3,7 +3,7 @@
 //! must find the same first hit as the oracle on every pixel, at views from the normal to nearly
 //! edge-on. Validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use tmtechs::bench::run::view_camera;

@@ -6,7 +6,7 @@
 //! the screen the test must find red up and left, green up and right, blue down and left, white
 //! down and right: a picture flipped either way, or turned, puts another colour there.
 
-mod common;
+use crate::common;
 
 use common::gltf::one_quad;
 use common::{render, Frame, Gpu};

@@ -1,7 +1,7 @@
 //! The generated shader table: exactly the valid keys, and every module valid SPIR-V that builds a
 //! pipeline on the device with validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use std::collections::BTreeSet;

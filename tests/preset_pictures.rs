@@ -3,7 +3,7 @@
 //! drew when they were made. `TMTECHS_BLESS=1 cargo test --test preset_pictures` rewrites them
 //! from the current build; only do that for a change that is meant to alter the pictures.
 
-mod common;
+use crate::common;
 
 use common::tmtechs;
 use std::path::{Path, PathBuf};

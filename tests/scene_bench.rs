@@ -2,7 +2,7 @@
 //! written, per-material rows through the material-id output, the reference's zero error against
 //! itself. No test here asserts a time.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use std::path::{Path, PathBuf};

@@ -2,7 +2,7 @@
 //! only what its materials' techniques read, and the report says so. Checked on the renderer's own
 //! account of what it built, and once through the command line's JSON.
 
-mod common;
+use crate::common;
 
 use common::{tmtechs, Gpu};
 use std::path::Path;

@@ -3,7 +3,7 @@
 //! (errors and warnings, leak reports at teardown included). Small images keep it to seconds on
 //! lavapipe.
 
-mod common;
+use crate::common;
 
 use common::{tmtechs, xml_files, Gpu};
 use std::path::{Path, PathBuf};

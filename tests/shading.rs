@@ -5,7 +5,7 @@
 //! emissive colour times its strength; a scene-file material stays Phong unless it asks; and the
 //! lighting model changes the colour but not the uv a technique's search finds.
 
-mod common;
+use crate::common;
 
 use common::{render, Frame, Gpu};
 use std::path::Path;

@@ -3,7 +3,7 @@
 //! (tessellation displacement, same height map and scale), closer than without it: the relief
 //! lies below the mesh, so its outline is inside the mesh's. Validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use tmtechs::formats::{overrides, presets};

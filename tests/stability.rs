@@ -1,7 +1,7 @@
 //! The quick stability suite with validation on: every case passes its rules (no NaN or
 //! Inf, a picture at 89.9 degrees, finite errors, tessellation within its triangle budget).
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use tmtechs::bench::metrics::uv_errors;

@@ -2,7 +2,7 @@
 //! equal, what must not brighten does not, what must move the silhouette does, and no input reaches
 //! a NaN.
 
-mod common;
+use crate::common;
 
 use common::{render, Frame, Gpu};
 use glam::Vec3;

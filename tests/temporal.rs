@@ -3,7 +3,7 @@
 //! the measure exists to show (a coarse layered search shimmers more than the exact traversal;
 //! mip-aware height sampling shimmers less than plain sampling). No test here asserts a time.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use glam::Vec3;

@@ -2,7 +2,7 @@
 //! the highest factor finishes a frame within the budget's triangles, as the pipeline statistics
 //! count them; the screen mode follows the screen; split vertices of a UV seam leave no crack.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use tmtechs::formats::{overrides, presets, xml};

@@ -4,7 +4,7 @@
 //! are the layer count plus its first read, and the count must follow the map's size. Validation
 //! on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use glam::DVec3;

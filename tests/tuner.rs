@@ -2,7 +2,7 @@
 //! tighter budget never chooses a cheaper configuration; a budget nothing meets says so with the
 //! best error reachable; a tuning is measured again when its key changes. Validation on.
 
-mod common;
+use crate::common;
 
 use common::Gpu;
 use std::path::PathBuf;
