@@ -79,12 +79,14 @@ impl Store {
         Ok(())
     }
 
-    /// The constant that holds job `job`'s module.
+    /// The static that holds job `job`'s module.
     pub fn name_of(&self, job: usize) -> String {
         format!("SPV_{}", self.of_job[job])
     }
 
-    /// One constant per distinct module, and the count and bytes they come to.
+    /// One static per distinct module (a static, not a constant: a library's metadata carries
+    /// every constant's value for its dependents, and the modules would be in it), and the count
+    /// and bytes they come to.
     pub fn statics(&self) -> String {
         let bytes: usize = self.distinct.iter().map(Vec::len).sum();
         let mut text = format!(
@@ -96,7 +98,7 @@ impl Store {
         for i in 0..self.distinct.len() {
             writeln!(
                 text,
-                "const SPV_{i}: &[u8] = include_bytes!(concat!(env!(\"OUT_DIR\"), \"/spv/{i}.spv\"));"
+                "static SPV_{i}: &[u8] = include_bytes!(concat!(env!(\"OUT_DIR\"), \"/spv/{i}.spv\"));"
             )
             .unwrap();
         }
