@@ -35,7 +35,9 @@ done_at=$(date +%s)
 build_s=$((built - start))
 test_s=$((done_at - built))
 commit=$(git rev-parse HEAD)
-summary="build ${build_s} s, tests ${test_s} s, whole run $((done_at - start)) s; make test exited $status"
+# The disk the build takes (CI's machine must have it free).
+target_mib=$(du -sm target | cut -f1)
+summary="build ${build_s} s, tests ${test_s} s, whole run $((done_at - start)) s, target folder ${target_mib} MiB; make test exited $status"
 echo "fresh-clone-test: $summary in $work/tmtechs"
 if $record; then
     cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ *//')
@@ -53,7 +55,7 @@ $memory of memory, $(date -u +%F) (UTC); rustc $(rustc --version | cut -d' ' -f2
 | every test | \`make test\` | $test_s |
 | both | | $((done_at - start)) |
 
-\`make test\` exited $status.
+The target folder holds ${target_mib} MiB after both. \`make test\` exited $status.
 RESULT
     echo "fresh-clone-test: wrote $repo/docs/results/build.md"
 fi
