@@ -41,15 +41,14 @@ vec4 maxmip_texel(MaxMipWalk w) {
 // bound test, descent or climb), so where the hit is a few cells away (views near the normal,
 // fields with features everywhere such as white noise) it is the cheaper of the two. A loop of its
 // own, not maxmip_trace's with the top at level 0, which is the slower of the two on the bench
-// scene. The crossings are stepped
-// incrementally (Amanatides and Woo, "A fast voxel traversal algorithm", 1987): the next
-// crossing on the axis just crossed is one cell's t further, an add where maxmip_exits divides.
+// scene. The crossings are stepped incrementally (Amanatides and Woo, "A fast voxel traversal
+// algorithm", 1987): the next crossing on the axis just crossed is one cell's t further, an add
+// where maxmip_exits divides.
 MaxMipHit maxmip_cells(MaxMipHit hit, vec2 uv0, vec2 duv, MaxMipWalk w) {
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
     vec2 exits = maxmip_exits(w);
-    vec2 cell_t = vec2(w.dp.x != 0.0 ? 1.0 / abs(w.dp.x) : 0.0,
-                       w.dp.y != 0.0 ? 1.0 / abs(w.dp.y) : 0.0);
+    vec2 cell_t = maxmip_cell_t(w.dp);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {
         float t_exit = min(exits.x, exits.y);
         hit.samples += 1u;

@@ -149,6 +149,12 @@ int maxmip_travel_level(vec2 dp) {
     return int(ceil(log2(travel)));
 }
 
+// Per axis, the ray's parameter across one cell (0 where it runs parallel: never stepped), for
+// walks that step crossings incrementally (an add where maxmip_exits divides).
+vec2 maxmip_cell_t(vec2 dp) {
+    return vec2(dp.x != 0.0 ? 1.0 / abs(dp.x) : 0.0, dp.y != 0.0 ? 1.0 / abs(dp.y) : 0.0);
+}
+
 // The parameter at which the ray leaves the current node, per axis (clipped at the tile's edge).
 vec2 maxmip_exits(MaxMipWalk w) {
     ivec2 lo = w.node << w.level;

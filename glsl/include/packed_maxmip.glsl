@@ -50,8 +50,7 @@ MaxMipHit packed_maxmip_trace(vec2 uv0, vec3 v) {
     uvec4 above = uvec4(0u);
     ivec3 here_is = ivec3(-1);
     ivec3 above_is = ivec3(-1);
-    // Per axis, the ray's parameter across one cell (0 where it runs parallel: never stepped).
-    vec2 cell_t = vec2(dp.x != 0.0 ? 1.0 / abs(dp.x) : 0.0, dp.y != 0.0 ? 1.0 / abs(dp.y) : 0.0);
+    vec2 cell_t = maxmip_cell_t(dp);
     float t = 0.0;
     MaxMipCell c = MaxMipCell(vec3(0.0), 1.0, false);
     for (int i = 0; i < int(material.maxmip_iterations); i++) {

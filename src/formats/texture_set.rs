@@ -545,9 +545,12 @@ pub fn neutral(role: MapRole) -> TextureData {
             .expect("the neutral height map is 16-bit")
             .to_texture("neutral height bounds"),
         MapRole::PackedBounds => {
-            let mip =
-                MaxMip::of_texture(&neutral_height()).expect("the neutral height map is 16-bit");
-            PackedBounds::of(&mip).to_texture("neutral packed bounds")
+            let height = neutral_height();
+            let texels = height
+                .heights_u16()
+                .expect("the neutral height map is 16-bit");
+            PackedBounds::of_heights(height.width, height.height, &texels)
+                .to_texture("neutral packed bounds")
         }
         MapRole::HeightMips => crate::surface::height_mips::averaged(&neutral_height())
             .expect("the neutral height map is 16-bit"),

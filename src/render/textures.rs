@@ -153,33 +153,24 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
         TextureKey::PackedHeight { path } => (dimensions(path)?, 2, false),
         // The height and a 16-bit ratio per height texel (R16G16), one level.
         TextureKey::ConeMap { height } => {
-            let texels = estimate_bytes(height)? / 2;
-            let side = (texels as f64).sqrt().ceil() as u32;
+            let side = height_side(height)?;
             ((side, side), 4, false)
         }
         // The averaged chain of a height map: its size, 16-bit, with mips.
         TextureKey::HeightMips { height } => {
-            let texels = estimate_bytes(height)? / 2;
-            let side = (texels as f64).sqrt().ceil() as u32;
+            let side = height_side(height)?;
             ((side, side), 2, true)
         }
         // The max-height mips of a height map padded to powers of two, four 16-bit channels
         // (level 0: each cell's corners).
         TextureKey::HeightBounds { height } => {
-            let texels = estimate_bytes(height)? / 2;
-            let side = (texels as f64).sqrt().ceil() as u32;
-            let padded = side.next_power_of_two();
+            let padded = height_side(height)?.next_power_of_two();
             ((padded, padded), 8, true)
         }
         // The packed bounds: a byte per padded cell, a third more for the levels above.
         TextureKey::PackedBounds { height } => {
-            let texels = estimate_bytes(height)? / 2;
-            let side = (texels as f64).sqrt().ceil() as u32;
-            (
-                (side.next_power_of_two(), side.next_power_of_two()),
-                1,
-                true,
-            )
+            let padded = height_side(height)?.next_power_of_two();
+            ((padded, padded), 1, true)
         }
         // Block-compressed: a quarter of the texels' RGBA8 or R16, half of R8 (BC4 of a grey map).
         TextureKey::Compressed { source } => {
@@ -204,6 +195,13 @@ pub fn estimate_bytes(key: &TextureKey) -> Option<u64> {
     };
     let bytes = u64::from(size.0) * u64::from(size.1) * texel;
     Some(if mips { bytes / 3 * 4 } else { bytes })
+}
+
+/// The side of a square of as many texels as the 16-bit height map `height` (estimated): the size
+/// the maps derived from it are estimated at.
+fn height_side(height: &TextureKey) -> Option<u32> {
+    let texels = estimate_bytes(height)? / 2;
+    Some((texels as f64).sqrt().ceil() as u32)
 }
 
 /// Fails before any decoding when the textures `missing` (indices into `keys`) cannot fit the

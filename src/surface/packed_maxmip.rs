@@ -13,7 +13,7 @@
 //! byte per cell at level 0, a third more for the levels above. The cells' corners are not here:
 //! the technique gathers them from the height map.
 
-use super::maxmip::{bound_levels, level_size, MaxMip};
+use super::maxmip::{bound_levels, level_size};
 use crate::model::texture::{TexelFormat, TextureData};
 
 /// The bounds of a hierarchy packed 16 to a texel, per level.
@@ -31,11 +31,6 @@ pub fn bound_byte(h: u16) -> u8 {
 }
 
 impl PackedBounds {
-    /// The packed bounds of a hierarchy.
-    pub fn of(mip: &MaxMip) -> PackedBounds {
-        PackedBounds::from_levels(mip.padded, &mip.levels)
-    }
-
     /// The packed bounds of a `width` x `height` map of raw `u16` heights, without the cells'
     /// corners a whole `MaxMip` holds (what the technique never reads).
     pub fn of_heights(width: u32, height: u32, texels: &[u16]) -> PackedBounds {
@@ -106,7 +101,13 @@ impl PackedBounds {
 mod tests {
     use super::*;
     use crate::surface::maxmip::tests::{assert_footprints_bounded, random_texels};
+    use crate::surface::maxmip::MaxMip;
     use crate::surface::texgen;
+
+    /// The packed bounds of a whole hierarchy, to compare with what it holds.
+    fn of(mip: &MaxMip) -> PackedBounds {
+        PackedBounds::from_levels(mip.padded, &mip.levels)
+    }
 
     /// Every stored bound, packed and the hierarchy's it comes from, is at least the bilinear field
     /// over its node's whole footprint: at the corners of every cell in it (where a bilinear patch
@@ -114,7 +115,7 @@ mod tests {
     /// anywhere fails.
     fn assert_conservative(width: u32, height: u32, texels: &[u16]) {
         let mip = MaxMip::build(width, height, texels);
-        assert_holds(&PackedBounds::of(&mip), &mip, texels);
+        assert_holds(&of(&mip), &mip, texels);
     }
 
     fn assert_holds(packed: &PackedBounds, mip: &MaxMip, texels: &[u16]) {
@@ -173,7 +174,7 @@ mod tests {
     fn built_from_the_heights_they_are_the_hierarchys_packed() {
         for (w, h, seed) in [(48, 48, 6), (12, 10, 7), (1, 3, 8)] {
             let texels = random_texels(seed, (w * h) as usize);
-            let whole = PackedBounds::of(&MaxMip::build(w, h, &texels));
+            let whole = of(&MaxMip::build(w, h, &texels));
             assert_eq!(PackedBounds::of_heights(w, h, &texels), whole, "{w}x{h}");
         }
     }
@@ -183,7 +184,7 @@ mod tests {
     fn a_bound_one_step_too_low_fails_the_check() {
         let texels = generated("spikes", 32);
         let mip = MaxMip::build(32, 32, &texels);
-        let mut packed = PackedBounds::of(&mip);
+        let mut packed = of(&mip);
         // The highest cell of the first block, one 8-bit step lower.
         let texel = &mut packed.levels[0][0];
         let (row, byte) = (0..16)
@@ -215,7 +216,7 @@ mod tests {
         // 8 x 8 cells, each texel its own height: level 0 is 2 x 2 texels of 4 x 4 cells.
         let texels: Vec<u16> = (0..64).map(|k| 257 * k as u16).collect();
         let mip = MaxMip::build(8, 8, &texels);
-        let packed = PackedBounds::of(&mip);
+        let packed = of(&mip);
         assert_eq!(packed.base, [2, 2]);
         // Levels of 2 x 2, then 1 x 1 texels; the chain stops where one texel holds a level.
         assert_eq!(packed.levels.len(), 2);
