@@ -9,7 +9,13 @@ the same without the maps' reads, the mean height reads per pixel, and TECHNIQUE
 (mean, and the share of pixels over one texel) against the exact oracle; then how many set-views
 meet each of the exact search's targets: exact (mean at most 0.02 texel, at most 0.05% of pixels
 over one texel), GPU time at most POM's (and at most 1.2 times it), without the maps at most
-POM's, mean reads at most POM's. The error here is against the exact hit of each pixel's ray;
+POM's, mean reads at most POM's.
+
+The maps' columns are each technique's GPU ms with the maps' reads less its ms without them: what
+reading the colour and normal maps at its hits costs (maxmip's hits are TECHNIQUE's, found by
+another walk). "Free search" is normal mapping's ms
+without the maps plus TECHNIQUE's maps' reads, over POM's ms: what TECHNIQUE would cost with a
+search that cost nothing; above 1, no search reaching those hits can meet POM's time there. The error here is against the exact hit of each pixel's ray;
 tests/maxmip.rs holds the exact searches to the target against the exact search from their own
 start (docs/techniques.md, maxmip).
 """
@@ -31,17 +37,21 @@ def main():
     views = sorted({k[1] for k in rows})
     num = lambda r, k: float(r[k]) if r and r.get(k) not in (None, "") else float("nan")
     print(f"| set | view | POM ms | maxmip ms | {technique} ms | x POM | without maps: POM ms | "
-          f"maxmip ms | {technique} ms | x POM | reads: POM | maxmip | {technique} | "
-          f"texel error mean | > 1 texel |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
-    count = {"n": 0, "exact": 0, "time": 0, "time12": 0, "bare": 0, "reads": 0}
+          f"maxmip ms | {technique} ms | x POM | maps: POM ms | maxmip ms | {technique} ms | "
+          f"free search x POM | reads: POM | maxmip | {technique} | texel error mean | > 1 texel |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+    count = {"n": 0, "exact": 0, "time": 0, "time12": 0, "bare": 0, "reads": 0, "floor": 0}
+    maps = lambda r: num(r, "gpu_ms_median") - num(r, "gpu_ms_without_maps_median")
     for s in sets:
         for v in views:
-            pom, mm, new = (rows.get((s, v, t)) for t in ("pom", "maxmip", technique))
+            pom, mm, new, normal = (rows.get((s, v, t)) for t in
+                                    ("pom", "maxmip", technique, "normal"))
             if not (pom and new):
                 continue
             ratio = num(new, "gpu_ms_median") / num(pom, "gpu_ms_median")
             bare = num(new, "gpu_ms_without_maps_median") / num(pom, "gpu_ms_without_maps_median")
+            floor = (num(normal, "gpu_ms_without_maps_median") + maps(new)) / num(pom, "gpu_ms_median")
+            count["floor"] += floor > 1.0
             error, over = num(new, "texel_error_mean"), num(new, "over_1_texel")
             count["n"] += 1
             count["exact"] += error <= 0.02 and over <= 0.0005
@@ -54,6 +64,7 @@ def main():
                   f"{num(pom, 'gpu_ms_without_maps_median'):.3f} | "
                   f"{num(mm, 'gpu_ms_without_maps_median'):.3f} | "
                   f"{num(new, 'gpu_ms_without_maps_median'):.3f} | {bare:.2f} | "
+                  f"{maps(pom):.3f} | {maps(mm):.3f} | {maps(new):.3f} | {floor:.2f} | "
                   f"{num(pom, 'samples_mean'):.1f} | {num(mm, 'samples_mean'):.1f} | "
                   f"{num(new, 'samples_mean'):.1f} | {error:.4f} | {100 * over:.3f}% |")
     n = count["n"]
@@ -61,7 +72,9 @@ def main():
     print(f"Of {n} set-views, {technique}: exact against the exact hit at {count['exact']}; "
           f"GPU time at most POM's at {count['time']} (at most 1.2 times at {count['time12']}); "
           f"without the maps at most POM's at {count['bare']}; mean height reads at most POM's at "
-          f"{count['reads']}.")
+          f"{count['reads']}. A search that cost nothing would leave it above POM's time at "
+          f"{count['floor']}: there its maps' reads alone cost more than POM's "
+          f"whole frame less normal mapping's without the maps.")
 
 
 if __name__ == "__main__":
