@@ -9,15 +9,11 @@ the same without the maps' reads, the mean height reads per pixel, and TECHNIQUE
 (mean, and the share of pixels over one texel) against the exact oracle; then how many set-views
 meet each of the exact search's targets: exact (mean at most 0.02 texel, at most 0.05% of pixels
 over one texel), GPU time at most POM's (and at most 1.2 times it), without the maps at most
-POM's, mean reads at most POM's.
-
-The maps' columns are each technique's GPU ms with the maps' reads less its ms without them: what
-reading the colour and normal maps at its hits costs (maxmip's hits are TECHNIQUE's, found by
-another walk). "Free search" is normal mapping's ms
-without the maps plus TECHNIQUE's maps' reads, over POM's ms: what TECHNIQUE would cost with a
-search that cost nothing; above 1, no search reaching those hits can meet POM's time there. The error here is against the exact hit of each pixel's ray;
-tests/maxmip.rs holds the exact searches to the target against the exact search from their own
-start (docs/techniques.md, maxmip).
+POM's, mean reads at most POM's. The maps' columns say what reading the colour and normal maps at
+each technique's hits costs, and the count after the targets how many set-views even a search that
+cost nothing would leave above POM's time (the paragraph after the table says how). The error here
+is against the exact hit of each pixel's ray; tests/maxmip.rs holds the exact searches to the
+target against the exact search from their own start (docs/techniques.md, maxmip).
 """
 import csv
 import glob
@@ -51,9 +47,9 @@ def main():
             ratio = num(new, "gpu_ms_median") / num(pom, "gpu_ms_median")
             bare = num(new, "gpu_ms_without_maps_median") / num(pom, "gpu_ms_without_maps_median")
             floor = (num(normal, "gpu_ms_without_maps_median") + maps(new)) / num(pom, "gpu_ms_median")
-            count["floor"] += floor > 1.0
             error, over = num(new, "texel_error_mean"), num(new, "over_1_texel")
             count["n"] += 1
+            count["floor"] += floor > 1.0
             count["exact"] += error <= 0.02 and over <= 0.0005
             count["time"] += ratio <= 1.0
             count["time12"] += ratio <= 1.2
@@ -75,6 +71,12 @@ def main():
           f"{count['reads']}. A search that cost nothing would leave it above POM's time at "
           f"{count['floor']}: there its maps' reads alone cost more than POM's "
           f"whole frame less normal mapping's without the maps.")
+    print()
+    print(f"A maps column is a technique's GPU ms with the colour and normal maps' reads less its ms "
+          f"without them, from the same rounds (maxmip's hits are {technique}'s, found by another "
+          f"walk). Free search is normal mapping's ms without the maps plus {technique}'s maps' "
+          f"reads, over POM's ms: {technique}'s time with a search that cost nothing; above 1, no "
+          f"search reaching its hits meets POM's time there.")
 
 
 if __name__ == "__main__":

@@ -70,10 +70,7 @@ for name in "${names[@]}"; do
                 echo "# The exact searches beside POM 8-32"
                 echo
                 echo "\`$(git rev-parse --short HEAD)\`, $(date -u +%F), $("$bin" devices | head -n 1)."
-                echo "\`tmtechs bench ${args[*]}\`, the table by \`scripts/exact_table.py\`."
-                echo "A maps column is a technique's ms with the colour and normal maps' reads less its ms"
-                echo "without them; free search is normal mapping's ms without the maps plus packed-maxmip's"
-                echo "maps' reads, over POM's ms: its time with a search that cost nothing."
+                echo "\`tmtechs bench ${args[*]}\`, the table by \`scripts/exact_table.py\`:"
                 echo
                 python3 scripts/exact_table.py "$out"
             } > docs/results/exact.md ;;
