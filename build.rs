@@ -143,10 +143,10 @@ fn table(keys: &[PermutationKey], jobs: &[Job], store: &spirv::Store) -> String 
     table.push_str("];\n\n");
 
     let first_post = first_fragment + keys.len();
-    for (i, (_, _, constant)) in POST_PASSES.iter().enumerate() {
+    for (i, (_, _, name)) in POST_PASSES.iter().enumerate() {
         writeln!(
             table,
-            "pub static {constant}: &[u8] = {};",
+            "pub static {name}: &[u8] = {};",
             module(first_post + i)
         )
         .unwrap();
